@@ -1,0 +1,79 @@
+// Glint's lighting stages beside slow baselines in the same run. Ratios: divide the baseline's time by
+// Glint's (docs/lighting.md lists the measured numbers).
+#include "lighting/diffuse_map.h"
+#include "lighting/environment_baker.h"
+#include "lighting/equirect.h"
+#include "lighting/specular_chain.h"
+#include "lighting/studio_environment.h"
+#include "lighting/lighting_reference.h"
+
+#include <benchmark/benchmark.h>
+
+namespace {
+
+const glint::RadianceImage& studio(int width, int height) {
+    static const glint::RadianceImage small = glint::makeStudioEnvironment(128, 64);
+    static const glint::RadianceImage mirror = glint::makeStudioEnvironment(256, 128);
+    static const glint::RadianceImage large = glint::makeStudioEnvironment(1024, 512);
+    if (width == 128 && height == 64) return small;
+    if (width == 256 && height == 128) return mirror;
+    return large;
+}
+
+void DiffuseConvolution64x32From128x64(benchmark::State& state) {
+    glint::RadianceImage diffuse(64, 32);
+    for (auto _ : state) {
+        glint::convolveDiffuse(studio(128, 64).view(), diffuse.view());
+        benchmark::DoNotOptimize(diffuse.data());
+    }
+}
+BENCHMARK(DiffuseConvolution64x32From128x64)->Unit(benchmark::kMillisecond);
+
+// The baseline: every output texel sums every source texel, double precision (tests/lighting/lighting_reference.h).
+void DiffuseBruteForce64x32From128x64(benchmark::State& state) {
+    glint::RadianceImage diffuse(64, 32);
+    for (auto _ : state) {
+        glint::reference::diffuse(studio(128, 64).view(), diffuse.view());
+        benchmark::DoNotOptimize(diffuse.data());
+    }
+}
+BENCHMARK(DiffuseBruteForce64x32From128x64)->Unit(benchmark::kMillisecond);
+
+void SpecularChain5LevelsFrom256x128(benchmark::State& state) {
+    for (auto _ : state) {
+        std::vector<glint::RadianceImage> chain = glint::buildSpecularChain(studio(256, 128).view(), 5);
+        benchmark::DoNotOptimize(chain.data());
+    }
+}
+BENCHMARK(SpecularChain5LevelsFrom256x128)->Unit(benchmark::kMillisecond);
+
+// The baseline for one level: brute-force GGX over the whole 256x128 source, no cone, for level 2 (64x32).
+void SpecularBruteForceLevel2From256x128(benchmark::State& state) {
+    glint::RadianceImage level(64, 32);
+    for (auto _ : state) {
+        glint::reference::ggx(studio(256, 128).view(), 0.5, level.view());
+        benchmark::DoNotOptimize(level.data());
+    }
+}
+BENCHMARK(SpecularBruteForceLevel2From256x128)->Unit(benchmark::kMillisecond);
+
+void SpecularLevel2From128x64(benchmark::State& state) {
+    glint::RadianceImage level(64, 32);
+    for (auto _ : state) {
+        glint::prefilterGgx(studio(128, 64).view(), 0.5f, level.view());
+        benchmark::DoNotOptimize(level.data());
+    }
+}
+BENCHMARK(SpecularLevel2From128x64)->Unit(benchmark::kMillisecond);
+
+void BakeEnvironment1024x512(benchmark::State& state) {
+    for (auto _ : state) {
+        glint::EnvironmentMaps maps = glint::bakeEnvironment(studio(1024, 512).view(), glint::BakeSettings{}, glint::Orientation());
+        benchmark::DoNotOptimize(maps.diffuse.data());
+    }
+}
+BENCHMARK(BakeEnvironment1024x512)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,12 @@
+# Sanitizers apply to every target so that a report points into Glint's own code.
+if(GLINT_SANITIZE_ADDRESS AND GLINT_SANITIZE_THREAD)
+  message(FATAL_ERROR "GLINT_SANITIZE_ADDRESS and GLINT_SANITIZE_THREAD cannot be combined")
+endif()
+if(GLINT_SANITIZE_ADDRESS)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(GLINT_SANITIZE_THREAD)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+endif()

@@ -1,0 +1,21 @@
+#pragma once
+// The sRGB transfer function (IEC 61966-2-1), the one place Glint converts between display and linear values.
+#include <glm/vec3.hpp>
+
+#include <cmath>
+
+namespace glint {
+
+inline float srgbToLinear(float encoded) {
+    return encoded <= 0.04045f ? encoded / 12.92f : std::pow((encoded + 0.055f) / 1.055f, 2.4f);
+}
+
+inline float linearToSrgb(float linear) {
+    return linear <= 0.0031308f ? linear * 12.92f : 1.055f * std::pow(linear, 1.0f / 2.4f) - 0.055f;
+}
+
+inline glm::vec3 srgbToLinear(glm::vec3 encoded) {
+    return {srgbToLinear(encoded.r), srgbToLinear(encoded.g), srgbToLinear(encoded.b)};
+}
+
+}  // namespace glint

@@ -1,0 +1,60 @@
+#pragma once
+// The shared lighting state: one environment, its baked maps and the device orientation, read by every widget.
+// Built in the manner of Filament's IndirectLight::Builder.
+#include <glint/EnvironmentMaps.h>
+#include <glint/Orientation.h>
+#include <glint/Result.h>
+
+#include <memory>
+#include <string>
+
+namespace glint {
+
+class Lighting {
+public:
+    class Builder {
+    public:
+        // "default" (the built-in studio) or the path of an equirect image (.hdr, .exr, .png, .jpg).
+        Builder& source(std::string sourceSpec);
+        // Width of the mirror reflection map in texels (height is half); 16..2048.
+        Builder& reflectionWidth(int texels);
+        // Number of roughness levels in the specular chain, mirror ... fully rough; 2..8.
+        Builder& specularLevels(int levels);
+        Builder& diffuseMethod(DiffuseMethod method);
+        Builder& orientation(Orientation deviceOrientation);
+
+        // Opens the source and bakes the first map set; the error names the source or the bad parameter.
+        Result<std::unique_ptr<Lighting>> build() const;
+
+    private:
+        std::string sourceSpec_ = "default";
+        int reflectionWidth_ = 256;
+        int specularLevels_ = 5;
+        DiffuseMethod diffuseMethod_ = DiffuseMethod::Convolution;
+        Orientation orientation_;
+    };
+
+    // The newest complete map set. The pointer keeps that set alive while the caller uses it, so a renderer
+    // never mixes maps from two environment updates.
+    std::shared_ptr<const EnvironmentMaps> maps() const;
+
+    // Bakes a new map set from an equirect radiance image captured at `capturedAt` and publishes it whole.
+    void submit(RadianceView equirect, Orientation capturedAt);
+
+    void setOrientation(Orientation deviceOrientation);
+    Orientation orientation() const;
+
+    // The source this lighting was built from, as given to Builder::source.
+    std::string sourceSpec() const;
+
+    ~Lighting();
+    Lighting(const Lighting&) = delete;
+    Lighting& operator=(const Lighting&) = delete;
+
+private:
+    struct State;
+    explicit Lighting(std::unique_ptr<State> state);
+    std::unique_ptr<State> state_;
+};
+
+}  // namespace glint

@@ -1,0 +1,35 @@
+#pragma once
+// The contract between Glint's renderer and a platform: a current OpenGL ES 3 context and a framebuffer that
+// receives the final 8-bit image. A new platform implements these five calls; the renderer includes no
+// platform header. Backends here: headless EGL (tests, `glint snap`) and a GLFW window (`glint view`).
+#include <glint/Result.h>
+
+#include <memory>
+#include <string>
+
+namespace glint {
+
+struct PixelSize {
+    int width = 0;
+    int height = 0;
+};
+
+class RenderBackend {
+public:
+    virtual ~RenderBackend() = default;
+
+    // A short name for logs and test reports, including the GL renderer string ("headless EGL (llvmpipe)").
+    virtual std::string description() const = 0;
+    // Makes the backend's context current on the calling thread.
+    virtual bool makeCurrent() = 0;
+    // The GL framebuffer object that receives the final image (0 for a window's default framebuffer).
+    virtual unsigned framebuffer() const = 0;
+    virtual PixelSize framebufferSize() const = 0;
+    // Shows the finished frame: swaps a window's buffers; nothing for an offscreen target.
+    virtual void present() = 0;
+};
+
+// An offscreen RGBA8 framebuffer on Mesa's surfaceless EGL platform: no display, no GPU needed (llvmpipe).
+Result<std::unique_ptr<RenderBackend>> createHeadlessBackend(PixelSize size);
+
+}  // namespace glint

@@ -1,0 +1,36 @@
+#pragma once
+// Draws a Ui lit by a Lighting into a backend's framebuffer: an HDR pass for the widgets, then tone mapping,
+// sRGB encoding and dithering into the 8-bit target.
+#include <glint/Image.h>
+#include <glint/Lighting.h>
+#include <glint/RenderBackend.h>
+#include <glint/Result.h>
+#include <glint/Ui.h>
+
+#include <memory>
+
+namespace glint {
+
+class Renderer {
+public:
+    // Needs the backend's context current; compiles the embedded shaders (errors name the shader and line).
+    static Result<std::unique_ptr<Renderer>> create(RenderBackend& backend);
+
+    // Lays the UI out at the framebuffer's size and draws one frame. Uploads the lighting maps only when
+    // Lighting has published a new set since the last frame.
+    Result<bool> render(Ui& ui, const Lighting& lighting);
+
+    // The backend's framebuffer as 8-bit sRGB, top row first.
+    Rgba8Image readPixels() const;
+
+    ~Renderer();
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+
+private:
+    struct Impl;
+    explicit Renderer(std::unique_ptr<Impl> impl);
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace glint

@@ -1,0 +1,61 @@
+#pragma once
+// A loaded UI: the widget tree built from a markup file, and what its <lighting> element asks for.
+#include <glint/Diagnostic.h>
+#include <glint/EnvironmentMaps.h>
+#include <glint/RenderBackend.h>
+
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace glint {
+
+enum class ToneMapOperator {
+    Highlight,  // identity up to a knee, then a smooth shoulder: authored UI colours stay exact
+    Aces,       // the ACES filmic fit (Narkowicz 2015)
+    Reinhard,   // x / (1 + x)
+    Clamp,      // no tone mapping
+};
+
+// The <lighting> element: the shared environment and how its HDR result reaches the display.
+struct LightingDeclaration {
+    std::string source = "default";
+    int reflectionWidth = 256;
+    int specularLevels = 5;
+    DiffuseMethod diffuseMethod = DiffuseMethod::Convolution;
+    ToneMapOperator toneMap = ToneMapOperator::Highlight;
+    float exposureEv = 0.0f;
+};
+
+struct UiTree;  // the widget tree; defined in widgets/, used by the renderer
+
+class Ui;
+struct UiLoadResult {
+    std::unique_ptr<Ui> ui;               // null when any diagnostic is an error
+    std::vector<Diagnostic> diagnostics;  // errors and warnings, in source order
+};
+
+class Ui {
+public:
+    static UiLoadResult loadFile(const std::string& path);
+    // `fileName` names the text in diagnostics and resolves relative paths.
+    static UiLoadResult loadString(std::string_view markup, const std::string& fileName);
+
+    // The size the root element declares (<ui width height>).
+    PixelSize declaredSize() const;
+    const LightingDeclaration& lighting() const;
+
+    explicit Ui(std::unique_ptr<UiTree> tree);
+    ~Ui();
+    Ui(const Ui&) = delete;
+    Ui& operator=(const Ui&) = delete;
+
+    UiTree& tree() { return *tree_; }
+    const UiTree& tree() const { return *tree_; }
+
+private:
+    std::unique_ptr<UiTree> tree_;
+};
+
+}  // namespace glint

@@ -1,0 +1,132 @@
+#include "values.h"
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <vector>
+
+namespace glint::markup {
+namespace {
+
+std::optional<int> hexDigit(char c) {
+    if (c >= '0' && c <= '9') return c - '0';
+    if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+    if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+    return std::nullopt;
+}
+
+struct NamedColor {
+    std::string_view name;
+    unsigned rgb;
+};
+
+// The sixteen CSS basic colours, plus transparent.
+constexpr std::array kNamedColors = {
+    NamedColor{"black", 0x000000},  NamedColor{"silver", 0xc0c0c0}, NamedColor{"gray", 0x808080},
+    NamedColor{"white", 0xffffff},  NamedColor{"maroon", 0x800000}, NamedColor{"red", 0xff0000},
+    NamedColor{"purple", 0x800080}, NamedColor{"fuchsia", 0xff00ff}, NamedColor{"green", 0x008000},
+    NamedColor{"lime", 0x00ff00},   NamedColor{"olive", 0x808000},  NamedColor{"yellow", 0xffff00},
+    NamedColor{"navy", 0x000080},   NamedColor{"blue", 0x0000ff},   NamedColor{"teal", 0x008080},
+    NamedColor{"aqua", 0x00ffff},
+};
+
+std::size_t editDistance(std::string_view a, std::string_view b) {
+    std::vector<std::size_t> previous(b.size() + 1), current(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) previous[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        current[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            const std::size_t substitution = previous[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
+            current[j] = std::min({previous[j] + 1, current[j - 1] + 1, substitution});
+        }
+        std::swap(previous, current);
+    }
+    return previous[b.size()];
+}
+
+}  // namespace
+
+std::optional<float> parseNumber(std::string_view text) {
+    float value = 0.0f;
+    const char* end = text.data() + text.size();
+    if (!text.empty() && text.front() == '+') return std::nullopt;
+    const auto [stop, error] = std::from_chars(text.data(), end, value);
+    if (error != std::errc{} || stop != end || !std::isfinite(value)) return std::nullopt;
+    return value;
+}
+
+std::optional<int> parseInteger(std::string_view text) {
+    int value = 0;
+    const char* end = text.data() + text.size();
+    const auto [stop, error] = std::from_chars(text.data(), end, value);
+    if (error != std::errc{} || stop != end) return std::nullopt;
+    return value;
+}
+
+std::optional<bool> parseBoolean(std::string_view text) {
+    if (text == "true") return true;
+    if (text == "false") return false;
+    return std::nullopt;
+}
+
+std::optional<Length> parseLength(std::string_view text) {
+    if (text == "fill") return Length{Length::Unit::Fill, 0.0f};
+    Length::Unit unit = Length::Unit::Pixels;
+    if (text.ends_with("px")) {
+        text.remove_suffix(2);
+    } else if (text.ends_with('%')) {
+        text.remove_suffix(1);
+        unit = Length::Unit::Percent;
+    }
+    const std::optional<float> value = parseNumber(text);
+    if (!value || *value < 0.0f) return std::nullopt;
+    return Length{unit, *value};
+}
+
+std::optional<glm::vec4> parseColor(std::string_view text) {
+    for (const NamedColor& named : kNamedColors) {
+        if (named.name == text) {
+            return glm::vec4(static_cast<float>((named.rgb >> 16) & 0xff) / 255.0f,
+                             static_cast<float>((named.rgb >> 8) & 0xff) / 255.0f,
+                             static_cast<float>(named.rgb & 0xff) / 255.0f, 1.0f);
+        }
+    }
+    if (text == "transparent") return glm::vec4(0.0f);
+    if (text.empty() || text.front() != '#') return std::nullopt;
+    text.remove_prefix(1);
+    if (text.size() != 3 && text.size() != 6 && text.size() != 8) return std::nullopt;
+    std::array<int, 8> digits{};
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const std::optional<int> digit = hexDigit(text[i]);
+        if (!digit) return std::nullopt;
+        digits[i] = *digit;
+    }
+    auto channel = [&](std::size_t index) {
+        if (text.size() == 3) return static_cast<float>(digits[index] * 17) / 255.0f;
+        return static_cast<float>(digits[2 * index] * 16 + digits[2 * index + 1]) / 255.0f;
+    };
+    return glm::vec4(channel(0), channel(1), channel(2), text.size() == 8 ? channel(3) : 1.0f);
+}
+
+std::optional<std::string> closestName(std::string_view word, std::span<const std::string_view> candidates) {
+    std::optional<std::string> best;
+    std::size_t bestDistance = std::max<std::size_t>(2, word.size() / 3) + 1;
+    for (std::string_view candidate : candidates) {
+        const std::size_t distance = editDistance(word, candidate);
+        if (distance < bestDistance) {
+            bestDistance = distance;
+            best = std::string(candidate);
+        }
+    }
+    return best;
+}
+
+std::string didYouMean(std::string_view word, std::span<const std::string_view> candidates, std::string_view open,
+                       std::string_view close) {
+    const std::optional<std::string> suggestion = closestName(word, candidates);
+    if (!suggestion) return {};
+    return "; did you mean " + std::string(open) + *suggestion + std::string(close) + "?";
+}
+
+}  // namespace glint::markup

@@ -1,0 +1,6 @@
+add_subdirectory(lighting)
+add_subdirectory(scene)
+add_subdirectory(render)
+add_subdirectory(backend)
+add_subdirectory(io)
+add_subdirectory(snapshot)

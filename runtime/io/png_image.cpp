@@ -1,0 +1,44 @@
+#include "io/png_image.h"
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <cstring>
+
+namespace glint {
+
+Result<bool> writePng(const std::string& path, const Rgba8Image& image) {
+    try {
+        const cv::Mat rgba(image.height(), image.width(), CV_8UC4, const_cast<Rgba8*>(image.data()));
+        cv::Mat bgra;
+        cv::cvtColor(rgba, bgra, cv::COLOR_RGBA2BGRA);
+        if (!cv::imwrite(path, bgra)) return Error{"cannot write PNG '" + path + "'"};
+    } catch (const cv::Exception& e) {
+        return Error{"cannot write PNG '" + path + "': " + e.what()};
+    }
+    return true;
+}
+
+Result<Rgba8Image> readPng(const std::string& path) {
+    try {
+        const cv::Mat bgra = cv::imread(path, cv::IMREAD_UNCHANGED);
+        if (bgra.empty()) return Error{"cannot read PNG '" + path + "'"};
+        if (bgra.depth() != CV_8U) return Error{"PNG '" + path + "' is not 8 bits per channel"};
+        cv::Mat rgba;
+        switch (bgra.channels()) {
+            case 1: cv::cvtColor(bgra, rgba, cv::COLOR_GRAY2RGBA); break;
+            case 3: cv::cvtColor(bgra, rgba, cv::COLOR_BGR2RGBA); break;
+            case 4: cv::cvtColor(bgra, rgba, cv::COLOR_BGRA2RGBA); break;
+            default: return Error{"PNG '" + path + "' has an unsupported channel count"};
+        }
+        Rgba8Image image(rgba.cols, rgba.rows);
+        for (int y = 0; y < rgba.rows; ++y) {
+            std::memcpy(&image.at(0, y), rgba.ptr(y), sizeof(Rgba8) * static_cast<std::size_t>(rgba.cols));
+        }
+        return image;
+    } catch (const cv::Exception& e) {
+        return Error{"cannot read PNG '" + path + "': " + e.what()};
+    }
+}
+
+}  // namespace glint

@@ -1,0 +1,13 @@
+# The CPU lighting pipeline: no GL, no window system. Stages are functions over image views.
+add_library(glint_lighting STATIC
+  equirect.cpp
+  sh9.cpp
+  diffuse_map.cpp
+  specular_chain.cpp
+  studio_environment.cpp
+  environment_image.cpp
+  environment_baker.cpp
+  orientation.cpp)
+target_include_directories(glint_lighting PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/runtime)
+target_link_libraries(glint_lighting PUBLIC glm::glm PRIVATE ${OpenCV_LIBS} glint_warnings)
+target_include_directories(glint_lighting SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -1,0 +1,17 @@
+#pragma once
+// Reading and writing environment images (equirect radiance).
+#include <glint/Image.h>
+#include <glint/Result.h>
+
+#include <string>
+
+namespace glint {
+
+// .hdr (Radiance RGBE) and .exr keep their absolute radiance; negative values (lossy EXR) clamp to zero and
+// NaN or Inf is an error naming the file and the first bad pixel. .png and .jpg are sRGB-decoded to linear.
+Result<RadianceImage> loadEnvironmentImage(const std::string& path);
+
+// Writes a Radiance .hdr file.
+Result<bool> writeRadianceHdr(const std::string& path, RadianceView image);
+
+}  // namespace glint

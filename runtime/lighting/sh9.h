@@ -1,0 +1,15 @@
+#pragma once
+// Projection of an equirect environment onto nine real spherical harmonics (Ramamoorthi & Hanrahan 2001).
+#include <glint/EnvironmentMaps.h>
+
+#include <array>
+
+namespace glint {
+
+// The nine basis functions Y_lm at unit direction d, in R&H order, evaluated on the world frame's (x, y, z).
+std::array<float, 9> sh9Basis(glm::vec3 direction);
+
+// L_lm = sum over texels of L(d) Y_lm(d) dOmega, with the texel solid angles of the equirect layout.
+SphericalHarmonics9 projectSh9(RadianceView equirect);
+
+}  // namespace glint

@@ -1,0 +1,36 @@
+#pragma once
+// Compiling and linking the embedded GLSL programs, with errors that name the shader file and line.
+#include <glint/Result.h>
+
+#include "render/gl.h"
+
+#include <string>
+#include <string_view>
+
+namespace glint::gl {
+
+// A linked program; deletes itself. Move-only.
+class Program {
+public:
+    Program() = default;
+    explicit Program(GLuint name) : name_(name) {}
+    Program(Program&& other) noexcept : name_(other.name_) { other.name_ = 0; }
+    Program& operator=(Program&& other) noexcept;
+    Program(const Program&) = delete;
+    Program& operator=(const Program&) = delete;
+    ~Program();
+
+    GLuint name() const { return name_; }
+    GLint uniform(const char* uniformName) const { return glGetUniformLocation(name_, uniformName); }
+
+private:
+    GLuint name_ = 0;
+};
+
+// Expands `#include "file"` lines from the embedded shader set, prefixes the GLSL ES 3.00 header and maps
+// compiler messages back to the file and line they came from ("widget.frag.glsl:42: error: ...").
+Result<std::string> expandShaderSource(std::string_view fileName);
+
+Result<Program> buildProgram(std::string_view vertexFile, std::string_view fragmentFile);
+
+}  // namespace glint::gl

@@ -1,0 +1,31 @@
+#pragma once
+// One headless frame of a UI file: what `glint snap` writes and what the snapshot tests compare.
+#include <glint/Diagnostic.h>
+#include <glint/Image.h>
+#include <glint/Orientation.h>
+#include <glint/RenderBackend.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace glint {
+
+struct SnapshotRequest {
+    std::string uiPath;
+    std::optional<PixelSize> size;          // default: the size the <ui> element declares
+    std::optional<std::string> environment; // default: the <lighting source> of the UI
+    YawPitchRollDegrees orientation;
+};
+
+struct SnapshotResult {
+    Rgba8Image image;                     // empty when the frame could not be made
+    std::vector<Diagnostic> diagnostics;  // from the markup
+    std::string error;                    // a failure outside the markup (environment, GL), or empty
+    std::string backend;                  // the backend description, for reports
+    bool ok() const { return !image.empty(); }
+};
+
+SnapshotResult renderSnapshot(const SnapshotRequest& request);
+
+}  // namespace glint

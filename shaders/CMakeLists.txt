@@ -1,0 +1,9 @@
+# The GLSL sources, embedded into glint_shaders as strings (see cmake/GlintEmbedShaders.cmake).
+add_library(glint_shaders STATIC)
+target_include_directories(glint_shaders PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+glint_embed_shaders(glint_shaders
+  ${CMAKE_CURRENT_SOURCE_DIR}/environment_lookup.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/widget.vert.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/widget.frag.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/fullscreen.vert.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/tonemap.frag.glsl)

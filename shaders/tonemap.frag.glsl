@@ -1,0 +1,43 @@
+// HDR frame -> display: exposure, tone mapping, sRGB encoding and a triangular dither before 8-bit output.
+uniform sampler2D uHdrFrame;
+uniform float uExposureScale;  // 2^EV
+uniform int uOperator;         // 0 highlight, 1 ACES, 2 Reinhard, 3 clamp
+
+out vec4 fragColor;
+
+// Identity below the knee keeps authored UI colours exact; above it a C1-continuous shoulder approaches 1.
+vec3 highlightShoulder(vec3 x) {
+    const float knee = 0.8;
+    vec3 over = max(x - knee, 0.0);
+    return min(x, vec3(knee)) + (1.0 - knee) * (1.0 - exp(-over / (1.0 - knee)));
+}
+
+// Narkowicz 2015 fit of the ACES reference rendering transform.
+vec3 acesFilmic(vec3 x) {
+    return clamp((x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14), 0.0, 1.0);
+}
+
+vec3 encodeSrgb(vec3 linear) {
+    vec3 c = clamp(linear, 0.0, 1.0);
+    return mix(12.92 * c, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
+}
+
+// Deterministic per-pixel noise in [0, 1) so that the same frame dithers the same way every time.
+float hash(vec2 p) {
+    vec3 p3 = fract(vec3(p.xyx) * 0.1031);
+    p3 += dot(p3, p3.yzx + 33.33);
+    return fract((p3.x + p3.y) * p3.z);
+}
+
+void main() {
+    vec3 hdr = texelFetch(uHdrFrame, ivec2(gl_FragCoord.xy), 0).rgb * uExposureScale;
+    vec3 mapped;
+    if (uOperator == 0) mapped = highlightShoulder(hdr);
+    else if (uOperator == 1) mapped = acesFilmic(hdr);
+    else if (uOperator == 2) mapped = hdr / (1.0 + hdr);
+    else mapped = hdr;
+    vec3 display = encodeSrgb(mapped);
+    // Triangular dither of +-1 LSB hides banding in smooth reflections.
+    float noise = hash(gl_FragCoord.xy) + hash(gl_FragCoord.xy + 17.0) - 1.0;
+    fragColor = vec4(display + noise / 255.0, 1.0);
+}

@@ -1,0 +1,13 @@
+glint_add_test(lighting_tests
+  SOURCES
+    equirect_test.cpp
+    conventions_test.cpp
+    sh9_test.cpp
+    diffuse_map_test.cpp
+    specular_chain_test.cpp
+    environment_image_test.cpp
+    studio_environment_test.cpp
+    environment_baker_test.cpp
+  LIBS glint_lighting ${OpenCV_LIBS}
+  LABELS lighting)
+target_include_directories(lighting_tests SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -1,0 +1,79 @@
+#include "lighting/environment_baker.h"
+
+#include "lighting/studio_environment.h"
+#include "lighting_reference.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdio>
+
+namespace glint {
+namespace {
+
+TEST(EnvironmentBaker, LevelAndMapSizesFollowTheSettings) {
+    const RadianceImage studio = makeStudioEnvironment(512, 256);
+    BakeSettings settings;
+    settings.reflectionWidth = 128;
+    settings.specularLevels = 4;
+    settings.diffuseWidth = 32;
+    const EnvironmentMaps maps = bakeEnvironment(studio.view(), settings, Orientation());
+    ASSERT_EQ(maps.specular.size(), 4u);
+    for (std::size_t k = 0; k < maps.specular.size(); ++k) {
+        EXPECT_EQ(maps.specular[k].width(), 128 >> k);
+        EXPECT_EQ(maps.specular[k].height(), 64 >> k);
+    }
+    EXPECT_EQ(&maps.reflection(), &maps.specular.front());
+    EXPECT_EQ(maps.diffuse.width(), 32);
+    EXPECT_EQ(maps.diffuse.height(), 16);
+    EXPECT_EQ(maps.diffuseMethod, DiffuseMethod::Convolution);
+}
+
+TEST(EnvironmentBaker, GenerationIncreasesAndOrientationIsKept) {
+    const RadianceImage studio = makeStudioEnvironment(128, 64);
+    BakeSettings settings;
+    settings.reflectionWidth = 64;
+    const Orientation captured = Orientation::fromYawPitchRoll({30.0f, 10.0f, 0.0f});
+    const EnvironmentMaps first = bakeEnvironment(studio.view(), settings, captured);
+    const EnvironmentMaps second = bakeEnvironment(studio.view(), settings, Orientation());
+    EXPECT_GT(second.generation, first.generation);
+    EXPECT_GT(first.generation, 0u);
+    EXPECT_FLOAT_EQ(first.capturedAt.deviceToWorld().w, captured.deviceToWorld().w);
+    EXPECT_FLOAT_EQ(first.capturedAt.deviceToWorld().y, captured.deviceToWorld().y);
+}
+
+TEST(EnvironmentBaker, ConstantEnvironmentBakesToItsRadianceEverywhere) {
+    const glm::vec3 radiance(0.2f, 1.0f, 5.0f);
+    const RadianceImage constant(512, 256, radiance);
+    for (DiffuseMethod method : {DiffuseMethod::Convolution, DiffuseMethod::Sh9, DiffuseMethod::SeedApprox}) {
+        BakeSettings settings;
+        settings.diffuseMethod = method;
+        const EnvironmentMaps maps = bakeEnvironment(constant.view(), settings, Orientation());
+        const double diffuseError =
+            reference::relativeError(maps.diffuse.view(), RadianceImage(maps.diffuse.width(), maps.diffuse.height(), radiance).view()).max;
+        double specularError = 0.0;
+        for (const RadianceImage& level : maps.specular) {
+            specularError = std::max(specularError, reference::relativeError(level.view(), RadianceImage(level.width(), level.height(), radiance).view()).max);
+        }
+        std::printf("constant L, method %d: diffuse max relative error %.2g (bound 0.005), specular %.2g (bound 1e-5)\n",
+                    static_cast<int>(method), diffuseError, specularError);
+        EXPECT_LT(diffuseError, 0.005);
+        EXPECT_LT(specularError, 1e-5);
+    }
+}
+
+TEST(EnvironmentBaker, Bakes1024x512InputQuickly) {
+    const RadianceImage input = makeStudioEnvironment(1024, 512);
+    double best = 1e9;
+    for (int run = 0; run < 3; ++run) {
+        const auto start = std::chrono::steady_clock::now();
+        const EnvironmentMaps maps = bakeEnvironment(input.view(), BakeSettings{}, Orientation());
+        best = std::min(best, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+        ASSERT_EQ(maps.specular.size(), 5u);
+    }
+    std::printf("bakeEnvironment, 1024x512 input, default settings: %.1f ms (best of 3, one core; reported)\n", best);
+    RecordProperty("bake_1024x512_ms", std::to_string(best));
+}
+
+}  // namespace
+}  // namespace glint

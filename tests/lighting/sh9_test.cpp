@@ -1,0 +1,95 @@
+#include "lighting/sh9.h"
+
+#include "lighting/equirect.h"
+#include "lighting_reference.h"
+#include "test_probes.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+namespace glint {
+namespace {
+
+// R&H 2001 eq. 3 in double precision with trigonometry per texel: the reference for projectSh9.
+std::array<double, 9> referenceBasis(glm::dvec3 d) {
+    return {0.282095, 0.488603 * d.y, 0.488603 * d.z, 0.488603 * d.x, 1.092548 * d.x * d.y,
+            1.092548 * d.y * d.z, 0.315392 * (3.0 * d.z * d.z - 1.0), 1.092548 * d.x * d.z, 0.546274 * (d.x * d.x - d.y * d.y)};
+}
+
+std::array<glm::dvec3, 9> referenceProjection(RadianceView map) {
+    std::array<glm::dvec3, 9> sums{};
+    const reference::Texels texels = reference::texelsOf(map);
+    for (std::size_t i = 0; i < texels.directions.size(); ++i) {
+        const std::array<double, 9> basis = referenceBasis(texels.directions[i]);
+        for (std::size_t k = 0; k < 9; ++k) sums[k] += texels.radiance[i] * (basis[k] * texels.solidAngles[i]);
+    }
+    return sums;
+}
+
+TEST(Sh9, BasisFollowsRamamoorthiHanrahanOrder) {
+    const glm::vec3 d = glm::normalize(glm::vec3(0.3f, -0.5f, 0.8f));
+    const std::array<float, 9> basis = sh9Basis(d);
+    const std::array<double, 9> expected = referenceBasis(glm::dvec3(d));
+    for (std::size_t k = 0; k < 9; ++k) EXPECT_NEAR(basis[k], expected[k], 1e-6) << "coefficient " << k;
+    // Y1-1 ~ y, Y10 ~ z, Y11 ~ x (CONVENTIONS.md).
+    EXPECT_LT(basis[1], 0.0f);
+    EXPECT_GT(basis[2], 0.0f);
+    EXPECT_GT(basis[3], 0.0f);
+}
+
+TEST(Sh9, ProjectionMatchesDoublePrecisionReferenceOnProbes) {
+    for (const testing::Probe& probe : testing::kProbes) {
+        const RadianceImage map = testing::loadProbe(probe);
+        const SphericalHarmonics9 sh = projectSh9(map.view());
+        const std::array<glm::dvec3, 9> expected = referenceProjection(map.view());
+        double worst = 0.0;
+        for (std::size_t k = 0; k < 9; ++k) {
+            for (int c = 0; c < 3; ++c) {
+                worst = std::max(worst, std::abs(sh.coefficients[k][c] - expected[k][c]) / std::abs(expected[0][c]));
+            }
+        }
+        std::printf("%s: projectSh9 vs float64 reference, max |dL| / L00 = %.3g (bound 0.005)\n", probe.name, worst);
+        EXPECT_LT(worst, 0.005) << probe.name;
+    }
+}
+
+TEST(Sh9, ConstantEnvironmentGivesPiTimesRadiance) {
+    const RadianceImage map(64, 32, glm::vec3(2.0f));
+    const SphericalHarmonics9 sh = projectSh9(map.view());
+    // L00 = L * 0.282095 * 4 pi; every other coefficient integrates to zero.
+    EXPECT_NEAR(sh.coefficients[0].r, 2.0 * 0.282095 * 4.0 * reference::kPi, 1e-4);
+    for (std::size_t k = 1; k < 9; ++k) EXPECT_NEAR(sh.coefficients[k].r, 0.0f, 1e-5f) << k;
+    // E = pi L for any normal; R&H's c4 = 0.886227 = sqrt(pi) / 2 is the rounded constant behind it.
+    for (glm::vec3 n : {glm::vec3(1, 0, 0), glm::vec3(0, -1, 0), glm::normalize(glm::vec3(1, 1, 1))}) {
+        const double error = std::abs(sh.irradiance(n).r - reference::kPi * 2.0) / (reference::kPi * 2.0);
+        EXPECT_LT(error, 1e-5);
+    }
+}
+
+TEST(Sh9, IrradianceErrorOnProbesIsReportedAsAFinding) {
+    // Not a pass/fail bound: SH9 is the smooth approximation CONVENTIONS.md warns about. The numbers go into
+    // docs/lighting.md.
+    for (const testing::Probe& probe : testing::kProbes) {
+        const RadianceImage map = testing::loadProbe(probe);
+        const SphericalHarmonics9 sh = projectSh9(map.view());
+        RadianceImage expected(64, 32);
+        reference::diffuse(map.view(), expected.view());
+        RadianceImage fromSh(64, 32);
+        for (int y = 0; y < 32; ++y) {
+            for (int x = 0; x < 64; ++x) {
+                const glm::vec3 n(reference::texelDirection(x, y, 64, 32));
+                fromSh.at(x, y) = sh.irradiance(n) / static_cast<float>(reference::kPi);
+            }
+        }
+        const reference::RelativeError error = reference::relativeError(fromSh.view(), expected.view());
+        std::printf("finding, %s: SH9 irradiance vs brute force, mean %.1f%%, max %.1f%% at texel (%d, %d)\n", probe.name,
+                    100.0 * error.mean, 100.0 * error.max, error.worstX, error.worstY);
+        RecordProperty(std::string(probe.name) + "_sh9_mean_relative_error", std::to_string(error.mean));
+        RecordProperty(std::string(probe.name) + "_sh9_max_relative_error", std::to_string(error.max));
+    }
+}
+
+}  // namespace
+}  // namespace glint

@@ -1,0 +1,29 @@
+#pragma once
+// Option parsing shared by the glint subcommands. Every bad option is reported by name.
+#include <glint/Orientation.h>
+#include <glint/RenderBackend.h>
+#include <glint/Result.h>
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace glint::cli {
+
+// Splits arguments into positionals and "--name value" / "-o value" options; `valued` lists the options
+// that take a value. An unknown option is an error.
+struct ParsedArguments {
+    std::vector<std::string> positionals;
+    std::vector<std::pair<std::string, std::string>> options;
+    std::optional<std::string> option(std::string_view name) const;
+};
+Result<ParsedArguments> parseArguments(const std::vector<std::string>& arguments,
+                                       const std::vector<std::string_view>& valued);
+
+// "WxH", each 1..16384.
+Result<PixelSize> parseSize(std::string_view text);
+// "yaw,pitch,roll" in degrees.
+Result<YawPitchRollDegrees> parseOrientation(std::string_view text);
+
+}  // namespace glint::cli

@@ -1,0 +1,11 @@
+#pragma once
+// The subcommands of the glint program. Each returns the process exit code.
+#include <string>
+#include <vector>
+
+namespace glint::cli {
+
+int snapCommand(const std::vector<std::string>& arguments);
+int lintCommand(const std::vector<std::string>& arguments);
+
+}  // namespace glint::cli

@@ -1,0 +1,47 @@
+// glint: render, check and inspect Glint UIs from the command line.
+#include <glint/Version.h>
+
+#include "commands.h"
+
+#include <cstdio>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: glint COMMAND [ARGS]\n"
+    "\n"
+    "commands:\n"
+    "  snap UI.xml -o OUT.png [--size WxH] [--env SOURCE] [--orientation YAW,PITCH,ROLL]\n"
+    "        render one frame headless and write an 8-bit sRGB PNG\n"
+    "  lint UI.xml...\n"
+    "        check UI files and print their diagnostics\n"
+    "  version\n"
+    "\n"
+    "SOURCE is 'default' (the built-in studio) or an equirect image (.hdr, .exr, .png, .jpg).\n"
+    "Orientation angles are degrees, R = Ry(yaw) Rx(pitch) Rz(roll).\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    if (argc < 2) {
+        std::fputs(kUsage, stderr);
+        return 2;
+    }
+    const std::string_view command = argv[1];
+    const std::vector<std::string> arguments(argv + 2, argv + argc);
+    if (command == "snap") return glint::cli::snapCommand(arguments);
+    if (command == "lint") return glint::cli::lintCommand(arguments);
+    if (command == "version" || command == "--version") {
+        std::printf("glint %s\n", GLINT_VERSION_STRING);
+        return 0;
+    }
+    if (command == "help" || command == "--help" || command == "-h") {
+        std::fputs(kUsage, stdout);
+        return 0;
+    }
+    std::fprintf(stderr, "glint: unknown command '%s'\n\n%s", std::string(command).c_str(), kUsage);
+    return 2;
+}

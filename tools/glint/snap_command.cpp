@@ -1,0 +1,58 @@
+#include "command_line.h"
+#include "commands.h"
+#include "io/png_image.h"
+#include "snapshot/snapshot.h"
+
+#include <cstdio>
+
+namespace glint::cli {
+
+int snapCommand(const std::vector<std::string>& arguments) {
+    Result<ParsedArguments> parsed = parseArguments(arguments, {"-o", "--output", "--size", "--env", "--orientation"});
+    if (!parsed) {
+        std::fprintf(stderr, "glint snap: %s\n", parsed.error().c_str());
+        return 2;
+    }
+    const ParsedArguments& args = parsed.value();
+    const std::optional<std::string> output = args.option("-o") ? args.option("-o") : args.option("--output");
+    if (args.positionals.size() != 1 || !output) {
+        std::fputs("usage: glint snap UI.xml -o OUT.png [--size WxH] [--env SOURCE] [--orientation Y,P,R]\n", stderr);
+        return 2;
+    }
+
+    SnapshotRequest request;
+    request.uiPath = args.positionals.front();
+    request.environment = args.option("--env");
+    if (const auto size = args.option("--size")) {
+        Result<PixelSize> parsedSize = parseSize(*size);
+        if (!parsedSize) {
+            std::fprintf(stderr, "glint snap: %s\n", parsedSize.error().c_str());
+            return 2;
+        }
+        request.size = parsedSize.value();
+    }
+    if (const auto orientation = args.option("--orientation")) {
+        Result<YawPitchRollDegrees> angles = parseOrientation(*orientation);
+        if (!angles) {
+            std::fprintf(stderr, "glint snap: %s\n", angles.error().c_str());
+            return 2;
+        }
+        request.orientation = angles.value();
+    }
+
+    const SnapshotResult result = renderSnapshot(request);
+    for (const Diagnostic& diagnostic : result.diagnostics) std::fputs(formatDiagnostic(diagnostic).c_str(), stderr);
+    if (!result.ok()) {
+        if (!result.error.empty()) std::fprintf(stderr, "glint snap: %s\n", result.error.c_str());
+        return 1;
+    }
+    if (Result<bool> written = writePng(*output, result.image); !written) {
+        std::fprintf(stderr, "glint snap: %s\n", written.error().c_str());
+        return 1;
+    }
+    std::printf("wrote %s (%dx%d, %s)\n", output->c_str(), result.image.width(), result.image.height(),
+                result.backend.c_str());
+    return 0;
+}
+
+}  // namespace glint::cli

@@ -1,0 +1,147 @@
+#include "layout.h"
+
+#include <algorithm>
+
+namespace glint {
+namespace {
+
+MeasuredSize intrinsicSize(WidgetKind kind) {
+    switch (kind) {
+        case WidgetKind::Button: return {160.0f, 48.0f};
+        default: return {0.0f, 0.0f};
+    }
+}
+
+bool isColumn(const Widget& w) { return w.kind == WidgetKind::Column; }
+bool isRow(const Widget& w) { return w.kind == WidgetKind::Row; }
+
+// A length resolved against the parent's extent; Fill and Auto resolve later (Fill by the container).
+float resolve(const Length& length, float parentExtent, float measured) {
+    switch (length.unit) {
+        case Length::Unit::Pixels: return length.value;
+        case Length::Unit::Percent: return parentExtent * length.value / 100.0f;
+        case Length::Unit::Fill: return parentExtent;
+        case Length::Unit::Auto: return measured;
+    }
+    return measured;
+}
+
+float fixedOrMeasured(const Length& length, float measured) {
+    return length.unit == Length::Unit::Pixels ? length.value : measured;
+}
+
+float alignedOffset(Alignment alignment, float space, float size) {
+    switch (alignment) {
+        case Alignment::Start: return 0.0f;
+        case Alignment::Center: return (space - size) * 0.5f;
+        case Alignment::End: return space - size;
+    }
+    return 0.0f;
+}
+
+}  // namespace
+
+MeasuredSize measure(const Widget& widget) {
+    if (!widget.isContainer()) {
+        const MeasuredSize intrinsic = intrinsicSize(widget.kind);
+        return {fixedOrMeasured(widget.width, intrinsic.width), fixedOrMeasured(widget.height, intrinsic.height)};
+    }
+    MeasuredSize content;
+    int visibleChildren = 0;
+    for (const auto& child : widget.children) {
+        if (!child->visible) continue;
+        const MeasuredSize size = measure(*child);
+        ++visibleChildren;
+        if (isColumn(widget)) {
+            content.width = std::max(content.width, size.width);
+            content.height += size.height;
+        } else if (isRow(widget)) {
+            content.width += size.width;
+            content.height = std::max(content.height, size.height);
+        } else {
+            content.width = std::max(content.width, size.width);
+            content.height = std::max(content.height, size.height);
+        }
+    }
+    const float gaps = widget.spacing * static_cast<float>(std::max(visibleChildren - 1, 0));
+    if (isColumn(widget)) content.height += gaps;
+    if (isRow(widget)) content.width += gaps;
+    content.width += 2.0f * widget.padding;
+    content.height += 2.0f * widget.padding;
+    return {fixedOrMeasured(widget.width, content.width), fixedOrMeasured(widget.height, content.height)};
+}
+
+namespace {
+
+MeasuredSize resolvedSize(const Widget& widget, float parentWidth, float parentHeight) {
+    const MeasuredSize measured = measure(widget);
+    return {resolve(widget.width, parentWidth, measured.width), resolve(widget.height, parentHeight, measured.height)};
+}
+
+void place(Widget& widget, Rect frame);
+
+void arrangeStack(const Widget& stack, const std::vector<Widget*>& children, Rect inner) {
+    for (Widget* child : children) {
+        const MeasuredSize size = resolvedSize(*child, inner.width, inner.height);
+        place(*child, {inner.x + alignedOffset(stack.alignment, inner.width, size.width),
+                       inner.y + alignedOffset(stack.alignment, inner.height, size.height), size.width, size.height});
+    }
+}
+
+// Main axis: fixed and auto children take their size, fill children share what is left equally.
+void arrangeLine(const Widget& line, const std::vector<Widget*>& children, Rect inner) {
+    const bool column = isColumn(line);
+    const float mainExtent = column ? inner.height : inner.width;
+    const float crossExtent = column ? inner.width : inner.height;
+    auto mainLength = [column](const Widget& w) -> const Length& { return column ? w.height : w.width; };
+
+    float used = line.spacing * static_cast<float>(std::max<std::size_t>(children.size(), 1) - 1);
+    int fillCount = 0;
+    for (const Widget* child : children) {
+        if (mainLength(*child).unit == Length::Unit::Fill) {
+            ++fillCount;
+        } else {
+            const MeasuredSize size = resolvedSize(*child, inner.width, inner.height);
+            used += column ? size.height : size.width;
+        }
+    }
+    const float fillShare = fillCount > 0 ? std::max(mainExtent - used, 0.0f) / static_cast<float>(fillCount) : 0.0f;
+
+    float cursor = column ? inner.y : inner.x;
+    for (Widget* child : children) {
+        const MeasuredSize size = resolvedSize(*child, inner.width, inner.height);
+        const float mainSize = mainLength(*child).unit == Length::Unit::Fill ? fillShare
+                                                                               : (column ? size.height : size.width);
+        const float crossSize = column ? size.width : size.height;
+        const float crossOffset = alignedOffset(line.alignment, crossExtent, crossSize);
+        place(*child, column ? Rect{inner.x + crossOffset, cursor, crossSize, mainSize}
+                             : Rect{cursor, inner.y + crossOffset, mainSize, crossSize});
+        cursor += mainSize + line.spacing;
+    }
+}
+
+void place(Widget& widget, Rect frame) {
+    widget.frame = frame;
+    if (!widget.isContainer()) return;
+    const Rect inner{frame.x + widget.padding, frame.y + widget.padding,
+                     std::max(frame.width - 2.0f * widget.padding, 0.0f),
+                     std::max(frame.height - 2.0f * widget.padding, 0.0f)};
+    std::vector<Widget*> visible;
+    for (auto& child : widget.children) {
+        if (child->visible) visible.push_back(child.get());
+    }
+    if (widget.kind == WidgetKind::Stack) {
+        arrangeStack(widget, visible, inner);
+    } else {
+        arrangeLine(widget, visible, inner);
+    }
+}
+
+}  // namespace
+
+void layout(Widget& widget, Rect available) {
+    const MeasuredSize size = resolvedSize(widget, available.width, available.height);
+    place(widget, {available.x, available.y, size.width, size.height});
+}
+
+}  // namespace glint

@@ -1,0 +1,30 @@
+#pragma once
+// Surface materials: how a widget takes light from the shared diffuse and reflection maps.
+// C = D(n) * albedo * attDiffuse + S(r, roughness) * F(specularColor) * attReflection (CONVENTIONS.md).
+#include <glm/vec3.hpp>
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace glint {
+
+struct Material {
+    glm::vec3 albedo{0.0f};         // linear diffuse reflectance
+    glm::vec3 specularColor{0.04f}; // linear reflectance at normal incidence (Schlick's F0)
+    float roughness = 0.5f;         // perceptual roughness, 0 = mirror, 1 = fully rough
+    float attDiffuse = 1.0f;        // the seed's attenuation of the diffuse term
+    float attReflection = 1.0f;     // the seed's attenuation of the reflection term
+    bool metallic = false;          // metals take their colour from specularColor and have no diffuse term
+};
+
+// Colours a material's base: the reflectance of a metal, the albedo of a dielectric (whose 4% specular
+// reflection stays white). `linearTint` is linear RGB.
+Material tinted(Material material, glm::vec3 linearTint);
+
+// The built-in materials by name ("chrome", "gold", ...), or nothing for an unknown name.
+std::optional<Material> builtinMaterial(std::string_view name);
+std::vector<std::string_view> builtinMaterialNames();
+
+}  // namespace glint

@@ -1,0 +1,23 @@
+#pragma once
+// What a loaded UI holds: the declared root size, the background, the lighting declaration and the widgets.
+#include <glint/Ui.h>
+
+#include "widget.h"
+
+#include <glm/vec3.hpp>
+
+#include <string>
+
+namespace glint {
+
+struct UiTree {
+    std::string sourcePath;
+    PixelSize declaredSize{640, 360};
+    glm::vec3 background{0.0f};  // linear radiance behind every widget
+    LightingDeclaration lighting;
+    // Distance of the eye from the screen in UI pixels; 0 picks 2.5 times the larger side of the UI.
+    float viewerDistance = 0.0f;
+    Widget root;  // a Stack covering the whole UI
+};
+
+}  // namespace glint
