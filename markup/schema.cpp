@@ -8,8 +8,9 @@ namespace {
 constexpr std::array<std::string_view, 4> kUi = {"width", "height", "background", "viewer-distance"};
 constexpr std::array<std::string_view, 6> kLighting = {"source",  "exposure",    "tone-mapping",
                                                        "diffuse", "reflection-size", "specular-levels"};
-constexpr std::array<std::string_view, 9> kContainer = {"id",      "width", "height",  "padding", "spacing",
-                                                        "align",   "visible", "enabled", "opacity"};
+constexpr std::array<std::string_view, 15> kContainer = {
+    "id", "width", "height", "padding", "spacing", "align", "visible", "enabled", "opacity",
+    "material", "corner-radius", "bevel", "bevel-width", "curvature", "tint"};
 constexpr std::array<std::string_view, 12> kButton = {
     "id", "width", "height", "material", "corner-radius", "bevel", "bevel-width", "curvature",
     "visible", "enabled", "opacity", "tint"};

@@ -264,7 +264,12 @@ private:
         else if (name == "stack") widget->kind = WidgetKind::Stack;
         else if (name == "button") widget->kind = WidgetKind::Button;
         else widget->kind = WidgetKind::Spacer;
-        if (widget->kind == WidgetKind::Button) widget->material = *builtinMaterial("chrome");
+        if (widget->kind == WidgetKind::Button) {
+            widget->material = *builtinMaterial("chrome");
+            widget->drawsSurface = true;
+        } else if (widget->isContainer()) {
+            widget->shape.curvature = 0.0f;  // backplates are flat unless asked otherwise
+        }
 
         checkAttributes(element, *schema);
         std::optional<glm::vec3> tint;
@@ -309,6 +314,7 @@ private:
         } else if (name == "material") {
             if (auto material = builtinMaterial(a.Value())) {
                 widget.material = *material;
+                widget.drawsSurface = true;
             } else {
                 const std::vector<std::string_view> names = builtinMaterialNames();
                 reportValue(element, a, "unknown material '" + std::string(a.Value()) + "'" +

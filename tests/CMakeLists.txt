@@ -5,6 +5,8 @@ function(glint_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main glint_warnings)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/support ${PROJECT_SOURCE_DIR}/runtime
+    ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     GLINT_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
@@ -12,3 +14,15 @@ function(glint_add_test name)
 endfunction()
 
 add_subdirectory(lighting)
+
+glint_add_test(markup_tests
+  SOURCES markup/values_test.cpp markup/xml_scanner_test.cpp markup/ui_loader_test.cpp
+  LIBS glint_markup LABELS markup)
+glint_add_test(widgets_tests SOURCES widgets/layout_test.cpp LIBS glint_widgets LABELS widgets)
+glint_add_test(render_tests
+  SOURCES render/render_test.cpp render/shader_program_test.cpp
+  LIBS glint_render glint_backends glint_markup glint_io LABELS render)
+glint_add_test(snapshot_tests SOURCES snapshots/snapshot_test.cpp LIBS glint_snapshot glint_io LABELS snapshot)
+glint_add_test(cli_tests SOURCES cli/cli_test.cpp LABELS cli)
+target_compile_definitions(cli_tests PRIVATE GLINT_CLI_PATH="$<TARGET_FILE:glint>")
+add_dependencies(cli_tests glint)

@@ -6,7 +6,7 @@ namespace {
 void collect(const Widget& widget, float inheritedOpacity, std::vector<Surface>& out) {
     if (!widget.visible) return;
     const float opacity = inheritedOpacity * widget.opacity;
-    if (widget.kind == WidgetKind::Button && opacity > 0.0f) {
+    if (widget.drawsSurface && opacity > 0.0f) {
         out.push_back({widget.frame, widget.shape, widget.material, opacity});
     }
     for (const auto& child : widget.children) collect(*child, opacity, out);

@@ -50,6 +50,7 @@ struct Widget {
     float opacity = 1.0f;
     Material material;
     Shape shape;
+    bool drawsSurface = false;  // buttons always; a container when it names a material (a lit backplate)
     std::vector<std::unique_ptr<Widget>> children;
 
     Rect frame;  // set by layout

@@ -13,6 +13,11 @@ namespace {
 
 std::atomic<std::uint64_t> bakeCounter{0};
 
+// The diffuse convolution integrates every texel of a map this wide (height half of it). Measured against the
+// cosine integral over the 1024x512 probes (docs/lighting.md): 256 wide stays under 1.5% per texel, 128 wide
+// reaches 9% on the studio probe, whose lamps sit near the terminator of some normals.
+constexpr int kDiffuseSourceWidth = 256;
+
 }  // namespace
 
 EnvironmentMaps bakeEnvironment(RadianceView equirect, const BakeSettings& settings, Orientation capturedAt) {
@@ -28,7 +33,22 @@ EnvironmentMaps bakeEnvironment(RadianceView equirect, const BakeSettings& setti
     maps.diffuse = RadianceImage(diffuseWidth, diffuseWidth / 2);
     maps.diffuseMethod = settings.diffuseMethod;
     switch (settings.diffuseMethod) {
-        case DiffuseMethod::Convolution: convolveDiffuse(mirror.view(), maps.diffuse.view()); break;
+        case DiffuseMethod::Convolution: {
+            // The input itself when it is small, else a kDiffuseSourceWidth copy (the mirror when it is one).
+            RadianceImage resized;
+            RadianceView source = equirect;
+            if (equirect.width() > kDiffuseSourceWidth) {
+                if (mirror.width() == kDiffuseSourceWidth) {
+                    source = mirror.view();
+                } else {
+                    resized = RadianceImage(kDiffuseSourceWidth, kDiffuseSourceWidth / 2);
+                    equirect::resample(equirect, resized.view());
+                    source = resized.view();
+                }
+            }
+            convolveDiffuse(source, maps.diffuse.view());
+            break;
+        }
         case DiffuseMethod::Sh9: diffuseFromSh9(maps.sh9, maps.diffuse.view()); break;
         case DiffuseMethod::SeedApprox: seedApproxDiffuse(mirror.view(), maps.diffuse.view()); break;
     }

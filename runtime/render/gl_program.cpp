@@ -22,9 +22,10 @@ struct SourceFiles {
     }
 };
 
-Result<bool> expandInto(std::string_view fileName, SourceFiles& files, std::string& out, int depth) {
+Result<bool> expandInto(std::string_view fileName, const ShaderLookup& lookup, SourceFiles& files, std::string& out,
+                        int depth) {
     if (depth > 8) return Error{"shader include depth exceeds 8 at '" + std::string(fileName) + "'"};
-    const std::optional<std::string_view> text = shaders::find(fileName);
+    const std::optional<std::string_view> text = lookup(fileName);
     if (!text) return Error{"no embedded shader named '" + std::string(fileName) + "'"};
     const int fileIndex = files.indexOf(fileName);
     std::istringstream lines{std::string(*text)};
@@ -40,8 +41,8 @@ Result<bool> expandInto(std::string_view fileName, SourceFiles& files, std::stri
                 return Error{std::string(fileName) + ":" + std::to_string(lineNumber) + ": malformed #include"};
             }
             Result<bool> included =
-                expandInto(std::string_view(line).substr(kInclude.size(), end - kInclude.size()), files, out,
-                           depth + 1);
+                expandInto(std::string_view(line).substr(kInclude.size(), end - kInclude.size()), lookup, files,
+                           out, depth + 1);
             if (!included) return included;
             out += "#line " + std::to_string(lineNumber + 1) + " " + std::to_string(fileIndex) + "\n";
             continue;
@@ -71,15 +72,17 @@ std::string mapLog(const std::string& log, const SourceFiles& files) {
     return mapped;
 }
 
-Result<std::string> expandWithHeader(std::string_view fileName, SourceFiles& files) {
+Result<std::string> expandWithHeader(std::string_view fileName, const ShaderLookup& lookup, SourceFiles& files) {
     std::string source(kHeader);
-    if (Result<bool> expanded = expandInto(fileName, files, source, 0); !expanded) return Error{expanded.error()};
+    if (Result<bool> expanded = expandInto(fileName, lookup, files, source, 0); !expanded) {
+        return Error{expanded.error()};
+    }
     return source;
 }
 
-Result<GLuint> compile(GLenum stage, std::string_view fileName) {
+Result<GLuint> compile(GLenum stage, std::string_view fileName, const ShaderLookup& lookup) {
     SourceFiles files;
-    Result<std::string> source = expandWithHeader(fileName, files);
+    Result<std::string> source = expandWithHeader(fileName, lookup, files);
     if (!source) return Error{source.error()};
     const GLuint shader = glCreateShader(stage);
     const char* text = source.value().c_str();
@@ -111,15 +114,17 @@ Program::~Program() {
     if (name_ != 0) glDeleteProgram(name_);
 }
 
-Result<std::string> expandShaderSource(std::string_view fileName) {
+ShaderLookup embeddedShaders() { return [](std::string_view fileName) { return shaders::find(fileName); }; }
+
+Result<std::string> expandShaderSource(std::string_view fileName, const ShaderLookup& lookup) {
     SourceFiles files;
-    return expandWithHeader(fileName, files);
+    return expandWithHeader(fileName, lookup, files);
 }
 
-Result<Program> buildProgram(std::string_view vertexFile, std::string_view fragmentFile) {
-    Result<GLuint> vertex = compile(GL_VERTEX_SHADER, vertexFile);
+Result<Program> buildProgram(std::string_view vertexFile, std::string_view fragmentFile, const ShaderLookup& lookup) {
+    Result<GLuint> vertex = compile(GL_VERTEX_SHADER, vertexFile, lookup);
     if (!vertex) return Error{vertex.error()};
-    Result<GLuint> fragment = compile(GL_FRAGMENT_SHADER, fragmentFile);
+    Result<GLuint> fragment = compile(GL_FRAGMENT_SHADER, fragmentFile, lookup);
     if (!fragment) {
         glDeleteShader(vertex.value());
         return Error{fragment.error()};

@@ -4,6 +4,8 @@
 
 #include "render/gl.h"
 
+#include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -27,10 +29,15 @@ private:
     GLuint name_ = 0;
 };
 
-// Expands `#include "file"` lines from the embedded shader set, prefixes the GLSL ES 3.00 header and maps
-// compiler messages back to the file and line they came from ("widget.frag.glsl:42: error: ...").
-Result<std::string> expandShaderSource(std::string_view fileName);
+// Finds a shader file's text by name; the default is the set embedded from shaders/ at build time.
+using ShaderLookup = std::function<std::optional<std::string_view>(std::string_view fileName)>;
+ShaderLookup embeddedShaders();
 
-Result<Program> buildProgram(std::string_view vertexFile, std::string_view fragmentFile);
+// Expands `#include "file"` lines, prefixes the GLSL ES 3.00 header and marks each part with `#line` so that
+// compiler messages map back to the file and line they came from ("widget.frag.glsl:42: error: ...").
+Result<std::string> expandShaderSource(std::string_view fileName, const ShaderLookup& lookup = embeddedShaders());
+
+Result<Program> buildProgram(std::string_view vertexFile, std::string_view fragmentFile,
+                             const ShaderLookup& lookup = embeddedShaders());
 
 }  // namespace glint::gl

@@ -56,16 +56,23 @@ TEST(Sh9, ProjectionMatchesDoublePrecisionReferenceOnProbes) {
 }
 
 TEST(Sh9, ConstantEnvironmentGivesPiTimesRadiance) {
-    const RadianceImage map(64, 32, glm::vec3(2.0f));
+    const RadianceImage map(256, 128, glm::vec3(2.0f));
     const SphericalHarmonics9 sh = projectSh9(map.view());
-    // L00 = L * 0.282095 * 4 pi; every other coefficient integrates to zero.
-    EXPECT_NEAR(sh.coefficients[0].r, 2.0 * 0.282095 * 4.0 * reference::kPi, 1e-4);
-    for (std::size_t k = 1; k < 9; ++k) EXPECT_NEAR(sh.coefficients[k].r, 0.0f, 1e-5f) << k;
+    // L00 = L * 0.282095 * 4 pi; every other coefficient integrates to zero, up to the texel-centre (midpoint)
+    // rule, whose error for the quadratic band falls with the square of the row count.
+    const double l00 = 2.0 * 0.282095 * 4.0 * reference::kPi;
+    EXPECT_NEAR(sh.coefficients[0].r, l00, l00 * 1e-6);
+    double worstBand = 0.0;
+    for (std::size_t k = 1; k < 9; ++k) worstBand = std::max(worstBand, std::abs(static_cast<double>(sh.coefficients[k].r)) / l00);
     // E = pi L for any normal; R&H's c4 = 0.886227 = sqrt(pi) / 2 is the rounded constant behind it.
-    for (glm::vec3 n : {glm::vec3(1, 0, 0), glm::vec3(0, -1, 0), glm::normalize(glm::vec3(1, 1, 1))}) {
-        const double error = std::abs(sh.irradiance(n).r - reference::kPi * 2.0) / (reference::kPi * 2.0);
-        EXPECT_LT(error, 1e-5);
+    double worstIrradiance = 0.0;
+    for (glm::vec3 n : {glm::vec3(1, 0, 0), glm::vec3(0, -1, 0), glm::vec3(0, 0, 1), glm::normalize(glm::vec3(1, 1, 1))}) {
+        worstIrradiance = std::max(worstIrradiance, std::abs(sh.irradiance(n).r - reference::kPi * 2.0) / (reference::kPi * 2.0));
     }
+    std::printf("constant environment 256x128: max |L_lm| / L00 for l > 0 = %.2g (bound 1e-4), irradiance vs pi L %.2g (bound 1e-4)\n",
+                worstBand, worstIrradiance);
+    EXPECT_LT(worstBand, 1e-4);
+    EXPECT_LT(worstIrradiance, 1e-4);
 }
 
 TEST(Sh9, IrradianceErrorOnProbesIsReportedAsAFinding) {

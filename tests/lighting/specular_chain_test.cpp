@@ -90,7 +90,7 @@ TEST(SpecularChain, FiveLevelsFrom256x128TakeUnder100Milliseconds) {
         ASSERT_EQ(chain.size(), static_cast<std::size_t>(kLevels));
     }
     std::printf("5-level specular chain from 256x128: %.1f ms (best of 3, one core; bound 100 ms in an optimised build)\n", best);
-#ifdef NDEBUG
+#if defined(NDEBUG) && !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
     EXPECT_LT(best, 100.0);
 #endif
 }

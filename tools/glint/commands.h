@@ -7,5 +7,6 @@ namespace glint::cli {
 
 int snapCommand(const std::vector<std::string>& arguments);
 int lintCommand(const std::vector<std::string>& arguments);
+int viewCommand(const std::vector<std::string>& arguments);
 
 }  // namespace glint::cli

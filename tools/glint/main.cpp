@@ -16,6 +16,8 @@ constexpr const char* kUsage =
     "commands:\n"
     "  snap UI.xml -o OUT.png [--size WxH] [--env SOURCE] [--orientation YAW,PITCH,ROLL]\n"
     "        render one frame headless and write an 8-bit sRGB PNG\n"
+    "  view UI.xml [--env SOURCE] [--size WxH]\n"
+    "        open the UI in a window, rendered live\n"
     "  lint UI.xml...\n"
     "        check UI files and print their diagnostics\n"
     "  version\n"
@@ -34,6 +36,7 @@ int main(int argc, char** argv) {
     const std::vector<std::string> arguments(argv + 2, argv + argc);
     if (command == "snap") return glint::cli::snapCommand(arguments);
     if (command == "lint") return glint::cli::lintCommand(arguments);
+    if (command == "view") return glint::cli::viewCommand(arguments);
     if (command == "version" || command == "--version") {
         std::printf("glint %s\n", GLINT_VERSION_STRING);
         return 0;

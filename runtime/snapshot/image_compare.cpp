@@ -1,0 +1,34 @@
+#include "snapshot/image_compare.h"
+
+#include <algorithm>
+#include <cstdlib>
+
+namespace glint {
+
+ImageComparison compareImages(const Rgba8Image& actual, const Rgba8Image& expected, const ImageTolerance& tolerance) {
+    ImageComparison comparison;
+    comparison.sameSize = actual.width() == expected.width() && actual.height() == expected.height();
+    if (!comparison.sameSize) return comparison;
+    comparison.diff = Rgba8Image(actual.width(), actual.height());
+    long failing = 0;
+    for (int y = 0; y < actual.height(); ++y) {
+        for (int x = 0; x < actual.width(); ++x) {
+            const Rgba8 &a = actual.at(x, y), &e = expected.at(x, y);
+            const int dr = std::abs(a.r - e.r), dg = std::abs(a.g - e.g), db = std::abs(a.b - e.b);
+            const int largest = std::max({dr, dg, db});
+            comparison.largestDifference = std::max(comparison.largestDifference, largest);
+            auto amplify = [](int d) { return static_cast<unsigned char>(std::min(d * 8, 255)); };
+            if (largest > tolerance.maxChannelDifference) {
+                ++failing;
+                comparison.diff.at(x, y) = {255, 0, 255, 255};
+            } else {
+                comparison.diff.at(x, y) = {amplify(dr), amplify(dg), amplify(db), 255};
+            }
+        }
+    }
+    comparison.failingFraction =
+        static_cast<double>(failing) / (static_cast<double>(actual.width()) * static_cast<double>(actual.height()));
+    return comparison;
+}
+
+}  // namespace glint

@@ -1,0 +1,81 @@
+// Runs the glint program as a user would and checks its exit code and what it prints.
+#include "test_paths.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <sys/wait.h>
+
+namespace glint {
+namespace {
+
+struct ProgramRun {
+    int exitCode = -1;
+    std::string output;  // stdout and stderr together
+};
+
+ProgramRun runGlint(const std::string& arguments) {
+    ProgramRun run;
+    const std::string command = std::string(GLINT_CLI_PATH) + " " + arguments + " 2>&1";
+    FILE* pipe = popen(command.c_str(), "r");
+    if (!pipe) return run;
+    std::array<char, 4096> buffer{};
+    while (std::fgets(buffer.data(), buffer.size(), pipe)) run.output += buffer.data();
+    const int status = pclose(pipe);
+    run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return run;
+}
+
+int countLinesContaining(const std::string& text, const std::string& needle) {
+    int count = 0;
+    for (std::size_t at = text.find(needle); at != std::string::npos; at = text.find(needle, at + 1)) ++count;
+    return count;
+}
+
+TEST(Cli, SnapWritesAPng) {
+    const std::string out = test::outputPath("cli/first-button.png");
+    std::remove(out.c_str());
+    const ProgramRun run = runGlint("snap " + test::sourcePath("samples/first-button/first-button.xml") + " -o " + out +
+                             " --size 160x90 --orientation 10,-5,2");
+    EXPECT_EQ(run.exitCode, 0) << run.output;
+    std::ifstream png(out, std::ios::binary);
+    char magic[4] = {};
+    png.read(magic, 4);
+    EXPECT_EQ(std::string(magic + 1, 3), "PNG") << run.output;
+}
+
+TEST(Cli, MalformedUiGivesOneErrorLineAndExitOne) {
+    const std::string ui = test::outputPath("cli/malformed.xml");
+    std::ofstream(ui) << "<ui>\n  <row>\n    <button material=\"chrome\">\n  </row>\n</ui>\n";
+    const ProgramRun run = runGlint("snap " + ui + " -o " + test::outputPath("cli/never.png"));
+    std::printf("%s", run.output.c_str());
+    EXPECT_EQ(run.exitCode, 1);
+    EXPECT_EQ(countLinesContaining(run.output, ": error: "), 1);
+    EXPECT_NE(run.output.find(ui + ":4:3: error: closing tag </row> does not match <button>"), std::string::npos);
+}
+
+TEST(Cli, UnusableEnvironmentIsNamedAndExitsOne) {
+    const std::string corrupt = test::outputPath("cli/corrupt.hdr");
+    std::ofstream(corrupt) << "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 4 +X 8\ngarbage";
+    for (const std::string& env : {std::string("no-such-probe.hdr"), corrupt}) {
+        const ProgramRun run = runGlint("snap " + test::sourcePath("samples/first-button/first-button.xml") + " -o " +
+                                 test::outputPath("cli/never.png") + " --env " + env);
+        std::printf("%s", run.output.c_str());
+        EXPECT_EQ(run.exitCode, 1);
+        EXPECT_NE(run.output.find(env), std::string::npos) << "the error does not name " << env;
+    }
+}
+
+TEST(Cli, BadOptionsAreNamed) {
+    const std::string ui = test::sourcePath("samples/first-button/first-button.xml");
+    EXPECT_NE(runGlint("snap " + ui + " -o x.png --size 0x10").output.find("--size"), std::string::npos);
+    EXPECT_NE(runGlint("snap " + ui + " -o x.png --orientation 1,2").output.find("--orientation"), std::string::npos);
+    EXPECT_NE(runGlint("snap " + ui + " -o x.png --colour red").output.find("unknown option '--colour'"),
+              std::string::npos);
+    EXPECT_EQ(runGlint("frobnicate").exitCode, 2);
+}
+
+}  // namespace
+}  // namespace glint

@@ -1,0 +1,114 @@
+#include <glint/Ui.h>
+
+#include "test_paths.h"
+#include "widgets/ui_tree.h"
+
+#include <gtest/gtest.h>
+
+namespace glint {
+namespace {
+
+UiLoadResult load(const std::string& text) { return Ui::loadString(text, "case.xml"); }
+
+// The one error a case must produce, printed so that a failing expectation shows what the author would see.
+Diagnostic onlyError(const UiLoadResult& result) {
+    EXPECT_FALSE(result.ui);
+    EXPECT_EQ(result.diagnostics.size(), 1u);
+    for (const Diagnostic& d : result.diagnostics) std::printf("%s", formatDiagnostic(d).c_str());
+    return result.diagnostics.empty() ? Diagnostic{} : result.diagnostics.front();
+}
+
+TEST(UiLoader, BuildsTheTreeWithLightingAndMaterials) {
+    const UiLoadResult result = load(R"(<ui width="400" height="200" background="#000">
+  <lighting source="default" exposure="-1" tone-mapping="aces" diffuse="sh9"/>
+  <row spacing="8"><button id="a" material="gold" tint="#ff0000"/><spacer width="fill"/></row>
+</ui>)");
+    ASSERT_TRUE(result.ui) << (result.diagnostics.empty() ? "" : formatDiagnostic(result.diagnostics[0]));
+    EXPECT_TRUE(result.diagnostics.empty());
+    EXPECT_EQ(result.ui->declaredSize().width, 400);
+    EXPECT_EQ(result.ui->lighting().toneMap, ToneMapOperator::Aces);
+    EXPECT_EQ(result.ui->lighting().diffuseMethod, DiffuseMethod::Sh9);
+    EXPECT_EQ(result.ui->lighting().exposureEv, -1.0f);
+    const Widget& row = *result.ui->tree().root.children.at(0);
+    ASSERT_EQ(row.children.size(), 2u);
+    const Widget& button = *row.children[0];
+    EXPECT_EQ(button.id, "a");
+    EXPECT_TRUE(button.material.metallic);
+    // Gold tinted red keeps only gold's red reflectance.
+    EXPECT_NEAR(button.material.specularColor.r, 1.0f, 1e-6f);
+    EXPECT_NEAR(button.material.specularColor.g, 0.0f, 1e-6f);
+}
+
+TEST(UiLoader, MisspeltElementGetsPositionAndSuggestion) {
+    const Diagnostic d = onlyError(load("<ui>\n  <column>\n    <buton/>\n  </column>\n</ui>"));
+    EXPECT_EQ(d.file, "case.xml");
+    EXPECT_EQ(d.line, 3);
+    EXPECT_EQ(d.column, 5);
+    EXPECT_EQ(d.message, "unknown element <buton>; did you mean <button>?");
+    EXPECT_EQ(formatDiagnostic(d),
+              "case.xml:3:5: error: unknown element <buton>; did you mean <button>?\n     <buton/>\n     ^\n");
+}
+
+TEST(UiLoader, UnknownAttributePointsAtItsName) {
+    const Diagnostic d = onlyError(load("<ui>\n  <button id=\"x\" materal=\"chrome\"/>\n</ui>"));
+    EXPECT_EQ(d.line, 2);
+    EXPECT_EQ(d.column, 18);
+    EXPECT_EQ(d.message, "unknown attribute 'materal' on <button>; did you mean 'material'?");
+}
+
+TEST(UiLoader, BadValuesPointAtTheValue) {
+    Diagnostic d = onlyError(load("<ui>\n  <button width=\"12em\"/>\n</ui>"));
+    EXPECT_EQ(d.column, 18);
+    EXPECT_NE(d.message.find("invalid value '12em' for 'width'"), std::string::npos);
+    d = onlyError(load("<ui><button bevel=\"rounded\"/></ui>"));
+    EXPECT_NE(d.message.find("did you mean 'round'?"), std::string::npos);
+    d = onlyError(load("<ui><button opacity=\"1.5\"/></ui>"));
+    EXPECT_NE(d.message.find("expected a number from 0 to 1"), std::string::npos);
+    d = onlyError(load("<ui><button material=\"crome\"/></ui>"));
+    EXPECT_EQ(d.message, "unknown material 'crome'; did you mean 'chrome'?");
+    d = onlyError(load("<ui background=\"#12345\"/>"));
+    EXPECT_NE(d.message.find("expected a colour"), std::string::npos);
+}
+
+TEST(UiLoader, DuplicateIdsAndMisplacedElementsAreErrors) {
+    Diagnostic d = onlyError(load("<ui><button id=\"a\"/><button id=\"a\"/></ui>"));
+    EXPECT_EQ(d.message, "duplicate id 'a'");
+    EXPECT_EQ(d.column, 33);
+    d = onlyError(load("<ui><button><button/></button></ui>"));
+    EXPECT_EQ(d.message, "<button> cannot contain elements");
+    d = onlyError(load("<ui><lighting/><lighting/></ui>"));
+    EXPECT_EQ(d.message, "a <ui> has at most one <lighting> element");
+    d = onlyError(load("<column/>"));
+    EXPECT_EQ(d.message, "the root element must be <ui>, not <column>");
+}
+
+TEST(UiLoader, MissingEnvironmentImageIsReportedAtTheSource) {
+    const Diagnostic d = onlyError(load("<ui>\n  <lighting source=\"no/such/probe.hdr\"/>\n</ui>"));
+    EXPECT_EQ(d.line, 2);
+    EXPECT_EQ(d.column, 21);
+    EXPECT_NE(d.message.find("environment image 'no/such/probe.hdr' not found"), std::string::npos);
+}
+
+TEST(UiLoader, SyntaxErrorsGiveOneErrorWithLineAndColumn) {
+    const Diagnostic d = onlyError(load("<ui>\n  <row>\n    <button/>\n  </column>\n</ui>\n"));
+    EXPECT_EQ(d.line, 4);
+    EXPECT_EQ(d.column, 3);
+    EXPECT_EQ(d.message, "closing tag </column> does not match <row>");
+}
+
+TEST(UiLoader, MissingFileIsAnErrorNamingIt) {
+    const UiLoadResult result = Ui::loadFile("no-such-ui.xml");
+    ASSERT_EQ(result.diagnostics.size(), 1u);
+    EXPECT_EQ(formatDiagnostic(result.diagnostics[0]), "no-such-ui.xml: error: cannot open UI file\n");
+}
+
+TEST(UiLoader, EverySampleLoadsWithoutDiagnostics) {
+    for (const char* sample : {"samples/first-button/first-button.xml", "samples/showcase/showcase.xml"}) {
+        const UiLoadResult result = Ui::loadFile(test::sourcePath(sample));
+        EXPECT_TRUE(result.ui) << sample;
+        for (const Diagnostic& d : result.diagnostics) ADD_FAILURE() << formatDiagnostic(d);
+    }
+}
+
+}  // namespace
+}  // namespace glint
