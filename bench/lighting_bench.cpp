@@ -29,6 +29,16 @@ void DiffuseConvolution64x32From128x64(benchmark::State& state) {
 }
 BENCHMARK(DiffuseConvolution64x32From128x64)->Unit(benchmark::kMillisecond);
 
+// What the baker runs: the 256x128 copy of the environment.
+void DiffuseConvolution64x32From256x128(benchmark::State& state) {
+    glint::RadianceImage diffuse(64, 32);
+    for (auto _ : state) {
+        glint::convolveDiffuse(studio(256, 128).view(), diffuse.view());
+        benchmark::DoNotOptimize(diffuse.data());
+    }
+}
+BENCHMARK(DiffuseConvolution64x32From256x128)->Unit(benchmark::kMillisecond);
+
 // The baseline: every output texel sums every source texel, double precision (tests/lighting/lighting_reference.h).
 void DiffuseBruteForce64x32From128x64(benchmark::State& state) {
     glint::RadianceImage diffuse(64, 32);

@@ -175,8 +175,20 @@ private:
         return value;
     }
 
+    // Text between tags would be silently lost: labels are elements of their own.
+    void checkNoText(const XMLElement& element) {
+        for (const tinyxml2::XMLNode* node = element.FirstChild(); node; node = node->NextSibling()) {
+            const tinyxml2::XMLText* text = node->ToText();
+            if (text && std::string_view(text->Value()).find_first_not_of(" \t\r\n") != std::string_view::npos) {
+                report(Severity::Error, element, "text is not allowed inside <" + std::string(element.Name()) + ">");
+                return;
+            }
+        }
+    }
+
     void readUi(const XMLElement& element, UiTree& tree) {
         checkAttributes(element, *markup::findElement("ui"));
+        checkNoText(element);
         for (const XMLAttribute* a = element.FirstAttribute(); a; a = a->Next()) {
             const std::string_view name = a->Name();
             if (name == "width" || name == "height") {
@@ -210,6 +222,7 @@ private:
 
     void readLighting(const XMLElement& element, LightingDeclaration& lighting) {
         checkAttributes(element, *markup::findElement("lighting"));
+        checkNoText(element);
         for (const XMLAttribute* a = element.FirstAttribute(); a; a = a->Next()) {
             const std::string_view name = a->Name();
             if (name == "source") {
@@ -272,6 +285,7 @@ private:
         }
 
         checkAttributes(element, *schema);
+        checkNoText(element);
         std::optional<glm::vec3> tint;
         for (const XMLAttribute* a = element.FirstAttribute(); a; a = a->Next()) {
             readWidgetAttribute(element, *a, *widget, tint);

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 
 namespace glint {
@@ -29,6 +30,22 @@ TEST(SpecularChain, LevelSizesHalveAndLevelZeroIsTheMirror) {
     }
     for (int y = 0; y < 128; ++y) {
         for (int x = 0; x < 256; ++x) ASSERT_EQ(chain[0].at(x, y), mirror.at(x, y));
+    }
+}
+
+TEST(SpecularChain, SmallMirrorStillBuildsEveryLevel) {
+    // 16x8 with five levels ends at 1x1: every level exists and stays finite and positive.
+    const RadianceImage mirror = makeStudioEnvironment(16, 8);
+    const std::vector<RadianceImage> chain = buildSpecularChain(mirror.view(), kLevels);
+    ASSERT_EQ(chain.size(), static_cast<std::size_t>(kLevels));
+    EXPECT_EQ(chain.back().width(), 1);
+    EXPECT_EQ(chain.back().height(), 1);
+    for (const RadianceImage& level : chain) {
+        for (int y = 0; y < level.height(); ++y) {
+            for (int x = 0; x < level.width(); ++x) {
+                EXPECT_TRUE(std::isfinite(level.at(x, y).g) && level.at(x, y).g > 0.0f) << level.width() << "x" << level.height();
+            }
+        }
     }
 }
 
