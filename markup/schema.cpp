@@ -1,6 +1,9 @@
 #include "schema.h"
 
+#include "widgets/properties.h"
+
 #include <array>
+#include <vector>
 
 namespace glint::markup {
 namespace {
@@ -8,23 +11,13 @@ namespace {
 constexpr std::array<std::string_view, 4> kUi = {"width", "height", "background", "viewer-distance"};
 constexpr std::array<std::string_view, 6> kLighting = {"source",  "exposure",    "tone-mapping",
                                                        "diffuse", "reflection-size", "specular-levels"};
-constexpr std::array<std::string_view, 15> kContainer = {
-    "id", "width", "height", "padding", "spacing", "align", "visible", "enabled", "opacity",
-    "material", "corner-radius", "bevel", "bevel-width", "curvature", "tint"};
-constexpr std::array<std::string_view, 12> kButton = {
-    "id", "width", "height", "material", "corner-radius", "bevel", "bevel-width", "curvature",
-    "visible", "enabled", "opacity", "tint"};
-constexpr std::array<std::string_view, 4> kSpacer = {"id", "width", "height", "visible"};
+// Widget elements take their attributes from the property table (widgets/properties.h).
+constexpr std::array kElements = {ElementSchema{"ui", kUi}, ElementSchema{"lighting", kLighting}};
 
-constexpr std::array kElements = {
-    ElementSchema{"ui", kUi},          ElementSchema{"lighting", kLighting}, ElementSchema{"column", kContainer},
-    ElementSchema{"row", kContainer},  ElementSchema{"stack", kContainer},   ElementSchema{"button", kButton},
-    ElementSchema{"spacer", kSpacer},
-};
-
-constexpr std::array<std::string_view, kElements.size()> kElementNames = [] {
-    std::array<std::string_view, kElements.size()> names{};
-    for (std::size_t i = 0; i < kElements.size(); ++i) names[i] = kElements[i].name;
+const std::vector<std::string_view> kElementNames = [] {
+    std::vector<std::string_view> names;
+    for (const ElementSchema& element : kElements) names.push_back(element.name);
+    for (std::string_view widget : widgetElementNames()) names.push_back(widget);
     return names;
 }();
 

@@ -1,5 +1,6 @@
 #pragma once
-// The elements of Glint markup and the attributes each accepts (docs/markup.md, markup/schema/glint.xsd).
+// The non-widget elements of Glint markup and their attributes (docs/markup.md, markup/schema/glint.xsd);
+// widget elements take theirs from the property table in widgets/properties.h.
 #include <span>
 #include <string_view>
 
@@ -11,6 +12,7 @@ struct ElementSchema {
 };
 
 const ElementSchema* findElement(std::string_view name);
+// Every element name, widget or not, for "did you mean".
 std::span<const std::string_view> elementNames();
 
 }  // namespace glint::markup

@@ -5,8 +5,10 @@
 
 #include "schema.h"
 #include "source_text.h"
-#include "values.h"
+#include "widgets/property_values.h"
 #include "xml_scanner.h"
+#include "widgets/properties.h"
+#include "widgets/property_values.h"
 #include "widgets/ui_tree.h"
 
 #include <tinyxml2.h>
@@ -25,8 +27,6 @@ using markup::ScannedTag;
 using tinyxml2::XMLAttribute;
 using tinyxml2::XMLElement;
 
-constexpr std::string_view kAlignments[] = {"start", "center", "end"};
-constexpr std::string_view kBevels[] = {"flat", "round", "chamfer"};
 constexpr std::string_view kToneMaps[] = {"highlight", "aces", "reinhard", "clamp"};
 constexpr std::string_view kDiffuseMethods[] = {"convolution", "sh9", "approx"};
 
@@ -133,7 +133,7 @@ private:
             if (std::find(schema.attributes.begin(), schema.attributes.end(), std::string_view(a->Name())) == schema.attributes.end()) {
                 reportAttributeName(element, *a,
                                     "unknown attribute '" + std::string(a->Name()) + "' on <" + element.Name() + ">" +
-                                        markup::didYouMean(a->Name(), schema.attributes));
+                                        didYouMean(a->Name(), schema.attributes));
                 ok = false;
             }
         }
@@ -159,12 +159,12 @@ private:
         std::string list;
         for (std::size_t i = 0; i < N; ++i) list += (i ? ", " : "") + std::string(names[i]);
         reportValue(element, a, "invalid value '" + std::string(a.Value()) + "' for '" + a.Name() + "': expected one of " +
-                                    list + markup::didYouMean(a.Value(), names));
+                                    list + didYouMean(a.Value(), names));
         return std::nullopt;
     }
 
     std::optional<float> expectRange(const XMLElement& element, const XMLAttribute& a, float low, float high) {
-        const std::optional<float> value = markup::parseNumber(a.Value());
+        const std::optional<float> value = parseNumber(a.Value());
         std::ostringstream expected;
         expected << "a number from " << low << " to " << high;
         if (!value || *value < low || *value > high) {
@@ -192,7 +192,7 @@ private:
         for (const XMLAttribute* a = element.FirstAttribute(); a; a = a->Next()) {
             const std::string_view name = a->Name();
             if (name == "width" || name == "height") {
-                const std::optional<int> pixels = expect(element, *a, markup::parseInteger(a->Value()),
+                const std::optional<int> pixels = expect(element, *a, parseInteger(a->Value()),
                                                          "a whole number of pixels from 1 to 16384");
                 if (pixels && (*pixels < 1 || *pixels > 16384)) {
                     reportValue(element, *a, "'" + std::string(name) + "' must be from 1 to 16384 pixels");
@@ -202,7 +202,7 @@ private:
             } else if (name == "viewer-distance") {
                 if (auto distance = expectRange(element, *a, 1.0f, 1.0e6f)) tree.viewerDistance = *distance;
             } else if (name == "background") {
-                if (auto color = expect(element, *a, markup::parseColor(a->Value()), "a colour (#rgb, #rrggbb, "
+                if (auto color = expect(element, *a, parseColor(a->Value()), "a colour (#rgb, #rrggbb, "
                                                                                       "#rrggbbaa or a name)")) {
                     tree.background = srgbToLinear(glm::vec3(*color)) * color->a;
                 }
@@ -262,35 +262,26 @@ private:
 
     std::unique_ptr<Widget> readWidget(const XMLElement& element) {
         const std::string_view name = element.Name();
-        const markup::ElementSchema* schema = markup::findElement(name);
-        if (!schema || name == "ui" || name == "lighting") {
-            const std::string placement = schema ? " is not allowed here" : "";
+        const std::optional<WidgetKind> kind = widgetKindFromElement(name);
+        if (!kind) {
             report(Severity::Error, element,
-                   (schema ? "<" + std::string(name) + ">" + placement
-                           : "unknown element <" + std::string(name) + ">" +
-                                 markup::didYouMean(name, markup::elementNames(), "<", ">")));
+                   markup::findElement(name) ? "<" + std::string(name) + "> is not allowed here"
+                                             : "unknown element <" + std::string(name) + ">" +
+                                                   didYouMean(name, markup::elementNames(), "<", ">"));
             return nullptr;
         }
         auto widget = std::make_unique<Widget>();
-        if (name == "column") widget->kind = WidgetKind::Column;
-        else if (name == "row") widget->kind = WidgetKind::Row;
-        else if (name == "stack") widget->kind = WidgetKind::Stack;
-        else if (name == "button") widget->kind = WidgetKind::Button;
-        else widget->kind = WidgetKind::Spacer;
+        widget->kind = *kind;
         if (widget->kind == WidgetKind::Button) {
-            widget->material = *builtinMaterial("chrome");
+            widget->materialName = "chrome";
             widget->drawsSurface = true;
         } else if (widget->isContainer()) {
             widget->shape.curvature = 0.0f;  // backplates are flat unless asked otherwise
         }
 
-        checkAttributes(element, *schema);
         checkNoText(element);
-        std::optional<glm::vec3> tint;
-        for (const XMLAttribute* a = element.FirstAttribute(); a; a = a->Next()) {
-            readWidgetAttribute(element, *a, *widget, tint);
-        }
-        if (tint) widget->material = tinted(widget->material, *tint);
+        for (const XMLAttribute* a = element.FirstAttribute(); a; a = a->Next()) readProperty(element, *a, *widget);
+        if (widget->drawsSurface) widget->material = *builtinMaterial(widget->materialName);
 
         for (const XMLElement* child = element.FirstChildElement(); child; child = child->NextSiblingElement()) {
             if (!widget->isContainer()) {
@@ -302,51 +293,31 @@ private:
         return widget;
     }
 
-    void readWidgetAttribute(const XMLElement& element, const XMLAttribute& a, Widget& widget,
-                             std::optional<glm::vec3>& tint) {
-        const std::string_view name = a.Name();
-        constexpr std::string_view kLengthKinds = "a length (pixels such as 120 or 120px, a percentage, or fill)";
-        if (name == "id") {
-            if (!ids_.insert(a.Value()).second) reportValue(element, a, "duplicate id '" + std::string(a.Value()) + "'");
-            widget.id = a.Value();
-        } else if (name == "width") {
-            if (auto length = expect(element, a, markup::parseLength(a.Value()), kLengthKinds)) widget.width = *length;
-        } else if (name == "height") {
-            if (auto length = expect(element, a, markup::parseLength(a.Value()), kLengthKinds)) widget.height = *length;
-        } else if (name == "padding") {
-            if (auto value = expectRange(element, a, 0.0f, 4096.0f)) widget.padding = *value;
-        } else if (name == "spacing") {
-            if (auto value = expectRange(element, a, 0.0f, 4096.0f)) widget.spacing = *value;
-        } else if (name == "align") {
-            if (auto index = expectEnum(element, a, kAlignments)) widget.alignment = static_cast<Alignment>(*index);
-        } else if (name == "visible") {
-            if (auto value = expect(element, a, markup::parseBoolean(a.Value()), "true or false")) widget.visible = *value;
-        } else if (name == "enabled") {
-            if (auto value = expect(element, a, markup::parseBoolean(a.Value()), "true or false")) widget.enabled = *value;
-        } else if (name == "opacity") {
-            if (auto value = expectRange(element, a, 0.0f, 1.0f)) widget.opacity = *value;
-        } else if (name == "material") {
-            if (auto material = builtinMaterial(a.Value())) {
-                widget.material = *material;
-                widget.drawsSurface = true;
-            } else {
-                const std::vector<std::string_view> names = builtinMaterialNames();
-                reportValue(element, a, "unknown material '" + std::string(a.Value()) + "'" +
-                                            markup::didYouMean(a.Value(), names));
-            }
-        } else if (name == "tint") {
-            if (auto color = expect(element, a, markup::parseColor(a.Value()), "a colour (#rgb, #rrggbb or a name)")) {
-                tint = srgbToLinear(glm::vec3(*color));
-            }
-        } else if (name == "corner-radius") {
-            if (auto value = expectRange(element, a, 0.0f, 4096.0f)) widget.shape.cornerRadius = *value;
-        } else if (name == "bevel") {
-            if (auto index = expectEnum(element, a, kBevels)) widget.shape.bevel = static_cast<BevelProfile>(*index);
-        } else if (name == "curvature") {
-            if (auto value = expectRange(element, a, 0.0f, 1.0f)) widget.shape.curvature = *value;
-        } else if (name == "bevel-width") {
-            if (auto value = expectRange(element, a, 0.0f, 4096.0f)) widget.shape.bevelWidth = *value;
+    // Every widget attribute is a property of the shared table (widgets/properties.h).
+    void readProperty(const XMLElement& element, const XMLAttribute& a, Widget& widget) {
+        const PropertyDescriptor* property = findProperty(widget.kind, a.Name());
+        if (!property) {
+            const std::vector<std::string_view> names = propertyNames(widget.kind);
+            reportAttributeName(element, a, "unknown attribute '" + std::string(a.Name()) + "' on <" +
+                                                element.Name() + ">" + didYouMean(a.Name(), names));
+            return;
         }
+        std::string expected;
+        const std::optional<PropertyValue> value = parsePropertyValue(*property, a.Value(), expected);
+        if (!value) {
+            reportValue(element, a, "invalid value '" + std::string(a.Value()) + "' for '" + a.Name() + "': " + expected);
+            return;
+        }
+        if (property->name == "id" && !ids_.insert(a.Value()).second) {
+            reportValue(element, a, "duplicate id '" + std::string(a.Value()) + "'");
+            return;
+        }
+        if (property->name == "material" && !builtinMaterial(a.Value())) {
+            const std::vector<std::string_view> names = builtinMaterialNames();
+            reportValue(element, a, "unknown material '" + std::string(a.Value()) + "'" + didYouMean(a.Value(), names));
+            return;
+        }
+        property->set(widget, *value);
     }
 
     const markup::SourceText& source_;

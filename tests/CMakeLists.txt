@@ -16,9 +16,10 @@ endfunction()
 add_subdirectory(lighting)
 
 glint_add_test(markup_tests
-  SOURCES markup/values_test.cpp markup/xml_scanner_test.cpp markup/ui_loader_test.cpp
+  SOURCES markup/xml_scanner_test.cpp markup/ui_loader_test.cpp
   LIBS glint_markup LABELS markup)
-glint_add_test(widgets_tests SOURCES widgets/layout_test.cpp LIBS glint_widgets LABELS widgets)
+glint_add_test(widgets_tests SOURCES widgets/layout_test.cpp widgets/property_values_test.cpp LIBS glint_widgets
+  LABELS widgets)
 glint_add_test(render_tests
   SOURCES render/render_test.cpp render/shader_program_test.cpp
   LIBS glint_render glint_backends glint_markup glint_io LABELS render)

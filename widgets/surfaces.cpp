@@ -7,7 +7,8 @@ void collect(const Widget& widget, float inheritedOpacity, std::vector<Surface>&
     if (!widget.visible) return;
     const float opacity = inheritedOpacity * widget.opacity;
     if (widget.drawsSurface && opacity > 0.0f) {
-        out.push_back({widget.frame, widget.shape, widget.material, opacity});
+        out.push_back({widget.frame, widget.shape, widget.tint ? tinted(widget.material, *widget.tint) : widget.material,
+                       opacity});
     }
     for (const auto& child : widget.children) collect(*child, opacity, out);
 }

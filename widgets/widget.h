@@ -3,6 +3,7 @@
 #include "material.h"
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,17 +41,26 @@ enum class WidgetKind { Column, Row, Stack, Button, Spacer };
 struct Widget {
     WidgetKind kind = WidgetKind::Stack;
     std::string id;
+
+    // Layout.
     Length width;
     Length height;
     float padding = 0.0f;
     float spacing = 0.0f;
     Alignment alignment = Alignment::Start;  // cross-axis alignment of a container's children
+
+    // State every widget has.
     bool visible = true;
     bool enabled = true;
     float opacity = 1.0f;
+
+    // The lit surface: buttons always draw one; a container draws one when it names a material (a backplate).
+    bool drawsSurface = false;
+    std::string materialName;  // resolved into `material` by the UI that owns the widget
     Material material;
+    std::optional<glm::vec3> tint;  // linear; applied to `material` when the surface is drawn
     Shape shape;
-    bool drawsSurface = false;  // buttons always; a container when it names a material (a lit backplate)
+
     std::vector<std::unique_ptr<Widget>> children;
 
     Rect frame;  // set by layout

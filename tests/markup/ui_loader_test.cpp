@@ -33,10 +33,13 @@ TEST(UiLoader, BuildsTheTreeWithLightingAndMaterials) {
     ASSERT_EQ(row.children.size(), 2u);
     const Widget& button = *row.children[0];
     EXPECT_EQ(button.id, "a");
+    EXPECT_EQ(button.materialName, "gold");
     EXPECT_TRUE(button.material.metallic);
+    ASSERT_TRUE(button.tint);
     // Gold tinted red keeps only gold's red reflectance.
-    EXPECT_NEAR(button.material.specularColor.r, 1.0f, 1e-6f);
-    EXPECT_NEAR(button.material.specularColor.g, 0.0f, 1e-6f);
+    const Material drawn = tinted(button.material, *button.tint);
+    EXPECT_NEAR(drawn.specularColor.r, 1.0f, 1e-6f);
+    EXPECT_NEAR(drawn.specularColor.g, 0.0f, 1e-6f);
 }
 
 TEST(UiLoader, MisspeltElementGetsPositionAndSuggestion) {

@@ -1,13 +1,13 @@
-#include "markup/values.h"
+#include "widgets/property_values.h"
 
 #include <gtest/gtest.h>
 
 #include <array>
 
-namespace glint::markup {
+namespace glint {
 namespace {
 
-TEST(MarkupValues, ColorsParseEveryHexFormAndNames) {
+TEST(PropertyValues, ColorsParseEveryHexFormAndNames) {
     EXPECT_EQ(parseColor("#fff"), glm::vec4(1.0f));
     EXPECT_EQ(parseColor("#ff0000"), glm::vec4(1, 0, 0, 1));
     const auto translucent = parseColor("#00ff0080");
@@ -16,13 +16,13 @@ TEST(MarkupValues, ColorsParseEveryHexFormAndNames) {
     EXPECT_EQ(parseColor("navy"), glm::vec4(0, 0, 128.0f / 255.0f, 1));
 }
 
-TEST(MarkupValues, ColorsRejectAnythingElse) {
+TEST(PropertyValues, ColorsRejectAnythingElse) {
     for (const char* bad : {"", "#", "#ff", "#fffff", "#ggg", "ff0000", "#ff0000 ", "Red", "#ff00000"}) {
         EXPECT_FALSE(parseColor(bad)) << "accepted '" << bad << "'";
     }
 }
 
-TEST(MarkupValues, LengthsTakePixelsPercentAndFill) {
+TEST(PropertyValues, LengthsTakePixelsPercentAndFill) {
     EXPECT_EQ(parseLength("120")->unit, Length::Unit::Pixels);
     EXPECT_EQ(parseLength("120px")->value, 120.0f);
     EXPECT_EQ(parseLength("50%")->unit, Length::Unit::Percent);
@@ -32,7 +32,7 @@ TEST(MarkupValues, LengthsTakePixelsPercentAndFill) {
     }
 }
 
-TEST(MarkupValues, NumbersMustBeWholeAndFinite) {
+TEST(PropertyValues, NumbersMustBeWholeAndFinite) {
     EXPECT_EQ(parseNumber("0.25"), 0.25f);
     EXPECT_EQ(parseNumber("-2"), -2.0f);
     for (const char* bad : {"", " 1", "1 ", "+1", "1,5", "inf", "nan", "0x10"}) {
@@ -42,7 +42,7 @@ TEST(MarkupValues, NumbersMustBeWholeAndFinite) {
     EXPECT_FALSE(parseInteger("64.5"));
 }
 
-TEST(MarkupValues, DidYouMeanSuggestsOnlyCloseNames) {
+TEST(PropertyValues, DidYouMeanSuggestsOnlyCloseNames) {
     constexpr std::array<std::string_view, 3> names = {"button", "column", "spacer"};
     EXPECT_EQ(closestName("buton", names), "button");
     EXPECT_EQ(closestName("colum", names), "column");
@@ -51,4 +51,4 @@ TEST(MarkupValues, DidYouMeanSuggestsOnlyCloseNames) {
 }
 
 }  // namespace
-}  // namespace glint::markup
+}  // namespace glint

@@ -1,4 +1,4 @@
-#include "values.h"
+#include "property_values.h"
 
 #include <algorithm>
 #include <array>
@@ -6,7 +6,7 @@
 #include <cmath>
 #include <vector>
 
-namespace glint::markup {
+namespace glint {
 namespace {
 
 std::optional<int> hexDigit(char c) {
@@ -129,4 +129,4 @@ std::string didYouMean(std::string_view word, std::span<const std::string_view> 
     return "; did you mean " + std::string(open) + *suggestion + std::string(close) + "?";
 }
 
-}  // namespace glint::markup
+}  // namespace glint

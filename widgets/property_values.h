@@ -1,6 +1,6 @@
 #pragma once
 // Strict parsing of attribute values: the whole text must be one value of the expected kind.
-#include "widgets/widget.h"
+#include "widget.h"
 
 #include <glm/vec4.hpp>
 
@@ -9,7 +9,7 @@
 #include <string>
 #include <string_view>
 
-namespace glint::markup {
+namespace glint {
 
 std::optional<float> parseNumber(std::string_view text);
 std::optional<int> parseInteger(std::string_view text);
@@ -26,4 +26,4 @@ std::optional<std::string> closestName(std::string_view word, std::span<const st
 std::string didYouMean(std::string_view word, std::span<const std::string_view> candidates,
                        std::string_view open = "'", std::string_view close = "'");
 
-}  // namespace glint::markup
+}  // namespace glint

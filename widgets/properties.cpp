@@ -1,0 +1,164 @@
+#include "properties.h"
+
+#include "property_values.h"
+
+#include <glint/Color.h>
+
+#include <array>
+#include <sstream>
+
+namespace glint {
+namespace {
+
+constexpr unsigned bit(WidgetKind kind) { return 1u << static_cast<unsigned>(kind); }
+constexpr unsigned kContainers = bit(WidgetKind::Column) | bit(WidgetKind::Row) | bit(WidgetKind::Stack);
+constexpr unsigned kSurfaces = kContainers | bit(WidgetKind::Button);
+constexpr unsigned kAll = kSurfaces | bit(WidgetKind::Spacer);
+
+constexpr std::array<std::string_view, 3> kAlignmentNames = {"start", "center", "end"};
+constexpr std::array<std::string_view, 3> kBevelNames = {"flat", "round", "chamfer"};
+
+// Accessors for plain fields, so that each table row names its field once.
+template <auto Field>
+void setField(Widget& w, const PropertyValue& v) {
+    using T = std::remove_reference_t<decltype(w.*Field)>;
+    w.*Field = std::get<T>(v);
+}
+template <auto Field>
+PropertyValue getField(const Widget& w) {
+    return w.*Field;
+}
+template <auto Field>
+void setShapeField(Widget& w, const PropertyValue& v) {
+    w.shape.*Field = std::get<float>(v);
+}
+template <auto Field>
+PropertyValue getShapeField(const Widget& w) {
+    return w.shape.*Field;
+}
+
+template <typename Enum, auto Field>
+void setEnumField(Widget& w, const PropertyValue& v) {
+    w.*Field = static_cast<Enum>(std::get<std::size_t>(v));
+}
+template <auto Field>
+PropertyValue getEnumField(const Widget& w) {
+    return static_cast<std::size_t>(w.*Field);
+}
+
+void setMaterial(Widget& w, const PropertyValue& v) {
+    w.materialName = std::get<std::string>(v);
+    w.drawsSurface = true;
+}
+PropertyValue getMaterial(const Widget& w) { return w.materialName; }
+
+void setTint(Widget& w, const PropertyValue& v) { w.tint = srgbToLinear(glm::vec3(std::get<glm::vec4>(v))); }
+PropertyValue getTint(const Widget& w) {
+    if (!w.tint) return glm::vec4(1.0f);
+    return glm::vec4(linearToSrgb(w.tint->r), linearToSrgb(w.tint->g), linearToSrgb(w.tint->b), 1.0f);
+}
+
+void setBevel(Widget& w, const PropertyValue& v) { w.shape.bevel = static_cast<BevelProfile>(std::get<std::size_t>(v)); }
+PropertyValue getBevel(const Widget& w) { return static_cast<std::size_t>(w.shape.bevel); }
+
+const std::array kProperties = {
+    PropertyDescriptor{"id", PropertyType::Text, kAll, 0, 0, {}, setField<&Widget::id>, getField<&Widget::id>},
+    PropertyDescriptor{"width", PropertyType::Length, kAll, 0, 0, {}, setField<&Widget::width>, getField<&Widget::width>},
+    PropertyDescriptor{"height", PropertyType::Length, kAll, 0, 0, {}, setField<&Widget::height>,
+                       getField<&Widget::height>},
+    PropertyDescriptor{"padding", PropertyType::Number, kContainers, 0, 4096, {}, setField<&Widget::padding>,
+                       getField<&Widget::padding>},
+    PropertyDescriptor{"spacing", PropertyType::Number, kContainers, 0, 4096, {}, setField<&Widget::spacing>,
+                       getField<&Widget::spacing>},
+    PropertyDescriptor{"align", PropertyType::Enum, kContainers, 0, 0, kAlignmentNames,
+                       setEnumField<Alignment, &Widget::alignment>, getEnumField<&Widget::alignment>},
+    PropertyDescriptor{"visible", PropertyType::Boolean, kAll, 0, 0, {}, setField<&Widget::visible>,
+                       getField<&Widget::visible>},
+    PropertyDescriptor{"enabled", PropertyType::Boolean, kSurfaces, 0, 0, {}, setField<&Widget::enabled>,
+                       getField<&Widget::enabled>},
+    PropertyDescriptor{"opacity", PropertyType::Number, kSurfaces, 0, 1, {}, setField<&Widget::opacity>,
+                       getField<&Widget::opacity>},
+    PropertyDescriptor{"material", PropertyType::Text, kSurfaces, 0, 0, {}, setMaterial, getMaterial},
+    PropertyDescriptor{"tint", PropertyType::Color, kSurfaces, 0, 0, {}, setTint, getTint},
+    PropertyDescriptor{"corner-radius", PropertyType::Number, kSurfaces, 0, 4096, {},
+                       setShapeField<&Shape::cornerRadius>, getShapeField<&Shape::cornerRadius>},
+    PropertyDescriptor{"bevel", PropertyType::Enum, kSurfaces, 0, 0, kBevelNames, setBevel, getBevel},
+    PropertyDescriptor{"bevel-width", PropertyType::Number, kSurfaces, 0, 4096, {}, setShapeField<&Shape::bevelWidth>,
+                       getShapeField<&Shape::bevelWidth>},
+    PropertyDescriptor{"curvature", PropertyType::Number, kSurfaces, 0, 1, {}, setShapeField<&Shape::curvature>,
+                       getShapeField<&Shape::curvature>},
+};
+
+constexpr std::array<std::string_view, 5> kElementNames = {"column", "row", "stack", "button", "spacer"};
+
+std::string enumList(std::span<const std::string_view> names) {
+    std::string list;
+    for (std::size_t i = 0; i < names.size(); ++i) list += (i ? ", " : "") + std::string(names[i]);
+    return list;
+}
+
+}  // namespace
+
+const PropertyDescriptor* findProperty(WidgetKind kind, std::string_view name) {
+    for (const PropertyDescriptor& property : kProperties) {
+        if (property.name == name && property.appliesTo(kind)) return &property;
+    }
+    return nullptr;
+}
+
+std::vector<std::string_view> propertyNames(WidgetKind kind) {
+    std::vector<std::string_view> names;
+    for (const PropertyDescriptor& property : kProperties) {
+        if (property.appliesTo(kind)) names.push_back(property.name);
+    }
+    return names;
+}
+
+std::optional<PropertyValue> parsePropertyValue(const PropertyDescriptor& property, std::string_view text,
+                                                std::string& error) {
+    switch (property.type) {
+        case PropertyType::Boolean:
+            if (auto value = parseBoolean(text)) return *value;
+            error = "expected true or false";
+            return std::nullopt;
+        case PropertyType::Number:
+            if (auto value = parseNumber(text); value && *value >= property.minimum && *value <= property.maximum) {
+                return *value;
+            } else {
+                std::ostringstream expected;
+                expected << "expected a number from " << property.minimum << " to " << property.maximum;
+                error = expected.str();
+                return std::nullopt;
+            }
+        case PropertyType::Length:
+            if (auto value = parseLength(text)) return *value;
+            error = "expected a length (pixels such as 120 or 120px, a percentage, or fill)";
+            return std::nullopt;
+        case PropertyType::Color:
+            if (auto value = parseColor(text)) return *value;
+            error = "expected a colour (#rgb, #rrggbb, #rrggbbaa or a name)";
+            return std::nullopt;
+        case PropertyType::Enum:
+            for (std::size_t i = 0; i < property.names.size(); ++i) {
+                if (property.names[i] == text) return i;
+            }
+            error = "expected one of " + enumList(property.names) + didYouMean(text, property.names);
+            return std::nullopt;
+        case PropertyType::Text:
+            return std::string(text);
+    }
+    return std::nullopt;
+}
+
+std::string_view elementName(WidgetKind kind) { return kElementNames[static_cast<std::size_t>(kind)]; }
+
+std::optional<WidgetKind> widgetKindFromElement(std::string_view element) {
+    for (std::size_t i = 0; i < kElementNames.size(); ++i) {
+        if (kElementNames[i] == element) return static_cast<WidgetKind>(i);
+    }
+    return std::nullopt;
+}
+
+std::span<const std::string_view> widgetElementNames() { return kElementNames; }
+
+}  // namespace glint
