@@ -10,6 +10,7 @@
 #include "widgets/properties.h"
 #include "widgets/property_values.h"
 #include "widgets/ui_tree.h"
+#include "widgets/widget_defaults.h"
 
 #include <tinyxml2.h>
 
@@ -270,14 +271,7 @@ private:
                                                    didYouMean(name, markup::elementNames(), "<", ">"));
             return nullptr;
         }
-        auto widget = std::make_unique<Widget>();
-        widget->kind = *kind;
-        if (widget->kind == WidgetKind::Button) {
-            widget->materialName = "chrome";
-            widget->drawsSurface = true;
-        } else if (widget->isContainer()) {
-            widget->shape.curvature = 0.0f;  // backplates are flat unless asked otherwise
-        }
+        std::unique_ptr<Widget> widget = makeWidget(*kind);
 
         checkNoText(element);
         for (const XMLAttribute* a = element.FirstAttribute(); a; a = a->Next()) readProperty(element, *a, *widget);

@@ -5,9 +5,15 @@
 namespace glint {
 namespace {
 
-MeasuredSize intrinsicSize(WidgetKind kind) {
-    switch (kind) {
+// What a widget asks for when the markup gives it no size.
+MeasuredSize intrinsicSize(const Widget& widget) {
+    switch (widget.kind) {
         case WidgetKind::Button: return {160.0f, 48.0f};
+        case WidgetKind::Toggle: return {64.0f, 32.0f};
+        case WidgetKind::Slider: return {240.0f, 32.0f};
+        case WidgetKind::Model: return {160.0f, 160.0f};
+        case WidgetKind::Image: return {128.0f, 128.0f};
+        case WidgetKind::Label: return {0.0f, widget.fontSize * 1.25f};
         default: return {0.0f, 0.0f};
     }
 }
@@ -43,7 +49,7 @@ float alignedOffset(Alignment alignment, float space, float size) {
 
 MeasuredSize measure(const Widget& widget) {
     if (!widget.isContainer()) {
-        const MeasuredSize intrinsic = intrinsicSize(widget.kind);
+        const MeasuredSize intrinsic = intrinsicSize(widget);
         return {fixedOrMeasured(widget.width, intrinsic.width), fixedOrMeasured(widget.height, intrinsic.height)};
     }
     MeasuredSize content;
@@ -58,6 +64,9 @@ MeasuredSize measure(const Widget& widget) {
         } else if (isRow(widget)) {
             content.width += size.width;
             content.height = std::max(content.height, size.height);
+        } else if (widget.kind == WidgetKind::Grid) {
+            content.width = std::max(content.width, size.width);  // the widest cell, times the columns below
+            content.height = std::max(content.height, size.height);
         } else {
             content.width = std::max(content.width, size.width);
             content.height = std::max(content.height, size.height);
@@ -66,6 +75,12 @@ MeasuredSize measure(const Widget& widget) {
     const float gaps = widget.spacing * static_cast<float>(std::max(visibleChildren - 1, 0));
     if (isColumn(widget)) content.height += gaps;
     if (isRow(widget)) content.width += gaps;
+    if (widget.kind == WidgetKind::Grid) {
+        const int columns = std::max(widget.columns, 1);
+        const int rows = (visibleChildren + columns - 1) / columns;
+        content.width = content.width * static_cast<float>(columns) + widget.spacing * static_cast<float>(columns - 1);
+        content.height = content.height * static_cast<float>(rows) + widget.spacing * static_cast<float>(std::max(rows - 1, 0));
+    }
     content.width += 2.0f * widget.padding;
     content.height += 2.0f * widget.padding;
     return {fixedOrMeasured(widget.width, content.width), fixedOrMeasured(widget.height, content.height)};
@@ -120,6 +135,29 @@ void arrangeLine(const Widget& line, const std::vector<Widget*>& children, Rect 
     }
 }
 
+// Equal-width columns; each row is as tall as its tallest cell; children align within their cells.
+void arrangeGrid(const Widget& grid, const std::vector<Widget*>& children, Rect inner) {
+    const int columns = std::max(grid.columns, 1);
+    const float cellWidth =
+        std::max(inner.width - grid.spacing * static_cast<float>(columns - 1), 0.0f) / static_cast<float>(columns);
+    float rowTop = inner.y;
+    for (std::size_t rowStart = 0; rowStart < children.size(); rowStart += static_cast<std::size_t>(columns)) {
+        const std::size_t rowEnd = std::min(children.size(), rowStart + static_cast<std::size_t>(columns));
+        float rowHeight = 0.0f;
+        for (std::size_t i = rowStart; i < rowEnd; ++i) {
+            rowHeight = std::max(rowHeight, resolvedSize(*children[i], cellWidth, inner.height).height);
+        }
+        for (std::size_t i = rowStart; i < rowEnd; ++i) {
+            const MeasuredSize size = resolvedSize(*children[i], cellWidth, rowHeight);
+            const float cellX = inner.x + static_cast<float>(i - rowStart) * (cellWidth + grid.spacing);
+            place(*children[i], {cellX + alignedOffset(grid.alignment, cellWidth, size.width),
+                                 rowTop + alignedOffset(grid.alignment, rowHeight, size.height), size.width,
+                                 size.height});
+        }
+        rowTop += rowHeight + grid.spacing;
+    }
+}
+
 void place(Widget& widget, Rect frame) {
     widget.frame = frame;
     if (!widget.isContainer()) return;
@@ -130,8 +168,10 @@ void place(Widget& widget, Rect frame) {
     for (auto& child : widget.children) {
         if (child->visible) visible.push_back(child.get());
     }
-    if (widget.kind == WidgetKind::Stack) {
+    if (widget.kind == WidgetKind::Stack || widget.kind == WidgetKind::GlassPanel) {
         arrangeStack(widget, visible, inner);
+    } else if (widget.kind == WidgetKind::Grid) {
+        arrangeGrid(widget, visible, inner);
     } else {
         arrangeLine(widget, visible, inner);
     }

@@ -18,6 +18,9 @@ constexpr std::array kBuiltins = {
     NamedMaterial{"gold", {{0.0f, 0.0f, 0.0f}, {1.0f, 0.766f, 0.336f}, 0.18f, 1.0f, 1.0f, true}},
     NamedMaterial{"plastic", {{0.45f, 0.45f, 0.45f}, {0.04f, 0.04f, 0.04f}, 0.4f, 1.0f, 1.0f}},
     NamedMaterial{"ceramic", {{0.8f, 0.8f, 0.78f}, {0.04f, 0.04f, 0.04f}, 0.12f, 1.0f, 1.0f}},
+    NamedMaterial{"glass", {{0.0f, 0.0f, 0.0f}, {0.04f, 0.04f, 0.04f}, 0.02f, 1.0f, 1.0f, false, 1.0f, 1.5f, 0.0f}},
+    NamedMaterial{"frosted-glass",
+                  {{0.0f, 0.0f, 0.0f}, {0.04f, 0.04f, 0.04f}, 0.3f, 1.0f, 1.0f, false, 1.0f, 1.5f, 0.45f}},
 };
 
 }  // namespace

@@ -17,6 +17,9 @@ struct Material {
     float attDiffuse = 1.0f;        // the seed's attenuation of the diffuse term
     float attReflection = 1.0f;     // the seed's attenuation of the reflection term
     bool metallic = false;          // metals take their colour from specularColor and have no diffuse term
+    float transmission = 0.0f;      // 0 opaque; 1 glass that shows what is behind it
+    float indexOfRefraction = 1.5f; // of a transmissive material
+    float frost = 0.0f;             // 0 clear glass ... 1 fully diffusing, through the roughness chain
 };
 
 // Colours a material's base: the reflectance of a metal, the albedo of a dielectric (whose 4% specular

@@ -11,9 +11,12 @@ namespace glint {
 namespace {
 
 constexpr unsigned bit(WidgetKind kind) { return 1u << static_cast<unsigned>(kind); }
-constexpr unsigned kContainers = bit(WidgetKind::Column) | bit(WidgetKind::Row) | bit(WidgetKind::Stack);
-constexpr unsigned kSurfaces = kContainers | bit(WidgetKind::Button);
-constexpr unsigned kAll = kSurfaces | bit(WidgetKind::Spacer);
+constexpr unsigned kContainers = bit(WidgetKind::Column) | bit(WidgetKind::Row) | bit(WidgetKind::Stack) |
+                                 bit(WidgetKind::Grid) | bit(WidgetKind::GlassPanel);
+constexpr unsigned kControls = bit(WidgetKind::Button) | bit(WidgetKind::Toggle) | bit(WidgetKind::Slider);
+constexpr unsigned kSurfaces = kContainers | kControls | bit(WidgetKind::Model);
+constexpr unsigned kTexts = bit(WidgetKind::Label) | bit(WidgetKind::Button);
+constexpr unsigned kAll = kSurfaces | bit(WidgetKind::Label) | bit(WidgetKind::Image) | bit(WidgetKind::Spacer);
 
 constexpr std::array<std::string_view, 3> kAlignmentNames = {"start", "center", "end"};
 constexpr std::array<std::string_view, 3> kBevelNames = {"flat", "round", "chamfer"};
@@ -58,6 +61,9 @@ PropertyValue getTint(const Widget& w) {
     return glm::vec4(linearToSrgb(w.tint->r), linearToSrgb(w.tint->g), linearToSrgb(w.tint->b), 1.0f);
 }
 
+void setColumns(Widget& w, const PropertyValue& v) { w.columns = static_cast<int>(std::get<float>(v)); }
+PropertyValue getColumns(const Widget& w) { return static_cast<float>(w.columns); }
+
 void setBevel(Widget& w, const PropertyValue& v) { w.shape.bevel = static_cast<BevelProfile>(std::get<std::size_t>(v)); }
 PropertyValue getBevel(const Widget& w) { return static_cast<std::size_t>(w.shape.bevel); }
 
@@ -72,11 +78,12 @@ const std::array kProperties = {
                        getField<&Widget::spacing>},
     PropertyDescriptor{"align", PropertyType::Enum, kContainers, 0, 0, kAlignmentNames,
                        setEnumField<Alignment, &Widget::alignment>, getEnumField<&Widget::alignment>},
+    PropertyDescriptor{"columns", PropertyType::Number, bit(WidgetKind::Grid), 1, 64, {}, setColumns, getColumns},
     PropertyDescriptor{"visible", PropertyType::Boolean, kAll, 0, 0, {}, setField<&Widget::visible>,
                        getField<&Widget::visible>},
-    PropertyDescriptor{"enabled", PropertyType::Boolean, kSurfaces, 0, 0, {}, setField<&Widget::enabled>,
+    PropertyDescriptor{"enabled", PropertyType::Boolean, kAll, 0, 0, {}, setField<&Widget::enabled>,
                        getField<&Widget::enabled>},
-    PropertyDescriptor{"opacity", PropertyType::Number, kSurfaces, 0, 1, {}, setField<&Widget::opacity>,
+    PropertyDescriptor{"opacity", PropertyType::Number, kAll, 0, 1, {}, setField<&Widget::opacity>,
                        getField<&Widget::opacity>},
     PropertyDescriptor{"material", PropertyType::Text, kSurfaces, 0, 0, {}, setMaterial, getMaterial},
     PropertyDescriptor{"tint", PropertyType::Color, kSurfaces, 0, 0, {}, setTint, getTint},
@@ -87,9 +94,26 @@ const std::array kProperties = {
                        getShapeField<&Shape::bevelWidth>},
     PropertyDescriptor{"curvature", PropertyType::Number, kSurfaces, 0, 1, {}, setShapeField<&Shape::curvature>,
                        getShapeField<&Shape::curvature>},
+    PropertyDescriptor{"text", PropertyType::Text, kTexts, 0, 0, {}, setField<&Widget::text>, getField<&Widget::text>},
+    PropertyDescriptor{"font-size", PropertyType::Number, kTexts, 4, 512, {}, setField<&Widget::fontSize>,
+                       getField<&Widget::fontSize>},
+    PropertyDescriptor{"color", PropertyType::Color, kTexts, 0, 0, {}, setField<&Widget::textColor>,
+                       getField<&Widget::textColor>},
+    PropertyDescriptor{"checked", PropertyType::Boolean, bit(WidgetKind::Toggle), 0, 0, {}, setField<&Widget::checked>,
+                       getField<&Widget::checked>},
+    PropertyDescriptor{"value", PropertyType::Number, bit(WidgetKind::Slider), -1e6f, 1e6f, {},
+                       setField<&Widget::value>, getField<&Widget::value>},
+    PropertyDescriptor{"minimum", PropertyType::Number, bit(WidgetKind::Slider), -1e6f, 1e6f, {},
+                       setField<&Widget::minimum>, getField<&Widget::minimum>},
+    PropertyDescriptor{"maximum", PropertyType::Number, bit(WidgetKind::Slider), -1e6f, 1e6f, {},
+                       setField<&Widget::maximum>, getField<&Widget::maximum>},
+    PropertyDescriptor{"src", PropertyType::Text, bit(WidgetKind::Image) | bit(WidgetKind::Model), 0, 0, {},
+                       setField<&Widget::source>, getField<&Widget::source>},
 };
 
-constexpr std::array<std::string_view, 5> kElementNames = {"column", "row", "stack", "button", "spacer"};
+// In WidgetKind order.
+constexpr std::array<std::string_view, 12> kElementNames = {"column", "row",   "stack", "grid",  "button", "toggle",
+                                                            "slider", "glass-panel", "label", "image", "model", "spacer"};
 
 std::string enumList(std::span<const std::string_view> names) {
     std::string list;

@@ -2,6 +2,8 @@
 // The widget tree that markup builds and the renderer draws. Positions are in UI pixels, y down.
 #include "material.h"
 
+#include <glm/vec4.hpp>
+
 #include <memory>
 #include <optional>
 #include <string>
@@ -36,7 +38,7 @@ struct Shape {
     float curvature = 0.25f;
 };
 
-enum class WidgetKind { Column, Row, Stack, Button, Spacer };
+enum class WidgetKind { Column, Row, Stack, Grid, Button, Toggle, Slider, GlassPanel, Label, Image, Model, Spacer };
 
 struct Widget {
     WidgetKind kind = WidgetKind::Stack;
@@ -48,6 +50,7 @@ struct Widget {
     float padding = 0.0f;
     float spacing = 0.0f;
     Alignment alignment = Alignment::Start;  // cross-axis alignment of a container's children
+    int columns = 2;                         // a grid's column count
 
     // State every widget has.
     bool visible = true;
@@ -61,12 +64,23 @@ struct Widget {
     std::optional<glm::vec3> tint;  // linear; applied to `material` when the surface is drawn
     Shape shape;
 
+    // Content.
+    std::string text;                    // a label's text, a button's caption
+    float fontSize = 16.0f;              // pixels
+    glm::vec4 textColor{1.0f};           // sRGB with alpha
+    bool checked = false;                // a toggle's state
+    float value = 0.0f;                  // a slider's value, kept within [minimum, maximum]
+    float minimum = 0.0f;
+    float maximum = 1.0f;
+    std::string source;                  // an image or model file, resolved against the UI file
+
     std::vector<std::unique_ptr<Widget>> children;
 
     Rect frame;  // set by layout
 
     bool isContainer() const {
-        return kind == WidgetKind::Column || kind == WidgetKind::Row || kind == WidgetKind::Stack;
+        return kind == WidgetKind::Column || kind == WidgetKind::Row || kind == WidgetKind::Stack ||
+               kind == WidgetKind::Grid || kind == WidgetKind::GlassPanel;
     }
 };
 

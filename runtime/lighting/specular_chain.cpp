@@ -14,7 +14,9 @@ namespace glint {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-// The lobe is cut where the weight left outside the cone falls below this fraction of the total.
+// The lobe is cut where the weight left outside the cone falls below this fraction of the total. At 1e-3 the
+// studio probe kept 22% error at roughness 0.25 on its dark wall (the residual around its lamps is still 600
+// times brighter than the wall); 1e-4 brings that to 3.6% for 15% more work (docs/lighting.md).
 constexpr double kTruncatedWeightFraction = 1e-4;
 
 // GGX (Trowbridge-Reitz) normal distribution, D(h) = alpha^2 / (pi ((n.h)^2 (alpha^2 - 1) + 1)^2).
@@ -83,9 +85,9 @@ struct PhasedRow {
 };
 
 // The brightest texels of a map (lamps, the sun), kept apart from the rest so that they are summed exactly,
-// at the mirror's resolution and with no cone: a light 1e4 times brighter than the room would otherwise turn
-// the 1e-3 of lobe weight outside the cone, or the shift of a light inside a coarse texel, into errors of tens
-// of percent on the dark side of the room.
+// at the mirror's resolution and with no cone: a light 1e5 times brighter than the room would otherwise turn
+// the lobe weight outside the cone, or the shift of a light inside a coarse texel, into errors of tens of
+// percent on the dark side of the room (84% at roughness 0.25 and 33% at roughness 1 on the studio probe).
 struct BrightTexels {
     std::vector<float> cosTheta, sinTheta, cosPhi, sinPhi;
     std::vector<glm::vec3> radianceTimesSolidAngle;  // the part of the texel above the threshold, times dOmega

@@ -1,0 +1,45 @@
+#include "widget_defaults.h"
+
+namespace glint {
+
+std::unique_ptr<Widget> makeWidget(WidgetKind kind) {
+    auto widget = std::make_unique<Widget>();
+    widget->kind = kind;
+    switch (kind) {
+        case WidgetKind::Button:
+        case WidgetKind::Toggle:
+            widget->materialName = "chrome";
+            widget->drawsSurface = true;
+            break;
+        case WidgetKind::Slider:
+            widget->materialName = "brushed-metal";
+            widget->drawsSurface = true;
+            widget->shape.curvature = 0.0f;
+            break;
+        case WidgetKind::GlassPanel:
+            widget->materialName = "frosted-glass";
+            widget->drawsSurface = true;
+            widget->shape.curvature = 0.0f;
+            widget->shape.cornerRadius = 20.0f;
+            widget->padding = 16.0f;
+            break;
+        case WidgetKind::Model:
+            widget->materialName = "chrome";
+            widget->drawsSurface = true;
+            break;
+        case WidgetKind::Column:
+        case WidgetKind::Row:
+        case WidgetKind::Stack:
+        case WidgetKind::Grid:
+            widget->shape.curvature = 0.0f;  // backplates are flat unless asked otherwise
+            break;
+        case WidgetKind::Label:
+        case WidgetKind::Image:
+        case WidgetKind::Spacer:
+            break;
+    }
+    if (widget->drawsSurface) widget->material = *builtinMaterial(widget->materialName);
+    return widget;
+}
+
+}  // namespace glint
