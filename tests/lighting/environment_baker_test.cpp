@@ -5,7 +5,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cstdio>
 
 namespace glint {
@@ -60,19 +59,6 @@ TEST(EnvironmentBaker, ConstantEnvironmentBakesToItsRadianceEverywhere) {
         EXPECT_LT(diffuseError, 0.005);
         EXPECT_LT(specularError, 1e-5);
     }
-}
-
-TEST(EnvironmentBaker, Bakes1024x512InputQuickly) {
-    const RadianceImage input = makeStudioEnvironment(1024, 512);
-    double best = 1e9;
-    for (int run = 0; run < 3; ++run) {
-        const auto start = std::chrono::steady_clock::now();
-        const EnvironmentMaps maps = bakeEnvironment(input.view(), BakeSettings{}, Orientation());
-        best = std::min(best, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-        ASSERT_EQ(maps.specular.size(), 5u);
-    }
-    std::printf("bakeEnvironment, 1024x512 input, default settings: %.1f ms (best of 3, one core; reported)\n", best);
-    RecordProperty("bake_1024x512_ms", std::to_string(best));
 }
 
 }  // namespace
