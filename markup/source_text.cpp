@@ -27,4 +27,10 @@ std::string_view SourceText::lineText(int line) const {
     return std::string_view(text_).substr(start, end - start);
 }
 
+std::size_t SourceText::offsetOfLine(int line) const {
+    if (line < 1) return 0;
+    if (static_cast<std::size_t>(line) > lineStarts_.size()) return text_.size();
+    return lineStarts_[static_cast<std::size_t>(line) - 1];
+}
+
 }  // namespace glint::markup

@@ -20,6 +20,7 @@ public:
     const std::string& text() const { return text_; }
     SourcePosition positionOf(std::size_t offset) const;
     std::string_view lineText(int line) const;  // without the line break; empty outside the file
+    std::size_t offsetOfLine(int line) const;   // the first byte of a line; the end of the text past the last
 
 private:
     std::string fileName_;

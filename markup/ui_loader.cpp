@@ -200,6 +200,17 @@ private:
                 } else if (pixels) {
                     (name == "width" ? tree.declaredSize.width : tree.declaredSize.height) = *pixels;
                 }
+            } else if (name == "output") {
+                constexpr std::string_view kOutputs[] = {"rgb888", "rgb565"};
+                if (auto index = expectEnum(element, *a, kOutputs)) tree.display.output = static_cast<OutputFormat>(*index);
+            } else if (name == "dither") {
+                if (auto value = expect(element, *a, parseBoolean(a->Value()), "true or false")) tree.display.dither = *value;
+            } else if (name == "bloom") {
+                if (auto strength = expectRange(element, *a, 0.0f, 1.0f)) tree.display.bloom = *strength;
+            } else if (name == "legibility-guard") {
+                if (auto value = expect(element, *a, parseBoolean(a->Value()), "true or false")) {
+                    tree.display.legibilityGuard = *value;
+                }
             } else if (name == "viewer-distance") {
                 if (auto distance = expectRange(element, *a, 1.0f, 1.0e6f)) tree.viewerDistance = *distance;
             } else if (name == "background") {

@@ -1,5 +1,8 @@
 add_subdirectory(lighting)
+add_subdirectory(camera)
+add_subdirectory(capture)
 add_subdirectory(scene)
+add_subdirectory(text)
 add_subdirectory(render)
 add_subdirectory(backend)
 add_subdirectory(io)

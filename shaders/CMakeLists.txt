@@ -3,6 +3,15 @@ add_library(glint_shaders STATIC)
 target_include_directories(glint_shaders PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 glint_embed_shaders(glint_shaders
   ${CMAKE_CURRENT_SOURCE_DIR}/environment_lookup.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shape.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shading.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/legibility.frag.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/text.vert.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/text.frag.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/image.frag.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/blur.frag.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/bloom_downsample.frag.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/bloom_upsample.frag.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/widget.vert.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/widget.frag.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/fullscreen.vert.glsl

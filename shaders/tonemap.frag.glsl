@@ -1,7 +1,14 @@
-// HDR frame -> display: exposure, tone mapping, sRGB encoding and a triangular dither before 8-bit output.
-uniform sampler2D uHdrFrame;
+// HDR frame -> display: the background under everything, bloom, exposure, tone mapping, sRGB encoding, and a
+// triangular dither before quantising to the output format (8-bit, or the seed's RGB565 with its banding).
+uniform sampler2D uHdrFrame;   // premultiplied, alpha = coverage of the widgets
+uniform sampler2D uBloom;      // half resolution
+uniform vec2 uViewportSize;
+uniform vec3 uBackground;      // linear
+uniform float uBloomStrength;
 uniform float uExposureScale;  // 2^EV
 uniform int uOperator;         // 0 highlight, 1 ACES, 2 Reinhard, 3 clamp
+uniform vec3 uQuantisationSteps;  // 1/255 per channel, or 1/31, 1/63, 1/31 for RGB565
+uniform bool uDither;
 
 out vec4 fragColor;
 
@@ -30,14 +37,17 @@ float hash(vec2 p) {
 }
 
 void main() {
-    vec3 hdr = texelFetch(uHdrFrame, ivec2(gl_FragCoord.xy), 0).rgb * uExposureScale;
+    vec4 scene = texelFetch(uHdrFrame, ivec2(gl_FragCoord.xy), 0);
+    vec3 bloom = texture(uBloom, gl_FragCoord.xy / uViewportSize).rgb;
+    vec3 hdr = (scene.rgb + (1.0 - scene.a) * uBackground + bloom * uBloomStrength) * uExposureScale;
     vec3 mapped;
     if (uOperator == 0) mapped = highlightShoulder(hdr);
     else if (uOperator == 1) mapped = acesFilmic(hdr);
     else if (uOperator == 2) mapped = hdr / (1.0 + hdr);
     else mapped = hdr;
     vec3 display = encodeSrgb(mapped);
-    // Triangular dither of +-1 LSB hides banding in smooth reflections.
-    float noise = hash(gl_FragCoord.xy) + hash(gl_FragCoord.xy + 17.0) - 1.0;
-    fragColor = vec4(display + noise / 255.0, 1.0);
+    // Triangular noise of +-1 step of the output format hides banding in smooth reflections (seed section 6.2).
+    float noise = uDither ? hash(gl_FragCoord.xy) + hash(gl_FragCoord.xy + 17.0) - 1.0 : 0.0;
+    vec3 quantised = floor(display / uQuantisationSteps + 0.5 + noise) * uQuantisationSteps;
+    fragColor = vec4(clamp(quantised, 0.0, 1.0), 1.0);
 }

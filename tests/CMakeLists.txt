@@ -14,6 +14,7 @@ function(glint_add_test name)
 endfunction()
 
 add_subdirectory(lighting)
+add_subdirectory(camera)
 
 glint_add_test(markup_tests
   SOURCES markup/xml_scanner_test.cpp markup/ui_loader_test.cpp

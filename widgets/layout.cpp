@@ -1,19 +1,30 @@
 #include "layout.h"
 
+#include "text/font_library.h"
+
 #include <algorithm>
+#include <cmath>
 
 namespace glint {
 namespace {
 
+// The shaped text's advance and line height, so labels fit their text.
+MeasuredSize textSize(const Widget& widget) {
+    const std::shared_ptr<FontLibrary> fonts = FontLibrary::shared();
+    if (!fonts || widget.text.empty()) return {0.0f, widget.fontSize * 1.25f};
+    const ShapedText shaped = fonts->shape(widget.text, static_cast<int>(std::lround(widget.fontSize)));
+    return {std::ceil(shaped.width), std::ceil(shaped.ascent + shaped.descent)};
+}
+
 // What a widget asks for when the markup gives it no size.
 MeasuredSize intrinsicSize(const Widget& widget) {
     switch (widget.kind) {
-        case WidgetKind::Button: return {160.0f, 48.0f};
+        case WidgetKind::Button: return {std::max(160.0f, textSize(widget).width + 48.0f), 48.0f};
         case WidgetKind::Toggle: return {64.0f, 32.0f};
         case WidgetKind::Slider: return {240.0f, 32.0f};
         case WidgetKind::Model: return {160.0f, 160.0f};
         case WidgetKind::Image: return {128.0f, 128.0f};
-        case WidgetKind::Label: return {0.0f, widget.fontSize * 1.25f};
+        case WidgetKind::Label: return textSize(widget);
         default: return {0.0f, 0.0f};
     }
 }

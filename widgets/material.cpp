@@ -12,15 +12,16 @@ struct NamedMaterial {
 
 // Metals take their colour from F0 and have no diffuse term; F0 values are the measured reflectances of
 // the metals at normal incidence (linear RGB). Dielectrics reflect about 4% at normal incidence.
-constexpr std::array kBuiltins = {
-    NamedMaterial{"chrome", {{0.0f, 0.0f, 0.0f}, {0.549f, 0.556f, 0.554f}, 0.08f, 1.0f, 1.0f, true}},
-    NamedMaterial{"brushed-metal", {{0.0f, 0.0f, 0.0f}, {0.913f, 0.922f, 0.924f}, 0.35f, 1.0f, 1.0f, true}},
-    NamedMaterial{"gold", {{0.0f, 0.0f, 0.0f}, {1.0f, 0.766f, 0.336f}, 0.18f, 1.0f, 1.0f, true}},
-    NamedMaterial{"plastic", {{0.45f, 0.45f, 0.45f}, {0.04f, 0.04f, 0.04f}, 0.4f, 1.0f, 1.0f}},
-    NamedMaterial{"ceramic", {{0.8f, 0.8f, 0.78f}, {0.04f, 0.04f, 0.04f}, 0.12f, 1.0f, 1.0f}},
-    NamedMaterial{"glass", {{0.0f, 0.0f, 0.0f}, {0.04f, 0.04f, 0.04f}, 0.02f, 1.0f, 1.0f, false, 1.0f, 1.5f, 0.0f}},
-    NamedMaterial{"frosted-glass",
-                  {{0.0f, 0.0f, 0.0f}, {0.04f, 0.04f, 0.04f}, 0.3f, 1.0f, 1.0f, false, 1.0f, 1.5f, 0.45f}},
+const std::array kBuiltins = {
+    NamedMaterial{"chrome", {.specularColor = {0.549f, 0.556f, 0.554f}, .roughness = 0.08f, .metallic = true}},
+    NamedMaterial{"brushed-metal", {.specularColor = {0.913f, 0.922f, 0.924f}, .roughness = 0.3f, .metallic = true,
+                                    .anisotropy = 0.8f}},
+    NamedMaterial{"gold", {.specularColor = {1.0f, 0.766f, 0.336f}, .roughness = 0.18f, .metallic = true}},
+    NamedMaterial{"plastic", {.albedo = {0.45f, 0.45f, 0.45f}, .specularColor = {0.04f, 0.04f, 0.04f}, .roughness = 0.4f}},
+    NamedMaterial{"ceramic", {.albedo = {0.8f, 0.8f, 0.78f}, .specularColor = {0.04f, 0.04f, 0.04f}, .roughness = 0.12f}},
+    NamedMaterial{"glass", {.specularColor = {0.04f, 0.04f, 0.04f}, .roughness = 0.02f, .transmission = 1.0f}},
+    NamedMaterial{"frosted-glass", {.specularColor = {0.04f, 0.04f, 0.04f}, .roughness = 0.3f, .transmission = 1.0f,
+                                    .frost = 0.45f}},
 };
 
 }  // namespace
@@ -33,7 +34,9 @@ std::optional<Material> builtinMaterial(std::string_view name) {
 }
 
 Material tinted(Material material, glm::vec3 linearTint) {
-    if (material.metallic) {
+    if (material.transmission > 0.0f) {
+        material.transmissionTint *= linearTint;
+    } else if (material.metallic) {
         material.specularColor *= linearTint;
     } else {
         material.albedo *= linearTint;

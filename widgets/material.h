@@ -20,10 +20,18 @@ struct Material {
     float transmission = 0.0f;      // 0 opaque; 1 glass that shows what is behind it
     float indexOfRefraction = 1.5f; // of a transmissive material
     float frost = 0.0f;             // 0 clear glass ... 1 fully diffusing, through the roughness chain
+    glm::vec3 transmissionTint{1.0f}; // linear colour of the light that passes through glass
+    float anisotropy = 0.0f;        // brushed metal: 0 isotropic ... 1 highlight stretched along the brush
+    float brushAngleDegrees = 0.0f; // brush direction in the screen plane, 0 = along x
+    // Surface detail maps, as paths resolved against the file that defines the material; empty for none.
+    std::string bumpMapPath{};      // a height map; its slope perturbs the normal
+    std::string normalMapPath{};    // tangent-space normals
+    std::string glossMapPath{};     // scales roughness per texel
+    float bumpDepth = 1.5f;         // pixels of relief at full height in the bump map
 };
 
 // Colours a material's base: the reflectance of a metal, the albedo of a dielectric (whose 4% specular
-// reflection stays white). `linearTint` is linear RGB.
+// reflection stays white), the light passing through glass. `linearTint` is linear RGB.
 Material tinted(Material material, glm::vec3 linearTint);
 
 // The built-in materials by name ("chrome", "gold", ...), or nothing for an unknown name.

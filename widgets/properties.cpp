@@ -4,6 +4,7 @@
 
 #include <glint/Color.h>
 
+#include <algorithm>
 #include <array>
 #include <sstream>
 
@@ -69,6 +70,12 @@ PropertyValue getBevel(const Widget& w) { return static_cast<std::size_t>(w.shap
 
 const std::array kProperties = {
     PropertyDescriptor{"id", PropertyType::Text, kAll, 0, 0, {}, setField<&Widget::id>, getField<&Widget::id>},
+    PropertyDescriptor{"class", PropertyType::Names, kAll, 0, 0, {}, setField<&Widget::styleClasses>,
+                       getField<&Widget::styleClasses>},
+    PropertyDescriptor{"on-click", PropertyType::Name, kAll, 0, 0, {}, setField<&Widget::clickHandler>,
+                       getField<&Widget::clickHandler>},
+    PropertyDescriptor{"on-change", PropertyType::Name, bit(WidgetKind::Toggle) | bit(WidgetKind::Slider), 0, 0, {},
+                       setField<&Widget::changeHandler>, getField<&Widget::changeHandler>},
     PropertyDescriptor{"width", PropertyType::Length, kAll, 0, 0, {}, setField<&Widget::width>, getField<&Widget::width>},
     PropertyDescriptor{"height", PropertyType::Length, kAll, 0, 0, {}, setField<&Widget::height>,
                        getField<&Widget::height>},
@@ -85,8 +92,8 @@ const std::array kProperties = {
                        getField<&Widget::enabled>},
     PropertyDescriptor{"opacity", PropertyType::Number, kAll, 0, 1, {}, setField<&Widget::opacity>,
                        getField<&Widget::opacity>},
-    PropertyDescriptor{"material", PropertyType::Text, kSurfaces, 0, 0, {}, setMaterial, getMaterial},
-    PropertyDescriptor{"tint", PropertyType::Color, kSurfaces, 0, 0, {}, setTint, getTint},
+    PropertyDescriptor{"material", PropertyType::Text, kAll, 0, 0, {}, setMaterial, getMaterial},
+    PropertyDescriptor{"tint", PropertyType::Color, kAll, 0, 0, {}, setTint, getTint},
     PropertyDescriptor{"corner-radius", PropertyType::Number, kSurfaces, 0, 4096, {},
                        setShapeField<&Shape::cornerRadius>, getShapeField<&Shape::cornerRadius>},
     PropertyDescriptor{"bevel", PropertyType::Enum, kSurfaces, 0, 0, kBevelNames, setBevel, getBevel},
@@ -109,6 +116,8 @@ const std::array kProperties = {
                        setField<&Widget::maximum>, getField<&Widget::maximum>},
     PropertyDescriptor{"src", PropertyType::Text, bit(WidgetKind::Image) | bit(WidgetKind::Model), 0, 0, {},
                        setField<&Widget::source>, getField<&Widget::source>},
+    PropertyDescriptor{"rotation", PropertyType::Angle, bit(WidgetKind::Image) | bit(WidgetKind::Model), 0, 0, {},
+                       setField<&Widget::rotationRadians>, getField<&Widget::rotationRadians>},
 };
 
 // In WidgetKind order.
@@ -128,6 +137,19 @@ const PropertyDescriptor* findProperty(WidgetKind kind, std::string_view name) {
         if (property.name == name && property.appliesTo(kind)) return &property;
     }
     return nullptr;
+}
+
+const PropertyDescriptor* findPropertyByName(std::string_view name) {
+    for (const PropertyDescriptor& property : kProperties) {
+        if (property.name == name) return &property;
+    }
+    return nullptr;
+}
+
+std::vector<std::string_view> allPropertyNames() {
+    std::vector<std::string_view> names;
+    for (const PropertyDescriptor& property : kProperties) names.push_back(property.name);
+    return names;
 }
 
 std::vector<std::string_view> propertyNames(WidgetKind kind) {
@@ -170,6 +192,32 @@ std::optional<PropertyValue> parsePropertyValue(const PropertyDescriptor& proper
             return std::nullopt;
         case PropertyType::Text:
             return std::string(text);
+        case PropertyType::Name:
+            if (isName(text)) return std::string(text);
+            error = "expected a name (a letter or '_', then letters, digits, '_', '-' or '.')";
+            return std::nullopt;
+        case PropertyType::Names: {
+            // Canonical form: single spaces, so that styles and the formatter see one spelling.
+            std::string names;
+            std::size_t at = 0;
+            while (at < text.size()) {
+                const std::size_t start = text.find_first_not_of(" \t\r\n", at);
+                if (start == std::string_view::npos) break;
+                const std::size_t end = std::min(text.find_first_of(" \t\r\n", start), text.size());
+                const std::string_view name = text.substr(start, end - start);
+                if (!isName(name)) {
+                    error = "expected names separated by spaces; '" + std::string(name) + "' is not a name";
+                    return std::nullopt;
+                }
+                names += (names.empty() ? "" : " ") + std::string(name);
+                at = end;
+            }
+            return names;
+        }
+        case PropertyType::Angle:
+            if (auto value = parseAngle(text)) return *value;
+            error = "expected an angle with its unit (90deg or 1.57rad)";
+            return std::nullopt;
     }
     return std::nullopt;
 }

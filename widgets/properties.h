@@ -13,7 +13,9 @@
 
 namespace glint {
 
-enum class PropertyType { Boolean, Number, Length, Color, Enum, Text };
+// Name: one markup name (widgets/property_values.h isName), such as a handler; Names: a space-separated list of
+// them (class="primary large"); Angle: radians, written with deg or rad.
+enum class PropertyType { Boolean, Number, Length, Color, Enum, Text, Name, Names, Angle };
 
 // A property's value: Color is sRGB with alpha; Enum holds the index into the descriptor's names.
 using PropertyValue = std::variant<bool, float, Length, glm::vec4, std::size_t, std::string>;
@@ -31,6 +33,9 @@ struct PropertyDescriptor {
 };
 
 const PropertyDescriptor* findProperty(WidgetKind kind, std::string_view name);
+// The property of that name whatever the widget kind (names are unique in the table), for styles and states.
+const PropertyDescriptor* findPropertyByName(std::string_view name);
+std::vector<std::string_view> allPropertyNames();
 // Every property name the kind accepts, for "did you mean" and documentation.
 std::vector<std::string_view> propertyNames(WidgetKind kind);
 

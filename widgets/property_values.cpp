@@ -109,6 +109,46 @@ std::optional<glm::vec4> parseColor(std::string_view text) {
     return glm::vec4(channel(0), channel(1), channel(2), text.size() == 8 ? channel(3) : 1.0f);
 }
 
+std::optional<float> parseAngle(std::string_view text) {
+    constexpr double kPi = 3.14159265358979323846;
+    double radiansPerUnit = 1.0;
+    if (text.ends_with("deg")) {
+        text.remove_suffix(3);
+        radiansPerUnit = kPi / 180.0;
+    } else if (text.ends_with("rad")) {
+        text.remove_suffix(3);
+    } else {
+        return std::nullopt;
+    }
+    const std::optional<float> value = parseNumber(text);
+    if (!value) return std::nullopt;
+    return static_cast<float>(static_cast<double>(*value) * radiansPerUnit);
+}
+
+std::optional<double> parseDuration(std::string_view text) {
+    double secondsPerUnit = 1.0;
+    if (text.ends_with("ms")) {
+        text.remove_suffix(2);
+        secondsPerUnit = 1.0e-3;
+    } else if (text.ends_with('s')) {
+        text.remove_suffix(1);
+    } else {
+        return std::nullopt;
+    }
+    const std::optional<float> value = parseNumber(text);
+    if (!value || *value < 0.0f) return std::nullopt;
+    return static_cast<double>(*value) * secondsPerUnit;
+}
+
+bool isName(std::string_view text) {
+    if (text.empty()) return false;
+    const auto letter = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; };
+    if (!letter(text.front())) return false;
+    return std::all_of(text.begin(), text.end(), [&](char c) {
+        return letter(c) || (c >= '0' && c <= '9') || c == '-' || c == '.';
+    });
+}
+
 std::optional<std::string> closestName(std::string_view word, std::span<const std::string_view> candidates) {
     std::optional<std::string> best;
     std::size_t bestDistance = std::max<std::size_t>(2, word.size() / 3) + 1;

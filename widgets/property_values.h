@@ -18,6 +18,13 @@ std::optional<bool> parseBoolean(std::string_view text);  // "true" or "false"
 std::optional<Length> parseLength(std::string_view text);
 // "#rgb", "#rrggbb", "#rrggbbaa" or a CSS basic colour name; returns sRGB components in [0, 1].
 std::optional<glm::vec4> parseColor(std::string_view text);
+// "90deg" or "1.5rad", in radians; a unit is required so that a bare number is never guessed at.
+std::optional<float> parseAngle(std::string_view text);
+// "150ms" or "0.2s", in seconds, not negative; a unit is required.
+std::optional<double> parseDuration(std::string_view text);
+// A name that markup can refer to (a handler, a class, a data path part): a letter or '_', then letters,
+// digits, '_', '-' or '.'.
+bool isName(std::string_view text);
 
 // The closest of `candidates` to a misspelt `word`, when it is near enough to be what was meant.
 std::optional<std::string> closestName(std::string_view word, std::span<const std::string_view> candidates);

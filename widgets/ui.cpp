@@ -9,5 +9,6 @@ Ui::~Ui() = default;
 
 PixelSize Ui::declaredSize() const { return tree_->declaredSize; }
 const LightingDeclaration& Ui::lighting() const { return tree_->lighting; }
+const DisplayDeclaration& Ui::display() const { return tree_->display; }
 
 }  // namespace glint

@@ -2,6 +2,7 @@
 // What a loaded UI holds: the declared root size, the background, the lighting declaration and the widgets.
 #include <glint/Ui.h>
 
+#include "ui_behaviour.h"
 #include "widget.h"
 
 #include <glm/vec3.hpp>
@@ -15,9 +16,11 @@ struct UiTree {
     PixelSize declaredSize{640, 360};
     glm::vec3 background{0.0f};  // linear radiance behind every widget
     LightingDeclaration lighting;
+    DisplayDeclaration display;
     // Distance of the eye from the screen in UI pixels; 0 picks 2.5 times the larger side of the UI.
     float viewerDistance = 0.0f;
     Widget root;  // a Stack covering the whole UI
+    UiBehaviour behaviour;  // materials, data, bindings, handlers, states and transitions
 };
 
 }  // namespace glint

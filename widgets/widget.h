@@ -15,6 +15,7 @@ struct Length {
     enum class Unit { Auto, Pixels, Percent, Fill };
     Unit unit = Unit::Auto;
     float value = 0.0f;
+    bool operator==(const Length&) const = default;
 };
 
 struct Rect {
@@ -43,6 +44,11 @@ enum class WidgetKind { Column, Row, Stack, Grid, Button, Toggle, Slider, GlassP
 struct Widget {
     WidgetKind kind = WidgetKind::Stack;
     std::string id;
+    std::string styleClasses;  // the markup's class="a b": names that style rules select by
+
+    // What the widget's events call: names of handlers registered from C++ (widgets/events.h).
+    std::string clickHandler;
+    std::string changeHandler;
 
     // Layout.
     Length width;
@@ -73,6 +79,7 @@ struct Widget {
     float minimum = 0.0f;
     float maximum = 1.0f;
     std::string source;                  // an image or model file, resolved against the UI file
+    float rotationRadians = 0.0f;        // an image's or model's turn about the axis out of the screen, clockwise
 
     std::vector<std::unique_ptr<Widget>> children;
 

@@ -28,6 +28,19 @@ struct LightingDeclaration {
     float exposureEv = 0.0f;
 };
 
+enum class OutputFormat {
+    Rgb888,  // 8 bits per channel
+    Rgb565,  // the seed's 16-bit mobile format: 5 bits red and blue, 6 green
+};
+
+// How the HDR frame reaches the display: attributes of <ui>.
+struct DisplayDeclaration {
+    OutputFormat output = OutputFormat::Rgb888;
+    bool dither = true;           // triangular dither before quantising
+    float bloom = 0.05f;          // strength of the glow around radiance above 1.0; 0 turns bloom off
+    bool legibilityGuard = true;  // back labels whose contrast with what is behind them is under 4.5:1
+};
+
 struct UiTree;  // the widget tree; defined in widgets/, used by the renderer
 
 class Ui;
@@ -45,6 +58,7 @@ public:
     // The size the root element declares (<ui width height>).
     PixelSize declaredSize() const;
     const LightingDeclaration& lighting() const;
+    const DisplayDeclaration& display() const;
 
     explicit Ui(std::unique_ptr<UiTree> tree);
     ~Ui();

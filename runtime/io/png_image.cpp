@@ -19,17 +19,17 @@ Result<bool> writePng(const std::string& path, const Rgba8Image& image) {
     return true;
 }
 
-Result<Rgba8Image> readPng(const std::string& path) {
+Result<Rgba8Image> readImage8(const std::string& path) {
     try {
         const cv::Mat bgra = cv::imread(path, cv::IMREAD_UNCHANGED);
-        if (bgra.empty()) return Error{"cannot read PNG '" + path + "'"};
-        if (bgra.depth() != CV_8U) return Error{"PNG '" + path + "' is not 8 bits per channel"};
+        if (bgra.empty()) return Error{"cannot read image '" + path + "'"};
+        if (bgra.depth() != CV_8U) return Error{"image '" + path + "' is not 8 bits per channel"};
         cv::Mat rgba;
         switch (bgra.channels()) {
             case 1: cv::cvtColor(bgra, rgba, cv::COLOR_GRAY2RGBA); break;
             case 3: cv::cvtColor(bgra, rgba, cv::COLOR_BGR2RGBA); break;
             case 4: cv::cvtColor(bgra, rgba, cv::COLOR_BGRA2RGBA); break;
-            default: return Error{"PNG '" + path + "' has an unsupported channel count"};
+            default: return Error{"image '" + path + "' has an unsupported channel count"};
         }
         Rgba8Image image(rgba.cols, rgba.rows);
         for (int y = 0; y < rgba.rows; ++y) {
@@ -37,7 +37,7 @@ Result<Rgba8Image> readPng(const std::string& path) {
         }
         return image;
     } catch (const cv::Exception& e) {
-        return Error{"cannot read PNG '" + path + "': " + e.what()};
+        return Error{"cannot read image '" + path + "': " + e.what()};
     }
 }
 

@@ -8,6 +8,7 @@
 namespace glint {
 
 Result<bool> writePng(const std::string& path, const Rgba8Image& image);
-Result<Rgba8Image> readPng(const std::string& path);
+// Reads any 8-bit image file OpenCV knows (PNG, JPEG, ...) as RGBA; grey and RGB gain an opaque alpha.
+Result<Rgba8Image> readImage8(const std::string& path);
 
 }  // namespace glint

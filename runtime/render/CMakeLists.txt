@@ -3,7 +3,9 @@ add_library(glint_gl INTERFACE)
 target_link_libraries(glint_gl INTERFACE PkgConfig::GLESV2)
 target_include_directories(glint_gl INTERFACE ${PROJECT_SOURCE_DIR}/runtime)
 
-add_library(glint_render STATIC renderer.cpp gl_program.cpp environment_textures.cpp)
+add_library(glint_render STATIC
+  renderer.cpp gl_program.cpp gl_target.cpp environment_textures.cpp text_renderer.cpp image_cache.cpp)
 target_include_directories(glint_render PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/runtime
   ${PROJECT_SOURCE_DIR})
-target_link_libraries(glint_render PUBLIC glint_gl glint_widgets glint_scene PRIVATE glint_shaders glint_warnings)
+target_link_libraries(glint_render PUBLIC glint_gl glint_widgets glint_scene glint_text PRIVATE glint_shaders glint_io
+  glint_warnings)

@@ -105,9 +105,18 @@ Program& Program::operator=(Program&& other) noexcept {
     if (this != &other) {
         if (name_ != 0) glDeleteProgram(name_);
         name_ = other.name_;
+        locations_ = std::move(other.locations_);
         other.name_ = 0;
     }
     return *this;
+}
+
+GLint Program::uniform(const std::string& uniformName) const {
+    const auto found = locations_.find(uniformName);
+    if (found != locations_.end()) return found->second;
+    const GLint location = glGetUniformLocation(name_, uniformName.c_str());
+    locations_.emplace(uniformName, location);
+    return location;
 }
 
 Program::~Program() {

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 
 namespace glint::gl {
 
@@ -16,17 +17,19 @@ class Program {
 public:
     Program() = default;
     explicit Program(GLuint name) : name_(name) {}
-    Program(Program&& other) noexcept : name_(other.name_) { other.name_ = 0; }
+    Program(Program&& other) noexcept : name_(other.name_), locations_(std::move(other.locations_)) { other.name_ = 0; }
     Program& operator=(Program&& other) noexcept;
     Program(const Program&) = delete;
     Program& operator=(const Program&) = delete;
     ~Program();
 
     GLuint name() const { return name_; }
-    GLint uniform(const char* uniformName) const { return glGetUniformLocation(name_, uniformName); }
+    // The uniform's location, looked up once per name.
+    GLint uniform(const std::string& uniformName) const;
 
 private:
     GLuint name_ = 0;
+    mutable std::unordered_map<std::string, GLint> locations_;
 };
 
 // Finds a shader file's text by name; the default is the set embedded from shaders/ at build time.

@@ -1,17 +1,28 @@
+// The frame: an HDR scene pass over the draw list (lit surfaces, glass, text, images), bloom, then the post
+// pass into the backend's framebuffer. See docs/architecture.md.
 #include <glint/Renderer.h>
+
+#include <glint/Color.h>
 
 #include "render/environment_textures.h"
 #include "render/gl.h"
 #include "render/gl_program.h"
+#include "render/gl_target.h"
+#include "render/image_cache.h"
+#include "render/text_renderer.h"
+#include "widgets/draw_list.h"
 #include "widgets/layout.h"
-#include "widgets/surfaces.h"
 #include "widgets/ui_tree.h"
 
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
+#include <filesystem>
+#include <set>
 
 namespace glint {
 namespace {
@@ -25,23 +36,6 @@ bool hasGlExtension(const char* name) {
     }
     return false;
 }
-
-struct WidgetUniforms {
-    GLint rect, viewportSize, viewerPosition, halfSize, cornerRadius, bevelProfile, bevelWidth, curvature;
-    GLint albedo, specularColor, roughness, attDiffuse, attReflection, opacity;
-    GLint specularMap, diffuseMap, specularMaxLevel, lookupRotation;
-
-    explicit WidgetUniforms(const gl::Program& p)
-        : rect(p.uniform("uRect")), viewportSize(p.uniform("uViewportSize")),
-          viewerPosition(p.uniform("uViewerPosition")), halfSize(p.uniform("uHalfSize")),
-          cornerRadius(p.uniform("uCornerRadius")), bevelProfile(p.uniform("uBevelProfile")),
-          bevelWidth(p.uniform("uBevelWidth")), curvature(p.uniform("uCurvature")), albedo(p.uniform("uAlbedo")),
-          specularColor(p.uniform("uSpecularColor")), roughness(p.uniform("uRoughness")),
-          attDiffuse(p.uniform("uAttDiffuse")), attReflection(p.uniform("uAttReflection")),
-          opacity(p.uniform("uOpacity")), specularMap(p.uniform("uSpecularMap")),
-          diffuseMap(p.uniform("uDiffuseMap")), specularMaxLevel(p.uniform("uSpecularMaxLevel")),
-          lookupRotation(p.uniform("uLookupRotation")) {}
-};
 
 int toneMapIndex(ToneMapOperator op) {
     switch (op) {
@@ -62,82 +56,238 @@ int bevelIndex(BevelProfile profile) {
     return 0;
 }
 
+constexpr int kBloomLevels = 5;
+constexpr float kFrostBlurPixels = 24.0f;  // Gaussian sigma of the blur behind glass at frost 1
+constexpr float kGlassThicknessPixels = 10.0f;
+constexpr float kLegibilityContrast = 4.5f;  // WCAG 2 AA for body text
+constexpr float kBackingPadding = 6.0f;
+
+// A rectangle in window coordinates (y up), clipped to the viewport, for blits and scissors.
+struct WindowRect {
+    int x = 0, y = 0, width = 0, height = 0;
+};
+
+WindowRect toWindow(Rect r, float margin, PixelSize size) {
+    const int x0 = std::max(0, static_cast<int>(std::floor(r.x - margin)));
+    const int x1 = std::min(size.width, static_cast<int>(std::ceil(r.x + r.width + margin)));
+    const int top = std::max(0, static_cast<int>(std::floor(r.y - margin)));
+    const int bottom = std::min(size.height, static_cast<int>(std::ceil(r.y + r.height + margin)));
+    return {x0, size.height - bottom, std::max(x1 - x0, 0), std::max(bottom - top, 0)};
+}
+
 }  // namespace
 
 struct Renderer::Impl {
     RenderBackend& backend;
-    gl::Program widgetProgram;
-    gl::Program toneMapProgram;
-    WidgetUniforms widget;
-    GLint toneMapFrame, toneMapExposure, toneMapOperator;
-    GLuint vertexArray = 0;
-    GLuint hdrTexture = 0;
-    GLuint hdrFramebuffer = 0;
-    PixelSize hdrSize;
+    gl::Program surfaceProgram, legibilityProgram, imageProgram, blurProgram, bloomDownProgram, bloomUpProgram,
+        postProgram;
+    std::unique_ptr<TextRenderer> text;
     EnvironmentTextures environment;
+    ImageCache images;
+    gl::ColorTarget scene, backdrop, blurHorizontal, blurVertical;
+    std::array<gl::ColorTarget, kBloomLevels> bloom;
+    GLuint emptyVertexArray = 0;
+    std::set<std::string> reportedProblems;  // each reported once, not once per frame
 
-    Impl(RenderBackend& b, gl::Program widgetP, gl::Program toneMapP)
-        : backend(b), widgetProgram(std::move(widgetP)), toneMapProgram(std::move(toneMapP)),
-          widget(widgetProgram), toneMapFrame(toneMapProgram.uniform("uHdrFrame")),
-          toneMapExposure(toneMapProgram.uniform("uExposureScale")),
-          toneMapOperator(toneMapProgram.uniform("uOperator")) {
-        glGenVertexArrays(1, &vertexArray);
+    // Per frame.
+    PixelSize size;
+    glm::vec3 background{0.0f};
+    glm::vec3 viewerPosition{0.0f};
+    glm::mat3 lookupRotation{1.0f};
+    bool legibilityGuard = true;
+    std::filesystem::path uiDirectory;
+
+    explicit Impl(RenderBackend& b) : backend(b) { glGenVertexArrays(1, &emptyVertexArray); }
+    ~Impl() { glDeleteVertexArrays(1, &emptyVertexArray); }
+
+    void reportOnce(const std::string& problem) {
+        if (reportedProblems.insert(problem).second) std::fprintf(stderr, "glint: %s\n", problem.c_str());
     }
 
-    ~Impl() {
-        glDeleteVertexArrays(1, &vertexArray);
-        glDeleteFramebuffers(1, &hdrFramebuffer);
-        glDeleteTextures(1, &hdrTexture);
-    }
+    glm::vec2 viewport() const { return {static_cast<float>(size.width), static_cast<float>(size.height)}; }
 
-    Result<bool> ensureHdrTarget(PixelSize size) {
-        if (hdrFramebuffer != 0 && size.width == hdrSize.width && size.height == hdrSize.height) return true;
-        if (hdrTexture == 0) glGenTextures(1, &hdrTexture);
-        if (hdrFramebuffer == 0) glGenFramebuffers(1, &hdrFramebuffer);
-        glBindTexture(GL_TEXTURE_2D, hdrTexture);
-        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA16F, size.width, size.height, 0, GL_RGBA, GL_HALF_FLOAT, nullptr);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-        glBindFramebuffer(GL_FRAMEBUFFER, hdrFramebuffer);
-        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, hdrTexture, 0);
-        if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-            return Error{"the RGBA16F HDR framebuffer is incomplete"};
-        }
-        hdrSize = size;
-        return true;
-    }
-
-    void drawSurfaces(const std::vector<Surface>& surfaces, PixelSize size, float viewerDistance,
-                      const glm::mat3& lookupRotation) {
-        glUseProgram(widgetProgram.name());
+    void bindEnvironment(const gl::Program& program) {
         glActiveTexture(GL_TEXTURE0);
         glBindTexture(GL_TEXTURE_2D, environment.specular());
         glActiveTexture(GL_TEXTURE1);
         glBindTexture(GL_TEXTURE_2D, environment.diffuse());
-        glUniform1i(widget.specularMap, 0);
-        glUniform1i(widget.diffuseMap, 1);
-        glUniform1f(widget.specularMaxLevel, environment.specularMaxLevel());
-        glUniformMatrix3fv(widget.lookupRotation, 1, GL_FALSE, glm::value_ptr(lookupRotation));
-        const float width = static_cast<float>(size.width), height = static_cast<float>(size.height);
-        glUniform2f(widget.viewportSize, width, height);
-        glUniform3f(widget.viewerPosition, 0.5f * width, 0.5f * height,
-                    viewerDistance > 0.0f ? viewerDistance : 2.5f * std::max(width, height));
-        for (const Surface& surface : surfaces) {
-            const Material& m = surface.material;
-            glUniform4f(widget.rect, surface.rect.x, surface.rect.y, surface.rect.width, surface.rect.height);
-            glUniform2f(widget.halfSize, 0.5f * surface.rect.width, 0.5f * surface.rect.height);
-            glUniform1f(widget.cornerRadius, surface.shape.cornerRadius);
-            glUniform1i(widget.bevelProfile, bevelIndex(surface.shape.bevel));
-            glUniform1f(widget.bevelWidth, surface.shape.bevelWidth);
-            glUniform1f(widget.curvature, surface.shape.curvature);
-            glUniform3fv(widget.albedo, 1, glm::value_ptr(m.albedo));
-            glUniform3fv(widget.specularColor, 1, glm::value_ptr(m.specularColor));
-            glUniform1f(widget.roughness, m.roughness);
-            glUniform1f(widget.attDiffuse, m.attDiffuse);
-            glUniform1f(widget.attReflection, m.attReflection);
-            glUniform1f(widget.opacity, surface.opacity);
+        glUniform1i(program.uniform("uSpecularMap"), 0);
+        glUniform1i(program.uniform("uDiffuseMap"), 1);
+        glUniform1f(program.uniform("uSpecularMaxLevel"), environment.specularMaxLevel());
+        glUniformMatrix3fv(program.uniform("uLookupRotation"), 1, GL_FALSE, glm::value_ptr(lookupRotation));
+    }
+
+    // The quad of widget.vert.glsl over `rect`.
+    void setRect(const gl::Program& program, Rect rect) {
+        glUniform4f(program.uniform("uRect"), rect.x, rect.y, rect.width, rect.height);
+        glUniform2f(program.uniform("uViewportSize"), viewport().x, viewport().y);
+        glUniform2f(program.uniform("uHalfSize"), 0.5f * rect.width, 0.5f * rect.height);
+    }
+
+    // Copies what has been drawn under `region` (UI pixels, grown by `margin`) into the backdrop target.
+    WindowRect captureBackdrop(Rect region, float margin) {
+        const WindowRect w = toWindow(region, margin, size);
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, scene.framebuffer());
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, backdrop.framebuffer());
+        glBlitFramebuffer(w.x, w.y, w.x + w.width, w.y + w.height, w.x, w.y, w.x + w.width, w.y + w.height,
+                          GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        return w;
+    }
+
+    // Blurs the backdrop at half resolution inside `w`; the result is in blurVertical.
+    void blurBackdrop(WindowRect w, float sigmaPixels) {
+        glUseProgram(blurProgram.name());
+        glUniform1i(blurProgram.uniform("uSource"), 0);
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(w.x / 2, w.y / 2, w.width / 2 + 2, w.height / 2 + 2);
+        auto pass = [&](const gl::ColorTarget& source, const gl::ColorTarget& target, glm::vec2 direction, float scale) {
+            target.bind();
+            glActiveTexture(GL_TEXTURE0);
+            glBindTexture(GL_TEXTURE_2D, source.texture());
+            glUniform2f(blurProgram.uniform("uSourceSize"), static_cast<float>(source.size().width),
+                        static_cast<float>(source.size().height));
+            glUniform2f(blurProgram.uniform("uTargetSize"), static_cast<float>(target.size().width),
+                        static_cast<float>(target.size().height));
+            // Sigma is in source texels: the first pass reads the full-resolution backdrop.
+            glUniform1f(blurProgram.uniform("uSigma"), sigmaPixels * scale);
+            glUniform2f(blurProgram.uniform("uDirection"), direction.x, direction.y);
+            glDrawArrays(GL_TRIANGLES, 0, 3);
+        };
+        pass(backdrop, blurHorizontal, {1.0f, 0.0f}, 1.0f);
+        pass(blurHorizontal, blurVertical, {0.0f, 1.0f}, 0.5f);
+        glDisable(GL_SCISSOR_TEST);
+    }
+
+    void drawSurface(const LitSurface& s) {
+        const Material& m = s.material;
+        const bool glass = m.transmission > 0.0f;
+        if (glass) {
+            const float sigma = m.frost * kFrostBlurPixels;
+            const WindowRect w = captureBackdrop(s.rect, 3.0f * sigma + kGlassThicknessPixels + 2.0f);
+            blurBackdrop(w, sigma);
+            scene.bind();
+        }
+        const gl::Program& p = surfaceProgram;
+        glUseProgram(p.name());
+        bindEnvironment(p);
+        setRect(p, s.rect);
+        glUniform3fv(p.uniform("uViewerPosition"), 1, glm::value_ptr(viewerPosition));
+        glUniform1f(p.uniform("uCornerRadius"), s.shape.cornerRadius);
+        glUniform1i(p.uniform("uBevelProfile"), bevelIndex(s.shape.bevel));
+        glUniform1f(p.uniform("uBevelWidth"), s.shape.bevelWidth);
+        glUniform1f(p.uniform("uCurvature"), s.shape.curvature);
+        glUniform3fv(p.uniform("uMaterial.albedo"), 1, glm::value_ptr(m.albedo));
+        glUniform3fv(p.uniform("uMaterial.specularColor"), 1, glm::value_ptr(m.specularColor));
+        glUniform1f(p.uniform("uMaterial.roughness"), m.roughness);
+        glUniform1f(p.uniform("uMaterial.attDiffuse"), m.attDiffuse);
+        glUniform1f(p.uniform("uMaterial.attReflection"), m.attReflection);
+        glUniform1f(p.uniform("uMaterial.anisotropy"), m.anisotropy);
+        glUniform2f(p.uniform("uMaterial.brushDirection"), std::cos(glm::radians(m.brushAngleDegrees)),
+                    std::sin(glm::radians(m.brushAngleDegrees)));
+        glUniform1f(p.uniform("uOpacity"), s.opacity);
+        glUniform1f(p.uniform("uTransmission"), m.transmission);
+        glUniform1f(p.uniform("uIndexOfRefraction"), m.indexOfRefraction);
+        glUniform1f(p.uniform("uFrost"), m.frost);
+        glUniform3fv(p.uniform("uTransmissionTint"), 1, glm::value_ptr(m.transmissionTint));
+        glUniform1f(p.uniform("uGlassThickness"), kGlassThicknessPixels);
+        glActiveTexture(GL_TEXTURE2);
+        glBindTexture(GL_TEXTURE_2D, blurVertical.texture());
+        glUniform1i(p.uniform("uBackdrop"), 2);
+        glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    }
+
+    void drawText(const TextRun& run) {
+        if (legibilityGuard) {
+            const Rect bounds = text->textBounds(run);
+            const Rect backing{bounds.x - kBackingPadding, bounds.y - 0.5f * kBackingPadding,
+                               bounds.width + 2.0f * kBackingPadding, bounds.height + kBackingPadding};
+            captureBackdrop(backing, 1.0f);
+            scene.bind();
+            const gl::Program& p = legibilityProgram;
+            glUseProgram(p.name());
+            setRect(p, backing);
+            glUniform1f(p.uniform("uCornerRadius"), 0.5f * backing.height);
+            const WindowRect box = toWindow(bounds, 0.0f, size);
+            glUniform4f(p.uniform("uTextBox"), static_cast<float>(box.x), static_cast<float>(box.y),
+                        static_cast<float>(box.width), static_cast<float>(box.height));
+            glActiveTexture(GL_TEXTURE0);
+            glBindTexture(GL_TEXTURE_2D, backdrop.texture());
+            glUniform1i(p.uniform("uBackdrop"), 0);
+            glUniform3fv(p.uniform("uBackground"), 1, glm::value_ptr(background));
+            const glm::vec3 textLinear = srgbToLinear(glm::vec3(run.color));
+            glUniform1f(p.uniform("uTextLuminance"), 0.2126f * textLinear.r + 0.7152f * textLinear.g + 0.0722f * textLinear.b);
+            glUniform1f(p.uniform("uTargetContrast"), kLegibilityContrast);
+            glUniform1f(p.uniform("uOpacity"), run.opacity * run.color.a);
+            glBindVertexArray(emptyVertexArray);
             glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
         }
+        text->drawGlyphs(run, viewport());
+        glBindVertexArray(emptyVertexArray);
+    }
+
+    void drawImage(const ImageQuad& image) {
+        std::filesystem::path path(image.source);
+        if (path.is_relative()) path = uiDirectory / path;
+        Result<GLuint> texture = images.texture(path.string());
+        if (!texture) {
+            reportOnce(texture.error());
+            return;
+        }
+        const gl::Program& p = imageProgram;
+        glUseProgram(p.name());
+        setRect(p, image.rect);
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_2D, texture.value());
+        glUniform1i(p.uniform("uImage"), 0);
+        glUniform1f(p.uniform("uOpacity"), image.opacity);
+        glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    }
+
+    void drawBloom() {
+        // Down: threshold into half resolution, then halve four more times.
+        glUseProgram(bloomDownProgram.name());
+        glUniform1i(bloomDownProgram.uniform("uSource"), 0);
+        const gl::ColorTarget* source = &scene;
+        for (int level = 0; level < kBloomLevels; ++level) {
+            bloom[level].bind();
+            glActiveTexture(GL_TEXTURE0);
+            glBindTexture(GL_TEXTURE_2D, source->texture());
+            glUniform2f(bloomDownProgram.uniform("uSourceSize"), static_cast<float>(source->size().width),
+                        static_cast<float>(source->size().height));
+            glUniform2f(bloomDownProgram.uniform("uTargetSize"), static_cast<float>(bloom[level].size().width),
+                        static_cast<float>(bloom[level].size().height));
+            glUniform1f(bloomDownProgram.uniform("uThreshold"), level == 0 ? 1.0f : -1.0f);
+            glDrawArrays(GL_TRIANGLES, 0, 3);
+            source = &bloom[level];
+        }
+        // Up: add each smaller level onto the next larger one.
+        glUseProgram(bloomUpProgram.name());
+        glUniform1i(bloomUpProgram.uniform("uSource"), 0);
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_ONE, GL_ONE);
+        for (int level = kBloomLevels - 2; level >= 0; --level) {
+            bloom[level].bind();
+            glBindTexture(GL_TEXTURE_2D, bloom[level + 1].texture());
+            glUniform2f(bloomUpProgram.uniform("uSourceSize"), static_cast<float>(bloom[level + 1].size().width),
+                        static_cast<float>(bloom[level + 1].size().height));
+            glUniform2f(bloomUpProgram.uniform("uTargetSize"), static_cast<float>(bloom[level].size().width),
+                        static_cast<float>(bloom[level].size().height));
+            glDrawArrays(GL_TRIANGLES, 0, 3);
+        }
+        glDisable(GL_BLEND);
+    }
+
+    Result<bool> ensureTargets() {
+        const PixelSize half{(size.width + 1) / 2, (size.height + 1) / 2};
+        bool complete = scene.ensure(size, true) && backdrop.ensure(size) && blurHorizontal.ensure(half) &&
+                        blurVertical.ensure(half);
+        PixelSize level = half;
+        for (gl::ColorTarget& target : bloom) {
+            complete = complete && target.ensure(level);
+            level = {std::max(level.width / 2, 1), std::max(level.height / 2, 1)};
+        }
+        if (!complete) return Error{"the RGBA16F render targets are incomplete on " + backend.description()};
+        return true;
     }
 };
 
@@ -147,11 +297,31 @@ Result<std::unique_ptr<Renderer>> Renderer::create(RenderBackend& backend) {
         return Error{"the GL driver (" + backend.description() +
                      ") cannot render to float targets (GL_EXT_color_buffer_float is missing)"};
     }
-    Result<gl::Program> widgetProgram = gl::buildProgram("widget.vert.glsl", "widget.frag.glsl");
-    if (!widgetProgram) return Error{widgetProgram.error()};
-    Result<gl::Program> toneMapProgram = gl::buildProgram("fullscreen.vert.glsl", "tonemap.frag.glsl");
-    if (!toneMapProgram) return Error{toneMapProgram.error()};
-    auto impl = std::make_unique<Impl>(backend, std::move(widgetProgram).value(), std::move(toneMapProgram).value());
+    std::shared_ptr<FontLibrary> fonts = FontLibrary::shared();
+    if (!fonts) return Error{"cannot load the bundled font (assets/fonts/)"};
+    auto impl = std::make_unique<Impl>(backend);
+    struct ProgramSource {
+        gl::Program* program;
+        const char* vertex;
+        const char* fragment;
+    };
+    gl::Program glyphProgram;
+    const ProgramSource sources[] = {
+        {&impl->surfaceProgram, "widget.vert.glsl", "widget.frag.glsl"},
+        {&impl->legibilityProgram, "widget.vert.glsl", "legibility.frag.glsl"},
+        {&impl->imageProgram, "widget.vert.glsl", "image.frag.glsl"},
+        {&impl->blurProgram, "fullscreen.vert.glsl", "blur.frag.glsl"},
+        {&impl->bloomDownProgram, "fullscreen.vert.glsl", "bloom_downsample.frag.glsl"},
+        {&impl->bloomUpProgram, "fullscreen.vert.glsl", "bloom_upsample.frag.glsl"},
+        {&impl->postProgram, "fullscreen.vert.glsl", "tonemap.frag.glsl"},
+        {&glyphProgram, "text.vert.glsl", "text.frag.glsl"},
+    };
+    for (const ProgramSource& source : sources) {
+        Result<gl::Program> built = gl::buildProgram(source.vertex, source.fragment);
+        if (!built) return Error{built.error()};
+        *source.program = std::move(built).value();
+    }
+    impl->text = std::make_unique<TextRenderer>(std::move(fonts), std::move(glyphProgram));
     return std::unique_ptr<Renderer>(new Renderer(std::move(impl)));
 }
 
@@ -161,42 +331,83 @@ Renderer::~Renderer() = default;
 Result<bool> Renderer::render(Ui& ui, const Lighting& lighting) {
     Impl& r = *impl_;
     if (!r.backend.makeCurrent()) return Error{"cannot make the " + r.backend.description() + " context current"};
-    const PixelSize size = r.backend.framebufferSize();
-    if (size.width <= 0 || size.height <= 0) return true;  // a minimised window draws nothing
-    if (Result<bool> target = r.ensureHdrTarget(size); !target) return target;
+    r.size = r.backend.framebufferSize();
+    if (r.size.width <= 0 || r.size.height <= 0) return true;  // a minimised window draws nothing
+    if (Result<bool> targets = r.ensureTargets(); !targets) return targets;
 
     // Hold one map set for the whole frame: a concurrent submit cannot mix two environment updates.
     const std::shared_ptr<const EnvironmentMaps> maps = lighting.maps();
     if (!maps) return Error{"the lighting has no environment maps yet"};
     r.environment.update(*maps);
+    r.lookupRotation = lighting.orientation().lookupRotation(maps->capturedAt);
 
     UiTree& tree = ui.tree();
-    layout(tree.root, {0.0f, 0.0f, static_cast<float>(size.width), static_cast<float>(size.height)});
-    const std::vector<Surface> surfaces = collectSurfaces(tree.root);
+    const float width = static_cast<float>(r.size.width), height = static_cast<float>(r.size.height);
+    layout(tree.root, {0.0f, 0.0f, width, height});
+    const std::vector<DrawCommand> commands = collectDrawList(tree.root);
+    r.background = tree.background;
+    r.viewerPosition = {0.5f * width, 0.5f * height,
+                        tree.viewerDistance > 0.0f ? tree.viewerDistance : 2.5f * std::max(width, height)};
+    r.legibilityGuard = tree.display.legibilityGuard;
+    r.uiDirectory = std::filesystem::path(tree.sourcePath).parent_path();
 
-    glBindFramebuffer(GL_FRAMEBUFFER, r.hdrFramebuffer);
-    glViewport(0, 0, size.width, size.height);
-    glClearColor(tree.background.r, tree.background.g, tree.background.b, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT);
+    // The scene: widgets over a transparent clear; the background is added in the post pass, so glass can tell
+    // content behind it (alpha) from the environment behind the device (no alpha).
+    r.scene.bind();
+    glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_BLEND);
     glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-    glBindVertexArray(r.vertexArray);
-    r.drawSurfaces(surfaces, size, tree.viewerDistance, lighting.orientation().lookupRotation(maps->capturedAt));
+    glBindVertexArray(r.emptyVertexArray);
+    for (const DrawCommand& command : commands) {
+        r.scene.bind();
+        std::visit(
+            [&r](const auto& c) {
+                using T = std::decay_t<decltype(c)>;
+                if constexpr (std::is_same_v<T, LitSurface>) r.drawSurface(c);
+                else if constexpr (std::is_same_v<T, TextRun>) r.drawText(c);
+                else if constexpr (std::is_same_v<T, ImageQuad>) r.drawImage(c);
+                else r.reportOnce("3D models are not drawn yet: " + c.source);
+            },
+            command);
+    }
     glDisable(GL_BLEND);
 
+    const DisplayDeclaration& display = tree.display;
+    if (display.bloom > 0.0f) {
+        r.drawBloom();
+    } else {
+        r.bloom[0].bind();
+        glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+    }
+
     glBindFramebuffer(GL_FRAMEBUFFER, r.backend.framebuffer());
-    glViewport(0, 0, size.width, size.height);
-    glUseProgram(r.toneMapProgram.name());
+    glViewport(0, 0, r.size.width, r.size.height);
+    const gl::Program& post = r.postProgram;
+    glUseProgram(post.name());
     glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, r.hdrTexture);
-    glUniform1i(r.toneMapFrame, 0);
-    glUniform1f(r.toneMapExposure, std::exp2(tree.lighting.exposureEv));
-    glUniform1i(r.toneMapOperator, toneMapIndex(tree.lighting.toneMap));
+    glBindTexture(GL_TEXTURE_2D, r.scene.texture());
+    glUniform1i(post.uniform("uHdrFrame"), 0);
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, r.bloom[0].texture());
+    glUniform1i(post.uniform("uBloom"), 1);
+    glUniform2f(post.uniform("uViewportSize"), width, height);
+    glUniform3fv(post.uniform("uBackground"), 1, glm::value_ptr(tree.background));
+    glUniform1f(post.uniform("uBloomStrength"), display.bloom);
+    glUniform1f(post.uniform("uExposureScale"), std::exp2(tree.lighting.exposureEv));
+    glUniform1i(post.uniform("uOperator"), toneMapIndex(tree.lighting.toneMap));
+    const glm::vec3 steps = display.output == OutputFormat::Rgb565 ? glm::vec3(1.0f / 31.0f, 1.0f / 63.0f, 1.0f / 31.0f)
+                                                                   : glm::vec3(1.0f / 255.0f);
+    glUniform3fv(post.uniform("uQuantisationSteps"), 1, glm::value_ptr(steps));
+    glUniform1i(post.uniform("uDither"), display.dither ? 1 : 0);
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glBindVertexArray(0);
 
     if (const GLenum error = glGetError(); error != GL_NO_ERROR) {
-        return Error{"GL error 0x" + std::to_string(error) + " while drawing the frame"};
+        char text[64];
+        std::snprintf(text, sizeof text, "GL error 0x%04x while drawing the frame", error);
+        return Error{text};
     }
     return true;
 }

@@ -1,26 +1,36 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Glint's front page: a control panel of lit materials in the built-in studio. -->
-<ui width="640" height="360" background="#14171c">
-  <lighting source="default" tone-mapping="highlight"/>
-  <column width="fill" height="fill" padding="28" align="center">
-    <column id="panel" width="584" height="304" padding="28" spacing="24" align="center"
-            material="brushed-metal" corner-radius="28" bevel="round" bevel-width="10" tint="#8c939c">
-      <row spacing="20" align="center">
-        <button id="previous" material="chrome" width="112" height="72" corner-radius="36" bevel-width="16"/>
-        <button id="play" material="gold" width="176" height="72" corner-radius="36" bevel-width="18" curvature="0.35"/>
-        <button id="next" material="chrome" width="112" height="72" corner-radius="36" bevel-width="16"/>
-      </row>
-      <row spacing="20" align="center">
-        <button id="shuffle" material="plastic" tint="#d2453c" width="96" height="56" corner-radius="14" bevel="chamfer" bevel-width="6"/>
-        <button id="repeat" material="plastic" tint="#3c7bd2" width="96" height="56" corner-radius="14" bevel="chamfer" bevel-width="6"/>
-        <button id="like" material="ceramic" width="96" height="56" corner-radius="28" bevel-width="12"/>
-        <button id="queue" material="ceramic" width="96" height="56" corner-radius="28" bevel-width="12" enabled="false" opacity="0.45"/>
-      </row>
-      <row spacing="16" align="center">
-        <button id="volume-down" material="chrome" width="48" height="48" corner-radius="24" bevel-width="24" curvature="0"/>
-        <button id="volume-bar" material="brushed-metal" width="320" height="20" corner-radius="10" bevel-width="10" curvature="0"/>
-        <button id="volume-up" material="chrome" width="48" height="48" corner-radius="24" bevel-width="24" curvature="0"/>
-      </row>
-    </column>
-  </column>
+<!-- Glint's front page: a media player whose frosted glass panel floats over album covers. Chrome buttons,
+     a brushed-metal slider, toggles and labels, all lit by the built-in studio. -->
+<ui width="720" height="420" background="#101318">
+  <lighting source="default"/>
+  <stack width="fill" height="fill" align="center">
+    <grid columns="4" spacing="16" padding="24" width="fill" height="fill">
+      <button id="cover-1" material="plastic" tint="#e0523f" width="fill" height="170" corner-radius="18" curvature="0"/>
+      <button id="cover-2" material="plastic" tint="#f2b233" width="fill" height="170" corner-radius="18" curvature="0"/>
+      <button id="cover-3" material="plastic" tint="#3f8ee0" width="fill" height="170" corner-radius="18" curvature="0"/>
+      <button id="cover-4" material="plastic" tint="#46b86a" width="fill" height="170" corner-radius="18" curvature="0"/>
+      <button id="cover-5" material="gold" width="fill" height="170" corner-radius="18"/>
+      <button id="cover-6" material="chrome" width="fill" height="170" corner-radius="18"/>
+      <button id="cover-7" material="ceramic" width="fill" height="170" corner-radius="18"/>
+      <button id="cover-8" material="plastic" tint="#8a4fd0" width="fill" height="170" corner-radius="18" curvature="0"/>
+    </grid>
+    <glass-panel id="player" width="560" height="256">
+      <column width="fill" height="fill" spacing="14" padding="8" align="center">
+        <label id="title" text="Night Drive — Glint Ensemble" font-size="24"/>
+        <row spacing="18" align="center">
+          <button id="previous" material="chrome" width="84" height="56" corner-radius="28" text="◀◀" font-size="18" color="#1c1c1c"/>
+          <button id="play" material="gold" width="124" height="56" corner-radius="28" text="Play" font-size="20" color="#2e2004"/>
+          <button id="next" material="chrome" width="84" height="56" corner-radius="28" text="▶▶" font-size="18" color="#1c1c1c"/>
+        </row>
+        <slider id="volume" value="0.62" width="440" height="28"/>
+        <row spacing="14" align="center">
+          <label text="Shuffle" font-size="16"/>
+          <toggle id="shuffle" checked="true"/>
+          <spacer width="24"/>
+          <label text="Repeat" font-size="16"/>
+          <toggle id="repeat"/>
+        </row>
+      </column>
+    </glass-panel>
+  </stack>
 </ui>

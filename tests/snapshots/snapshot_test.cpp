@@ -76,7 +76,7 @@ TEST_P(Snapshot, MatchesGolden) {
         ASSERT_TRUE(writePng(goldenPath, result.image));
         FAIL() << "golden updated: " << goldenPath << " (look at it, then commit it; this run fails on purpose)";
     }
-    Result<Rgba8Image> golden = readPng(goldenPath);
+    Result<Rgba8Image> golden = readImage8(goldenPath);
     ASSERT_TRUE(golden) << golden.error() << " (run with GLINT_UPDATE_GOLDENS=1 to create it)";
 
     const ImageComparison comparison = compareImages(result.image, golden.value(), c.tolerance);

@@ -1,0 +1,24 @@
+#pragma once
+// <state> and <transition>, inside a widget or a <style>: what an interaction state overrides, and how a
+// property moves to a new value.
+#include "diagnostic_sink.h"
+#include "markup_node.h"
+#include "property_reader.h"
+#include "widgets/widget_states.h"
+
+#include <optional>
+
+namespace glint::markup {
+
+// `kind` is known inside a widget or a style that names an element; a class or id style takes any property.
+std::optional<StateOverrides> readState(const MarkupNode& element, std::optional<WidgetKind> kind,
+                                        const PropertyReader& reader);
+std::optional<Transition> readTransition(const MarkupNode& element, std::optional<WidgetKind> kind,
+                                         DiagnosticSink& sink);
+
+// Later lists win: a state's overrides merge into the same state's earlier ones property by property, and a
+// transition replaces an earlier one of the same property.
+void mergeStates(std::vector<StateOverrides>& into, const std::vector<StateOverrides>& later);
+void mergeTransitions(std::vector<Transition>& into, const std::vector<Transition>& later);
+
+}  // namespace glint::markup

@@ -1,0 +1,18 @@
+#pragma once
+// <data>: the values a UI binds to, declared with a type and a default, so that a binding to a name nobody
+// declared is a load-time error at the binding, not a widget that silently never changes.
+#include "diagnostic_sink.h"
+#include "markup_node.h"
+#include "widgets/ui_behaviour.h"
+
+#include <span>
+#include <vector>
+
+namespace glint::markup {
+
+// A path is names joined by dots: "player.volume".
+bool isDataPath(std::string_view path);
+
+std::vector<DataDeclaration> readData(std::span<const MarkupNode* const> dataElements, DiagnosticSink& sink);
+
+}  // namespace glint::markup

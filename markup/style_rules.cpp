@@ -1,0 +1,153 @@
+#include "style_rules.h"
+
+#include "element_checks.h"
+#include "widgets/property_values.h"
+
+#include <algorithm>
+
+namespace glint::markup {
+namespace {
+
+bool isSelectorNameChar(char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' || c == '_';
+}
+
+bool hasClass(std::string_view classes, std::string_view name) {
+    std::size_t at = 0;
+    while (at <= classes.size()) {
+        const std::size_t end = std::min(classes.find(' ', at), classes.size());
+        if (classes.substr(at, end - at) == name) return true;
+        at = end + 1;
+    }
+    return false;
+}
+
+std::optional<Selector> parseSelector(std::string_view text, std::string& error) {
+    Selector selector;
+    std::size_t at = 0;
+    auto readName = [&]() {
+        const std::size_t start = at;
+        while (at < text.size() && isSelectorNameChar(text[at])) ++at;
+        return text.substr(start, at - start);
+    };
+    if (at < text.size() && isSelectorNameChar(text[at])) {
+        const std::string_view name = readName();
+        selector.element = widgetKindFromElement(name);
+        if (!selector.element) {
+            error = "'" + std::string(name) + "' is not a widget element" +
+                    didYouMean(name, widgetElementNames(), "'", "'");
+            return std::nullopt;
+        }
+    }
+    while (at < text.size()) {
+        const char sigil = text[at++];
+        const std::string_view name = readName();
+        if ((sigil != '.' && sigil != '#') || name.empty() || !isName(name)) {
+            error = "expected an element name, .class or #id";
+            return std::nullopt;
+        }
+        if (sigil == '.') {
+            selector.classes.emplace_back(name);
+        } else if (!selector.id.empty()) {
+            error = "a selector names at most one #id";
+            return std::nullopt;
+        } else {
+            selector.id = name;
+        }
+    }
+    if (!selector.element && selector.classes.empty() && selector.id.empty()) {
+        error = "expected an element name, .class or #id";
+        return std::nullopt;
+    }
+    return selector;
+}
+
+}  // namespace
+
+bool Selector::matches(WidgetKind kind, std::string_view widgetId, std::string_view widgetClasses) const {
+    if (element && *element != kind) return false;
+    if (!id.empty() && id != widgetId) return false;
+    return std::all_of(classes.begin(), classes.end(), [&](const std::string& c) { return hasClass(widgetClasses, c); });
+}
+
+std::optional<std::vector<Selector>> parseSelectors(std::string_view text, std::string& error) {
+    std::vector<Selector> selectors;
+    std::size_t at = 0;
+    while (true) {
+        const std::size_t comma = std::min(text.find(',', at), text.size());
+        std::string_view part = text.substr(at, comma - at);
+        while (!part.empty() && part.front() == ' ') part.remove_prefix(1);
+        while (!part.empty() && part.back() == ' ') part.remove_suffix(1);
+        std::optional<Selector> selector = parseSelector(part, error);
+        if (!selector) return std::nullopt;
+        selectors.push_back(std::move(*selector));
+        if (comma == text.size()) break;
+        at = comma + 1;
+    }
+    return selectors;
+}
+
+void StyleSheet::add(const MarkupNode& style, const PropertyReader& reader) {
+    DiagnosticSink& sink = reader.sink;
+    checkNoText(style, sink);
+    const MarkupAttribute* selectorAttribute = requireAttribute(style, "selector", sink);
+    if (!selectorAttribute) return;
+    std::string error;
+    const std::optional<std::vector<Selector>> selectors = parseSelectors(selectorAttribute->value, error);
+    if (!selectors) {
+        reportInvalidValue(*selectorAttribute, error, sink);
+        return;
+    }
+    for (const Selector& selector : *selectors) {
+        StyleRule rule;
+        rule.selector = selector;
+        rule.selectorText = selectorAttribute->value;
+        rule.site = selectorAttribute->valueSite;
+        rule.order = rules_.size();
+        for (const MarkupAttribute& a : style.attributes) {
+            if (a.name == "selector") continue;
+            if (auto read = reader.read(a, selector.element, "style", PropertyPlace::Style)) {
+                rule.settings.push_back(std::get<PropertySetting>(*read));
+            }
+        }
+        for (const MarkupNode& child : style.children) {
+            if (!child.isElement()) continue;
+            if (child.name == "state") {
+                if (auto state = readState(child, selector.element, reader)) mergeStates(rule.states, {*state});
+            } else if (child.name == "transition") {
+                if (auto transition = readTransition(child, selector.element, sink)) {
+                    mergeTransitions(rule.transitions, {*transition});
+                }
+            } else {
+                sink.error(child.site, "<" + child.name + "> is not allowed in <style>; it holds <state> and "
+                                                          "<transition> elements");
+            }
+        }
+        rules_.push_back(std::move(rule));
+    }
+}
+
+std::vector<const StyleRule*> StyleSheet::matching(WidgetKind kind, std::string_view id, std::string_view classes) const {
+    std::vector<const StyleRule*> out;
+    for (const StyleRule& rule : rules_) {
+        if (!rule.selector.matches(kind, id, classes)) continue;
+        rule.matched = true;
+        out.push_back(&rule);
+    }
+    std::stable_sort(out.begin(), out.end(), [](const StyleRule* a, const StyleRule* b) {
+        return a->selector.specificity() < b->selector.specificity();
+    });
+    return out;
+}
+
+void StyleSheet::warnUnmatched(DiagnosticSink& sink) const {
+    // The selectors of one list share a site: the list is unused only when none of them matched.
+    for (const StyleRule& rule : rules_) {
+        const bool listMatched = std::any_of(rules_.begin(), rules_.end(), [&](const StyleRule& other) {
+            return other.matched && other.site.file == rule.site.file && other.site.offset == rule.site.offset;
+        });
+        if (!listMatched) sink.warning(rule.site, "style '" + rule.selectorText + "' matches no widget");
+    }
+}
+
+}  // namespace glint::markup

@@ -1,0 +1,53 @@
+#pragma once
+// <style selector="..." PROPERTY="VALUE"...>: properties, states and transitions for every widget the selector
+// matches. Selectors are an element name, .class and #id, compounded (button.primary) and listed with commas.
+// Specificity is CSS's: ids beat classes beat element names, the later rule wins a tie, and the widget's own
+// attributes beat every style.
+#include "behaviour_reader.h"
+#include "diagnostic_sink.h"
+#include "markup_node.h"
+#include "property_reader.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace glint::markup {
+
+struct Selector {
+    std::optional<WidgetKind> element;
+    std::vector<std::string> classes;
+    std::string id;
+
+    // (ids, classes, elements) as one number: each count stays far below 100.
+    int specificity() const { return (id.empty() ? 0 : 10000) + 100 * static_cast<int>(classes.size()) + (element ? 1 : 0); }
+    bool matches(WidgetKind kind, std::string_view widgetId, std::string_view widgetClasses) const;
+};
+
+struct StyleRule {
+    Selector selector;
+    std::string selectorText;
+    Site site;
+    std::size_t order = 0;
+    std::vector<PropertySetting> settings;
+    std::vector<StateOverrides> states;
+    std::vector<Transition> transitions;
+    mutable bool matched = false;
+};
+
+// Parses "button.primary, #play"; nothing, with `error` saying why, when it is not a selector list.
+std::optional<std::vector<Selector>> parseSelectors(std::string_view text, std::string& error);
+
+class StyleSheet {
+public:
+    void add(const MarkupNode& style, const PropertyReader& reader);
+    // The rules that match, weakest first: applying them in this order leaves the strongest value.
+    std::vector<const StyleRule*> matching(WidgetKind kind, std::string_view id, std::string_view classes) const;
+    // A rule that matches nothing is probably a misspelt class or id.
+    void warnUnmatched(DiagnosticSink& sink) const;
+
+private:
+    std::vector<StyleRule> rules_;
+};
+
+}  // namespace glint::markup

@@ -1,0 +1,168 @@
+#include "ui_compiler.h"
+
+#include "components.h"
+#include "data_declarations.h"
+#include "element_checks.h"
+#include "markup_parser.h"
+#include "material_definitions.h"
+#include "schema.h"
+#include "style_rules.h"
+#include "widget_builder.h"
+#include "widgets/property_values.h"
+
+#include <glint/Color.h>
+
+#include <filesystem>
+
+namespace glint::markup {
+namespace {
+
+constexpr std::string_view kToneMaps[] = {"highlight", "aces", "reinhard", "clamp"};
+constexpr std::string_view kDiffuseMethods[] = {"convolution", "sh9", "approx"};
+
+void visitWidgets(Widget& widget, const auto& visit) {
+    visit(widget);
+    for (const auto& child : widget.children) visitWidgets(*child, visit);
+}
+
+class UiCompiler {
+public:
+    UiCompiler(const FileReader& reader, DiagnosticSink& sink) : sources_(reader), sink_(sink) {}
+
+    std::unique_ptr<UiTree> compile(const std::string& fileName, std::string text) {
+        const SourceFile& file = sources_.add(fileName, std::move(text));
+        std::optional<MarkupDocument> document = parseMarkup(file, sink_);
+        if (!document) return nullptr;
+        MarkupNode& root = document->root();
+        if (root.name != "ui") {
+            sink_.error(root.site, "the root element must be <ui>, not <" + root.name + ">" +
+                                       (root.name == "ui-fragment" ? " (a fragment is checked through the <ui> that "
+                                                                     "includes it)"
+                                                                   : ""));
+            return nullptr;
+        }
+        expandIncludes(root, file, sources_, sink_);
+
+        auto tree = std::make_unique<UiTree>();
+        tree->sourcePath = fileName;
+        tree->root.kind = WidgetKind::Stack;
+        tree->root.width = {Length::Unit::Fill, 0.0f};
+        tree->root.height = {Length::Unit::Fill, 0.0f};
+        readUi(root, *tree);
+        if (sink_.hasErrors()) return nullptr;
+        visitWidgets(tree->root, [&](Widget& widget) { settleBehaviour(*tree, widget); });
+        return tree;
+    }
+
+private:
+    void readUi(const MarkupNode& element, UiTree& tree) {
+        checkAttributes(element, findElement("ui")->attributes, sink_);
+        checkNoText(element, sink_);
+        readUiAttributes(element, tree);
+
+        std::vector<const MarkupNode*> materials, data, styles, widgets;
+        ComponentLibrary components;
+        const MarkupNode* lighting = nullptr;
+        for (const MarkupNode& child : element.children) {
+            if (!child.isElement()) continue;
+            const std::string_view name = child.name;
+            if (name == "lighting") {
+                if (lighting) sink_.error(child.site, "a <ui> has at most one <lighting> element");
+                lighting = &child;
+                readLighting(child, tree.lighting);
+            } else if (name == "materials") {
+                materials.push_back(&child);
+            } else if (name == "data") {
+                data.push_back(&child);
+            } else if (name == "style") {
+                styles.push_back(&child);
+            } else if (name == "component") {
+                components.define(child, sink_);
+            } else {
+                widgets.push_back(&child);
+            }
+        }
+        tree.behaviour.materials = readMaterials(materials, sink_);
+        tree.behaviour.data = readData(data, sink_);
+        StyleSheet styleSheet;
+        const PropertyReader reader{tree.behaviour, sink_};
+        for (const MarkupNode* style : styles) styleSheet.add(*style, reader);
+
+        WidgetBuilder builder(tree, sink_, components, styleSheet);
+        for (const MarkupNode* child : widgets) {
+            if (std::unique_ptr<Widget> widget = builder.build(*child)) tree.root.children.push_back(std::move(widget));
+        }
+        styleSheet.warnUnmatched(sink_);
+    }
+
+    void readUiAttributes(const MarkupNode& element, UiTree& tree) {
+        for (const MarkupAttribute& a : element.attributes) {
+            const std::string_view name = a.name;
+            if (name == "width" || name == "height") {
+                const std::optional<int> pixels = parseInteger(a.value);
+                if (!pixels || *pixels < 1 || *pixels > 16384) {
+                    reportInvalidValue(a, "expected a whole number of pixels from 1 to 16384", sink_);
+                } else {
+                    (name == "width" ? tree.declaredSize.width : tree.declaredSize.height) = *pixels;
+                }
+            } else if (name == "viewer-distance") {
+                if (auto distance = readNumber(a, 1.0f, 1.0e6f, sink_)) tree.viewerDistance = *distance;
+            } else if (name == "background") {
+                if (auto color = readColor(a, sink_)) tree.background = srgbToLinear(glm::vec3(*color)) * color->a;
+            }
+        }
+    }
+
+    void readLighting(const MarkupNode& element, LightingDeclaration& lighting) {
+        checkAttributes(element, findElement("lighting")->attributes, sink_);
+        checkNoText(element, sink_);
+        checkNoChildren(element, sink_);
+        for (const MarkupAttribute& a : element.attributes) {
+            const std::string_view name = a.name;
+            if (name == "source") {
+                lighting.source = resolveSource(a);
+            } else if (name == "exposure") {
+                if (auto ev = readNumber(a, -16.0f, 16.0f, sink_)) lighting.exposureEv = *ev;
+            } else if (name == "tone-mapping") {
+                if (auto index = readEnum(a, kToneMaps, sink_)) lighting.toneMap = static_cast<ToneMapOperator>(*index);
+            } else if (name == "diffuse") {
+                if (auto index = readEnum(a, kDiffuseMethods, sink_)) {
+                    lighting.diffuseMethod = static_cast<DiffuseMethod>(*index);
+                }
+            } else if (name == "reflection-size") {
+                if (auto width = readNumber(a, 16.0f, 2048.0f, sink_)) lighting.reflectionWidth = static_cast<int>(*width);
+            } else if (name == "specular-levels") {
+                if (auto levels = readNumber(a, 2.0f, 8.0f, sink_)) lighting.specularLevels = static_cast<int>(*levels);
+            }
+        }
+    }
+
+    // An image source is resolved against the file that names it and must exist, so a typo is reported here, at
+    // the attribute, rather than later when the lighting is built.
+    std::string resolveSource(const MarkupAttribute& a) {
+        if (a.value == "default") return a.value;
+        std::filesystem::path path(a.value);
+        if (path.is_relative()) path = std::filesystem::path(a.valueSite.file->text.fileName()).parent_path() / path;
+        std::error_code error;
+        if (!std::filesystem::is_regular_file(path, error)) {
+            sink_.error(a.valueSite, "environment image '" + a.value + "' not found (looked for '" + path.string() + "')");
+        }
+        return path.string();
+    }
+
+    SourceSet sources_;
+    DiagnosticSink& sink_;
+};
+
+}  // namespace
+
+std::unique_ptr<UiTree> compileUi(const std::string& fileName, std::string text, const FileReader& reader,
+                                  std::vector<Diagnostic>& diagnostics) {
+    DiagnosticSink sink;
+    std::unique_ptr<UiTree> tree = UiCompiler(reader, sink).compile(fileName, std::move(text));
+    std::vector<Diagnostic> reported = sink.take();
+    diagnostics.insert(diagnostics.end(), reported.begin(), reported.end());
+    return tree;
+}
+
+}  // namespace glint::markup

@@ -1,0 +1,231 @@
+#include "widget_builder.h"
+
+#include "behaviour_reader.h"
+#include "element_checks.h"
+#include "property_reader.h"
+#include "schema.h"
+#include "widgets/bindings.h"
+#include "widgets/property_values.h"
+#include "widgets/widget_defaults.h"
+
+#include <algorithm>
+
+namespace glint::markup {
+namespace {
+
+// Bounds what a component used many times over by another, used many times over, can expand to.
+constexpr std::size_t kMaxWidgets = 100000;
+
+// Where an element that is not a widget belongs, for "not allowed here" messages.
+std::string placeOf(std::string_view element) {
+    if (element == "lighting" || element == "materials" || element == "data" || element == "style" ||
+        element == "component") {
+        return "<" + std::string(element) + "> must be a direct child of <ui>";
+    }
+    if (element == "material") return "<material> belongs inside <materials>";
+    if (element == "value") return "<value> belongs inside <data>";
+    if (element == "param") return "<param> belongs inside <component>";
+    if (element == "slot") return "<slot/> belongs inside a component's body";
+    if (element == "state" || element == "transition") {
+        return "<" + std::string(element) + "> belongs inside a widget or a <style>";
+    }
+    return "<" + std::string(element) + "> is not allowed here";
+}
+
+std::string typeDescription(DataType type) {
+    switch (type) {
+        case DataType::Number: return "a number";
+        case DataType::Boolean: return "a boolean";
+        case DataType::Text: return "text";
+        case DataType::Color: return "a colour";
+    }
+    return "a value";
+}
+
+}  // namespace
+
+WidgetBuilder::WidgetBuilder(UiTree& tree, DiagnosticSink& sink, const ComponentLibrary& components,
+                             const StyleSheet& styles)
+    : tree_(tree), sink_(sink), components_(components), styles_(styles) {
+    for (const DataDeclaration& declaration : tree.behaviour.data) {
+        dataTypes_.emplace(declaration.path, typeOf(declaration.initial));
+    }
+}
+
+std::unique_ptr<Widget> WidgetBuilder::build(const MarkupNode& element) {
+    if (tooMany_) return nullptr;
+    if (components_.find(element.name)) return buildInstance(element);
+    if (const std::optional<WidgetKind> kind = widgetKindFromElement(element.name)) {
+        if (++widgetCount_ > kMaxWidgets) {
+            tooMany_ = true;
+            sink_.error(element.site, "the UI expands to more than " + std::to_string(kMaxWidgets) + " widgets");
+            return nullptr;
+        }
+        return buildWidget(element, *kind);
+    }
+    reportMisplaced(element);
+    return nullptr;
+}
+
+void WidgetBuilder::reportMisplaced(const MarkupNode& element) {
+    if (findElement(element.name)) {
+        sink_.error(element.site, placeOf(element.name));
+        return;
+    }
+    std::vector<std::string_view> names(elementNames().begin(), elementNames().end());
+    for (std::string_view component : components_.names()) names.push_back(component);
+    sink_.error(element.site, "unknown element <" + element.name + ">" + didYouMean(element.name, names, "<", ">"));
+}
+
+std::unique_ptr<Widget> WidgetBuilder::buildInstance(const MarkupNode& instance) {
+    if (std::find(instancing_.begin(), instancing_.end(), instance.name) != instancing_.end()) {
+        std::string chain;
+        for (const std::string& name : instancing_) chain += "<" + name + "> -> ";
+        sink_.error(instance.site, "component <" + instance.name + "> uses itself: " + chain + "<" + instance.name + ">");
+        return nullptr;
+    }
+    std::optional<MarkupNode> expanded = components_.instantiate(instance, sink_);
+    if (!expanded) return nullptr;
+    instancing_.push_back(instance.name);
+    std::unique_ptr<Widget> widget = build(*expanded);
+    instancing_.pop_back();
+    return widget;
+}
+
+std::unique_ptr<Widget> WidgetBuilder::buildWidget(const MarkupNode& element, WidgetKind kind) {
+    std::unique_ptr<Widget> widget = makeWidget(kind);
+    checkNoText(element, sink_);
+    const PropertyReader reader{tree_.behaviour, sink_};
+
+    std::vector<PropertySetting> own;
+    std::vector<BindingRequest> bindings;
+    for (const MarkupAttribute& a : element.attributes) {
+        auto read = reader.read(a, kind, element.name, PropertyPlace::Widget);
+        if (!read) continue;
+        if (auto* setting = std::get_if<PropertySetting>(&*read)) {
+            if (setting->property->name == "id") claimId(element, a);
+            own.push_back(std::move(*setting));
+        } else {
+            bindings.push_back(std::get<BindingRequest>(*read));
+        }
+    }
+
+    // Styles select by the element's own id and classes, so read those before anything else applies.
+    std::string id, classes;
+    for (const PropertySetting& setting : own) {
+        if (setting.property->name == "id") id = std::get<std::string>(setting.value);
+        if (setting.property->name == "class") classes = std::get<std::string>(setting.value);
+    }
+    std::vector<StateOverrides> states;
+    std::vector<Transition> transitions;
+    for (const StyleRule* rule : styles_.matching(kind, id, classes)) {
+        for (const PropertySetting& setting : rule->settings) {
+            if (setting.property->appliesTo(kind)) writeProperty(tree_, *widget, *setting.property, setting.value);
+        }
+        std::vector<StateOverrides> ruleStates = rule->states;
+        for (StateOverrides& state : ruleStates) {
+            std::erase_if(state.overrides, [&](const PropertyOverride& o) { return !o.property->appliesTo(kind); });
+        }
+        mergeStates(states, ruleStates);
+        std::vector<Transition> ruleTransitions = rule->transitions;
+        std::erase_if(ruleTransitions, [&](const Transition& t) { return !t.property->appliesTo(kind); });
+        mergeTransitions(transitions, ruleTransitions);
+    }
+    for (const PropertySetting& setting : own) writeProperty(tree_, *widget, *setting.property, setting.value);
+    for (const BindingRequest& request : bindings) bind(*widget, request);
+
+    std::vector<StateOverrides> ownStates;
+    std::vector<const MarkupNode*> transitionElements;
+    readChildren(element, *widget, ownStates, transitionElements);
+    mergeStates(states, ownStates);
+    std::vector<Transition> ownTransitions;
+    for (const MarkupNode* t : transitionElements) {
+        std::optional<Transition> transition = readTransition(*t, kind, sink_);
+        if (!transition) continue;
+        ownTransitions.push_back(*transition);
+        // A transition nothing can trigger is a mistake the author cannot see on screen.
+        const bool changedByState = std::any_of(states.begin(), states.end(), [&](const StateOverrides& s) {
+            return std::any_of(s.overrides.begin(), s.overrides.end(),
+                               [&](const PropertyOverride& o) { return o.property == transition->property; });
+        });
+        const bool changedByBinding = std::any_of(bindings.begin(), bindings.end(), [&](const BindingRequest& b) {
+            return b.property == transition->property;
+        });
+        if (!changedByState && !changedByBinding) {
+            sink_.warning(t->site, "transition of '" + std::string(transition->property->name) +
+                                       "' has no effect: no state or binding of this <" + element.name + "> changes it");
+        }
+    }
+    mergeTransitions(transitions, ownTransitions);
+
+    if (!states.empty() || !transitions.empty()) {
+        WidgetBehaviour& behaviour = tree_.behaviour.widgets[widget.get()];
+        behaviour.states = std::move(states);
+        behaviour.transitions = std::move(transitions);
+    }
+    return widget;
+}
+
+void WidgetBuilder::readChildren(const MarkupNode& element, Widget& widget, std::vector<StateOverrides>& states,
+                                 std::vector<const MarkupNode*>& transitions) {
+    const PropertyReader reader{tree_.behaviour, sink_};
+    bool reportedLeaf = false;
+    for (const MarkupNode& child : element.children) {
+        if (!child.isElement()) continue;
+        if (child.name == "state") {
+            std::optional<StateOverrides> state = readState(child, widget.kind, reader);
+            if (!state) continue;
+            if (std::any_of(states.begin(), states.end(), [&](const StateOverrides& s) { return s.state == state->state; })) {
+                sink_.error(child.site, "<" + element.name + "> has two <state name=\"" +
+                                            std::string(interactionStateName(state->state)) + "\"> elements");
+                continue;
+            }
+            states.push_back(std::move(*state));
+            continue;
+        }
+        if (child.name == "transition") {
+            transitions.push_back(&child);
+            continue;
+        }
+        if (!widget.isContainer()) {
+            if (!reportedLeaf) sink_.error(child.site, "<" + element.name + "> cannot contain elements");
+            reportedLeaf = true;
+            continue;
+        }
+        if (std::unique_ptr<Widget> built = build(child)) widget.children.push_back(std::move(built));
+    }
+}
+
+void WidgetBuilder::bind(Widget& widget, const BindingRequest& request) {
+    const MarkupAttribute& a = *request.attribute;
+    const auto declared = dataTypes_.find(request.path);
+    if (declared == dataTypes_.end()) {
+        std::vector<std::string_view> paths;
+        for (const auto& entry : dataTypes_) paths.push_back(entry.first);
+        const std::string hint = didYouMean(request.path, paths);
+        sink_.error(a.valueSite, "binding to undeclared data '" + request.path + "'" +
+                                     (hint.empty() ? "; declare it in <data> with <value name=\"" + request.path +
+                                                         "\" type=\"...\"/>"
+                                                   : hint));
+        return;
+    }
+    if (!canBind(*request.property, declared->second)) {
+        sink_.error(a.valueSite, "cannot bind '" + a.name + "' (" + bindableDescription(*request.property) + ") to '" +
+                                     request.path + "' (" + typeDescription(declared->second) + ")");
+        return;
+    }
+    tree_.behaviour.bindings.push_back(
+        {&widget, request.property, request.path, isTwoWay(widget.kind, *request.property)});
+}
+
+void WidgetBuilder::claimId(const MarkupNode& element, const MarkupAttribute& attribute) {
+    if (attribute.value.empty() || ids_.insert(attribute.value).second) return;
+    if (!element.fromComponent.empty() && !attribute.fromArgument) {
+        sink_.error(element.instanceSite, "duplicate id '" + attribute.value + "': every <" + element.fromComponent +
+                                              "> gets this id from its component; pass the id as a parameter");
+        return;
+    }
+    sink_.error(attribute.valueSite, "duplicate id '" + attribute.value + "'");
+}
+
+}  // namespace glint::markup

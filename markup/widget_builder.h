@@ -1,0 +1,47 @@
+#pragma once
+// Widget elements (and component instances) to widgets: defaults, then matching styles, then the element's own
+// attributes, all through the property table; bindings, states and transitions go to the tree's behaviour.
+#include "components.h"
+#include "diagnostic_sink.h"
+#include "markup_node.h"
+#include "property_reader.h"
+#include "style_rules.h"
+#include "widgets/data_model.h"
+#include "widgets/ui_tree.h"
+
+#include <map>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace glint::markup {
+
+class WidgetBuilder {
+public:
+    WidgetBuilder(UiTree& tree, DiagnosticSink& sink, const ComponentLibrary& components, const StyleSheet& styles);
+
+    // A widget for the element, or nothing after reporting why.
+    std::unique_ptr<Widget> build(const MarkupNode& element);
+
+private:
+    std::unique_ptr<Widget> buildInstance(const MarkupNode& instance);
+    std::unique_ptr<Widget> buildWidget(const MarkupNode& element, WidgetKind kind);
+    void readChildren(const MarkupNode& element, Widget& widget, std::vector<StateOverrides>& states,
+                      std::vector<const MarkupNode*>& transitions);
+    void bind(Widget& widget, const BindingRequest& request);
+    void claimId(const MarkupNode& element, const MarkupAttribute& attribute);
+    void reportMisplaced(const MarkupNode& element);
+
+    UiTree& tree_;
+    DiagnosticSink& sink_;
+    const ComponentLibrary& components_;
+    const StyleSheet& styles_;
+    std::map<std::string, DataType, std::less<>> dataTypes_;
+    std::set<std::string, std::less<>> ids_;
+    std::vector<std::string> instancing_;  // the components being expanded, outermost first
+    std::size_t widgetCount_ = 0;
+    bool tooMany_ = false;
+};
+
+}  // namespace glint::markup

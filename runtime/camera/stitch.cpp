@@ -1,0 +1,250 @@
+#include "camera/stitch.h"
+
+#include "camera/dual_hemisphere.h"
+#include "lighting/equirect.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+namespace glint::camera {
+namespace {
+
+constexpr int kBlurWidth = 8;
+constexpr int kBlurHeight = 6;
+constexpr double kFillFadeRadians = 8.0 * std::numbers::pi / 180.0;
+constexpr double kMeanFadeRadians = 60.0 * std::numbers::pi / 180.0;
+
+// Reflects `value` into [low, high] as a triangle wave: the mirrored extension of an interval.
+double fold(double value, double low, double high) {
+    const double span = high - low;
+    if (span <= 0.0) return low;
+    double t = std::fmod(value - low, 2.0 * span);
+    if (t < 0.0) t += 2.0 * span;
+    return low + (t <= span ? t : 2.0 * span - t);
+}
+
+double smoothstep(double edge0, double edge1, double x) {
+    const double t = std::clamp((x - edge0) / (edge1 - edge0), 0.0, 1.0);
+    return t * t * (3.0 - 2.0 * t);
+}
+
+// The pixel through which the camera sees azimuth `ax` (atan2(x_c, z_c)) and elevation `ay`
+// (atan2(y_c, sqrt(x_c^2 + z_c^2))), for angles inside the field of view.
+glm::vec2 pixelAt(const CameraModel& camera, double ax, double ay) {
+    const Intrinsics& k = camera.intrinsics();
+    const double cosY = std::cos(ay);
+    const double x = cosY * std::sin(ax), y = std::sin(ay), z = cosY * std::cos(ax);
+    return {static_cast<float>(k.cx + k.fx * x / z), static_cast<float>(k.cy + k.fy * y / z)};
+}
+
+// The elevation limits of the image at azimuth `ax`: an image row is y_c / z_c = const, which at azimuth ax is
+// tan(elevation) = tan(edge) cos(ax).
+double topLimit(const CameraModel& camera, double ax) { return std::atan(std::tan(camera.topAngle()) * std::cos(ax)); }
+double bottomLimit(const CameraModel& camera, double ax) { return std::atan(std::tan(camera.bottomAngle()) * std::cos(ax)); }
+
+std::string sizeText(int width, int height) { return std::to_string(width) + "x" + std::to_string(height); }
+
+}  // namespace
+
+Result<FillMethod> parseFillMethod(std::string_view name) {
+    if (name == "stretch") return FillMethod::Stretch;
+    if (name == "mirror") return FillMethod::Mirror;
+    if (name == "blur") return FillMethod::Blur;
+    return Error{"unknown fill '" + std::string(name) + "' (use stretch, mirror or blur)"};
+}
+
+std::string_view fillMethodName(FillMethod method) {
+    switch (method) {
+        case FillMethod::Stretch: return "stretch";
+        case FillMethod::Mirror: return "mirror";
+        case FillMethod::Blur: return "blur";
+    }
+    return "unknown";
+}
+
+CameraTap cameraTap(const CameraModel& camera, FillMethod fill, glm::vec3 deviceDirection) {
+    const glm::vec3 c = deviceToFacing(camera.facing(), glm::normalize(deviceDirection));
+    if (fill == FillMethod::Stretch) {
+        const glm::vec2 uv = dual::halfUvFromFacingDirection(c);
+        return {uv.x * static_cast<float>(camera.width()), uv.y * static_cast<float>(camera.height()), 0.0f, 0.0f};
+    }
+    const double ax = std::atan2(static_cast<double>(c.x), static_cast<double>(c.z));
+    const double ay = std::atan2(static_cast<double>(c.y), std::hypot(static_cast<double>(c.x), static_cast<double>(c.z)));
+    const double left = -camera.leftAngle(), right = camera.rightAngle();
+    if (fill == FillMethod::Mirror) {
+        const double foldedX = fold(ax, left, right);
+        const double foldedY = fold(ay, -topLimit(camera, foldedX), bottomLimit(camera, foldedX));
+        const glm::vec2 pixel = pixelAt(camera, foldedX, foldedY);
+        return {pixel.x, pixel.y, 0.0f, 0.0f};
+    }
+    const double clampedX = std::clamp(ax, left, right);
+    const double clampedY = std::clamp(ay, -topLimit(camera, clampedX), bottomLimit(camera, clampedX));
+    const double excess = std::hypot(ax - clampedX, ay - clampedY);
+    const glm::vec2 pixel = pixelAt(camera, clampedX, clampedY);
+    return {pixel.x, pixel.y, static_cast<float>(smoothstep(0.0, kFillFadeRadians, excess)),
+            static_cast<float>(smoothstep(0.0, kMeanFadeRadians, excess))};
+}
+
+glm::vec3 samplePixel(RadianceView image, float x, float y) {
+    const float fx = std::clamp(x - 0.5f, 0.0f, static_cast<float>(image.width() - 1));
+    const float fy = std::clamp(y - 0.5f, 0.0f, static_cast<float>(image.height() - 1));
+    const int x0 = static_cast<int>(fx);
+    const int y0 = static_cast<int>(fy);
+    const int x1 = std::min(x0 + 1, image.width() - 1);
+    const int y1 = std::min(y0 + 1, image.height() - 1);
+    const float tx = fx - static_cast<float>(x0);
+    const float ty = fy - static_cast<float>(y0);
+    const glm::vec3* row0 = image.row(y0);
+    const glm::vec3* row1 = image.row(y1);
+    const glm::vec3 top = row0[x0] + (row0[x1] - row0[x0]) * tx;
+    const glm::vec3 bottom = row1[x0] + (row1[x1] - row1[x0]) * tx;
+    return top + (bottom - top) * ty;
+}
+
+Result<Stitcher> Stitcher::build(const StitchSettings& settings) {
+    if (settings.dualHeight < 2 || settings.dualHeight > 4096) {
+        return Error{"dual map height " + std::to_string(settings.dualHeight) + " is outside 2..4096"};
+    }
+    if (settings.equirectWidth < 4 || settings.equirectWidth > 8192 || settings.equirectWidth % 2 != 0) {
+        return Error{"equirect width " + std::to_string(settings.equirectWidth) + " must be even and within 4..8192"};
+    }
+    if (settings.front.width() <= 0) return Error{"stitch needs a front camera"};
+    if (settings.front.facing() != CameraFacing::Front || (settings.back && settings.back->facing() != CameraFacing::Back)) {
+        return Error{"stitch: the front camera must face front and the back camera back"};
+    }
+    if (!(settings.blendHalfWidth >= 0.0f && settings.blendHalfWidth < 1.0f)) {
+        return Error{"blend half width " + std::to_string(settings.blendHalfWidth) + " is outside 0..1"};
+    }
+    Stitcher stitcher;
+    stitcher.settings_ = settings;
+    const int dualHeight = settings.dualHeight;
+    const int dualWidth = 2 * dualHeight;
+    stitcher.dualTaps_.resize(static_cast<std::size_t>(dualWidth) * static_cast<std::size_t>(dualHeight));
+    for (int y = 0; y < dualHeight; ++y) {
+        for (int x = 0; x < dualWidth; ++x) {
+            const glm::vec3 direction = dual::texelDirection(x, y, dualWidth, dualHeight);
+            const bool front = x < dualHeight;
+            CameraTap tap;
+            if (front) tap = cameraTap(settings.front, settings.fill, direction);
+            else if (settings.back) tap = cameraTap(*settings.back, settings.fill, direction);
+            stitcher.dualTaps_[static_cast<std::size_t>(y) * static_cast<std::size_t>(dualWidth) + static_cast<std::size_t>(x)] = tap;
+        }
+    }
+    const int width = settings.equirectWidth;
+    const int height = width / 2;
+    const equirect::Tables tables = equirect::Tables::build(width, height);
+    const std::size_t texels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+    stitcher.equirectFront_.resize(texels);
+    stitcher.equirectBack_.resize(texels);
+    stitcher.equirectFrontWeight_.resize(texels);
+    for (std::size_t i = 0; i < texels; ++i) {
+        const glm::vec3 direction = tables.texelDirections[i];
+        const float weight = dual::frontWeight(direction, settings.blendHalfWidth);
+        stitcher.equirectFrontWeight_[i] = weight;
+        if (weight > 0.0f) stitcher.equirectFront_[i] = cameraTap(settings.front, settings.fill, direction);
+        if (weight < 1.0f && settings.back) stitcher.equirectBack_[i] = cameraTap(*settings.back, settings.fill, direction);
+    }
+    stitcher.frontState_.blurred = RadianceImage(kBlurWidth, kBlurHeight);
+    stitcher.backState_.blurred = RadianceImage(kBlurWidth, kBlurHeight);
+    return stitcher;
+}
+
+Result<bool> Stitcher::prepare(RadianceView front, RadianceView back) {
+    const CameraModel& f = settings_.front;
+    if (front.width() != f.width() || front.height() != f.height()) {
+        return Error{"front image is " + sizeText(front.width(), front.height()) + ", the front camera is " +
+                     sizeText(f.width(), f.height())};
+    }
+    if (settings_.back) {
+        const CameraModel& b = *settings_.back;
+        if (back.width() != b.width() || back.height() != b.height()) {
+            return Error{"back image is " + sizeText(back.width(), back.height()) + ", the back camera is " +
+                         sizeText(b.width(), b.height())};
+        }
+    }
+    // Box means: the whole image, and an 8 x 6 grid of blocks for the blur fill (whole pixels per block).
+    const auto summarise = [&](RadianceView image, CameraState& state) {
+        glm::dvec3 total(0.0);
+        for (int by = 0; by < kBlurHeight; ++by) {
+            const int y0 = by * image.height() / kBlurHeight, y1 = std::max(y0 + 1, (by + 1) * image.height() / kBlurHeight);
+            for (int bx = 0; bx < kBlurWidth; ++bx) {
+                const int x0 = bx * image.width() / kBlurWidth, x1 = std::max(x0 + 1, (bx + 1) * image.width() / kBlurWidth);
+                glm::dvec3 block(0.0);
+                for (int y = y0; y < y1; ++y) {
+                    const glm::vec3* row = image.row(y);
+                    for (int x = x0; x < x1; ++x) block += glm::dvec3(row[x]);
+                }
+                total += block;
+                state.blurred.at(bx, by) = glm::vec3(block / static_cast<double>((x1 - x0) * (y1 - y0)));
+            }
+        }
+        state.mean = glm::vec3(total / static_cast<double>(image.width() * image.height()));
+    };
+    const bool blur = settings_.fill == FillMethod::Blur;
+    if (blur || !settings_.back) summarise(front, frontState_);
+    if (settings_.back && blur) summarise(back, backState_);
+    if (!settings_.back) backState_.mean = frontState_.mean;
+    return true;
+}
+
+glm::vec3 Stitcher::read(RadianceView image, const CameraState& state, const CameraTap& tap) const {
+    glm::vec3 value = samplePixel(image, tap.x, tap.y);
+    if (tap.fill > 0.0f) {
+        const float sx = tap.x * static_cast<float>(kBlurWidth) / static_cast<float>(image.width());
+        const float sy = tap.y * static_cast<float>(kBlurHeight) / static_cast<float>(image.height());
+        const glm::vec3 blurred = samplePixel(state.blurred.view(), sx, sy);
+        const glm::vec3 fill = blurred + (state.mean - blurred) * tap.mean;
+        value += (fill - value) * tap.fill;
+    }
+    return value;
+}
+
+Result<bool> Stitcher::stitchDual(RadianceView front, RadianceView back, MutableRadianceView dual) {
+    const int height = settings_.dualHeight;
+    if (dual.width() != 2 * height || dual.height() != height) {
+        return Error{"dual map is " + sizeText(dual.width(), dual.height()) + ", the stitcher is built for " +
+                     sizeText(2 * height, height)};
+    }
+    if (Result<bool> ready = prepare(front, back); !ready) return ready;
+    const int width = 2 * height;
+    for (int y = 0; y < height; ++y) {
+        const CameraTap* taps = dualTaps_.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(width);
+        glm::vec3* row = dual.row(y);
+        for (int x = 0; x < height; ++x) row[x] = read(front, frontState_, taps[x]);
+        for (int x = height; x < width; ++x) {
+            row[x] = settings_.back ? read(back, backState_, taps[x]) : backState_.mean;
+        }
+    }
+    return true;
+}
+
+Result<bool> Stitcher::stitchEquirect(RadianceView front, RadianceView back, MutableRadianceView equirectMap) {
+    const int width = settings_.equirectWidth;
+    if (equirectMap.width() != width || equirectMap.height() != width / 2) {
+        return Error{"equirect map is " + sizeText(equirectMap.width(), equirectMap.height()) +
+                     ", the stitcher is built for " + sizeText(width, width / 2)};
+    }
+    if (Result<bool> ready = prepare(front, back); !ready) return ready;
+    for (int y = 0; y < width / 2; ++y) {
+        const std::size_t base = static_cast<std::size_t>(y) * static_cast<std::size_t>(width);
+        glm::vec3* row = equirectMap.row(y);
+        for (int x = 0; x < width; ++x) {
+            const std::size_t i = base + static_cast<std::size_t>(x);
+            const float weight = equirectFrontWeight_[i];
+            glm::vec3 value(0.0f);
+            if (weight > 0.0f) value += weight * read(front, frontState_, equirectFront_[i]);
+            if (weight < 1.0f) {
+                const glm::vec3 backValue = settings_.back ? read(back, backState_, equirectBack_[i]) : backState_.mean;
+                value += (1.0f - weight) * backValue;
+            }
+            row[x] = value;
+        }
+    }
+    return true;
+}
+
+}  // namespace glint::camera

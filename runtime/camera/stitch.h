@@ -1,0 +1,82 @@
+#pragma once
+// Stitch stage: the front and back cameras' radiance images -> the dual-hemisphere map (seed section 4.1) and the
+// equirect map that Lighting::submit takes. Tables (one tap per camera per output texel) are built once per
+// configuration; a stitch is a bilinear read per tap.
+#include "camera/camera_model.h"
+
+#include <glint/Image.h>
+#include <glint/Result.h>
+
+#include <optional>
+#include <string_view>
+#include <vector>
+
+namespace glint::camera {
+
+// What fills the parts of a hemisphere the camera does not see.
+//  stretch: the seed's method: the whole camera image is stretched over its half of the dual map (the half's
+//           u, v index the image directly), so the camera's 56 or 75 degrees cover the hemisphere and beyond.
+//           Angles are wrong everywhere but the centre; nothing is left empty.
+//  mirror:  exact pinhole projection inside the field of view; outside, the direction's azimuth and elevation
+//           in the camera frame are reflected at the image's edges (a mirrored extension), so the fill continues
+//           the border's content without a seam.
+//  blur:    exact inside; outside, the border pixel fades within 8 degrees into a blurred copy of the image
+//           (8 x 6 box) read at the nearest edge, which fades within 60 degrees into the image's mean colour:
+//           the dominant colour of each side without repeating detail.
+enum class FillMethod { Stretch, Mirror, Blur };
+Result<FillMethod> parseFillMethod(std::string_view name);
+std::string_view fillMethodName(FillMethod method);
+
+struct StitchSettings {
+    CameraModel front;
+    std::optional<CameraModel> back;  // none: the back hemisphere takes the front camera's mean colour
+    int dualHeight = 128;             // dual map is 2H x H
+    int equirectWidth = 256;          // equirect map is W x W/2
+    FillMethod fill = FillMethod::Mirror;
+    float blendHalfWidth = 0.1f;      // seed eq. 4.2
+};
+
+// How an output texel reads one camera: a bilinear tap at continuous pixel (x, y); `fill` of it is replaced by
+// the blurred image at the same place, and `mean` of that by the image's mean colour (blur fill only).
+struct CameraTap {
+    float x = 0.0f;
+    float y = 0.0f;
+    float fill = 0.0f;
+    float mean = 0.0f;
+};
+
+// The tap for a device-frame direction; exposed so that tests can pin each fill's geometry.
+CameraTap cameraTap(const CameraModel& camera, FillMethod fill, glm::vec3 deviceDirection);
+
+class Stitcher {
+public:
+    static Result<Stitcher> build(const StitchSettings& settings);
+
+    // `front` and `back` are linear radiance at the cameras' sizes (`back` empty when the rig has none).
+    // The views must match the configured sizes; otherwise nothing is written and the error says which.
+    Result<bool> stitchDual(RadianceView front, RadianceView back, MutableRadianceView dual);
+    Result<bool> stitchEquirect(RadianceView front, RadianceView back, MutableRadianceView equirect);
+
+    const StitchSettings& settings() const { return settings_; }
+
+private:
+    struct CameraState {
+        RadianceImage blurred;  // 8 x 6 box-filtered copy (blur fill)
+        glm::vec3 mean{0.0f};
+    };
+    Result<bool> prepare(RadianceView front, RadianceView back);
+    glm::vec3 read(RadianceView image, const CameraState& state, const CameraTap& tap) const;
+
+    StitchSettings settings_;
+    std::vector<CameraTap> dualTaps_;       // 2H x H, left half front taps, right half back taps
+    std::vector<CameraTap> equirectFront_;  // W x W/2
+    std::vector<CameraTap> equirectBack_;
+    std::vector<float> equirectFrontWeight_;
+    CameraState frontState_;
+    CameraState backState_;
+};
+
+// Bilinear read of a camera image at a continuous pixel position, clamped at the edges.
+glm::vec3 samplePixel(RadianceView image, float x, float y);
+
+}  // namespace glint::camera

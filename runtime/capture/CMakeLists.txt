@@ -1,0 +1,1 @@
+# Environment capture sources (docs/capture.md); targets are added as their sources land.

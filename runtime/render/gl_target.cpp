@@ -1,0 +1,43 @@
+#include "render/gl_target.h"
+
+namespace glint::gl {
+
+ColorTarget::~ColorTarget() {
+    glDeleteFramebuffers(1, &framebuffer_);
+    glDeleteTextures(1, &texture_);
+    glDeleteRenderbuffers(1, &depth_);
+}
+
+bool ColorTarget::ensure(PixelSize size, bool withDepth) {
+    size.width = size.width < 1 ? 1 : size.width;
+    size.height = size.height < 1 ? 1 : size.height;
+    if (framebuffer_ != 0 && size.width == size_.width && size.height == size_.height && withDepth == hasDepth_) {
+        return true;
+    }
+    if (texture_ == 0) glGenTextures(1, &texture_);
+    if (framebuffer_ == 0) glGenFramebuffers(1, &framebuffer_);
+    glBindTexture(GL_TEXTURE_2D, texture_);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA16F, size.width, size.height, 0, GL_RGBA, GL_HALF_FLOAT, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture_, 0);
+    if (withDepth) {
+        if (depth_ == 0) glGenRenderbuffers(1, &depth_);
+        glBindRenderbuffer(GL_RENDERBUFFER, depth_);
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, size.width, size.height);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
+    }
+    size_ = size;
+    hasDepth_ = withDepth;
+    return glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+}
+
+void ColorTarget::bind() const {
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
+    glViewport(0, 0, size_.width, size_.height);
+}
+
+}  // namespace glint::gl

@@ -1,0 +1,35 @@
+#pragma once
+// A texture with a framebuffer around it: the offscreen targets of the frame (HDR scene, backdrop copies,
+// blur and bloom levels).
+#include <glint/RenderBackend.h>
+
+#include "render/gl.h"
+
+namespace glint::gl {
+
+class ColorTarget {
+public:
+    ColorTarget() = default;
+    ~ColorTarget();
+    ColorTarget(const ColorTarget&) = delete;
+    ColorTarget& operator=(const ColorTarget&) = delete;
+
+    // (Re)allocates as RGBA16F of `size` with linear filtering and clamped edges; true when complete.
+    bool ensure(PixelSize size, bool withDepth = false);
+
+    GLuint texture() const { return texture_; }
+    GLuint framebuffer() const { return framebuffer_; }
+    PixelSize size() const { return size_; }
+
+    // Binds the framebuffer and sets the viewport to the whole target.
+    void bind() const;
+
+private:
+    GLuint texture_ = 0;
+    GLuint framebuffer_ = 0;
+    GLuint depth_ = 0;
+    PixelSize size_;
+    bool hasDepth_ = false;
+};
+
+}  // namespace glint::gl

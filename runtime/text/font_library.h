@@ -1,0 +1,70 @@
+#pragma once
+// Text shaping (HarfBuzz) and glyph rasterisation (FreeType) with the bundled DejaVu Sans. Widgets measure and
+// ellipsise text here; the renderer draws the glyphs from the atlas this library fills.
+#include <glint/Image.h>
+#include <glint/Result.h>
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace glint {
+
+struct ShapedGlyph {
+    std::uint32_t glyphIndex = 0;
+    float x = 0.0f;  // pen position of the glyph origin, pixels from the start of the run
+    float y = 0.0f;  // baseline offset, pixels, y down
+};
+
+struct ShapedText {
+    std::vector<ShapedGlyph> glyphs;
+    float width = 0.0f;    // advance of the whole run
+    float ascent = 0.0f;   // above the baseline, pixels
+    float descent = 0.0f;  // below the baseline, pixels (positive)
+    int pixelSize = 0;
+};
+
+// Where a glyph's coverage sits in the atlas, and where to put it relative to the pen position.
+struct AtlasGlyph {
+    int x = 0, y = 0, width = 0, height = 0;  // texels in the atlas
+    int bearingX = 0, bearingY = 0;           // from the pen position to the bitmap's top-left, y up
+};
+
+class FontLibrary {
+public:
+    // The library with the bundled fonts, shared by every UI in the process.
+    static std::shared_ptr<FontLibrary> shared();
+    static Result<std::shared_ptr<FontLibrary>> load(const std::string& fontPath);
+
+    // Shapes UTF-8 text (kerning and ligatures by HarfBuzz). Invalid UTF-8 shapes as replacement glyphs.
+    ShapedText shape(std::string_view utf8, int pixelSize);
+    // Shapes `utf8`, cutting it and appending an ellipsis when it is wider than `maxWidth` pixels.
+    ShapedText shapeFitting(std::string_view utf8, int pixelSize, float maxWidth);
+
+    // Rasterises (once) and returns the glyph's place in the atlas; the atlas grows when full.
+    AtlasGlyph glyph(std::uint32_t glyphIndex, int pixelSize);
+    // The coverage atlas (one byte per texel in the red channel of each pixel's first byte) and a counter that
+    // changes whenever it does, so the renderer re-uploads only then.
+    const Image<std::uint8_t>& atlas() const { return atlas_; }
+    std::uint64_t atlasVersion() const { return atlasVersion_; }
+
+    ~FontLibrary();
+    FontLibrary(const FontLibrary&) = delete;
+    FontLibrary& operator=(const FontLibrary&) = delete;
+
+private:
+    struct Faces;
+    FontLibrary();
+    std::unique_ptr<Faces> faces_;
+    std::mutex mutex_;
+    Image<std::uint8_t> atlas_;
+    std::uint64_t atlasVersion_ = 0;
+    int shelfX_ = 0, shelfY_ = 0, shelfHeight_ = 0;
+    std::map<std::pair<std::uint32_t, int>, AtlasGlyph> glyphs_;
+};
+
+}  // namespace glint

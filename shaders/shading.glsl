@@ -1,0 +1,43 @@
+// The shading function of every lit surface (CONVENTIONS.md, seed eq. 4.4 extended):
+// C = D(n) * albedo * attDiffuse + S(r, roughness) * F * attReflection.
+// runtime/render/shading_reference.cpp computes the same maths on the CPU; tests compare the two.
+#include "environment_lookup.glsl"
+
+struct SurfaceMaterial {
+    vec3 albedo;
+    vec3 specularColor;  // Schlick's F0
+    float roughness;     // perceptual
+    float attDiffuse;
+    float attReflection;
+    float anisotropy;    // 0 isotropic ... 1 strongly stretched along the brush direction
+    vec2 brushDirection; // unit, world x/y
+};
+
+// Schlick's Fresnel with the grazing value limited on rough surfaces (Fdez-Aguera 2019).
+vec3 fresnelSchlickRoughness(float cosView, vec3 f0, float roughness) {
+    vec3 grazing = max(vec3(1.0 - roughness), f0);
+    return f0 + (grazing - f0) * pow(1.0 - cosView, 5.0);
+}
+
+// Brushed metal: the highlight is stretched along the brush direction, so average the prefiltered reflection
+// over reflection vectors fanned out along that tangent (a stretched lobe).
+vec3 anisotropicSpecular(vec3 reflection, vec3 normal, SurfaceMaterial m) {
+    vec3 tangent = normalize(vec3(m.brushDirection, 0.0) - normal * dot(vec3(m.brushDirection, 0.0), normal));
+    float spread = m.anisotropy * (0.15 + 0.6 * m.roughness);
+    vec3 sum = vec3(0.0);
+    const int kTaps = 7;
+    for (int i = 0; i < kTaps; ++i) {
+        float t = (float(i) / float(kTaps - 1)) * 2.0 - 1.0;
+        sum += specularLight(normalize(reflection + tangent * (t * spread)), m.roughness * (1.0 - 0.5 * m.anisotropy));
+    }
+    return sum / float(kTaps);
+}
+
+vec3 shadeSurface(vec3 normal, vec3 toViewer, SurfaceMaterial m) {
+    vec3 reflection = reflect(-toViewer, normal);
+    float cosView = max(dot(normal, toViewer), 0.0);
+    vec3 fresnel = fresnelSchlickRoughness(cosView, m.specularColor, m.roughness);
+    vec3 specular = m.anisotropy > 0.0 ? anisotropicSpecular(reflection, normal, m)
+                                       : specularLight(reflection, m.roughness);
+    return diffuseLight(normal) * m.albedo * m.attDiffuse + specular * fresnel * m.attReflection;
+}

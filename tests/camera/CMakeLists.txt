@@ -1,0 +1,9 @@
+glint_add_test(camera_tests
+  SOURCES
+    hdr_merge_test.cpp
+    stitch_test.cpp
+    frame_decode_test.cpp
+    response_test.cpp
+  LIBS glint_camera ${OpenCV_LIBS}
+  LABELS camera)
+target_include_directories(camera_tests SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

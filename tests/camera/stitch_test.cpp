@@ -1,0 +1,276 @@
+#include "camera/stitch.h"
+
+#include "camera/dual_hemisphere.h"
+#include "lighting/equirect.h"
+#include "stitch_reference.h"
+
+#include <gtest/gtest.h>
+
+#include <glm/geometric.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+namespace glint {
+namespace {
+
+using camera::CameraFacing;
+using camera::CameraModel;
+using camera::FillMethod;
+
+CameraModel model(CameraFacing facing, int width, int height, double fov) {
+    Result<CameraModel> built = CameraModel::fromHorizontalFov(facing, width, height, fov);
+    EXPECT_TRUE(built.ok());
+    return built.value();
+}
+
+// A smooth, colourful, asymmetric pattern so that a mirror or an offset shows up as an error.
+RadianceImage pattern(int width, int height, float phase) {
+    RadianceImage image(width, height);
+    for (int y = 0; y < height; ++y) {
+        for (int x = 0; x < width; ++x) {
+            const float u = (static_cast<float>(x) + 0.5f) / static_cast<float>(width);
+            const float v = (static_cast<float>(y) + 0.5f) / static_cast<float>(height);
+            image.at(x, y) = {0.2f + 0.8f * u * u, 0.5f + 0.4f * std::sin(6.0f * v + phase), 0.3f + 0.6f * u * v};
+        }
+    }
+    return image;
+}
+
+RadianceImage spotImage(int width, int height, int spotX, int spotY) {
+    RadianceImage image(width, height, glm::vec3(0.05f));
+    for (int y = spotY - 2; y <= spotY + 2; ++y)
+        for (int x = spotX - 2; x <= spotX + 2; ++x) image.at(x, y) = glm::vec3(1.0f);
+    return image;
+}
+
+glm::vec3 brightestDirectionEquirect(const RadianceImage& map) {
+    int bestX = 0, bestY = 0;
+    for (int y = 0; y < map.height(); ++y)
+        for (int x = 0; x < map.width(); ++x)
+            if (map.at(x, y).x > map.at(bestX, bestY).x) bestX = x, bestY = y;
+    return equirect::directionFromUv({(static_cast<float>(bestX) + 0.5f) / static_cast<float>(map.width()),
+                                      (static_cast<float>(bestY) + 0.5f) / static_cast<float>(map.height())});
+}
+
+TEST(Stitch, BrightSpotAtFrontImageRightAppearsAtWorldMinusX) {
+    // CONVENTIONS.md: the front camera faces the user, so its image-right is world -x; the back camera's is +x.
+    for (FillMethod fill : {FillMethod::Mirror, FillMethod::Blur, FillMethod::Stretch}) {
+        camera::StitchSettings settings;
+        settings.front = model(CameraFacing::Front, 160, 120, 56.0);
+        settings.back = model(CameraFacing::Back, 160, 120, 75.0);
+        settings.fill = fill;
+        Result<camera::Stitcher> stitcher = camera::Stitcher::build(settings);
+        ASSERT_TRUE(stitcher.ok()) << stitcher.error();
+        const RadianceImage frontSpot = spotImage(160, 120, 140, 60), dark(160, 120, glm::vec3(0.05f));
+        RadianceImage map(256, 128), dual(256, 128);
+        ASSERT_TRUE(stitcher.value().stitchEquirect(frontSpot.view(), dark.view(), map.view()).ok());
+        ASSERT_TRUE(stitcher.value().stitchDual(frontSpot.view(), dark.view(), dual.view()).ok());
+        const glm::vec3 front = brightestDirectionEquirect(map);
+        // Dual map: the spot is in the left (front) half, toward its right edge (the image's right).
+        int bestX = 0;
+        for (int x = 0; x < 256; ++x)
+            if (dual.at(x, 64).x > dual.at(bestX, 64).x) bestX = x;
+
+        const RadianceImage backSpot = spotImage(160, 120, 140, 60);
+        ASSERT_TRUE(stitcher.value().stitchEquirect(dark.view(), backSpot.view(), map.view()).ok());
+        const glm::vec3 back = brightestDirectionEquirect(map);
+        std::printf("%s: front image-right spot at world (%.2f, %.2f, %.2f), dual column %d of 256; back image-right spot at "
+                    "(%.2f, %.2f, %.2f)\n", std::string(camera::fillMethodName(fill)).c_str(), static_cast<double>(front.x),
+                    static_cast<double>(front.y), static_cast<double>(front.z), bestX, static_cast<double>(back.x),
+                    static_cast<double>(back.y), static_cast<double>(back.z));
+        EXPECT_LT(front.x, -0.2f) << "front camera image-right must be world -x";
+        EXPECT_GT(front.z, 0.3f) << "the front camera looks along +z";
+        EXPECT_NEAR(front.y, 0.0f, 0.1f);
+        EXPECT_GT(bestX, 64);
+        EXPECT_LT(bestX, 128);
+        EXPECT_GT(back.x, 0.2f) << "back camera image-right must be world +x";
+        EXPECT_LT(back.z, -0.3f) << "the back camera looks along -z";
+    }
+}
+
+TEST(Stitch, ExactFillsPutTheSpotWherePinholeProjectionSays) {
+    const CameraModel front = model(CameraFacing::Front, 160, 120, 56.0);
+    camera::StitchSettings settings;
+    settings.front = front;
+    settings.back = model(CameraFacing::Back, 160, 120, 75.0);
+    Result<camera::Stitcher> stitcher = camera::Stitcher::build(settings);
+    ASSERT_TRUE(stitcher.ok());
+    const RadianceImage frontSpot = spotImage(160, 120, 130, 40), dark(160, 120, glm::vec3(0.0f));
+    RadianceImage map(256, 128);
+    ASSERT_TRUE(stitcher.value().stitchEquirect(frontSpot.view(), dark.view(), map.view()).ok());
+    const glm::vec3 found = brightestDirectionEquirect(map);
+    const glm::vec3 expected = front.ray({130.5f, 40.5f});
+    const double angle = std::acos(std::clamp(static_cast<double>(glm::dot(found, expected)), -1.0, 1.0)) * 180.0 / std::numbers::pi;
+    std::printf("spot at pixel (130, 40): equirect peak %.2f degrees from the pinhole ray (bound: one texel, 1.41 deg)\n", angle);
+    EXPECT_LT(angle, 1.41 * 1.01);
+}
+
+TEST(Stitch, BlendsFrontAndBackInsideBand) {
+    // Uniform red front and blue back; with an exact fill a uniform image stays uniform, so each equirect texel is
+    // the eq. 4.2 mix of the two and the dual map's halves are pure.
+    camera::StitchSettings settings;
+    settings.front = model(CameraFacing::Front, 80, 60, 56.0);
+    settings.back = model(CameraFacing::Back, 80, 60, 75.0);
+    Result<camera::Stitcher> stitcher = camera::Stitcher::build(settings);
+    ASSERT_TRUE(stitcher.ok());
+    const RadianceImage red(80, 60, glm::vec3(1, 0, 0)), blue(80, 60, glm::vec3(0, 0, 1));
+    RadianceImage map(256, 128);
+    ASSERT_TRUE(stitcher.value().stitchEquirect(red.view(), blue.view(), map.view()).ok());
+    double worst = 0.0;
+    int inBand = 0;
+    for (int y = 0; y < 128; ++y) {
+        for (int x = 0; x < 256; ++x) {
+            const reference::D3 d = reference::equirectDirection(x, y, 256, 128);
+            const double w = reference::frontWeight(d);
+            if (w > 0.0 && w < 1.0) ++inBand;
+            worst = std::max({worst, std::abs(map.at(x, y).x - w), std::abs(map.at(x, y).z - (1.0 - w))});
+        }
+    }
+    std::printf("band blend: %d texels inside -0.1 < z < 0.1, largest difference from (z + 0.1) / 0.2 = %.2g (bound 1e-5)\n",
+                inBand, worst);
+    EXPECT_GT(inBand, 0);
+    EXPECT_LT(worst, 1e-5);
+    // Just above and below the band: one camera alone.
+    RadianceImage dualMap(256, 128);
+    ASSERT_TRUE(stitcher.value().stitchDual(red.view(), blue.view(), dualMap.view()).ok());
+    EXPECT_FLOAT_EQ(dual::sample(dualMap.view(), glm::normalize(glm::vec3(1, 0, 0.15f))).x, 1.0f);
+    EXPECT_FLOAT_EQ(dual::sample(dualMap.view(), glm::normalize(glm::vec3(1, 0, -0.15f))).z, 1.0f);
+    const glm::vec3 mid = dual::sample(dualMap.view(), glm::vec3(1, 0, 0));
+    EXPECT_NEAR(mid.x, 0.5f, 1e-5f);
+    EXPECT_NEAR(mid.z, 0.5f, 1e-5f);
+}
+
+TEST(Stitch, MatchesBruteForceReferenceForEveryFill) {
+    const CameraModel front = model(CameraFacing::Front, 96, 72, 56.0);
+    Result<CameraModel> back = CameraModel::fromIntrinsics(CameraFacing::Back, 80, 60, {55.0, 57.0, 43.0, 28.0});
+    ASSERT_TRUE(back.ok());
+    const RadianceImage frontImage = pattern(96, 72, 0.0f), backImage = pattern(80, 60, 1.3f);
+    const reference::Summary frontSummary = reference::summarise(frontImage.view());
+    const reference::Summary backSummary = reference::summarise(backImage.view());
+    for (FillMethod fill : {FillMethod::Stretch, FillMethod::Mirror, FillMethod::Blur}) {
+        camera::StitchSettings settings;
+        settings.front = front;
+        settings.back = back.value();
+        settings.fill = fill;
+        settings.equirectWidth = 128;
+        settings.dualHeight = 48;
+        Result<camera::Stitcher> stitcher = camera::Stitcher::build(settings);
+        ASSERT_TRUE(stitcher.ok());
+        RadianceImage map(128, 64), dualMap(96, 48);
+        ASSERT_TRUE(stitcher.value().stitchEquirect(frontImage.view(), backImage.view(), map.view()).ok());
+        ASSERT_TRUE(stitcher.value().stitchDual(frontImage.view(), backImage.view(), dualMap.view()).ok());
+        double worstEquirect = 0.0, worstDual = 0.0;
+        for (int y = 0; y < 64; ++y) {
+            for (int x = 0; x < 128; ++x) {
+                const reference::D3 d = reference::equirectDirection(x, y, 128, 64);
+                const double w = reference::frontWeight(d);
+                glm::dvec3 expected(0.0);
+                if (w > 0) expected += w * reference::cameraValue(front, fill, frontImage.view(), frontSummary, d);
+                if (w < 1) expected += (1 - w) * reference::cameraValue(back.value(), fill, backImage.view(), backSummary, d);
+                worstEquirect = std::max(worstEquirect, glm::length(glm::dvec3(map.at(x, y)) - expected));
+            }
+        }
+        for (int y = 0; y < 48; ++y) {
+            for (int x = 0; x < 96; ++x) {
+                const reference::D3 d = reference::dualDirection(x, y, 96, 48);
+                const glm::dvec3 expected = x < 48 ? reference::cameraValue(front, fill, frontImage.view(), frontSummary, d)
+                                                   : reference::cameraValue(back.value(), fill, backImage.view(), backSummary, d);
+                worstDual = std::max(worstDual, glm::length(glm::dvec3(dualMap.at(x, y)) - expected));
+            }
+        }
+        std::printf("%s fill vs brute force: equirect 128x64 max |error| %.2g, dual 96x48 max |error| %.2g (values ~1, bound 2e-4)\n",
+                    std::string(camera::fillMethodName(fill)).c_str(), worstEquirect, worstDual);
+        EXPECT_LT(worstEquirect, 2e-4);
+        EXPECT_LT(worstDual, 2e-4);
+    }
+}
+
+TEST(Stitch, WithoutBackCameraTheBackHemisphereTakesTheFrontMean) {
+    camera::StitchSettings settings;
+    settings.front = model(CameraFacing::Front, 40, 30, 56.0);
+    Result<camera::Stitcher> stitcher = camera::Stitcher::build(settings);
+    ASSERT_TRUE(stitcher.ok());
+    const RadianceImage front = pattern(40, 30, 0.5f);
+    RadianceImage map(256, 128);
+    ASSERT_TRUE(stitcher.value().stitchEquirect(front.view(), {}, map.view()).ok());
+    const glm::dvec3 mean = reference::summarise(front.view()).mean;
+    const glm::vec3 behind = map.at(128, 64);
+    EXPECT_NEAR(behind.x, mean.x, 1e-5);
+    EXPECT_NEAR(behind.y, mean.y, 1e-5);
+}
+
+TEST(Stitch, WrongSizesAreErrorsThatNameTheCamera) {
+    camera::StitchSettings settings;
+    settings.front = model(CameraFacing::Front, 40, 30, 56.0);
+    settings.back = model(CameraFacing::Back, 40, 30, 75.0);
+    Result<camera::Stitcher> stitcher = camera::Stitcher::build(settings);
+    ASSERT_TRUE(stitcher.ok());
+    const RadianceImage right(40, 30), wrong(20, 30);
+    RadianceImage map(256, 128), small(64, 32);
+    Result<bool> result = stitcher.value().stitchEquirect(right.view(), wrong.view(), map.view());
+    ASSERT_FALSE(result.ok());
+    EXPECT_NE(result.error().find("back"), std::string::npos) << result.error();
+    EXPECT_FALSE(stitcher.value().stitchEquirect(right.view(), right.view(), small.view()).ok());
+    EXPECT_FALSE(camera::parseFillMethod("smear").ok());
+}
+
+TEST(DualHemisphere, TexelsRoundTripAndShareOneSolidAngle) {
+    constexpr int kWidth = 128, kHeight = 64;
+    double worstUv = 0.0, hemisphereTexels = 0.0, worstReference = 0.0;
+    for (int y = 0; y < kHeight; ++y) {
+        for (int x = 0; x < kWidth; ++x) {
+            const glm::vec3 d = dual::texelDirection(x, y, kWidth, kHeight);
+            const bool front = x < kHeight;
+            const glm::vec2 uv = dual::halfUvFromFacingDirection(camera::deviceToFacing(front ? CameraFacing::Front : CameraFacing::Back, d));
+            const double u = ((front ? x : x - kHeight) + 0.5) / kHeight, v = (y + 0.5) / kHeight;
+            worstUv = std::max({worstUv, std::abs(uv.x - u), std::abs(uv.y - v)});
+            if (front && d.z > 0.0f) hemisphereTexels += 1.0;
+            const reference::D3 r = reference::dualDirection(x, y, kWidth, kHeight);
+            worstReference = std::max(worstReference, std::hypot(d.x - r.x, d.y - r.y, d.z - r.z));
+        }
+    }
+    // Equal area: the texels of a half inside its disc (z > 0) cover the hemisphere, 2 pi.
+    const double hemisphere = hemisphereTexels * dual::texelSolidAngle(kWidth, kHeight);
+    std::printf("dual texel -> direction -> uv: max error %.2g (bound 1e-5); vs bisection reference %.2g (bound 1e-5); "
+                "front texels with z > 0 cover %.4f sr (2 pi = %.4f, bound 1%%)\n", worstUv, worstReference, hemisphere,
+                2.0 * std::numbers::pi);
+    EXPECT_LT(worstUv, 1e-5);
+    EXPECT_LT(worstReference, 1e-5);
+    EXPECT_NEAR(hemisphere, 2.0 * std::numbers::pi, 0.01 * 2.0 * std::numbers::pi);
+    // Eq. 4.5 (m = 2 sqrt(...)) is this mapping with offsets from the centre shrunk by sqrt(2).
+    const glm::vec3 c = glm::normalize(glm::vec3(0.3f, -0.2f, 0.5f));
+    const float m45 = 2.0f * std::sqrt(c.x * c.x + c.y * c.y + (c.z + 1.0f) * (c.z + 1.0f));
+    const glm::vec2 uv = dual::halfUvFromFacingDirection(c);
+    EXPECT_NEAR(uv.x - 0.5f, std::sqrt(2.0f) * c.x / m45, 1e-6f);
+    EXPECT_NEAR(uv.y - 0.5f, std::sqrt(2.0f) * c.y / m45, 1e-6f);
+}
+
+TEST(DualHemisphere, ResamplingToEquirectAgreesWithDirectStitch) {
+    camera::StitchSettings settings;
+    settings.front = model(CameraFacing::Front, 160, 120, 56.0);
+    settings.back = model(CameraFacing::Back, 160, 120, 75.0);
+    settings.dualHeight = 256;
+    Result<camera::Stitcher> stitcher = camera::Stitcher::build(settings);
+    ASSERT_TRUE(stitcher.ok());
+    const RadianceImage front = pattern(160, 120, 0.0f), back = pattern(160, 120, 2.0f);
+    RadianceImage direct(256, 128), dualMap(512, 256), viaDual(256, 128);
+    ASSERT_TRUE(stitcher.value().stitchEquirect(front.view(), back.view(), direct.view()).ok());
+    ASSERT_TRUE(stitcher.value().stitchDual(front.view(), back.view(), dualMap.view()).ok());
+    dual::toEquirect(dualMap.view(), viaDual.view());
+    double sum = 0.0, worst = 0.0;
+    for (int y = 0; y < 128; ++y)
+        for (int x = 0; x < 256; ++x) {
+            const double e = glm::length(glm::dvec3(direct.at(x, y) - viaDual.at(x, y)));
+            sum += e;
+            worst = std::max(worst, e);
+        }
+    std::printf("equirect direct vs through a 512x256 dual map: mean |diff| %.3g (bound 0.01), max %.3g (bound 0.1)\n",
+                sum / (256.0 * 128.0), worst);
+    EXPECT_LT(sum / (256.0 * 128.0), 0.01);
+    EXPECT_LT(worst, 0.1);
+}
+
+}  // namespace
+}  // namespace glint

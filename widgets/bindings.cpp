@@ -1,0 +1,98 @@
+#include "bindings.h"
+
+#include "events.h"
+#include "ui_tree.h"
+#include "widget_states.h"
+
+#include <algorithm>
+
+namespace glint {
+
+bool canBind(const PropertyDescriptor& property, DataType type) {
+    if (property.name == "id") return false;
+    switch (property.type) {
+        case PropertyType::Number:
+        case PropertyType::Length:
+        case PropertyType::Angle: return type == DataType::Number;
+        case PropertyType::Boolean: return type == DataType::Boolean;
+        case PropertyType::Text: return type == DataType::Text;
+        case PropertyType::Color: return type == DataType::Color;
+        case PropertyType::Enum:
+        case PropertyType::Name:
+        case PropertyType::Names: return false;
+    }
+    return false;
+}
+
+std::string bindableDescription(const PropertyDescriptor& property) {
+    if (property.name == "id") return "an id, which cannot be bound";
+    switch (property.type) {
+        case PropertyType::Number: return "a number";
+        case PropertyType::Length: return "a length, bound to a number of pixels";
+        case PropertyType::Angle: return "an angle, bound to a number of degrees";
+        case PropertyType::Boolean: return "a boolean";
+        case PropertyType::Text: return "text";
+        case PropertyType::Color: return "a colour";
+        case PropertyType::Enum: return "one of a fixed set of names, which cannot be bound";
+        case PropertyType::Name:
+        case PropertyType::Names: return "a name, which cannot be bound";
+    }
+    return "a property that cannot be bound";
+}
+
+bool isTwoWay(WidgetKind kind, const PropertyDescriptor& property) {
+    return (kind == WidgetKind::Slider && property.name == "value") ||
+           (kind == WidgetKind::Toggle && property.name == "checked");
+}
+
+std::optional<PropertyValue> toPropertyValue(const PropertyDescriptor& property, const DataValue& value) {
+    if (!canBind(property, typeOf(value))) return std::nullopt;
+    switch (property.type) {
+        case PropertyType::Number:
+            return std::clamp(static_cast<float>(std::get<double>(value)), property.minimum, property.maximum);
+        case PropertyType::Length:
+            return Length{Length::Unit::Pixels, std::max(static_cast<float>(std::get<double>(value)), 0.0f)};
+        case PropertyType::Angle: return static_cast<float>(std::get<double>(value) * 3.14159265358979323846 / 180.0);
+        case PropertyType::Boolean: return std::get<bool>(value);
+        case PropertyType::Text: return std::get<std::string>(value);
+        case PropertyType::Color: return std::get<glm::vec4>(value);
+        default: return std::nullopt;
+    }
+}
+
+void connectBindings(UiTree& tree) {
+    UiBehaviour& behaviour = tree.behaviour;
+    for (const DataDeclaration& declaration : behaviour.data) behaviour.model->declare(declaration.path, declaration.initial);
+    for (const Binding& binding : behaviour.bindings) {
+        Widget& widget = *binding.widget;
+        const PropertyDescriptor& property = *binding.property;
+        auto follow = [&tree, &widget, &property](const DataValue& value, bool animate) {
+            if (auto shown = toPropertyValue(property, value)) setBaseProperty(tree, widget, property, *shown, animate);
+        };
+        if (const DataValue* current = behaviour.model->find(binding.path)) follow(*current, false);
+        behaviour.observers.push_back(
+            behaviour.model->observe(binding.path, [follow](const DataValue& value) { follow(value, true); }));
+    }
+}
+
+bool applyUserInput(UiTree& tree, Widget& widget, std::string_view propertyName, const PropertyValue& value) {
+    const PropertyDescriptor* property = findProperty(widget.kind, propertyName);
+    if (!property || !widget.enabled || value.index() != property->get(widget).index()) return false;
+    PropertyValue entered = value;
+    // A slider's value stays within its own range, whatever the pointer did.
+    if (float* number = std::get_if<float>(&entered); number && widget.kind == WidgetKind::Slider) {
+        *number = std::clamp(*number, std::min(widget.minimum, widget.maximum), std::max(widget.minimum, widget.maximum));
+    }
+    setBaseProperty(tree, widget, *property, entered);
+    for (const Binding& binding : tree.behaviour.bindings) {
+        if (binding.widget != &widget || binding.property != property || !binding.twoWay) continue;
+        if (const bool* on = std::get_if<bool>(&entered)) tree.behaviour.model->set(binding.path, *on);
+        if (const float* number = std::get_if<float>(&entered)) {
+            tree.behaviour.model->set(binding.path, static_cast<double>(*number));
+        }
+    }
+    dispatch(tree, widget, "change");
+    return true;
+}
+
+}  // namespace glint

@@ -1,0 +1,49 @@
+#pragma once
+// The renderer's input: what a laid-out widget tree draws, back to front. Widgets decide what they look like
+// here (a toggle is a track and a knob); the renderer only knows how to draw each command.
+#include "widget.h"
+
+#include <glm/vec4.hpp>
+
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace glint {
+
+// A lit shape. A material with transmission > 0 is glass: it shows the blurred content behind it and, where
+// there is none, the environment behind the device.
+struct LitSurface {
+    Rect rect;
+    Shape shape;
+    Material material;
+    float opacity = 1.0f;
+};
+
+struct TextRun {
+    Rect box;               // the label's frame; the text is centred vertically and placed by `alignment`
+    std::string text;       // UTF-8
+    float fontSize = 16.0f;
+    glm::vec4 color{1.0f};  // sRGB with alpha
+    Alignment alignment = Alignment::Start;
+    float opacity = 1.0f;
+};
+
+struct ImageQuad {
+    Rect rect;
+    std::string source;
+    float opacity = 1.0f;
+};
+
+struct ModelDraw {
+    Rect rect;
+    std::string source;
+    Material material;
+    float opacity = 1.0f;
+};
+
+using DrawCommand = std::variant<LitSurface, TextRun, ImageQuad, ModelDraw>;
+
+std::vector<DrawCommand> collectDrawList(const Widget& root);
+
+}  // namespace glint
