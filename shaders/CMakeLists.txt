@@ -9,6 +9,8 @@ glint_embed_shaders(glint_shaders
   ${CMAKE_CURRENT_SOURCE_DIR}/text.vert.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/text.frag.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/image.frag.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/mesh.vert.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/mesh.frag.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/blur.frag.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/bloom_downsample.frag.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/bloom_upsample.frag.glsl

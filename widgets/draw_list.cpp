@@ -65,7 +65,9 @@ void collect(const Widget& w, float inheritedOpacity, std::vector<DrawCommand>& 
             if (!w.text.empty()) out.push_back(TextRun{w.frame, w.text, w.fontSize, w.textColor, Alignment::Start, opacity});
             break;
         case WidgetKind::Image: out.push_back(ImageQuad{w.frame, w.source, opacity}); break;
-        case WidgetKind::Model: out.push_back(ModelDraw{w.frame, w.source, effectiveMaterial(w), opacity}); break;
+        case WidgetKind::Model:
+            out.push_back(ModelDraw{w.frame, w.source, effectiveMaterial(w), w.yawDegrees, w.pitchDegrees, opacity});
+            break;
         case WidgetKind::Button:
             out.push_back(LitSurface{w.frame, w.shape, effectiveMaterial(w), opacity});
             if (!w.text.empty()) {

@@ -39,6 +39,8 @@ struct ModelDraw {
     Rect rect;
     std::string source;
     Material material;
+    float yawDegrees = 0.0f;
+    float pitchDegrees = 0.0f;
     float opacity = 1.0f;
 };
 

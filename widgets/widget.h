@@ -79,6 +79,8 @@ struct Widget {
     float minimum = 0.0f;
     float maximum = 1.0f;
     std::string source;                  // an image or model file, resolved against the UI file
+    float yawDegrees = 30.0f;            // a model's turn about the vertical axis
+    float pitchDegrees = 20.0f;          // and toward the viewer
     float rotationRadians = 0.0f;        // an image's or model's turn about the axis out of the screen, clockwise
 
     std::vector<std::unique_ptr<Widget>> children;

@@ -9,11 +9,13 @@
 #include "render/gl_program.h"
 #include "render/gl_target.h"
 #include "render/image_cache.h"
+#include "render/mesh_cache.h"
 #include "render/text_renderer.h"
 #include "widgets/draw_list.h"
 #include "widgets/layout.h"
 #include "widgets/ui_tree.h"
 
+#include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
@@ -79,11 +81,12 @@ WindowRect toWindow(Rect r, float margin, PixelSize size) {
 
 struct Renderer::Impl {
     RenderBackend& backend;
-    gl::Program surfaceProgram, legibilityProgram, imageProgram, blurProgram, bloomDownProgram, bloomUpProgram,
-        postProgram;
+    gl::Program surfaceProgram, legibilityProgram, imageProgram, meshProgram, blurProgram, bloomDownProgram,
+        bloomUpProgram, postProgram;
     std::unique_ptr<TextRenderer> text;
     EnvironmentTextures environment;
     ImageCache images;
+    MeshCache meshes;
     gl::ColorTarget scene, backdrop, blurHorizontal, blurVertical;
     std::array<gl::ColorTarget, kBloomLevels> bloom;
     GLuint emptyVertexArray = 0;
@@ -115,6 +118,18 @@ struct Renderer::Impl {
         glUniform1i(program.uniform("uDiffuseMap"), 1);
         glUniform1f(program.uniform("uSpecularMaxLevel"), environment.specularMaxLevel());
         glUniformMatrix3fv(program.uniform("uLookupRotation"), 1, GL_FALSE, glm::value_ptr(lookupRotation));
+    }
+
+    // The SurfaceMaterial struct of shading.glsl.
+    static void setMaterial(const gl::Program& p, const Material& m) {
+        glUniform3fv(p.uniform("uMaterial.albedo"), 1, glm::value_ptr(m.albedo));
+        glUniform3fv(p.uniform("uMaterial.specularColor"), 1, glm::value_ptr(m.specularColor));
+        glUniform1f(p.uniform("uMaterial.roughness"), m.roughness);
+        glUniform1f(p.uniform("uMaterial.attDiffuse"), m.attDiffuse);
+        glUniform1f(p.uniform("uMaterial.attReflection"), m.attReflection);
+        glUniform1f(p.uniform("uMaterial.anisotropy"), m.anisotropy);
+        glUniform2f(p.uniform("uMaterial.brushDirection"), std::cos(glm::radians(m.brushAngleDegrees)),
+                    std::sin(glm::radians(m.brushAngleDegrees)));
     }
 
     // The quad of widget.vert.glsl over `rect`.
@@ -170,20 +185,13 @@ struct Renderer::Impl {
         const gl::Program& p = surfaceProgram;
         glUseProgram(p.name());
         bindEnvironment(p);
+        setMaterial(p, m);
         setRect(p, s.rect);
         glUniform3fv(p.uniform("uViewerPosition"), 1, glm::value_ptr(viewerPosition));
         glUniform1f(p.uniform("uCornerRadius"), s.shape.cornerRadius);
         glUniform1i(p.uniform("uBevelProfile"), bevelIndex(s.shape.bevel));
         glUniform1f(p.uniform("uBevelWidth"), s.shape.bevelWidth);
         glUniform1f(p.uniform("uCurvature"), s.shape.curvature);
-        glUniform3fv(p.uniform("uMaterial.albedo"), 1, glm::value_ptr(m.albedo));
-        glUniform3fv(p.uniform("uMaterial.specularColor"), 1, glm::value_ptr(m.specularColor));
-        glUniform1f(p.uniform("uMaterial.roughness"), m.roughness);
-        glUniform1f(p.uniform("uMaterial.attDiffuse"), m.attDiffuse);
-        glUniform1f(p.uniform("uMaterial.attReflection"), m.attReflection);
-        glUniform1f(p.uniform("uMaterial.anisotropy"), m.anisotropy);
-        glUniform2f(p.uniform("uMaterial.brushDirection"), std::cos(glm::radians(m.brushAngleDegrees)),
-                    std::sin(glm::radians(m.brushAngleDegrees)));
         glUniform1f(p.uniform("uOpacity"), s.opacity);
         glUniform1f(p.uniform("uTransmission"), m.transmission);
         glUniform1f(p.uniform("uIndexOfRefraction"), m.indexOfRefraction);
@@ -241,6 +249,54 @@ struct Renderer::Impl {
         glUniform1i(p.uniform("uImage"), 0);
         glUniform1f(p.uniform("uOpacity"), image.opacity);
         glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    }
+
+    // The model fills its widget's rectangle: a perspective camera on +z frames the mesh's bounding sphere.
+    void drawModel(const ModelDraw& model) {
+        std::filesystem::path path(model.source);
+        if (path.is_relative()) path = uiDirectory / path;
+        Result<GpuMesh> mesh = meshes.mesh(path.string());
+        if (!mesh) {
+            reportOnce(mesh.error());
+            return;
+        }
+        const WindowRect w = toWindow(model.rect, 0.0f, size);
+        if (w.width <= 0 || w.height <= 0) return;
+        const GpuMesh& m = mesh.value();
+        constexpr float kFieldOfView = glm::radians(30.0f);
+        const float aspect = static_cast<float>(w.width) / static_cast<float>(w.height);
+        const float fitFov = aspect < 1.0f ? 2.0f * std::atan(std::tan(0.5f * kFieldOfView) * aspect) : kFieldOfView;
+        const float distance = 1.05f / std::sin(0.5f * fitFov);
+        const glm::vec3 camera(0.0f, 0.0f, distance);
+        const glm::mat4 projection = glm::perspective(kFieldOfView, aspect, 0.1f, distance + 2.0f);
+        const glm::mat4 view = glm::translate(glm::mat4(1.0f), -camera);
+        const glm::mat4 turn = glm::rotate(glm::mat4(1.0f), glm::radians(model.pitchDegrees), glm::vec3(1, 0, 0)) *
+                               glm::rotate(glm::mat4(1.0f), glm::radians(model.yawDegrees), glm::vec3(0, 1, 0));
+        const glm::mat4 objectToWorld = turn * glm::scale(glm::mat4(1.0f), glm::vec3(1.0f / m.radius)) *
+                                        glm::translate(glm::mat4(1.0f), -m.centre);
+        const glm::mat4 worldToClip = projection * view;
+        const glm::mat3 normalToWorld = glm::mat3(turn);
+
+        glViewport(w.x, w.y, w.width, w.height);
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(w.x, w.y, w.width, w.height);
+        glClear(GL_DEPTH_BUFFER_BIT);
+        glEnable(GL_DEPTH_TEST);
+        const gl::Program& p = meshProgram;
+        glUseProgram(p.name());
+        bindEnvironment(p);
+        setMaterial(p, model.material);
+        glUniformMatrix4fv(p.uniform("uObjectToWorld"), 1, GL_FALSE, glm::value_ptr(objectToWorld));
+        glUniformMatrix3fv(p.uniform("uNormalToWorld"), 1, GL_FALSE, glm::value_ptr(normalToWorld));
+        glUniformMatrix4fv(p.uniform("uWorldToClip"), 1, GL_FALSE, glm::value_ptr(worldToClip));
+        glUniform3fv(p.uniform("uCameraPosition"), 1, glm::value_ptr(camera));
+        glUniform1f(p.uniform("uOpacity"), model.opacity);
+        glBindVertexArray(m.vertexArray);
+        glDrawElements(GL_TRIANGLES, m.indexCount, GL_UNSIGNED_INT, nullptr);
+        glBindVertexArray(emptyVertexArray);
+        glDisable(GL_DEPTH_TEST);
+        glDisable(GL_SCISSOR_TEST);
+        glViewport(0, 0, size.width, size.height);
     }
 
     void drawBloom() {
@@ -310,6 +366,7 @@ Result<std::unique_ptr<Renderer>> Renderer::create(RenderBackend& backend) {
         {&impl->surfaceProgram, "widget.vert.glsl", "widget.frag.glsl"},
         {&impl->legibilityProgram, "widget.vert.glsl", "legibility.frag.glsl"},
         {&impl->imageProgram, "widget.vert.glsl", "image.frag.glsl"},
+        {&impl->meshProgram, "mesh.vert.glsl", "mesh.frag.glsl"},
         {&impl->blurProgram, "fullscreen.vert.glsl", "blur.frag.glsl"},
         {&impl->bloomDownProgram, "fullscreen.vert.glsl", "bloom_downsample.frag.glsl"},
         {&impl->bloomUpProgram, "fullscreen.vert.glsl", "bloom_upsample.frag.glsl"},
@@ -367,7 +424,7 @@ Result<bool> Renderer::render(Ui& ui, const Lighting& lighting) {
                 if constexpr (std::is_same_v<T, LitSurface>) r.drawSurface(c);
                 else if constexpr (std::is_same_v<T, TextRun>) r.drawText(c);
                 else if constexpr (std::is_same_v<T, ImageQuad>) r.drawImage(c);
-                else r.reportOnce("3D models are not drawn yet: " + c.source);
+                else r.drawModel(c);
             },
             command);
     }
