@@ -15,6 +15,7 @@ endfunction()
 
 add_subdirectory(lighting)
 add_subdirectory(camera)
+add_subdirectory(capture)
 
 glint_add_test(markup_tests
   SOURCES markup/xml_scanner_test.cpp markup/ui_loader_test.cpp
@@ -22,7 +23,7 @@ glint_add_test(markup_tests
 glint_add_test(widgets_tests SOURCES widgets/layout_test.cpp widgets/property_values_test.cpp LIBS glint_widgets
   LABELS widgets)
 glint_add_test(render_tests
-  SOURCES render/render_test.cpp render/shader_program_test.cpp
+  SOURCES render/render_test.cpp render/shader_program_test.cpp render/shading_reference_test.cpp
   LIBS glint_render glint_backends glint_markup glint_io LABELS render)
 glint_add_test(snapshot_tests SOURCES snapshots/snapshot_test.cpp LIBS glint_snapshot glint_io LABELS snapshot)
 glint_add_test(cli_tests SOURCES cli/cli_test.cpp LABELS cli)

@@ -85,5 +85,49 @@ TEST(Render, ARedEnvironmentMakesChromeRed) {
     EXPECT_GT(face.meanRed, 100.0);
 }
 
+// An environment whose front hemisphere (z > 0, toward the user) is grey and whose back is `back`.
+RadianceImage frontBackEnvironment(glm::vec3 back) {
+    RadianceImage image(128, 64);
+    for (int y = 0; y < image.height(); ++y) {
+        for (int x = 0; x < image.width(); ++x) {
+            // Equirect: the centre column is -z, so |u - 0.5| < 0.25 is the back hemisphere.
+            const float u = (static_cast<float>(x) + 0.5f) / static_cast<float>(image.width());
+            image.at(x, y) = std::abs(u - 0.5f) < 0.25f ? back : glm::vec3(0.5f);
+        }
+    }
+    return image;
+}
+
+Rgba8Image renderWith(const std::string& markup, const RadianceImage& environment) {
+    UiLoadResult loaded = Ui::loadString(markup, "case.xml");
+    EXPECT_TRUE(loaded.ui);
+    Result<std::unique_ptr<Lighting>> lighting = Lighting::Builder().build();
+    lighting.value()->submit(environment.view(), Orientation{});
+    Result<std::unique_ptr<RenderBackend>> backend = createHeadlessBackend(loaded.ui->declaredSize());
+    Result<std::unique_ptr<Renderer>> renderer = Renderer::create(*backend.value());
+    EXPECT_TRUE(renderer.value()->render(*loaded.ui, *lighting.value()));
+    return renderer.value()->readPixels();
+}
+
+TEST(Render, BackHemisphereChangesGlassButNotAMirrorFacingTheUser) {
+    const std::string markup = R"(<ui width="200" height="100" legibility-guard="false" bloom="0">
+  <row><button material="chrome" width="100" height="100" bevel="flat" curvature="0" corner-radius="0"/>
+       <glass-panel width="100" height="100" bevel="flat" corner-radius="0"/></row></ui>)";
+    const Rgba8Image blueBack = renderWith(markup, frontBackEnvironment({0.05f, 0.1f, 0.9f}));
+    const Rgba8Image redBack = renderWith(markup, frontBackEnvironment({0.9f, 0.1f, 0.05f}));
+    const test::RegionStats mirrorBlue = test::regionStats(blueBack, 20, 20, 80, 80);
+    const test::RegionStats mirrorRed = test::regionStats(redBack, 20, 20, 80, 80);
+    const test::RegionStats glassBlue = test::regionStats(blueBack, 120, 20, 180, 80);
+    const test::RegionStats glassRed = test::regionStats(redBack, 120, 20, 180, 80);
+    std::printf("mirror: blue back r %.1f b %.1f, red back r %.1f b %.1f\n", mirrorBlue.meanRed, mirrorBlue.meanBlue,
+                mirrorRed.meanRed, mirrorRed.meanBlue);
+    std::printf("glass:  blue back r %.1f b %.1f, red back r %.1f b %.1f\n", glassBlue.meanRed, glassBlue.meanBlue,
+                glassRed.meanRed, glassRed.meanBlue);
+    EXPECT_NEAR(mirrorBlue.meanRed, mirrorRed.meanRed, 1.0);
+    EXPECT_NEAR(mirrorBlue.meanBlue, mirrorRed.meanBlue, 1.0);
+    EXPECT_GT(glassBlue.meanBlue, glassBlue.meanRed + 60.0);
+    EXPECT_GT(glassRed.meanRed, glassRed.meanBlue + 60.0);
+}
+
 }  // namespace
 }  // namespace glint
