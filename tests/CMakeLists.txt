@@ -20,8 +20,9 @@ add_subdirectory(capture)
 glint_add_test(markup_tests
   SOURCES markup/xml_scanner_test.cpp markup/ui_loader_test.cpp
   LIBS glint_markup LABELS markup)
-glint_add_test(widgets_tests SOURCES widgets/layout_test.cpp widgets/property_values_test.cpp LIBS glint_widgets
-  LABELS widgets)
+glint_add_test(widgets_tests SOURCES widgets/layout_test.cpp widgets/property_values_test.cpp
+  LIBS glint_widgets LABELS widgets)
+glint_add_test(input_tests SOURCES widgets/input_test.cpp LIBS glint_markup glint_widgets LABELS widgets)
 glint_add_test(render_tests
   SOURCES render/render_test.cpp render/shader_program_test.cpp render/shading_reference_test.cpp
   LIBS glint_render glint_backends glint_markup glint_io LABELS render)

@@ -2,6 +2,7 @@
 // What a loaded UI holds: the declared root size, the background, the lighting declaration and the widgets.
 #include <glint/Ui.h>
 
+#include "input.h"
 #include "ui_behaviour.h"
 #include "widget.h"
 
@@ -21,6 +22,7 @@ struct UiTree {
     float viewerDistance = 0.0f;
     Widget root;  // a Stack covering the whole UI
     UiBehaviour behaviour;  // materials, data, bindings, handlers, states and transitions
+    InputState input;       // hover, press, focus and drag (widgets/input.h)
 };
 
 }  // namespace glint

@@ -2,6 +2,7 @@
 // A loaded UI: the widget tree built from a markup file, and what its <lighting> element asks for.
 #include <glint/Diagnostic.h>
 #include <glint/EnvironmentMaps.h>
+#include <glint/Input.h>
 #include <glint/RenderBackend.h>
 
 #include <memory>
@@ -54,6 +55,21 @@ public:
     static UiLoadResult loadFile(const std::string& path);
     // `fileName` names the text in diagnostics and resolves relative paths.
     static UiLoadResult loadString(std::string_view markup, const std::string& fileName);
+
+    // Reads the UI's file again, for live editing. When it compiles, the new tree replaces the old one and takes
+    // over the data model (values and observers) and the registered handlers; when it does not, the current tree
+    // keeps running. Returns the new file's diagnostics either way. Invalidates references into tree().
+    std::vector<Diagnostic> reload();
+
+    // Places the widgets in a framebuffer of `size`; the renderer does this every frame, input uses the result.
+    void layout(PixelSize size);
+    // Feeds input; true when it changed something (a state, a value, the focus) or called a handler.
+    bool handlePointer(const PointerEvent& event);
+    bool handleKey(NavigationKey key);
+    // The id of the topmost interactive widget under (x, y), or empty.
+    std::string hitTest(float x, float y) const;
+    // The id of the focused widget, or empty.
+    std::string focusedId() const;
 
     // The size the root element declares (<ui width height>).
     PixelSize declaredSize() const;

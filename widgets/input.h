@@ -1,0 +1,25 @@
+#pragma once
+// Pointer and keyboard input: hit testing, hover, press, click, focus and slider drags, turned into interaction
+// states (widget_states.h), user edits (bindings.h) and events (events.h).
+#include <glint/Input.h>
+
+#include "widget.h"
+
+namespace glint {
+
+struct UiTree;
+
+struct InputState {
+    Widget* hovered = nullptr;
+    Widget* pressed = nullptr;  // the widget the pointer went down on; a release over it clicks
+    Widget* focused = nullptr;
+    bool dragging = false;      // `pressed` is a slider following the pointer
+};
+
+// The topmost visible, enabled control (button, toggle, slider, model) whose frame contains (x, y).
+Widget* hitTest(Widget& root, float x, float y);
+
+bool handlePointer(UiTree& tree, const PointerEvent& event);
+bool handleKey(UiTree& tree, NavigationKey key);
+
+}  // namespace glint
