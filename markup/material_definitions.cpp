@@ -108,6 +108,14 @@ private:
                 if (auto v = readNumber(a, 0.0f, 1.0f, sink_)) material.frost = *v;
             } else if (name == "transmission") {
                 if (auto v = readNumber(a, 0.0f, 1.0f, sink_)) material.transmission = *v;
+            } else if (name == "anisotropy") {
+                if (auto v = readNumber(a, 0.0f, 1.0f, sink_)) material.anisotropy = *v;
+            } else if (name == "brush-angle") {
+                if (auto radians = parseAngle(a.value)) {
+                    material.brushAngleDegrees = *radians * 180.0f / 3.14159265358979f;
+                } else {
+                    reportInvalidValue(a, "expected an angle with its unit (30deg or 0.5rad)", sink_);
+                }
             } else if (name == "bump-map") {
                 material.bumpMapPath = mapPath(element, a);
             } else if (name == "normal-map") {

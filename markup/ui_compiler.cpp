@@ -105,6 +105,15 @@ private:
                 } else {
                     (name == "width" ? tree.declaredSize.width : tree.declaredSize.height) = *pixels;
                 }
+            } else if (name == "output") {
+                constexpr std::string_view kOutputs[] = {"rgb888", "rgb565"};
+                if (auto index = readEnum(a, kOutputs, sink_)) tree.display.output = static_cast<OutputFormat>(*index);
+            } else if (name == "dither") {
+                if (auto value = readBoolean(a, sink_)) tree.display.dither = *value;
+            } else if (name == "bloom") {
+                if (auto strength = readNumber(a, 0.0f, 1.0f, sink_)) tree.display.bloom = *strength;
+            } else if (name == "legibility-guard") {
+                if (auto value = readBoolean(a, sink_)) tree.display.legibilityGuard = *value;
             } else if (name == "viewer-distance") {
                 if (auto distance = readNumber(a, 1.0f, 1.0e6f, sink_)) tree.viewerDistance = *distance;
             } else if (name == "background") {

@@ -15,6 +15,7 @@ uniform vec3 uViewerPosition;   // the eye, UI pixels: x right, y down, z out of
 uniform vec2 uViewportSize;
 uniform SurfaceMaterial uMaterial;
 uniform float uOpacity;
+uniform vec3 uEmission;  // linear radiance the surface gives off
 // Glass.
 uniform float uTransmission;
 uniform float uIndexOfRefraction;
@@ -58,7 +59,8 @@ void main() {
     vec3 toEye = uViewerPosition - vec3(vPixel, 0.0);
     vec3 toViewer = normalize(vec3(toEye.x, -toEye.y, toEye.z));
 
-    vec3 color = uTransmission > 0.0 ? shadeGlass(normal, toViewer) : shadeSurface(normal, toViewer, uMaterial);
+    vec3 color = (uTransmission > 0.0 ? shadeGlass(normal, toViewer) : shadeSurface(normal, toViewer, uMaterial)) +
+                 uEmission;
     float alpha = coverage * uOpacity;
     fragColor = vec4(color * alpha, alpha);  // premultiplied
 }

@@ -1,11 +1,17 @@
 #include "draw_list.h"
 
+#include <glint/Color.h>
+
 #include <algorithm>
 
 namespace glint {
 namespace {
 
 constexpr glm::vec3 kAccentLinear{0.07f, 0.45f, 0.12f};  // the "on" colour of toggles and slider fills
+
+glm::vec3 emissionOf(const Widget& widget) {
+    return srgbToLinear(glm::vec3(widget.emission)) * widget.emissionStrength * widget.emission.a;
+}
 
 Material effectiveMaterial(const Widget& widget) {
     return widget.tint ? tinted(widget.material, *widget.tint) : widget.material;
@@ -54,10 +60,11 @@ void addSlider(const Widget& w, float opacity, std::vector<DrawCommand>& out) {
     out.push_back(knob({track.x + track.width * fraction - 0.5f * thumb, frame.y, thumb, thumb}, opacity));
 }
 
-void collect(const Widget& w, float inheritedOpacity, std::vector<DrawCommand>& out) {
+void collect(const Widget& w, const Widget* focused, float inheritedOpacity, std::vector<DrawCommand>& out) {
     if (!w.visible) return;
     const float opacity = inheritedOpacity * w.opacity;
     if (opacity <= 0.0f) return;
+    if (w.lift > 0.0f && w.drawsSurface) out.push_back(LiftShadow{w.frame, w.shape.cornerRadius, w.lift, opacity});
     switch (w.kind) {
         case WidgetKind::Toggle: addToggle(w, opacity, out); break;
         case WidgetKind::Slider: addSlider(w, opacity, out); break;
@@ -69,23 +76,28 @@ void collect(const Widget& w, float inheritedOpacity, std::vector<DrawCommand>& 
             out.push_back(ModelDraw{w.frame, w.source, effectiveMaterial(w), w.yawDegrees, w.pitchDegrees, opacity});
             break;
         case WidgetKind::Button:
-            out.push_back(LitSurface{w.frame, w.shape, effectiveMaterial(w), opacity});
+            out.push_back(LitSurface{w.frame, w.shape, effectiveMaterial(w), opacity, emissionOf(w)});
             if (!w.text.empty()) {
                 out.push_back(TextRun{w.frame, w.text, w.fontSize, w.textColor, Alignment::Center, opacity});
             }
             break;
         default:
-            if (w.drawsSurface) out.push_back(LitSurface{w.frame, w.shape, effectiveMaterial(w), opacity});
+            if (w.drawsSurface) out.push_back(LitSurface{w.frame, w.shape, effectiveMaterial(w), opacity, emissionOf(w)});
             break;
     }
-    for (const auto& child : w.children) collect(*child, opacity, out);
+    if (&w == focused) {
+        const float radius = w.kind == WidgetKind::Toggle || w.kind == WidgetKind::Slider ? 0.5f * w.frame.height
+                                                                                         : w.shape.cornerRadius;
+        out.push_back(FocusRing{w.frame, radius, opacity});
+    }
+    for (const auto& child : w.children) collect(*child, focused, opacity, out);
 }
 
 }  // namespace
 
-std::vector<DrawCommand> collectDrawList(const Widget& root) {
+std::vector<DrawCommand> collectDrawList(const Widget& root, const Widget* focused) {
     std::vector<DrawCommand> commands;
-    collect(root, 1.0f, commands);
+    collect(root, focused, 1.0f, commands);
     return commands;
 }
 

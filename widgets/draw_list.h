@@ -18,6 +18,15 @@ struct LitSurface {
     Shape shape;
     Material material;
     float opacity = 1.0f;
+    glm::vec3 emission{0.0f};  // linear radiance added to the shaded colour
+};
+
+// The soft shadow a lifted widget casts on what is beneath it.
+struct LiftShadow {
+    Rect rect;
+    float cornerRadius = 0.0f;
+    float lift = 0.0f;  // pixels; the shadow falls lift/2 below and blurs over `lift`
+    float opacity = 1.0f;
 };
 
 struct TextRun {
@@ -44,8 +53,16 @@ struct ModelDraw {
     float opacity = 1.0f;
 };
 
-using DrawCommand = std::variant<LitSurface, TextRun, ImageQuad, ModelDraw>;
+// The keyboard focus indicator around a widget.
+struct FocusRing {
+    Rect rect;
+    float cornerRadius = 0.0f;
+    float opacity = 1.0f;
+};
 
-std::vector<DrawCommand> collectDrawList(const Widget& root);
+using DrawCommand = std::variant<LitSurface, LiftShadow, TextRun, ImageQuad, ModelDraw, FocusRing>;
+
+// `focused` (may be null) gets a focus ring drawn over it.
+std::vector<DrawCommand> collectDrawList(const Widget& root, const Widget* focused);
 
 }  // namespace glint

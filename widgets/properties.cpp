@@ -5,7 +5,10 @@
 #include <glint/Color.h>
 
 #include <algorithm>
+#include <algorithm>
 #include <array>
+#include <cmath>
+#include <cstdio>
 #include <sstream>
 
 namespace glint {
@@ -118,6 +121,12 @@ const std::array kProperties = {
                        getField<&Widget::yawDegrees>},
     PropertyDescriptor{"pitch", PropertyType::Number, bit(WidgetKind::Model), -90, 90, {},
                        setField<&Widget::pitchDegrees>, getField<&Widget::pitchDegrees>},
+    PropertyDescriptor{"emission", PropertyType::Color, kSurfaces, 0, 0, {}, setField<&Widget::emission>,
+                       getField<&Widget::emission>},
+    PropertyDescriptor{"emission-strength", PropertyType::Number, kSurfaces, 0, 64, {},
+                       setField<&Widget::emissionStrength>, getField<&Widget::emissionStrength>},
+    PropertyDescriptor{"lift", PropertyType::Number, kSurfaces, 0, 64, {}, setField<&Widget::lift>,
+                       getField<&Widget::lift>},
     PropertyDescriptor{"src", PropertyType::Text, bit(WidgetKind::Image) | bit(WidgetKind::Model), 0, 0, {},
                        setField<&Widget::source>, getField<&Widget::source>},
     PropertyDescriptor{"rotation", PropertyType::Angle, bit(WidgetKind::Image) | bit(WidgetKind::Model), 0, 0, {},
@@ -224,6 +233,45 @@ std::optional<PropertyValue> parsePropertyValue(const PropertyDescriptor& proper
             return std::nullopt;
     }
     return std::nullopt;
+}
+
+std::string formatPropertyValue(const PropertyDescriptor& property, const PropertyValue& value) {
+    auto number = [](float v) {
+        std::ostringstream out;
+        out << v;
+        return out.str();
+    };
+    switch (property.type) {
+        case PropertyType::Boolean: return std::get<bool>(value) ? "true" : "false";
+        case PropertyType::Number: return number(std::get<float>(value));
+        case PropertyType::Length: {
+            const Length& length = std::get<Length>(value);
+            switch (length.unit) {
+                case Length::Unit::Fill: return "fill";
+                case Length::Unit::Percent: return number(length.value) + "%";
+                case Length::Unit::Pixels: return number(length.value);
+                case Length::Unit::Auto: return "auto";
+            }
+            return "auto";
+        }
+        case PropertyType::Color: {
+            const glm::vec4 c = std::get<glm::vec4>(value);
+            char text[16];
+            auto byte = [](float v) { return static_cast<unsigned>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); };
+            if (byte(c.a) == 255) {
+                std::snprintf(text, sizeof text, "#%02x%02x%02x", byte(c.r), byte(c.g), byte(c.b));
+            } else {
+                std::snprintf(text, sizeof text, "#%02x%02x%02x%02x", byte(c.r), byte(c.g), byte(c.b), byte(c.a));
+            }
+            return text;
+        }
+        case PropertyType::Enum: return std::string(property.names[std::get<std::size_t>(value)]);
+        case PropertyType::Text:
+        case PropertyType::Name:
+        case PropertyType::Names: return std::get<std::string>(value);
+        case PropertyType::Angle: return number(std::get<float>(value)) + "rad";  // parseAngle keeps radians
+    }
+    return {};
 }
 
 std::string_view elementName(WidgetKind kind) { return kElementNames[static_cast<std::size_t>(kind)]; }

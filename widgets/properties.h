@@ -43,6 +43,9 @@ std::vector<std::string_view> propertyNames(WidgetKind kind);
 std::optional<PropertyValue> parsePropertyValue(const PropertyDescriptor& property, std::string_view text,
                                                 std::string& error);
 
+// A value as markup text that parsePropertyValue reads back to the same value.
+std::string formatPropertyValue(const PropertyDescriptor& property, const PropertyValue& value);
+
 // The element name of a widget kind in markup ("button"), and back.
 std::string_view elementName(WidgetKind kind);
 std::optional<WidgetKind> widgetKindFromElement(std::string_view element);

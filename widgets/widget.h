@@ -79,6 +79,10 @@ struct Widget {
     float minimum = 0.0f;
     float maximum = 1.0f;
     std::string source;                  // an image or model file, resolved against the UI file
+    // Lighting as a UI cue (the seed's future work): a state can make a widget glow or lift it off the surface.
+    glm::vec4 emission{1.0f};            // sRGB colour of the light the surface gives off
+    float emissionStrength = 0.0f;       // radiance of that light; above 1 it blooms
+    float lift = 0.0f;                   // pixels above the surface: a soft shadow beneath grows with it
     float yawDegrees = 30.0f;            // a model's turn about the vertical axis
     float pitchDegrees = 20.0f;          // and toward the viewer
     float rotationRadians = 0.0f;        // an image's or model's turn about the axis out of the screen, clockwise

@@ -14,11 +14,11 @@ struct Diagnostic {
     int column = 0;  // 1-based, counted in bytes of the line
     std::string message;
     std::string sourceLine;                // the text of `line`, for the caret display
-    std::vector<std::string> includeChain; // "FILE:LINE" of each <include> that led here, outermost first
+    std::vector<std::string> includeChain; // "FILE:LINE:COL" of each <include> that led here, outermost first
 };
 
 // GCC style: "FILE:LINE:COL: error: MESSAGE", then the source line and a caret under the column,
-// then "note: included from FILE:LINE" for each include. Ends with a newline.
+// then "FILE:LINE:COL: note: included from here" for each include, innermost first. Ends with a newline.
 std::string formatDiagnostic(const Diagnostic& diagnostic);
 
 bool hasErrors(const std::vector<Diagnostic>& diagnostics);

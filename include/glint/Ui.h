@@ -3,6 +3,7 @@
 #include <glint/Diagnostic.h>
 #include <glint/EnvironmentMaps.h>
 #include <glint/Input.h>
+#include <glint/Result.h>
 #include <glint/RenderBackend.h>
 
 #include <memory>
@@ -60,6 +61,15 @@ public:
     // over the data model (values and observers) and the registered handlers; when it does not, the current tree
     // keeps running. Returns the new file's diagnostics either way. Invalidates references into tree().
     std::vector<Diagnostic> reload();
+
+    // Advances transitions by `seconds` of the frame clock.
+    void update(double seconds);
+
+    // Sets a widget's property by name from its markup text ("0.5", "#ff0000", "gold"), as an attribute would;
+    // the error names the unknown id, the unknown property or what the value should have been.
+    Result<bool> setProperty(const std::string& id, const std::string& property, const std::string& value);
+    // A property's current value as markup text, or an error naming the unknown id or property.
+    Result<std::string> property(const std::string& id, const std::string& property) const;
 
     // Places the widgets in a framebuffer of `size`; the renderer does this every frame, input uses the result.
     void layout(PixelSize size);

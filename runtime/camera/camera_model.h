@@ -50,8 +50,7 @@ public:
         return pixel.x >= 0.0f && pixel.y >= 0.0f && pixel.x <= static_cast<float>(width_) && pixel.y <= static_cast<float>(height_);
     }
 
-    // Angles (radians) from the optical axis to the image's left, right, top and bottom edges, measured as
-    // atan(x_c / z_c) and atan(y_c / z_c): the fill methods fold and clamp in these per-axis angles.
+    // Angles (radians) from the optical axis to the image's left, right, top and bottom edges.
     double leftAngle() const;
     double rightAngle() const;
     double topAngle() const;

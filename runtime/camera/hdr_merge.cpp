@@ -50,8 +50,13 @@ Result<MergeStats> mergeExposures(std::span<const Exposure> exposures, const Inv
             }
         }
     }
-    std::array<float, kCodes> weight{};
-    for (int code = 0; code < kCodes; ++code) weight[static_cast<std::size_t>(code)] = hatWeight(code);
+    // Hat weight times exposure time: the hat says how well exposed a code is; the time says how much the
+    // exposure's noise is amplified when divided back out (a short exposure's dark codes are 1/t noisier).
+    std::array<std::array<float, kCodes>, kMaxExposures> weight{};
+    for (std::size_t k = 0; k < count; ++k) {
+        const float time = static_cast<float>(exposures[order[k]].exposureSeconds / exposures[order[count - 1]].exposureSeconds);
+        for (int code = 0; code < kCodes; ++code) weight[k][static_cast<std::size_t>(code)] = hatWeight(code) * time;
+    }
 
     MergeStats stats;
     stats.pixels = static_cast<std::size_t>(out.width()) * static_cast<std::size_t>(out.height());
@@ -71,7 +76,7 @@ Result<MergeStats> mergeExposures(std::span<const Exposure> exposures, const Inv
                 }
                 const unsigned char codes[3] = {pixel.r, pixel.g, pixel.b};
                 for (std::size_t c = 0; c < 3; ++c) {
-                    const float w = weight[codes[c]];
+                    const float w = weight[k][codes[c]];
                     sum[c] += w * radiance[k][c][codes[c]];
                     weightSum[c] += w;
                 }

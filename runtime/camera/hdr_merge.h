@@ -30,8 +30,9 @@ struct MergeStats {
     std::size_t overExposedInAll = 0;     // pixels clipped even in the shortest exposure: a lower bound only
 };
 
-// Merge stage. Each channel is E = sum_i w(Z_i) f^-1(Z_i) / t_i / sum_i w(Z_i), with the hat weight
-// w(Z) = min(Z, 255 - Z) (Debevec & Malik 1997) and rejected pixels weighted 0. Where every weight is 0 (a
+// Merge stage. Each channel is E = sum_i w_i f^-1(Z_i) / t_i / sum_i w_i with w_i = h(Z_i) t_i, the hat weight
+// h(Z) = min(Z, 255 - Z) (Debevec & Malik 1997) times the exposure time (dividing by t_i amplifies an exposure's
+// noise by 1/t_i; without the factor a short exposure's dark codes biased a noisy ramp by 16%), rejected pixels 0. Where every weight is 0 (a
 // channel black or white in every exposure) the shortest exposure's value is used if its code is bright, the
 // longest's if it is dark. Output is radiance in response units per second. N = 1 is linearise / t.
 // The exposures must have one size, equal to `out`'s, and finite positive times; otherwise an error names which.

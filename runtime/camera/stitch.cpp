@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <string>
 
@@ -32,19 +33,26 @@ double smoothstep(double edge0, double edge1, double x) {
     return t * t * (3.0 - 2.0 * t);
 }
 
-// The pixel through which the camera sees azimuth `ax` (atan2(x_c, z_c)) and elevation `ay`
-// (atan2(y_c, sqrt(x_c^2 + z_c^2))), for angles inside the field of view.
-glm::vec2 pixelAt(const CameraModel& camera, double ax, double ay) {
+// Fills work in polar angles about the optical axis: theta from the axis, psi around it in the image plane
+// (psi = atan2(y_c, x_c)). The image's border is theta = edgeAngle(psi). Reflecting theta at the border keeps the
+// fill continuous everywhere except straight behind the camera (theta = pi), which the other camera covers;
+// azimuth/elevation angles would instead tear at the poles above and below the camera, inside the blend band.
+double edgeAngle(const CameraModel& camera, double psi) {
     const Intrinsics& k = camera.intrinsics();
-    const double cosY = std::cos(ay);
-    const double x = cosY * std::sin(ax), y = std::sin(ay), z = cosY * std::cos(ax);
-    return {static_cast<float>(k.cx + k.fx * x / z), static_cast<float>(k.cy + k.fy * y / z)};
+    const double cosPsi = std::cos(psi), sinPsi = std::sin(psi);
+    double reach = std::numeric_limits<double>::infinity();
+    if (cosPsi > 1e-12) reach = std::min(reach, (camera.width() - k.cx) / k.fx / cosPsi);
+    if (cosPsi < -1e-12) reach = std::min(reach, -k.cx / k.fx / cosPsi);
+    if (sinPsi > 1e-12) reach = std::min(reach, (camera.height() - k.cy) / k.fy / sinPsi);
+    if (sinPsi < -1e-12) reach = std::min(reach, -k.cy / k.fy / sinPsi);
+    return std::atan(reach);
 }
 
-// The elevation limits of the image at azimuth `ax`: an image row is y_c / z_c = const, which at azimuth ax is
-// tan(elevation) = tan(edge) cos(ax).
-double topLimit(const CameraModel& camera, double ax) { return std::atan(std::tan(camera.topAngle()) * std::cos(ax)); }
-double bottomLimit(const CameraModel& camera, double ax) { return std::atan(std::tan(camera.bottomAngle()) * std::cos(ax)); }
+glm::vec2 pixelAt(const CameraModel& camera, double theta, double psi) {
+    const Intrinsics& k = camera.intrinsics();
+    const double radius = std::tan(theta);
+    return {static_cast<float>(k.cx + k.fx * radius * std::cos(psi)), static_cast<float>(k.cy + k.fy * radius * std::sin(psi))};
+}
 
 std::string sizeText(int width, int height) { return std::to_string(width) + "x" + std::to_string(height); }
 
@@ -72,19 +80,15 @@ CameraTap cameraTap(const CameraModel& camera, FillMethod fill, glm::vec3 device
         const glm::vec2 uv = dual::halfUvFromFacingDirection(c);
         return {uv.x * static_cast<float>(camera.width()), uv.y * static_cast<float>(camera.height()), 0.0f, 0.0f};
     }
-    const double ax = std::atan2(static_cast<double>(c.x), static_cast<double>(c.z));
-    const double ay = std::atan2(static_cast<double>(c.y), std::hypot(static_cast<double>(c.x), static_cast<double>(c.z)));
-    const double left = -camera.leftAngle(), right = camera.rightAngle();
+    const double theta = std::acos(std::clamp(static_cast<double>(c.z), -1.0, 1.0));
+    const double psi = std::atan2(static_cast<double>(c.y), static_cast<double>(c.x));
+    const double edge = edgeAngle(camera, psi);
     if (fill == FillMethod::Mirror) {
-        const double foldedX = fold(ax, left, right);
-        const double foldedY = fold(ay, -topLimit(camera, foldedX), bottomLimit(camera, foldedX));
-        const glm::vec2 pixel = pixelAt(camera, foldedX, foldedY);
+        const glm::vec2 pixel = pixelAt(camera, fold(theta, 0.0, edge), psi);
         return {pixel.x, pixel.y, 0.0f, 0.0f};
     }
-    const double clampedX = std::clamp(ax, left, right);
-    const double clampedY = std::clamp(ay, -topLimit(camera, clampedX), bottomLimit(camera, clampedX));
-    const double excess = std::hypot(ax - clampedX, ay - clampedY);
-    const glm::vec2 pixel = pixelAt(camera, clampedX, clampedY);
+    const double excess = std::max(0.0, theta - edge);
+    const glm::vec2 pixel = pixelAt(camera, std::min(theta, edge), psi);
     return {pixel.x, pixel.y, static_cast<float>(smoothstep(0.0, kFillFadeRadians, excess)),
             static_cast<float>(smoothstep(0.0, kMeanFadeRadians, excess))};
 }

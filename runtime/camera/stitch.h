@@ -17,12 +17,12 @@ namespace glint::camera {
 //  stretch: the seed's method: the whole camera image is stretched over its half of the dual map (the half's
 //           u, v index the image directly), so the camera's 56 or 75 degrees cover the hemisphere and beyond.
 //           Angles are wrong everywhere but the centre; nothing is left empty.
-//  mirror:  exact pinhole projection inside the field of view; outside, the direction's azimuth and elevation
-//           in the camera frame are reflected at the image's edges (a mirrored extension), so the fill continues
+//  mirror:  exact pinhole projection inside the field of view; outside, the angle from the optical axis is
+//           reflected at the image border along the same radial line (a mirrored extension), so the fill continues
 //           the border's content without a seam.
-//  blur:    exact inside; outside, the border pixel fades within 8 degrees into a blurred copy of the image
-//           (8 x 6 box) read at the nearest edge, which fades within 60 degrees into the image's mean colour:
-//           the dominant colour of each side without repeating detail.
+//  blur:    exact inside; outside, the border pixel on the same radial line fades within 8 degrees into a blurred
+//           copy of the image (8 x 6 box) read there, which fades within 60 degrees beyond the border into the
+//           image's mean colour: the dominant colour of each side without repeating detail.
 enum class FillMethod { Stretch, Mirror, Blur };
 Result<FillMethod> parseFillMethod(std::string_view name);
 std::string_view fillMethodName(FillMethod method);

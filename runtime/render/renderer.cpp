@@ -81,8 +81,8 @@ WindowRect toWindow(Rect r, float margin, PixelSize size) {
 
 struct Renderer::Impl {
     RenderBackend& backend;
-    gl::Program surfaceProgram, legibilityProgram, imageProgram, meshProgram, blurProgram, bloomDownProgram,
-        bloomUpProgram, postProgram;
+    gl::Program surfaceProgram, shadowProgram, focusRingProgram, legibilityProgram, imageProgram, meshProgram, blurProgram,
+        bloomDownProgram, bloomUpProgram, postProgram;
     std::unique_ptr<TextRenderer> text;
     EnvironmentTextures environment;
     ImageCache images;
@@ -193,6 +193,7 @@ struct Renderer::Impl {
         glUniform1f(p.uniform("uBevelWidth"), s.shape.bevelWidth);
         glUniform1f(p.uniform("uCurvature"), s.shape.curvature);
         glUniform1f(p.uniform("uOpacity"), s.opacity);
+        glUniform3fv(p.uniform("uEmission"), 1, glm::value_ptr(s.emission));
         glUniform1f(p.uniform("uTransmission"), m.transmission);
         glUniform1f(p.uniform("uIndexOfRefraction"), m.indexOfRefraction);
         glUniform1f(p.uniform("uFrost"), m.frost);
@@ -201,6 +202,33 @@ struct Renderer::Impl {
         glActiveTexture(GL_TEXTURE2);
         glBindTexture(GL_TEXTURE_2D, blurVertical.texture());
         glUniform1i(p.uniform("uBackdrop"), 2);
+        glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    }
+
+    void drawShadow(const LiftShadow& shadow) {
+        const float grow = 1.5f * shadow.lift + 1.0f;
+        const Rect quad{shadow.rect.x - grow, shadow.rect.y - grow, shadow.rect.width + 2.0f * grow,
+                        shadow.rect.height + 2.0f * grow};
+        const gl::Program& p = shadowProgram;
+        glUseProgram(p.name());
+        setRect(p, quad);
+        glUniform2f(p.uniform("uShapeHalfSize"), 0.5f * shadow.rect.width, 0.5f * shadow.rect.height);
+        glUniform1f(p.uniform("uCornerRadius"), shadow.cornerRadius);
+        glUniform1f(p.uniform("uLift"), shadow.lift);
+        glUniform1f(p.uniform("uOpacity"), shadow.opacity);
+        glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    }
+
+    void drawFocusRing(const FocusRing& ring) {
+        constexpr float kMargin = 8.0f;
+        const gl::Program& p = focusRingProgram;
+        glUseProgram(p.name());
+        setRect(p, {ring.rect.x - kMargin, ring.rect.y - kMargin, ring.rect.width + 2 * kMargin, ring.rect.height + 2 * kMargin});
+        glUniform2f(p.uniform("uShapeHalfSize"), 0.5f * ring.rect.width, 0.5f * ring.rect.height);
+        glUniform1f(p.uniform("uCornerRadius"), ring.cornerRadius);
+        const glm::vec3 accent = srgbToLinear(glm::vec3(0.25f, 0.6f, 1.0f)) * 1.6f;
+        glUniform3fv(p.uniform("uColor"), 1, glm::value_ptr(accent));
+        glUniform1f(p.uniform("uOpacity"), ring.opacity);
         glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
     }
 
@@ -364,6 +392,8 @@ Result<std::unique_ptr<Renderer>> Renderer::create(RenderBackend& backend) {
     gl::Program glyphProgram;
     const ProgramSource sources[] = {
         {&impl->surfaceProgram, "widget.vert.glsl", "widget.frag.glsl"},
+        {&impl->shadowProgram, "widget.vert.glsl", "shadow.frag.glsl"},
+        {&impl->focusRingProgram, "widget.vert.glsl", "focus_ring.frag.glsl"},
         {&impl->legibilityProgram, "widget.vert.glsl", "legibility.frag.glsl"},
         {&impl->imageProgram, "widget.vert.glsl", "image.frag.glsl"},
         {&impl->meshProgram, "mesh.vert.glsl", "mesh.frag.glsl"},
@@ -401,7 +431,7 @@ Result<bool> Renderer::render(Ui& ui, const Lighting& lighting) {
     UiTree& tree = ui.tree();
     const float width = static_cast<float>(r.size.width), height = static_cast<float>(r.size.height);
     layout(tree.root, {0.0f, 0.0f, width, height});
-    const std::vector<DrawCommand> commands = collectDrawList(tree.root);
+    const std::vector<DrawCommand> commands = collectDrawList(tree.root, tree.input.focused);
     r.background = tree.background;
     r.viewerPosition = {0.5f * width, 0.5f * height,
                         tree.viewerDistance > 0.0f ? tree.viewerDistance : 2.5f * std::max(width, height)};
@@ -422,6 +452,8 @@ Result<bool> Renderer::render(Ui& ui, const Lighting& lighting) {
             [&r](const auto& c) {
                 using T = std::decay_t<decltype(c)>;
                 if constexpr (std::is_same_v<T, LitSurface>) r.drawSurface(c);
+                else if constexpr (std::is_same_v<T, LiftShadow>) r.drawShadow(c);
+                else if constexpr (std::is_same_v<T, FocusRing>) r.drawFocusRing(c);
                 else if constexpr (std::is_same_v<T, TextRun>) r.drawText(c);
                 else if constexpr (std::is_same_v<T, ImageQuad>) r.drawImage(c);
                 else r.drawModel(c);

@@ -1,4 +1,6 @@
 # The scene resource: the shared lighting state and the environment sources that feed it.
-add_library(glint_scene STATIC lighting.cpp environment_source.cpp)
+add_library(glint_scene STATIC lighting.cpp environment_source.cpp live_environment.cpp)
 target_include_directories(glint_scene PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/runtime)
-target_link_libraries(glint_scene PUBLIC glint_lighting PRIVATE glint_warnings)
+target_link_libraries(glint_scene PUBLIC glint_lighting PRIVATE glint_capture glint_warnings)
+find_package(Threads REQUIRED)
+target_link_libraries(glint_scene PUBLIC Threads::Threads)

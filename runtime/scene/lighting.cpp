@@ -47,8 +47,10 @@ Result<std::unique_ptr<Lighting>> Lighting::Builder::build() const {
         return Error{"reflection width " + std::to_string(reflectionWidth_) + " is too small for " +
                      std::to_string(specularLevels_) + " specular levels (the roughest level needs 4 texels)"};
     }
-    Result<RadianceImage> environment = readEnvironment(sourceSpec_);
-    if (!environment) return Error{environment.error()};
+    Result<std::unique_ptr<EnvironmentSource>> source = openEnvironmentSource(sourceSpec_);
+    if (!source) return Error{source.error()};
+    Result<EnvironmentCapture> environment = source.value()->capture();
+    if (!environment) return Error{"environment source '" + sourceSpec_ + "': " + environment.error()};
 
     auto state = std::make_unique<State>();
     state->sourceSpec = sourceSpec_;
@@ -57,8 +59,9 @@ Result<std::unique_ptr<Lighting>> Lighting::Builder::build() const {
     state->bakeSettings.diffuseMethod = diffuseMethod_;
     state->orientation = orientation_;
     std::unique_ptr<Lighting> lighting(new Lighting(std::move(state)));
-    // An image is captured with the device at rest: R0 is the identity, so --orientation turns the lookups.
-    lighting->submit(environment.value().view(), Orientation{});
+    // An image is captured with the device at rest (R0 = I), so --orientation turns the lookups; a camera source
+    // reports the orientation its frames were taken at.
+    lighting->submit(environment.value().equirect.view(), environment.value().capturedAt);
     return lighting;
 }
 

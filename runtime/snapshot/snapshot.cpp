@@ -6,12 +6,66 @@
 
 namespace glint {
 
+namespace {
+
+// The centre of the widget `id` in the laid-out UI, found by hit testing a grid (public API only).
+std::optional<std::pair<float, float>> centreOf(const Ui& ui, const std::string& id, PixelSize size) {
+    float sumX = 0, sumY = 0;
+    int hits = 0;
+    for (int y = 0; y < size.height; y += 2) {
+        for (int x = 0; x < size.width; x += 2) {
+            if (ui.hitTest(static_cast<float>(x), static_cast<float>(y)) == id) {
+                sumX += static_cast<float>(x);
+                sumY += static_cast<float>(y);
+                ++hits;
+            }
+        }
+    }
+    if (hits == 0) return std::nullopt;
+    return std::make_pair(sumX / static_cast<float>(hits), sumY / static_cast<float>(hits));
+}
+
+Result<bool> applyAction(Ui& ui, const std::string& action, PixelSize size) {
+    const std::size_t colon = action.find(':');
+    if (colon == std::string::npos) return Error{"action '" + action + "' is not VERB:TARGET"};
+    const std::string verb = action.substr(0, colon), target = action.substr(colon + 1);
+    if (verb == "set") {
+        const std::size_t dot = target.find('.'), equals = target.find('=');
+        if (dot == std::string::npos || equals == std::string::npos || equals < dot) {
+            return Error{"action '" + action + "' is not set:ID.PROPERTY=VALUE"};
+        }
+        return ui.setProperty(target.substr(0, dot), target.substr(dot + 1, equals - dot - 1), target.substr(equals + 1));
+    }
+    if (verb == "focus") {
+        for (int step = 0; step < 1000 && ui.focusedId() != target; ++step) ui.handleKey(NavigationKey::Tab);
+        if (ui.focusedId() != target) return Error{"no focusable widget with id '" + target + "'"};
+        return true;
+    }
+    if (verb != "hover" && verb != "press") return Error{"unknown action '" + verb + "' (hover, press, focus, set)"};
+    const std::optional<std::pair<float, float>> centre = centreOf(ui, target, size);
+    if (!centre) return Error{"no interactive widget with id '" + target + "' on screen"};
+    ui.handlePointer({PointerEvent::Type::Move, centre->first, centre->second});
+    if (verb == "press") ui.handlePointer({PointerEvent::Type::Press, centre->first, centre->second});
+    return true;
+}
+
+}  // namespace
+
 SnapshotResult renderSnapshot(const SnapshotRequest& request) {
     SnapshotResult result;
     UiLoadResult loaded = Ui::loadFile(request.uiPath);
     result.diagnostics = std::move(loaded.diagnostics);
     if (!loaded.ui) return result;
     Ui& ui = *loaded.ui;
+    const PixelSize size = request.size.value_or(ui.declaredSize());
+    ui.layout(size);
+    for (const std::string& action : request.actions) {
+        if (Result<bool> applied = applyAction(ui, action, size); !applied) {
+            result.error = applied.error();
+            return result;
+        }
+    }
+    ui.update(60.0);  // every transition finished
 
     const LightingDeclaration& declared = ui.lighting();
     Result<std::unique_ptr<Lighting>> lighting = Lighting::Builder()
@@ -26,7 +80,7 @@ SnapshotResult renderSnapshot(const SnapshotRequest& request) {
         return result;
     }
 
-    Result<std::unique_ptr<RenderBackend>> backend = createHeadlessBackend(request.size.value_or(ui.declaredSize()));
+    Result<std::unique_ptr<RenderBackend>> backend = createHeadlessBackend(size);
     if (!backend) {
         result.error = backend.error();
         return result;

@@ -16,6 +16,9 @@ struct SnapshotRequest {
     std::optional<PixelSize> size;          // default: the size the <ui> element declares
     std::optional<std::string> environment; // default: the <lighting source> of the UI
     YawPitchRollDegrees orientation;
+    // What a user did before the frame, in order: "hover:ID", "press:ID" (held down), "focus:ID" (by Tab) or
+    // "set:ID.PROPERTY=VALUE". Transitions are run to their end before the frame is drawn.
+    std::vector<std::string> actions;
 };
 
 struct SnapshotResult {

@@ -19,7 +19,12 @@
         <label id="title" text="Night Drive — Glint Ensemble" font-size="24"/>
         <row spacing="18" align="center">
           <button id="previous" material="chrome" width="84" height="56" corner-radius="28" text="◀◀" font-size="18" color="#1c1c1c"/>
-          <button id="play" material="gold" width="124" height="56" corner-radius="28" text="Play" font-size="20" color="#2e2004"/>
+          <button id="play" material="gold" width="124" height="56" corner-radius="28" text="Play" font-size="20" color="#2e2004">
+            <!-- The seed's lighting cue: the pressed button glows, the hovered one lifts toward the viewer. -->
+            <state name="hovered" lift="6"/>
+            <state name="pressed" emission="#ffc95e" emission-strength="1.4"/>
+            <transition property="lift" duration="120ms" easing="ease-out"/>
+          </button>
           <button id="next" material="chrome" width="84" height="56" corner-radius="28" text="▶▶" font-size="18" color="#1c1c1c"/>
         </row>
         <slider id="volume" value="0.62" width="440" height="28"/>

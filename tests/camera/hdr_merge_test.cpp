@@ -94,7 +94,7 @@ TEST(HdrMerge, RecoversRadianceRampWithinQuantisationBoundWithoutNoise) {
 
 TEST(HdrMerge, RecoversRadianceRampFromNoisyClippedExposures) {
     // Read noise 1/1000 of full scale, shot noise of a 20k-electron well, clipping and 8-bit quantisation.
-    const RadianceImage scene = radianceRamp(600, 60, 0.02, 12.0);
+    const RadianceImage scene = radianceRamp(600, 300, 0.02, 12.0);
     testing::SensorModel sensor;
     sensor.readNoise = 0.001;
     sensor.fullWellElectrons = 20000.0;
@@ -132,15 +132,18 @@ TEST(HdrMerge, RecoversRadianceRampFromNoisyClippedExposures) {
                     const double step = testing::srgbDecode(std::min(1.0, encoded + 1.0 / 255.0)) - testing::srgbDecode(encoded);
                     predicted = std::max(predicted, std::sqrt(noise * noise + step * step / 12.0) / signal);
                 }
-                worstBias = std::max(worstBias, bias);
+                // The column mean's own noise is predicted / sqrt(n): the bias is judged in those units.
+                if (predicted > 0.0) worstBias = std::max(worstBias, bias / (predicted / std::sqrt(n)));
                 if (predicted > 0.0) worstSpreadRatio = std::max(worstSpreadRatio, rms / predicted);
             }
         }
     }
-    std::printf("noisy ramp 0.02..12: largest column bias %.2f%% (bound 3%%), largest rms / predicted noise %.2f (bound 1.5)\n",
-                100.0 * worstBias, worstSpreadRatio);
-    EXPECT_LT(worstBias, 0.03);
-    EXPECT_LT(worstSpreadRatio, 1.5);
+    // 5400 column means of 100 pixels: a z-score of 5 is out of reach of chance; the rms of 100 samples is itself
+    // uncertain by about 7%, so 1.3 leaves room for that and for the rejection threshold's selection.
+    std::printf("noisy ramp 0.02..12: largest |column mean - truth| = %.2f standard errors (bound 5), largest rms / predicted "
+                "noise %.2f (bound 1.3)\n", worstBias, worstSpreadRatio);
+    EXPECT_LT(worstBias, 5.0);
+    EXPECT_LT(worstSpreadRatio, 1.3);
 }
 
 TEST(HdrMerge, RejectsOverExposedPixelsOfTheLongerExposure) {

@@ -123,33 +123,29 @@ inline glm::dvec3 cameraValue(const camera::CameraModel& model, camera::FillMeth
         halfUv(c, u, v);
         return bilinear(image, u * w, v * h);
     }
-    const double left = std::atan(k.cx / k.fx), right = std::atan((w - k.cx) / k.fx);
-    const double top = std::atan(k.cy / k.fy), bottom = std::atan((h - k.cy) / k.fy);
-    double ax = std::atan2(c.x, c.z), ay = std::atan2(c.y, std::hypot(c.x, c.z));
-    const auto project = [&](double azimuth, double elevation) {
-        const D3 e{std::cos(elevation) * std::sin(azimuth), std::sin(elevation), std::cos(elevation) * std::cos(azimuth)};
-        return std::pair{k.cx + k.fx * e.x / e.z, k.cy + k.fy * e.y / e.z};
+    // Polar angles about the optical axis; the border angle on a radial line found by bisection on "inside the
+    // image" rather than by the stage's closed form.
+    const double theta = std::acos(std::clamp(c.z, -1.0, 1.0));
+    const double psi = std::atan2(c.y, c.x);
+    const auto pixel = [&](double angle) {
+        const double r = std::tan(angle);
+        return std::pair{k.cx + k.fx * r * std::cos(psi), k.cy + k.fy * r * std::sin(psi)};
     };
-    const auto limits = [&](double azimuth) {
-        return std::pair{-std::atan(std::tan(top) * std::cos(azimuth)), std::atan(std::tan(bottom) * std::cos(azimuth))};
-    };
+    double low = 0.0, high = std::numbers::pi / 2 - 1e-9;
+    for (int i = 0; i < 100; ++i) {
+        const double mid = 0.5 * (low + high);
+        const auto [px, py] = pixel(mid);
+        (px >= 0 && px <= w && py >= 0 && py <= h ? low : high) = mid;
+    }
+    const double edge = 0.5 * (low + high);
     if (fill == camera::FillMethod::Mirror) {
-        // Reflect at the edges until inside: a direct loop instead of the stage's modular triangle wave.
-        const auto reflect = [](double value, double low, double high) {
-            for (int i = 0; i < 64 && (value < low || value > high); ++i) value = value < low ? 2 * low - value : 2 * high - value;
-            return value;
-        };
-        ax = reflect(ax, -left, right);
-        const auto [low, high] = limits(ax);
-        ay = reflect(ay, low, high);
-        const auto [px, py] = project(ax, ay);
+        double folded = theta;  // reflect at the border and at the axis until inside
+        for (int i = 0; i < 64 && (folded < 0 || folded > edge); ++i) folded = folded > edge ? 2 * edge - folded : -folded;
+        const auto [px, py] = pixel(folded);
         return bilinear(image, px, py);
     }
-    const double cx = std::clamp(ax, -left, right);
-    const auto [low, high] = limits(cx);
-    const double cy = std::clamp(ay, low, high);
-    const double excess = std::hypot(ax - cx, ay - cy);
-    const auto [px, py] = project(cx, cy);
+    const double excess = std::max(0.0, theta - edge);
+    const auto [px, py] = pixel(std::min(theta, edge));
     const glm::dvec3 sharp = bilinear(image, px, py);
     const glm::dvec3 blurred = blockBilinear(summary, px * 8.0 / w, py * 6.0 / h);
     const double fillWeight = smooth(0, 8 * std::numbers::pi / 180, excess), meanWeight = smooth(0, 60 * std::numbers::pi / 180, excess);

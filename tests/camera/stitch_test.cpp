@@ -56,6 +56,8 @@ glm::vec3 brightestDirectionEquirect(const RadianceImage& map) {
 
 TEST(Stitch, BrightSpotAtFrontImageRightAppearsAtWorldMinusX) {
     // CONVENTIONS.md: the front camera faces the user, so its image-right is world -x; the back camera's is +x.
+    // The spot sits at 7/8 of the image width on the centre row. Each check reads the stitched equirect map in the
+    // direction the definitions give, and in that direction mirrored in x, which must stay dark.
     for (FillMethod fill : {FillMethod::Mirror, FillMethod::Blur, FillMethod::Stretch}) {
         camera::StitchSettings settings;
         settings.front = model(CameraFacing::Front, 160, 120, 56.0);
@@ -63,30 +65,42 @@ TEST(Stitch, BrightSpotAtFrontImageRightAppearsAtWorldMinusX) {
         settings.fill = fill;
         Result<camera::Stitcher> stitcher = camera::Stitcher::build(settings);
         ASSERT_TRUE(stitcher.ok()) << stitcher.error();
-        const RadianceImage frontSpot = spotImage(160, 120, 140, 60), dark(160, 120, glm::vec3(0.05f));
-        RadianceImage map(256, 128), dual(256, 128);
-        ASSERT_TRUE(stitcher.value().stitchEquirect(frontSpot.view(), dark.view(), map.view()).ok());
-        ASSERT_TRUE(stitcher.value().stitchDual(frontSpot.view(), dark.view(), dual.view()).ok());
-        const glm::vec3 front = brightestDirectionEquirect(map);
-        // Dual map: the spot is in the left (front) half, toward its right edge (the image's right).
+        const RadianceImage spot = spotImage(160, 120, 140, 60), dark(160, 120, glm::vec3(0.05f));
+        RadianceImage frontMap(256, 128), backMap(256, 128), dualMap(256, 128);
+        ASSERT_TRUE(stitcher.value().stitchEquirect(spot.view(), dark.view(), frontMap.view()).ok());
+        ASSERT_TRUE(stitcher.value().stitchDual(spot.view(), dark.view(), dualMap.view()).ok());
+        ASSERT_TRUE(stitcher.value().stitchEquirect(dark.view(), spot.view(), backMap.view()).ok());
+
+        // Where the spot should be: the pinhole ray for exact fills; the stretched image's half-uv for stretch.
+        const auto spotDirection = [&](const CameraModel& camera) {
+            if (fill != FillMethod::Stretch) return camera.ray({140.5f, 60.5f});
+            const glm::vec2 uv(140.5f / 160.0f, 60.5f / 120.0f);
+            return camera::facingToDevice(camera.facing(), dual::facingDirectionFromHalfUv(uv));
+        };
+        const glm::vec3 front = spotDirection(settings.front), back = spotDirection(*settings.back);
+        const auto mirrored = [](glm::vec3 d) { return glm::vec3(-d.x, d.y, d.z); };
+        const float frontHere = equirect::sampleBilinear(frontMap.view(), front).x;
+        const float frontMirror = equirect::sampleBilinear(frontMap.view(), mirrored(front)).x;
+        const float backHere = equirect::sampleBilinear(backMap.view(), back).x;
+        const float backMirror = equirect::sampleBilinear(backMap.view(), mirrored(back)).x;
+        // Dual map: the front spot is in the left half, right of its centre (the half reads like the image).
         int bestX = 0;
         for (int x = 0; x < 256; ++x)
-            if (dual.at(x, 64).x > dual.at(bestX, 64).x) bestX = x;
-
-        const RadianceImage backSpot = spotImage(160, 120, 140, 60);
-        ASSERT_TRUE(stitcher.value().stitchEquirect(dark.view(), backSpot.view(), map.view()).ok());
-        const glm::vec3 back = brightestDirectionEquirect(map);
-        std::printf("%s: front image-right spot at world (%.2f, %.2f, %.2f), dual column %d of 256; back image-right spot at "
-                    "(%.2f, %.2f, %.2f)\n", std::string(camera::fillMethodName(fill)).c_str(), static_cast<double>(front.x),
-                    static_cast<double>(front.y), static_cast<double>(front.z), bestX, static_cast<double>(back.x),
-                    static_cast<double>(back.y), static_cast<double>(back.z));
+            if (dualMap.at(x, 64).x > dualMap.at(bestX, 64).x) bestX = x;
+        std::printf("%s: front spot -> world (%.2f, %.2f, %.2f): %.2f there, %.2f mirrored; back spot -> (%.2f, %.2f, %.2f): "
+                    "%.2f there, %.2f mirrored; dual column %d of 256\n", std::string(camera::fillMethodName(fill)).c_str(),
+                    double(front.x), double(front.y), double(front.z), double(frontHere), double(frontMirror), double(back.x),
+                    double(back.y), double(back.z), double(backHere), double(backMirror), bestX);
         EXPECT_LT(front.x, -0.2f) << "front camera image-right must be world -x";
-        EXPECT_GT(front.z, 0.3f) << "the front camera looks along +z";
-        EXPECT_NEAR(front.y, 0.0f, 0.1f);
+        EXPECT_GT(front.z, 0.3f);
+        EXPECT_GT(back.x, 0.2f) << "back camera image-right must be world +x";
+        EXPECT_LT(back.z, -0.3f);
+        EXPECT_GT(frontHere, 0.5f);
+        EXPECT_LT(frontMirror, 0.1f);
+        EXPECT_GT(backHere, 0.5f);
+        EXPECT_LT(backMirror, 0.1f);
         EXPECT_GT(bestX, 64);
         EXPECT_LT(bestX, 128);
-        EXPECT_GT(back.x, 0.2f) << "back camera image-right must be world +x";
-        EXPECT_LT(back.z, -0.3f) << "the back camera looks along -z";
     }
 }
 
@@ -95,6 +109,7 @@ TEST(Stitch, ExactFillsPutTheSpotWherePinholeProjectionSays) {
     camera::StitchSettings settings;
     settings.front = front;
     settings.back = model(CameraFacing::Back, 160, 120, 75.0);
+    settings.fill = FillMethod::Blur;  // exact inside, and no mirrored copies of the spot outside
     Result<camera::Stitcher> stitcher = camera::Stitcher::build(settings);
     ASSERT_TRUE(stitcher.ok());
     const RadianceImage frontSpot = spotImage(160, 120, 130, 40), dark(160, 120, glm::vec3(0.0f));

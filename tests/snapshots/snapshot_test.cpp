@@ -20,6 +20,7 @@ struct SnapshotCase {
     std::string uiPath;
     std::string environment;
     YawPitchRollDegrees orientation;
+    std::vector<std::string> actions;
     ImageTolerance tolerance;
     std::string toleranceReason;
 };
@@ -44,10 +45,14 @@ std::vector<SnapshotCase> readCases() {
         c.uiPath = fields.at(1);
         c.environment = fields.at(2);
         std::sscanf(fields.at(3).c_str(), "%f,%f,%f", &c.orientation.yaw, &c.orientation.pitch, &c.orientation.roll);
-        if (fields.size() >= 7) {
-            c.tolerance.maxChannelDifference = std::stoi(fields[4]);
-            c.tolerance.maxFailingFraction = std::stod(fields[5]);
-            c.toleranceReason = fields[6];
+        if (fields.size() >= 5 && fields[4] != "-") {
+            std::istringstream actions(fields[4]);
+            for (std::string action; actions >> action;) c.actions.push_back(action);
+        }
+        if (fields.size() >= 8) {
+            c.tolerance.maxChannelDifference = std::stoi(fields[5]);
+            c.tolerance.maxFailingFraction = std::stod(fields[6]);
+            c.toleranceReason = fields[7];
         }
         cases.push_back(std::move(c));
     }
@@ -65,6 +70,7 @@ TEST_P(Snapshot, MatchesGolden) {
     request.uiPath = test::sourcePath(c.uiPath);
     request.environment = c.environment == "default" ? c.environment : test::sourcePath(c.environment);
     request.orientation = c.orientation;
+    request.actions = c.actions;
     const SnapshotResult result = renderSnapshot(request);
     for (const Diagnostic& d : result.diagnostics) ADD_FAILURE() << formatDiagnostic(d);
     ASSERT_TRUE(result.ok()) << result.error;

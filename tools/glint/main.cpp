@@ -1,6 +1,7 @@
 // glint: render, check and inspect Glint UIs from the command line.
 #include <glint/Version.h>
 
+#include "capture_commands.h"
 #include "commands.h"
 
 #include <cstdio>
@@ -14,10 +15,15 @@ constexpr const char* kUsage =
     "usage: glint COMMAND [ARGS]\n"
     "\n"
     "commands:\n"
-    "  snap UI.xml -o OUT.png [--size WxH] [--env SOURCE] [--orientation YAW,PITCH,ROLL]\n"
-    "        render one frame headless and write an 8-bit sRGB PNG\n"
+    "  snap UI.xml -o OUT.png [--size WxH] [--env SOURCE] [--orientation YAW,PITCH,ROLL] [--action A]...\n"
+    "        render one frame headless and write an 8-bit sRGB PNG; actions act before the frame:\n"
+    "        hover:ID, press:ID, focus:ID, set:ID.PROPERTY=VALUE\n"
     "  view UI.xml [--env SOURCE] [--size WxH]\n"
     "        open the UI in a window, rendered live\n"
+    "  record SOURCE -o DIR [--count N]\n"
+    "        record camera frames (frames:DIR) from a camera source\n"
+    "  calibrate SOURCE -o camera.yml [--camera front|back]\n"
+    "        recover a camera response curve from an exposure bracket\n"
     "  lint UI.xml...\n"
     "        check UI files and print their diagnostics\n"
     "  version\n"
@@ -37,6 +43,8 @@ int main(int argc, char** argv) {
     if (command == "snap") return glint::cli::snapCommand(arguments);
     if (command == "lint") return glint::cli::lintCommand(arguments);
     if (command == "view") return glint::cli::viewCommand(arguments);
+    if (command == "record") return glint::cli::recordCommand(arguments);
+    if (command == "calibrate") return glint::cli::calibrateCommand(arguments);
     if (command == "version" || command == "--version") {
         std::printf("glint %s\n", GLINT_VERSION_STRING);
         return 0;

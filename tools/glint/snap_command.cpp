@@ -8,7 +8,8 @@
 namespace glint::cli {
 
 int snapCommand(const std::vector<std::string>& arguments) {
-    Result<ParsedArguments> parsed = parseArguments(arguments, {"-o", "--output", "--size", "--env", "--orientation"});
+    Result<ParsedArguments> parsed =
+        parseArguments(arguments, {"-o", "--output", "--size", "--env", "--orientation", "--action"});
     if (!parsed) {
         std::fprintf(stderr, "glint snap: %s\n", parsed.error().c_str());
         return 2;
@@ -16,13 +17,17 @@ int snapCommand(const std::vector<std::string>& arguments) {
     const ParsedArguments& args = parsed.value();
     const std::optional<std::string> output = args.option("-o") ? args.option("-o") : args.option("--output");
     if (args.positionals.size() != 1 || !output) {
-        std::fputs("usage: glint snap UI.xml -o OUT.png [--size WxH] [--env SOURCE] [--orientation Y,P,R]\n", stderr);
+        std::fputs("usage: glint snap UI.xml -o OUT.png [--size WxH] [--env SOURCE] [--orientation Y,P,R] [--action A]\n",
+                   stderr);
         return 2;
     }
 
     SnapshotRequest request;
     request.uiPath = args.positionals.front();
     request.environment = args.option("--env");
+    for (const auto& [name, value] : args.options) {
+        if (name == "--action") request.actions.push_back(value);
+    }
     if (const auto size = args.option("--size")) {
         Result<PixelSize> parsedSize = parseSize(*size);
         if (!parsedSize) {

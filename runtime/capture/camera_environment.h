@@ -1,0 +1,45 @@
+#pragma once
+// An environment source made of a camera rig and the camera pipeline: each capture grabs one bracket per camera,
+// merges, scales and stitches it into the equirect map (and the dual-hemisphere map, kept for tools).
+#include "capture/rig_source.h"
+#include "capture/source_spec.h"
+#include "scene/environment_source.h"
+
+#include <memory>
+#include <string>
+
+namespace glint::capture {
+
+bool isCameraSourceSpec(const std::string& sourceSpec);
+
+// Pipeline options every camera source takes: fill=stretch|mirror|blur (default mirror), map=W (equirect width,
+// default 256), profile=PATH|srgb|gamma:G (how frames are linearised; default the source's own profile or sRGB),
+// highlights=compress|clip|keep.
+Result<camera::PipelineSettings> pipelineSettingsFor(const SourceSpec& spec, const RigSource& rig);
+
+class CameraEnvironmentSource final : public EnvironmentSource {
+public:
+    CameraEnvironmentSource(std::unique_ptr<RigSource> rig, camera::CameraPipeline pipeline, std::string description);
+
+    // A failed grab or a frame the pipeline rejects is an error; so is a non-finite radiance in the result.
+    Result<EnvironmentCapture> capture() override;
+    std::string describe() const override { return description_ + " [" + rig_->describe() + "]"; }
+    bool live() const override { return true; }
+
+    RigSource& rig() { return *rig_; }
+    const RadianceImage& dualMap() const { return dual_; }
+    const camera::PipelineStats& lastStats() const { return stats_; }
+
+private:
+    std::unique_ptr<RigSource> rig_;
+    camera::CameraPipeline pipeline_;
+    std::string description_;
+    RadianceImage dual_;
+    camera::PipelineStats stats_;
+};
+
+// "virtual:...", "frames:...", "video:...", "v4l2:...", "libcamera[...]", or "faults:PLAN|INNER" around one.
+Result<std::unique_ptr<EnvironmentSource>> openCameraEnvironment(const std::string& sourceSpec);
+Result<std::unique_ptr<CameraEnvironmentSource>> openCameraEnvironmentSource(const std::string& sourceSpec);
+
+}  // namespace glint::capture

@@ -1,0 +1,203 @@
+#include "capture/frame_set.h"
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+namespace glint::capture {
+namespace {
+
+namespace fs = std::filesystem;
+
+Result<camera::CameraFacing> facingFromName(const std::string& name, const std::string& where) {
+    if (name == "front") return camera::CameraFacing::Front;
+    if (name == "back") return camera::CameraFacing::Back;
+    return Error{where + ": camera '" + name + "' is not front or back"};
+}
+
+}  // namespace
+
+Result<std::unique_ptr<FrameSetSource>> FrameSetSource::open(const SourceSpec& spec) {
+    if (Result<bool> known = spec.rejectUnknown({"loop", "fill", "map", "profile", "highlights"}); !known) return Error{known.error()};
+    if (spec.target.empty()) return Error{"source '" + spec.text + "': frames needs a directory, frames:DIR"};
+    const fs::path manifestPath = fs::path(spec.target) / "manifest.yml";
+    std::error_code ignored;
+    if (!fs::is_directory(spec.target, ignored)) return Error{"recorded frames '" + spec.target + "': no such directory"};
+    if (!fs::is_regular_file(manifestPath, ignored)) return Error{"recorded frames '" + spec.target + "': no manifest.yml"};
+    Result<int> loop = spec.intOption("loop", 1, 0, 1);
+    if (!loop) return Error{loop.error()};
+
+    std::unique_ptr<FrameSetSource> source(new FrameSetSource);
+    source->directory_ = spec.target;
+    source->description_ = spec.text;
+    source->loop_ = loop.value() == 1;
+    const std::string where = "manifest '" + manifestPath.string() + "'";
+    try {
+        cv::FileStorage storage(manifestPath.string(), cv::FileStorage::READ);
+        if (!storage.isOpened()) return Error{where + ": not a FileStorage file"};
+        if (static_cast<int>(storage["glint_frames"]) != 1) return Error{where + ": missing 'glint_frames: 1'"};
+        std::string profile;
+        if (!storage["response_profile"].empty()) storage["response_profile"] >> profile;
+        if (!profile.empty()) source->responseProfile_ = (fs::path(spec.target) / profile).string();
+
+        const cv::FileNode cameras = storage["cameras"];
+        if (cameras.type() != cv::FileNode::SEQ || cameras.size() == 0) return Error{where + ": no 'cameras' list"};
+        bool haveFront = false;
+        for (const cv::FileNode& node : cameras) {
+            std::string facingName;
+            node["facing"] >> facingName;
+            Result<camera::CameraFacing> facing = facingFromName(facingName, where);
+            if (!facing) return Error{facing.error()};
+            const camera::Intrinsics k{static_cast<double>(node["fx"]), static_cast<double>(node["fy"]),
+                                       static_cast<double>(node["cx"]), static_cast<double>(node["cy"])};
+            Result<camera::CameraModel> model = camera::CameraModel::fromIntrinsics(
+                facing.value(), static_cast<int>(node["width"]), static_cast<int>(node["height"]), k);
+            if (!model) return Error{where + ": " + model.error()};
+            if (facing.value() == camera::CameraFacing::Front) {
+                source->rig_.front = model.value();
+                haveFront = true;
+            } else {
+                source->rig_.back = model.value();
+            }
+        }
+        if (!haveFront) return Error{where + ": no front camera"};
+
+        const cv::FileNode captures = storage["captures"];
+        if (captures.type() != cv::FileNode::SEQ || captures.size() == 0) return Error{where + ": no 'captures' list"};
+        for (const cv::FileNode& node : captures) {
+            CaptureEntry entry;
+            entry.sequence = static_cast<std::uint64_t>(static_cast<double>(node["sequence"]));
+            entry.timestamp = static_cast<double>(node["timestamp"]);
+            std::vector<float> q;
+            node["orientation"] >> q;
+            if (q.size() == 4 && std::isfinite(q[0]) && std::isfinite(q[1]) && std::isfinite(q[2]) && std::isfinite(q[3]) &&
+                (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]) > 0.5f) {
+                entry.orientation = Orientation(glm::quat(q[0], q[1], q[2], q[3]));
+            }
+            for (const cv::FileNode& frame : node["frames"]) {
+                std::string cameraName, file;
+                frame["camera"] >> cameraName;
+                frame["file"] >> file;
+                Result<camera::CameraFacing> facing = facingFromName(cameraName, where);
+                if (!facing) return Error{facing.error()};
+                const double gain = frame["gain"].empty() ? 1.0 : static_cast<double>(frame["gain"]);
+                entry.frames.push_back({facing.value(), static_cast<double>(frame["exposure_seconds"]), gain, file});
+            }
+            if (entry.frames.empty()) return Error{where + ": capture " + std::to_string(entry.sequence) + " lists no frames"};
+            source->captures_.push_back(std::move(entry));
+        }
+    } catch (const cv::Exception& exception) {
+        return Error{where + ": " + exception.what()};
+    }
+    return source;
+}
+
+Result<camera::RigFrames> FrameSetSource::grab() {
+    if (next_ >= captures_.size()) {
+        if (!loop_) return Error{"recorded frames '" + directory_ + "': end of the set (" + std::to_string(captures_.size()) + " captures)"};
+        next_ = 0;
+    }
+    const CaptureEntry& entry = captures_[next_++];
+    camera::RigFrames frames;
+    frames.capturedAt = entry.orientation;
+    frames.timestampSeconds = entry.timestamp;
+    frames.sequence = entry.sequence;
+    for (const FrameEntry& frameEntry : entry.frames) {
+        const std::string path = (fs::path(directory_) / frameEntry.file).string();
+        cv::Mat image;
+        try {
+            image = cv::imread(path, cv::IMREAD_COLOR);
+        } catch (const cv::Exception& exception) {
+            return Error{"recorded frame '" + path + "': " + exception.what()};
+        }
+        if (image.empty() || image.type() != CV_8UC3) return Error{"recorded frame '" + path + "': cannot read an 8-bit image"};
+        camera::RawFrame frame;
+        frame.format = camera::PixelFormat::Bgr24;
+        frame.width = image.cols;
+        frame.height = image.rows;
+        frame.strideBytes = image.cols * 3;
+        frame.bytes.resize(static_cast<std::size_t>(image.cols) * static_cast<std::size_t>(image.rows) * 3);
+        for (int y = 0; y < image.rows; ++y) {
+            std::copy_n(image.ptr<std::uint8_t>(y), static_cast<std::size_t>(image.cols) * 3,
+                        frame.bytes.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(image.cols) * 3);
+        }
+        frame.exposureSeconds = frameEntry.exposureSeconds;
+        frame.analogueGain = frameEntry.gain;
+        frame.timestampSeconds = entry.timestamp;
+        (frameEntry.camera == camera::CameraFacing::Front ? frames.front : frames.back).push_back(std::move(frame));
+    }
+    return frames;
+}
+
+Result<int> recordFrameSet(RigSource& source, const std::string& directory, int count, const std::string& responseProfile) {
+    if (count < 1) return Error{"record: count must be at least 1"};
+    std::error_code error;
+    fs::create_directories(directory, error);
+    if (error) return Error{"record: cannot create '" + directory + "': " + error.message()};
+    const camera::RigDescription& rig = source.rig();
+    try {
+        cv::FileStorage storage((fs::path(directory) / "manifest.yml").string(), cv::FileStorage::WRITE);
+        if (!storage.isOpened()) return Error{"record: cannot write '" + directory + "/manifest.yml'"};
+        storage << "glint_frames" << 1;
+        storage << "source" << source.describe();
+        storage << "response_profile" << responseProfile;
+        storage << "cameras" << "[";
+        for (const camera::CameraModel* model : {&rig.front, rig.back ? &*rig.back : nullptr}) {
+            if (!model) continue;
+            const camera::Intrinsics& k = model->intrinsics();
+            storage << "{" << "facing" << std::string(camera::facingName(model->facing())) << "width" << model->width()
+                    << "height" << model->height() << "fx" << k.fx << "fy" << k.fy << "cx" << k.cx << "cy" << k.cy << "}";
+        }
+        storage << "]";
+        storage << "captures" << "[";
+        Rgba8Image decoded;
+        for (int i = 0; i < count; ++i) {
+            Result<camera::RigFrames> grabbed = source.grab();
+            if (!grabbed) {
+                storage << "]";
+                storage.release();
+                return Error{"record: grab " + std::to_string(i) + " failed: " + grabbed.error()};
+            }
+            const camera::RigFrames& frames = grabbed.value();
+            const glm::quat q = frames.capturedAt.deviceToWorld();
+            storage << "{" << "sequence" << static_cast<double>(frames.sequence) << "timestamp" << frames.timestampSeconds
+                    << "orientation" << std::vector<float>{q.w, q.x, q.y, q.z} << "frames" << "[";
+            for (const auto* list : {&frames.front, &frames.back}) {
+                const bool front = list == &frames.front;
+                for (std::size_t e = 0; e < list->size(); ++e) {
+                    const camera::RawFrame& frame = (*list)[e];
+                    decoded = Rgba8Image(frame.width, frame.height);
+                    if (Result<bool> ok = camera::decodeFrame(frame, decoded.view()); !ok) {
+                        storage << "]" << "}" << "]";
+                        storage.release();
+                        return Error{"record: grab " + std::to_string(i) + ": " + ok.error()};
+                    }
+                    cv::Mat bgr(frame.height, frame.width, CV_8UC3);
+                    for (int y = 0; y < frame.height; ++y)
+                        for (int x = 0; x < frame.width; ++x) {
+                            const Rgba8 p = decoded.at(x, y);
+                            bgr.at<cv::Vec3b>(y, x) = {p.b, p.g, p.r};
+                        }
+                    char name[64];
+                    std::snprintf(name, sizeof name, "c%04d_%s_e%zu.png", i, front ? "front" : "back", e);
+                    if (!cv::imwrite((fs::path(directory) / name).string(), bgr, {cv::IMWRITE_PNG_COMPRESSION, 9})) {
+                        return Error{"record: cannot write '" + (fs::path(directory) / name).string() + "'"};
+                    }
+                    storage << "{" << "camera" << (front ? "front" : "back") << "exposure_seconds" << frame.exposureSeconds
+                            << "gain" << frame.analogueGain << "file" << name << "}";
+                }
+            }
+            storage << "]" << "}";
+        }
+        storage << "]";
+        storage.release();
+    } catch (const cv::Exception& exception) {
+        return Error{"record: " + std::string(exception.what())};
+    }
+    return count;
+}
+
+}  // namespace glint::capture

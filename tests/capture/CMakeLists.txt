@@ -1,0 +1,9 @@
+glint_add_test(capture_tests
+  SOURCES
+    virtual_rig_test.cpp
+    live_environment_test.cpp
+    frame_set_test.cpp
+    device_sources_test.cpp
+  LIBS glint_capture glint_scene ${OpenCV_LIBS}
+  LABELS capture)
+target_include_directories(capture_tests SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
