@@ -14,9 +14,11 @@ glint_embed_shaders(glint_shaders
   ${CMAKE_CURRENT_SOURCE_DIR}/mesh.vert.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/mesh.frag.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/blur.frag.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/bloom_prefilter.frag.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/bloom_downsample.frag.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/bloom_upsample.frag.glsl
-  ${CMAKE_CURRENT_SOURCE_DIR}/widget.vert.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/quad.vert.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/surface.vert.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/widget.frag.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/fullscreen.vert.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/tonemap.frag.glsl)

@@ -1,18 +1,11 @@
-// Bloom, going down the chain: a 13-tap filter (Jimenez 2014) that halves the resolution. The first step keeps
-// only what exceeds the threshold: radiance above 1.0 glows, as the seed's future work asks.
+// Bloom, going down the chain after the prefilter: a 13-tap filter (Jimenez 2014) that halves the resolution.
 uniform sampler2D uSource;
 uniform vec2 uSourceSize;
 uniform vec2 uTargetSize;
-uniform float uThreshold;  // < 0 on the steps after the first
 
 out vec4 fragColor;
 
-vec3 tap(vec2 uv) {
-    vec3 c = texture(uSource, uv).rgb;
-    if (uThreshold < 0.0) return c;
-    float brightness = max(c.r, max(c.g, c.b));
-    return c * (max(brightness - uThreshold, 0.0) / max(brightness, 1e-4));
-}
+vec3 tap(vec2 uv) { return texture(uSource, uv).rgb; }
 
 void main() {
     vec2 uv = gl_FragCoord.xy / uTargetSize;

@@ -1,22 +1,21 @@
 // A lit widget surface: a rounded rectangle whose normal comes from its bevel profile and domed face.
-// Opaque materials use shadeSurface; glass (transmission > 0) shows what is behind it, blurred by frost.
+// Opaque materials use shadeSurface; glass (uGlass) shows what is behind it, blurred by frost.
 #include "shape.glsl"
 #include "shading.glsl"
 
 in vec2 vLocal;
 in vec2 vPixel;
+flat in vec2 vHalfSize;
+flat in vec4 vShape;             // corner radius, bevel profile (0 flat, 1 round, 2 chamfer), bevel width, curvature
+flat in vec4 vAlbedoRoughness;
+flat in vec4 vSpecularOpacity;
+flat in vec4 vAttenuation;       // attDiffuse, attReflection, anisotropy, brush angle (radians)
+flat in vec3 vEmission;          // linear radiance the surface gives off
 
-uniform vec2 uHalfSize;
-uniform float uCornerRadius;
-uniform int uBevelProfile;  // 0 flat, 1 round, 2 chamfer
-uniform float uBevelWidth;
-uniform float uCurvature;       // slope of the domed face at its edges; 0 is a flat face
 uniform vec3 uViewerPosition;   // the eye, UI pixels: x right, y down, z out of the screen
 uniform vec2 uViewportSize;
-uniform SurfaceMaterial uMaterial;
-uniform float uOpacity;
-uniform vec3 uEmission;  // linear radiance the surface gives off
-// Glass.
+// Glass: drawn one panel at a time, with what is behind it in uBackdrop.
+uniform bool uGlass;
 uniform float uTransmission;
 uniform float uIndexOfRefraction;
 uniform float uFrost;
@@ -28,39 +27,46 @@ out vec4 fragColor;
 
 // Glass: Fresnel reflection of the front hemisphere, and through it the content behind the panel composited over
 // the environment behind the device, seen along the refracted view ray (the seed's "glass shows what is behind").
-vec3 shadeGlass(vec3 normal, vec3 toViewer) {
+vec3 shadeGlass(vec3 normal, vec3 toViewer, SurfaceMaterial m) {
     vec3 reflection = reflect(-toViewer, normal);
     float cosView = max(dot(normal, toViewer), 0.0);
-    vec3 fresnel = fresnelSchlickRoughness(cosView, uMaterial.specularColor, uMaterial.roughness);
+    vec3 fresnel = fresnelSchlickRoughness(cosView, m.specularColor, m.roughness);
     vec3 refracted = refract(-toViewer, normal, 1.0 / uIndexOfRefraction);
-    if (dot(refracted, refracted) == 0.0) refracted = -toViewer;  // total internal reflection cannot occur entering
     vec3 behindDevice = specularLight(refracted, uFrost);
     // The bevel bends the ray: shift where the content behind is read. Window coordinates have y up, as the
     // world frame does, and the backdrop is a copy of the frame in the same orientation.
     vec2 shift = (refracted.xy + toViewer.xy) * uGlassThickness;
     vec4 behind = texture(uBackdrop, (gl_FragCoord.xy + shift) / uViewportSize);
     vec3 transmitted = (behind.rgb + (1.0 - behind.a) * behindDevice) * uTransmissionTint;
-    return specularLight(reflection, uMaterial.roughness) * fresnel * uMaterial.attReflection +
+    return specularLight(reflection, m.roughness) * fresnel * m.attReflection +
            (1.0 - fresnel) * transmitted * uTransmission;
 }
 
 void main() {
-    float radius = min(uCornerRadius, min(uHalfSize.x, uHalfSize.y));
+    float radius = min(vShape.x, min(vHalfSize.x, vHalfSize.y));
     vec2 outward;
-    float distance = roundedRectDistance(vLocal, uHalfSize, radius, outward);
+    float distance = roundedRectDistance(vLocal, vHalfSize, radius, outward);
     float coverage = clamp(0.5 - distance, 0.0, 1.0);
     if (coverage <= 0.0) discard;
 
-    // A paraboloid face: its slope grows linearly from the centre to `uCurvature` at the edges (world y up).
-    vec2 faceSlope = uCurvature * vec2(vLocal.x / uHalfSize.x, -vLocal.y / uHalfSize.y);
-    vec3 normal = domedNormal(bevelNormal(uBevelProfile, uBevelWidth, outward, max(-distance, 0.0)), faceSlope);
+    SurfaceMaterial m;
+    m.albedo = vAlbedoRoughness.rgb;
+    m.roughness = vAlbedoRoughness.a;
+    m.specularColor = vSpecularOpacity.rgb;
+    m.attDiffuse = vAttenuation.x;
+    m.attReflection = vAttenuation.y;
+    m.anisotropy = vAttenuation.z;
+    m.brushDirection = vec2(cos(vAttenuation.w), sin(vAttenuation.w));
+
+    // A paraboloid face: its slope grows linearly from the centre to the curvature at the edges (world y up).
+    vec2 faceSlope = vShape.w * vec2(vLocal.x / vHalfSize.x, -vLocal.y / vHalfSize.y);
+    vec3 normal = domedNormal(bevelNormal(int(vShape.y + 0.5), vShape.z, outward, max(-distance, 0.0)), faceSlope);
     // The eye sits at a finite distance in front of the screen, so reflections shift across the UI as they
     // would on a real device; the screen point is vPixel at z = 0, converted to world axes (y up).
     vec3 toEye = uViewerPosition - vec3(vPixel, 0.0);
     vec3 toViewer = normalize(vec3(toEye.x, -toEye.y, toEye.z));
 
-    vec3 color = (uTransmission > 0.0 ? shadeGlass(normal, toViewer) : shadeSurface(normal, toViewer, uMaterial)) +
-                 uEmission;
-    float alpha = coverage * uOpacity;
+    vec3 color = (uGlass ? shadeGlass(normal, toViewer, m) : shadeSurface(normal, toViewer, m)) + vEmission;
+    float alpha = coverage * vSpecularOpacity.a;
     fragColor = vec4(color * alpha, alpha);  // premultiplied
 }

@@ -18,7 +18,7 @@ add_subdirectory(camera)
 add_subdirectory(capture)
 
 glint_add_test(markup_tests
-  SOURCES markup/xml_scanner_test.cpp markup/ui_loader_test.cpp
+  SOURCES markup/xml_scanner_test.cpp markup/ui_loader_test.cpp markup/diagnostics_test.cpp
   LIBS glint_markup LABELS markup)
 glint_add_test(widgets_tests SOURCES widgets/layout_test.cpp widgets/property_values_test.cpp
   LIBS glint_widgets LABELS widgets)

@@ -58,7 +58,7 @@ int bevelIndex(BevelProfile profile) {
     return 0;
 }
 
-constexpr int kBloomLevels = 5;
+constexpr int kBloomLevels = 4;
 constexpr float kFrostBlurPixels = 24.0f;  // Gaussian sigma of the blur behind glass at frost 1
 constexpr float kGlassThicknessPixels = 10.0f;
 constexpr float kLegibilityContrast = 4.5f;  // WCAG 2 AA for body text
@@ -68,6 +68,57 @@ constexpr float kBackingPadding = 6.0f;
 struct WindowRect {
     int x = 0, y = 0, width = 0, height = 0;
 };
+
+Rect unite(Rect a, Rect b) {
+    const float x0 = std::min(a.x, b.x), y0 = std::min(a.y, b.y);
+    const float x1 = std::max(a.x + a.width, b.x + b.width), y1 = std::max(a.y + a.height, b.y + b.height);
+    return {x0, y0, x1 - x0, y1 - y0};
+}
+
+bool overlaps(Rect a, Rect b) {
+    return a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height && b.y < a.y + a.height;
+}
+
+// What a command may touch, in UI pixels.
+Rect boundsOf(const DrawCommand& command) {
+    return std::visit(
+        [](const auto& c) -> Rect {
+            using T = std::decay_t<decltype(c)>;
+            if constexpr (std::is_same_v<T, TextRun>) return c.box;
+            else if constexpr (std::is_same_v<T, LiftShadow>) {
+                const float grow = 1.5f * c.lift + 1.0f;
+                return {c.rect.x - grow, c.rect.y - grow, c.rect.width + 2 * grow, c.rect.height + 2 * grow + c.lift};
+            } else if constexpr (std::is_same_v<T, FocusRing>) {
+                return {c.rect.x - 8, c.rect.y - 8, c.rect.width + 16, c.rect.height + 16};
+            } else if constexpr (std::is_same_v<T, LitSurface>) {
+                // Glass reads what is around it for its blur and refraction.
+                const float grow = c.material.transmission > 0.0f ? 3.0f * c.material.frost * kFrostBlurPixels +
+                                                                        kGlassThicknessPixels + 2.0f
+                                                                  : 0.0f;
+                return {c.rect.x - grow, c.rect.y - grow, c.rect.width + 2 * grow, c.rect.height + 2 * grow};
+            } else {
+                return c.rect;
+            }
+        },
+        command);
+}
+
+// Text that nothing drawn after it touches can wait until the end of the frame and share one backdrop capture
+// with the other such text. A capture reads the frame being drawn, which makes the driver finish everything
+// drawn so far; one per label costs a tile-based or software rasteriser a flush each.
+std::vector<bool> deferrableText(const std::vector<DrawCommand>& commands) {
+    std::vector<bool> deferred(commands.size(), false);
+    std::vector<Rect> drawnLater;  // bounds of the commands after i that are drawn in place
+    for (std::size_t i = commands.size(); i-- > 0;) {
+        const Rect bounds = boundsOf(commands[i]);
+        if (std::holds_alternative<TextRun>(commands[i])) {
+            deferred[i] = std::none_of(drawnLater.begin(), drawnLater.end(),
+                                       [&](const Rect& later) { return overlaps(bounds, later); });
+        }
+        if (!deferred[i]) drawnLater.push_back(bounds);
+    }
+    return deferred;
+}
 
 WindowRect toWindow(Rect r, float margin, PixelSize size) {
     const int x0 = std::max(0, static_cast<int>(std::floor(r.x - margin)));
@@ -82,7 +133,7 @@ WindowRect toWindow(Rect r, float margin, PixelSize size) {
 struct Renderer::Impl {
     RenderBackend& backend;
     gl::Program surfaceProgram, shadowProgram, focusRingProgram, legibilityProgram, imageProgram, meshProgram, blurProgram,
-        bloomDownProgram, bloomUpProgram, postProgram;
+        bloomPrefilterProgram, bloomDownProgram, bloomUpProgram, postProgram;
     std::unique_ptr<TextRenderer> text;
     EnvironmentTextures environment;
     ImageCache images;
@@ -90,6 +141,9 @@ struct Renderer::Impl {
     gl::ColorTarget scene, backdrop, blurHorizontal, blurVertical;
     std::array<gl::ColorTarget, kBloomLevels> bloom;
     GLuint emptyVertexArray = 0;
+    GLuint surfaceVertexArray = 0;
+    GLuint surfaceInstanceBuffer = 0;
+    std::vector<float> surfaceInstances;  // the batch of opaque surfaces not yet drawn
     std::set<std::string> reportedProblems;  // each reported once, not once per frame
 
     // Per frame.
@@ -100,8 +154,15 @@ struct Renderer::Impl {
     bool legibilityGuard = true;
     std::filesystem::path uiDirectory;
 
-    explicit Impl(RenderBackend& b) : backend(b) { glGenVertexArrays(1, &emptyVertexArray); }
-    ~Impl() { glDeleteVertexArrays(1, &emptyVertexArray); }
+    explicit Impl(RenderBackend& b) : backend(b) {
+        glGenVertexArrays(1, &emptyVertexArray);
+        createSurfaceBatch();
+    }
+    ~Impl() {
+        glDeleteVertexArrays(1, &emptyVertexArray);
+        glDeleteVertexArrays(1, &surfaceVertexArray);
+        glDeleteBuffers(1, &surfaceInstanceBuffer);
+    }
 
     void reportOnce(const std::string& problem) {
         if (reportedProblems.insert(problem).second) std::fprintf(stderr, "glint: %s\n", problem.c_str());
@@ -132,7 +193,7 @@ struct Renderer::Impl {
                     std::sin(glm::radians(m.brushAngleDegrees)));
     }
 
-    // The quad of widget.vert.glsl over `rect`.
+    // The quad of quad.vert.glsl over `rect`.
     void setRect(const gl::Program& program, Rect rect) {
         glUniform4f(program.uniform("uRect"), rect.x, rect.y, rect.width, rect.height);
         glUniform2f(program.uniform("uViewportSize"), viewport().x, viewport().y);
@@ -173,27 +234,67 @@ struct Renderer::Impl {
         glDisable(GL_SCISSOR_TEST);
     }
 
-    void drawSurface(const LitSurface& s) {
+    // Six vec4 per instance, in the attribute order of surface.vert.glsl.
+    static constexpr int kFloatsPerSurface = 24;
+
+    void appendSurface(const LitSurface& s) {
         const Material& m = s.material;
-        const bool glass = m.transmission > 0.0f;
-        if (glass) {
-            const float sigma = m.frost * kFrostBlurPixels;
-            const WindowRect w = captureBackdrop(s.rect, 3.0f * sigma + kGlassThicknessPixels + 2.0f);
-            blurBackdrop(w, sigma);
-            scene.bind();
-        }
+        const float instance[kFloatsPerSurface] = {
+            s.rect.x, s.rect.y, s.rect.width, s.rect.height,
+            s.shape.cornerRadius, static_cast<float>(bevelIndex(s.shape.bevel)), s.shape.bevelWidth, s.shape.curvature,
+            m.albedo.r, m.albedo.g, m.albedo.b, m.roughness,
+            m.specularColor.r, m.specularColor.g, m.specularColor.b, s.opacity,
+            m.attDiffuse, m.attReflection, m.anisotropy, glm::radians(m.brushAngleDegrees),
+            s.emission.r, s.emission.g, s.emission.b, 0.0f};
+        surfaceInstances.insert(surfaceInstances.end(), std::begin(instance), std::end(instance));
+    }
+
+    // Draws the queued opaque surfaces as one instanced draw, in the order they were queued.
+    void flushSurfaces() {
+        if (surfaceInstances.empty()) return;
+        useSurfaceProgram(false);
+        glBindVertexArray(surfaceVertexArray);
+        glBindBuffer(GL_ARRAY_BUFFER, surfaceInstanceBuffer);
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(surfaceInstances.size() * sizeof(float)),
+                     surfaceInstances.data(), GL_STREAM_DRAW);
+        glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(surfaceInstances.size() / kFloatsPerSurface));
+        glBindVertexArray(emptyVertexArray);
+        surfaceInstances.clear();
+    }
+
+    void useSurfaceProgram(bool glass) {
         const gl::Program& p = surfaceProgram;
         glUseProgram(p.name());
         bindEnvironment(p);
-        setMaterial(p, m);
-        setRect(p, s.rect);
+        glUniform2f(p.uniform("uViewportSize"), viewport().x, viewport().y);
         glUniform3fv(p.uniform("uViewerPosition"), 1, glm::value_ptr(viewerPosition));
-        glUniform1f(p.uniform("uCornerRadius"), s.shape.cornerRadius);
-        glUniform1i(p.uniform("uBevelProfile"), bevelIndex(s.shape.bevel));
-        glUniform1f(p.uniform("uBevelWidth"), s.shape.bevelWidth);
-        glUniform1f(p.uniform("uCurvature"), s.shape.curvature);
-        glUniform1f(p.uniform("uOpacity"), s.opacity);
-        glUniform3fv(p.uniform("uEmission"), 1, glm::value_ptr(s.emission));
+        glUniform1i(p.uniform("uGlass"), glass ? 1 : 0);
+    }
+
+    void createSurfaceBatch() {
+        glGenVertexArrays(1, &surfaceVertexArray);
+        glGenBuffers(1, &surfaceInstanceBuffer);
+        glBindVertexArray(surfaceVertexArray);
+        glBindBuffer(GL_ARRAY_BUFFER, surfaceInstanceBuffer);
+        for (GLuint attribute = 0; attribute < 6; ++attribute) {
+            glEnableVertexAttribArray(attribute);
+            glVertexAttribPointer(attribute, 4, GL_FLOAT, GL_FALSE, kFloatsPerSurface * sizeof(float),
+                                  reinterpret_cast<void*>(attribute * 4 * sizeof(float)));
+            glVertexAttribDivisor(attribute, 1);
+        }
+        glBindVertexArray(0);
+    }
+
+    // Glass needs what is behind it in the backdrop, so it is drawn on its own once everything before it is.
+    void drawGlass(const LitSurface& s) {
+        flushSurfaces();
+        const Material& m = s.material;
+        const float sigma = m.frost * kFrostBlurPixels;
+        const WindowRect w = captureBackdrop(s.rect, 3.0f * sigma + kGlassThicknessPixels + 2.0f);
+        blurBackdrop(w, sigma);
+        scene.bind();
+        useSurfaceProgram(true);
+        const gl::Program& p = surfaceProgram;
         glUniform1f(p.uniform("uTransmission"), m.transmission);
         glUniform1f(p.uniform("uIndexOfRefraction"), m.indexOfRefraction);
         glUniform1f(p.uniform("uFrost"), m.frost);
@@ -202,7 +303,14 @@ struct Renderer::Impl {
         glActiveTexture(GL_TEXTURE2);
         glBindTexture(GL_TEXTURE_2D, blurVertical.texture());
         glUniform1i(p.uniform("uBackdrop"), 2);
-        glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+        appendSurface(s);
+        glBindVertexArray(surfaceVertexArray);
+        glBindBuffer(GL_ARRAY_BUFFER, surfaceInstanceBuffer);
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(surfaceInstances.size() * sizeof(float)),
+                     surfaceInstances.data(), GL_STREAM_DRAW);
+        glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, 1);
+        glBindVertexArray(emptyVertexArray);
+        surfaceInstances.clear();
     }
 
     void drawShadow(const LiftShadow& shadow) {
@@ -232,13 +340,28 @@ struct Renderer::Impl {
         glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
     }
 
+    // Text runs drawn together, in order, behind one capture of what is beneath them all.
+    void drawTextRuns(const std::vector<const TextRun*>& runs) {
+        if (runs.empty()) return;
+        if (legibilityGuard) {
+            Rect covered = backingRect(text->textBounds(*runs.front()));
+            for (const TextRun* run : runs) covered = unite(covered, backingRect(text->textBounds(*run)));
+            captureBackdrop(covered, 1.0f);
+            scene.bind();
+        }
+        for (const TextRun* run : runs) drawText(*run);
+    }
+
+    static Rect backingRect(Rect bounds) {
+        return {bounds.x - kBackingPadding, bounds.y - 0.5f * kBackingPadding, bounds.width + 2.0f * kBackingPadding,
+                bounds.height + kBackingPadding};
+    }
+
+    // The backdrop must already hold what is beneath `run` (drawTextRuns captures it).
     void drawText(const TextRun& run) {
         if (legibilityGuard) {
             const Rect bounds = text->textBounds(run);
-            const Rect backing{bounds.x - kBackingPadding, bounds.y - 0.5f * kBackingPadding,
-                               bounds.width + 2.0f * kBackingPadding, bounds.height + kBackingPadding};
-            captureBackdrop(backing, 1.0f);
-            scene.bind();
+            const Rect backing = backingRect(bounds);
             const gl::Program& p = legibilityProgram;
             glUseProgram(p.name());
             setRect(p, backing);
@@ -327,22 +450,27 @@ struct Renderer::Impl {
         glViewport(0, 0, size.width, size.height);
     }
 
+    static void setSourceAndTarget(const gl::Program& p, const gl::ColorTarget& source, const gl::ColorTarget& target) {
+        target.bind();
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_2D, source.texture());
+        glUniform1i(p.uniform("uSource"), 0);
+        glUniform2f(p.uniform("uSourceSize"), static_cast<float>(source.size().width),
+                    static_cast<float>(source.size().height));
+        glUniform2f(p.uniform("uTargetSize"), static_cast<float>(target.size().width),
+                    static_cast<float>(target.size().height));
+    }
+
     void drawBloom() {
-        // Down: threshold into half resolution, then halve four more times.
+        // Down: threshold straight into quarter resolution, then halve four more times.
+        glUseProgram(bloomPrefilterProgram.name());
+        setSourceAndTarget(bloomPrefilterProgram, scene, bloom[0]);
+        glUniform1f(bloomPrefilterProgram.uniform("uThreshold"), 1.0f);
+        glDrawArrays(GL_TRIANGLES, 0, 3);
         glUseProgram(bloomDownProgram.name());
-        glUniform1i(bloomDownProgram.uniform("uSource"), 0);
-        const gl::ColorTarget* source = &scene;
-        for (int level = 0; level < kBloomLevels; ++level) {
-            bloom[level].bind();
-            glActiveTexture(GL_TEXTURE0);
-            glBindTexture(GL_TEXTURE_2D, source->texture());
-            glUniform2f(bloomDownProgram.uniform("uSourceSize"), static_cast<float>(source->size().width),
-                        static_cast<float>(source->size().height));
-            glUniform2f(bloomDownProgram.uniform("uTargetSize"), static_cast<float>(bloom[level].size().width),
-                        static_cast<float>(bloom[level].size().height));
-            glUniform1f(bloomDownProgram.uniform("uThreshold"), level == 0 ? 1.0f : -1.0f);
+        for (int level = 1; level < kBloomLevels; ++level) {
+            setSourceAndTarget(bloomDownProgram, bloom[level - 1], bloom[level]);
             glDrawArrays(GL_TRIANGLES, 0, 3);
-            source = &bloom[level];
         }
         // Up: add each smaller level onto the next larger one.
         glUseProgram(bloomUpProgram.name());
@@ -350,12 +478,7 @@ struct Renderer::Impl {
         glEnable(GL_BLEND);
         glBlendFunc(GL_ONE, GL_ONE);
         for (int level = kBloomLevels - 2; level >= 0; --level) {
-            bloom[level].bind();
-            glBindTexture(GL_TEXTURE_2D, bloom[level + 1].texture());
-            glUniform2f(bloomUpProgram.uniform("uSourceSize"), static_cast<float>(bloom[level + 1].size().width),
-                        static_cast<float>(bloom[level + 1].size().height));
-            glUniform2f(bloomUpProgram.uniform("uTargetSize"), static_cast<float>(bloom[level].size().width),
-                        static_cast<float>(bloom[level].size().height));
+            setSourceAndTarget(bloomUpProgram, bloom[level + 1], bloom[level]);
             glDrawArrays(GL_TRIANGLES, 0, 3);
         }
         glDisable(GL_BLEND);
@@ -365,7 +488,7 @@ struct Renderer::Impl {
         const PixelSize half{(size.width + 1) / 2, (size.height + 1) / 2};
         bool complete = scene.ensure(size, true) && backdrop.ensure(size) && blurHorizontal.ensure(half) &&
                         blurVertical.ensure(half);
-        PixelSize level = half;
+        PixelSize level{(half.width + 1) / 2, (half.height + 1) / 2};  // bloom starts at quarter resolution
         for (gl::ColorTarget& target : bloom) {
             complete = complete && target.ensure(level);
             level = {std::max(level.width / 2, 1), std::max(level.height / 2, 1)};
@@ -391,13 +514,14 @@ Result<std::unique_ptr<Renderer>> Renderer::create(RenderBackend& backend) {
     };
     gl::Program glyphProgram;
     const ProgramSource sources[] = {
-        {&impl->surfaceProgram, "widget.vert.glsl", "widget.frag.glsl"},
-        {&impl->shadowProgram, "widget.vert.glsl", "shadow.frag.glsl"},
-        {&impl->focusRingProgram, "widget.vert.glsl", "focus_ring.frag.glsl"},
-        {&impl->legibilityProgram, "widget.vert.glsl", "legibility.frag.glsl"},
-        {&impl->imageProgram, "widget.vert.glsl", "image.frag.glsl"},
+        {&impl->surfaceProgram, "surface.vert.glsl", "widget.frag.glsl"},
+        {&impl->shadowProgram, "quad.vert.glsl", "shadow.frag.glsl"},
+        {&impl->focusRingProgram, "quad.vert.glsl", "focus_ring.frag.glsl"},
+        {&impl->legibilityProgram, "quad.vert.glsl", "legibility.frag.glsl"},
+        {&impl->imageProgram, "quad.vert.glsl", "image.frag.glsl"},
         {&impl->meshProgram, "mesh.vert.glsl", "mesh.frag.glsl"},
         {&impl->blurProgram, "fullscreen.vert.glsl", "blur.frag.glsl"},
+        {&impl->bloomPrefilterProgram, "fullscreen.vert.glsl", "bloom_prefilter.frag.glsl"},
         {&impl->bloomDownProgram, "fullscreen.vert.glsl", "bloom_downsample.frag.glsl"},
         {&impl->bloomUpProgram, "fullscreen.vert.glsl", "bloom_upsample.frag.glsl"},
         {&impl->postProgram, "fullscreen.vert.glsl", "tonemap.frag.glsl"},
@@ -446,20 +570,35 @@ Result<bool> Renderer::render(Ui& ui, const Lighting& lighting) {
     glEnable(GL_BLEND);
     glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     glBindVertexArray(r.emptyVertexArray);
-    for (const DrawCommand& command : commands) {
+    const std::vector<bool> deferred = deferrableText(commands);
+    std::vector<const TextRun*> lastTexts;
+    for (std::size_t i = 0; i < commands.size(); ++i) {
+        if (deferred[i]) {
+            lastTexts.push_back(&std::get<TextRun>(commands[i]));
+            continue;
+        }
         r.scene.bind();
         std::visit(
             [&r](const auto& c) {
                 using T = std::decay_t<decltype(c)>;
-                if constexpr (std::is_same_v<T, LitSurface>) r.drawSurface(c);
-                else if constexpr (std::is_same_v<T, LiftShadow>) r.drawShadow(c);
-                else if constexpr (std::is_same_v<T, FocusRing>) r.drawFocusRing(c);
-                else if constexpr (std::is_same_v<T, TextRun>) r.drawText(c);
-                else if constexpr (std::is_same_v<T, ImageQuad>) r.drawImage(c);
-                else r.drawModel(c);
+                if constexpr (std::is_same_v<T, LitSurface>) {
+                    // Opaque surfaces join the batch; glass flushes it and draws alone.
+                    if (c.material.transmission > 0.0f) r.drawGlass(c);
+                    else r.appendSurface(c);
+                } else {
+                    r.flushSurfaces();
+                    if constexpr (std::is_same_v<T, LiftShadow>) r.drawShadow(c);
+                    else if constexpr (std::is_same_v<T, FocusRing>) r.drawFocusRing(c);
+                    else if constexpr (std::is_same_v<T, TextRun>) r.drawTextRuns({&c});
+                    else if constexpr (std::is_same_v<T, ImageQuad>) r.drawImage(c);
+                    else r.drawModel(c);
+                }
             },
-            command);
+            commands[i]);
     }
+    r.flushSurfaces();
+    r.scene.bind();
+    r.drawTextRuns(lastTexts);
     glDisable(GL_BLEND);
 
     const DisplayDeclaration& display = tree.display;

@@ -145,6 +145,8 @@ TEST(LiveEnvironment, FramesFasterThanTheBakeAreDroppedNewestWins) {
     std::mutex mutex;
     std::vector<std::uint64_t> submitted;
     std::atomic<bool> release{false};
+    std::atomic<bool> firstHeld{false};
+    std::atomic<std::uint64_t> firstSequence{0};
     Result<std::unique_ptr<EnvironmentSource>> source = openEnvironmentSource(testing::smallVirtual("size=16x12&map=32&supersample=1"));
     ASSERT_TRUE(source.ok()) << source.error();
     LiveEnvironment live(
@@ -155,17 +157,24 @@ TEST(LiveEnvironment, FramesFasterThanTheBakeAreDroppedNewestWins) {
                 submitted.push_back(capture.sequence);
             }
             // The first bake is held until several captures have queued up behind it.
-            while (submitted.size() == 1 && !release) std::this_thread::sleep_for(1ms);
+            if (!firstHeld) {
+                firstSequence = capture.sequence;
+                firstHeld = true;
+                while (!release) std::this_thread::sleep_for(1ms);
+            }
         },
         fastSettings(lines, mutex));
-    ASSERT_TRUE(live.waitFor([](const LiveEnvironmentStats& s) { return s.captured >= 6; }, 20s));
+    // Hold the first bake until five more captures have arrived behind it (threads may start in any order, so the
+    // count starts from the capture the first bake took).
+    ASSERT_TRUE(live.waitFor([](const LiveEnvironmentStats& s) { return s.captured >= 1; }, 20s));
+    ASSERT_TRUE(live.waitFor([&](const LiveEnvironmentStats& s) { return firstHeld.load() && s.captured >= firstSequence.load() + 6; }, 20s));
     release = true;
     ASSERT_TRUE(live.waitFor([](const LiveEnvironmentStats& s) { return s.submitted >= 3; }, 20s));
     live.stop();
     const LiveEnvironmentStats stats = live.stats();
     std::printf("captured %llu, submitted %llu, dropped %llu\n", (unsigned long long)stats.captured, (unsigned long long)stats.submitted,
                 (unsigned long long)stats.dropped);
-    EXPECT_GE(stats.dropped, 4u);
+    EXPECT_GE(stats.dropped, 4u) << "five captures arrived during one bake";
     EXPECT_LE(stats.captured - stats.submitted - stats.dropped, 1u) << "at most one capture waits in the mailbox";
     std::lock_guard lock(mutex);
     ASSERT_GE(submitted.size(), 2u);

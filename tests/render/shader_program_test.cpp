@@ -20,7 +20,7 @@ gl::ShaderLookup lookupFrom(const std::map<std::string, std::string, std::less<>
 TEST(ShaderProgram, EmbeddedShadersCompileAndLink) {
     Result<std::unique_ptr<RenderBackend>> backend = createHeadlessBackend({8, 8});
     ASSERT_TRUE(backend) << backend.error();
-    for (auto [vertex, fragment] : {std::pair{"widget.vert.glsl", "widget.frag.glsl"},
+    for (auto [vertex, fragment] : {std::pair{"surface.vert.glsl", "widget.frag.glsl"},
                                     std::pair{"fullscreen.vert.glsl", "tonemap.frag.glsl"}}) {
         Result<gl::Program> program = gl::buildProgram(vertex, fragment);
         EXPECT_TRUE(program) << program.error();

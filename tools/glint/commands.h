@@ -7,6 +7,7 @@ namespace glint::cli {
 
 int snapCommand(const std::vector<std::string>& arguments);
 int lintCommand(const std::vector<std::string>& arguments);
+int fmtCommand(const std::vector<std::string>& arguments);
 int viewCommand(const std::vector<std::string>& arguments);
 
 }  // namespace glint::cli

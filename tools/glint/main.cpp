@@ -42,6 +42,7 @@ int main(int argc, char** argv) {
     const std::vector<std::string> arguments(argv + 2, argv + argc);
     if (command == "snap") return glint::cli::snapCommand(arguments);
     if (command == "lint") return glint::cli::lintCommand(arguments);
+    if (command == "fmt") return glint::cli::fmtCommand(arguments);
     if (command == "view") return glint::cli::viewCommand(arguments);
     if (command == "record") return glint::cli::recordCommand(arguments);
     if (command == "calibrate") return glint::cli::calibrateCommand(arguments);

@@ -1,4 +1,5 @@
-// One quad per widget surface, grown by a pixel on each side so the fragment shader can antialias the edge.
+// One quad over a rectangle given as uniforms, grown by a pixel on each side so the fragment shader can antialias
+// the edge: shadows, focus rings, legibility backings, images.
 uniform vec4 uRect;          // x, y, width, height in UI pixels, y down
 uniform vec2 uViewportSize;  // UI pixels
 

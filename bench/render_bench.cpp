@@ -1,0 +1,139 @@
+// Frame cost of the renderer on the headless backend (llvmpipe without a GPU), each case beside a baseline in
+// the same run:
+//   - the showcase (glass blurring what is behind it, text, bloom) against the same layout with every surface a
+//     flat, unlit fill: the ratio is what image-based lighting and the glass cost;
+//   - 1000 lit buttons against 100: the ratio shows how the frame scales with the widget count;
+//   - the showcase at 640x360, 1280x720 and 1920x1080: how it scales with resolution;
+//   - a first frame from a raw .hdr probe (read, bake, upload, draw) and the upload of a new map set.
+// Run with LP_NUM_THREADS=2 to match a two-core device; bench/README.md has the numbers.
+#include <glint/Lighting.h>
+#include <glint/Renderer.h>
+#include <glint/Ui.h>
+
+#include <benchmark/benchmark.h>
+
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+namespace glint {
+namespace {
+
+std::string readFile(const std::string& path) {
+    std::ifstream file(path);
+    std::ostringstream text;
+    text << file.rdbuf();
+    return text.str();
+}
+
+std::string showcasePath() { return std::string(GLINT_SOURCE_DIR) + "/samples/showcase/showcase.xml"; }
+
+// The showcase with every material made a flat plastic and the glass made opaque: the same geometry and text,
+// without reflections, glass or blur.
+std::string unlitShowcase() {
+    std::string markup = readFile(showcasePath());
+    markup = std::regex_replace(markup, std::regex("material=\"[a-z-]+\""), "material=\"plastic\"");
+    markup = std::regex_replace(markup, std::regex("<glass-panel "), "<glass-panel material=\"plastic\" ");
+    return markup;
+}
+
+std::string buttonGrid(int count) {
+    std::string markup = "<ui width=\"1280\" height=\"720\"><grid columns=\"40\" spacing=\"2\" padding=\"4\" width=\"fill\">";
+    for (int i = 0; i < count; ++i) markup += "<button width=\"28\" height=\"24\" corner-radius=\"8\" bevel-width=\"4\"/>";
+    return markup + "</grid></ui>";
+}
+
+struct Scene {
+    std::unique_ptr<Ui> ui;
+    std::unique_ptr<Lighting> lighting;
+    std::unique_ptr<RenderBackend> backend;
+    std::unique_ptr<Renderer> renderer;
+};
+
+Scene makeScene(const std::string& markup, PixelSize size) {
+    Scene scene;
+    scene.ui = Ui::loadString(markup, showcasePath()).ui;
+    scene.lighting = Lighting::Builder().build().value();
+    scene.backend = createHeadlessBackend(size).value();
+    scene.renderer = Renderer::create(*scene.backend).value();
+    return scene;
+}
+
+void renderFrames(benchmark::State& state, Scene& scene) {
+    if (!scene.ui) {
+        state.SkipWithError("the UI did not load");
+        return;
+    }
+    scene.renderer->render(*scene.ui, *scene.lighting);  // warm: shaders, atlas, targets
+    scene.backend->present();
+    for (auto _ : state) {
+        scene.renderer->render(*scene.ui, *scene.lighting);
+        scene.backend->present();  // glFinish: the frame is done when the timer stops
+    }
+}
+
+void BM_ShowcaseFrame(benchmark::State& state) {
+    const PixelSize size{static_cast<int>(state.range(0)), static_cast<int>(state.range(1))};
+    Scene scene = makeScene(readFile(showcasePath()), size);
+    renderFrames(state, scene);
+}
+BENCHMARK(BM_ShowcaseFrame)->Args({640, 360})->Args({1280, 720})->Args({1920, 1080})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_ShowcaseFrameUnlitBaseline(benchmark::State& state) {
+    Scene scene = makeScene(unlitShowcase(), {1280, 720});
+    renderFrames(state, scene);
+}
+BENCHMARK(BM_ShowcaseFrameUnlitBaseline)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_LitButtons(benchmark::State& state) {
+    Scene scene = makeScene(buttonGrid(static_cast<int>(state.range(0))), {1280, 720});
+    renderFrames(state, scene);
+}
+BENCHMARK(BM_LitButtons)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_EmptyFrame(benchmark::State& state) {
+    Scene scene = makeScene(state.range(0) ? "<ui width=\"1280\" height=\"720\"/>" : "<ui width=\"1280\" height=\"720\" bloom=\"0\"/>", {1280, 720});
+    renderFrames(state, scene);
+}
+BENCHMARK(BM_EmptyFrame)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Everything between a raw probe on disk and the first finished frame.
+void BM_FirstFrameFromRawHdr(benchmark::State& state) {
+    const std::string probe = std::string(GLINT_SOURCE_DIR) + "/assets/probes/studio_small_03_256.hdr";
+    std::unique_ptr<RenderBackend> backend = createHeadlessBackend({1280, 720}).value();
+    std::unique_ptr<Renderer> renderer = Renderer::create(*backend).value();
+    std::unique_ptr<Ui> ui = Ui::loadFile(showcasePath()).ui;
+    for (auto _ : state) {
+        std::unique_ptr<Lighting> lighting = Lighting::Builder().source(probe).build().value();
+        renderer->render(*ui, *lighting);
+        backend->present();
+    }
+}
+BENCHMARK(BM_FirstFrameFromRawHdr)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// A frame that must upload a new map set (a new generation) against one that reuses the resident set.
+void BM_FrameWithNewMapSet(benchmark::State& state) {
+    Scene scene = makeScene(buttonGrid(1), {64, 64});
+    const std::shared_ptr<const EnvironmentMaps> maps = scene.lighting->maps();
+    scene.renderer->render(*scene.ui, *scene.lighting);
+    for (auto _ : state) {
+        state.PauseTiming();
+        EnvironmentMaps fresh = *maps;
+        scene.lighting->submit(fresh.reflection().view(), Orientation{});  // bakes outside the timed region
+        state.ResumeTiming();
+        scene.renderer->render(*scene.ui, *scene.lighting);
+        scene.backend->present();
+    }
+}
+BENCHMARK(BM_FrameWithNewMapSet)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_FrameWithResidentMapSet(benchmark::State& state) {
+    Scene scene = makeScene(buttonGrid(1), {64, 64});
+    renderFrames(state, scene);
+}
+BENCHMARK(BM_FrameWithResidentMapSet)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+}  // namespace glint
+
+BENCHMARK_MAIN();

@@ -1,0 +1,37 @@
+// Lit surfaces, instanced: every surface of a batch is one instance of a quad, its shape and material given as
+// per-instance attributes, so a thousand buttons cost one draw call.
+layout(location = 0) in vec4 aRect;            // x, y, width, height in UI pixels, y down
+layout(location = 1) in vec4 aShape;           // corner radius, bevel profile, bevel width, curvature
+layout(location = 2) in vec4 aAlbedoRoughness;
+layout(location = 3) in vec4 aSpecularOpacity;
+layout(location = 4) in vec4 aAttenuation;     // attDiffuse, attReflection, anisotropy, brush angle (radians)
+layout(location = 5) in vec4 aEmission;        // linear rgb, unused
+
+uniform vec2 uViewportSize;  // UI pixels
+
+out vec2 vLocal;  // position relative to the rectangle's centre, UI pixels, y down
+out vec2 vPixel;  // position in the UI, pixels, y down
+flat out vec2 vHalfSize;
+flat out vec4 vShape;
+flat out vec4 vAlbedoRoughness;
+flat out vec4 vSpecularOpacity;
+flat out vec4 vAttenuation;
+flat out vec3 vEmission;
+
+const vec2 kCorners[4] = vec2[4](vec2(0.0, 0.0), vec2(1.0, 0.0), vec2(0.0, 1.0), vec2(1.0, 1.0));
+const float kAntialiasMargin = 1.0;
+
+void main() {
+    vec2 halfSize = 0.5 * aRect.zw;
+    vec2 centre = aRect.xy + halfSize;
+    vec2 pixel = centre + (2.0 * kCorners[gl_VertexID] - 1.0) * (halfSize + kAntialiasMargin);
+    vLocal = pixel - centre;
+    vPixel = pixel;
+    vHalfSize = halfSize;
+    vShape = aShape;
+    vAlbedoRoughness = aAlbedoRoughness;
+    vSpecularOpacity = aSpecularOpacity;
+    vAttenuation = aAttenuation;
+    vEmission = aEmission.rgb;
+    gl_Position = vec4(2.0 * pixel.x / uViewportSize.x - 1.0, 1.0 - 2.0 * pixel.y / uViewportSize.y, 0.0, 1.0);
+}
