@@ -59,6 +59,43 @@ std::vector<SnapshotCase> readCases() {
     return cases;
 }
 
+// One row of the HTML report: every case, passing or not, with its three images.
+struct ReportRow {
+    std::string name, actual, expected, diff, summary;
+    bool passed = false;
+};
+std::vector<ReportRow>& reportRows() {
+    static std::vector<ReportRow> rows;
+    return rows;
+}
+
+// Writes test-output/snapshots/index.html after the suite: actual, expected and diff side by side for every case,
+// so a person can look at the whole suite at once.
+class SnapshotReport : public ::testing::Environment {
+public:
+    void TearDown() override {
+        if (reportRows().empty()) return;
+        const std::string path = test::outputPath("snapshots/index.html");
+        std::ofstream html(path);
+        html << "<!doctype html><meta charset=\"utf-8\"><title>Glint snapshots</title>\n"
+                "<style>body{font:14px sans-serif;background:#222;color:#ddd}img{max-width:32vw;margin:2px}"
+                ".fail{color:#f66}.pass{color:#6d6}td{vertical-align:top}</style>\n"
+                "<h1>Glint snapshot tests</h1><p>actual | expected (golden) | difference (x8, failing pixels magenta)</p>"
+                "<table>\n";
+        for (const ReportRow& row : reportRows()) {
+            html << "<tr><td colspan=3><h3 class=\"" << (row.passed ? "pass" : "fail") << "\">" << row.name << " — "
+                 << (row.passed ? "pass" : "FAIL") << "</h3>" << row.summary << "</td></tr><tr>";
+            for (const std::string& image : {row.actual, row.expected, row.diff}) {
+                html << "<td>" << (image.empty() ? "(none)" : "<img src=\"file://" + image + "\">") << "</td>";
+            }
+            html << "</tr>\n";
+        }
+        html << "</table>\n";
+        std::printf("snapshot report: %s\n", path.c_str());
+    }
+};
+const ::testing::Environment* const kReport = ::testing::AddGlobalTestEnvironment(new SnapshotReport);
+
 // Names the case in gtest's messages instead of dumping its bytes.
 void PrintTo(const SnapshotCase& c, std::ostream* out) { *out << c.name; }
 
@@ -86,6 +123,14 @@ TEST_P(Snapshot, MatchesGolden) {
     ASSERT_TRUE(golden) << golden.error() << " (run with GLINT_UPDATE_GOLDENS=1 to create it)";
 
     const ImageComparison comparison = compareImages(result.image, golden.value(), c.tolerance);
+    const std::string diffPath = test::outputPath("snapshots/" + c.name + ".diff.png");
+    if (comparison.sameSize) writePng(diffPath, comparison.diff);
+    char summary[256];
+    std::snprintf(summary, sizeof summary, "largest difference %d/255, %.4f%% of pixels over %d/255 (allowed %.4f%%)",
+                  comparison.largestDifference, 100.0 * comparison.failingFraction, c.tolerance.maxChannelDifference,
+                  100.0 * c.tolerance.maxFailingFraction);
+    reportRows().push_back({c.name, actualPath, goldenPath, comparison.sameSize ? diffPath : std::string(), summary,
+                            comparison.passed(c.tolerance)});
     std::printf("%s on %s: largest difference %d/255, %.4f%% of pixels over %d/255 (allowed %.4f%%)%s%s\n",
                 c.name.c_str(), result.backend.c_str(), comparison.largestDifference,
                 100.0 * comparison.failingFraction, c.tolerance.maxChannelDifference,
@@ -93,9 +138,7 @@ TEST_P(Snapshot, MatchesGolden) {
                 c.toleranceReason.c_str());
     if (!comparison.passed(c.tolerance)) {
         const std::string expectedPath = test::outputPath("snapshots/" + c.name + ".expected.png");
-        const std::string diffPath = test::outputPath("snapshots/" + c.name + ".diff.png");
         writePng(expectedPath, golden.value());
-        if (comparison.sameSize) writePng(diffPath, comparison.diff);
         FAIL() << c.name << " differs from its golden" << (comparison.sameSize ? "" : " (different size)")
                << ": look at " << actualPath << ", " << expectedPath << " and " << diffPath;
     }
