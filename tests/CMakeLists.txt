@@ -16,6 +16,7 @@ endfunction()
 add_subdirectory(lighting)
 add_subdirectory(camera)
 add_subdirectory(capture)
+add_subdirectory(embed)
 
 glint_add_test(markup_tests
   SOURCES markup/xml_scanner_test.cpp markup/ui_loader_test.cpp markup/diagnostics_test.cpp
@@ -27,6 +28,19 @@ glint_add_test(render_tests
   SOURCES render/render_test.cpp render/shader_program_test.cpp render/shading_reference_test.cpp
   LIBS glint_render glint_backends glint_markup glint_io LABELS render)
 glint_add_test(snapshot_tests SOURCES snapshots/snapshot_test.cpp LIBS glint_snapshot glint_io LABELS snapshot)
-glint_add_test(cli_tests SOURCES cli/cli_test.cpp LABELS cli)
+glint_add_test(scene_tests SOURCES scene/orientation_test.cpp LIBS glint_scene LABELS scene)
+glint_add_test(cli_tests SOURCES cli/cli_test.cpp cli/bake_test.cpp cli/snap_orientation_test.cpp LABELS cli)
 target_compile_definitions(cli_tests PRIVATE GLINT_CLI_PATH="$<TARGET_FILE:glint>")
 add_dependencies(cli_tests glint)
+
+# The viewer in a real window under Xvfb, driven by xdotool (scripts/install-dependencies installs both).
+find_program(XVFB Xvfb)
+find_program(XDOTOOL xdotool)
+if(XVFB AND XDOTOOL)
+  add_test(NAME Viewer.WindowInputScreenshotsAndLiveReloadUnderXvfb
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer_test.sh $<TARGET_FILE:glint> ${PROJECT_SOURCE_DIR}
+            ${CMAKE_BINARY_DIR}/test-output/viewer)
+  set_tests_properties(Viewer.WindowInputScreenshotsAndLiveReloadUnderXvfb PROPERTIES LABELS viewer TIMEOUT 120)
+else()
+  message(STATUS "Xvfb or xdotool not found: the viewer test is not registered (scripts/install-dependencies installs them)")
+endif()

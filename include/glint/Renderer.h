@@ -8,6 +8,8 @@
 #include <glint/Ui.h>
 
 #include <memory>
+#include <string>
+#include <vector>
 
 namespace glint {
 
@@ -19,6 +21,10 @@ public:
     // Lays the UI out at the framebuffer's size and draws one frame. Uploads the lighting maps only when
     // Lighting has published a new set since the last frame.
     Result<bool> render(Ui& ui, const Lighting& lighting);
+
+    // Lines of text drawn over the UI at its top-left, behind a legibility backing (the viewer's diagnostics and
+    // frame statistics); an empty list draws none.
+    void setOverlayText(std::vector<std::string> lines);
 
     // The backend's framebuffer as 8-bit sRGB, top row first.
     Rgba8Image readPixels() const;

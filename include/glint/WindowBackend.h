@@ -1,13 +1,31 @@
 #pragma once
 // A desktop window (GLFW) with an OpenGL ES 3 context, for the viewer and for apps that let Glint own the window.
+#include <glint/Input.h>
 #include <glint/RenderBackend.h>
 
+#include <vector>
+
 namespace glint {
+
+// Keys the window reports beyond text entry: navigation, and the viewer's commands.
+enum class WindowKey { Tab, ShiftTab, Enter, Space, Left, Right, Up, Down, Escape, Screenshot, Inspector };
+
+// What happened in the window since the last pollEvents: pointer events in window pixels (the framebuffer's when
+// they differ, as on HiDPI screens), keys, and the drag of the secondary button that turns the device.
+struct WindowInput {
+    std::vector<PointerEvent> pointer;
+    std::vector<WindowKey> keys;
+    float orbitDx = 0.0f;  // pixels dragged with the right button held
+    float orbitDy = 0.0f;
+};
 
 class WindowBackend : public RenderBackend {
 public:
     // Processes pending window events; returns false once the user has asked to close the window.
     virtual bool pollEvents() = 0;
+    // The input gathered by the last pollEvents.
+    virtual const WindowInput& input() const = 0;
+    virtual void setTitle(const std::string& title) = 0;
 };
 
 // Fails with a message when no display is available (for example, no DISPLAY or WAYLAND_DISPLAY).

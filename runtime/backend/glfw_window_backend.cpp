@@ -6,7 +6,9 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
+#include <algorithm>
 #include <cstdlib>
+#include <optional>
 #include <string>
 
 namespace glint {
@@ -37,6 +39,18 @@ public:
         if (window_ == nullptr) return Error{"cannot open an OpenGL ES 3.0 window: " + lastGlfwError()};
         glfwMakeContextCurrent(window_);
         glfwSwapInterval(1);
+        glfwSetWindowUserPointer(window_, this);
+        glfwSetCursorPosCallback(window_, [](GLFWwindow* w, double x, double y) { self(w).cursorMoved(x, y); });
+        glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int button, int action, int) {
+            self(w).buttonChanged(button, action);
+        });
+        glfwSetCursorEnterCallback(window_, [](GLFWwindow* w, int entered) {
+            if (!entered) self(w).input_.pointer.push_back({PointerEvent::Type::Leave, 0.0f, 0.0f});
+        });
+        glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int mods) {
+            if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
+            if (std::optional<WindowKey> mapped = mapKey(key, mods)) self(w).input_.keys.push_back(*mapped);
+        });
         const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
         description_ = std::string("GLFW window (") + (renderer ? renderer : "unknown renderer") + ")";
         return true;
@@ -55,12 +69,67 @@ public:
     }
     void present() override { glfwSwapBuffers(window_); }
     bool pollEvents() override {
+        input_ = WindowInput{};
         glfwPollEvents();
         return !glfwWindowShouldClose(window_);
     }
+    const WindowInput& input() const override { return input_; }
+    void setTitle(const std::string& title) override { glfwSetWindowTitle(window_, title.c_str()); }
 
 private:
+    static GlfwWindowBackend& self(GLFWwindow* window) {
+        return *static_cast<GlfwWindowBackend*>(glfwGetWindowUserPointer(window));
+    }
+
+    static std::optional<WindowKey> mapKey(int key, int mods) {
+        switch (key) {
+            case GLFW_KEY_TAB: return (mods & GLFW_MOD_SHIFT) ? WindowKey::ShiftTab : WindowKey::Tab;
+            case GLFW_KEY_ENTER: return WindowKey::Enter;
+            case GLFW_KEY_SPACE: return WindowKey::Space;
+            case GLFW_KEY_LEFT: return WindowKey::Left;
+            case GLFW_KEY_RIGHT: return WindowKey::Right;
+            case GLFW_KEY_UP: return WindowKey::Up;
+            case GLFW_KEY_DOWN: return WindowKey::Down;
+            case GLFW_KEY_ESCAPE: return WindowKey::Escape;
+            case GLFW_KEY_S: return WindowKey::Screenshot;
+            case GLFW_KEY_I: return WindowKey::Inspector;
+            default: return std::nullopt;
+        }
+    }
+
+    // Window coordinates to framebuffer pixels, the space the UI is laid out in.
+    std::pair<float, float> toPixels(double x, double y) const {
+        int windowWidth = 1, windowHeight = 1, pixelWidth = 1, pixelHeight = 1;
+        glfwGetWindowSize(window_, &windowWidth, &windowHeight);
+        glfwGetFramebufferSize(window_, &pixelWidth, &pixelHeight);
+        return {static_cast<float>(x * pixelWidth / std::max(windowWidth, 1)),
+                static_cast<float>(y * pixelHeight / std::max(windowHeight, 1))};
+    }
+
+    void cursorMoved(double x, double y) {
+        const auto [px, py] = toPixels(x, y);
+        if (orbiting_) {
+            input_.orbitDx += px - lastX_;
+            input_.orbitDy += py - lastY_;
+        }
+        lastX_ = px;
+        lastY_ = py;
+        input_.pointer.push_back({PointerEvent::Type::Move, px, py});
+    }
+
+    void buttonChanged(int button, int action) {
+        if (button == GLFW_MOUSE_BUTTON_RIGHT) {
+            orbiting_ = action == GLFW_PRESS;
+        } else if (button == GLFW_MOUSE_BUTTON_LEFT) {
+            input_.pointer.push_back(
+                {action == GLFW_PRESS ? PointerEvent::Type::Press : PointerEvent::Type::Release, lastX_, lastY_});
+        }
+    }
+
     GLFWwindow* window_ = nullptr;
+    WindowInput input_;
+    bool orbiting_ = false;
+    float lastX_ = 0.0f, lastY_ = 0.0f;
     std::string description_;
 };
 

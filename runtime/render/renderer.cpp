@@ -145,6 +145,7 @@ struct Renderer::Impl {
     GLuint surfaceInstanceBuffer = 0;
     std::vector<float> surfaceInstances;  // the batch of opaque surfaces not yet drawn
     std::set<std::string> reportedProblems;  // each reported once, not once per frame
+    std::vector<std::string> overlayLines;
 
     // Per frame.
     PixelSize size;
@@ -599,6 +600,21 @@ Result<bool> Renderer::render(Ui& ui, const Lighting& lighting) {
     r.flushSurfaces();
     r.scene.bind();
     r.drawTextRuns(lastTexts);
+    if (!r.overlayLines.empty()) {
+        constexpr float kLineHeight = 18.0f;
+        std::vector<TextRun> overlay;
+        for (std::size_t line = 0; line < r.overlayLines.size(); ++line) {
+            overlay.push_back(TextRun{{10.0f, 8.0f + kLineHeight * static_cast<float>(line), width - 20.0f, kLineHeight},
+                                      r.overlayLines[line], 13.0f, glm::vec4(1.0f, 0.93f, 0.8f, 1.0f), Alignment::Start,
+                                      1.0f});
+        }
+        std::vector<const TextRun*> runs;
+        for (const TextRun& run : overlay) runs.push_back(&run);
+        const bool guard = r.legibilityGuard;
+        r.legibilityGuard = true;  // diagnostics must be readable over anything
+        r.drawTextRuns(runs);
+        r.legibilityGuard = guard;
+    }
     glDisable(GL_BLEND);
 
     const DisplayDeclaration& display = tree.display;
@@ -639,6 +655,8 @@ Result<bool> Renderer::render(Ui& ui, const Lighting& lighting) {
     }
     return true;
 }
+
+void Renderer::setOverlayText(std::vector<std::string> lines) { impl_->overlayLines = std::move(lines); }
 
 Rgba8Image Renderer::readPixels() const {
     const PixelSize size = impl_->backend.framebufferSize();

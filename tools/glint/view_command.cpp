@@ -5,16 +5,22 @@
 
 #include "command_line.h"
 #include "commands.h"
+#include "scene/orientation_source.h"
+#include "viewer.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 
 namespace glint::cli {
 
 int viewCommand(const std::vector<std::string>& arguments) {
-    Result<ParsedArguments> parsed = parseArguments(arguments, {"--env", "--size"});
+    Result<ParsedArguments> parsed =
+        parseArguments(arguments, {"--env", "--size", "--orientation-source", "--frames", "--screenshot-prefix"});
     if (!parsed || parsed.value().positionals.size() != 1) {
         if (!parsed) std::fprintf(stderr, "glint view: %s\n", parsed.error().c_str());
-        std::fputs("usage: glint view UI.xml [--env SOURCE] [--size WxH]\n", stderr);
+        std::fputs("usage: glint view UI.xml [--env SOURCE] [--size WxH] [--orientation-source SPEC] [--frames N]\n"
+                   "                      [--screenshot-prefix PATH]\n", stderr);
         return 2;
     }
     const ParsedArguments& args = parsed.value();
@@ -43,24 +49,39 @@ int viewCommand(const std::vector<std::string>& arguments) {
         std::fprintf(stderr, "glint view: %s\n", lighting.error().c_str());
         return 1;
     }
+    std::unique_ptr<OrientationSource> orientationSource;
+    if (const auto spec = args.option("--orientation-source")) {
+        Result<std::unique_ptr<OrientationSource>> opened = openOrientationSource(*spec);
+        if (!opened) {
+            std::fprintf(stderr, "glint view: --orientation-source: %s\n", opened.error().c_str());
+            return 1;
+        }
+        orientationSource = std::move(opened.value());
+        std::fprintf(stderr, "glint view: orientation from %s\n", orientationSource->describe().c_str());
+    }
     Result<std::unique_ptr<WindowBackend>> window = createWindowBackend(size, "Glint - " + args.positionals.front());
     if (!window) {
         std::fprintf(stderr, "glint view: %s\n", window.error().c_str());
         return 1;
     }
-    Result<std::unique_ptr<Renderer>> renderer = Renderer::create(*window.value());
-    if (!renderer) {
-        std::fprintf(stderr, "glint view: %s\n", renderer.error().c_str());
-        return 1;
+    ViewerOptions options;
+    options.uiPath = args.positionals.front();
+    if (const auto prefix = args.option("--screenshot-prefix")) options.screenshotPrefix = *prefix;
+    if (const auto frames = args.option("--frames")) options.maxFrames = std::max(std::atoi(frames->c_str()), 0);
+    bool orientationFailing = false;
+    if (orientationSource) {
+        // The device rotation between environment updates (seed eq. 4.3): sampled once per frame.
+        options.orientationSource = [&](double seconds) -> std::optional<Orientation> {
+            Result<Orientation> sampled = orientationSource->sample(seconds);
+            if (!sampled && !orientationFailing) {
+                std::fprintf(stderr, "glint view: %s (keeping the last orientation)\n", sampled.error().c_str());
+            }
+            orientationFailing = !sampled;
+            if (!sampled) return std::nullopt;
+            return sampled.value();
+        };
     }
-    while (window.value()->pollEvents()) {
-        if (Result<bool> drawn = renderer.value()->render(ui, *lighting.value()); !drawn) {
-            std::fprintf(stderr, "glint view: %s\n", drawn.error().c_str());
-            return 1;
-        }
-        window.value()->present();
-    }
-    return 0;
+    return runViewer(ui, *lighting.value(), *window.value(), options);
 }
 
 }  // namespace glint::cli

@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# The viewer for real: a window under Xvfb, driven with xdotool as a person would drive it. It clicks the play
+# button, tabs the focus, takes screenshots, breaks and mends the UI file while it runs (the last good UI keeps
+# running, the diagnostics show), and quits with Escape.
+# Usage: viewer_test.sh GLINT_BINARY SOURCE_DIR WORK_DIR
+set -euo pipefail
+glint="$1"; source_dir="$2"; work="$3"
+rm -rf "$work" && mkdir -p "$work"
+ui="$work/showcase.xml"
+cp "$source_dir/samples/showcase/showcase.xml" "$ui"
+# The UI names its assets relative to its own folder; the showcase has none, so a copy renders the same.
+
+display=":$((90 + RANDOM % 9))"
+Xvfb "$display" -screen 0 1024x768x24 -nolisten tcp >"$work/xvfb.log" 2>&1 &
+xvfb=$!
+trap 'kill $xvfb 2>/dev/null || true; kill $viewer 2>/dev/null || true' EXIT
+export DISPLAY="$display"
+for _ in $(seq 50); do xdpyinfo >/dev/null 2>&1 && break || sleep 0.1; done 2>/dev/null || true
+sleep 1
+
+"$glint" view "$ui" --screenshot-prefix "$work/shot" >"$work/viewer.log" 2>&1 &
+viewer=$!
+window=""
+for _ in $(seq 100); do
+  window=$(xdotool search --name "Glint" 2>/dev/null | head -n 1 || true)
+  [ -n "$window" ] && break
+  sleep 0.2
+done
+[ -n "$window" ] || { echo "FAIL: the viewer window never appeared"; cat "$work/viewer.log"; exit 1; }
+sleep 2
+
+# The play button sits at (360, 177) in the 720x420 showcase.
+xdotool mousemove --window "$window" 360 177 click 1
+xdotool key --window "$window" s
+sleep 2
+xdotool key --window "$window" Tab Tab i s
+sleep 2
+
+# A bad edit: the viewer keeps the last good UI and reports the error with its position.
+sed -i 's|<label id="title"|<labl id="title"|' "$ui"
+sleep 3
+xdotool key --window "$window" s
+sleep 2
+grep -q "error: unknown element <labl>; did you mean <label>?" "$work/viewer.log" ||
+  { echo "FAIL: the bad edit's diagnostic was not reported"; cat "$work/viewer.log"; exit 1; }
+sed -i 's|<labl id="title"|<label id="title"|' "$ui"
+sleep 3
+xdotool key --window "$window" Escape
+for _ in $(seq 50); do kill -0 $viewer 2>/dev/null || break; sleep 0.2; done
+if kill -0 $viewer 2>/dev/null; then echo "FAIL: the viewer did not quit on Escape"; exit 1; fi
+wait $viewer || { echo "FAIL: the viewer exited with an error"; cat "$work/viewer.log"; exit 1; }
+
+for n in 1 2 3; do
+  shot="$work/shot-$n.png"
+  [ -s "$shot" ] || { echo "FAIL: screenshot $shot missing"; cat "$work/viewer.log"; exit 1; }
+  # A real frame compresses to tens of kilobytes; a black or flat one to a few hundred bytes.
+  size=$(stat -c %s "$shot")
+  [ "$size" -gt 20000 ] || { echo "FAIL: screenshot $shot is only $size bytes (flat?)"; exit 1; }
+done
+cmp -s "$work/shot-1.png" "$work/shot-2.png" && { echo "FAIL: focus and the inspector changed nothing on screen"; exit 1; }
+echo "viewer: window, click, focus, inspector, screenshots, live reload with diagnostics and Escape all work"
+cat "$work/viewer.log"

@@ -1,0 +1,132 @@
+#include "viewer.h"
+
+#include <glint/Renderer.h>
+
+#include "io/png_image.h"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+
+namespace glint::cli {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+constexpr float kDegreesPerDragPixel = 0.25f;
+constexpr float kDegreesPerArrowKey = 5.0f;
+
+std::filesystem::file_time_type modificationTime(const std::string& path) {
+    std::error_code error;
+    const auto time = std::filesystem::last_write_time(path, error);
+    return error ? std::filesystem::file_time_type{} : time;
+}
+
+std::vector<std::string> diagnosticLines(const std::vector<Diagnostic>& diagnostics) {
+    std::vector<std::string> lines;
+    for (const Diagnostic& d : diagnostics) {
+        const std::string text = formatDiagnostic(d);
+        lines.push_back(text.substr(0, text.find('\n')));
+    }
+    return lines;
+}
+
+}  // namespace
+
+int runViewer(Ui& ui, Lighting& lighting, WindowBackend& window, const ViewerOptions& options) {
+    Result<std::unique_ptr<Renderer>> created = Renderer::create(window);
+    if (!created) {
+        std::fprintf(stderr, "glint view: %s\n", created.error().c_str());
+        return 1;
+    }
+    Renderer& renderer = *created.value();
+    YawPitchRollDegrees angles;
+    std::vector<std::string> diagnostics;
+    bool inspector = false;
+    int screenshots = 0;
+    auto lastModified = modificationTime(options.uiPath);
+    const Clock::time_point start = Clock::now();
+    Clock::time_point last = start, statsSince = start;
+    int framesSinceStats = 0;
+    double framesPerSecond = 0.0;
+
+    for (int frame = 0; window.pollEvents() && (options.maxFrames == 0 || frame < options.maxFrames); ++frame) {
+        const Clock::time_point now = Clock::now();
+        const double seconds = std::chrono::duration<double>(now - start).count();
+        ui.update(std::chrono::duration<double>(now - last).count());
+        last = now;
+
+        // Live editing: a good edit replaces the UI, a bad one keeps the last good UI and shows why.
+        if (const auto modified = modificationTime(options.uiPath); modified != lastModified) {
+            lastModified = modified;
+            const std::vector<Diagnostic> reloaded = ui.reload();
+            for (const Diagnostic& d : reloaded) std::fputs(formatDiagnostic(d).c_str(), stderr);
+            diagnostics = hasErrors(reloaded) ? diagnosticLines(reloaded) : std::vector<std::string>{};
+        }
+
+        const WindowInput& input = window.input();
+        ui.layout(window.framebufferSize());
+        for (const PointerEvent& event : input.pointer) ui.handlePointer(event);
+        angles.yaw -= input.orbitDx * kDegreesPerDragPixel;
+        angles.pitch -= input.orbitDy * kDegreesPerDragPixel;
+        for (WindowKey key : input.keys) {
+            switch (key) {
+                case WindowKey::Tab: ui.handleKey(NavigationKey::Tab); break;
+                case WindowKey::ShiftTab: ui.handleKey(NavigationKey::ShiftTab); break;
+                case WindowKey::Enter:
+                case WindowKey::Space: ui.handleKey(NavigationKey::Activate); break;
+                // Arrows step a focused slider; with nothing focused they turn the device.
+                case WindowKey::Left:
+                    if (!ui.handleKey(NavigationKey::Decrease)) angles.yaw += kDegreesPerArrowKey;
+                    break;
+                case WindowKey::Right:
+                    if (!ui.handleKey(NavigationKey::Increase)) angles.yaw -= kDegreesPerArrowKey;
+                    break;
+                case WindowKey::Up: angles.pitch += kDegreesPerArrowKey; break;
+                case WindowKey::Down: angles.pitch -= kDegreesPerArrowKey; break;
+                case WindowKey::Inspector: inspector = !inspector; break;
+                case WindowKey::Screenshot: {
+                    const std::string path = options.screenshotPrefix + "-" + std::to_string(++screenshots) + ".png";
+                    const Result<bool> written = writePng(path, renderer.readPixels());
+                    std::fprintf(stderr, "glint view: %s\n", written ? ("wrote " + path).c_str() : written.error().c_str());
+                    break;
+                }
+                case WindowKey::Escape: return 0;
+            }
+        }
+        const std::optional<Orientation> sensed = options.orientationSource ? options.orientationSource(seconds)
+                                                                            : std::nullopt;
+        lighting.setOrientation(sensed ? *sensed : Orientation::fromYawPitchRoll(angles));
+
+        std::vector<std::string> overlay = diagnostics;
+        if (inspector) {
+            const std::shared_ptr<const EnvironmentMaps> maps = lighting.maps();
+            char line[200];
+            std::snprintf(line, sizeof line, "%.1f fps | yaw %.0f pitch %.0f | %s | maps #%llu: reflection %dx%d, %zu levels, diffuse %dx%d",
+                          framesPerSecond, angles.yaw, angles.pitch, lighting.sourceSpec().c_str(),
+                          static_cast<unsigned long long>(maps->generation), maps->reflection().width(),
+                          maps->reflection().height(), maps->specular.size(), maps->diffuse.width(), maps->diffuse.height());
+            overlay.emplace_back(line);
+        }
+        renderer.setOverlayText(std::move(overlay));
+        if (Result<bool> drawn = renderer.render(ui, lighting); !drawn) {
+            std::fprintf(stderr, "glint view: %s\n", drawn.error().c_str());
+            return 1;
+        }
+        window.present();
+
+        ++framesSinceStats;
+        const double statsSeconds = std::chrono::duration<double>(now - statsSince).count();
+        if (statsSeconds >= 1.0) {
+            framesPerSecond = framesSinceStats / statsSeconds;
+            char title[160];
+            std::snprintf(title, sizeof title, "Glint - %s - %.1f fps", options.uiPath.c_str(), framesPerSecond);
+            window.setTitle(title);
+            framesSinceStats = 0;
+            statsSince = now;
+        }
+    }
+    return 0;
+}
+
+}  // namespace glint::cli
