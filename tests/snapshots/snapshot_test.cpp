@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -96,6 +97,15 @@ public:
 };
 const ::testing::Environment* const kReport = ::testing::AddGlobalTestEnvironment(new SnapshotReport);
 
+// Source strings name files relative to the repository: `virtual:assets/probes/x.hdr` becomes an absolute path.
+std::string resolveEnvironment(const std::string& spec) {
+    if (spec == "default") return spec;
+    for (const char* scheme : {"virtual:", "frames:", "video:"}) {
+        if (spec.rfind(scheme, 0) == 0) return scheme + test::sourcePath(spec.substr(std::strlen(scheme)));
+    }
+    return test::sourcePath(spec);
+}
+
 // Names the case in gtest's messages instead of dumping its bytes.
 void PrintTo(const SnapshotCase& c, std::ostream* out) { *out << c.name; }
 
@@ -105,7 +115,7 @@ TEST_P(Snapshot, MatchesGolden) {
     const SnapshotCase& c = GetParam();
     SnapshotRequest request;
     request.uiPath = test::sourcePath(c.uiPath);
-    request.environment = c.environment == "default" ? c.environment : test::sourcePath(c.environment);
+    request.environment = resolveEnvironment(c.environment);
     request.orientation = c.orientation;
     request.actions = c.actions;
     const SnapshotResult result = renderSnapshot(request);
