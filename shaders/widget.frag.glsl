@@ -13,6 +13,15 @@ flat in vec4 vAttenuation;       // attDiffuse, attReflection, anisotropy, brush
 flat in vec3 vEmission;          // linear radiance the surface gives off
 
 uniform vec3 uViewerPosition;   // the eye, UI pixels: x right, y down, z out of the screen
+// Surface detail maps over the widget's rectangle (a surface with maps is drawn on its own).
+uniform bool uHasBumpMap;
+uniform sampler2D uBumpMap;     // height in the red channel
+uniform vec2 uBumpTexel;        // 1 / size of the detail maps (one texel per pixel)
+uniform float uBumpDepth;       // BUMP_DEPTH of the seed, 1.5 by default
+uniform bool uHasNormalMap;
+uniform sampler2D uNormalMap;   // tangent space, x right, y up (OpenGL convention)
+uniform bool uHasGlossMap;
+uniform sampler2D uGlossMap;    // scales the reflection term per texel, as the seed's texGlossMap does
 uniform vec2 uViewportSize;
 // Glass: drawn one panel at a time, with what is behind it in uBackdrop.
 uniform bool uGlass;
@@ -61,6 +70,22 @@ void main() {
     // A paraboloid face: its slope grows linearly from the centre to the curvature at the edges (world y up).
     vec2 faceSlope = vShape.w * vec2(vLocal.x / vHalfSize.x, -vLocal.y / vHalfSize.y);
     vec3 normal = domedNormal(bevelNormal(int(vShape.y + 0.5), vShape.z, outward, max(-distance, 0.0)), faceSlope);
+    // Detail maps tile at one texel per pixel from the rectangle's corner, so relief keeps its scale whatever the
+    // widget's size; texture v grows downward as UI y does. The screen axes serve as the tangent frame: widgets
+    // lie in the screen plane.
+    vec2 uv = (vLocal + vHalfSize) * uBumpTexel;
+    if (uHasNormalMap) {
+        vec3 detail = texture(uNormalMap, uv).xyz * 2.0 - 1.0;
+        normal = normalize(normal + vec3(detail.xy, 0.0) * normal.z);
+    }
+    if (uHasBumpMap) {
+        // Central differences of the height map (the seed's appendix A, with the two gradients kept apart).
+        float du = 0.5 * (texture(uBumpMap, uv + vec2(uBumpTexel.x, 0.0)).r - texture(uBumpMap, uv - vec2(uBumpTexel.x, 0.0)).r);
+        float dv = 0.5 * (texture(uBumpMap, uv + vec2(0.0, uBumpTexel.y)).r - texture(uBumpMap, uv - vec2(0.0, uBumpTexel.y)).r);
+        // Slope of the height field in world axes: x with u, y against v.
+        normal = normalize(normal + uBumpDepth * vec3(-du, dv, 0.0) * normal.z);
+    }
+    if (uHasGlossMap) m.attReflection *= texture(uGlossMap, uv).r;
     // The eye sits at a finite distance in front of the screen, so reflections shift across the UI as they
     // would on a real device; the screen point is vPixel at z = 0, converted to world axes (y up).
     vec3 toEye = uViewerPosition - vec3(vPixel, 0.0);

@@ -26,7 +26,7 @@ struct Material {
     // Surface detail maps, as paths resolved against the file that defines the material; empty for none.
     std::string bumpMapPath{};      // a height map; its slope perturbs the normal
     std::string normalMapPath{};    // tangent-space normals
-    std::string glossMapPath{};     // scales roughness per texel
+    std::string glossMapPath{};     // scales the reflection term per texel (the seed's texGlossMap)
     float bumpDepth = 1.5f;         // pixels of relief at full height in the bump map
 };
 

@@ -6,26 +6,39 @@ namespace glint {
 
 ImageCache::~ImageCache() {
     for (auto& [path, entry] : entries_) {
-        if (entry) glDeleteTextures(1, &entry.value());
+        if (entry) glDeleteTextures(1, &entry.value().texture);
     }
 }
 
-Result<GLuint> ImageCache::texture(const std::string& path) {
+Result<ImageCache::Entry> ImageCache::load(const std::string& path) {
     if (const auto found = entries_.find(path); found != entries_.end()) return found->second;
     Result<Rgba8Image> image = readImage8(path);
     if (!image) return entries_.emplace(path, Error{image.error()}).first->second;
-    GLuint name = 0;
-    glGenTextures(1, &name);
-    glBindTexture(GL_TEXTURE_2D, name);
+    Entry entry;
+    entry.size = {image.value().width(), image.value().height()};
+    glGenTextures(1, &entry.texture);
+    glBindTexture(GL_TEXTURE_2D, entry.texture);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.value().width(), image.value().height(), 0, GL_RGBA,
-                 GL_UNSIGNED_BYTE, image.value().data());
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, entry.size.width, entry.size.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                 image.value().data());
     glGenerateMipmap(GL_TEXTURE_2D);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    return entries_.emplace(path, name).first->second;
+    return entries_.emplace(path, entry).first->second;
+}
+
+Result<GLuint> ImageCache::texture(const std::string& path) {
+    Result<Entry> entry = load(path);
+    if (!entry) return Error{entry.error()};
+    return entry.value().texture;
+}
+
+Result<PixelSize> ImageCache::size(const std::string& path) {
+    Result<Entry> entry = load(path);
+    if (!entry) return Error{entry.error()};
+    return entry.value().size;
 }
 
 }  // namespace glint

@@ -254,6 +254,11 @@ struct Renderer::Impl {
     void flushSurfaces() {
         if (surfaceInstances.empty()) return;
         useSurfaceProgram(false);
+        drawQueuedInstances();
+    }
+
+    // With the surface program set up: one instanced draw of the queue, then an empty queue.
+    void drawQueuedInstances() {
         glBindVertexArray(surfaceVertexArray);
         glBindBuffer(GL_ARRAY_BUFFER, surfaceInstanceBuffer);
         glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(surfaceInstances.size() * sizeof(float)),
@@ -270,6 +275,49 @@ struct Renderer::Impl {
         glUniform2f(p.uniform("uViewportSize"), viewport().x, viewport().y);
         glUniform3fv(p.uniform("uViewerPosition"), 1, glm::value_ptr(viewerPosition));
         glUniform1i(p.uniform("uGlass"), glass ? 1 : 0);
+        glUniform1i(p.uniform("uHasBumpMap"), 0);
+        glUniform1i(p.uniform("uHasNormalMap"), 0);
+        glUniform1i(p.uniform("uHasGlossMap"), 0);
+    }
+
+    static bool hasDetailMaps(const Material& m) {
+        return !m.bumpMapPath.empty() || !m.normalMapPath.empty() || !m.glossMapPath.empty();
+    }
+
+    // Binds one detail map to `unit`; a map that cannot be read is reported once and left off.
+    void bindDetailMap(const std::string& path, const char* flag, const char* sampler, GLenum unit, int unitIndex) {
+        if (path.empty()) return;
+        Result<GLuint> texture = images.texture(path);
+        if (!texture) {
+            reportOnce(texture.error());
+            return;
+        }
+        glActiveTexture(unit);
+        glBindTexture(GL_TEXTURE_2D, texture.value());
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+        glUniform1i(surfaceProgram.uniform(sampler), unitIndex);
+        glUniform1i(surfaceProgram.uniform(flag), 1);
+    }
+
+    // A surface with bump, normal or gloss maps: drawn alone, its maps bound.
+    void drawDetailedSurface(const LitSurface& s) {
+        flushSurfaces();
+        useSurfaceProgram(false);
+        const Material& m = s.material;
+        bindDetailMap(m.bumpMapPath, "uHasBumpMap", "uBumpMap", GL_TEXTURE3, 3);
+        bindDetailMap(m.normalMapPath, "uHasNormalMap", "uNormalMap", GL_TEXTURE4, 4);
+        bindDetailMap(m.glossMapPath, "uHasGlossMap", "uGlossMap", GL_TEXTURE5, 5);
+        const std::string& sizedMap = !m.bumpMapPath.empty() ? m.bumpMapPath
+                                      : !m.normalMapPath.empty() ? m.normalMapPath
+                                                                 : m.glossMapPath;
+        if (Result<PixelSize> mapSize = images.size(sizedMap)) {
+            glUniform2f(surfaceProgram.uniform("uBumpTexel"), 1.0f / static_cast<float>(mapSize.value().width),
+                        1.0f / static_cast<float>(mapSize.value().height));
+        }
+        glUniform1f(surfaceProgram.uniform("uBumpDepth"), m.bumpDepth);
+        appendSurface(s);
+        drawQueuedInstances();
     }
 
     void createSurfaceBatch() {
@@ -305,13 +353,7 @@ struct Renderer::Impl {
         glBindTexture(GL_TEXTURE_2D, blurVertical.texture());
         glUniform1i(p.uniform("uBackdrop"), 2);
         appendSurface(s);
-        glBindVertexArray(surfaceVertexArray);
-        glBindBuffer(GL_ARRAY_BUFFER, surfaceInstanceBuffer);
-        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(surfaceInstances.size() * sizeof(float)),
-                     surfaceInstances.data(), GL_STREAM_DRAW);
-        glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, 1);
-        glBindVertexArray(emptyVertexArray);
-        surfaceInstances.clear();
+        drawQueuedInstances();
     }
 
     void drawShadow(const LiftShadow& shadow) {
@@ -585,6 +627,7 @@ Result<bool> Renderer::render(Ui& ui, const Lighting& lighting) {
                 if constexpr (std::is_same_v<T, LitSurface>) {
                     // Opaque surfaces join the batch; glass flushes it and draws alone.
                     if (c.material.transmission > 0.0f) r.drawGlass(c);
+                    else if (Impl::hasDetailMaps(c.material)) r.drawDetailedSurface(c);
                     else r.appendSurface(c);
                 } else {
                     r.flushSurfaces();
