@@ -24,6 +24,7 @@ add_subdirectory(runtime)
 add_subdirectory(markup)
 add_subdirectory(widgets)
 add_subdirectory(tools)
+include(cmake/GlintInstall.cmake)
 
 if(GLINT_BUILD_TESTS)
   enable_testing()

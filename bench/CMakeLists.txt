@@ -10,3 +10,6 @@ target_compile_definitions(camera_bench PRIVATE GLINT_SOURCE_DIR="${PROJECT_SOUR
 add_executable(render_bench render_bench.cpp)
 target_link_libraries(render_bench PRIVATE glint_render glint_backends glint_markup benchmark::benchmark glint_warnings)
 target_compile_definitions(render_bench PRIVATE GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(markup_bench markup_bench.cpp)
+target_compile_definitions(markup_bench PRIVATE GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(markup_bench PRIVATE glint_markup benchmark::benchmark PkgConfig::TINYXML2 glint_warnings)

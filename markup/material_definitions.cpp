@@ -75,8 +75,7 @@ private:
                 if (link == extends.value) inCycle = true;
                 if (inCycle) cycle += link + " -> ";
             }
-            sink_.error(extends.valueSite,
-                        "material '" + chain_.back() + "' extends itself: " + cycle + extends.value);
+            sink_.error(extends.valueSite, "materials extend each other in a cycle: " + cycle + extends.value);
             return {};
         }
         return resolve(extends.value);

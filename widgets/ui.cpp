@@ -1,11 +1,15 @@
 #include <glint/Ui.h>
 
+#include "data_model.h"
+#include "events.h"
 #include "input.h"
 #include "layout.h"
 #include "properties.h"
 #include "transitions.h"
 #include "widget_states.h"
 #include "ui_tree.h"
+
+#include <type_traits>
 
 namespace glint {
 
@@ -56,6 +60,55 @@ Result<std::string> Ui::property(const std::string& id, const std::string& name)
     }
     return formatPropertyValue(*descriptor, descriptor->get(*widget));
 }
+
+namespace {
+
+static_assert(std::is_same_v<UiDataValue, DataValue>, "the public data value is the model's value");
+
+std::string typeMismatch(const std::string& path, const DataValue& held, const DataValue& given) {
+    return "data '" + path + "' has type " + std::string(dataTypeName(typeOf(held))) + "; the value given is " +
+           std::string(dataTypeName(typeOf(given)));
+}
+
+std::string undeclared(const std::string& path) {
+    return "no data '" + path + "' is declared (a <data path=\"" + path + "\"> element declares it)";
+}
+
+}  // namespace
+
+Result<bool> Ui::setData(const std::string& path, UiDataValue value) {
+    DataModel& model = *tree_->behaviour.model;
+    const DataValue* held = model.find(path);
+    if (!held) return Error{undeclared(path)};
+    if (held->index() != value.index()) return Error{typeMismatch(path, *held, value)};
+    model.set(path, std::move(value));
+    return true;
+}
+
+Result<UiDataValue> Ui::data(const std::string& path) const {
+    const DataValue* held = tree_->behaviour.model->find(path);
+    if (!held) return Error{undeclared(path)};
+    return *held;
+}
+
+Ui::ObserverId Ui::observeData(const std::string& path, std::function<void(const UiDataValue&)> observer) {
+    if (!observer) return 0;
+    return tree_->behaviour.model->observe(path, std::move(observer));
+}
+
+void Ui::unobserveData(ObserverId id) { tree_->behaviour.model->unobserve(id); }
+
+void Ui::registerHandler(const std::string& name, std::function<void(const UiEvent&)> handler) {
+    if (!handler) {
+        unregisterHandler(name);
+        return;
+    }
+    tree_->behaviour.handlers->registerHandler(name, [handler = std::move(handler)](const Event& event) {
+        handler(UiEvent{std::string(event.name), event.widget.id});
+    });
+}
+
+bool Ui::unregisterHandler(const std::string& name) { return tree_->behaviour.handlers->unregisterHandler(name); }
 
 void Ui::layout(PixelSize size) {
     glint::layout(tree_->root, {0.0f, 0.0f, static_cast<float>(size.width), static_cast<float>(size.height)});

@@ -1,7 +1,8 @@
 #pragma once
 // The contract between Glint's renderer and a platform: a current OpenGL ES 3 context and a framebuffer that
 // receives the final 8-bit image. A new platform implements these five calls; the renderer includes no
-// platform header. Backends here: headless EGL (tests, `glint snap`) and a GLFW window (`glint view`).
+// platform header. Backends here: headless EGL (tests, `glint snap`), a GLFW window (`glint view`) and a context
+// the application owns (ExternalContextBackend.h).
 #include <glint/Result.h>
 
 #include <memory>

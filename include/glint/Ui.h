@@ -6,9 +6,14 @@
 #include <glint/Result.h>
 #include <glint/RenderBackend.h>
 
+#include <glm/vec4.hpp>
+
+#include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <string_view>
+#include <variant>
 #include <vector>
 
 namespace glint {
@@ -43,6 +48,17 @@ struct DisplayDeclaration {
     bool legibilityGuard = true;  // back labels whose contrast with what is behind them is under 4.5:1
 };
 
+// A value of the UI's data model (<data path type value>): a number, a boolean, text, or a colour (sRGB with
+// alpha, 0..1). Write numbers as doubles (1.0, not 1): the alternative is chosen by the argument's type.
+using UiDataValue = std::variant<double, bool, std::string, glm::vec4>;
+
+// What a registered handler hears: the event ("click", "change") and the id of the widget whose on-click or
+// on-change attribute named the handler (empty when that widget has no id).
+struct UiEvent {
+    std::string name;
+    std::string widgetId;
+};
+
 struct UiTree;  // the widget tree; defined in widgets/, used by the renderer
 
 class Ui;
@@ -70,6 +86,25 @@ public:
     Result<bool> setProperty(const std::string& id, const std::string& property, const std::string& value);
     // A property's current value as markup text, or an error naming the unknown id or property.
     Result<std::string> property(const std::string& id, const std::string& property) const;
+
+    // The data model, by dotted path as <data path="..."> declares it. The model and its observers outlive
+    // reload(). setData fails, changing nothing, for an undeclared path or a value of another type than the
+    // declaration's; setting the value a path already holds notifies nobody.
+    using ObserverId = std::uint64_t;
+    Result<bool> setData(const std::string& path, UiDataValue value);
+    Result<UiDataValue> data(const std::string& path) const;
+    // `observer` hears every later change of `path`, from setData, a binding or input. The path need not be
+    // declared yet (a reload may declare it). Unobserve before anything the observer captures dies. An empty
+    // observer observes nothing and gets id 0, which unobserveData ignores.
+    ObserverId observeData(const std::string& path, std::function<void(const UiDataValue&)> observer);
+    void unobserveData(ObserverId id);
+
+    // The function markup names in on-click="NAME" or on-change="NAME"; replaces one registered under `name`.
+    // Handlers outlive reload(). A handler may set data or properties; it runs inside handlePointer/handleKey.
+    // An empty function unregisters `name`.
+    void registerHandler(const std::string& name, std::function<void(const UiEvent&)> handler);
+    // False when no handler is registered under `name`.
+    bool unregisterHandler(const std::string& name);
 
     // Places the widgets in a framebuffer of `size`; the renderer does this every frame, input uses the result.
     void layout(PixelSize size);

@@ -548,7 +548,10 @@ Result<std::unique_ptr<Renderer>> Renderer::create(RenderBackend& backend) {
                      ") cannot render to float targets (GL_EXT_color_buffer_float is missing)"};
     }
     std::shared_ptr<FontLibrary> fonts = FontLibrary::shared();
-    if (!fonts) return Error{"cannot load the bundled font (assets/fonts/)"};
+    if (!fonts) {
+        return Error{"cannot load the bundled font DejaVuSans-Bold.ttf: looked in $GLINT_ASSET_DIR/fonts, the installed "
+                     "share/glint/fonts and the source tree's assets/fonts"};
+    }
     auto impl = std::make_unique<Impl>(backend);
     struct ProgramSource {
         gl::Program* program;

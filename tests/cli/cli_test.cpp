@@ -1,4 +1,5 @@
 // Runs the glint program as a user would and checks its exit code and what it prints.
+#include "run_glint.h"
 #include "test_paths.h"
 
 #include <gtest/gtest.h>
@@ -6,27 +7,12 @@
 #include <array>
 #include <cstdio>
 #include <fstream>
-#include <sys/wait.h>
 
 namespace glint {
 namespace {
 
-struct ProgramRun {
-    int exitCode = -1;
-    std::string output;  // stdout and stderr together
-};
-
-ProgramRun runGlint(const std::string& arguments) {
-    ProgramRun run;
-    const std::string command = std::string(GLINT_CLI_PATH) + " " + arguments + " 2>&1";
-    FILE* pipe = popen(command.c_str(), "r");
-    if (!pipe) return run;
-    std::array<char, 4096> buffer{};
-    while (std::fgets(buffer.data(), buffer.size(), pipe)) run.output += buffer.data();
-    const int status = pclose(pipe);
-    run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return run;
-}
+using test::ProgramRun;
+using test::runGlint;
 
 int countLinesContaining(const std::string& text, const std::string& needle) {
     int count = 0;

@@ -16,136 +16,346 @@ struct DiagnosticCase {
 const DiagnosticCase kCases[] = {
     {"UnknownElementSuggestsWidget",
      "<ui>\n  <column>\n    <buton/>\n  </column>\n</ui>",
-     ""},
+     "case.xml:3:5: error: unknown element <buton>; did you mean <button>?\n"
+     "     <buton/>\n"
+     "     ^\n"},
     {"UnknownElementSuggestsComponent",
-     "<ui>\n  <component name=\"Card\"><button/></component>\n  <Crad/>\n</ui>",
-     ""},
+     "<ui>\n"
+     "  <component name=\"Card\"><button/></component>\n"
+     "  <Crad/>\n"
+     "</ui>",
+     "case.xml:3:3: error: unknown element <Crad>; did you mean <Card>?\n"
+     "   <Crad/>\n"
+     "   ^\n"},
     {"UnknownAttributeOnWidget",
      "<ui>\n  <slider valeu=\"0.5\"/>\n</ui>",
-     ""},
+     "case.xml:2:11: error: unknown attribute 'valeu' on <slider>; did you mean 'value'?\n"
+     "   <slider valeu=\"0.5\"/>\n"
+     "           ^\n"},
     {"UnknownAttributeOnMaterial",
-     "<ui>\n  <materials>\n    <material name=\"brass\" extends=\"gold\" roughnes=\"0.2\"/>\n  </materials>\n</ui>",
-     ""},
+     "<ui>\n"
+     "  <materials>\n"
+     "    <material name=\"brass\" extends=\"gold\" roughnes=\"0.2\"/>\n"
+     "  </materials>\n"
+     "</ui>",
+     "case.xml:3:43: error: unknown attribute 'roughnes' on <material>; did you mean 'roughness'?\n"
+     "     <material name=\"brass\" extends=\"gold\" roughnes=\"0.2\"/>\n"
+     "                                           ^\n"},
     {"UnknownPropertyInStyle",
-     "<ui>\n  <style selector=\"button\" bevl=\"flat\"/>\n  <button/>\n</ui>",
-     ""},
+     "<ui>\n"
+     "  <style selector=\"button\" bevl=\"flat\"/>\n"
+     "  <button/>\n"
+     "</ui>",
+     "case.xml:2:28: error: unknown attribute 'bevl' on <style>; did you mean 'bevel'?\n"
+     "   <style selector=\"button\" bevl=\"flat\"/>\n"
+     "                            ^\n"},
     {"PropertyTheStyledElementLacks",
-     "<ui>\n  <style selector=\"label\" bevel=\"flat\"/>\n  <label/>\n</ui>",
-     ""},
+     "<ui>\n"
+     "  <style selector=\"label\" bevel=\"flat\"/>\n"
+     "  <label/>\n"
+     "</ui>",
+     "case.xml:2:27: error: <label> has no property 'bevel'\n"
+     "   <style selector=\"label\" bevel=\"flat\"/>\n"
+     "                           ^\n"},
     {"UnknownArgumentOfComponent",
-     "<ui>\n  <component name=\"Card\"><param name=\"title\" default=\"\"/><label text=\"{title}\"/></component>\n  <Card titel=\"Audio\"/>\n</ui>",
-     ""},
+     "<ui>\n"
+     "  <component name=\"Card\"><param name=\"title\" default=\"\"/><label text=\"{title}\"/></component>\n"
+     "  <Card titel=\"Audio\"/>\n"
+     "</ui>",
+     "case.xml:3:9: error: unknown attribute 'titel' on <Card>; did you mean 'title'?\n"
+     "   <Card titel=\"Audio\"/>\n"
+     "         ^\n"},
     {"BadLength",
      "<ui>\n  <button width=\"12em\"/>\n</ui>",
-     ""},
+     "case.xml:2:18: error: invalid value '12em' for 'width': expected a length (pixels such as 120 or 120px, a percentage, or fill)\n"
+     "   <button width=\"12em\"/>\n"
+     "                  ^\n"},
     {"BadColour",
      "<ui>\n  <button tint=\"#12345\"/>\n</ui>",
-     ""},
+     "case.xml:2:17: error: invalid value '#12345' for 'tint': expected a colour (#rgb, #rrggbb, #rrggbbaa or a name)\n"
+     "   <button tint=\"#12345\"/>\n"
+     "                 ^\n"},
     {"MisspeltEnum",
      "<ui>\n  <button bevel=\"rounded\"/>\n</ui>",
-     ""},
+     "case.xml:2:18: error: invalid value 'rounded' for 'bevel': expected one of flat, round, chamfer; did you mean 'round'?\n"
+     "   <button bevel=\"rounded\"/>\n"
+     "                  ^\n"},
     {"NumberOutOfRange",
      "<ui>\n  <button opacity=\"1.5\"/>\n</ui>",
-     ""},
+     "case.xml:2:20: error: invalid value '1.5' for 'opacity': expected a number from 0 to 1\n"
+     "   <button opacity=\"1.5\"/>\n"
+     "                    ^\n"},
     {"AngleNeedsUnit",
      "<ui>\n  <image rotation=\"90\"/>\n</ui>",
-     ""},
+     "case.xml:2:20: error: invalid value '90' for 'rotation': expected an angle with its unit (90deg or 1.57rad)\n"
+     "   <image rotation=\"90\"/>\n"
+     "                    ^\n"},
     {"DurationNeedsUnit",
-     "<ui>\n  <button>\n    <state name=\"pressed\" opacity=\"0.5\"/>\n    <transition property=\"opacity\" duration=\"150\"/>\n  </button>\n</ui>",
-     ""},
+     "<ui>\n"
+     "  <button>\n"
+     "    <state name=\"pressed\" opacity=\"0.5\"/>\n"
+     "    <transition property=\"opacity\" duration=\"150\"/>\n"
+     "  </button>\n"
+     "</ui>",
+     "case.xml:4:46: error: invalid value '150' for 'duration': expected a duration from 0 to 60 seconds with its unit (150ms or 0.2s)\n"
+     "     <transition property=\"opacity\" duration=\"150\"/>\n"
+     "                                              ^\n"},
     {"MisspeltEasing",
-     "<ui>\n  <button>\n    <state name=\"pressed\" opacity=\"0.5\"/>\n    <transition property=\"opacity\" duration=\"150ms\" easing=\"ease-inn\"/>\n  </button>\n</ui>",
-     ""},
+     "<ui>\n"
+     "  <button>\n"
+     "    <state name=\"pressed\" opacity=\"0.5\"/>\n"
+     "    <transition property=\"opacity\" duration=\"150ms\" easing=\"ease-inn\"/>\n"
+     "  </button>\n"
+     "</ui>",
+     "case.xml:4:61: error: invalid value 'ease-inn' for 'easing': expected linear, ease, ease-in, ease-out, ease-in-out or cubic-bezier(x1, y1, x2, y2) with x1 and x2 from 0 to 1; did you mean 'ease-in'?\n"
+     "     <transition property=\"opacity\" duration=\"150ms\" easing=\"ease-inn\"/>\n"
+     "                                                             ^\n"},
     {"BadCubicBezier",
-     "<ui>\n  <button>\n    <state name=\"pressed\" opacity=\"0.5\"/>\n    <transition property=\"opacity\" duration=\"1s\" easing=\"cubic-bezier(1.5,0,1,1)\"/>\n  </button>\n</ui>",
-     ""},
+     "<ui>\n"
+     "  <button>\n"
+     "    <state name=\"pressed\" opacity=\"0.5\"/>\n"
+     "    <transition property=\"opacity\" duration=\"1s\" easing=\"cubic-bezier(1.5,0,1,1)\"/>\n"
+     "  </button>\n"
+     "</ui>",
+     "case.xml:4:58: error: invalid value 'cubic-bezier(1.5,0,1,1)' for 'easing': expected linear, ease, ease-in, ease-out, ease-in-out or cubic-bezier(x1, y1, x2, y2) with x1 and x2 from 0 to 1\n"
+     "     <transition property=\"opacity\" duration=\"1s\" easing=\"cubic-bezier(1.5,0,1,1)\"/>\n"
+     "                                                          ^\n"},
     {"MisspeltStateName",
-     "<ui>\n  <button>\n    <state name=\"presed\" opacity=\"0.5\"/>\n  </button>\n</ui>",
-     ""},
+     "<ui>\n"
+     "  <button>\n"
+     "    <state name=\"presed\" opacity=\"0.5\"/>\n"
+     "  </button>\n"
+     "</ui>",
+     "case.xml:3:18: error: invalid value 'presed' for 'name': expected one of hovered, focused, pressed, checked, disabled; did you mean 'pressed'?\n"
+     "     <state name=\"presed\" opacity=\"0.5\"/>\n"
+     "                  ^\n"},
     {"BadDataDefault",
-     "<ui>\n  <data>\n    <value name=\"player.volume\" type=\"number\" default=\"loud\"/>\n  </data>\n</ui>",
-     ""},
+     "<ui>\n"
+     "  <data>\n"
+     "    <value name=\"player.volume\" type=\"number\" default=\"loud\"/>\n"
+     "  </data>\n"
+     "</ui>",
+     "case.xml:3:56: error: invalid value 'loud' for 'default': expected a number\n"
+     "     <value name=\"player.volume\" type=\"number\" default=\"loud\"/>\n"
+     "                                                        ^\n"},
     {"MisspeltDataType",
-     "<ui>\n  <data>\n    <value name=\"player.volume\" type=\"nubmer\"/>\n  </data>\n</ui>",
-     ""},
+     "<ui>\n"
+     "  <data>\n"
+     "    <value name=\"player.volume\" type=\"nubmer\"/>\n"
+     "  </data>\n"
+     "</ui>",
+     "case.xml:3:39: error: invalid value 'nubmer' for 'type': expected one of number, boolean, text, color; did you mean 'number'?\n"
+     "     <value name=\"player.volume\" type=\"nubmer\"/>\n"
+     "                                       ^\n"},
     {"MissingMaterialName",
-     "<ui>\n  <materials>\n    <material extends=\"gold\"/>\n  </materials>\n</ui>",
-     ""},
+     "<ui>\n"
+     "  <materials>\n"
+     "    <material extends=\"gold\"/>\n"
+     "  </materials>\n"
+     "</ui>",
+     "case.xml:3:5: error: missing required attribute 'name' on <material>\n"
+     "     <material extends=\"gold\"/>\n"
+     "     ^\n"},
     {"MissingValueType",
-     "<ui>\n  <data>\n    <value name=\"player.volume\"/>\n  </data>\n</ui>",
-     ""},
+     "<ui>\n"
+     "  <data>\n"
+     "    <value name=\"player.volume\"/>\n"
+     "  </data>\n"
+     "</ui>",
+     "case.xml:3:5: error: missing required attribute 'type' on <value>\n"
+     "     <value name=\"player.volume\"/>\n"
+     "     ^\n"},
     {"MissingIncludeSrc",
      "<ui>\n  <include/>\n</ui>",
-     ""},
+     "case.xml:2:3: error: missing required attribute 'src' on <include>\n"
+     "   <include/>\n"
+     "   ^\n"},
     {"MissingComponentName",
      "<ui>\n  <component><button/></component>\n</ui>",
-     ""},
+     "case.xml:2:3: error: missing required attribute 'name' on <component>\n"
+     "   <component><button/></component>\n"
+     "   ^\n"},
     {"MissingStyleSelector",
      "<ui>\n  <style opacity=\"0.5\"/>\n</ui>",
-     ""},
+     "case.xml:2:3: error: missing required attribute 'selector' on <style>\n"
+     "   <style opacity=\"0.5\"/>\n"
+     "   ^\n"},
     {"MissingTransitionDuration",
-     "<ui>\n  <button>\n    <state name=\"pressed\" opacity=\"0.5\"/>\n    <transition property=\"opacity\"/>\n  </button>\n</ui>",
-     ""},
+     "<ui>\n"
+     "  <button>\n"
+     "    <state name=\"pressed\" opacity=\"0.5\"/>\n"
+     "    <transition property=\"opacity\"/>\n"
+     "  </button>\n"
+     "</ui>",
+     "case.xml:4:5: error: missing required attribute 'duration' on <transition>\n"
+     "     <transition property=\"opacity\"/>\n"
+     "     ^\n"},
     {"MissingComponentArgument",
-     "<ui>\n  <component name=\"Card\"><param name=\"title\"/><label text=\"{title}\"/></component>\n  <Card/>\n</ui>",
-     ""},
+     "<ui>\n"
+     "  <component name=\"Card\"><param name=\"title\"/><label text=\"{title}\"/></component>\n"
+     "  <Card/>\n"
+     "</ui>",
+     "case.xml:3:3: error: missing required attribute 'title' on <Card>\n"
+     "   <Card/>\n"
+     "   ^\n"},
     {"DuplicateId",
-     "<ui>\n  <button id=\"play\"/>\n  <button id=\"play\"/>\n</ui>",
-     ""},
+     "<ui>\n"
+     "  <button id=\"play\"/>\n"
+     "  <button id=\"play\"/>\n"
+     "</ui>",
+     "case.xml:3:15: error: duplicate id 'play'\n"
+     "   <button id=\"play\"/>\n"
+     "               ^\n"},
     {"DuplicateIdFromComponent",
-     "<ui>\n  <component name=\"Card\"><button id=\"ok\"/></component>\n  <Card/>\n  <Card/>\n</ui>",
-     ""},
+     "<ui>\n"
+     "  <component name=\"Card\"><button id=\"ok\"/></component>\n"
+     "  <Card/>\n"
+     "  <Card/>\n"
+     "</ui>",
+     "case.xml:4:3: error: duplicate id 'ok': every <Card> gets this id from its component; pass the id as a parameter\n"
+     "   <Card/>\n"
+     "   ^\n"},
     {"DuplicateIdFromComponentArgument",
-     "<ui>\n  <component name=\"Card\"><param name=\"id\"/><button id=\"{id}\"/></component>\n  <Card id=\"a\"/>\n  <Card id=\"a\"/>\n</ui>",
-     ""},
+     "<ui>\n"
+     "  <component name=\"Card\"><param name=\"id\"/><button id=\"{id}\"/></component>\n"
+     "  <Card id=\"a\"/>\n"
+     "  <Card id=\"a\"/>\n"
+     "</ui>",
+     "case.xml:4:13: error: duplicate id 'a'\n"
+     "   <Card id=\"a\"/>\n"
+     "             ^\n"},
     {"UnknownMaterialOnWidget",
      "<ui>\n  <button material=\"crome\"/>\n</ui>",
-     ""},
+     "case.xml:2:21: error: unknown material 'crome'; did you mean 'chrome'?\n"
+     "   <button material=\"crome\"/>\n"
+     "                     ^\n"},
     {"UnknownMaterialExtended",
-     "<ui>\n  <materials>\n    <material name=\"brass\" extends=\"gld\"/>\n  </materials>\n</ui>",
-     ""},
+     "<ui>\n"
+     "  <materials>\n"
+     "    <material name=\"brass\" extends=\"gld\"/>\n"
+     "  </materials>\n"
+     "</ui>",
+     "case.xml:3:37: error: unknown material 'gld'; did you mean 'gold'?\n"
+     "     <material name=\"brass\" extends=\"gld\"/>\n"
+     "                                     ^\n"},
     {"BuiltInMaterialRedefined",
-     "<ui>\n  <materials>\n    <material name=\"gold\" roughness=\"0.5\"/>\n  </materials>\n</ui>",
-     ""},
+     "<ui>\n"
+     "  <materials>\n"
+     "    <material name=\"gold\" roughness=\"0.5\"/>\n"
+     "  </materials>\n"
+     "</ui>",
+     "case.xml:3:21: error: material 'gold' is built in; give yours another name and extend it\n"
+     "     <material name=\"gold\" roughness=\"0.5\"/>\n"
+     "                     ^\n"},
     {"MaterialCycle",
-     "<ui>\n  <materials>\n    <material name=\"a\" extends=\"b\"/>\n    <material name=\"b\" extends=\"a\"/>\n  </materials>\n</ui>",
-     ""},
+     "<ui>\n"
+     "  <materials>\n"
+     "    <material name=\"a\" extends=\"b\"/>\n"
+     "    <material name=\"b\" extends=\"a\"/>\n"
+     "  </materials>\n"
+     "</ui>",
+     "case.xml:4:33: error: materials extend each other in a cycle: a -> b -> a\n"
+     "     <material name=\"b\" extends=\"a\"/>\n"
+     "                                 ^\n"},
     {"ComponentUsesItself",
-     "<ui>\n  <component name=\"Loop\"><column><Loop/></column></component>\n  <Loop/>\n</ui>",
-     ""},
+     "<ui>\n"
+     "  <component name=\"Loop\"><column><Loop/></column></component>\n"
+     "  <Loop/>\n"
+     "</ui>",
+     "case.xml:2:34: error: component <Loop> uses itself: <Loop> -> <Loop>\n"
+     "   <component name=\"Loop\"><column><Loop/></column></component>\n"
+     "                                  ^\n"},
     {"UndeclaredBindingWithSuggestion",
-     "<ui>\n  <data><value name=\"player.volume\" type=\"number\"/></data>\n  <slider value=\"{player.volum}\"/>\n</ui>",
-     ""},
+     "<ui>\n"
+     "  <data><value name=\"player.volume\" type=\"number\"/></data>\n"
+     "  <slider value=\"{player.volum}\"/>\n"
+     "</ui>",
+     "case.xml:3:18: error: binding to undeclared data 'player.volum'; did you mean 'player.volume'?\n"
+     "   <slider value=\"{player.volum}\"/>\n"
+     "                  ^\n"},
     {"UndeclaredBinding",
      "<ui>\n  <slider value=\"{mixer.gain}\"/>\n</ui>",
-     ""},
+     "case.xml:2:18: error: binding to undeclared data 'mixer.gain'; declare it in <data> with <value name=\"mixer.gain\" type=\"...\"/>\n"
+     "   <slider value=\"{mixer.gain}\"/>\n"
+     "                  ^\n"},
     {"BindingOfTheWrongType",
-     "<ui>\n  <data><value name=\"title\" type=\"text\"/></data>\n  <slider value=\"{title}\"/>\n</ui>",
-     ""},
+     "<ui>\n"
+     "  <data><value name=\"title\" type=\"text\"/></data>\n"
+     "  <slider value=\"{title}\"/>\n"
+     "</ui>",
+     "case.xml:3:18: error: cannot bind 'value' (a number) to 'title' (text)\n"
+     "   <slider value=\"{title}\"/>\n"
+     "                  ^\n"},
     {"BindingInAStyle",
-     "<ui>\n  <data><value name=\"o\" type=\"number\"/></data>\n  <style selector=\"button\" opacity=\"{o}\"/>\n  <button/>\n</ui>",
-     ""},
+     "<ui>\n"
+     "  <data><value name=\"o\" type=\"number\"/></data>\n"
+     "  <style selector=\"button\" opacity=\"{o}\"/>\n"
+     "  <button/>\n"
+     "</ui>",
+     "case.xml:3:37: error: bindings are not allowed in <style>; bind the widget's own attribute\n"
+     "   <style selector=\"button\" opacity=\"{o}\"/>\n"
+     "                                     ^\n"},
     {"StateCannotChangeEnabled",
-     "<ui>\n  <button>\n    <state name=\"pressed\" enabled=\"false\"/>\n  </button>\n</ui>",
-     ""},
+     "<ui>\n"
+     "  <button>\n"
+     "    <state name=\"pressed\" enabled=\"false\"/>\n"
+     "  </button>\n"
+     "</ui>",
+     "case.xml:3:27: error: 'enabled' cannot be set in <state>: it turns the disabled state on and off\n"
+     "     <state name=\"pressed\" enabled=\"false\"/>\n"
+     "                           ^\n"},
     {"TransitionOfAnEnum",
-     "<ui>\n  <button>\n    <state name=\"pressed\" bevel=\"flat\"/>\n    <transition property=\"bevel\" duration=\"1s\"/>\n  </button>\n</ui>",
-     ""},
+     "<ui>\n"
+     "  <button>\n"
+     "    <state name=\"pressed\" bevel=\"flat\"/>\n"
+     "    <transition property=\"bevel\" duration=\"1s\"/>\n"
+     "  </button>\n"
+     "</ui>",
+     "case.xml:4:27: error: 'bevel' cannot be animated: it has no values in between; numbers, angles, colours and lengths can\n"
+     "     <transition property=\"bevel\" duration=\"1s\"/>\n"
+     "                           ^\n"},
     {"TextInsideAWidget",
      "<ui>\n  <button>Play</button>\n</ui>",
-     ""},
+     "case.xml:2:3: error: text is not allowed inside <button>\n"
+     "   <button>Play</button>\n"
+     "   ^\n"},
     {"UnmatchedStyleWarns",
-     "<ui>\n  <style selector=\".primry\" opacity=\"0.5\"/>\n  <button class=\"primary\"/>\n</ui>",
-     ""},
+     "<ui>\n"
+     "  <style selector=\".primry\" opacity=\"0.5\"/>\n"
+     "  <button class=\"primary\"/>\n"
+     "</ui>",
+     "case.xml:2:20: warning: style '.primry' matches no widget\n"
+     "   <style selector=\".primry\" opacity=\"0.5\"/>\n"
+     "                    ^\n"},
     {"TransitionWithoutEffectWarns",
-     "<ui>\n  <button>\n    <transition property=\"opacity\" duration=\"1s\"/>\n  </button>\n</ui>",
-     ""},
+     "<ui>\n"
+     "  <button>\n"
+     "    <transition property=\"opacity\" duration=\"1s\"/>\n"
+     "  </button>\n"
+     "</ui>",
+     "case.xml:3:5: warning: transition of 'opacity' has no effect: no state or binding of this <button> changes it\n"
+     "     <transition property=\"opacity\" duration=\"1s\"/>\n"
+     "     ^\n"},
     {"EveryErrorInTheFileIsReported",
-     "<ui>\n  <button width=\"wide\"/>\n  <buton/>\n  <slider value=\"{volume}\"/>\n</ui>",
-     ""},
+     "<ui>\n"
+     "  <button width=\"wide\"/>\n"
+     "  <buton/>\n"
+     "  <slider value=\"{volume}\"/>\n"
+     "</ui>",
+     "case.xml:2:18: error: invalid value 'wide' for 'width': expected a length (pixels such as 120 or 120px, a percentage, or fill)\n"
+     "   <button width=\"wide\"/>\n"
+     "                  ^\n"
+     "case.xml:3:3: error: unknown element <buton>; did you mean <button>?\n"
+     "   <buton/>\n"
+     "   ^\n"
+     "case.xml:4:18: error: binding to undeclared data 'volume'; declare it in <data> with <value name=\"volume\" type=\"...\"/>\n"
+     "   <slider value=\"{volume}\"/>\n"
+     "                  ^\n"},
     {"SyntaxErrorAtItsPlace",
      "<ui>\n  <row>\n    <button/>\n  </column>\n</ui>",
-     ""},
+     "case.xml:4:3: error: closing tag </column> does not match <row>\n"
+     "   </column>\n"
+     "   ^\n"},
 };
 
 class ExactDiagnostic : public testing::TestWithParam<DiagnosticCase> {};
@@ -160,7 +370,7 @@ TEST_P(ExactDiagnostic, PrintsTheExpectedText) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Diagnostics, ExactDiagnostic, testing::ValuesIn(kCases),
-                         [](const testing::TestParamInfo<DiagnosticCase>& info) { return std::string(info.param.name); });
+                         [](const testing::TestParamInfo<DiagnosticCase>& testInfo) { return std::string(testInfo.param.name); });
 
 }  // namespace
 }  // namespace glint

@@ -10,7 +10,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 namespace glint::test {
@@ -39,6 +41,28 @@ inline std::string writeText(const std::filesystem::path& path, const std::strin
     std::filesystem::create_directories(path.parent_path());
     std::ofstream(path, std::ios::binary) << text;
     return path.string();
+}
+
+inline std::optional<std::string> readFile(const std::string& path) {
+    std::ifstream file(path, std::ios::binary);
+    if (!file) return std::nullopt;
+    std::ostringstream text;
+    text << file.rdbuf();
+    return text.str();
+}
+
+inline Widget* findWidget(Widget& root, std::string_view id) {
+    if (root.id == id) return &root;
+    for (auto& child : root.children) {
+        if (Widget* found = findWidget(*child, id)) return found;
+    }
+    return nullptr;
+}
+
+inline Widget& widgetById(Widget& root, std::string_view id) {
+    Widget* found = findWidget(root, id);
+    if (!found) throw std::out_of_range("no widget with id '" + std::string(id) + "'");
+    return *found;
 }
 
 inline std::string describeValue(const PropertyValue& value) {

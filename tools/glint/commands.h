@@ -9,5 +9,6 @@ int snapCommand(const std::vector<std::string>& arguments);
 int lintCommand(const std::vector<std::string>& arguments);
 int fmtCommand(const std::vector<std::string>& arguments);
 int viewCommand(const std::vector<std::string>& arguments);
+int bakeCommand(const std::vector<std::string>& arguments);
 
 }  // namespace glint::cli

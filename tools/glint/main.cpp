@@ -17,19 +17,23 @@ constexpr const char* kUsage =
     "commands:\n"
     "  snap UI.xml -o OUT.png [--size WxH] [--env SOURCE] [--orientation YAW,PITCH,ROLL] [--action A]...\n"
     "        render one frame headless and write an 8-bit sRGB PNG; actions act before the frame:\n"
-    "        hover:ID, press:ID, focus:ID, set:ID.PROPERTY=VALUE\n"
-    "  view UI.xml [--env SOURCE] [--size WxH]\n"
+    "        hover:ID, press:ID, focus:ID, set:ID.PROPERTY=VALUE;\n"
+    "        --orientation-source SPEC [--time SECONDS] samples an orientation source instead\n"
+    "  view UI.xml [--env SOURCE] [--size WxH] [--orientation-source SPEC]\n"
     "        open the UI in a window, rendered live\n"
     "  record SOURCE -o DIR [--count N]\n"
     "        record camera frames (frames:DIR) from a camera source\n"
     "  calibrate SOURCE -o camera.yml [--camera front|back]\n"
     "        recover a camera response curve from an exposure bracket\n"
+    "  bake SOURCE -o DIR [--size WxH] [--from equirect|dual-hemisphere] [--levels N]\n"
+    "        write the baked lighting maps (.hdr) and sh9.txt into DIR\n"
     "  lint UI.xml...\n"
     "        check UI files and print their diagnostics\n"
     "  version\n"
     "\n"
     "SOURCE is 'default' (the built-in studio) or an equirect image (.hdr, .exr, .png, .jpg).\n"
-    "Orientation angles are degrees, R = Ry(yaw) Rx(pitch) Rz(roll).\n";
+    "Orientation angles are degrees, R = Ry(yaw) Rx(pitch) Rz(roll).\n"
+    "An orientation source SPEC is fixed:YAW,PITCH,ROLL, script:FILE or iio[:DEVICE_DIR].\n";
 
 }  // namespace
 
@@ -44,6 +48,7 @@ int main(int argc, char** argv) {
     if (command == "lint") return glint::cli::lintCommand(arguments);
     if (command == "fmt") return glint::cli::fmtCommand(arguments);
     if (command == "view") return glint::cli::viewCommand(arguments);
+    if (command == "bake") return glint::cli::bakeCommand(arguments);
     if (command == "record") return glint::cli::recordCommand(arguments);
     if (command == "calibrate") return glint::cli::calibrateCommand(arguments);
     if (command == "version" || command == "--version") {

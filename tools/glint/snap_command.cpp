@@ -1,15 +1,19 @@
 #include "command_line.h"
 #include "commands.h"
 #include "io/png_image.h"
+#include "scene/orientation_source.h"
 #include "snapshot/snapshot.h"
 
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 namespace glint::cli {
 
 int snapCommand(const std::vector<std::string>& arguments) {
     Result<ParsedArguments> parsed =
-        parseArguments(arguments, {"-o", "--output", "--size", "--env", "--orientation", "--action"});
+        parseArguments(arguments, {"-o", "--output", "--size", "--env", "--orientation", "--action",
+                                   "--orientation-source", "--time"});
     if (!parsed) {
         std::fprintf(stderr, "glint snap: %s\n", parsed.error().c_str());
         return 2;
@@ -17,7 +21,8 @@ int snapCommand(const std::vector<std::string>& arguments) {
     const ParsedArguments& args = parsed.value();
     const std::optional<std::string> output = args.option("-o") ? args.option("-o") : args.option("--output");
     if (args.positionals.size() != 1 || !output) {
-        std::fputs("usage: glint snap UI.xml -o OUT.png [--size WxH] [--env SOURCE] [--orientation Y,P,R] [--action A]\n",
+        std::fputs("usage: glint snap UI.xml -o OUT.png [--size WxH] [--env SOURCE] [--orientation Y,P,R] [--action A]\n"
+                   "       [--orientation-source SPEC [--time SECONDS]]\n",
                    stderr);
         return 2;
     }
@@ -43,6 +48,32 @@ int snapCommand(const std::vector<std::string>& arguments) {
             return 2;
         }
         request.orientation = angles.value();
+    }
+    if (const auto spec = args.option("--orientation-source")) {
+        if (args.option("--orientation")) {
+            std::fputs("glint snap: --orientation and --orientation-source are alternatives; give one\n", stderr);
+            return 2;
+        }
+        double seconds = 0.0;
+        if (const auto time = args.option("--time")) {
+            char* end = nullptr;
+            seconds = std::strtod(time->c_str(), &end);
+            if (time->empty() || *end != '\0' || !std::isfinite(seconds)) {
+                std::fprintf(stderr, "glint snap: --time '%s' is not a number of seconds\n", time->c_str());
+                return 2;
+            }
+        }
+        Result<std::unique_ptr<OrientationSource>> source = openOrientationSource(*spec);
+        Result<Orientation> sampled =
+            source ? source.value()->sample(seconds) : Result<Orientation>(Error{source.error()});
+        if (!sampled) {
+            std::fprintf(stderr, "glint snap: --orientation-source: %s\n", sampled.error().c_str());
+            return 1;
+        }
+        request.orientation = yawPitchRollFromOrientation(sampled.value());
+    } else if (args.option("--time")) {
+        std::fputs("glint snap: --time needs --orientation-source\n", stderr);
+        return 2;
     }
 
     const SnapshotResult result = renderSnapshot(request);

@@ -74,7 +74,8 @@ int viewCommand(const std::vector<std::string>& arguments) {
         options.orientationSource = [&](double seconds) -> std::optional<Orientation> {
             Result<Orientation> sampled = orientationSource->sample(seconds);
             if (!sampled && !orientationFailing) {
-                std::fprintf(stderr, "glint view: %s (keeping the last orientation)\n", sampled.error().c_str());
+                std::fprintf(stderr, "glint view: %s (using the mouse and arrow-key orientation)\n",
+                             sampled.error().c_str());
             }
             orientationFailing = !sampled;
             if (!sampled) return std::nullopt;

@@ -1,0 +1,64 @@
+# `cmake --install`: the public headers, every module's static library, the `glint` program, the default assets,
+# a CMake package (find_package(Glint CONFIG) gives Glint::glint) and glint.pc. Included after all modules exist.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+# In dependency order, most dependent first, as a static link line needs them (glint.pc).
+set(GLINT_MODULE_LIBRARIES
+  glint_snapshot glint_render glint_backends glint_markup glint_widgets glint_scene glint_capture glint_camera
+  glint_lighting glint_io glint_text glint_shaders)
+set(GLINT_INTERFACE_LIBRARIES glint_gl glint_warnings)
+
+# The modules name their include folders in the source tree; consumers of the installed package get only
+# include/ (the public headers), so each folder is wrapped for the build tree and include/ added for the install.
+foreach(target IN LISTS GLINT_MODULE_LIBRARIES GLINT_INTERFACE_LIBRARIES)
+  get_target_property(directories ${target} INTERFACE_INCLUDE_DIRECTORIES)
+  if(NOT directories)
+    continue()
+  endif()
+  set(wrapped "")
+  foreach(directory IN LISTS directories)
+    list(APPEND wrapped "$<BUILD_INTERFACE:${directory}>")
+  endforeach()
+  list(APPEND wrapped "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
+  set_target_properties(${target} PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${wrapped}")
+endforeach()
+
+# The umbrella an application links: every module. Named glint_package here because `glint` is the program.
+add_library(glint_package INTERFACE)
+set_target_properties(glint_package PROPERTIES EXPORT_NAME glint)
+target_link_libraries(glint_package INTERFACE ${GLINT_MODULE_LIBRARIES})
+target_include_directories(glint_package INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+add_library(Glint::glint ALIAS glint_package)
+
+install(TARGETS ${GLINT_MODULE_LIBRARIES} ${GLINT_INTERFACE_LIBRARIES} glint_package
+  EXPORT GlintTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS glint RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/glint DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/assets/fonts ${PROJECT_SOURCE_DIR}/assets/probes
+  ${PROJECT_SOURCE_DIR}/assets/models ${PROJECT_SOURCE_DIR}/assets/textures DESTINATION ${CMAKE_INSTALL_DATADIR}/glint)
+
+set(GLINT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/Glint)
+install(EXPORT GlintTargets NAMESPACE Glint:: DESTINATION ${GLINT_CMAKE_DIR})
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/GlintConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/GlintConfig.cmake INSTALL_DESTINATION ${GLINT_CMAKE_DIR} PATH_VARS CMAKE_INSTALL_DATADIR)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/GlintConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/GlintConfig.cmake ${PROJECT_BINARY_DIR}/GlintConfigVersion.cmake
+  DESTINATION ${GLINT_CMAKE_DIR})
+
+# glint.pc: the same libraries for builds that use pkg-config. Static libraries, so the dependencies are public.
+set(GLINT_PC_LIBS "")
+foreach(target IN LISTS GLINT_MODULE_LIBRARIES)
+  string(APPEND GLINT_PC_LIBS " -l${target}")
+endforeach()
+set(GLINT_PC_REQUIRES "glm glesv2 egl glfw3 freetype2 harfbuzz tinyxml2 opencv4")
+if(GLINT_WITH_LIBCAMERA)
+  string(APPEND GLINT_PC_REQUIRES " libcamera")
+endif()
+file(RELATIVE_PATH GLINT_PC_PREFIX_FROM_PCDIR "/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/")
+string(REGEX REPLACE "/$" "" GLINT_PC_PREFIX_FROM_PCDIR "${GLINT_PC_PREFIX_FROM_PCDIR}")
+configure_file(${PROJECT_SOURCE_DIR}/cmake/glint.pc.in ${PROJECT_BINARY_DIR}/glint.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/glint.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

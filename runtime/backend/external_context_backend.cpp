@@ -1,0 +1,60 @@
+// A backend over a GL context the application owns: no EGL, no GLFW. Whether a context is current is asked of GL
+// itself, since eglGetCurrentContext or glfwGetCurrentContext would tie the backend to one platform: with no
+// current context, libglvnd's dispatch (and every GLES driver Glint runs on) answers glGetString with null.
+#include <glint/ExternalContextBackend.h>
+
+#include "render/gl.h"
+
+#include <string>
+
+namespace glint {
+namespace {
+
+Result<bool> checkSize(PixelSize size) {
+    if (size.width <= 0 || size.height <= 0 || size.width > 16384 || size.height > 16384) {
+        return Error{"external framebuffer size " + std::to_string(size.width) + "x" + std::to_string(size.height) +
+                     " is outside 1..16384"};
+    }
+    return true;
+}
+
+class ExternalContext final : public ExternalContextBackend {
+public:
+    ExternalContext(PixelSize size, unsigned framebuffer) : size_(size), framebuffer_(framebuffer) {}
+
+    std::string description() const override {
+        return "external GL context (" + (renderer_.empty() ? std::string("not yet current") : renderer_) + ")";
+    }
+    bool makeCurrent() override {
+        if (glGetString(GL_VERSION) == nullptr) return false;
+        if (renderer_.empty()) {
+            const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+            renderer_ = renderer ? renderer : "unknown renderer";
+        }
+        return true;
+    }
+    unsigned framebuffer() const override { return framebuffer_; }
+    PixelSize framebufferSize() const override { return size_; }
+    void present() override {}
+
+    Result<bool> resize(PixelSize size) override {
+        if (Result<bool> valid = checkSize(size); !valid) return valid;
+        size_ = size;
+        return true;
+    }
+    void setFramebuffer(unsigned framebuffer) override { framebuffer_ = framebuffer; }
+
+private:
+    PixelSize size_;
+    unsigned framebuffer_ = 0;
+    std::string renderer_;
+};
+
+}  // namespace
+
+Result<std::unique_ptr<ExternalContextBackend>> createExternalContextBackend(PixelSize size, unsigned framebuffer) {
+    if (Result<bool> valid = checkSize(size); !valid) return Error{valid.error()};
+    return std::unique_ptr<ExternalContextBackend>(std::make_unique<ExternalContext>(size, framebuffer));
+}
+
+}  // namespace glint

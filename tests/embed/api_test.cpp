@@ -1,0 +1,286 @@
+// The embedding API as an application uses it: typed data, handlers, rendering over a context the application
+// owns, and every misuse answered with an error value, not a crash.
+#include <glint/ExternalContextBackend.h>
+#include <glint/Lighting.h>
+#include <glint/Renderer.h>
+#include <glint/Ui.h>
+#include <glint/Version.h>
+
+#include "pixel_stats.h"
+#include "test_paths.h"
+
+#include <EGL/egl.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+namespace glint {
+namespace {
+
+static_assert(GLINT_VERSION_NUMBER == GLINT_VERSION_MAJOR * 10000 + GLINT_VERSION_MINOR * 100 + GLINT_VERSION_PATCH);
+
+constexpr const char* kMarkup = R"(<ui width="200" height="100">
+  <data>
+    <value name="player.volume" type="number" default="0.25"/>
+    <value name="player.title" type="text" default="Night Drive"/>
+    <value name="player.shuffle" type="boolean" default="false"/>
+  </data>
+  <row padding="10" spacing="10">
+    <button id="play" width="80" height="40" on-click="play"/>
+    <slider id="volume" width="80" height="20" value="{player.volume}"/>
+  </row>
+</ui>)";
+
+std::unique_ptr<Ui> loadMarkup() {
+    UiLoadResult loaded = Ui::loadString(kMarkup, "embed.xml");
+    for (const Diagnostic& d : loaded.diagnostics) ADD_FAILURE() << formatDiagnostic(d);
+    return std::move(loaded.ui);
+}
+
+// The centre of `id`, found by hit testing.
+std::pair<float, float> centreOf(const Ui& ui, const std::string& id) {
+    float sumX = 0, sumY = 0, hits = 0;
+    for (int y = 0; y < 100; ++y) {
+        for (int x = 0; x < 200; ++x) {
+            if (ui.hitTest(static_cast<float>(x), static_cast<float>(y)) != id) continue;
+            sumX += static_cast<float>(x);
+            sumY += static_cast<float>(y);
+            hits += 1;
+        }
+    }
+    return {hits > 0 ? sumX / hits : -1.0f, hits > 0 ? sumY / hits : -1.0f};
+}
+
+TEST(EmbedData, SetDataChangesTheValueAndTheBoundProperty) {
+    std::unique_ptr<Ui> ui = loadMarkup();
+    ASSERT_TRUE(ui);
+    const Result<bool> set = ui->setData("player.volume", 0.75);
+    ASSERT_TRUE(set) << set.error();
+    const Result<UiDataValue> value = ui->data("player.volume");
+    ASSERT_TRUE(value) << value.error();
+    EXPECT_EQ(std::get<double>(value.value()), 0.75);
+    const Result<std::string> slider = ui->property("volume", "value");
+    ASSERT_TRUE(slider) << slider.error();
+    EXPECT_EQ(std::stod(slider.value()), 0.75) << "the binding {player.volume} did not carry the value to the slider";
+}
+
+TEST(EmbedData, TextAndBooleanValuesKeepTheirTypes) {
+    std::unique_ptr<Ui> ui = loadMarkup();
+    ASSERT_TRUE(ui);
+    ASSERT_TRUE(ui->setData("player.title", "Day Walk")) << "a string literal must set text, not a boolean";
+    ASSERT_TRUE(ui->setData("player.shuffle", true));
+    EXPECT_EQ(std::get<std::string>(ui->data("player.title").value()), "Day Walk");
+    EXPECT_TRUE(std::get<bool>(ui->data("player.shuffle").value()));
+}
+
+TEST(EmbedData, SetDataOnAnUndeclaredPathIsAnErrorNamingThePath) {
+    std::unique_ptr<Ui> ui = loadMarkup();
+    ASSERT_TRUE(ui);
+    const Result<bool> set = ui->setData("player.speed", 1.0);
+    ASSERT_FALSE(set);
+    EXPECT_NE(set.error().find("player.speed"), std::string::npos) << set.error();
+    const Result<UiDataValue> read = ui->data("player.speed");
+    ASSERT_FALSE(read);
+    EXPECT_NE(read.error().find("player.speed"), std::string::npos) << read.error();
+}
+
+TEST(EmbedData, SetDataOfTheWrongTypeIsAnErrorAndChangesNothing) {
+    std::unique_ptr<Ui> ui = loadMarkup();
+    ASSERT_TRUE(ui);
+    const Result<bool> set = ui->setData("player.volume", std::string("loud"));
+    ASSERT_FALSE(set);
+    EXPECT_NE(set.error().find("number"), std::string::npos) << set.error();
+    EXPECT_EQ(std::get<double>(ui->data("player.volume").value()), 0.25);
+}
+
+TEST(EmbedData, ObserverHearsEachChangeUntilUnobserved) {
+    std::unique_ptr<Ui> ui = loadMarkup();
+    ASSERT_TRUE(ui);
+    std::vector<double> heard;
+    const Ui::ObserverId id = ui->observeData("player.volume", [&](const UiDataValue& value) {
+        heard.push_back(std::get<double>(value));
+    });
+    ASSERT_TRUE(ui->setData("player.volume", 0.5));
+    ASSERT_TRUE(ui->setData("player.volume", 0.5));  // the same value tells nobody
+    ui->unobserveData(id);
+    ASSERT_TRUE(ui->setData("player.volume", 0.9));
+    EXPECT_EQ(heard, std::vector<double>{0.5});
+}
+
+TEST(EmbedHandlers, ClickCallsTheRegisteredHandlerWithTheEventAndWidgetId) {
+    std::unique_ptr<Ui> ui = loadMarkup();
+    ASSERT_TRUE(ui);
+    std::vector<UiEvent> events;
+    ui->registerHandler("play", [&](const UiEvent& event) { events.push_back(event); });
+    ui->layout({200, 100});
+    const auto [x, y] = centreOf(*ui, "play");
+    ASSERT_GE(x, 0.0f) << "no widget 'play' on screen";
+    ui->handlePointer({PointerEvent::Type::Move, x, y});
+    ui->handlePointer({PointerEvent::Type::Press, x, y});
+    EXPECT_TRUE(ui->handlePointer({PointerEvent::Type::Release, x, y}));
+    ASSERT_EQ(events.size(), 1u);
+    EXPECT_EQ(events[0].name, "click");
+    EXPECT_EQ(events[0].widgetId, "play");
+    EXPECT_TRUE(ui->unregisterHandler("play"));
+    EXPECT_FALSE(ui->unregisterHandler("play")) << "a second unregister must report that nothing was registered";
+}
+
+TEST(EmbedHandlers, HandlersAndObserversSurviveAReload) {
+    const std::string path = test::outputPath("embed/reload.xml");
+    std::ofstream(path) << kMarkup;
+    UiLoadResult loaded = Ui::loadFile(path);
+    ASSERT_TRUE(loaded.ui);
+    Ui& ui = *loaded.ui;
+    int clicks = 0, changes = 0;
+    ui.registerHandler("play", [&](const UiEvent&) { ++clicks; });
+    ui.observeData("player.volume", [&](const UiDataValue&) { ++changes; });
+    ASSERT_TRUE(ui.setData("player.volume", 0.5));
+    const std::vector<Diagnostic> diagnostics = ui.reload();
+    EXPECT_FALSE(hasErrors(diagnostics));
+    EXPECT_EQ(std::get<double>(ui.data("player.volume").value()), 0.5) << "the reload lost the application's value";
+    ASSERT_TRUE(ui.setData("player.volume", 0.6));
+    EXPECT_EQ(changes, 2);
+    ui.layout({200, 100});
+    const auto [x, y] = centreOf(ui, "play");
+    ui.handlePointer({PointerEvent::Type::Press, x, y});
+    ui.handlePointer({PointerEvent::Type::Release, x, y});
+    EXPECT_EQ(clicks, 1);
+}
+
+TEST(EmbedMisuse, EmptyHandlerOrObserverIsIgnoredNotCalled) {
+    std::unique_ptr<Ui> ui = loadMarkup();
+    ASSERT_TRUE(ui);
+    EXPECT_EQ(ui->observeData("player.volume", {}), 0u);
+    EXPECT_TRUE(ui->setData("player.volume", 0.5)) << "an empty observer must not be called";
+    ui->registerHandler("play", [](const UiEvent&) {});
+    ui->registerHandler("play", {});
+    EXPECT_FALSE(ui->unregisterHandler("play")) << "an empty handler must unregister the name";
+    ui->layout({200, 100});
+    const auto [x, y] = centreOf(*ui, "play");
+    ui->handlePointer({PointerEvent::Type::Press, x, y});
+    ui->handlePointer({PointerEvent::Type::Release, x, y});
+}
+
+TEST(EmbedMisuse, PropertyOfAnUnknownIdIsAnErrorNamingTheId) {
+    std::unique_ptr<Ui> ui = loadMarkup();
+    ASSERT_TRUE(ui);
+    const Result<bool> set = ui->setProperty("stop", "opacity", "0.5");
+    ASSERT_FALSE(set);
+    EXPECT_NE(set.error().find("stop"), std::string::npos) << set.error();
+    EXPECT_FALSE(ui->property("stop", "opacity"));
+}
+
+TEST(EmbedMisuse, PropertyValueOfTheWrongTypeIsAnError) {
+    std::unique_ptr<Ui> ui = loadMarkup();
+    ASSERT_TRUE(ui);
+    const Result<bool> set = ui->setProperty("volume", "value", "loud");
+    ASSERT_FALSE(set);
+    EXPECT_NE(set.error().find("loud"), std::string::npos) << set.error();
+}
+
+TEST(EmbedMisuse, MissingUiFileGivesADiagnosticAndNoUi) {
+    UiLoadResult loaded = Ui::loadFile(test::sourcePath("samples/no-such-file.xml"));
+    EXPECT_FALSE(loaded.ui);
+    ASSERT_TRUE(hasErrors(loaded.diagnostics));
+    const Diagnostic& d = loaded.diagnostics.front();
+    EXPECT_TRUE(d.file.find("no-such-file.xml") != std::string::npos ||
+                d.message.find("no-such-file.xml") != std::string::npos)
+        << "the diagnostic does not name the missing file: " << formatDiagnostic(d);
+}
+
+TEST(EmbedBackend, SizeOutsideTheRangeIsAnError) {
+    EXPECT_FALSE(createExternalContextBackend({0, 100}));
+    EXPECT_FALSE(createExternalContextBackend({100, 20000}));
+    Result<std::unique_ptr<ExternalContextBackend>> backend = createExternalContextBackend({64, 32});
+    ASSERT_TRUE(backend) << backend.error();
+    EXPECT_FALSE(backend.value()->resize({-1, 5}));
+    EXPECT_EQ(backend.value()->framebufferSize().width, 64) << "a refused resize must keep the previous size";
+    ASSERT_TRUE(backend.value()->resize({48, 24}));
+    EXPECT_EQ(backend.value()->framebufferSize().height, 24);
+}
+
+TEST(EmbedBackend, RendererWithNoCurrentContextIsAnError) {
+    if (EGLDisplay display = eglGetCurrentDisplay(); display != EGL_NO_DISPLAY) {
+        eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    }
+    Result<std::unique_ptr<ExternalContextBackend>> backend = createExternalContextBackend({64, 32});
+    ASSERT_TRUE(backend);
+    EXPECT_FALSE(backend.value()->makeCurrent());
+    const Result<std::unique_ptr<Renderer>> renderer = Renderer::create(*backend.value());
+    ASSERT_FALSE(renderer);
+    EXPECT_NE(renderer.error().find("context"), std::string::npos) << renderer.error();
+}
+
+// The application's context and framebuffer: Glint's headless backend plays the application here.
+struct AppContext {
+    std::unique_ptr<RenderBackend> context;
+    std::unique_ptr<ExternalContextBackend> external;
+};
+
+AppContext makeAppContext(PixelSize size) {
+    Result<std::unique_ptr<RenderBackend>> context = createHeadlessBackend(size);
+    if (!context) {
+        ADD_FAILURE() << context.error();
+        return {};
+    }
+    Result<std::unique_ptr<ExternalContextBackend>> external =
+        createExternalContextBackend(size, context.value()->framebuffer());
+    if (!external) ADD_FAILURE() << external.error();
+    return {std::move(context).value(), external ? std::move(external).value() : nullptr};
+}
+
+TEST(EmbedBackend, FrameDrawnThroughTheAppContextMatchesTheHeadlessBackend) {
+    std::unique_ptr<Ui> ui = loadMarkup();
+    ASSERT_TRUE(ui);
+    Result<std::unique_ptr<Lighting>> lighting = Lighting::Builder().reflectionWidth(64).build();
+    ASSERT_TRUE(lighting) << lighting.error();
+    AppContext app = makeAppContext({200, 100});
+    ASSERT_TRUE(app.external);
+
+    Result<std::unique_ptr<Renderer>> direct = Renderer::create(*app.context);
+    ASSERT_TRUE(direct) << direct.error();
+    ASSERT_TRUE(direct.value()->render(*ui, *lighting.value()));
+    const Rgba8Image expected = direct.value()->readPixels();
+
+    Result<std::unique_ptr<Renderer>> embedded = Renderer::create(*app.external);
+    ASSERT_TRUE(embedded) << embedded.error();
+    EXPECT_NE(app.external->description().find("external"), std::string::npos) << app.external->description();
+    const Result<bool> drawn = embedded.value()->render(*ui, *lighting.value());
+    ASSERT_TRUE(drawn) << drawn.error();
+    const Rgba8Image actual = embedded.value()->readPixels();
+    ASSERT_EQ(actual.width(), 200);
+    const int difference = test::maxChannelDifference(actual, expected);
+    EXPECT_EQ(difference, 0) << "max channel difference " << difference << " (bound 0)";
+    const test::RegionStats stats = test::regionStats(actual, 0, 0, 200, 100);
+    EXPECT_GT(stats.maxLuma - stats.minLuma, 20.0) << "the frame is flat";
+}
+
+TEST(EmbedBackend, RenderAfterTheAppReleasedItsContextIsAnErrorAndResizeTakesEffect) {
+    std::unique_ptr<Ui> ui = loadMarkup();
+    ASSERT_TRUE(ui);
+    Result<std::unique_ptr<Lighting>> lighting = Lighting::Builder().reflectionWidth(64).build();
+    ASSERT_TRUE(lighting);
+    AppContext app = makeAppContext({200, 100});
+    ASSERT_TRUE(app.external);
+    Result<std::unique_ptr<Renderer>> renderer = Renderer::create(*app.external);
+    ASSERT_TRUE(renderer) << renderer.error();
+
+    EGLDisplay display = eglGetCurrentDisplay();
+    ASSERT_NE(display, EGL_NO_DISPLAY);
+    eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    const Result<bool> drawn = renderer.value()->render(*ui, *lighting.value());
+    EXPECT_FALSE(drawn) << "render with no current context must fail";
+    if (!drawn) {
+        EXPECT_NE(drawn.error().find("context"), std::string::npos) << drawn.error();
+    }
+
+    ASSERT_TRUE(app.context->makeCurrent());
+    ASSERT_TRUE(app.external->resize({100, 50}));
+    ASSERT_TRUE(renderer.value()->render(*ui, *lighting.value()));
+    const Rgba8Image half = renderer.value()->readPixels();
+    EXPECT_EQ(half.width(), 100);
+    EXPECT_EQ(half.height(), 50);
+}
+
+}  // namespace
+}  // namespace glint

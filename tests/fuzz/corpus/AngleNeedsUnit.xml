@@ -1,0 +1,3 @@
+<ui>
+  <image rotation="90"/>
+</ui>

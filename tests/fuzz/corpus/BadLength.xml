@@ -1,0 +1,3 @@
+<ui>
+  <button width="12em"/>
+</ui>

@@ -1,0 +1,5 @@
+<ui>
+  <data><value name="o" type="number"/></data>
+  <style selector="button" opacity="{o}"/>
+  <button/>
+</ui>

@@ -1,0 +1,4 @@
+<ui>
+  <data><value name="title" type="text"/></data>
+  <slider value="{title}"/>
+</ui>

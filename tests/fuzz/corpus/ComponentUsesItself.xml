@@ -1,0 +1,4 @@
+<ui>
+  <component name="Loop"><column><Loop/></column></component>
+  <Loop/>
+</ui>

@@ -1,0 +1,4 @@
+<ui>
+  <button id="play"/>
+  <button id="play"/>
+</ui>

@@ -1,0 +1,5 @@
+<ui>
+  <component name="Card"><button id="ok"/></component>
+  <Card/>
+  <Card/>
+</ui>

@@ -1,0 +1,5 @@
+<ui>
+  <component name="Card"><param name="id"/><button id="{id}"/></component>
+  <Card id="a"/>
+  <Card id="a"/>
+</ui>

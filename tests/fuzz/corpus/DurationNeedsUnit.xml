@@ -1,0 +1,6 @@
+<ui>
+  <button>
+    <state name="pressed" opacity="0.5"/>
+    <transition property="opacity" duration="150"/>
+  </button>
+</ui>

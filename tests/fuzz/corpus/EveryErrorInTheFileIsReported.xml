@@ -1,0 +1,5 @@
+<ui>
+  <button width="wide"/>
+  <buton/>
+  <slider value="{volume}"/>
+</ui>

@@ -1,0 +1,6 @@
+<ui>
+  <materials>
+    <material name="a" extends="b"/>
+    <material name="b" extends="a"/>
+  </materials>
+</ui>

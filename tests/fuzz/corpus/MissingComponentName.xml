@@ -1,0 +1,3 @@
+<ui>
+  <component><button/></component>
+</ui>

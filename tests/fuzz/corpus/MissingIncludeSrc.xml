@@ -1,0 +1,3 @@
+<ui>
+  <include/>
+</ui>

@@ -1,0 +1,5 @@
+<ui>
+  <materials>
+    <material extends="gold"/>
+  </materials>
+</ui>

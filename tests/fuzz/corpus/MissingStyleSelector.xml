@@ -1,0 +1,3 @@
+<ui>
+  <style opacity="0.5"/>
+</ui>

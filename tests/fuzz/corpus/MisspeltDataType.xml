@@ -1,0 +1,5 @@
+<ui>
+  <data>
+    <value name="player.volume" type="nubmer"/>
+  </data>
+</ui>

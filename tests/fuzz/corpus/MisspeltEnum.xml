@@ -1,0 +1,3 @@
+<ui>
+  <button bevel="rounded"/>
+</ui>

@@ -1,0 +1,5 @@
+<ui>
+  <button>
+    <state name="presed" opacity="0.5"/>
+  </button>
+</ui>

@@ -1,0 +1,3 @@
+<ui>
+  <button opacity="1.5"/>
+</ui>

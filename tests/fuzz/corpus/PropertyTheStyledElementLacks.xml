@@ -1,0 +1,4 @@
+<ui>
+  <style selector="label" bevel="flat"/>
+  <label/>
+</ui>

@@ -1,0 +1,5 @@
+<ui>
+  <button>
+    <state name="pressed" enabled="false"/>
+  </button>
+</ui>

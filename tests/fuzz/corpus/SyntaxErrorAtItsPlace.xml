@@ -1,0 +1,5 @@
+<ui>
+  <row>
+    <button/>
+  </column>
+</ui>

@@ -1,0 +1,3 @@
+<ui>
+  <button>Play</button>
+</ui>

@@ -1,0 +1,5 @@
+<ui>
+  <button>
+    <transition property="opacity" duration="1s"/>
+  </button>
+</ui>

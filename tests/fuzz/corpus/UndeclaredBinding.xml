@@ -1,0 +1,3 @@
+<ui>
+  <slider value="{mixer.gain}"/>
+</ui>

@@ -1,0 +1,4 @@
+<ui>
+  <data><value name="player.volume" type="number"/></data>
+  <slider value="{player.volum}"/>
+</ui>

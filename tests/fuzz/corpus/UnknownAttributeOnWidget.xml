@@ -1,0 +1,3 @@
+<ui>
+  <slider valeu="0.5"/>
+</ui>

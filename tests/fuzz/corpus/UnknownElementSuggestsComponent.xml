@@ -1,0 +1,4 @@
+<ui>
+  <component name="Card"><button/></component>
+  <Crad/>
+</ui>

@@ -1,0 +1,5 @@
+<ui>
+  <column>
+    <buton/>
+  </column>
+</ui>

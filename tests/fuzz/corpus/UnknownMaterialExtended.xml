@@ -1,0 +1,5 @@
+<ui>
+  <materials>
+    <material name="brass" extends="gld"/>
+  </materials>
+</ui>

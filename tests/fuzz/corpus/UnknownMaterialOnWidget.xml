@@ -1,0 +1,3 @@
+<ui>
+  <button material="crome"/>
+</ui>

@@ -1,0 +1,4 @@
+<ui>
+  <style selector="button" bevl="flat"/>
+  <button/>
+</ui>

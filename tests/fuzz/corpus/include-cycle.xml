@@ -1,0 +1,1 @@
+<ui><include src="cycle.xml"/><include src="broken.xml"/></ui>

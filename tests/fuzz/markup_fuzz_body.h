@@ -1,0 +1,78 @@
+#pragma once
+// One fuzz input through the whole markup compiler, then through the runtime the tree drives (states,
+// transitions, events, user input) and through the formatter. Besides crashes and sanitizer reports it checks
+// two properties: every diagnostic points inside its file, and formatting reaches a fixed point at once.
+// Shared by the libFuzzer target (markup_fuzz.cpp) and the regression test that replays kept inputs.
+#include "markup/include_expander.h"
+#include "markup/markup_formatter.h"
+#include "markup/ui_compiler.h"
+#include "widgets/bindings.h"
+#include "widgets/events.h"
+#include "widgets/transitions.h"
+#include "widgets/widget_states.h"
+
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+
+namespace glint::fuzz {
+
+// Includes read from this table, never from disk: the fuzzer reaches fragments, components from fragments and
+// include cycles without touching the file system.
+inline std::optional<std::string> readFuzzFile(const std::string& path) {
+    static const std::map<std::string, std::string> files = {
+        {"fragment.xml", "<ui-fragment><component name=\"F\"><param name=\"p\" default=\"0.5\"/>"
+                         "<button opacity=\"{p}\"><slot/></button></component></ui-fragment>"},
+        {"cycle.xml", "<ui-fragment><include src=\"cycle.xml\"/></ui-fragment>"},
+        {"broken.xml", "<ui-fragment><row></ui-fragment>"},
+    };
+    const auto found = files.find(path);
+    if (found == files.end()) return std::nullopt;
+    return found->second;
+}
+
+inline void check(bool property, const char* what) {
+    if (property) return;
+    std::fprintf(stderr, "property violated: %s\n", what);
+    std::abort();
+}
+
+inline void exercise(glint::UiTree& tree, glint::Widget& widget) {
+    for (const std::string_view state : glint::interactionStateNames()) glint::setInteractionState(tree, widget, state, true);
+    glint::advanceTime(tree, 0.05);
+    glint::dispatch(tree, widget, "click");
+    if (widget.kind == glint::WidgetKind::Slider) glint::applyUserInput(tree, widget, "value", 0.25f);
+    if (widget.kind == glint::WidgetKind::Toggle) glint::applyUserInput(tree, widget, "checked", true);
+    for (const std::string_view state : glint::interactionStateNames()) glint::setInteractionState(tree, widget, state, false);
+    for (auto& child : widget.children) exercise(tree, *child);
+}
+
+inline void fuzzMarkupOnce(const std::string& text) {
+    std::size_t lines = 1;
+    for (const char c : text) lines += c == '\n' ? 1 : 0;
+
+    std::vector<glint::Diagnostic> diagnostics;
+    std::unique_ptr<glint::UiTree> tree = glint::markup::compileUi("fuzz.xml", text, readFuzzFile, diagnostics);
+    check(!tree == glint::hasErrors(diagnostics), "a tree exactly when there is no error");
+    for (const glint::Diagnostic& d : diagnostics) {
+        if (d.file == "fuzz.xml") check(d.line >= 1 && static_cast<std::size_t>(d.line) <= lines, "line inside the file");
+        check(d.column >= 1, "a column");
+        (void)glint::formatDiagnostic(d);
+    }
+    if (tree) {
+        glint::connectBindings(*tree);
+        tree->behaviour.handlers->registerHandler("h", [](const glint::Event&) {});
+        exercise(*tree, tree->root);
+        glint::advanceTime(*tree, 10.0);
+    }
+
+    std::vector<glint::Diagnostic> formatDiagnostics;
+    if (const std::optional<std::string> once = glint::markup::formatMarkupText("fuzz.xml", text, formatDiagnostics)) {
+        const std::optional<std::string> twice = glint::markup::formatMarkupText("fuzz.xml", *once, formatDiagnostics);
+        check(twice.has_value(), "formatted markup parses");
+        check(*twice == *once, "formatting is idempotent");
+    }
+}
+
+}  // namespace glint::fuzz

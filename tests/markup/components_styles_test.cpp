@@ -1,0 +1,142 @@
+// Components (parameters, defaults, slots, nesting) and styles (selectors, specificity, states from styles).
+#include "markup_test_support.h"
+
+#include <gtest/gtest.h>
+
+namespace glint {
+namespace {
+
+std::unique_ptr<Ui> loadClean(const std::string& markup) {
+    UiLoadResult result = test::loadMarkup(markup);
+    EXPECT_TRUE(result.diagnostics.empty()) << test::printed(result.diagnostics);
+    return std::move(result.ui);
+}
+
+TEST(Components, ArgumentsReplaceParametersAndDefaultsFillTheRest) {
+    auto ui = loadClean(R"(<ui>
+  <component name="Card">
+    <param name="title"/>
+    <param name="accent" default="#ff0000"/>
+    <column id="card-{title}" material="plastic" tint="{accent}"><label text="Title: {title}"/></column>
+  </component>
+  <Card title="audio"/>
+  <Card title="video" accent="#0000ff"/>
+</ui>)");
+    ASSERT_TRUE(ui);
+    const Widget& audio = *ui->tree().root.children.at(0);
+    const Widget& video = *ui->tree().root.children.at(1);
+    EXPECT_EQ(audio.id, "card-audio");
+    EXPECT_EQ(audio.children.at(0)->text, "Title: audio");
+    ASSERT_TRUE(audio.tint && video.tint);
+    EXPECT_FLOAT_EQ(audio.tint->r, 1.0f);
+    EXPECT_FLOAT_EQ(video.tint->b, 1.0f);
+    EXPECT_FLOAT_EQ(video.tint->r, 0.0f);
+}
+
+TEST(Components, AnArgumentCanBeABindingAndSlotsTakeTheInstanceChildren) {
+    auto ui = loadClean(R"(<ui>
+  <data><value name="player.volume" type="number" default="0.25"/></data>
+  <component name="Panel"><param name="level"/>
+    <column><slider id="level" value="{level}"/><slot/></column>
+  </component>
+  <component name="Outer"><Panel level="{player.volume}"><button id="inner"/></Panel></component>
+  <Outer/>
+</ui>)");
+    ASSERT_TRUE(ui);
+    const Widget& column = *ui->tree().root.children.at(0);
+    ASSERT_EQ(column.children.size(), 2u);
+    EXPECT_FLOAT_EQ(column.children[0]->value, 0.25f);  // the model's value, shown at load
+    EXPECT_EQ(column.children[1]->id, "inner");
+    ASSERT_EQ(ui->tree().behaviour.bindings.size(), 1u);
+    EXPECT_EQ(ui->tree().behaviour.bindings[0].path, "player.volume");
+    EXPECT_TRUE(ui->tree().behaviour.bindings[0].twoWay);
+}
+
+TEST(Components, ChildrenWithoutASlotAreAnError) {
+    const UiLoadResult result = test::loadMarkup(
+        "<ui>\n  <component name=\"Card\"><button/></component>\n  <Card><label/></Card>\n</ui>");
+    EXPECT_EQ(test::printed(result.diagnostics),
+              "case.xml:3:3: error: <Card> takes no child elements: its component has no <slot/>\n"
+              "   <Card><label/></Card>\n"
+              "   ^\n");
+}
+
+TEST(Components, ManyInstancesOfAComponentErrorReportItOnce) {
+    const UiLoadResult result = test::loadMarkup(
+        "<ui>\n  <component name=\"Card\"><button bevel=\"rond\"/></component>\n  <Card/><Card/><Card/>\n</ui>");
+    EXPECT_EQ(result.diagnostics.size(), 1u) << test::printed(result.diagnostics);
+}
+
+TEST(Styles, IdBeatsClassBeatsElementAndTheElementsOwnAttributeBeatsAll) {
+    auto ui = loadClean(R"(<ui>
+  <style selector="#play" corner-radius="30"/>
+  <style selector=".round" corner-radius="20" bevel-width="4"/>
+  <style selector="button" corner-radius="10" bevel-width="2" curvature="0.1"/>
+  <style selector="button" curvature="0.2"/>
+  <button id="play" class="round"/>
+  <button id="other" class="round" bevel-width="9"/>
+  <button id="plain"/>
+</ui>)");
+    ASSERT_TRUE(ui);
+    const auto& buttons = ui->tree().root.children;
+    EXPECT_FLOAT_EQ(buttons[0]->shape.cornerRadius, 30.0f);  // id
+    EXPECT_FLOAT_EQ(buttons[0]->shape.bevelWidth, 4.0f);     // class over element
+    EXPECT_FLOAT_EQ(buttons[0]->shape.curvature, 0.2f);      // the later of two equal rules
+    EXPECT_FLOAT_EQ(buttons[1]->shape.cornerRadius, 20.0f);
+    EXPECT_FLOAT_EQ(buttons[1]->shape.bevelWidth, 9.0f);     // own attribute
+    EXPECT_FLOAT_EQ(buttons[2]->shape.cornerRadius, 10.0f);
+}
+
+TEST(Styles, CompoundSelectorsNeedEveryPartAndListsApplyToEach) {
+    auto ui = loadClean(R"(<ui>
+  <style selector="button.primary.large" opacity="0.5"/>
+  <style selector="label, toggle" visible="false"/>
+  <button id="a" class="large primary"/>
+  <button id="b" class="primary"/>
+  <label/>
+  <toggle/>
+</ui>)");
+    ASSERT_TRUE(ui);
+    const auto& w = ui->tree().root.children;
+    EXPECT_FLOAT_EQ(w[0]->opacity, 0.5f);
+    EXPECT_FLOAT_EQ(w[1]->opacity, 1.0f);
+    EXPECT_FALSE(w[2]->visible);
+    EXPECT_FALSE(w[3]->visible);
+}
+
+TEST(Styles, StatesAndTransitionsFromAStyleMergeWithTheWidgetsOwn) {
+    auto ui = loadClean(R"(<ui>
+  <style selector="button">
+    <state name="pressed" opacity="0.8" curvature="0.5"/>
+    <transition property="opacity" duration="1s"/>
+  </style>
+  <button id="b">
+    <state name="pressed" opacity="0.6"/>
+    <transition property="opacity" duration="200ms" easing="linear"/>
+  </button>
+</ui>)");
+    ASSERT_TRUE(ui);
+    UiTree& tree = ui->tree();
+    Widget& button = *tree.root.children.at(0);
+    const WidgetBehaviour& behaviour = tree.behaviour.widgets.at(&button);
+    ASSERT_EQ(behaviour.states.size(), 1u);
+    EXPECT_EQ(behaviour.states[0].overrides.size(), 2u);
+    ASSERT_EQ(behaviour.transitions.size(), 1u);
+    EXPECT_DOUBLE_EQ(behaviour.transitions[0].durationSeconds, 0.2);
+    setInteractionState(tree, button, "pressed", true);
+    advanceTime(tree, 1.0);
+    EXPECT_FLOAT_EQ(button.opacity, 0.6f);
+    EXPECT_FLOAT_EQ(button.shape.curvature, 0.5f);
+}
+
+TEST(Styles, InvalidSelectorIsAnErrorAtTheSelector) {
+    const UiLoadResult result = test::loadMarkup("<ui>\n  <style selector=\"buton.x\" opacity=\"1\"/>\n</ui>");
+    EXPECT_EQ(test::printed(result.diagnostics),
+              "case.xml:2:20: error: invalid value 'buton.x' for 'selector': 'buton' is not a widget element; did you "
+              "mean 'button'?\n"
+              "   <style selector=\"buton.x\" opacity=\"1\"/>\n"
+              "                    ^\n");
+}
+
+}  // namespace
+}  // namespace glint

@@ -1,0 +1,110 @@
+// <include>: fragments splice into the including file; their diagnostics name the included file and the chain
+// of includes that led there; missing files and cycles are errors at the src attribute.
+#include "markup_test_support.h"
+
+#include <gtest/gtest.h>
+
+namespace glint {
+namespace {
+
+TEST(Include, FragmentSplicesWidgetsAndDefinitionsResolvedFromTheIncludingFolder) {
+    const auto folder = test::scratchFolder("include-splices");
+    test::writeText(folder / "parts/cards.xml", R"(<ui-fragment>
+  <materials><material name="brass" extends="gold" roughness="0.3"/></materials>
+  <component name="Card"><param name="title"/><label text="{title}"/></component>
+  <include src="more/extra.xml"/>
+</ui-fragment>)");
+    test::writeText(folder / "parts/more/extra.xml", "<ui-fragment><button id=\"extra\" material=\"brass\"/></ui-fragment>");
+    const std::string main = test::writeText(folder / "main.xml", R"(<ui>
+  <include src="parts/cards.xml"/>
+  <column><Card title="Audio"/></column>
+</ui>)");
+    const UiLoadResult result = Ui::loadFile(main);
+    ASSERT_TRUE(result.ui) << test::printed(result.diagnostics);
+    const Widget& root = result.ui->tree().root;
+    ASSERT_EQ(root.children.size(), 2u);
+    EXPECT_EQ(root.children[0]->id, "extra");
+    EXPECT_EQ(root.children[0]->materialName, "brass");
+    EXPECT_FLOAT_EQ(root.children[0]->material.roughness, 0.3f);
+    EXPECT_EQ(root.children[1]->children.at(0)->text, "Audio");
+}
+
+TEST(Include, ErrorInAnIncludedFileNamesItAndTheIncludeChain) {
+    const auto folder = test::scratchFolder("include-chain");
+    test::writeText(folder / "parts/outer.xml", "<ui-fragment>\n  <include src=\"inner.xml\"/>\n</ui-fragment>\n");
+    test::writeText(folder / "parts/inner.xml", "<ui-fragment>\n  <buton/>\n</ui-fragment>\n");
+    const std::string main = test::writeText(folder / "main.xml", "<ui>\n  <include src=\"parts/outer.xml\"/>\n</ui>\n");
+    const UiLoadResult result = Ui::loadFile(main);
+    EXPECT_FALSE(result.ui);
+    ASSERT_EQ(result.diagnostics.size(), 1u);
+    const std::string dir = folder.string();
+    EXPECT_EQ(result.diagnostics[0].includeChain,
+              (std::vector<std::string>{dir + "/main.xml:2:3", dir + "/parts/outer.xml:2:3"}));
+    EXPECT_EQ(test::printed(result.diagnostics),
+              dir + "/parts/inner.xml:2:3: error: unknown element <buton>; did you mean <button>?\n"
+                    "   <buton/>\n"
+                    "   ^\n" +
+                  dir + "/parts/outer.xml:2:3: note: included from here\n" + dir +
+                  "/main.xml:2:3: note: included from here\n");
+}
+
+TEST(Include, MissingFileIsAnErrorAtTheSource) {
+    const auto folder = test::scratchFolder("include-missing");
+    const std::string main = test::writeText(folder / "main.xml", "<ui>\n  <include src=\"nowhere.xml\"/>\n</ui>\n");
+    const UiLoadResult result = Ui::loadFile(main);
+    EXPECT_FALSE(result.ui);
+    EXPECT_EQ(test::printed(result.diagnostics),
+              main + ":2:17: error: cannot open included file 'nowhere.xml' (looked for '" + folder.string() +
+                  "/nowhere.xml')\n"
+                  "   <include src=\"nowhere.xml\"/>\n"
+                  "                 ^\n");
+}
+
+TEST(Include, CycleIsAnErrorNamingEveryFileInIt) {
+    const auto folder = test::scratchFolder("include-cycle");
+    test::writeText(folder / "a.xml", "<ui-fragment>\n  <include src=\"b.xml\"/>\n</ui-fragment>\n");
+    test::writeText(folder / "b.xml", "<ui-fragment>\n  <include src=\"./a.xml\"/>\n</ui-fragment>\n");
+    const std::string main = test::writeText(folder / "main.xml", "<ui>\n  <include src=\"a.xml\"/>\n</ui>\n");
+    const UiLoadResult result = Ui::loadFile(main);
+    EXPECT_FALSE(result.ui);
+    const std::string dir = folder.string();
+    EXPECT_EQ(test::printed(result.diagnostics),
+              dir + "/b.xml:2:17: error: include cycle: " + dir + "/a.xml -> " + dir + "/b.xml -> " + dir +
+                  "/a.xml\n"
+                  "   <include src=\"./a.xml\"/>\n"
+                  "                 ^\n" +
+                  dir + "/a.xml:2:3: note: included from here\n" + dir + "/main.xml:2:3: note: included from here\n");
+}
+
+TEST(Include, FileIncludingItselfIsACycle) {
+    const auto folder = test::scratchFolder("include-self");
+    const std::string main = test::writeText(folder / "main.xml", "<ui>\n  <include src=\"main.xml\"/>\n</ui>\n");
+    const UiLoadResult result = Ui::loadFile(main);
+    EXPECT_EQ(test::printed(result.diagnostics), main + ":2:17: error: include cycle: " + main + " -> " + main +
+                                                     "\n   <include src=\"main.xml\"/>\n                 ^\n");
+}
+
+TEST(Include, IncludedRootMustBeAFragment) {
+    const auto folder = test::scratchFolder("include-root");
+    test::writeText(folder / "part.xml", "<ui>\n  <button/>\n</ui>\n");
+    const std::string main = test::writeText(folder / "main.xml", "<ui>\n  <include src=\"part.xml\"/>\n</ui>\n");
+    const UiLoadResult result = Ui::loadFile(main);
+    EXPECT_EQ(test::printed(result.diagnostics),
+              folder.string() + "/part.xml:1:1: error: the root element of an included file must be <ui-fragment>, "
+                                "not <ui>\n <ui>\n ^\n" +
+                  main + ":2:3: note: included from here\n");
+}
+
+TEST(Include, SyntaxErrorInAnIncludedFileIsReportedThereAndTheIncluderStillChecked) {
+    const auto folder = test::scratchFolder("include-syntax");
+    test::writeText(folder / "part.xml", "<ui-fragment>\n  <row>\n</ui-fragment>\n");
+    const std::string main = test::writeText(folder / "main.xml", "<ui>\n  <include src=\"part.xml\"/>\n  <buton/>\n</ui>\n");
+    const UiLoadResult result = Ui::loadFile(main);
+    ASSERT_EQ(result.diagnostics.size(), 2u) << test::printed(result.diagnostics);
+    EXPECT_EQ(result.diagnostics[0].file, folder.string() + "/part.xml");
+    EXPECT_EQ(result.diagnostics[0].message, "closing tag </ui-fragment> does not match <row>");
+    EXPECT_EQ(result.diagnostics[1].message, "unknown element <buton>; did you mean <button>?");
+}
+
+}  // namespace
+}  // namespace glint
