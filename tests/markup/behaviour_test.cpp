@@ -11,11 +11,7 @@
 namespace glint {
 namespace {
 
-std::unique_ptr<Ui> loadClean(const std::string& markup) {
-    UiLoadResult result = test::loadMarkup(markup);
-    EXPECT_TRUE(result.diagnostics.empty()) << test::printed(result.diagnostics);
-    return std::move(result.ui);
-}
+using test::loadClean;
 
 TEST(States, OverridesApplyWhileOnAndTheBaseReturnsWhenOff) {
     auto ui = loadClean(R"(<ui><button id="b" opacity="0.9" curvature="0.3">

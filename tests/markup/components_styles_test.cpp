@@ -6,11 +6,7 @@
 namespace glint {
 namespace {
 
-std::unique_ptr<Ui> loadClean(const std::string& markup) {
-    UiLoadResult result = test::loadMarkup(markup);
-    EXPECT_TRUE(result.diagnostics.empty()) << test::printed(result.diagnostics);
-    return std::move(result.ui);
-}
+using test::loadClean;
 
 TEST(Components, ArgumentsReplaceParametersAndDefaultsFillTheRest) {
     auto ui = loadClean(R"(<ui>

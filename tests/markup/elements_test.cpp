@@ -10,11 +10,7 @@
 namespace glint {
 namespace {
 
-std::unique_ptr<Ui> loadClean(const std::string& markup) {
-    UiLoadResult result = test::loadMarkup(markup);
-    EXPECT_TRUE(result.diagnostics.empty()) << test::printed(result.diagnostics);
-    return std::move(result.ui);
-}
+using test::loadClean;
 
 TEST(Elements, EveryWidgetTakesIdMaterialVisibleEnabledOpacityClassAndOnClick) {
     for (std::string_view element : widgetElementNames()) {

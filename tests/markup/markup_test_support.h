@@ -4,6 +4,8 @@
 #include <glint/Ui.h>
 
 #include "test_paths.h"
+
+#include <gtest/gtest.h>
 #include "widgets/properties.h"
 #include "widgets/ui_tree.h"
 
@@ -27,6 +29,13 @@ inline std::string printed(const std::vector<Diagnostic>& diagnostics) {
     for (const Diagnostic& d : diagnostics) out += formatDiagnostic(d);
     std::printf("%s", out.c_str());
     return out;
+}
+
+// Loads markup that must compile without a single diagnostic; any diagnostic fails the test and is printed.
+inline std::unique_ptr<Ui> loadClean(const std::string& markup) {
+    UiLoadResult result = loadMarkup(markup);
+    EXPECT_TRUE(result.diagnostics.empty()) << printed(result.diagnostics);
+    return std::move(result.ui);
 }
 
 // An empty folder for one test's files under the build tree.
