@@ -48,8 +48,8 @@ struct DisplayDeclaration {
     bool legibilityGuard = true;  // back labels whose contrast with what is behind them is under 4.5:1
 };
 
-// A value of the UI's data model (<data path type value>): a number, a boolean, text, or a colour (sRGB with
-// alpha, 0..1). Write numbers as doubles (1.0, not 1): the alternative is chosen by the argument's type.
+// A value of the UI's data model (<value name type default/> in <data>): a number, a boolean, text, or a colour
+// (sRGB with alpha, 0..1). Write numbers as doubles (1.0, not 1): the alternative is chosen by the argument's type.
 using UiDataValue = std::variant<double, bool, std::string, glm::vec4>;
 
 // What a registered handler hears: the event ("click", "change") and the id of the widget whose on-click or
@@ -87,7 +87,7 @@ public:
     // A property's current value as markup text, or an error naming the unknown id or property.
     Result<std::string> property(const std::string& id, const std::string& property) const;
 
-    // The data model, by dotted path as <data path="..."> declares it. The model and its observers outlive
+    // The data model, by dotted path as <value name="..."> in <data> declares it. The model and its observers outlive
     // reload(). setData fails, changing nothing, for an undeclared path or a value of another type than the
     // declaration's; setting the value a path already holds notifies nobody.
     using ObserverId = std::uint64_t;

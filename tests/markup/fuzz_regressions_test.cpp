@@ -27,15 +27,13 @@ int replayFolder(const std::string& folder) {
     return replayed;
 }
 
-TEST(FuzzRegressions, KeptCrashingInputsNowPassTheFuzzersChecks) {
-    const int replayed = replayFolder("tests/fuzz/regressions");
-    std::printf("regression inputs replayed: %d\n", replayed);
-}
-
-TEST(FuzzRegressions, EverySeedPassesTheFuzzersChecks) {
-    const int replayed = replayFolder("tests/fuzz/corpus");
-    std::printf("seeds replayed: %d\n", replayed);
-    EXPECT_GE(replayed, 40);
+// The regressions folder holds what the fuzzer once broke (empty while it has found nothing); the seeds are
+// the corpus it starts from. Both must pass its checks in every build, not only in the clang fuzz build.
+TEST(FuzzRegressions, KeptInputsAndEverySeedPassTheFuzzersChecks) {
+    const int regressions = replayFolder("tests/fuzz/regressions");
+    const int seeds = replayFolder("tests/fuzz/corpus");
+    std::printf("replayed %d regression inputs and %d seeds\n", regressions, seeds);
+    EXPECT_GE(seeds, 40);
 }
 
 }  // namespace
