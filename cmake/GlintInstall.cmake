@@ -1,12 +1,13 @@
-# `cmake --install`: the public headers, every module's static library, the `glint` program, the default assets,
-# a CMake package (find_package(Glint CONFIG) gives Glint::glint) and glint.pc. Included after all modules exist.
+# `cmake --install`: the public headers, every module's static library, the shared library libglint.so, the
+# `glint` program, the default assets, a CMake package (find_package(Glint CONFIG) gives Glint::glint, static, and
+# Glint::glint_shared) and glint.pc / glint-shared.pc. Included after all modules exist.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 # In dependency order, most dependent first, as a static link line needs them (glint.pc).
 set(GLINT_MODULE_LIBRARIES
   glint_snapshot glint_render glint_backends glint_markup glint_widgets glint_scene glint_capture glint_camera
-  glint_lighting glint_io glint_text glint_shaders)
+  glint_lighting glint_io glint_text glint_shaders glint_version)
 set(GLINT_INTERFACE_LIBRARIES glint_gl glint_warnings)
 
 # The modules name their include folders in the source tree; consumers of the installed package get only
@@ -32,7 +33,28 @@ target_include_directories(glint_package INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 add_library(Glint::glint ALIAS glint_package)
 
-install(TARGETS ${GLINT_MODULE_LIBRARIES} ${GLINT_INTERFACE_LIBRARIES} glint_package
+# libglint.so: every module in one shared library. Its own source is the version function, which the static
+# modules carry in glint_version; the other modules go in whole. Only GLM (header-only) reaches its users: the
+# public headers name no other third-party type, so OpenCV, EGL, FreeType and the rest stay private to it.
+set(GLINT_SHARED_MODULES ${GLINT_MODULE_LIBRARIES})
+list(REMOVE_ITEM GLINT_SHARED_MODULES glint_version)
+add_library(glint_shared SHARED ${PROJECT_SOURCE_DIR}/runtime/version/library_version.cpp)
+set_target_properties(glint_shared PROPERTIES OUTPUT_NAME glint EXPORT_NAME glint_shared
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+# The archives go in whole first; listed again as targets, they bring their own dependencies (and build order).
+# (CMake's $<LINK_LIBRARY:WHOLE_ARCHIVE> refuses modules that also reach the link line through each other.)
+set(GLINT_SHARED_ARCHIVES "")
+foreach(module IN LISTS GLINT_SHARED_MODULES)
+  list(APPEND GLINT_SHARED_ARCHIVES "$<TARGET_FILE:${module}>")
+endforeach()
+target_link_libraries(glint_shared PRIVATE -Wl,--whole-archive ${GLINT_SHARED_ARCHIVES} -Wl,--no-whole-archive
+  ${GLINT_SHARED_MODULES} glint_warnings PUBLIC glm::glm)
+target_link_options(glint_shared PRIVATE -Wl,--no-undefined)
+target_include_directories(glint_shared INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+add_library(Glint::glint_shared ALIAS glint_shared)
+
+install(TARGETS ${GLINT_MODULE_LIBRARIES} ${GLINT_INTERFACE_LIBRARIES} glint_package glint_shared
   EXPORT GlintTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
@@ -61,4 +83,6 @@ endif()
 file(RELATIVE_PATH GLINT_PC_PREFIX_FROM_PCDIR "/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/")
 string(REGEX REPLACE "/$" "" GLINT_PC_PREFIX_FROM_PCDIR "${GLINT_PC_PREFIX_FROM_PCDIR}")
 configure_file(${PROJECT_SOURCE_DIR}/cmake/glint.pc.in ${PROJECT_BINARY_DIR}/glint.pc @ONLY)
-install(FILES ${PROJECT_BINARY_DIR}/glint.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+configure_file(${PROJECT_SOURCE_DIR}/cmake/glint-shared.pc.in ${PROJECT_BINARY_DIR}/glint-shared.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/glint.pc ${PROJECT_BINARY_DIR}/glint-shared.pc
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

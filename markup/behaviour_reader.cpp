@@ -8,7 +8,7 @@
 
 namespace glint::markup {
 
-std::optional<StateOverrides> readState(const MarkupNode& element, std::optional<WidgetKind> kind,
+std::optional<StateOverrides> readState(const MarkupNode& element, std::optional<WidgetClass> kind,
                                         const PropertyReader& reader) {
     DiagnosticSink& sink = reader.sink;
     checkNoText(element, sink);
@@ -38,7 +38,7 @@ std::optional<StateOverrides> readState(const MarkupNode& element, std::optional
     return state;
 }
 
-std::optional<Transition> readTransition(const MarkupNode& element, std::optional<WidgetKind> kind,
+std::optional<Transition> readTransition(const MarkupNode& element, std::optional<WidgetClass> kind,
                                          DiagnosticSink& sink) {
     checkAttributes(element, findElement("transition")->attributes, sink);
     checkNoText(element, sink);

@@ -11,9 +11,9 @@
 namespace glint::markup {
 
 // `kind` is known inside a widget or a style that names an element; a class or id style takes any property.
-std::optional<StateOverrides> readState(const MarkupNode& element, std::optional<WidgetKind> kind,
+std::optional<StateOverrides> readState(const MarkupNode& element, std::optional<WidgetClass> kind,
                                         const PropertyReader& reader);
-std::optional<Transition> readTransition(const MarkupNode& element, std::optional<WidgetKind> kind,
+std::optional<Transition> readTransition(const MarkupNode& element, std::optional<WidgetClass> kind,
                                          DiagnosticSink& sink);
 
 // Later lists win: a state's overrides merge into the same state's earlier ones property by property, and a

@@ -30,7 +30,7 @@ std::optional<std::string> bindingPath(std::string_view value) {
 }
 
 std::optional<std::variant<PropertySetting, BindingRequest>> PropertyReader::read(const MarkupAttribute& a,
-                                                                                  std::optional<WidgetKind> kind,
+                                                                                  std::optional<WidgetClass> kind,
                                                                                   std::string_view where,
                                                                                   PropertyPlace place) const {
     const PropertyDescriptor* property = kind ? findProperty(*kind, a.name) : findPropertyByName(a.name);

@@ -33,11 +33,11 @@ struct PropertyReader {
     const UiBehaviour& behaviour;  // its materials resolve material names
     DiagnosticSink& sink;
 
-    // `kind` is the widget kind when it is known (a widget, its state, a style that names an element); a style
+    // `kind` is the widget's class when it is known (a widget, its state, a style that names an element); a style
     // selecting by class or id takes any property of the table. Returns a setting or a binding; nothing after
     // reporting the problem.
     std::optional<std::variant<PropertySetting, BindingRequest>> read(const MarkupAttribute& attribute,
-                                                                     std::optional<WidgetKind> kind,
+                                                                     std::optional<WidgetClass> kind,
                                                                      std::string_view where,
                                                                      PropertyPlace place) const;
 };

@@ -22,7 +22,7 @@ bool hasClass(std::string_view classes, std::string_view name) {
     return false;
 }
 
-std::optional<Selector> parseSelector(std::string_view text, std::string& error) {
+std::optional<Selector> parseSelector(std::string_view text, const WidgetRegistry& widgetTypes, std::string& error) {
     Selector selector;
     std::size_t at = 0;
     auto readName = [&]() {
@@ -32,10 +32,14 @@ std::optional<Selector> parseSelector(std::string_view text, std::string& error)
     };
     if (at < text.size() && isSelectorNameChar(text[at])) {
         const std::string_view name = readName();
-        selector.element = widgetKindFromElement(name);
-        if (!selector.element) {
-            error = "'" + std::string(name) + "' is not a widget element" +
-                    didYouMean(name, widgetElementNames(), "'", "'");
+        if (const std::optional<WidgetKind> kind = widgetKindFromElement(name)) {
+            selector.element = *kind;
+        } else if (const WidgetType* type = widgetTypes.find(name)) {
+            selector.element = WidgetClass(*type->definition());
+        } else {
+            std::vector<std::string_view> names(widgetElementNames().begin(), widgetElementNames().end());
+            for (const WidgetType& custom : widgetTypes.types()) names.push_back(custom.element());
+            error = "'" + std::string(name) + "' is not a widget element" + didYouMean(name, names, "'", "'");
             return std::nullopt;
         }
     }
@@ -64,13 +68,14 @@ std::optional<Selector> parseSelector(std::string_view text, std::string& error)
 
 }  // namespace
 
-bool Selector::matches(WidgetKind kind, std::string_view widgetId, std::string_view widgetClasses) const {
-    if (element && *element != kind) return false;
+bool Selector::matches(const WidgetClass& widgetClass, std::string_view widgetId, std::string_view widgetClasses) const {
+    if (element && *element != widgetClass) return false;
     if (!id.empty() && id != widgetId) return false;
     return std::all_of(classes.begin(), classes.end(), [&](const std::string& c) { return hasClass(widgetClasses, c); });
 }
 
-std::optional<std::vector<Selector>> parseSelectors(std::string_view text, std::string& error) {
+std::optional<std::vector<Selector>> parseSelectors(std::string_view text, const WidgetRegistry& widgetTypes,
+                                                    std::string& error) {
     std::vector<Selector> selectors;
     std::size_t at = 0;
     while (true) {
@@ -78,7 +83,7 @@ std::optional<std::vector<Selector>> parseSelectors(std::string_view text, std::
         std::string_view part = text.substr(at, comma - at);
         while (!part.empty() && part.front() == ' ') part.remove_prefix(1);
         while (!part.empty() && part.back() == ' ') part.remove_suffix(1);
-        std::optional<Selector> selector = parseSelector(part, error);
+        std::optional<Selector> selector = parseSelector(part, widgetTypes, error);
         if (!selector) return std::nullopt;
         selectors.push_back(std::move(*selector));
         if (comma == text.size()) break;
@@ -93,7 +98,7 @@ void StyleSheet::add(const MarkupNode& style, const PropertyReader& reader) {
     const MarkupAttribute* selectorAttribute = requireAttribute(style, "selector", sink);
     if (!selectorAttribute) return;
     std::string error;
-    const std::optional<std::vector<Selector>> selectors = parseSelectors(selectorAttribute->value, error);
+    const std::optional<std::vector<Selector>> selectors = parseSelectors(selectorAttribute->value, reader.behaviour.widgetTypes, error);
     if (!selectors) {
         reportInvalidValue(*selectorAttribute, error, sink);
         return;
@@ -127,10 +132,11 @@ void StyleSheet::add(const MarkupNode& style, const PropertyReader& reader) {
     }
 }
 
-std::vector<const StyleRule*> StyleSheet::matching(WidgetKind kind, std::string_view id, std::string_view classes) const {
+std::vector<const StyleRule*> StyleSheet::matching(const WidgetClass& widgetClass, std::string_view id,
+                                                  std::string_view classes) const {
     std::vector<const StyleRule*> out;
     for (const StyleRule& rule : rules_) {
-        if (!rule.selector.matches(kind, id, classes)) continue;
+        if (!rule.selector.matches(widgetClass, id, classes)) continue;
         rule.matched = true;
         out.push_back(&rule);
     }

@@ -15,13 +15,13 @@
 namespace glint::markup {
 
 struct Selector {
-    std::optional<WidgetKind> element;
+    std::optional<WidgetClass> element;
     std::vector<std::string> classes;
     std::string id;
 
     // (ids, classes, elements) as one number: each count stays far below 100.
     int specificity() const { return (id.empty() ? 0 : 10000) + 100 * static_cast<int>(classes.size()) + (element ? 1 : 0); }
-    bool matches(WidgetKind kind, std::string_view widgetId, std::string_view widgetClasses) const;
+    bool matches(const WidgetClass& widgetClass, std::string_view widgetId, std::string_view widgetClasses) const;
 };
 
 struct StyleRule {
@@ -35,14 +35,16 @@ struct StyleRule {
     mutable bool matched = false;
 };
 
-// Parses "button.primary, #play"; nothing, with `error` saying why, when it is not a selector list.
-std::optional<std::vector<Selector>> parseSelectors(std::string_view text, std::string& error);
+// Parses "button.primary, #play"; nothing, with `error` saying why, when it is not a selector list. Element names
+// are the built-in ones and those of `widgetTypes`.
+std::optional<std::vector<Selector>> parseSelectors(std::string_view text, const WidgetRegistry& widgetTypes,
+                                                    std::string& error);
 
 class StyleSheet {
 public:
     void add(const MarkupNode& style, const PropertyReader& reader);
     // The rules that match, weakest first: applying them in this order leaves the strongest value.
-    std::vector<const StyleRule*> matching(WidgetKind kind, std::string_view id, std::string_view classes) const;
+    std::vector<const StyleRule*> matching(const WidgetClass& widgetClass, std::string_view id, std::string_view classes) const;
     // A rule that matches nothing is probably a misspelt class or id.
     void warnUnmatched(DiagnosticSink& sink) const;
 

@@ -29,7 +29,7 @@ class UiCompiler {
 public:
     UiCompiler(const FileReader& reader, DiagnosticSink& sink) : sources_(reader), sink_(sink) {}
 
-    std::unique_ptr<UiTree> compile(const std::string& fileName, std::string text) {
+    std::unique_ptr<UiTree> compile(const std::string& fileName, std::string text, const WidgetRegistry& widgetTypes) {
         const SourceFile& file = sources_.add(fileName, std::move(text));
         std::optional<MarkupDocument> document = parseMarkup(file, sink_);
         if (!document) return nullptr;
@@ -45,6 +45,7 @@ public:
 
         auto tree = std::make_unique<UiTree>();
         tree->sourcePath = fileName;
+        tree->behaviour.widgetTypes = widgetTypes;
         tree->root.kind = WidgetKind::Stack;
         tree->root.width = {Length::Unit::Fill, 0.0f};
         tree->root.height = {Length::Unit::Fill, 0.0f};
@@ -166,9 +167,9 @@ private:
 }  // namespace
 
 std::unique_ptr<UiTree> compileUi(const std::string& fileName, std::string text, const FileReader& reader,
-                                  std::vector<Diagnostic>& diagnostics) {
+                                  const WidgetRegistry& widgetTypes, std::vector<Diagnostic>& diagnostics) {
     DiagnosticSink sink;
-    std::unique_ptr<UiTree> tree = UiCompiler(reader, sink).compile(fileName, std::move(text));
+    std::unique_ptr<UiTree> tree = UiCompiler(reader, sink).compile(fileName, std::move(text), widgetTypes);
     std::vector<Diagnostic> reported = sink.take();
     diagnostics.insert(diagnostics.end(), reported.begin(), reported.end());
     return tree;

@@ -14,8 +14,9 @@
 
 namespace glint::markup {
 
-// `fileName` names the text in diagnostics and anchors relative paths; `reader` reads included files.
+// `fileName` names the text in diagnostics and anchors relative paths; `reader` reads included files;
+// `widgetTypes` are the custom elements the markup may use.
 std::unique_ptr<UiTree> compileUi(const std::string& fileName, std::string text, const FileReader& reader,
-                                  std::vector<Diagnostic>& diagnostics);
+                                  const WidgetRegistry& widgetTypes, std::vector<Diagnostic>& diagnostics);
 
 }  // namespace glint::markup

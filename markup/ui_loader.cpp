@@ -9,24 +9,25 @@
 
 namespace glint {
 
-UiLoadResult Ui::loadString(std::string_view markupText, const std::string& fileName) {
+UiLoadResult Ui::loadString(std::string_view markupText, const std::string& fileName,
+                            const WidgetRegistry& widgetTypes) {
     UiLoadResult result;
-    std::unique_ptr<UiTree> tree =
-        markup::compileUi(fileName, std::string(markupText), markup::readFileFromDisk, result.diagnostics);
+    std::unique_ptr<UiTree> tree = markup::compileUi(fileName, std::string(markupText), markup::readFileFromDisk,
+                                                     widgetTypes, result.diagnostics);
     if (!tree) return result;
     connectBindings(*tree);
     result.ui = std::make_unique<Ui>(std::move(tree));
     return result;
 }
 
-UiLoadResult Ui::loadFile(const std::string& path) {
+UiLoadResult Ui::loadFile(const std::string& path, const WidgetRegistry& widgetTypes) {
     std::optional<std::string> text = markup::readFileFromDisk(path);
     if (!text) {
         UiLoadResult result;
         result.diagnostics.push_back({Severity::Error, path, 0, 0, "cannot open UI file", {}, {}});
         return result;
     }
-    return loadString(*text, path);
+    return loadString(*text, path, widgetTypes);
 }
 
 std::vector<Diagnostic> Ui::reload() {
@@ -37,7 +38,8 @@ std::vector<Diagnostic> Ui::reload() {
         diagnostics.push_back({Severity::Error, path, 0, 0, "cannot open UI file", {}, {}});
         return diagnostics;
     }
-    std::unique_ptr<UiTree> tree = markup::compileUi(path, std::move(*text), markup::readFileFromDisk, diagnostics);
+    std::unique_ptr<UiTree> tree = markup::compileUi(path, std::move(*text), markup::readFileFromDisk,
+                                                     tree_->behaviour.widgetTypes, diagnostics);
     if (!tree) return diagnostics;
     // The data and the handlers belong to the application, not to the file: the new tree takes them over, and
     // the old tree's bindings let go of the model when it is destroyed.

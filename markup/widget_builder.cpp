@@ -5,6 +5,7 @@
 #include "property_reader.h"
 #include "schema.h"
 #include "widgets/bindings.h"
+#include "widgets/custom_widget_type.h"
 #include "widgets/property_values.h"
 #include "widgets/widget_defaults.h"
 
@@ -55,16 +56,22 @@ WidgetBuilder::WidgetBuilder(UiTree& tree, DiagnosticSink& sink, const Component
 std::unique_ptr<Widget> WidgetBuilder::build(const MarkupNode& element) {
     if (tooMany_) return nullptr;
     if (components_.find(element.name)) return buildInstance(element);
-    if (const std::optional<WidgetKind> kind = widgetKindFromElement(element.name)) {
-        if (++widgetCount_ > kMaxWidgets) {
-            tooMany_ = true;
-            sink_.error(element.site, "the UI expands to more than " + std::to_string(kMaxWidgets) + " widgets");
-            return nullptr;
-        }
-        return buildWidget(element, *kind);
+    std::optional<WidgetClass> kind;
+    if (const std::optional<WidgetKind> builtIn = widgetKindFromElement(element.name)) {
+        kind = *builtIn;
+    } else if (const WidgetType* custom = tree_.behaviour.widgetTypes.find(element.name)) {
+        kind = WidgetClass(*custom->definition());
     }
-    reportMisplaced(element);
-    return nullptr;
+    if (!kind) {
+        reportMisplaced(element);
+        return nullptr;
+    }
+    if (++widgetCount_ > kMaxWidgets) {
+        tooMany_ = true;
+        sink_.error(element.site, "the UI expands to more than " + std::to_string(kMaxWidgets) + " widgets");
+        return nullptr;
+    }
+    return buildWidget(element, *kind);
 }
 
 void WidgetBuilder::reportMisplaced(const MarkupNode& element) {
@@ -74,6 +81,7 @@ void WidgetBuilder::reportMisplaced(const MarkupNode& element) {
     }
     std::vector<std::string_view> names(elementNames().begin(), elementNames().end());
     for (std::string_view component : components_.names()) names.push_back(component);
+    for (const WidgetType& custom : tree_.behaviour.widgetTypes.types()) names.push_back(custom.element());
     sink_.error(element.site, "unknown element <" + element.name + ">" + didYouMean(element.name, names, "<", ">"));
 }
 
@@ -92,8 +100,10 @@ std::unique_ptr<Widget> WidgetBuilder::buildInstance(const MarkupNode& instance)
     return widget;
 }
 
-std::unique_ptr<Widget> WidgetBuilder::buildWidget(const MarkupNode& element, WidgetKind kind) {
-    std::unique_ptr<Widget> widget = makeWidget(kind);
+std::unique_ptr<Widget> WidgetBuilder::buildWidget(const MarkupNode& element, const WidgetClass& kind) {
+    std::unique_ptr<Widget> widget =
+        kind.custom ? makeCustomWidget(tree_.behaviour.widgetTypes.find(kind.custom->element)->definition())
+                    : makeWidget(kind.kind);
     checkNoText(element, sink_);
     const PropertyReader reader{tree_.behaviour, sink_};
 
@@ -173,7 +183,7 @@ void WidgetBuilder::readChildren(const MarkupNode& element, Widget& widget, std:
     for (const MarkupNode& child : element.children) {
         if (!child.isElement()) continue;
         if (child.name == "state") {
-            std::optional<StateOverrides> state = readState(child, widget.kind, reader);
+            std::optional<StateOverrides> state = readState(child, classOf(widget), reader);
             if (!state) continue;
             if (std::any_of(states.begin(), states.end(), [&](const StateOverrides& s) { return s.state == state->state; })) {
                 sink_.error(child.site, "<" + element.name + "> has two <state name=\"" +

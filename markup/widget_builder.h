@@ -26,7 +26,7 @@ public:
 
 private:
     std::unique_ptr<Widget> buildInstance(const MarkupNode& instance);
-    std::unique_ptr<Widget> buildWidget(const MarkupNode& element, WidgetKind kind);
+    std::unique_ptr<Widget> buildWidget(const MarkupNode& element, const WidgetClass& kind);
     void readChildren(const MarkupNode& element, Widget& widget, std::vector<StateOverrides>& states,
                       std::vector<const MarkupNode*>& transitions);
     void bind(Widget& widget, const BindingRequest& request);

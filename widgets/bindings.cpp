@@ -76,7 +76,7 @@ void connectBindings(UiTree& tree) {
 }
 
 bool applyUserInput(UiTree& tree, Widget& widget, std::string_view propertyName, const PropertyValue& value) {
-    const PropertyDescriptor* property = findProperty(widget.kind, propertyName);
+    const PropertyDescriptor* property = findProperty(classOf(widget), propertyName);
     if (!property || !widget.enabled || value.index() != property->get(widget).index()) return false;
     PropertyValue entered = value;
     // A slider's value stays within its own range, whatever the pointer did.

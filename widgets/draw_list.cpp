@@ -1,5 +1,7 @@
 #include "draw_list.h"
 
+#include "custom_widget_draw.h"
+
 #include <glint/Color.h>
 
 #include <algorithm>
@@ -60,11 +62,11 @@ void addSlider(const Widget& w, float opacity, std::vector<DrawCommand>& out) {
     out.push_back(knob({track.x + track.width * fraction - 0.5f * thumb, frame.y, thumb, thumb}, opacity));
 }
 
-void collect(const Widget& w, const Widget* focused, float inheritedOpacity, std::vector<DrawCommand>& out) {
+void collect(const UiTree& tree, const Widget& w, float inheritedOpacity, std::vector<DrawCommand>& out) {
     if (!w.visible) return;
     const float opacity = inheritedOpacity * w.opacity;
     if (opacity <= 0.0f) return;
-    if (w.lift > 0.0f && w.drawsSurface) out.push_back(LiftShadow{w.frame, w.shape.cornerRadius, w.lift, opacity});
+    if (w.lift > 0.0f && (w.drawsSurface || w.customType)) out.push_back(LiftShadow{w.frame, w.shape.cornerRadius, w.lift, opacity});
     switch (w.kind) {
         case WidgetKind::Toggle: addToggle(w, opacity, out); break;
         case WidgetKind::Slider: addSlider(w, opacity, out); break;
@@ -75,6 +77,7 @@ void collect(const Widget& w, const Widget* focused, float inheritedOpacity, std
         case WidgetKind::Model:
             out.push_back(ModelDraw{w.frame, w.source, effectiveMaterial(w), w.yawDegrees, w.pitchDegrees, opacity});
             break;
+        case WidgetKind::Custom: addCustomWidget(tree, w, opacity, out); break;
         case WidgetKind::Button:
             out.push_back(LitSurface{w.frame, w.shape, effectiveMaterial(w), opacity, emissionOf(w)});
             if (!w.text.empty()) {
@@ -85,19 +88,19 @@ void collect(const Widget& w, const Widget* focused, float inheritedOpacity, std
             if (w.drawsSurface) out.push_back(LitSurface{w.frame, w.shape, effectiveMaterial(w), opacity, emissionOf(w)});
             break;
     }
-    if (&w == focused) {
+    if (&w == tree.input.focused) {
         const float radius = w.kind == WidgetKind::Toggle || w.kind == WidgetKind::Slider ? 0.5f * w.frame.height
                                                                                          : w.shape.cornerRadius;
         out.push_back(FocusRing{w.frame, radius, opacity});
     }
-    for (const auto& child : w.children) collect(*child, focused, opacity, out);
+    for (const auto& child : w.children) collect(tree, *child, opacity, out);
 }
 
 }  // namespace
 
-std::vector<DrawCommand> collectDrawList(const Widget& root, const Widget* focused) {
+std::vector<DrawCommand> collectDrawList(const UiTree& tree) {
     std::vector<DrawCommand> commands;
-    collect(root, focused, 1.0f, commands);
+    collect(tree, tree.root, 1.0f, commands);
     return commands;
 }
 

@@ -62,7 +62,8 @@ struct FocusRing {
 
 using DrawCommand = std::variant<LitSurface, LiftShadow, TextRun, ImageQuad, ModelDraw, FocusRing>;
 
-// `focused` (may be null) gets a focus ring drawn over it.
-std::vector<DrawCommand> collectDrawList(const Widget& root, const Widget* focused);
+struct UiTree;
+// The laid-out tree's commands; the focused widget gets a focus ring drawn over it.
+std::vector<DrawCommand> collectDrawList(const UiTree& tree);
 
 }  // namespace glint

@@ -1,6 +1,7 @@
 #include "input.h"
 
 #include "bindings.h"
+#include "custom_widget_type.h"
 #include "events.h"
 #include "ui_tree.h"
 #include "widget_states.h"
@@ -12,6 +13,7 @@ namespace glint {
 namespace {
 
 bool isControl(const Widget& w) {
+    if (w.customType) return w.customType->interactive;
     return w.kind == WidgetKind::Button || w.kind == WidgetKind::Toggle || w.kind == WidgetKind::Slider;
 }
 
@@ -56,10 +58,11 @@ bool setFocused(UiTree& tree, Widget* widget) {
     return true;
 }
 
-// What a click (or Activate on the focused widget) does: a toggle flips, a button fires on-click.
+// What a click (or Activate on the focused widget) does: a toggle flips, a button or an interactive custom
+// widget fires on-click.
 bool activate(UiTree& tree, Widget& widget) {
     if (widget.kind == WidgetKind::Toggle) return applyUserInput(tree, widget, "checked", !widget.checked);
-    if (widget.kind == WidgetKind::Button) return dispatch(tree, widget, "click");
+    if (widget.kind == WidgetKind::Button || widget.kind == WidgetKind::Custom) return dispatch(tree, widget, "click");
     return false;
 }
 

@@ -16,7 +16,8 @@ struct InputState {
     bool dragging = false;      // `pressed` is a slider following the pointer
 };
 
-// The topmost visible, enabled control (button, toggle, slider, model) whose frame contains (x, y).
+// The topmost visible, enabled control (button, toggle, slider, interactive custom widget) whose frame contains
+// (x, y).
 Widget* hitTest(Widget& root, float x, float y);
 
 bool handlePointer(UiTree& tree, const PointerEvent& event);

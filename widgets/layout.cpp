@@ -1,5 +1,6 @@
 #include "layout.h"
 
+#include "custom_widget_type.h"
 #include "text/font_library.h"
 
 #include <algorithm>
@@ -25,6 +26,7 @@ MeasuredSize intrinsicSize(const Widget& widget) {
         case WidgetKind::Model: return {160.0f, 160.0f};
         case WidgetKind::Image: return {128.0f, 128.0f};
         case WidgetKind::Label: return textSize(widget);
+        case WidgetKind::Custom: return {widget.customType->width, widget.customType->height};
         default: return {0.0f, 0.0f};
     }
 }

@@ -1,10 +1,10 @@
 #include "properties.h"
 
+#include "custom_widget_type.h"
 #include "property_values.h"
 
 #include <glint/Color.h>
 
-#include <algorithm>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -18,7 +18,8 @@ constexpr unsigned bit(WidgetKind kind) { return 1u << static_cast<unsigned>(kin
 constexpr unsigned kContainers = bit(WidgetKind::Column) | bit(WidgetKind::Row) | bit(WidgetKind::Stack) |
                                  bit(WidgetKind::Grid) | bit(WidgetKind::GlassPanel);
 constexpr unsigned kControls = bit(WidgetKind::Button) | bit(WidgetKind::Toggle) | bit(WidgetKind::Slider);
-constexpr unsigned kSurfaces = kContainers | kControls | bit(WidgetKind::Model);
+// A custom widget takes the surface attributes: what it draws with its own material uses them.
+constexpr unsigned kSurfaces = kContainers | kControls | bit(WidgetKind::Model) | bit(WidgetKind::Custom);
 constexpr unsigned kTexts = bit(WidgetKind::Label) | bit(WidgetKind::Button);
 constexpr unsigned kAll = kSurfaces | bit(WidgetKind::Label) | bit(WidgetKind::Image) | bit(WidgetKind::Spacer);
 
@@ -145,9 +146,33 @@ std::string enumList(std::span<const std::string_view> names) {
 
 }  // namespace
 
-const PropertyDescriptor* findProperty(WidgetKind kind, std::string_view name) {
+WidgetClass classOf(const Widget& widget) {
+    return widget.customType ? WidgetClass(*widget.customType) : WidgetClass(widget.kind);
+}
+
+void PropertyDescriptor::set(Widget& widget, const PropertyValue& value) const {
+    if (owner) {
+        widget.customValues[slot] = value;
+    } else {
+        setter(widget, value);
+    }
+}
+
+PropertyValue PropertyDescriptor::get(const Widget& widget) const {
+    return owner ? widget.customValues[slot] : getter(widget);
+}
+
+bool PropertyDescriptor::appliesTo(const WidgetClass& widgetClass) const {
+    if (owner) return owner == widgetClass.custom;
+    return (kinds & bit(widgetClass.kind)) != 0;
+}
+
+const PropertyDescriptor* findProperty(const WidgetClass& widgetClass, std::string_view name) {
+    if (widgetClass.custom) {
+        if (const PropertyDescriptor* own = widgetClass.custom->findProperty(name)) return own;
+    }
     for (const PropertyDescriptor& property : kProperties) {
-        if (property.name == name && property.appliesTo(kind)) return &property;
+        if (property.name == name && property.appliesTo(widgetClass)) return &property;
     }
     return nullptr;
 }
@@ -165,12 +190,20 @@ std::vector<std::string_view> allPropertyNames() {
     return names;
 }
 
-std::vector<std::string_view> propertyNames(WidgetKind kind) {
+std::vector<std::string_view> propertyNames(const WidgetClass& widgetClass) {
     std::vector<std::string_view> names;
+    if (widgetClass.custom) {
+        for (const PropertyDescriptor& property : widgetClass.custom->properties) names.push_back(property.name);
+    }
     for (const PropertyDescriptor& property : kProperties) {
-        if (property.appliesTo(kind)) names.push_back(property.name);
+        if (property.appliesTo(widgetClass)) names.push_back(property.name);
     }
     return names;
+}
+
+bool isCommonProperty(std::string_view name) {
+    const PropertyDescriptor* property = findPropertyByName(name);
+    return property && property->appliesTo(WidgetKind::Custom);
 }
 
 std::optional<PropertyValue> parsePropertyValue(const PropertyDescriptor& property, std::string_view text,
@@ -274,7 +307,10 @@ std::string formatPropertyValue(const PropertyDescriptor& property, const Proper
     return {};
 }
 
-std::string_view elementName(WidgetKind kind) { return kElementNames[static_cast<std::size_t>(kind)]; }
+std::string_view elementName(const WidgetClass& widgetClass) {
+    if (widgetClass.custom) return widgetClass.custom->element;
+    return kElementNames[static_cast<std::size_t>(widgetClass.kind)];
+}
 
 std::optional<WidgetKind> widgetKindFromElement(std::string_view element) {
     for (std::size_t i = 0; i < kElementNames.size(); ++i) {

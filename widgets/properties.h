@@ -3,6 +3,8 @@
 // widgets through this one table, so a property parses, validates and applies the same way everywhere.
 #include "widget.h"
 
+#include <glint/WidgetType.h>
+
 #include <glm/vec4.hpp>
 
 #include <optional>
@@ -17,8 +19,16 @@ namespace glint {
 // them (class="primary large"); Angle: radians, written with deg or rad.
 enum class PropertyType { Boolean, Number, Length, Color, Enum, Text, Name, Names, Angle };
 
-// A property's value: Color is sRGB with alpha; Enum holds the index into the descriptor's names.
-using PropertyValue = std::variant<bool, float, Length, glm::vec4, std::size_t, std::string>;
+// What an element makes: a built-in kind, or a type registered from C++ (kind Custom, `custom` its definition).
+struct WidgetClass {
+    WidgetKind kind = WidgetKind::Stack;
+    const WidgetType::Definition* custom = nullptr;
+
+    WidgetClass(WidgetKind builtIn) : kind(builtIn) {}  // implicit: a built-in kind is a class
+    explicit WidgetClass(const WidgetType::Definition& definition) : kind(WidgetKind::Custom), custom(&definition) {}
+    bool operator==(const WidgetClass&) const = default;
+};
+WidgetClass classOf(const Widget& widget);
 
 struct PropertyDescriptor {
     std::string_view name;
@@ -26,18 +36,26 @@ struct PropertyDescriptor {
     unsigned kinds;                             // bit mask of WidgetKind values that have this property
     float minimum = 0.0f, maximum = 0.0f;       // Number
     std::span<const std::string_view> names{};  // Enum
-    void (*set)(Widget&, const PropertyValue&) = nullptr;
-    PropertyValue (*get)(const Widget&) = nullptr;
+    void (*setter)(Widget&, const PropertyValue&) = nullptr;
+    PropertyValue (*getter)(const Widget&) = nullptr;
+    // A property a custom type declares: it applies to that type only and lives in Widget::customValues[slot].
+    const WidgetType::Definition* owner = nullptr;
+    std::size_t slot = 0;
 
-    bool appliesTo(WidgetKind kind) const { return (kinds & (1u << static_cast<unsigned>(kind))) != 0; }
+    void set(Widget& widget, const PropertyValue& value) const;
+    PropertyValue get(const Widget& widget) const;
+    bool appliesTo(const WidgetClass& widgetClass) const;
 };
 
-const PropertyDescriptor* findProperty(WidgetKind kind, std::string_view name);
-// The property of that name whatever the widget kind (names are unique in the table), for styles and states.
+const PropertyDescriptor* findProperty(const WidgetClass& widgetClass, std::string_view name);
+// The built-in property of that name whatever the widget kind (names are unique in the table), for styles that
+// select by class or id.
 const PropertyDescriptor* findPropertyByName(std::string_view name);
 std::vector<std::string_view> allPropertyNames();
-// Every property name the kind accepts, for "did you mean" and documentation.
-std::vector<std::string_view> propertyNames(WidgetKind kind);
+// Every property name the class accepts, for "did you mean" and documentation.
+std::vector<std::string_view> propertyNames(const WidgetClass& widgetClass);
+// The names every widget takes, which a custom type's own properties may not reuse.
+bool isCommonProperty(std::string_view name);
 
 // Parses `text` strictly as a value of the property; on failure `error` says what was expected.
 std::optional<PropertyValue> parsePropertyValue(const PropertyDescriptor& property, std::string_view text,
@@ -46,8 +64,8 @@ std::optional<PropertyValue> parsePropertyValue(const PropertyDescriptor& proper
 // A value as markup text that parsePropertyValue reads back to the same value.
 std::string formatPropertyValue(const PropertyDescriptor& property, const PropertyValue& value);
 
-// The element name of a widget kind in markup ("button"), and back.
-std::string_view elementName(WidgetKind kind);
+// The element name of a widget class in markup ("button"), and back for the built-in kinds.
+std::string_view elementName(const WidgetClass& widgetClass);
 std::optional<WidgetKind> widgetKindFromElement(std::string_view element);
 std::span<const std::string_view> widgetElementNames();
 

@@ -37,9 +37,9 @@ void Ui::update(double seconds) { advanceTime(*tree_, seconds); }
 Result<bool> Ui::setProperty(const std::string& id, const std::string& name, const std::string& value) {
     Widget* widget = findById(tree_->root, id);
     if (!widget) return Error{"no widget with id '" + id + "'"};
-    const PropertyDescriptor* descriptor = findProperty(widget->kind, name);
+    const PropertyDescriptor* descriptor = findProperty(classOf(*widget), name);
     if (!descriptor) {
-        return Error{"<" + std::string(elementName(widget->kind)) + " id=\"" + id + "\"> has no property '" + name + "'"};
+        return Error{"<" + std::string(elementName(classOf(*widget))) + " id=\"" + id + "\"> has no property '" + name + "'"};
     }
     std::string expected;
     const std::optional<PropertyValue> parsed = parsePropertyValue(*descriptor, value, expected);
@@ -54,9 +54,9 @@ Result<bool> Ui::setProperty(const std::string& id, const std::string& name, con
 Result<std::string> Ui::property(const std::string& id, const std::string& name) const {
     Widget* widget = findById(tree_->root, id);
     if (!widget) return Error{"no widget with id '" + id + "'"};
-    const PropertyDescriptor* descriptor = findProperty(widget->kind, name);
+    const PropertyDescriptor* descriptor = findProperty(classOf(*widget), name);
     if (!descriptor) {
-        return Error{"<" + std::string(elementName(widget->kind)) + " id=\"" + id + "\"> has no property '" + name + "'"};
+        return Error{"<" + std::string(elementName(classOf(*widget))) + " id=\"" + id + "\"> has no property '" + name + "'"};
     }
     return formatPropertyValue(*descriptor, descriptor->get(*widget));
 }

@@ -7,6 +7,8 @@
 #include "material.h"
 #include "widget_states.h"
 
+#include <glint/WidgetType.h>
+
 #include <map>
 #include <memory>
 #include <string>
@@ -24,6 +26,7 @@ struct UiBehaviour {
     std::shared_ptr<DataModel> model = std::make_shared<DataModel>();
     std::shared_ptr<HandlerRegistry> handlers = std::make_shared<HandlerRegistry>();
     std::map<std::string, Material, std::less<>> materials;  // the markup's <material> definitions
+    WidgetRegistry widgetTypes;                              // the custom elements registered from C++
     std::vector<DataDeclaration> data;                       // the markup's <data>, in source order
     std::vector<Binding> bindings;
     std::unordered_map<Widget*, WidgetBehaviour> widgets;

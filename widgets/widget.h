@@ -2,11 +2,14 @@
 // The widget tree that markup builds and the renderer draws. Positions are in UI pixels, y down.
 #include "material.h"
 
+#include <glint/WidgetType.h>
+
 #include <glm/vec4.hpp>
 
 #include <memory>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 namespace glint {
@@ -39,7 +42,11 @@ struct Shape {
     float curvature = 0.25f;
 };
 
-enum class WidgetKind { Column, Row, Stack, Grid, Button, Toggle, Slider, GlassPanel, Label, Image, Model, Spacer };
+// Custom: a type registered from C++ (include/glint/WidgetType.h); Widget::customType says which.
+enum class WidgetKind { Column, Row, Stack, Grid, Button, Toggle, Slider, GlassPanel, Label, Image, Model, Spacer, Custom };
+
+// A property's value (widgets/properties.h): Color is sRGB with alpha; Enum holds the index into the names.
+using PropertyValue = std::variant<bool, float, Length, glm::vec4, std::size_t, std::string>;
 
 struct Widget {
     WidgetKind kind = WidgetKind::Stack;
@@ -86,6 +93,10 @@ struct Widget {
     float yawDegrees = 30.0f;            // a model's turn about the vertical axis
     float pitchDegrees = 20.0f;          // and toward the viewer
     float rotationRadians = 0.0f;        // an image's or model's turn about the axis out of the screen, clockwise
+
+    // A custom widget's type and the values of the properties it declares, in declaration order.
+    std::shared_ptr<const WidgetType::Definition> customType;
+    std::vector<PropertyValue> customValues;
 
     std::vector<std::unique_ptr<Widget>> children;
 

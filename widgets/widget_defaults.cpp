@@ -1,5 +1,7 @@
 #include "widget_defaults.h"
 
+#include "custom_widget_type.h"
+
 namespace glint {
 
 std::unique_ptr<Widget> makeWidget(WidgetKind kind) {
@@ -36,9 +38,21 @@ std::unique_ptr<Widget> makeWidget(WidgetKind kind) {
         case WidgetKind::Label:
         case WidgetKind::Image:
         case WidgetKind::Spacer:
+        case WidgetKind::Custom:
             break;
     }
     if (widget->drawsSurface) widget->material = *builtinMaterial(widget->materialName);
+    return widget;
+}
+
+std::unique_ptr<Widget> makeCustomWidget(std::shared_ptr<const WidgetType::Definition> type) {
+    auto widget = std::make_unique<Widget>();
+    widget->kind = WidgetKind::Custom;
+    // What the type draws with an empty SurfaceDraw::material: chrome, as a button's face, until markup says.
+    widget->materialName = "chrome";
+    widget->material = *builtinMaterial(widget->materialName);
+    widget->customValues = type->initialValues;
+    widget->customType = std::move(type);
     return widget;
 }
 

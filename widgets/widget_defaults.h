@@ -7,5 +7,7 @@
 namespace glint {
 
 std::unique_ptr<Widget> makeWidget(WidgetKind kind);
+// A widget of a type registered from C++, with its declared properties at their initial values.
+std::unique_ptr<Widget> makeCustomWidget(std::shared_ptr<const WidgetType::Definition> type);
 
 }  // namespace glint

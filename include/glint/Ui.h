@@ -5,6 +5,7 @@
 #include <glint/Input.h>
 #include <glint/Result.h>
 #include <glint/RenderBackend.h>
+#include <glint/WidgetType.h>
 
 #include <glm/vec4.hpp>
 
@@ -69,9 +70,11 @@ struct UiLoadResult {
 
 class Ui {
 public:
-    static UiLoadResult loadFile(const std::string& path);
+    // `widgetTypes` are the custom elements the markup may use (include/glint/WidgetType.h); reload() keeps them.
+    static UiLoadResult loadFile(const std::string& path, const WidgetRegistry& widgetTypes = {});
     // `fileName` names the text in diagnostics and resolves relative paths.
-    static UiLoadResult loadString(std::string_view markup, const std::string& fileName);
+    static UiLoadResult loadString(std::string_view markup, const std::string& fileName,
+                                   const WidgetRegistry& widgetTypes = {});
 
     // Reads the UI's file again, for live editing. When it compiles, the new tree replaces the old one and takes
     // over the data model (values and observers) and the registered handlers; when it does not, the current tree

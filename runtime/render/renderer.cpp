@@ -601,7 +601,7 @@ Result<bool> Renderer::render(Ui& ui, const Lighting& lighting) {
     UiTree& tree = ui.tree();
     const float width = static_cast<float>(r.size.width), height = static_cast<float>(r.size.height);
     layout(tree.root, {0.0f, 0.0f, width, height});
-    const std::vector<DrawCommand> commands = collectDrawList(tree.root, tree.input.focused);
+    const std::vector<DrawCommand> commands = collectDrawList(tree);
     r.background = tree.background;
     r.viewerPosition = {0.5f * width, 0.5f * height,
                         tree.viewerDistance > 0.0f ? tree.viewerDistance : 2.5f * std::max(width, height)};

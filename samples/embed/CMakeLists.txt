@@ -1,11 +1,12 @@
 # An application that owns its window and GL context and embeds a Glint UI, built against the installed package
-# only: cmake -S samples/embed -B build-sample -DCMAKE_PREFIX_PATH=<Glint's install prefix>
+# only: cmake -S samples/embed -B build-sample -DCMAKE_PREFIX_PATH=<Glint's install prefix> [-DGLINT_EMBED_SHARED=ON]
 cmake_minimum_required(VERSION 3.25)
 project(GlintEmbedSample LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
+option(GLINT_EMBED_SHARED "Link libglint.so (Glint::glint_shared) instead of the static modules (Glint::glint)" OFF)
 find_package(Glint CONFIG REQUIRED)
 # The sample's own needs: its window (GLFW) and a PNG writer for --headless (OpenCV, which Glint depends on too).
 find_package(OpenCV CONFIG REQUIRED COMPONENTS core imgcodecs)
@@ -13,5 +14,10 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(SAMPLE_GLFW REQUIRED IMPORTED_TARGET glfw3)
 
 add_executable(glint_embed main.cpp)
-target_link_libraries(glint_embed PRIVATE Glint::glint PkgConfig::SAMPLE_GLFW opencv_core opencv_imgcodecs)
+if(GLINT_EMBED_SHARED)
+  target_link_libraries(glint_embed PRIVATE Glint::glint_shared)
+else()
+  target_link_libraries(glint_embed PRIVATE Glint::glint)
+endif()
+target_link_libraries(glint_embed PRIVATE PkgConfig::SAMPLE_GLFW opencv_core opencv_imgcodecs)
 target_compile_options(glint_embed PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)

@@ -13,11 +13,14 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <thread>
 
 namespace glint {
 namespace {
 
 static_assert(GLINT_VERSION_NUMBER == GLINT_VERSION_MAJOR * 10000 + GLINT_VERSION_MINOR * 100 + GLINT_VERSION_PATCH);
+
+TEST(EmbedVersion, LibraryReportsTheVersionOfItsHeaders) { EXPECT_STREQ(libraryVersion(), GLINT_VERSION_STRING); }
 
 constexpr const char* kMarkup = R"(<ui width="200" height="100">
   <data>
@@ -253,6 +256,26 @@ TEST(EmbedBackend, FrameDrawnThroughTheAppContextMatchesTheHeadlessBackend) {
     EXPECT_EQ(difference, 0) << "max channel difference " << difference << " (bound 0)";
     const test::RegionStats stats = test::regionStats(actual, 0, 0, 200, 100);
     EXPECT_GT(stats.maxLuma - stats.minLuma, 20.0) << "the frame is flat";
+}
+
+TEST(EmbedMisuse, RenderFromAThreadWithoutTheContextIsAnError) {
+    std::unique_ptr<Ui> ui = loadMarkup();
+    ASSERT_TRUE(ui);
+    Result<std::unique_ptr<Lighting>> lighting = Lighting::Builder().reflectionWidth(64).build();
+    ASSERT_TRUE(lighting);
+    AppContext app = makeAppContext({200, 100});
+    ASSERT_TRUE(app.external);
+    Result<std::unique_ptr<Renderer>> renderer = Renderer::create(*app.external);
+    ASSERT_TRUE(renderer) << renderer.error();
+    // GL contexts are current per thread: the application's context stays current on this one.
+    std::string error;
+    std::thread other([&] {
+        const Result<bool> drawn = renderer.value()->render(*ui, *lighting.value());
+        error = drawn ? "(drawn)" : drawn.error();
+    });
+    other.join();
+    EXPECT_NE(error.find("context"), std::string::npos) << error;
+    EXPECT_TRUE(renderer.value()->render(*ui, *lighting.value())) << "the owning thread still renders";
 }
 
 TEST(EmbedBackend, RenderAfterTheAppReleasedItsContextIsAnErrorAndResizeTakesEffect) {

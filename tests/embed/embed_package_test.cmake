@@ -9,10 +9,11 @@ function(run_step description)
 endfunction()
 
 set(prefix "${WORK_DIR}/prefix")
-file(REMOVE_RECURSE "${prefix}" "${WORK_DIR}/sample")
+file(REMOVE_RECURSE "${prefix}")
 run_step("install" "${CMAKE_COMMAND}" --install "${BINARY_DIR}" --prefix "${prefix}")
 foreach(installed include/glint/Ui.h include/glint/ExternalContextBackend.h bin/glint share/glint/fonts
-                  share/glint/probes share/glint/models lib/cmake/Glint/GlintConfig.cmake lib/pkgconfig/glint.pc)
+                  share/glint/probes share/glint/models lib/cmake/Glint/GlintConfig.cmake lib/pkgconfig/glint.pc
+                  lib/pkgconfig/glint-shared.pc lib/libglint.so)
   if(NOT EXISTS "${prefix}/${installed}")
     message(FATAL_ERROR "the install put no ${installed} under ${prefix}")
   endif()
@@ -23,19 +24,39 @@ if(private_headers)
   message(FATAL_ERROR "the install put non-public headers in place: ${private_headers}")
 endif()
 
-# Only the prefix is searched, so the sample cannot reach the build tree.
-run_step("configure the sample" "${CMAKE_COMMAND}" -S "${SOURCE_DIR}/samples/embed" -B "${WORK_DIR}/sample"
-         -DCMAKE_BUILD_TYPE=Release "-DCMAKE_PREFIX_PATH=${prefix}")
-run_step("build the sample" "${CMAKE_COMMAND}" --build "${WORK_DIR}/sample" -j2)
-execute_process(COMMAND "${CMAKE_COMMAND}" -E env "PKG_CONFIG_PATH=${prefix}/lib/pkgconfig"
-                pkg-config --cflags --libs glint RESULT_VARIABLE status OUTPUT_VARIABLE flags ERROR_VARIABLE errors)
-string(FIND "${flags}" "-I${prefix}/" include_flag)
-if(NOT status EQUAL 0 OR include_flag EQUAL -1)
-  message(FATAL_ERROR "pkg-config glint does not point into ${prefix}: ${flags}${errors}")
-endif()
+foreach(pc glint glint-shared)
+  execute_process(COMMAND "${CMAKE_COMMAND}" -E env "PKG_CONFIG_PATH=${prefix}/lib/pkgconfig"
+                  pkg-config --cflags --libs ${pc} RESULT_VARIABLE status OUTPUT_VARIABLE flags ERROR_VARIABLE errors)
+  string(FIND "${flags}" "-I${prefix}/" include_flag)
+  if(NOT status EQUAL 0 OR include_flag EQUAL -1)
+    message(FATAL_ERROR "pkg-config ${pc} does not point into ${prefix}: ${flags}${errors}")
+  endif()
+endforeach()
 
-set(image "${WORK_DIR}/embed.png")
-file(REMOVE "${image}")
-run_step("run the sample headless" "${CMAKE_COMMAND}" -E env "GLINT_ASSET_DIR=${prefix}/share/glint"
-         "${WORK_DIR}/sample/glint_embed" "${SOURCE_DIR}/samples/showcase/showcase.xml" --headless "${image}")
-run_step("check the frame" "${IMAGE_CHECK}" "${image}" 720 420)
+# The sample twice, against the static modules and against libglint.so. Only the prefix is searched, so it
+# cannot reach the build tree.
+foreach(link static shared)
+  if(link STREQUAL "shared")
+    set(shared ON)
+  else()
+    set(shared OFF)
+  endif()
+  set(sample "${WORK_DIR}/sample-${link}")
+  file(REMOVE_RECURSE "${sample}")
+  run_step("configure the sample (${link})" "${CMAKE_COMMAND}" -S "${SOURCE_DIR}/samples/embed" -B "${sample}"
+           -DCMAKE_BUILD_TYPE=Release "-DCMAKE_PREFIX_PATH=${prefix}" -DGLINT_EMBED_SHARED=${shared})
+  run_step("build the sample (${link})" "${CMAKE_COMMAND}" --build "${sample}" -j2)
+  execute_process(COMMAND readelf -d "${sample}/glint_embed" OUTPUT_VARIABLE dynamic)
+  string(FIND "${dynamic}" "libglint.so" needs_shared)
+  if(shared AND needs_shared EQUAL -1)
+    message(FATAL_ERROR "the shared build of the sample does not load libglint.so:\n${dynamic}")
+  elseif(NOT shared AND NOT needs_shared EQUAL -1)
+    message(FATAL_ERROR "the static build of the sample loads libglint.so")
+  endif()
+
+  set(image "${WORK_DIR}/embed-${link}.png")
+  file(REMOVE "${image}")
+  run_step("run the sample headless (${link})" "${CMAKE_COMMAND}" -E env "GLINT_ASSET_DIR=${prefix}/share/glint"
+           "${sample}/glint_embed" "${SOURCE_DIR}/samples/embed/player.xml" --headless "${image}")
+  run_step("check the frame (${link})" "${IMAGE_CHECK}" "${image}" 480 200)
+endforeach()

@@ -53,7 +53,7 @@ inline void fuzzMarkupOnce(const std::string& text) {
     for (const char c : text) lines += c == '\n' ? 1 : 0;
 
     std::vector<glint::Diagnostic> diagnostics;
-    std::unique_ptr<glint::UiTree> tree = glint::markup::compileUi("fuzz.xml", text, readFuzzFile, diagnostics);
+    std::unique_ptr<glint::UiTree> tree = glint::markup::compileUi("fuzz.xml", text, readFuzzFile, {}, diagnostics);
     check(!tree == glint::hasErrors(diagnostics), "a tree exactly when there is no error");
     for (const glint::Diagnostic& d : diagnostics) {
         if (d.file == "fuzz.xml") check(d.line >= 1 && static_cast<std::size_t>(d.line) <= lines, "line inside the file");

@@ -190,7 +190,8 @@ TEST(Elements, UiAndLightingAttributesStillApply) {
 TEST(Elements, EverySampleLoadsWithoutDiagnostics) {
     int loaded = 0;
     for (const auto& folder : std::filesystem::directory_iterator(test::sourcePath("samples"))) {
-        if (!folder.is_directory()) continue;
+        // samples/embed/player.xml uses a widget type its application registers; embed_package runs it there.
+        if (!folder.is_directory() || folder.path().filename() == "embed") continue;
         for (const auto& file : std::filesystem::directory_iterator(folder.path())) {
             if (file.path().extension() != ".xml") continue;
             const UiLoadResult result = Ui::loadFile(file.path().string());

@@ -1,0 +1,13 @@
+#pragma once
+// A custom widget's draw function run against the draw list: WidgetInstance reads the widget, WidgetCanvas
+// turns what it draws into the renderer's commands.
+#include "draw_list.h"
+#include "ui_tree.h"
+
+#include <vector>
+
+namespace glint {
+
+void addCustomWidget(const UiTree& tree, const Widget& widget, float opacity, std::vector<DrawCommand>& out);
+
+}  // namespace glint

@@ -1,0 +1,27 @@
+#pragma once
+// What a WidgetType registered from C++ is inside: its element name, the property descriptors it adds to the
+// property table (widgets/properties.h) and how it lays out, reacts and draws.
+#include "properties.h"
+
+#include <glint/WidgetType.h>
+
+#include <deque>
+#include <string>
+#include <vector>
+
+namespace glint {
+
+struct WidgetType::Definition {
+    std::string element;
+    std::deque<std::string> names;               // the storage that the descriptors' names view
+    std::vector<PropertyDescriptor> properties;  // properties[i] lives in Widget::customValues[i]
+    std::vector<PropertyValue> initialValues;
+    bool interactive = false;
+    float width = 100.0f;
+    float height = 100.0f;
+    DrawFunction draw;
+
+    const PropertyDescriptor* findProperty(std::string_view name) const;
+};
+
+}  // namespace glint
