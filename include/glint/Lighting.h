@@ -1,6 +1,7 @@
 #pragma once
 // The shared lighting state: one environment, its baked maps and the device orientation, read by every widget.
 // Built in the manner of Filament's IndirectLight::Builder.
+#include <glint/CameraFrames.h>
 #include <glint/EnvironmentMaps.h>
 #include <glint/Orientation.h>
 #include <glint/Result.h>
@@ -40,6 +41,12 @@ public:
 
     // Bakes a new map set from an equirect radiance image captured at `capturedAt` and publishes it whole.
     void submit(RadianceView equirect, Orientation capturedAt);
+    // Merges the application's own camera exposures into radiance (sRGB response, the seed's rejection and
+    // weights, scaled so that the brightest well-exposed value is 1), stitches front and back into the
+    // environment, bakes and publishes it. A frame too short for its size, an exposure time <= 0, frames of one
+    // camera that differ in size, or no front frame is an error naming the camera and exposure, and the current
+    // maps stay. Safe to call from a capture thread; calls are serialised.
+    Result<bool> submitCameraFrames(const CameraFrames& frames);
 
     void setOrientation(Orientation deviceOrientation);
     Orientation orientation() const;

@@ -23,6 +23,7 @@ glm::vec3 facingToDevice(CameraFacing facing, glm::vec3 camera);
 struct Intrinsics {
     double fx = 0.0, fy = 0.0;  // focal lengths in pixels
     double cx = 0.0, cy = 0.0;  // principal point in pixels
+    bool operator==(const Intrinsics&) const = default;
 };
 
 inline constexpr double kDefaultFrontFovDegrees = 56.0;  // PlayStation Eye pair of the seed (section 4.1)

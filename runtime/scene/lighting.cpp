@@ -1,9 +1,11 @@
 #include <glint/Lighting.h>
 
+#include "camera/camera_pipeline.h"
 #include "lighting/environment_baker.h"
 #include "scene/environment_source.h"
 
 #include <mutex>
+#include <optional>
 
 namespace glint {
 
@@ -13,7 +15,40 @@ struct Lighting::State {
     mutable std::mutex mutex;  // guards the two fields below; baking happens outside it
     std::shared_ptr<const EnvironmentMaps> maps;
     Orientation orientation;
+
+    // submitCameraFrames: the pipeline for the last rig geometry it saw, rebuilt when that changes.
+    std::mutex cameraMutex;
+    std::optional<camera::CameraPipeline> cameraPipeline;
+    RadianceImage cameraEquirect;
 };
+
+namespace {
+
+camera::RawFrame toRawFrame(const CameraExposure& exposure) {
+    camera::RawFrame frame;
+    frame.format = static_cast<camera::PixelFormat>(exposure.format);
+    frame.width = exposure.width;
+    frame.height = exposure.height;
+    frame.strideBytes = exposure.strideBytes;
+    if (exposure.bytes) frame.bytes.assign(exposure.bytes, exposure.bytes + exposure.byteCount);
+    frame.exposureSeconds = exposure.exposureSeconds;
+    frame.analogueGain = exposure.analogueGain;
+    frame.yuvFullRange = exposure.yuvFullRange;
+    return frame;
+}
+
+static_assert(static_cast<int>(CameraPixelFormat::Mjpeg) == static_cast<int>(camera::PixelFormat::Mjpeg));
+
+// Whether `pipeline` was built for cameras of these sizes and fields of view.
+bool sameRig(const camera::PipelineSettings& built, const camera::PipelineSettings& wanted) {
+    const auto same = [](const camera::CameraModel& a, const camera::CameraModel& b) {
+        return a.width() == b.width() && a.height() == b.height() && a.intrinsics() == b.intrinsics();
+    };
+    if (!same(built.rig.front, wanted.rig.front) || built.rig.back.has_value() != wanted.rig.back.has_value()) return false;
+    return !built.rig.back || same(*built.rig.back, *wanted.rig.back);
+}
+
+}  // namespace
 
 Lighting::Builder& Lighting::Builder::source(std::string sourceSpec) {
     sourceSpec_ = std::move(sourceSpec);
@@ -77,6 +112,40 @@ void Lighting::submit(RadianceView equirect, Orientation capturedAt) {
     auto baked = std::make_shared<const EnvironmentMaps>(bakeEnvironment(equirect, state_->bakeSettings, capturedAt));
     std::lock_guard lock(state_->mutex);
     state_->maps = std::move(baked);
+}
+
+Result<bool> Lighting::submitCameraFrames(const CameraFrames& frames) {
+    if (frames.front.empty()) return Error{"camera frames: no front camera exposure"};
+    camera::RigFrames rigFrames;
+    for (const CameraExposure& exposure : frames.front) rigFrames.front.push_back(toRawFrame(exposure));
+    for (const CameraExposure& exposure : frames.back) rigFrames.back.push_back(toRawFrame(exposure));
+    rigFrames.capturedAt = frames.capturedAt;
+
+    camera::PipelineSettings settings;
+    settings.equirectWidth = state_->bakeSettings.reflectionWidth;
+    Result<camera::CameraModel> front = camera::CameraModel::fromHorizontalFov(
+        camera::CameraFacing::Front, frames.front[0].width, frames.front[0].height, frames.frontFovDegrees);
+    if (!front) return Error{"camera frames: front camera: " + front.error()};
+    settings.rig.front = front.value();
+    if (!frames.back.empty()) {
+        Result<camera::CameraModel> back = camera::CameraModel::fromHorizontalFov(
+            camera::CameraFacing::Back, frames.back[0].width, frames.back[0].height, frames.backFovDegrees);
+        if (!back) return Error{"camera frames: back camera: " + back.error()};
+        settings.rig.back = back.value();
+    }
+
+    std::lock_guard lock(state_->cameraMutex);
+    if (!state_->cameraPipeline || !sameRig(state_->cameraPipeline->settings(), settings)) {
+        Result<camera::CameraPipeline> pipeline = camera::CameraPipeline::build(settings);
+        if (!pipeline) return Error{"camera frames: " + pipeline.error()};
+        state_->cameraPipeline = std::move(pipeline).value();
+        state_->cameraEquirect = RadianceImage(settings.equirectWidth, settings.equirectWidth / 2);
+    }
+    Result<camera::PipelineStats> processed =
+        state_->cameraPipeline->process(rigFrames, state_->cameraEquirect.view());
+    if (!processed) return Error{"camera frames: " + processed.error()};
+    submit(state_->cameraEquirect.view(), frames.capturedAt);
+    return true;
 }
 
 void Lighting::setOrientation(Orientation deviceOrientation) {
