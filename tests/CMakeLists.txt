@@ -31,7 +31,8 @@ glint_add_test(render_tests
 glint_add_test(snapshot_tests SOURCES snapshots/snapshot_test.cpp LIBS glint_snapshot glint_io LABELS snapshot)
 glint_add_test(scene_tests SOURCES scene/orientation_test.cpp scene/camera_frames_test.cpp
   LIBS glint_scene glint_capture glint_camera LABELS scene)
-glint_add_test(cli_tests SOURCES cli/cli_test.cpp cli/bake_test.cpp cli/snap_orientation_test.cpp LABELS cli)
+glint_add_test(cli_tests SOURCES cli/cli_test.cpp cli/bake_test.cpp cli/snap_orientation_test.cpp cli/snap_inspector_test.cpp
+  LIBS glint_io glint_scene LABELS cli)
 target_compile_definitions(cli_tests PRIVATE GLINT_CLI_PATH="$<TARGET_FILE:glint>")
 add_dependencies(cli_tests glint)
 

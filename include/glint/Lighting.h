@@ -23,6 +23,10 @@ public:
         Builder& specularLevels(int levels);
         Builder& diffuseMethod(DiffuseMethod method);
         Builder& orientation(Orientation deviceOrientation);
+        // Whether a live source (cameras, the simulated rig, recorded frames or video) goes on updating the maps
+        // after build(), capturing and baking on worker threads; default on. Off keeps the first capture, as
+        // snapshots need. Sources that never change (the studio, an image file) are captured once either way.
+        Builder& live(bool updates);
 
         // Opens the source and bakes the first map set; the error names the source or the bad parameter.
         Result<std::unique_ptr<Lighting>> build() const;
@@ -33,6 +37,7 @@ public:
         int specularLevels_ = 5;
         DiffuseMethod diffuseMethod_ = DiffuseMethod::Convolution;
         Orientation orientation_;
+        bool live_ = true;
     };
 
     // The newest complete map set. The pointer keeps that set alive while the caller uses it, so a renderer
@@ -53,6 +58,8 @@ public:
 
     // The source this lighting was built from, as given to Builder::source.
     std::string sourceSpec() const;
+    // True while worker threads keep capturing a live source into this lighting.
+    bool updating() const;
 
     ~Lighting();
     Lighting(const Lighting&) = delete;

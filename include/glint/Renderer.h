@@ -25,6 +25,9 @@ public:
     // Lines of text drawn over the UI at its top-left, behind a legibility backing (the viewer's diagnostics and
     // frame statistics); an empty list draws none.
     void setOverlayText(std::vector<std::string> lines);
+    // An 8-bit sRGB image drawn over the UI at its bottom-left corner, pixel for pixel (the viewer's map
+    // inspector); an empty image draws none. Uploaded once per call, not per frame.
+    void setOverlayImage(Rgba8Image image);
 
     // The backend's framebuffer as 8-bit sRGB, top row first.
     Rgba8Image readPixels() const;

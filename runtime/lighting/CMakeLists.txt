@@ -7,7 +7,8 @@ add_library(glint_lighting STATIC
   studio_environment.cpp
   environment_image.cpp
   environment_baker.cpp
-  orientation.cpp)
+  orientation.cpp
+  map_preview.cpp)
 target_include_directories(glint_lighting PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/runtime)
 target_link_libraries(glint_lighting PUBLIC glm::glm PRIVATE ${OpenCV_LIBS} glint_warnings)
 target_include_directories(glint_lighting SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -146,6 +146,8 @@ struct Renderer::Impl {
     std::vector<float> surfaceInstances;  // the batch of opaque surfaces not yet drawn
     std::set<std::string> reportedProblems;  // each reported once, not once per frame
     std::vector<std::string> overlayLines;
+    GLuint overlayTexture = 0;
+    PixelSize overlaySize;
 
     // Per frame.
     PixelSize size;
@@ -163,6 +165,33 @@ struct Renderer::Impl {
         glDeleteVertexArrays(1, &emptyVertexArray);
         glDeleteVertexArrays(1, &surfaceVertexArray);
         glDeleteBuffers(1, &surfaceInstanceBuffer);
+        glDeleteTextures(1, &overlayTexture);
+    }
+
+    void uploadOverlay(const Rgba8Image& image) {
+        overlaySize = {image.width(), image.height()};
+        if (image.width() == 0 || image.height() == 0) return;
+        if (overlayTexture == 0) glGenTextures(1, &overlayTexture);
+        glBindTexture(GL_TEXTURE_2D, overlayTexture);
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width(), image.height(), 0, GL_RGBA, GL_UNSIGNED_BYTE, image.data());
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    }
+
+    void drawOverlayImage() {
+        if (overlaySize.width == 0 || overlaySize.height == 0) return;
+        const gl::Program& p = imageProgram;
+        glUseProgram(p.name());
+        setRect(p, {0.0f, static_cast<float>(size.height - overlaySize.height), static_cast<float>(overlaySize.width),
+                    static_cast<float>(overlaySize.height)});
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_2D, overlayTexture);
+        glUniform1i(p.uniform("uImage"), 0);
+        glUniform1f(p.uniform("uOpacity"), 1.0f);
+        glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
     }
 
     void reportOnce(const std::string& problem) {
@@ -661,6 +690,7 @@ Result<bool> Renderer::render(Ui& ui, const Lighting& lighting) {
         r.drawTextRuns(runs);
         r.legibilityGuard = guard;
     }
+    r.drawOverlayImage();
     glDisable(GL_BLEND);
 
     const DisplayDeclaration& display = tree.display;
@@ -703,6 +733,8 @@ Result<bool> Renderer::render(Ui& ui, const Lighting& lighting) {
 }
 
 void Renderer::setOverlayText(std::vector<std::string> lines) { impl_->overlayLines = std::move(lines); }
+
+void Renderer::setOverlayImage(Rgba8Image image) { impl_->uploadOverlay(image); }
 
 Rgba8Image Renderer::readPixels() const {
     const PixelSize size = impl_->backend.framebufferSize();

@@ -3,6 +3,7 @@
 #include "camera/camera_pipeline.h"
 #include "lighting/environment_baker.h"
 #include "scene/environment_source.h"
+#include "scene/live_environment.h"
 
 #include <mutex>
 #include <optional>
@@ -20,6 +21,9 @@ struct Lighting::State {
     std::mutex cameraMutex;
     std::optional<camera::CameraPipeline> cameraPipeline;
     RadianceImage cameraEquirect;
+
+    // Captures a live source and submits into the Lighting that owns this state; stopped before the state goes.
+    std::unique_ptr<LiveEnvironment> live;
 };
 
 namespace {
@@ -70,6 +74,10 @@ Lighting::Builder& Lighting::Builder::orientation(Orientation deviceOrientation)
     orientation_ = deviceOrientation;
     return *this;
 }
+Lighting::Builder& Lighting::Builder::live(bool updates) {
+    live_ = updates;
+    return *this;
+}
 
 Result<std::unique_ptr<Lighting>> Lighting::Builder::build() const {
     if (reflectionWidth_ < 16 || reflectionWidth_ > 2048) {
@@ -97,11 +105,20 @@ Result<std::unique_ptr<Lighting>> Lighting::Builder::build() const {
     // An image is captured with the device at rest (R0 = I), so --orientation turns the lookups; a camera source
     // reports the orientation its frames were taken at.
     lighting->submit(environment.value().equirect.view(), environment.value().capturedAt);
+    if (live_ && source.value()->live()) {
+        lighting->state_->live = std::make_unique<LiveEnvironment>(std::move(source).value(), *lighting);
+    }
     return lighting;
 }
 
 Lighting::Lighting(std::unique_ptr<State> state) : state_(std::move(state)) {}
-Lighting::~Lighting() = default;
+
+Lighting::~Lighting() {
+    // The workers submit into this object: end them while it is whole.
+    if (state_->live) state_->live->stop();
+}
+
+bool Lighting::updating() const { return state_->live != nullptr; }
 
 std::shared_ptr<const EnvironmentMaps> Lighting::maps() const {
     std::lock_guard lock(state_->mutex);

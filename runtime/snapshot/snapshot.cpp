@@ -1,5 +1,7 @@
 #include "snapshot/snapshot.h"
 
+#include "lighting/map_preview.h"
+
 #include <glint/Lighting.h>
 #include <glint/Renderer.h>
 #include <glint/Ui.h>
@@ -74,6 +76,7 @@ SnapshotResult renderSnapshot(const SnapshotRequest& request) {
                                                      .specularLevels(declared.specularLevels)
                                                      .diffuseMethod(declared.diffuseMethod)
                                                      .orientation(Orientation::fromYawPitchRoll(request.orientation))
+                                                     .live(false)  // one capture: a snapshot is one moment
                                                      .build();
     if (!lighting) {
         result.error = lighting.error();
@@ -90,6 +93,11 @@ SnapshotResult renderSnapshot(const SnapshotRequest& request) {
     if (!renderer) {
         result.error = renderer.error();
         return result;
+    }
+    if (request.inspector) {
+        const std::shared_ptr<const EnvironmentMaps> maps = lighting.value()->maps();
+        renderer.value()->setOverlayText({previewCaption(*maps)});
+        renderer.value()->setOverlayImage(previewMaps(*maps));
     }
     if (Result<bool> drawn = renderer.value()->render(ui, *lighting.value()); !drawn) {
         result.error = drawn.error();

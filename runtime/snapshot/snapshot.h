@@ -19,6 +19,9 @@ struct SnapshotRequest {
     // What a user did before the frame, in order: "hover:ID", "press:ID" (held down), "focus:ID" (by Tab) or
     // "set:ID.PROPERTY=VALUE". Transitions are run to their end before the frame is drawn.
     std::vector<std::string> actions;
+    // Draw the lighting maps over the frame's bottom-left corner and name them at its top-left, as the
+    // viewer's inspector does.
+    bool inspector = false;
 };
 
 struct SnapshotResult {

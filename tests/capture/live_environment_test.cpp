@@ -182,8 +182,10 @@ TEST(LiveEnvironment, FramesFasterThanTheBakeAreDroppedNewestWins) {
 }
 
 TEST(LiveEnvironment, FeedsLightingWithoutBlockingTheCaller) {
-    Result<std::unique_ptr<Lighting>> lighting = Lighting::Builder().source(testing::smallVirtual()).reflectionWidth(64).specularLevels(3).build();
+    Result<std::unique_ptr<Lighting>> lighting =
+        Lighting::Builder().source(testing::smallVirtual()).reflectionWidth(64).specularLevels(3).live(false).build();
     ASSERT_TRUE(lighting.ok()) << lighting.error();
+    EXPECT_FALSE(lighting.value()->updating());
     const auto first = lighting.value()->maps();
     Result<std::unique_ptr<EnvironmentSource>> source = openEnvironmentSource(testing::smallVirtual("path=turn"));
     ASSERT_TRUE(source.ok());
@@ -193,6 +195,30 @@ TEST(LiveEnvironment, FeedsLightingWithoutBlockingTheCaller) {
     EXPECT_TRUE(live.waitFor([](const LiveEnvironmentStats& s) { return s.submitted >= 2; }, 20s));
     live.stop();
     EXPECT_NE(lighting.value()->maps(), first);
+}
+
+TEST(LiveEnvironment, LightingBuiltOnALiveSourceUpdatesItself) {
+    Result<std::unique_ptr<Lighting>> lighting =
+        Lighting::Builder().source(testing::smallVirtual("path=turn")).reflectionWidth(64).specularLevels(3).build();
+    ASSERT_TRUE(lighting.ok()) << lighting.error();
+    EXPECT_TRUE(lighting.value()->updating());
+    const std::uint64_t first = lighting.value()->maps()->generation;
+    const auto deadline = std::chrono::steady_clock::now() + 20s;
+    while (lighting.value()->maps()->generation < first + 3 && std::chrono::steady_clock::now() < deadline) {
+        std::this_thread::sleep_for(10ms);
+    }
+    const std::uint64_t reached = lighting.value()->maps()->generation;
+    std::printf("maps generation %llu -> %llu with no call but maps()\n", static_cast<unsigned long long>(first),
+                static_cast<unsigned long long>(reached));
+    EXPECT_GE(reached, first + 3) << "the live source did not update the maps";
+    // Destroying the lighting ends its workers (a hang or a use after free here is the failure).
+    lighting.value().reset();
+}
+
+TEST(LiveEnvironment, StillSourcesAreCapturedOnce) {
+    Result<std::unique_ptr<Lighting>> lighting = Lighting::Builder().reflectionWidth(64).specularLevels(3).build();
+    ASSERT_TRUE(lighting.ok()) << lighting.error();
+    EXPECT_FALSE(lighting.value()->updating()) << "the studio never changes";
 }
 
 }  // namespace

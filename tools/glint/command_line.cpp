@@ -31,12 +31,17 @@ std::optional<std::string> ParsedArguments::option(std::string_view name) const 
 }
 
 Result<ParsedArguments> parseArguments(const std::vector<std::string>& arguments,
-                                       const std::vector<std::string_view>& valued) {
+                                       const std::vector<std::string_view>& valued,
+                                       const std::vector<std::string_view>& flags) {
     ParsedArguments parsed;
     for (std::size_t i = 0; i < arguments.size(); ++i) {
         const std::string& argument = arguments[i];
         if (argument.size() < 2 || argument[0] != '-') {
             parsed.positionals.push_back(argument);
+            continue;
+        }
+        if (std::find(flags.begin(), flags.end(), argument) != flags.end()) {
+            parsed.options.emplace_back(argument, "");
             continue;
         }
         if (std::find(valued.begin(), valued.end(), argument) == valued.end()) {

@@ -12,14 +12,15 @@
 namespace glint::cli {
 
 // Splits arguments into positionals and "--name value" / "-o value" options; `valued` lists the options
-// that take a value. An unknown option is an error.
+// that take a value, `flags` those that take none (recorded with an empty value). An unknown option is an error.
 struct ParsedArguments {
     std::vector<std::string> positionals;
     std::vector<std::pair<std::string, std::string>> options;
     std::optional<std::string> option(std::string_view name) const;
 };
 Result<ParsedArguments> parseArguments(const std::vector<std::string>& arguments,
-                                       const std::vector<std::string_view>& valued);
+                                       const std::vector<std::string_view>& valued,
+                                       const std::vector<std::string_view>& flags = {});
 
 // "WxH", each 1..16384.
 Result<PixelSize> parseSize(std::string_view text);

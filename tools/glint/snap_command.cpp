@@ -13,7 +13,8 @@ namespace glint::cli {
 int snapCommand(const std::vector<std::string>& arguments) {
     Result<ParsedArguments> parsed =
         parseArguments(arguments, {"-o", "--output", "--size", "--env", "--orientation", "--action",
-                                   "--orientation-source", "--time"});
+                                   "--orientation-source", "--time"},
+                       {"--inspector"});
     if (!parsed) {
         std::fprintf(stderr, "glint snap: %s\n", parsed.error().c_str());
         return 2;
@@ -22,7 +23,7 @@ int snapCommand(const std::vector<std::string>& arguments) {
     const std::optional<std::string> output = args.option("-o") ? args.option("-o") : args.option("--output");
     if (args.positionals.size() != 1 || !output) {
         std::fputs("usage: glint snap UI.xml -o OUT.png [--size WxH] [--env SOURCE] [--orientation Y,P,R] [--action A]\n"
-                   "       [--orientation-source SPEC [--time SECONDS]]\n",
+                   "       [--orientation-source SPEC [--time SECONDS]] [--inspector]\n",
                    stderr);
         return 2;
     }
@@ -30,6 +31,7 @@ int snapCommand(const std::vector<std::string>& arguments) {
     SnapshotRequest request;
     request.uiPath = args.positionals.front();
     request.environment = args.option("--env");
+    request.inspector = args.option("--inspector").has_value();
     for (const auto& [name, value] : args.options) {
         if (name == "--action") request.actions.push_back(value);
     }

@@ -3,6 +3,7 @@
 #include <glint/Renderer.h>
 
 #include "io/png_image.h"
+#include "lighting/map_preview.h"
 
 #include <chrono>
 #include <cstdio>
@@ -43,6 +44,7 @@ int runViewer(Ui& ui, Lighting& lighting, WindowBackend& window, const ViewerOpt
     YawPitchRollDegrees angles;
     std::vector<std::string> diagnostics;
     bool inspector = false;
+    std::uint64_t previewedGeneration = 0;  // the map set the inspector's picture shows; 0: none shown
     int screenshots = 0;
     auto lastModified = modificationTime(options.uiPath);
     const Clock::time_point start = Clock::now();
@@ -84,7 +86,11 @@ int runViewer(Ui& ui, Lighting& lighting, WindowBackend& window, const ViewerOpt
                     break;
                 case WindowKey::Up: angles.pitch += kDegreesPerArrowKey; break;
                 case WindowKey::Down: angles.pitch -= kDegreesPerArrowKey; break;
-                case WindowKey::Inspector: inspector = !inspector; break;
+                case WindowKey::Inspector:
+                    inspector = !inspector;
+                    if (!inspector) renderer.setOverlayImage({});
+                    previewedGeneration = 0;
+                    break;
                 case WindowKey::Screenshot: {
                     const std::string path = options.screenshotPrefix + "-" + std::to_string(++screenshots) + ".png";
                     const Result<bool> written = writePng(path, renderer.readPixels());
@@ -100,13 +106,18 @@ int runViewer(Ui& ui, Lighting& lighting, WindowBackend& window, const ViewerOpt
 
         std::vector<std::string> overlay = diagnostics;
         if (inspector) {
+            // The line names the maps; the picture at the bottom-left shows them, redrawn when a new set lands.
             const std::shared_ptr<const EnvironmentMaps> maps = lighting.maps();
             char line[200];
-            std::snprintf(line, sizeof line, "%.1f fps | yaw %.0f pitch %.0f | %s | maps #%llu: reflection %dx%d, %zu levels, diffuse %dx%d",
+            std::snprintf(line, sizeof line, "%.1f fps | yaw %.0f pitch %.0f | %s%s | set #%llu",
                           framesPerSecond, angles.yaw, angles.pitch, lighting.sourceSpec().c_str(),
-                          static_cast<unsigned long long>(maps->generation), maps->reflection().width(),
-                          maps->reflection().height(), maps->specular.size(), maps->diffuse.width(), maps->diffuse.height());
+                          lighting.updating() ? " (live)" : "", static_cast<unsigned long long>(maps->generation));
             overlay.emplace_back(line);
+            overlay.push_back(previewCaption(*maps));
+            if (maps->generation != previewedGeneration) {
+                renderer.setOverlayImage(previewMaps(*maps));
+                previewedGeneration = maps->generation;
+            }
         }
         renderer.setOverlayText(std::move(overlay));
         if (Result<bool> drawn = renderer.render(ui, lighting); !drawn) {
