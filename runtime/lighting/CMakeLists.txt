@@ -3,6 +3,9 @@ add_library(glint_lighting STATIC
   equirect.cpp
   sh9.cpp
   diffuse_map.cpp
+  lane_fft.cpp
+  equirect_spectrum.cpp
+  zonal_filter.cpp
   specular_chain.cpp
   studio_environment.cpp
   environment_image.cpp

@@ -1,12 +1,16 @@
 #pragma once
 // Diffuse (irradiance / pi) maps in the equirect layout, by the three methods of DiffuseMethod.
+#include "lighting/equirect_spectrum.h"
+
 #include <glint/EnvironmentMaps.h>
 
 namespace glint {
 
-// D(n) = (1 / pi) * integral of L(l) max(0, n.l) dOmega, summed over the texels of `source` (any equirect
-// size; a coarse copy of the environment is enough because the cosine kernel is smooth).
+// D(n) = (1 / pi) * sum over the texels of `source` of L(l) max(0, n.l) dOmega (any equirect size; a source whose
+// width the output's does not divide is filtered at the largest width that divides it, then resampled).
 void convolveDiffuse(RadianceView source, MutableRadianceView diffuse);
+// The same from the source's spectrum, when a bake has transformed it already.
+void convolveDiffuse(const EquirectSpectrum& source, MutableRadianceView diffuse);
 
 // D(n) = E_sh9(n) / pi, clamped at zero where the SH9 approximation rings negative.
 void diffuseFromSh9(const SphericalHarmonics9& sh9, MutableRadianceView diffuse);

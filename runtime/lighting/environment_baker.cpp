@@ -26,27 +26,31 @@ EnvironmentMaps bakeEnvironment(RadianceView equirect, const BakeSettings& setti
     RadianceImage mirror(reflectionWidth, reflectionWidth / 2);
     equirect::resample(equirect, mirror.view());
 
-    maps.specular = buildSpecularChain(mirror.view(), settings.specularLevels);
-    maps.sh9 = projectSh9(mirror.view());
+    // One longitude transform of the mirror (or its copy, when wider) serves the chain, SH9 and, when it is the
+    // diffuse source too (the defaults), the diffuse map.
+    thread_local EquirectSpectrum mirrorSpectrum;
+    specularSourceSpectrum(mirror.view(), mirrorSpectrum);
+    maps.specular = buildSpecularChain(mirror.view(), mirrorSpectrum, settings.specularLevels);
+    maps.sh9 = projectSh9(mirrorSpectrum);
 
     const int diffuseWidth = std::max(2, settings.diffuseWidth);
     maps.diffuse = RadianceImage(diffuseWidth, diffuseWidth / 2);
     maps.diffuseMethod = settings.diffuseMethod;
     switch (settings.diffuseMethod) {
         case DiffuseMethod::Convolution: {
-            // The input itself when it is small, else a kDiffuseSourceWidth copy (the mirror when it is one).
-            RadianceImage resized;
-            RadianceView source = equirect;
-            if (equirect.width() > kDiffuseSourceWidth) {
-                if (mirror.width() == kDiffuseSourceWidth) {
-                    source = mirror.view();
-                } else {
-                    resized = RadianceImage(kDiffuseSourceWidth, kDiffuseSourceWidth / 2);
-                    equirect::resample(equirect, resized.view());
-                    source = resized.view();
-                }
+            // The input itself when it is small, else a kDiffuseSourceWidth copy: the mirror's texels when it is one.
+            const bool smallInput = equirect.width() <= kDiffuseSourceWidth;
+            const int sourceWidth = smallInput ? equirect.width() : kDiffuseSourceWidth;
+            const int sourceHeight = smallInput ? equirect.height() : kDiffuseSourceWidth / 2;
+            if (mirrorSpectrum.width == sourceWidth && mirrorSpectrum.height == sourceHeight) {
+                convolveDiffuse(mirrorSpectrum, maps.diffuse.view());
+            } else if (smallInput) {
+                convolveDiffuse(equirect, maps.diffuse.view());
+            } else {
+                RadianceImage resized(kDiffuseSourceWidth, kDiffuseSourceWidth / 2);
+                equirect::resample(equirect, resized.view());
+                convolveDiffuse(resized.view(), maps.diffuse.view());
             }
-            convolveDiffuse(source, maps.diffuse.view());
             break;
         }
         case DiffuseMethod::Sh9: diffuseFromSh9(maps.sh9, maps.diffuse.view()); break;

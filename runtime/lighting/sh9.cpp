@@ -2,7 +2,11 @@
 
 #include "lighting/equirect.h"
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+
+#include <cmath>
+#include <numbers>
 
 namespace glint {
 
@@ -21,26 +25,68 @@ std::array<float, 9> sh9Basis(glm::vec3 d) {
     };
 }
 
-SphericalHarmonics9 projectSh9(RadianceView equirect) {
+namespace {
+
+// sum over the columns j of row s of L_j exp(i m phi_j), phi_j = 2 pi ((j + 0.5) / W - 0.5), from the row's DFT
+// Lhat_m = sum L_j exp(-2 pi i m j / W): conj(Lhat_m) exp(i pi m (1 / W - 1)).
+glm::dvec2 rowHarmonic(const EquirectSpectrum& spectrum, int m, int signal) {
+    const int width = spectrum.width;
+    int index = m % width;
+    double sign = -1.0;  // conj
+    if (index > width / 2) {
+        index = width - index;  // Lhat_(W - m) = conj(Lhat_m)
+        sign = 1.0;
+    }
+    const double re = spectrum.real(index)[signal];
+    const double im = sign * spectrum.imaginary(index)[signal];
+    const double angle = std::numbers::pi * m * (1.0 / width - 1.0);
+    return {re * std::cos(angle) - im * std::sin(angle), re * std::sin(angle) + im * std::cos(angle)};
+}
+
+}  // namespace
+
+SphericalHarmonics9 projectSh9(const EquirectSpectrum& equirect) {
     SphericalHarmonics9 sh;
-    if (equirect.empty()) return sh;
-    const equirect::Tables tables = equirect::Tables::build(equirect.width(), equirect.height());
-    // Double accumulators: a 1024x512 map sums half a million terms whose magnitudes span 1e-3 .. 1e4.
+    if (equirect.width <= 0 || equirect.height <= 0) return sh;
+    // With x = sin t sin p, y = cos t, z = -sin t cos p, each Y_lm is a function of the row times 1, cos p, sin p,
+    // cos 2p or sin 2p; double accumulators, the terms span 1e-3 .. 1e4 over a map.
     std::array<glm::dvec3, 9> sums{};
-    for (int y = 0; y < equirect.height(); ++y) {
-        const glm::vec3* row = equirect.row(y);
-        const glm::vec3* directions = tables.texelDirections.data() + static_cast<std::ptrdiff_t>(y) * equirect.width();
-        glm::dvec3 rowSums[9]{};
-        for (int x = 0; x < equirect.width(); ++x) {
-            const std::array<float, 9> basis = sh9Basis(directions[x]);
-            const glm::dvec3 radiance(row[x]);
-            for (std::size_t i = 0; i < 9; ++i) rowSums[i] += radiance * static_cast<double>(basis[i]);
+    for (int s = 0; s < equirect.height; ++s) {
+        const double theta = std::numbers::pi * (s + 0.5) / equirect.height;
+        const double st = std::sin(theta), ct = std::cos(theta);
+        const double solidAngle = equirect::texelSolidAngle(s, equirect.width, equirect.height);
+        glm::dvec3 s0, c1, s1, c2, s2;
+        for (int c = 0; c < 3; ++c) {
+            const int signal = c * equirect.height + s;
+            s0[c] = rowHarmonic(equirect, 0, signal).x;
+            const glm::dvec2 first = rowHarmonic(equirect, 1, signal);
+            const glm::dvec2 second = rowHarmonic(equirect, 2, signal);
+            c1[c] = first.x;
+            s1[c] = first.y;
+            c2[c] = second.x;
+            s2[c] = second.y;
         }
-        const double solidAngle = equirect::texelSolidAngle(y, equirect.width(), equirect.height());
-        for (std::size_t i = 0; i < 9; ++i) sums[i] += rowSums[i] * solidAngle;
+        const std::array<glm::dvec3, 9> row{
+            0.282095 * s0,
+            0.488603 * ct * s0,
+            -0.488603 * st * c1,
+            0.488603 * st * s1,
+            1.092548 * st * ct * s1,
+            -1.092548 * st * ct * c1,
+            0.315392 * ((1.5 * st * st - 1.0) * s0 + 1.5 * st * st * c2),
+            -1.092548 * 0.5 * st * st * s2,
+            0.546274 * ((0.5 * st * st - ct * ct) * s0 - 0.5 * st * st * c2),
+        };
+        for (std::size_t i = 0; i < 9; ++i) sums[i] += row[i] * solidAngle;
     }
     for (std::size_t i = 0; i < 9; ++i) sh.coefficients[i] = glm::vec3(sums[i]);
     return sh;
+}
+
+SphericalHarmonics9 projectSh9(RadianceView equirect) {
+    EquirectSpectrum spectrum;
+    computeSpectrum(equirect, spectrum);
+    return projectSh9(spectrum);
 }
 
 glm::vec3 SphericalHarmonics9::irradiance(glm::vec3 n) const {

@@ -1,16 +1,28 @@
 #pragma once
 // The roughness chain of prefiltered reflection maps (equirect), one level per roughness step.
+#include "lighting/equirect_spectrum.h"
+
 #include <glint/Image.h>
 
 #include <vector>
 
 namespace glint {
 
+// Rough levels are filtered from the mirror itself up to this width, from a copy this wide above it.
+inline constexpr int kMaxSpecularSourceWidth = 256;
+
 // Prefilters `source` for one perceptual roughness (GGX alpha = roughness^2) with the split-sum assumption
-// n = v = r: each output texel is sum L(l) D(h) max(n.l, 0) dOmega / sum D(h) max(n.l, 0) dOmega.
+// n = v = r: each output texel is sum L(l) D(h) max(n.l, 0) dOmega / sum D(h) max(n.l, 0) dOmega over every
+// texel of `source`. Roughness 0 is `source` resampled.
 void prefilterGgx(RadianceView source, float roughness, MutableRadianceView destination);
 
-// Level 0 is `mirror` itself; level k has half the size of level k-1 and roughness k / (levels - 1).
+// Level 0 is `mirror` itself; level k has half the size of level k-1 and roughness k / (levels - 1), filtered
+// from `source`, the spectrum of the mirror (or of its kMaxSpecularSourceWidth copy when it is wider).
+std::vector<RadianceImage> buildSpecularChain(RadianceView mirror, const EquirectSpectrum& source, int levels);
+// The same, transforming the mirror (or its copy) first.
 std::vector<RadianceImage> buildSpecularChain(RadianceView mirror, int levels);
+
+// The spectrum buildSpecularChain filters from.
+void specularSourceSpectrum(RadianceView mirror, EquirectSpectrum& out);
 
 }  // namespace glint

@@ -32,9 +32,12 @@ std::vector<Environment> environments() {
 }
 
 TEST(DiffuseMap, ConvolutionEqualsBruteForceSumOverTheSameTexels) {
-    // The run-sum algorithm is exact, not an approximation: same texels, same solid angles, same clamp.
+    // The zonal filter sums the same texels with the same solid angles and clamp; what it leaves out are the
+    // longitude harmonics of a row pair's kernel below 1e-7 of the output row's weight (zonal_filter.cpp) and
+    // float rounding, 3.5e-5 at most on the studio probe's lamps. 192 wide takes the path for widths that are
+    // not powers of two.
     for (const Environment& environment : environments()) {
-        for (int width : {256, 128, 96}) {
+        for (int width : {256, 128, 192}) {
             RadianceImage source(width, width / 2);
             equirect::resample(environment.radiance.view(), source.view());
             RadianceImage expected(kDiffuseWidth, kDiffuseHeight);
@@ -42,9 +45,9 @@ TEST(DiffuseMap, ConvolutionEqualsBruteForceSumOverTheSameTexels) {
             RadianceImage actual(kDiffuseWidth, kDiffuseHeight);
             convolveDiffuse(source.view(), actual.view());
             const reference::RelativeError error = reference::relativeError(actual.view(), expected.view());
-            std::printf("%s: convolveDiffuse vs brute force over the same %dx%d texels: mean %.2g, max %.2g (bound 1e-5)\n",
+            std::printf("%s: convolveDiffuse vs brute force over the same %dx%d texels: mean %.2g, max %.2g (bound 1e-4)\n",
                         environment.name.c_str(), width, width / 2, error.mean, error.max);
-            EXPECT_LT(error.max, 1e-5) << environment.name << " from " << width << " wide";
+            EXPECT_LT(error.max, 1e-4) << environment.name << " from " << width << " wide";
         }
     }
 }

@@ -1,0 +1,69 @@
+#include "lighting/equirect_spectrum.h"
+
+#include "lighting/lane_fft.h"
+
+#include <algorithm>
+
+namespace glint {
+namespace {
+
+// Lanes per transform block: 32 lanes of a 256-point row (64 KiB of re and im) stay in the first-level cache.
+constexpr int kBlockLanes = 32;
+
+}  // namespace
+
+void computeSpectrum(RadianceView map, EquirectSpectrum& out) {
+    const int width = map.width();
+    const int height = map.height();
+    out.width = width;
+    out.height = height;
+    const int signals = 3 * height;  // signal c * height + s: channel c of row s
+    const std::size_t values = static_cast<std::size_t>(out.frequencies()) * static_cast<std::size_t>(signals);
+    out.re.resize(values);
+    out.im.resize(values);
+    if (map.empty()) return;
+
+    // Two real rows per complex transform: signal l in the real part, signal l + pairs in the imaginary part.
+    const int pairs = (signals + 1) / 2;
+    const LaneFft fft(width);
+    std::vector<float> re(static_cast<std::size_t>(width) * kBlockLanes), im(re.size());
+    const auto load = [&](int signal, float* column, int lanes) {
+        if (signal >= signals) {
+            for (int j = 0; j < width; ++j) column[static_cast<std::ptrdiff_t>(j) * lanes] = 0.0f;
+            return;
+        }
+        const glm::vec3* row = map.row(signal % height);
+        const int channel = signal / height;
+        for (int j = 0; j < width; ++j) column[static_cast<std::ptrdiff_t>(j) * lanes] = row[j][channel];
+    };
+    for (int first = 0; first < pairs; first += kBlockLanes) {
+        const int lanes = std::min(kBlockLanes, pairs - first);
+        for (int l = 0; l < lanes; ++l) {
+            load(first + l, re.data() + l, lanes);
+            load(first + l + pairs, im.data() + l, lanes);
+        }
+        fft.forward(re.data(), im.data(), lanes);
+        // Z = X + iY with X, Y real: X_m = (Z_m + conj Z_-m) / 2, Y_m = (Z_m - conj Z_-m) / 2i.
+        for (int m = 0; m < out.frequencies(); ++m) {
+            const int mirrored = (width - m) % width;
+            const float* zr = re.data() + static_cast<std::ptrdiff_t>(m) * lanes;
+            const float* zi = im.data() + static_cast<std::ptrdiff_t>(m) * lanes;
+            const float* wr = re.data() + static_cast<std::ptrdiff_t>(mirrored) * lanes;
+            const float* wi = im.data() + static_cast<std::ptrdiff_t>(mirrored) * lanes;
+            float* toRe = out.re.data() + static_cast<std::ptrdiff_t>(m) * signals;
+            float* toIm = out.im.data() + static_cast<std::ptrdiff_t>(m) * signals;
+            for (int l = 0; l < lanes; ++l) {
+                const int x = first + l;
+                toRe[x] = 0.5f * (zr[l] + wr[l]);
+                toIm[x] = 0.5f * (zi[l] - wi[l]);
+                const int y = x + pairs;
+                if (y < signals) {
+                    toRe[y] = 0.5f * (zi[l] + wi[l]);
+                    toIm[y] = -0.5f * (zr[l] - wr[l]);
+                }
+            }
+        }
+    }
+}
+
+}  // namespace glint
