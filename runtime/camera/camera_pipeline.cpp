@@ -22,26 +22,25 @@ Result<CameraPipeline> CameraPipeline::build(const PipelineSettings& settings) {
     CameraPipeline pipeline;
     pipeline.settings_ = settings;
     pipeline.stitcher_.emplace(std::move(stitcher.value()));
-    int largestWidth = settings.rig.front.width(), largestHeight = settings.rig.front.height();
-    if (settings.rig.back) {
-        largestWidth = std::max(largestWidth, settings.rig.back->width());
-        largestHeight = std::max(largestHeight, settings.rig.back->height());
-    }
-    pipeline.frontRadiance_ = RadianceImage(settings.rig.front.width(), settings.rig.front.height());
-    if (settings.rig.back) pipeline.backRadiance_ = RadianceImage(settings.rig.back->width(), settings.rig.back->height());
-    for (Rgba8Image& image : pipeline.decoded_) image = Rgba8Image(largestWidth, largestHeight);
+    const auto allocate = [&](CameraFacing facing, CameraBuffers& buffers) {
+        const std::size_t pixels = pipeline.stitcher_->neededPixels(facing).size();
+        for (std::vector<Rgba8>& codes : buffers.codes) codes.resize(pixels);
+        buffers.radiance.resize(pixels);
+    };
+    allocate(CameraFacing::Front, pipeline.front_);
+    if (settings.rig.back) allocate(CameraFacing::Back, pipeline.back_);
     return pipeline;
 }
 
-Result<MergeStats> CameraPipeline::mergeCamera(const std::vector<RawFrame>& frames, const char* name,
-                                               const InverseResponse& response, RadianceImage& radiance,
-                                               double& longestSeconds) {
+Result<MergeStats> CameraPipeline::mergeCamera(const std::vector<RawFrame>& frames, const char* name, const CameraModel& camera,
+                                               const InverseResponse& response, CameraBuffers& buffers, double& longestSeconds) {
     if (frames.empty()) return Error{std::string(name) + " camera delivered no frame"};
     if (frames.size() > kMaxExposures) {
         return Error{std::string(name) + " camera delivered " + std::to_string(frames.size()) + " exposures, at most " +
                      std::to_string(kMaxExposures) + " are merged"};
     }
-    std::array<Exposure, kMaxExposures> exposures{};
+    const std::vector<std::uint32_t>& pixels = stitcher_->neededPixels(camera.facing());
+    std::array<PixelExposure, kMaxExposures> exposures{};
     for (std::size_t i = 0; i < frames.size(); ++i) {
         const RawFrame& frame = frames[i];
         const double seconds = frame.exposureSeconds * frame.analogueGain;
@@ -50,15 +49,15 @@ Result<MergeStats> CameraPipeline::mergeCamera(const std::vector<RawFrame>& fram
                          std::to_string(frame.exposureSeconds) + " s at gain " + std::to_string(frame.analogueGain) +
                          " is not a finite positive value"};
         }
-        ImageView<Rgba8> target(decoded_[i].data(), radiance.width(), radiance.height(), radiance.width());
-        if (Result<bool> decoded = decodeFrame(frame, target); !decoded) {
+        Rgba8* codes = buffers.codes[i].data();
+        if (Result<bool> decoded = decodePixels(frame, camera.width(), camera.height(), pixels, codes, mjpegScratch_); !decoded) {
             return Error{std::string(name) + " exposure " + std::to_string(i) + ": " + decoded.error()};
         }
-        exposures[i] = {target, seconds};
+        exposures[i] = {codes, seconds};
         longestSeconds = std::max(longestSeconds, seconds);
     }
-    Result<MergeStats> merged = mergeExposures(std::span<const Exposure>(exposures.data(), frames.size()), response,
-                                               settings_.merge, radiance.view());
+    Result<MergeStats> merged = mergePixels(std::span<const PixelExposure>(exposures.data(), frames.size()), pixels.size(),
+                                            response, settings_.merge, buffers.radiance.data());
     if (!merged) return Error{std::string(name) + " camera: " + merged.error()};
     return merged;
 }
@@ -69,14 +68,18 @@ Result<PipelineStats> CameraPipeline::process(const RigFrames& frames, MutableRa
                      ", the pipeline makes " + std::to_string(settings_.equirectWidth) + "x" +
                      std::to_string(settings_.equirectWidth / 2)};
     }
+    if (!dual.empty() && (dual.width() != 2 * settings_.dualHeight || dual.height() != settings_.dualHeight)) {
+        return Error{"dual map is " + std::to_string(dual.width()) + "x" + std::to_string(dual.height()) +
+                     ", the pipeline makes " + std::to_string(2 * settings_.dualHeight) + "x" + std::to_string(settings_.dualHeight)};
+    }
     if (settings_.rig.back && frames.back.empty()) return Error{"back camera delivered no frame"};
     PipelineStats stats;
     double longestSeconds = 0.0;
-    Result<MergeStats> front = mergeCamera(frames.front, "front", settings_.frontResponse, frontRadiance_, longestSeconds);
+    Result<MergeStats> front = mergeCamera(frames.front, "front", settings_.rig.front, settings_.frontResponse, front_, longestSeconds);
     if (!front) return Error{front.error()};
     stats.front = front.value();
     if (settings_.rig.back) {
-        Result<MergeStats> back = mergeCamera(frames.back, "back", settings_.backResponse, backRadiance_, longestSeconds);
+        Result<MergeStats> back = mergeCamera(frames.back, "back", *settings_.rig.back, settings_.backResponse, back_, longestSeconds);
         if (!back) return Error{back.error()};
         stats.back = back.value();
     }
@@ -84,18 +87,12 @@ Result<PipelineStats> CameraPipeline::process(const RigFrames& frames, MutableRa
     // sets the white (hdr_merge.h), and the front and back halves meet without a step in the blend band.
     stats.brightestWellExposed = std::max(brightestWellExposed(longestSeconds, settings_.frontResponse, settings_.merge),
                                           settings_.rig.back ? brightestWellExposed(longestSeconds, settings_.backResponse, settings_.merge) : 0.0f);
-    scaleRadiance(frontRadiance_.view(), stats.brightestWellExposed, settings_.scale, frontRadiance_.view());
-    if (settings_.rig.back) scaleRadiance(backRadiance_.view(), stats.brightestWellExposed, settings_.scale, backRadiance_.view());
+    scaleRadiance(front_.radiance, stats.brightestWellExposed, settings_.scale);
+    if (settings_.rig.back) scaleRadiance(back_.radiance, stats.brightestWellExposed, settings_.scale);
 
-    const RadianceView backView = settings_.rig.back ? backRadiance_.view() : RadianceView{};
-    if (Result<bool> stitched = stitcher_->stitchEquirect(frontRadiance_.view(), backView, equirect); !stitched) {
-        return Error{stitched.error()};
-    }
-    if (!dual.empty()) {
-        if (Result<bool> stitched = stitcher_->stitchDual(frontRadiance_.view(), backView, dual); !stitched) {
-            return Error{stitched.error()};
-        }
-    }
+    const CameraSamples back = settings_.rig.back ? back_.radiance.data() : nullptr;
+    stitcher_->stitchEquirect(front_.radiance.data(), back, equirect);
+    if (!dual.empty()) stitcher_->stitchDual(front_.radiance.data(), back, dual);
     return stats;
 }
 

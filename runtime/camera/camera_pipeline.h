@@ -1,7 +1,7 @@
 #pragma once
 // The camera pipeline of seed Figure 4.3, composed from the stages: decode -> merge (inverse response, rejection,
-// hat weights) -> radiance scale -> stitch. One `process` call is one environment update; buffers are allocated
-// once per configuration.
+// hat weights) -> radiance scale -> stitch. One `process` call is one environment update. Every stage runs only at
+// the pixels the stitch reads (Stitcher::neededPixels, fixed per configuration), and buffers are allocated once.
 #include "camera/camera_model.h"
 #include "camera/frame_decode.h"
 #include "camera/hdr_merge.h"
@@ -61,20 +61,22 @@ public:
     // missing camera is an error naming the camera and exposure; the outputs are then left as they were.
     Result<PipelineStats> process(const RigFrames& frames, MutableRadianceView equirect, MutableRadianceView dual = {});
 
-    // The scaled radiance of each camera from the last successful `process` (for tools and tests).
-    const RadianceImage& frontRadiance() const { return frontRadiance_; }
-    const RadianceImage& backRadiance() const { return backRadiance_; }
     const PipelineSettings& settings() const { return settings_; }
 
 private:
-    Result<MergeStats> mergeCamera(const std::vector<RawFrame>& frames, const char* name, const InverseResponse& response,
-                                   RadianceImage& radiance, double& longestSeconds);
+    // One camera's buffers: the codes of each exposure and the merged radiance at its needed pixels.
+    struct CameraBuffers {
+        std::array<std::vector<Rgba8>, kMaxExposures> codes;
+        std::vector<glm::vec3> radiance;
+    };
+    Result<MergeStats> mergeCamera(const std::vector<RawFrame>& frames, const char* name, const CameraModel& camera,
+                                   const InverseResponse& response, CameraBuffers& buffers, double& longestSeconds);
 
     PipelineSettings settings_;
     std::optional<Stitcher> stitcher_;
-    std::array<Rgba8Image, kMaxExposures> decoded_;
-    RadianceImage frontRadiance_;
-    RadianceImage backRadiance_;
+    CameraBuffers front_;
+    CameraBuffers back_;
+    Rgba8Image mjpegScratch_;
 };
 
 }  // namespace glint::camera

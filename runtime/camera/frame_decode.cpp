@@ -68,12 +68,14 @@ std::size_t requiredFrameBytes(const RawFrame& frame) {
     return stride * rows;
 }
 
-Result<bool> decodeFrame(const RawFrame& frame, ImageView<Rgba8> out) {
+namespace {
+
+Result<bool> checkFrame(const RawFrame& frame, int width, int height) {
     if (frame.width <= 0 || frame.height <= 0) return Error{"frame has no pixels (" + describe(frame) + ")"};
-    if (frame.width != out.width() || frame.height != out.height()) {
+    if (frame.width != width || frame.height != height) {
         return Error{"frame is " + std::to_string(frame.width) + "x" + std::to_string(frame.height) +
-                     ", the camera is configured for " + std::to_string(out.width()) + "x" +
-                     std::to_string(out.height())};
+                     ", the camera is configured for " + std::to_string(width) + "x" +
+                     std::to_string(height)};
     }
     if (frame.format == PixelFormat::Yuyv && frame.width % 2 != 0) {
         return Error{"YUYV frame width " + std::to_string(frame.width) + " is odd"};
@@ -93,6 +95,27 @@ Result<bool> decodeFrame(const RawFrame& frame, ImageView<Rgba8> out) {
         }
     }
 
+    return true;
+}
+
+// Calls visit(i, x, y) for each of the ascending row-major pixel indices; the row advances without a division.
+template <typename Visit>
+void forEachPixel(std::span<const std::uint32_t> pixels, int width, Visit visit) {
+    const auto w = static_cast<std::uint32_t>(width);
+    std::uint32_t y = 0, rowStart = 0;
+    for (std::size_t i = 0; i < pixels.size(); ++i) {
+        while (pixels[i] >= rowStart + w) {
+            ++y;
+            rowStart += w;
+        }
+        visit(i, pixels[i] - rowStart, y);
+    }
+}
+
+}  // namespace
+
+Result<bool> decodeFrame(const RawFrame& frame, ImageView<Rgba8> out) {
+    if (Result<bool> valid = checkFrame(frame, out.width(), out.height()); !valid) return valid;
     const std::size_t stride = static_cast<std::size_t>(rowBytes(frame));
     const std::uint8_t* bytes = frame.bytes.data();
     switch (frame.format) {
@@ -155,6 +178,49 @@ Result<bool> decodeFrame(const RawFrame& frame, ImageView<Rgba8> out) {
         }
     }
     return Error{"unknown pixel format"};
+}
+
+Result<bool> decodePixels(const RawFrame& frame, int width, int height, std::span<const std::uint32_t> pixels, Rgba8* out,
+                          Rgba8Image& scratch) {
+    if (Result<bool> valid = checkFrame(frame, width, height); !valid) return valid;
+    if (frame.format == PixelFormat::Mjpeg) {
+        if (scratch.width() != width || scratch.height() != height) scratch = Rgba8Image(width, height);
+        if (Result<bool> decoded = decodeFrame(frame, scratch.view()); !decoded) return decoded;
+        for (std::size_t i = 0; i < pixels.size(); ++i) out[i] = scratch.data()[pixels[i]];
+        return true;
+    }
+    const std::size_t stride = static_cast<std::size_t>(rowBytes(frame));
+    const std::uint8_t* bytes = frame.bytes.data();
+    const std::uint8_t* chroma = bytes + stride * static_cast<std::size_t>(height);  // NV12
+    const bool fullRange = frame.yuvFullRange;
+    switch (frame.format) {
+        case PixelFormat::Rgb24:
+            forEachPixel(pixels, width, [&](std::size_t i, std::uint32_t x, std::uint32_t y) {
+                const std::uint8_t* in = bytes + stride * y + 3 * x;
+                out[i] = {in[0], in[1], in[2], 255};
+            });
+            break;
+        case PixelFormat::Bgr24:
+            forEachPixel(pixels, width, [&](std::size_t i, std::uint32_t x, std::uint32_t y) {
+                const std::uint8_t* in = bytes + stride * y + 3 * x;
+                out[i] = {in[2], in[1], in[0], 255};
+            });
+            break;
+        case PixelFormat::Yuyv:
+            forEachPixel(pixels, width, [&](std::size_t i, std::uint32_t x, std::uint32_t y) {
+                const std::uint8_t* pair = bytes + stride * y + 4 * (x / 2);
+                out[i] = yuvToRgb(pair[2 * (x % 2)], pair[1], pair[3], fullRange);
+            });
+            break;
+        case PixelFormat::Nv12:
+            forEachPixel(pixels, width, [&](std::size_t i, std::uint32_t x, std::uint32_t y) {
+                const std::uint8_t* cbcr = chroma + stride * (y / 2) + 2 * (x / 2);
+                out[i] = yuvToRgb(bytes[stride * y + x], cbcr[0], cbcr[1], fullRange);
+            });
+            break;
+        case PixelFormat::Mjpeg: break;
+    }
+    return true;
 }
 
 }  // namespace glint::camera

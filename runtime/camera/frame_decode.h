@@ -5,6 +5,7 @@
 #include <glint/Result.h>
 
 #include <cstdint>
+#include <span>
 #include <string_view>
 #include <vector>
 
@@ -37,5 +38,11 @@ std::size_t requiredFrameBytes(const RawFrame& frame);
 // size need, a stride smaller than a row, a size that does not match `out`, or an MJPEG stream OpenCV cannot
 // decode is an error that says which; nothing is written past the frame's bytes. Only MJPEG allocates (in OpenCV).
 Result<bool> decodeFrame(const RawFrame& frame, ImageView<Rgba8> out);
+
+// Decodes only the listed pixels (row-major indices y * width + x of a width x height frame) into `out`, one per
+// index: an environment update reads a fraction of each frame. The same checks as decodeFrame; MJPEG decodes the
+// whole frame first (into `scratch`).
+Result<bool> decodePixels(const RawFrame& frame, int width, int height, std::span<const std::uint32_t> pixels, Rgba8* out,
+                          Rgba8Image& scratch);
 
 }  // namespace glint::camera

@@ -109,6 +109,27 @@ glm::vec3 samplePixel(RadianceView image, float x, float y) {
     return top + (bottom - top) * ty;
 }
 
+namespace {
+
+// The four pixels samplePixel blends at (x, y), as row-major indices, and their weights.
+struct PixelFootprint {
+    std::uint32_t pixel[4];
+    float weight[4];
+};
+
+PixelFootprint bilinearFootprint(int width, int height, const CameraTap& tap) {
+    const float fx = std::clamp(tap.x - 0.5f, 0.0f, static_cast<float>(width - 1));
+    const float fy = std::clamp(tap.y - 0.5f, 0.0f, static_cast<float>(height - 1));
+    const int x0 = static_cast<int>(fx), y0 = static_cast<int>(fy);
+    const int x1 = std::min(x0 + 1, width - 1), y1 = std::min(y0 + 1, height - 1);
+    const float tx = fx - static_cast<float>(x0), ty = fy - static_cast<float>(y0);
+    const auto index = [width](int x, int y) { return static_cast<std::uint32_t>(y * width + x); };
+    return {{index(x0, y0), index(x1, y0), index(x0, y1), index(x1, y1)},
+            {(1.0f - tx) * (1.0f - ty), tx * (1.0f - ty), (1.0f - tx) * ty, tx * ty}};
+}
+
+}  // namespace
+
 Result<Stitcher> Stitcher::build(const StitchSettings& settings) {
     if (settings.dualHeight < 2 || settings.dualHeight > 4096) {
         return Error{"dual map height " + std::to_string(settings.dualHeight) + " is outside 2..4096"};
@@ -152,12 +173,87 @@ Result<Stitcher> Stitcher::build(const StitchSettings& settings) {
         if (weight > 0.0f) stitcher.equirectFront_[i] = cameraTap(settings.front, settings.fill, direction);
         if (weight < 1.0f && settings.back) stitcher.equirectBack_[i] = cameraTap(*settings.back, settings.fill, direction);
     }
+
+    // Footprints, then each camera's needed pixels and the footprints' indices into them.
+    stitcher.frontState_.width = settings.front.width();
+    stitcher.frontState_.height = settings.front.height();
+    if (settings.back) {
+        stitcher.backState_.width = settings.back->width();
+        stitcher.backState_.height = settings.back->height();
+    }
+    const bool wholeImages = settings.fill == FillMethod::Blur;
+    const auto footprints = [&](CameraState& state, const std::vector<CameraTap>& taps, const std::vector<bool>& used,
+                                std::vector<Footprint>& out, std::vector<std::uint32_t>& read) {
+        out.resize(taps.size());
+        for (std::size_t i = 0; i < taps.size(); ++i) {
+            if (!used[i]) continue;
+            const PixelFootprint pixels = bilinearFootprint(state.width, state.height, taps[i]);
+            for (int k = 0; k < 4; ++k) {
+                out[i].sample[k] = pixels.pixel[k];
+                out[i].weight[k] = pixels.weight[k];
+                read.push_back(pixels.pixel[k]);
+            }
+        }
+    };
+    const auto index = [](const CameraState& state, std::vector<Footprint>& list, const std::vector<bool>& used) {
+        for (std::size_t i = 0; i < list.size(); ++i) {
+            if (!used[i]) continue;
+            for (std::uint32_t& sample : list[i].sample) {
+                sample = static_cast<std::uint32_t>(std::lower_bound(state.neededPixels.begin(), state.neededPixels.end(), sample) -
+                                                    state.neededPixels.begin());
+            }
+        }
+    };
+    std::vector<bool> dualFront(stitcher.dualTaps_.size()), dualBack(stitcher.dualTaps_.size());
+    for (std::size_t i = 0; i < stitcher.dualTaps_.size(); ++i) {
+        const bool front = static_cast<int>(i % static_cast<std::size_t>(dualWidth)) < dualHeight;
+        dualFront[i] = front;
+        dualBack[i] = !front && settings.back.has_value();
+    }
+    std::vector<bool> equirectFront(texels), equirectBack(texels);
+    for (std::size_t i = 0; i < texels; ++i) {
+        equirectFront[i] = stitcher.equirectFrontWeight_[i] > 0.0f;
+        equirectBack[i] = stitcher.equirectFrontWeight_[i] < 1.0f && settings.back.has_value();
+    }
+    std::vector<Footprint> dualFrontFootprints, dualBackFootprints;
+    const auto collect = [&](CameraState& state, bool whole, const std::vector<std::uint32_t>& read) {
+        const std::size_t pixels = static_cast<std::size_t>(state.width) * static_cast<std::size_t>(state.height);
+        if (whole) {
+            state.neededPixels.resize(pixels);
+            for (std::size_t p = 0; p < pixels; ++p) state.neededPixels[p] = static_cast<std::uint32_t>(p);
+            return;
+        }
+        state.neededPixels = read;
+        std::sort(state.neededPixels.begin(), state.neededPixels.end());
+        state.neededPixels.erase(std::unique(state.neededPixels.begin(), state.neededPixels.end()), state.neededPixels.end());
+    };
+    std::vector<std::uint32_t> frontRead, backRead;
+    footprints(stitcher.frontState_, stitcher.dualTaps_, dualFront, dualFrontFootprints, frontRead);
+    footprints(stitcher.frontState_, stitcher.equirectFront_, equirectFront, stitcher.equirectFrontFootprints_, frontRead);
+    collect(stitcher.frontState_, wholeImages || !settings.back, frontRead);
+    index(stitcher.frontState_, dualFrontFootprints, dualFront);
+    index(stitcher.frontState_, stitcher.equirectFrontFootprints_, equirectFront);
+    if (settings.back) {
+        footprints(stitcher.backState_, stitcher.dualTaps_, dualBack, dualBackFootprints, backRead);
+        footprints(stitcher.backState_, stitcher.equirectBack_, equirectBack, stitcher.equirectBackFootprints_, backRead);
+        collect(stitcher.backState_, wholeImages, backRead);
+        index(stitcher.backState_, dualBackFootprints, dualBack);
+        index(stitcher.backState_, stitcher.equirectBackFootprints_, equirectBack);
+    }
+    stitcher.dualFootprints_.resize(stitcher.dualTaps_.size());
+    for (std::size_t i = 0; i < stitcher.dualTaps_.size(); ++i) {
+        stitcher.dualFootprints_[i] = dualFront[i] ? dualFrontFootprints[i] : (dualBack[i] ? dualBackFootprints[i] : Footprint{});
+    }
     stitcher.frontState_.blurred = RadianceImage(kBlurWidth, kBlurHeight);
     stitcher.backState_.blurred = RadianceImage(kBlurWidth, kBlurHeight);
     return stitcher;
 }
 
-Result<bool> Stitcher::prepare(RadianceView front, RadianceView back) {
+const std::vector<std::uint32_t>& Stitcher::neededPixels(CameraFacing facing) const {
+    return facing == CameraFacing::Front ? frontState_.neededPixels : backState_.neededPixels;
+}
+
+Result<bool> Stitcher::gather(RadianceView front, RadianceView back) {
     const CameraModel& f = settings_.front;
     if (front.width() != f.width() || front.height() != f.height()) {
         return Error{"front image is " + sizeText(front.width(), front.height()) + ", the front camera is " +
@@ -170,41 +266,92 @@ Result<bool> Stitcher::prepare(RadianceView front, RadianceView back) {
                          sizeText(b.width(), b.height())};
         }
     }
-    // Box means: the whole image, and an 8 x 6 grid of blocks for the blur fill (whole pixels per block).
-    const auto summarise = [&](RadianceView image, CameraState& state) {
+    const auto pick = [](RadianceView image, CameraState& state) {
+        state.gathered.resize(state.neededPixels.size());
+        const auto width = static_cast<std::uint32_t>(image.width());
+        for (std::size_t i = 0; i < state.neededPixels.size(); ++i) {
+            const std::uint32_t pixel = state.neededPixels[i];
+            state.gathered[i] = image.row(static_cast<int>(pixel / width))[pixel % width];
+        }
+    };
+    pick(front, frontState_);
+    if (settings_.back) pick(back, backState_);
+    return true;
+}
+
+void Stitcher::prepare(CameraSamples front, CameraSamples back) {
+    // Box means over the whole image (the samples are every pixel then): the mean and an 8 x 6 grid of blocks
+    // for the blur fill (whole pixels per block).
+    const auto summarise = [&](CameraSamples samples, CameraState& state) {
+        const int width = state.width, height = state.height;
         glm::dvec3 total(0.0);
         for (int by = 0; by < kBlurHeight; ++by) {
-            const int y0 = by * image.height() / kBlurHeight, y1 = std::max(y0 + 1, (by + 1) * image.height() / kBlurHeight);
+            const int y0 = by * height / kBlurHeight, y1 = std::max(y0 + 1, (by + 1) * height / kBlurHeight);
             for (int bx = 0; bx < kBlurWidth; ++bx) {
-                const int x0 = bx * image.width() / kBlurWidth, x1 = std::max(x0 + 1, (bx + 1) * image.width() / kBlurWidth);
+                const int x0 = bx * width / kBlurWidth, x1 = std::max(x0 + 1, (bx + 1) * width / kBlurWidth);
                 glm::dvec3 block(0.0);
                 for (int y = y0; y < y1; ++y) {
-                    const glm::vec3* row = image.row(y);
+                    const glm::vec3* row = samples + static_cast<std::ptrdiff_t>(y) * width;
                     for (int x = x0; x < x1; ++x) block += glm::dvec3(row[x]);
                 }
                 total += block;
                 state.blurred.at(bx, by) = glm::vec3(block / static_cast<double>((x1 - x0) * (y1 - y0)));
             }
         }
-        state.mean = glm::vec3(total / static_cast<double>(image.width() * image.height()));
+        state.mean = glm::vec3(total / static_cast<double>(width * height));
     };
     const bool blur = settings_.fill == FillMethod::Blur;
     if (blur || !settings_.back) summarise(front, frontState_);
     if (settings_.back && blur) summarise(back, backState_);
     if (!settings_.back) backState_.mean = frontState_.mean;
-    return true;
 }
 
-glm::vec3 Stitcher::read(RadianceView image, const CameraState& state, const CameraTap& tap) const {
-    glm::vec3 value = samplePixel(image, tap.x, tap.y);
+glm::vec3 Stitcher::read(CameraSamples samples, const CameraState& state, const CameraTap& tap, const Footprint& footprint) const {
+    glm::vec3 value = footprint.weight[0] * samples[footprint.sample[0]] + footprint.weight[1] * samples[footprint.sample[1]] +
+                      footprint.weight[2] * samples[footprint.sample[2]] + footprint.weight[3] * samples[footprint.sample[3]];
     if (tap.fill > 0.0f) {
-        const float sx = tap.x * static_cast<float>(kBlurWidth) / static_cast<float>(image.width());
-        const float sy = tap.y * static_cast<float>(kBlurHeight) / static_cast<float>(image.height());
+        const float sx = tap.x * static_cast<float>(kBlurWidth) / static_cast<float>(state.width);
+        const float sy = tap.y * static_cast<float>(kBlurHeight) / static_cast<float>(state.height);
         const glm::vec3 blurred = samplePixel(state.blurred.view(), sx, sy);
         const glm::vec3 fill = blurred + (state.mean - blurred) * tap.mean;
         value += (fill - value) * tap.fill;
     }
     return value;
+}
+
+void Stitcher::stitchDual(CameraSamples front, CameraSamples back, MutableRadianceView dual) {
+    prepare(front, back);
+    const int height = settings_.dualHeight;
+    const int width = 2 * height;
+    for (int y = 0; y < height; ++y) {
+        const std::size_t base = static_cast<std::size_t>(y) * static_cast<std::size_t>(width);
+        glm::vec3* row = dual.row(y);
+        for (int x = 0; x < height; ++x) row[x] = read(front, frontState_, dualTaps_[base + static_cast<std::size_t>(x)], dualFootprints_[base + static_cast<std::size_t>(x)]);
+        for (int x = height; x < width; ++x) {
+            const std::size_t i = base + static_cast<std::size_t>(x);
+            row[x] = settings_.back ? read(back, backState_, dualTaps_[i], dualFootprints_[i]) : backState_.mean;
+        }
+    }
+}
+
+void Stitcher::stitchEquirect(CameraSamples front, CameraSamples back, MutableRadianceView equirectMap) {
+    prepare(front, back);
+    const int width = settings_.equirectWidth;
+    for (int y = 0; y < width / 2; ++y) {
+        const std::size_t base = static_cast<std::size_t>(y) * static_cast<std::size_t>(width);
+        glm::vec3* row = equirectMap.row(y);
+        for (int x = 0; x < width; ++x) {
+            const std::size_t i = base + static_cast<std::size_t>(x);
+            const float weight = equirectFrontWeight_[i];
+            glm::vec3 value(0.0f);
+            if (weight > 0.0f) value += weight * read(front, frontState_, equirectFront_[i], equirectFrontFootprints_[i]);
+            if (weight < 1.0f) {
+                const glm::vec3 backValue = settings_.back ? read(back, backState_, equirectBack_[i], equirectBackFootprints_[i]) : backState_.mean;
+                value += (1.0f - weight) * backValue;
+            }
+            row[x] = value;
+        }
+    }
 }
 
 Result<bool> Stitcher::stitchDual(RadianceView front, RadianceView back, MutableRadianceView dual) {
@@ -213,16 +360,8 @@ Result<bool> Stitcher::stitchDual(RadianceView front, RadianceView back, Mutable
         return Error{"dual map is " + sizeText(dual.width(), dual.height()) + ", the stitcher is built for " +
                      sizeText(2 * height, height)};
     }
-    if (Result<bool> ready = prepare(front, back); !ready) return ready;
-    const int width = 2 * height;
-    for (int y = 0; y < height; ++y) {
-        const CameraTap* taps = dualTaps_.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(width);
-        glm::vec3* row = dual.row(y);
-        for (int x = 0; x < height; ++x) row[x] = read(front, frontState_, taps[x]);
-        for (int x = height; x < width; ++x) {
-            row[x] = settings_.back ? read(back, backState_, taps[x]) : backState_.mean;
-        }
-    }
+    if (Result<bool> gathered = gather(front, back); !gathered) return gathered;
+    stitchDual(frontState_.gathered.data(), settings_.back ? backState_.gathered.data() : nullptr, dual);
     return true;
 }
 
@@ -232,22 +371,8 @@ Result<bool> Stitcher::stitchEquirect(RadianceView front, RadianceView back, Mut
         return Error{"equirect map is " + sizeText(equirectMap.width(), equirectMap.height()) +
                      ", the stitcher is built for " + sizeText(width, width / 2)};
     }
-    if (Result<bool> ready = prepare(front, back); !ready) return ready;
-    for (int y = 0; y < width / 2; ++y) {
-        const std::size_t base = static_cast<std::size_t>(y) * static_cast<std::size_t>(width);
-        glm::vec3* row = equirectMap.row(y);
-        for (int x = 0; x < width; ++x) {
-            const std::size_t i = base + static_cast<std::size_t>(x);
-            const float weight = equirectFrontWeight_[i];
-            glm::vec3 value(0.0f);
-            if (weight > 0.0f) value += weight * read(front, frontState_, equirectFront_[i]);
-            if (weight < 1.0f) {
-                const glm::vec3 backValue = settings_.back ? read(back, backState_, equirectBack_[i]) : backState_.mean;
-                value += (1.0f - weight) * backValue;
-            }
-            row[x] = value;
-        }
-    }
+    if (Result<bool> gathered = gather(front, back); !gathered) return gathered;
+    stitchEquirect(frontState_.gathered.data(), settings_.back ? backState_.gathered.data() : nullptr, equirectMap);
     return true;
 }
 

@@ -1,12 +1,14 @@
 #pragma once
-// Stitch stage: the front and back cameras' radiance images -> the dual-hemisphere map (seed section 4.1) and the
-// equirect map that Lighting::submit takes. Tables (one tap per camera per output texel) are built once per
-// configuration; a stitch is a bilinear read per tap.
+// Stitch stage: the front and back cameras' radiance -> the dual-hemisphere map (seed section 4.1) and the
+// equirect map that Lighting::submit takes. Tables are built once per configuration: per output texel and camera
+// one tap, its bilinear footprint of four pixels with their weights, and per camera the sorted list of the pixels
+// any footprint reads. The pipeline merges exposures at those pixels only; a stitch is four reads per tap.
 #include "camera/camera_model.h"
 
 #include <glint/Image.h>
 #include <glint/Result.h>
 
+#include <cstdint>
 #include <optional>
 #include <string_view>
 #include <vector>
@@ -48,29 +50,52 @@ struct CameraTap {
 // The tap for a device-frame direction; exposed so that tests can pin each fill's geometry.
 CameraTap cameraTap(const CameraModel& camera, FillMethod fill, glm::vec3 deviceDirection);
 
+// Radiance of one camera at the pixels the stitch reads (Stitcher::neededPixels), in that order.
+using CameraSamples = const glm::vec3*;
+
 class Stitcher {
 public:
     static Result<Stitcher> build(const StitchSettings& settings);
 
-    // `front` and `back` are linear radiance at the cameras' sizes (`back` empty when the rig has none).
-    // The views must match the configured sizes; otherwise nothing is written and the error says which.
+    // Row-major pixel indices (y * width + x) every stitch reads from a camera, ascending. Every pixel when the
+    // fill needs the whole image (blur fill, or the front camera's mean colour for a rig with no back camera).
+    const std::vector<std::uint32_t>& neededPixels(CameraFacing facing) const;
+
+    // From the samples of each camera (`back` null when the rig has none).
+    void stitchDual(CameraSamples front, CameraSamples back, MutableRadianceView dual);
+    void stitchEquirect(CameraSamples front, CameraSamples back, MutableRadianceView equirect);
+    // From whole radiance images at the cameras' sizes (`back` empty when the rig has none). The views must match
+    // the configured sizes; otherwise nothing is written and the error says which.
     Result<bool> stitchDual(RadianceView front, RadianceView back, MutableRadianceView dual);
     Result<bool> stitchEquirect(RadianceView front, RadianceView back, MutableRadianceView equirect);
 
     const StitchSettings& settings() const { return settings_; }
 
 private:
+    // A tap's bilinear footprint: four entries of the camera's needed pixels and their weights.
+    struct Footprint {
+        std::uint32_t sample[4] = {0, 0, 0, 0};
+        float weight[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+    };
     struct CameraState {
+        int width = 0;  // the camera's image size
+        int height = 0;
+        std::vector<std::uint32_t> neededPixels;
         RadianceImage blurred;  // 8 x 6 box-filtered copy (blur fill)
         glm::vec3 mean{0.0f};
+        std::vector<glm::vec3> gathered;  // samples gathered from a whole image
     };
-    Result<bool> prepare(RadianceView front, RadianceView back);
-    glm::vec3 read(RadianceView image, const CameraState& state, const CameraTap& tap) const;
+    void prepare(CameraSamples front, CameraSamples back);
+    Result<bool> gather(RadianceView front, RadianceView back);
+    glm::vec3 read(CameraSamples samples, const CameraState& state, const CameraTap& tap, const Footprint& footprint) const;
 
     StitchSettings settings_;
     std::vector<CameraTap> dualTaps_;       // 2H x H, left half front taps, right half back taps
+    std::vector<Footprint> dualFootprints_;
     std::vector<CameraTap> equirectFront_;  // W x W/2
     std::vector<CameraTap> equirectBack_;
+    std::vector<Footprint> equirectFrontFootprints_;
+    std::vector<Footprint> equirectBackFootprints_;
     std::vector<float> equirectFrontWeight_;
     CameraState frontState_;
     CameraState backState_;

@@ -153,6 +153,11 @@ void resample(RadianceView source, MutableRadianceView destination) {
         for (int y = 0; y < destination.height(); ++y) std::fill_n(destination.row(y), destination.width(), glm::vec3(0.0f));
         return;
     }
+    if (source.width() == destination.width() && source.height() == destination.height()) {
+        // The same grid: every overlap is the texel itself (the camera pipeline's map is the mirror's size).
+        for (int y = 0; y < destination.height(); ++y) std::copy_n(source.row(y), source.width(), destination.row(y));
+        return;
+    }
     // Separable: the solid-angle weight of a texel overlap is (overlap in phi) * (overlap in cos theta), so the
     // 2D box filter is a column pass followed by a row pass.
     const std::vector<FilterTap> columns = columnTaps(source.width(), destination.width());
