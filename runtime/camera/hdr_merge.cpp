@@ -62,6 +62,16 @@ struct MergeTables {
 
     // Merges `pixels` pixels; rows[k] holds the codes of the k-th shortest exposure.
     void merge(const std::array<const Rgba8*, kMaxExposures>& rows, std::size_t pixels, MergeStats& stats, glm::vec3* out) const {
+        stats.pixels += pixels;
+        if (count == 1) {
+            // One exposure: the weighted mean and both fallbacks are f^-1(Z) / t itself, a lookup per channel.
+            for (std::size_t x = 0; x < pixels; ++x) {
+                const Rgba8 pixel = rows[0][x];
+                if (maxCode(pixel) >= clipCode) ++stats.overExposedInAll;
+                out[x] = {radiance[0][0][pixel.r], radiance[0][1][pixel.g], radiance[0][2][pixel.b]};
+            }
+            return;
+        }
         for (std::size_t x = 0; x < pixels; ++x) {
             float sum[3] = {0.0f, 0.0f, 0.0f};
             float weightSum[3] = {0.0f, 0.0f, 0.0f};
@@ -95,7 +105,6 @@ struct MergeTables {
             }
             out[x] = value;
         }
-        stats.pixels += pixels;
     }
 };
 
