@@ -24,7 +24,6 @@ Result<CameraPipeline> CameraPipeline::build(const PipelineSettings& settings) {
     pipeline.stitcher_.emplace(std::move(stitcher.value()));
     const auto allocate = [&](CameraFacing facing, CameraBuffers& buffers) {
         const std::size_t pixels = pipeline.stitcher_->neededPixels(facing).size();
-        for (std::vector<Rgba8>& codes : buffers.codes) codes.resize(pixels);
         buffers.radiance.resize(pixels);
     };
     allocate(CameraFacing::Front, pipeline.front_);
@@ -32,15 +31,19 @@ Result<CameraPipeline> CameraPipeline::build(const PipelineSettings& settings) {
     return pipeline;
 }
 
-Result<MergeStats> CameraPipeline::mergeCamera(const std::vector<RawFrame>& frames, const char* name, const CameraModel& camera,
-                                               const InverseResponse& response, CameraBuffers& buffers, double& longestSeconds) {
+namespace {
+
+// Pixels decoded, merged and scaled together, so that their codes and radiance stay in the cache between stages.
+constexpr std::size_t kChunkPixels = 8192;
+
+// The longest effective exposure (time times gain) of one camera's bracket, or what is wrong with it.
+Result<double> longestExposure(const std::vector<RawFrame>& frames, const char* name) {
     if (frames.empty()) return Error{std::string(name) + " camera delivered no frame"};
     if (frames.size() > kMaxExposures) {
         return Error{std::string(name) + " camera delivered " + std::to_string(frames.size()) + " exposures, at most " +
                      std::to_string(kMaxExposures) + " are merged"};
     }
-    const std::vector<std::uint32_t>& pixels = stitcher_->neededPixels(camera.facing());
-    std::array<PixelExposure, kMaxExposures> exposures{};
+    double longest = 0.0;
     for (std::size_t i = 0; i < frames.size(); ++i) {
         const RawFrame& frame = frames[i];
         const double seconds = frame.exposureSeconds * frame.analogueGain;
@@ -49,17 +52,41 @@ Result<MergeStats> CameraPipeline::mergeCamera(const std::vector<RawFrame>& fram
                          std::to_string(frame.exposureSeconds) + " s at gain " + std::to_string(frame.analogueGain) +
                          " is not a finite positive value"};
         }
-        Rgba8* codes = buffers.codes[i].data();
-        if (Result<bool> decoded = decodePixels(frame, camera.width(), camera.height(), pixels, codes, mjpegScratch_); !decoded) {
-            return Error{std::string(name) + " exposure " + std::to_string(i) + ": " + decoded.error()};
-        }
-        exposures[i] = {codes, seconds};
-        longestSeconds = std::max(longestSeconds, seconds);
+        longest = std::max(longest, seconds);
     }
-    Result<MergeStats> merged = mergePixels(std::span<const PixelExposure>(exposures.data(), frames.size()), pixels.size(),
-                                            response, settings_.merge, buffers.radiance.data());
-    if (!merged) return Error{std::string(name) + " camera: " + merged.error()};
-    return merged;
+    return longest;
+}
+
+}  // namespace
+
+Result<MergeStats> CameraPipeline::mergeCamera(const std::vector<RawFrame>& frames, const char* name, const CameraModel& camera,
+                                               const InverseResponse& response, float brightest, CameraBuffers& buffers) {
+    const std::vector<std::uint32_t>& pixels = stitcher_->neededPixels(camera.facing());
+    // An MJPEG frame decodes whole (decodePixels), so it is read in one chunk.
+    const bool compressed = std::any_of(frames.begin(), frames.end(), [](const RawFrame& f) { return f.format == PixelFormat::Mjpeg; });
+    const std::size_t chunk = compressed ? pixels.size() : kChunkPixels;
+    for (std::vector<Rgba8>& codes : buffers.codes) codes.resize(std::min(chunk, pixels.size()));
+    MergeStats stats;
+    for (std::size_t first = 0; first < pixels.size(); first += chunk) {
+        const std::span<const std::uint32_t> part = std::span(pixels).subspan(first, std::min(chunk, pixels.size() - first));
+        std::array<PixelExposure, kMaxExposures> exposures{};
+        for (std::size_t i = 0; i < frames.size(); ++i) {
+            Rgba8* codes = buffers.codes[i].data();
+            if (Result<bool> decoded = decodePixels(frames[i], camera.width(), camera.height(), part, codes, mjpegScratch_); !decoded) {
+                return Error{std::string(name) + " exposure " + std::to_string(i) + ": " + decoded.error()};
+            }
+            exposures[i] = {codes, frames[i].exposureSeconds * frames[i].analogueGain};
+        }
+        const std::span<glm::vec3> radiance = std::span(buffers.radiance).subspan(first, part.size());
+        Result<MergeStats> merged = mergePixels(std::span<const PixelExposure>(exposures.data(), frames.size()), part.size(),
+                                                response, settings_.merge, radiance.data());
+        if (!merged) return Error{std::string(name) + " camera: " + merged.error()};
+        scaleRadiance(radiance, brightest, settings_.scale);
+        stats.pixels += merged.value().pixels;
+        stats.rejectedOverExposed += merged.value().rejectedOverExposed;
+        stats.overExposedInAll += merged.value().overExposedInAll;
+    }
+    return stats;
 }
 
 Result<PipelineStats> CameraPipeline::process(const RigFrames& frames, MutableRadianceView equirect, MutableRadianceView dual) {
@@ -72,23 +99,30 @@ Result<PipelineStats> CameraPipeline::process(const RigFrames& frames, MutableRa
         return Error{"dual map is " + std::to_string(dual.width()) + "x" + std::to_string(dual.height()) +
                      ", the pipeline makes " + std::to_string(2 * settings_.dualHeight) + "x" + std::to_string(settings_.dualHeight)};
     }
-    if (settings_.rig.back && frames.back.empty()) return Error{"back camera delivered no frame"};
+    Result<double> frontLongest = longestExposure(frames.front, "front");
+    if (!frontLongest) return Error{frontLongest.error()};
+    double longestSeconds = frontLongest.value();
+    if (settings_.rig.back) {
+        Result<double> backLongest = longestExposure(frames.back, "back");
+        if (!backLongest) return Error{backLongest.error()};
+        longestSeconds = std::max(longestSeconds, backLongest.value());
+    }
+    // One scale for the rig: both cameras' radiance is per second of exposure, so the longest exposure of either
+    // sets the white (hdr_merge.h), and the front and back halves meet without a step in the blend band. It depends
+    // on the exposure settings only, so it is known before any pixel is merged.
     PipelineStats stats;
-    double longestSeconds = 0.0;
-    Result<MergeStats> front = mergeCamera(frames.front, "front", settings_.rig.front, settings_.frontResponse, front_, longestSeconds);
+    stats.brightestWellExposed = std::max(brightestWellExposed(longestSeconds, settings_.frontResponse, settings_.merge),
+                                          settings_.rig.back ? brightestWellExposed(longestSeconds, settings_.backResponse, settings_.merge) : 0.0f);
+    Result<MergeStats> front = mergeCamera(frames.front, "front", settings_.rig.front, settings_.frontResponse,
+                                           stats.brightestWellExposed, front_);
     if (!front) return Error{front.error()};
     stats.front = front.value();
     if (settings_.rig.back) {
-        Result<MergeStats> back = mergeCamera(frames.back, "back", *settings_.rig.back, settings_.backResponse, back_, longestSeconds);
+        Result<MergeStats> back = mergeCamera(frames.back, "back", *settings_.rig.back, settings_.backResponse,
+                                              stats.brightestWellExposed, back_);
         if (!back) return Error{back.error()};
         stats.back = back.value();
     }
-    // One scale for the rig: both cameras' radiance is per second of exposure, so the longest exposure of either
-    // sets the white (hdr_merge.h), and the front and back halves meet without a step in the blend band.
-    stats.brightestWellExposed = std::max(brightestWellExposed(longestSeconds, settings_.frontResponse, settings_.merge),
-                                          settings_.rig.back ? brightestWellExposed(longestSeconds, settings_.backResponse, settings_.merge) : 0.0f);
-    scaleRadiance(front_.radiance, stats.brightestWellExposed, settings_.scale);
-    if (settings_.rig.back) scaleRadiance(back_.radiance, stats.brightestWellExposed, settings_.scale);
 
     const CameraSamples back = settings_.rig.back ? back_.radiance.data() : nullptr;
     stitcher_->stitchEquirect(front_.radiance.data(), back, equirect);

@@ -64,13 +64,14 @@ public:
     const PipelineSettings& settings() const { return settings_; }
 
 private:
-    // One camera's buffers: the codes of each exposure and the merged radiance at its needed pixels.
+    // One camera's buffers: the codes of each exposure for one chunk, and the scaled radiance at its needed pixels.
     struct CameraBuffers {
         std::array<std::vector<Rgba8>, kMaxExposures> codes;
         std::vector<glm::vec3> radiance;
     };
+    // Decodes, merges and scales one camera's needed pixels, chunk by chunk.
     Result<MergeStats> mergeCamera(const std::vector<RawFrame>& frames, const char* name, const CameraModel& camera,
-                                   const InverseResponse& response, CameraBuffers& buffers, double& longestSeconds);
+                                   const InverseResponse& response, float brightest, CameraBuffers& buffers);
 
     PipelineSettings settings_;
     std::optional<Stitcher> stitcher_;

@@ -35,9 +35,11 @@ Result<bool> checkTimes(std::size_t count, const auto& exposureSeconds) {
 struct MergeTables {
     std::size_t count = 0;
     std::array<std::size_t, kMaxExposures> order{};
-    std::array<std::array<float, kCodes>, kMaxExposures> weight{};
-    std::array<std::array<std::array<float, kCodes>, 3>, kMaxExposures> weightedRadiance{};
-    std::array<std::array<std::array<float, kCodes>, 3>, kMaxExposures> radiance{};  // f^-1(Z) / t, for the fallbacks
+    // Filled for the first `count` exposures only (not zeroed: 74 KiB for eight, and a chunk merges a few thousand
+    // pixels).
+    std::array<std::array<float, kCodes>, kMaxExposures> weight;
+    std::array<std::array<std::array<float, kCodes>, 3>, kMaxExposures> weightedRadiance;
+    std::array<std::array<std::array<float, kCodes>, 3>, kMaxExposures> radiance;  // f^-1(Z) / t, for the fallbacks
     int clipCode = 256;
 
     MergeTables(std::size_t exposures, const auto& exposureSeconds, const InverseResponse& response, const MergeSettings& settings)
