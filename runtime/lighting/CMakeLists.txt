@@ -14,7 +14,7 @@ add_library(glint_lighting STATIC
 target_include_directories(glint_lighting PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/runtime)
 target_link_libraries(glint_lighting PUBLIC glm::glm PRIVATE ${OpenCV_LIBS} glint_warnings)
 target_include_directories(glint_lighting SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-# The filters' inner loops are contiguous multiply-adds written for the vectoriser. GCC 12 at -O2 (the
-# RelWithDebInfo default) uses the "very cheap" cost model, which leaves them scalar: the specular chain then
-# takes 160 ms instead of 46 ms. The -O3 cost model fixes that without -O3's other changes.
+# The filters' inner loops (the zonal filter's band accumulation, the FFT butterflies over lanes) are contiguous
+# multiply-adds written for the vectoriser. GCC 12 at -O2 (the RelWithDebInfo default) uses the "very cheap" cost
+# model, which leaves them scalar. The -O3 cost model fixes that without -O3's other changes.
 target_compile_options(glint_lighting PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fvect-cost-model=dynamic>)

@@ -27,7 +27,7 @@ EnvironmentMaps bakeEnvironment(RadianceView equirect, const BakeSettings& setti
     equirect::resample(equirect, mirror.view());
 
     // One longitude transform of the mirror (or its copy, when wider) serves the chain, SH9 and, when it is the
-    // diffuse source too (the defaults), the diffuse map.
+    // diffuse source too (the defaults), the diffuse map. Per thread, so that its 400 KB are allocated once.
     thread_local EquirectSpectrum mirrorSpectrum;
     specularSourceSpectrum(mirror.view(), mirrorSpectrum);
     maps.specular = buildSpecularChain(mirror.view(), mirrorSpectrum, settings.specularLevels);
