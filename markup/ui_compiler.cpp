@@ -147,15 +147,38 @@ private:
         }
     }
 
-    // An image source is resolved against the file that names it and must exist, so a typo is reported here, at
-    // the attribute, rather than later when the lighting is built.
+    // A source string (docs/capture.md): a built-in environment, a camera source KIND:TARGET?OPTIONS, or an image
+    // file. The file or folder a source names (an image, the probe of virtual:, the folder of frames:, the video
+    // files of video:) is resolved against the file that names it and must exist, so a typo is reported here, at
+    // the attribute, rather than later when the lighting is built. Devices (v4l2:, libcamera) are opened then.
     std::string resolveSource(const MarkupAttribute& a) {
-        if (a.value == "default") return a.value;
-        std::filesystem::path path(a.value);
+        const std::string& value = a.value;
+        if (value == "default" || value == "area-light") return value;
+        const std::size_t colon = value.find(':');
+        const std::string kind = colon == std::string::npos ? std::string() : value.substr(0, colon);
+        if (kind == "v4l2" || kind == "libcamera" || value == "libcamera") return value;
+        if (kind != "virtual" && kind != "frames" && kind != "video") {
+            return resolvePath(a, value, "environment image", false);
+        }
+        const std::size_t query = std::min(value.find('?'), value.size());
+        std::string resolved = kind + ":";
+        // video:FRONT,BACK names two files; the others one.
+        std::size_t at = colon + 1;
+        while (at <= query) {
+            const std::size_t end = kind == "video" ? std::min(value.find(',', at), query) : query;
+            if (at > colon + 1) resolved += ",";
+            resolved += resolvePath(a, value.substr(at, end - at), kind == "frames" ? "frames folder" : "file", kind == "frames");
+            at = end + 1;
+        }
+        return resolved + value.substr(query);
+    }
+
+    std::string resolvePath(const MarkupAttribute& a, const std::string& named, const std::string& what, bool folder) {
+        std::filesystem::path path(named);
         if (path.is_relative()) path = std::filesystem::path(a.valueSite.file->text.fileName()).parent_path() / path;
         std::error_code error;
-        if (!std::filesystem::is_regular_file(path, error)) {
-            sink_.error(a.valueSite, "environment image '" + a.value + "' not found (looked for '" + path.string() + "')");
+        if (folder ? !std::filesystem::is_directory(path, error) : !std::filesystem::is_regular_file(path, error)) {
+            sink_.error(a.valueSite, what + " '" + named + "' not found (looked for '" + path.string() + "')");
         }
         return path.string();
     }

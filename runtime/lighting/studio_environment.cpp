@@ -70,6 +70,9 @@ glm::vec3 roomRadiance(glm::vec3 d) {
     return glm::mix(wall, floor, skirting * skirting * (3.0f - 2.0f * skirting));
 }
 
+// The studio's main light: in front, above and to the left.
+Softbox keyLight() { return makeSoftbox({-0.55f, 0.55f, 0.62f}, 22.0f, 15.0f, 4.0f, glm::vec3(10.0f, 9.7f, 9.2f)); }
+
 }  // namespace
 
 // The world frame of CONVENTIONS.md: +z toward the viewer, so a chrome widget facing the viewer mirrors the +z
@@ -77,7 +80,7 @@ glm::vec3 roomRadiance(glm::vec3 d) {
 // rim light hangs behind (-z) for glass and for surfaces turned away.
 RadianceImage makeStudioEnvironment(int width, int height) {
     const std::array<Softbox, 4> lights = {
-        makeSoftbox({-0.55f, 0.55f, 0.62f}, 22.0f, 15.0f, 4.0f, glm::vec3(10.0f, 9.7f, 9.2f)),   // key
+        keyLight(),
         makeSoftbox({0.78f, 0.10f, 0.62f}, 4.5f, 28.0f, 1.5f, glm::vec3(7.0f, 7.0f, 7.2f)),     // strip
         makeSoftbox({0.25f, 0.45f, -0.86f}, 30.0f, 7.0f, 3.0f, glm::vec3(7.5f, 7.8f, 8.5f)),    // rim
         makeSoftbox({-0.85f, 0.15f, -0.50f}, 14.0f, 18.0f, 5.0f, glm::vec3(2.2f, 2.15f, 2.1f)),  // fill bounce
@@ -94,6 +97,25 @@ RadianceImage makeStudioEnvironment(int width, int height) {
         }
     }
     return image;
+}
+
+RadianceImage makeAreaLightEnvironment(int width, int height) {
+    RadianceImage image(width, height);
+    if (width <= 0 || height <= 0) return image;
+    const Softbox light = keyLight();
+    const equirect::Tables tables = equirect::Tables::build(width, height);
+    for (int y = 0; y < height; ++y) {
+        for (int x = 0; x < width; ++x) {
+            image.at(x, y) = softboxRadiance(light, tables.texelDirections[static_cast<std::size_t>(y) * width + x]);
+        }
+    }
+    return image;
+}
+
+std::optional<RadianceImage> makeBuiltInEnvironment(std::string_view name, int width, int height) {
+    if (name == "default") return makeStudioEnvironment(width, height);
+    if (name == "area-light") return makeAreaLightEnvironment(width, height);
+    return std::nullopt;
 }
 
 }  // namespace glint

@@ -24,9 +24,9 @@ private:
 Result<std::unique_ptr<EnvironmentSource>> openEnvironmentSource(const std::string& sourceSpec) {
     if (sourceSpec.empty()) return Error{"empty environment source (use 'default', an image path or a camera source)"};
     if (capture::isCameraSourceSpec(sourceSpec)) return capture::openCameraEnvironment(sourceSpec);
-    // The studio is generated at the probes' resolution so that it is filtered exactly as a real probe is.
-    Result<RadianceImage> image = sourceSpec == "default" ? Result<RadianceImage>(makeStudioEnvironment(1024, 512))
-                                                          : loadEnvironmentImage(sourceSpec);
+    // The built-ins are generated at the probes' resolution so that they are filtered exactly as a real probe is.
+    std::optional<RadianceImage> builtIn = makeBuiltInEnvironment(sourceSpec, 1024, 512);
+    Result<RadianceImage> image = builtIn ? Result<RadianceImage>(std::move(*builtIn)) : loadEnvironmentImage(sourceSpec);
     if (!image) return Error{image.error()};
     return std::unique_ptr<EnvironmentSource>(std::make_unique<StaticEnvironmentSource>(sourceSpec, std::move(image.value())));
 }

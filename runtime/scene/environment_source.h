@@ -2,6 +2,7 @@
 // Where an environment comes from, named by a source string shared by <lighting source="..."> and --env
 // (docs/capture.md lists them):
 //   default                  the built-in studio
+//   area-light               the studio's key light alone in the dark (one conventional area light)
 //   PATH.hdr|.exr|.png|.jpg  an equirect image file
 //   virtual:PROBE.hdr[?...]  a simulated dual-camera rig looking into an HDR probe
 //   frames:DIR[?...]         a recorded frame set (manifest.yml + PNG frames)

@@ -83,3 +83,38 @@ TEST(StudioEnvironment, IsDeterministic) {
 
 }  // namespace
 }  // namespace glint
+
+namespace glint {
+namespace {
+
+TEST(AreaLightEnvironment, IsTheStudioKeyLightAloneInTheDark) {
+    const RadianceImage studio = makeStudioEnvironment(256, 128);
+    const RadianceImage area = makeAreaLightEnvironment(256, 128);
+    int lit = 0, matchingKey = 0;
+    double sum = 0.0;
+    for (int y = 0; y < 128; ++y) {
+        for (int x = 0; x < 256; ++x) {
+            const glm::vec3 r = area.at(x, y);
+            if (glm::length(r) == 0.0f) continue;
+            ++lit;
+            sum += reference::luminance(r);
+            // The studio is the brightest of its room and lights, texel by texel: it shows the key wherever the key
+            // outshines the room (everywhere but the light's soft edge) and never less than it.
+            const glm::vec3 s = studio.at(x, y);
+            const bool outshines = reference::luminance(r) > 1.0;
+            if (outshines ? glm::length(s - r) < 1e-4f * glm::length(r) : glm::all(glm::greaterThanEqual(s, r))) ++matchingKey;
+            const glm::dvec3 d = reference::texelDirection(x, y, 256, 128);
+            EXPECT_TRUE(d.x < 0.0 && d.y > 0.0 && d.z > 0.0) << "light at (" << x << ", " << y << ") outside the key";
+        }
+    }
+    std::printf("area light: %d of %d texels lit (%.1f%%), mean lit luminance %.2f, %d match the studio's key\n", lit,
+                256 * 128, 100.0 * lit / (256 * 128), sum / std::max(lit, 1), matchingKey);
+    EXPECT_GT(lit, 256 * 128 / 100) << "the light is too small to see";
+    EXPECT_LT(lit, 256 * 128 / 10) << "a single area light, not a lit room";
+    EXPECT_EQ(matchingKey, lit);
+    EXPECT_TRUE(makeBuiltInEnvironment("area-light", 16, 8));
+    EXPECT_FALSE(makeBuiltInEnvironment("area-lights", 16, 8));
+}
+
+}  // namespace
+}  // namespace glint

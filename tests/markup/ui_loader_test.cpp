@@ -94,6 +94,29 @@ TEST(UiLoader, MissingEnvironmentImageIsReportedAtTheSource) {
     EXPECT_NE(d.message.find("environment image 'no/such/probe.hdr' not found"), std::string::npos);
 }
 
+TEST(UiLoader, CameraSourcesResolveTheirFilesAgainstTheUiFile) {
+    const std::string ui = test::sourcePath("samples/seed/teapot.xml");
+    UiLoadResult loaded = Ui::loadString(
+        R"(<ui><lighting source="virtual:../../assets/probes/venice_sunset_256.hdr?size=64x48&amp;path=turn"/></ui>)", ui);
+    for (const Diagnostic& d : loaded.diagnostics) ADD_FAILURE() << formatDiagnostic(d);
+    ASSERT_TRUE(loaded.ui);
+    const std::string& source = loaded.ui->lighting().source;
+    EXPECT_EQ(source.rfind("virtual:", 0), 0u) << source;
+    EXPECT_NE(source.find("samples/seed/../../assets/probes/venice_sunset_256.hdr?size=64x48&path=turn"),
+              std::string::npos)
+        << source;
+
+    loaded = Ui::loadString(R"(<ui><lighting source="area-light"/></ui>)", ui);
+    ASSERT_TRUE(loaded.ui);
+    EXPECT_EQ(loaded.ui->lighting().source, "area-light");
+    loaded = Ui::loadString(R"(<ui><lighting source="libcamera"/></ui>)", ui);
+    EXPECT_TRUE(loaded.ui) << "devices are opened when the lighting is built, not by the markup";
+
+    const Diagnostic d = onlyError(load("<ui>\n  <lighting source=\"frames:no/such/folder\"/>\n</ui>"));
+    EXPECT_EQ(d.line, 2);
+    EXPECT_NE(d.message.find("frames folder 'no/such/folder' not found"), std::string::npos) << d.message;
+}
+
 TEST(UiLoader, SyntaxErrorsGiveOneErrorWithLineAndColumn) {
     const Diagnostic d = onlyError(load("<ui>\n  <row>\n    <button/>\n  </column>\n</ui>\n"));
     EXPECT_EQ(d.line, 4);

@@ -99,7 +99,7 @@ const ::testing::Environment* const kReport = ::testing::AddGlobalTestEnvironmen
 
 // Source strings name files relative to the repository: `virtual:assets/probes/x.hdr` becomes an absolute path.
 std::string resolveEnvironment(const std::string& spec) {
-    if (spec == "default") return spec;
+    if (spec == "default" || spec == "area-light") return spec;  // the built-in environments
     for (const char* scheme : {"virtual:", "frames:", "video:"}) {
         if (spec.rfind(scheme, 0) == 0) return scheme + test::sourcePath(spec.substr(std::strlen(scheme)));
     }
