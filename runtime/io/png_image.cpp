@@ -3,6 +3,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cstring>
 
 namespace glint {
@@ -10,9 +11,13 @@ namespace glint {
 Result<bool> writePng(const std::string& path, const Rgba8Image& image) {
     try {
         const cv::Mat rgba(image.height(), image.width(), CV_8UC4, const_cast<Rgba8*>(image.data()));
-        cv::Mat bgra;
-        cv::cvtColor(rgba, bgra, cv::COLOR_RGBA2BGRA);
-        if (!cv::imwrite(path, bgra)) return Error{"cannot write PNG '" + path + "'"};
+        // Rendered frames are opaque: without the alpha channel and at the strongest compression they take about
+        // two thirds of the space (the snapshot goldens live in the repository).
+        const bool opaque = std::all_of(image.data(), image.data() + static_cast<std::size_t>(image.width()) * image.height(),
+                                        [](const Rgba8& p) { return p.a == 255; });
+        cv::Mat encoded;
+        cv::cvtColor(rgba, encoded, opaque ? cv::COLOR_RGBA2BGR : cv::COLOR_RGBA2BGRA);
+        if (!cv::imwrite(path, encoded, {cv::IMWRITE_PNG_COMPRESSION, 9})) return Error{"cannot write PNG '" + path + "'"};
     } catch (const cv::Exception& e) {
         return Error{"cannot write PNG '" + path + "': " + e.what()};
     }
