@@ -38,6 +38,9 @@ struct EnvironmentMaps {
     Orientation capturedAt;
     // Increases with every bake, so a consumer can tell whether it holds the newest set.
     std::uint64_t generation = 0;
+    // The camera exposures this set was made from (front, then back), reduced to at most 160 pixels wide, for
+    // inspectors; empty when the environment came from an image or a built-in one.
+    std::vector<Rgba8Image> cameraInputs;
 
     const RadianceImage& reflection() const { return specular.front(); }
 };

@@ -44,8 +44,9 @@ public:
     // never mixes maps from two environment updates.
     std::shared_ptr<const EnvironmentMaps> maps() const;
 
-    // Bakes a new map set from an equirect radiance image captured at `capturedAt` and publishes it whole.
-    void submit(RadianceView equirect, Orientation capturedAt);
+    // Bakes a new map set from an equirect radiance image captured at `capturedAt` and publishes it whole;
+    // `cameraInputs` become the set's EnvironmentMaps::cameraInputs.
+    void submit(RadianceView equirect, Orientation capturedAt, std::vector<Rgba8Image> cameraInputs = {});
     // Merges the application's own camera exposures into radiance (sRGB response, the seed's rejection and
     // weights, scaled so that the brightest well-exposed value is 1), stitches front and back into the
     // environment, bakes and publishes it. A frame too short for its size, an exposure time <= 0, frames of one

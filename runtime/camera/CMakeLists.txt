@@ -2,6 +2,7 @@
 # layouts, and the response calibration. Stages are functions over image views with tables built per configuration.
 add_library(glint_camera STATIC
   frame_decode.cpp
+  frame_preview.cpp
   response.cpp
   hdr_merge.cpp
   camera_model.cpp

@@ -1,5 +1,7 @@
 #include "capture/camera_environment.h"
 
+#include "camera/frame_preview.h"
+
 #include "capture/fault_injection.h"
 #include "capture/frame_set.h"
 #include "capture/libcamera_rig.h"
@@ -94,6 +96,7 @@ Result<EnvironmentCapture> CameraEnvironmentSource::capture() {
     captured.capturedAt = frames.value().capturedAt;
     captured.timestampSeconds = frames.value().timestampSeconds;
     captured.sequence = frames.value().sequence;
+    captured.cameraInputs = camera::previewFrames(frames.value());
     return captured;
 }
 

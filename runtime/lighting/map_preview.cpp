@@ -40,19 +40,43 @@ std::vector<const RadianceImage*> shownMaps(const EnvironmentMaps& maps) {
     return shown;
 }
 
+// Point-samples an 8-bit frame into the thumbnail at (left, top).
+void drawFrame(const Rgba8Image& frame, int left, int top, int width, int height, Rgba8Image& out) {
+    for (int y = 0; y < height; ++y) {
+        for (int x = 0; x < width; ++x) {
+            Rgba8 p = frame.at(x * frame.width() / width, y * frame.height() / height);
+            p.a = 255;
+            out.at(left + x, top + y) = p;
+        }
+    }
+}
+
 }  // namespace
 
 Rgba8Image previewMaps(const EnvironmentMaps& maps, int thumbnailHeight) {
     const std::vector<const RadianceImage*> shown = shownMaps(maps);
     const int thumbnailWidth = 2 * thumbnailHeight;
     const int count = static_cast<int>(shown.size());
-    Rgba8Image out(kGap + count * (thumbnailWidth + kGap), thumbnailHeight + 2 * kGap);
+    const int frameHeight = 2 * thumbnailHeight;
+    std::vector<int> frameWidths;
+    int framesWidth = kGap;
+    for (const Rgba8Image& frame : maps.cameraInputs) {
+        frameWidths.push_back(frame.empty() ? 0 : std::max(1, frame.width() * frameHeight / frame.height()));
+        framesWidth += frameWidths.back() + kGap;
+    }
+    const int framesRow = maps.cameraInputs.empty() ? 0 : frameHeight + kGap;
+    Rgba8Image out(std::max(kGap + count * (thumbnailWidth + kGap), framesWidth), framesRow + thumbnailHeight + 2 * kGap);
     std::fill(out.data(), out.data() + static_cast<std::size_t>(out.width()) * static_cast<std::size_t>(out.height()),
               kBacking);
+    int left = kGap;
+    for (std::size_t i = 0; i < maps.cameraInputs.size(); ++i) {
+        if (frameWidths[i] > 0) drawFrame(maps.cameraInputs[i], left, kGap, frameWidths[i], frameHeight, out);
+        left += frameWidths[i] + kGap;
+    }
     for (int i = 0; i < count; ++i) {
         if (shown[static_cast<std::size_t>(i)]->empty()) continue;
-        drawThumbnail(*shown[static_cast<std::size_t>(i)], kGap + i * (thumbnailWidth + kGap), kGap, thumbnailWidth,
-                      thumbnailHeight, out);
+        drawThumbnail(*shown[static_cast<std::size_t>(i)], kGap + i * (thumbnailWidth + kGap), framesRow + kGap,
+                      thumbnailWidth, thumbnailHeight, out);
     }
     return out;
 }
@@ -62,6 +86,9 @@ std::string previewCaption(const EnvironmentMaps& maps) {
                           std::to_string(maps.reflection().height());
     if (maps.specular.size() > 1) caption += " | specular 1.." + std::to_string(maps.specular.size() - 1);
     caption += " | diffuse " + std::to_string(maps.diffuse.width()) + "x" + std::to_string(maps.diffuse.height());
+    if (!maps.cameraInputs.empty()) {
+        caption += " | above: the " + std::to_string(maps.cameraInputs.size()) + " camera exposures, front then back";
+    }
     return caption;
 }
 

@@ -11,7 +11,7 @@ namespace {
 class StaticEnvironmentSource final : public EnvironmentSource {
 public:
     StaticEnvironmentSource(std::string spec, RadianceImage image) : spec_(std::move(spec)), image_(std::move(image)) {}
-    Result<EnvironmentCapture> capture() override { return EnvironmentCapture{image_, Orientation{}, 0.0, 0}; }
+    Result<EnvironmentCapture> capture() override { return EnvironmentCapture{image_, Orientation{}, 0.0, 0, {}}; }
     std::string describe() const override { return spec_; }
 
 private:

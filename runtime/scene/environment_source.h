@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace glint {
 
@@ -25,6 +26,7 @@ struct EnvironmentCapture {
     Orientation capturedAt;  // R0 of the device when the frames were taken
     double timestampSeconds = 0.0;
     std::uint64_t sequence = 0;  // increases by one per capture of a live source
+    std::vector<Rgba8Image> cameraInputs;  // reduced copies of the camera frames (EnvironmentMaps::cameraInputs)
 };
 
 class EnvironmentSource {

@@ -1,6 +1,7 @@
 #include <glint/Lighting.h>
 
 #include "camera/camera_pipeline.h"
+#include "camera/frame_preview.h"
 #include "lighting/environment_baker.h"
 #include "scene/environment_source.h"
 #include "scene/live_environment.h"
@@ -125,8 +126,10 @@ std::shared_ptr<const EnvironmentMaps> Lighting::maps() const {
     return state_->maps;
 }
 
-void Lighting::submit(RadianceView equirect, Orientation capturedAt) {
-    auto baked = std::make_shared<const EnvironmentMaps>(bakeEnvironment(equirect, state_->bakeSettings, capturedAt));
+void Lighting::submit(RadianceView equirect, Orientation capturedAt, std::vector<Rgba8Image> cameraInputs) {
+    EnvironmentMaps maps = bakeEnvironment(equirect, state_->bakeSettings, capturedAt);
+    maps.cameraInputs = std::move(cameraInputs);
+    auto baked = std::make_shared<const EnvironmentMaps>(std::move(maps));
     std::lock_guard lock(state_->mutex);
     state_->maps = std::move(baked);
 }
@@ -161,7 +164,7 @@ Result<bool> Lighting::submitCameraFrames(const CameraFrames& frames) {
     Result<camera::PipelineStats> processed =
         state_->cameraPipeline->process(rigFrames, state_->cameraEquirect.view());
     if (!processed) return Error{"camera frames: " + processed.error()};
-    submit(state_->cameraEquirect.view(), frames.capturedAt);
+    submit(state_->cameraEquirect.view(), frames.capturedAt, camera::previewFrames(rigFrames));
     return true;
 }
 

@@ -23,7 +23,7 @@ std::optional<std::string> findInvalidRadiance(RadianceView equirect) {
 
 LiveEnvironment::LiveEnvironment(std::unique_ptr<EnvironmentSource> source, Lighting& lighting, LiveEnvironmentSettings settings)
     : LiveEnvironment(std::move(source), Sink([&lighting](const EnvironmentCapture& capture) {
-                          lighting.submit(capture.equirect.view(), capture.capturedAt);
+                          lighting.submit(capture.equirect.view(), capture.capturedAt, capture.cameraInputs);
                       }),
                       std::move(settings)) {}
 

@@ -113,7 +113,7 @@ TEST(LiveEnvironmentFaults, NonFiniteExposureIsRejectedAndRecovers) { checkFault
 class PoisonedSource final : public EnvironmentSource {
 public:
     Result<EnvironmentCapture> capture() override {
-        EnvironmentCapture capture{RadianceImage(16, 8, glm::vec3(0.5f)), Orientation{}, 0.0, count_};
+        EnvironmentCapture capture{RadianceImage(16, 8, glm::vec3(0.5f)), Orientation{}, 0.0, count_, {}};
         if (count_ >= 2 && count_ < 5) capture.equirect.at(3, 4).y = count_ % 2 ? std::numeric_limits<float>::infinity() : std::nanf("");
         ++count_;
         return capture;
