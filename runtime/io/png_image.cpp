@@ -1,9 +1,14 @@
 #include "io/png_image.h"
 
+#include "io/image_decode.h"
+
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <cstring>
+#include <fstream>
+#include <iterator>
+#include <vector>
 
 namespace glint {
 
@@ -20,16 +25,25 @@ Result<bool> writePng(const std::string& path, const Rgba8Image& image) {
 }
 
 Result<Rgba8Image> readImage8(const std::string& path) {
+    std::ifstream file(path, std::ios::binary);
+    if (!file) return Error{"cannot read image '" + path + "': no such file"};
+    const std::vector<std::uint8_t> bytes{std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
+    if (file.bad()) return Error{"cannot read image '" + path + "': the file could not be read"};
+    return decodeImage8(bytes, path);
+}
+
+Result<Rgba8Image> decodeImage8(std::span<const std::uint8_t> bytes, const std::string& name) {
+    Result<cv::Mat> decoded = decodeImageBytes(bytes, cv::IMREAD_UNCHANGED);
+    if (!decoded) return Error{"cannot read image '" + name + "': " + decoded.error()};
+    const cv::Mat& bgra = decoded.value();
+    if (bgra.depth() != CV_8U) return Error{"image '" + name + "' is not 8 bits per channel"};
     try {
-        const cv::Mat bgra = cv::imread(path, cv::IMREAD_UNCHANGED);
-        if (bgra.empty()) return Error{"cannot read image '" + path + "'"};
-        if (bgra.depth() != CV_8U) return Error{"image '" + path + "' is not 8 bits per channel"};
         cv::Mat rgba;
         switch (bgra.channels()) {
             case 1: cv::cvtColor(bgra, rgba, cv::COLOR_GRAY2RGBA); break;
             case 3: cv::cvtColor(bgra, rgba, cv::COLOR_BGR2RGBA); break;
             case 4: cv::cvtColor(bgra, rgba, cv::COLOR_BGRA2RGBA); break;
-            default: return Error{"image '" + path + "' has an unsupported channel count"};
+            default: return Error{"image '" + name + "' has an unsupported channel count"};
         }
         Rgba8Image image(rgba.cols, rgba.rows);
         for (int y = 0; y < rgba.rows; ++y) {
@@ -37,7 +51,7 @@ Result<Rgba8Image> readImage8(const std::string& path) {
         }
         return image;
     } catch (const cv::Exception& e) {
-        return Error{"cannot read image '" + path + "': " + e.what()};
+        return Error{"cannot read image '" + name + "': " + e.what()};
     }
 }
 

@@ -9,7 +9,7 @@ add_library(glint_lighting STATIC
   environment_baker.cpp
   orientation.cpp)
 target_include_directories(glint_lighting PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/runtime)
-target_link_libraries(glint_lighting PUBLIC glm::glm PRIVATE ${OpenCV_LIBS} glint_warnings)
+target_link_libraries(glint_lighting PUBLIC glm::glm PRIVATE glint_io ${OpenCV_LIBS} glint_warnings)
 target_include_directories(glint_lighting SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 # The filters' inner loops are contiguous multiply-adds written for the vectoriser. GCC 12 at -O2 (the
 # RelWithDebInfo default) uses the "very cheap" cost model, which leaves them scalar: the specular chain then

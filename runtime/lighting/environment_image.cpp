@@ -1,5 +1,7 @@
 #include "lighting/environment_image.h"
 
+#include "io/image_decode.h"
+
 #include <glm/common.hpp>
 
 #include <opencv2/core.hpp>
@@ -9,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <mutex>
 #include <vector>
 
@@ -37,9 +40,9 @@ glm::vec3 rgbFromChannels(const float* pixel, int channels) {
     return {pixel[2], pixel[1], pixel[0]};
 }
 
-Result<RadianceImage> decode(const cv::Mat& mat, const std::string& path) {
+Result<RadianceImage> decode(const cv::Mat& mat, const std::string& name) {
     const int channels = mat.channels();
-    if (channels < 1 || channels > 4) return readError(path, std::to_string(channels) + " channels per pixel");
+    if (channels < 1 || channels > 4) return readError(name, std::to_string(channels) + " channels per pixel");
     const int depth = mat.depth();
     const bool displayReferred = depth == CV_8U || depth == CV_16U;
     cv::Mat values;
@@ -49,7 +52,7 @@ Result<RadianceImage> decode(const cv::Mat& mat, const std::string& path) {
         case CV_16F:
         case CV_32F:
         case CV_64F: mat.convertTo(values, CV_32F); break;
-        default: return readError(path, "unsupported pixel depth " + std::to_string(depth));
+        default: return readError(name, "unsupported pixel depth " + std::to_string(depth));
     }
     RadianceImage image(values.cols, values.rows);
     for (int y = 0; y < values.rows; ++y) {
@@ -58,7 +61,7 @@ Result<RadianceImage> decode(const cv::Mat& mat, const std::string& path) {
             const float* pixel = row + static_cast<std::ptrdiff_t>(x) * channels;
             for (int c = 0; c < std::min(channels, 3); ++c) {
                 if (!std::isfinite(pixel[c])) {
-                    return Error{"environment image '" + path + "' has a non-finite value (" + std::to_string(pixel[c]) +
+                    return Error{"environment image '" + name + "' has a non-finite value (" + std::to_string(pixel[c]) +
                                  ") at pixel (" + std::to_string(x) + ", " + std::to_string(y) + ")"};
                 }
             }
@@ -76,18 +79,24 @@ Result<RadianceImage> decode(const cv::Mat& mat, const std::string& path) {
 }  // namespace
 
 Result<RadianceImage> loadEnvironmentImage(const std::string& path) {
-    enableOpenExr();
     std::error_code status;
     if (!std::filesystem::is_regular_file(path, status)) return readError(path, "no such file");
+    std::ifstream file(path, std::ios::binary);
+    const std::vector<std::uint8_t> bytes{std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
+    if (file.bad()) return readError(path, "the file could not be read");
+    return decodeEnvironmentImage(bytes, path);
+}
+
+Result<RadianceImage> decodeEnvironmentImage(std::span<const std::uint8_t> bytes, const std::string& name) {
+    enableOpenExr();
+    Result<cv::Mat> decoded = decodeImageBytes(bytes, cv::IMREAD_UNCHANGED);
+    if (!decoded) return readError(name, decoded.error());
     try {
-        const cv::Mat mat = cv::imread(path, cv::IMREAD_UNCHANGED);
-        if (mat.empty()) return readError(path, "OpenCV could not decode it (unknown format, truncated or corrupt)");
-        if (mat.dims != 2) return readError(path, "not a 2D image");
-        return decode(mat, path);
+        return decode(decoded.value(), name);
     } catch (const cv::Exception& exception) {
-        return readError(path, exception.what());
+        return readError(name, exception.what());
     } catch (const std::exception& exception) {
-        return readError(path, exception.what());
+        return readError(name, exception.what());
     }
 }
 
