@@ -10,6 +10,6 @@ add_library(glint_camera STATIC
   response_calibration.cpp
   camera_pipeline.cpp)
 target_include_directories(glint_camera PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/runtime)
-target_link_libraries(glint_camera PUBLIC glint_lighting glm::glm PRIVATE ${OpenCV_LIBS} glint_warnings)
+target_link_libraries(glint_camera PUBLIC glint_lighting glm::glm PRIVATE glint_io ${OpenCV_LIBS} glint_warnings)
 target_include_directories(glint_camera SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_compile_options(glint_camera PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fvect-cost-model=dynamic>)

@@ -1,11 +1,15 @@
 #include "camera/response.h"
 
+#include "io/storage_text.h"
+
 #include <opencv2/core.hpp>
 
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <vector>
 
 namespace glint::camera {
@@ -84,15 +88,34 @@ Result<ResponseProfile> loadResponseProfile(const std::string& path) {
     if (!std::filesystem::is_regular_file(path, ignored)) {
         return Error{"cannot read camera profile '" + path + "': no such file"};
     }
+    std::ifstream file(path, std::ios::binary);
+    std::ostringstream text;
+    text << file.rdbuf();
+    if (file.bad()) return Error{"cannot read camera profile '" + path + "': the file could not be read"};
+    return parseResponseProfile(text.str(), path);
+}
+
+Result<ResponseProfile> parseResponseProfile(const std::string& text, const std::string& name) {
+    if (Result<bool> checked = checkStorageText(text); !checked) {
+        return Error{"cannot read camera profile '" + name + "': " + checked.error()};
+    }
     try {
-        cv::FileStorage storage(path, cv::FileStorage::READ);
-        if (!storage.isOpened()) return Error{"cannot read camera profile '" + path + "': not a FileStorage file"};
+        cv::FileStorage storage(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
+        if (!storage.isOpened()) return Error{"cannot read camera profile '" + name + "': not a FileStorage file"};
+        const cv::FileNode matrix = storage["inverse_response"];
+        if (!matrix.isMap()) return Error{"camera profile '" + name + "' has no 'inverse_response' matrix"};
+        // The size comes from the matrix's own rows and cols, checked before reading: OpenCV allocates a matrix
+        // at its declared size before it counts the values, so a few bytes could claim gigabytes.
+        const int rows = static_cast<int>(matrix["rows"]);
+        const int cols = static_cast<int>(matrix["cols"]);
+        if (rows != kCodes || (cols != 3 && cols != 1)) {
+            return Error{"camera profile '" + name + "': 'inverse_response' is " + std::to_string(rows) + "x" +
+                         std::to_string(cols) + ", expected 256x3"};
+        }
         cv::Mat table;
-        storage["inverse_response"] >> table;
-        if (table.empty()) return Error{"camera profile '" + path + "' has no 'inverse_response' matrix"};
-        if (table.rows != kCodes || (table.cols != 3 && table.cols != 1) || table.channels() != 1) {
-            return Error{"camera profile '" + path + "': 'inverse_response' is " + std::to_string(table.rows) + "x" +
-                         std::to_string(table.cols) + ", expected 256x3"};
+        matrix >> table;
+        if (table.rows != kCodes || table.cols != cols || table.channels() != 1) {
+            return Error{"camera profile '" + name + "': 'inverse_response' is not a 256x3 matrix of one channel"};
         }
         table.convertTo(table, CV_32F);
         std::vector<float> values(static_cast<std::size_t>(table.cols) * kCodes);
@@ -101,14 +124,18 @@ Result<ResponseProfile> loadResponseProfile(const std::string& path) {
                 values[static_cast<std::size_t>(column) * kCodes + static_cast<std::size_t>(code)] = table.at<float>(code, column);
             }
         }
-        Result<InverseResponse> response = InverseResponse::fromTable(values, "profile '" + path + "'");
+        Result<InverseResponse> response = InverseResponse::fromTable(values, "profile '" + name + "'");
         if (!response) return Error{response.error()};
         ResponseProfile profile{std::move(response.value()), {}, {}};
         if (!storage["camera"].empty()) storage["camera"] >> profile.camera;
         if (!storage["method"].empty()) storage["method"] >> profile.method;
         return profile;
     } catch (const cv::Exception& exception) {
-        return Error{"cannot read camera profile '" + path + "': " + exception.what()};
+        return Error{"cannot read camera profile '" + name + "': " + exception.what()};
+    } catch (const std::exception& exception) {
+        // OpenCV's YAML parser lets standard exceptions through on some malformed text (std::length_error, found
+        // by fuzzing the manifest reader, which parses the same way).
+        return Error{"cannot read camera profile '" + name + "': malformed (" + exception.what() + ")"};
     }
 }
 

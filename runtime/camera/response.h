@@ -45,6 +45,9 @@ struct ResponseProfile {
     std::string method;  // "debevec-malik"
 };
 Result<ResponseProfile> loadResponseProfile(const std::string& path);
+// The same from the file's text (YAML, XML or JSON, recognised from its first line), which is how
+// loadResponseProfile reads it; `name` stands for the file in errors.
+Result<ResponseProfile> parseResponseProfile(const std::string& text, const std::string& name);
 Result<bool> saveResponseProfile(const std::string& path, const ResponseProfile& profile);
 
 // Linearise stage: relative linear exposure per pixel (alpha ignored). `out` must have the frame's size.

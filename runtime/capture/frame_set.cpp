@@ -3,22 +3,13 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 namespace glint::capture {
-namespace {
-
 namespace fs = std::filesystem;
-
-Result<camera::CameraFacing> facingFromName(const std::string& name, const std::string& where) {
-    if (name == "front") return camera::CameraFacing::Front;
-    if (name == "back") return camera::CameraFacing::Back;
-    return Error{where + ": camera '" + name + "' is not front or back"};
-}
-
-}  // namespace
 
 Result<std::unique_ptr<FrameSetSource>> FrameSetSource::open(const SourceSpec& spec) {
     if (Result<bool> known = spec.rejectUnknown({"loop", "fill", "map", "profile", "highlights"}); !known) return Error{known.error()};
@@ -30,82 +21,36 @@ Result<std::unique_ptr<FrameSetSource>> FrameSetSource::open(const SourceSpec& s
     Result<int> loop = spec.intOption("loop", 1, 0, 1);
     if (!loop) return Error{loop.error()};
 
+    std::ifstream file(manifestPath, std::ios::binary);
+    std::ostringstream text;
+    text << file.rdbuf();
+    if (file.bad()) return Error{"manifest '" + manifestPath.string() + "': the file could not be read"};
+    Result<FrameManifest> manifest = parseFrameManifest(text.str(), manifestPath.string());
+    if (!manifest) return Error{manifest.error()};
+
     std::unique_ptr<FrameSetSource> source(new FrameSetSource);
     source->directory_ = spec.target;
     source->description_ = spec.text;
     source->loop_ = loop.value() == 1;
-    const std::string where = "manifest '" + manifestPath.string() + "'";
-    try {
-        cv::FileStorage storage(manifestPath.string(), cv::FileStorage::READ);
-        if (!storage.isOpened()) return Error{where + ": not a FileStorage file"};
-        if (static_cast<int>(storage["glint_frames"]) != 1) return Error{where + ": missing 'glint_frames: 1'"};
-        std::string profile;
-        if (!storage["response_profile"].empty()) storage["response_profile"] >> profile;
-        if (!profile.empty()) source->responseProfile_ = (fs::path(spec.target) / profile).string();
-
-        const cv::FileNode cameras = storage["cameras"];
-        if (cameras.type() != cv::FileNode::SEQ || cameras.size() == 0) return Error{where + ": no 'cameras' list"};
-        bool haveFront = false;
-        for (const cv::FileNode& node : cameras) {
-            std::string facingName;
-            node["facing"] >> facingName;
-            Result<camera::CameraFacing> facing = facingFromName(facingName, where);
-            if (!facing) return Error{facing.error()};
-            const camera::Intrinsics k{static_cast<double>(node["fx"]), static_cast<double>(node["fy"]),
-                                       static_cast<double>(node["cx"]), static_cast<double>(node["cy"])};
-            Result<camera::CameraModel> model = camera::CameraModel::fromIntrinsics(
-                facing.value(), static_cast<int>(node["width"]), static_cast<int>(node["height"]), k);
-            if (!model) return Error{where + ": " + model.error()};
-            if (facing.value() == camera::CameraFacing::Front) {
-                source->rig_.front = model.value();
-                haveFront = true;
-            } else {
-                source->rig_.back = model.value();
-            }
-        }
-        if (!haveFront) return Error{where + ": no front camera"};
-
-        const cv::FileNode captures = storage["captures"];
-        if (captures.type() != cv::FileNode::SEQ || captures.size() == 0) return Error{where + ": no 'captures' list"};
-        for (const cv::FileNode& node : captures) {
-            CaptureEntry entry;
-            entry.sequence = static_cast<std::uint64_t>(static_cast<double>(node["sequence"]));
-            entry.timestamp = static_cast<double>(node["timestamp"]);
-            std::vector<float> q;
-            node["orientation"] >> q;
-            if (q.size() == 4 && std::isfinite(q[0]) && std::isfinite(q[1]) && std::isfinite(q[2]) && std::isfinite(q[3]) &&
-                (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]) > 0.5f) {
-                entry.orientation = Orientation(glm::quat(q[0], q[1], q[2], q[3]));
-            }
-            for (const cv::FileNode& frame : node["frames"]) {
-                std::string cameraName, file;
-                frame["camera"] >> cameraName;
-                frame["file"] >> file;
-                Result<camera::CameraFacing> facing = facingFromName(cameraName, where);
-                if (!facing) return Error{facing.error()};
-                const double gain = frame["gain"].empty() ? 1.0 : static_cast<double>(frame["gain"]);
-                entry.frames.push_back({facing.value(), static_cast<double>(frame["exposure_seconds"]), gain, file});
-            }
-            if (entry.frames.empty()) return Error{where + ": capture " + std::to_string(entry.sequence) + " lists no frames"};
-            source->captures_.push_back(std::move(entry));
-        }
-    } catch (const cv::Exception& exception) {
-        return Error{where + ": " + exception.what()};
+    source->manifest_ = std::move(manifest.value());
+    if (!source->manifest_.responseProfile.empty()) {
+        source->responseProfile_ = (fs::path(spec.target) / source->manifest_.responseProfile).string();
     }
     return source;
 }
 
 Result<camera::RigFrames> FrameSetSource::grab() {
-    if (next_ >= captures_.size()) {
-        if (!loop_) return Error{"recorded frames '" + directory_ + "': end of the set (" + std::to_string(captures_.size()) + " captures)"};
+    const std::vector<ManifestCapture>& captures = manifest_.captures;
+    if (next_ >= captures.size()) {
+        if (!loop_) return Error{"recorded frames '" + directory_ + "': end of the set (" + std::to_string(captures.size()) + " captures)"};
         next_ = 0;
     }
-    const CaptureEntry& entry = captures_[next_++];
+    const ManifestCapture& entry = captures[next_++];
     camera::RigFrames frames;
     frames.capturedAt = entry.orientation;
     frames.timestampSeconds = entry.timestamp;
     frames.sequence = entry.sequence;
-    for (const FrameEntry& frameEntry : entry.frames) {
+    for (const ManifestFrame& frameEntry : entry.frames) {
         const std::string path = (fs::path(directory_) / frameEntry.file).string();
         cv::Mat image;
         try {

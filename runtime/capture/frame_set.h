@@ -7,6 +7,7 @@
 //   captures: [ { sequence, timestamp, orientation: [w, x, y, z],
 //                 frames: [ { camera: front|back, exposure_seconds, gain, file } ... ] } ... ]
 // docs/capture.md describes it with an example.
+#include "capture/frame_manifest.h"
 #include "capture/rig_source.h"
 #include "capture/source_spec.h"
 
@@ -22,30 +23,17 @@ public:
 
     Result<camera::RigFrames> grab() override;
     std::string describe() const override { return description_; }
-    const camera::RigDescription& rig() const override { return rig_; }
+    const camera::RigDescription& rig() const override { return manifest_.rig; }
     std::optional<std::string> responseProfile() const override { return responseProfile_; }
-    std::size_t captureCount() const { return captures_.size(); }
+    std::size_t captureCount() const { return manifest_.captures.size(); }
 
 private:
-    struct FrameEntry {
-        camera::CameraFacing camera;
-        double exposureSeconds;
-        double gain;
-        std::string file;
-    };
-    struct CaptureEntry {
-        std::uint64_t sequence;
-        double timestamp;
-        Orientation orientation;
-        std::vector<FrameEntry> frames;
-    };
     FrameSetSource() = default;
 
     std::string directory_;
     std::string description_;
-    camera::RigDescription rig_;
-    std::optional<std::string> responseProfile_;
-    std::vector<CaptureEntry> captures_;
+    FrameManifest manifest_;
+    std::optional<std::string> responseProfile_;  // the manifest's profile, as a path beside it
     std::size_t next_ = 0;
     bool loop_ = true;
 };
