@@ -3,6 +3,8 @@
 // transitions, events, user input) and through the formatter. Besides crashes and sanitizer reports it checks
 // two properties: every diagnostic points inside its file, and formatting reaches a fixed point at once.
 // Shared by the libFuzzer target (markup_fuzz.cpp) and the regression test that replays kept inputs.
+#include "tests/fuzz/fuzz_check.h"
+
 #include "markup/include_expander.h"
 #include "markup/markup_formatter.h"
 #include "markup/ui_compiler.h"
@@ -11,9 +13,6 @@
 #include "widgets/transitions.h"
 #include "widgets/widget_states.h"
 
-#include <cstdint>
-#include <cstdio>
-#include <cstdlib>
 #include <map>
 
 namespace glint::fuzz {
@@ -30,12 +29,6 @@ inline std::optional<std::string> readFuzzFile(const std::string& path) {
     const auto found = files.find(path);
     if (found == files.end()) return std::nullopt;
     return found->second;
-}
-
-inline void check(bool property, const char* what) {
-    if (property) return;
-    std::fprintf(stderr, "property violated: %s\n", what);
-    std::abort();
 }
 
 inline void exercise(glint::UiTree& tree, glint::Widget& widget) {

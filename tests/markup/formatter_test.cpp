@@ -21,7 +21,7 @@ std::vector<std::string> roundTripInputs() {
         paths.push_back(test::sourcePath(sample));
     }
     // The seeds that are well-formed XML (some are syntax errors on purpose).
-    for (const auto& entry : std::filesystem::directory_iterator(test::sourcePath("tests/fuzz/corpus"))) {
+    for (const auto& entry : std::filesystem::directory_iterator(test::sourcePath("tests/fuzz/corpus/markup"))) {
         std::vector<Diagnostic> ignored;
         if (markup::formatMarkupText("seed.xml", *test::readFile(entry.path().string()), ignored)) {
             paths.push_back(entry.path().string());

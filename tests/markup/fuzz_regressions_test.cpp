@@ -1,39 +1,27 @@
-// Replays every input the fuzzer once broke (tests/fuzz/regressions) and every seed of its corpus through the
-// same checks the fuzzer runs (tests/fuzz/markup_fuzz_body.h): no crash, diagnostics inside their file,
+// Replays every input the fuzzer once broke (tests/fuzz/regressions/markup) and every seed of its corpus through
+// the same checks the fuzzer runs (tests/fuzz/markup_fuzz_body.h): no crash, diagnostics inside their file,
 // formatting idempotent.
 #include "tests/fuzz/markup_fuzz_body.h"
-#include "test_paths.h"
+#include "fuzz_inputs.h"
 
 #include <gtest/gtest.h>
-
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 
 namespace glint {
 namespace {
 
-int replayFolder(const std::string& folder) {
-    int replayed = 0;
-    for (const auto& entry : std::filesystem::directory_iterator(test::sourcePath(folder))) {
-        if (entry.path().extension() == ".md") continue;
-        std::ifstream file(entry.path(), std::ios::binary);
-        std::ostringstream text;
-        text << file.rdbuf();
-        SCOPED_TRACE(entry.path().string());
-        fuzz::fuzzMarkupOnce(text.str());
-        ++replayed;
-    }
-    return replayed;
-}
-
-// The regressions folder holds what the fuzzer once broke (empty while it has found nothing); the seeds are
-// the corpus it starts from. Both must pass its checks in every build, not only in the clang fuzz build.
+// The regressions are what the fuzzer once broke (none while it has found nothing); the seeds are the corpus it
+// starts from. Both must pass its checks in every build, not only in the clang fuzz build.
 TEST(FuzzRegressions, KeptInputsAndEverySeedPassTheFuzzersChecks) {
-    const int regressions = replayFolder("tests/fuzz/regressions");
-    const int seeds = replayFolder("tests/fuzz/corpus");
-    std::printf("replayed %d regression inputs and %d seeds\n", regressions, seeds);
-    EXPECT_GE(seeds, 40);
+    const std::vector<test::FuzzInput> regressions = test::fuzzInputs("tests/fuzz/regressions/markup");
+    const std::vector<test::FuzzInput> seeds = test::fuzzInputs("tests/fuzz/corpus/markup");
+    for (const std::vector<test::FuzzInput>* inputs : {&regressions, &seeds}) {
+        for (const test::FuzzInput& input : *inputs) {
+            SCOPED_TRACE(input.name);
+            fuzz::fuzzMarkupOnce(input.bytes);
+        }
+    }
+    std::printf("replayed %zu regression inputs and %zu seeds\n", regressions.size(), seeds.size());
+    EXPECT_GE(seeds.size(), 40u);
 }
 
 }  // namespace
