@@ -4,6 +4,7 @@ glint_add_test(capture_tests
     live_environment_test.cpp
     frame_set_test.cpp
     device_sources_test.cpp
+    manifest_fuzz_regressions_test.cpp
   LIBS glint_capture glint_scene ${OpenCV_LIBS}
   LABELS capture)
 target_include_directories(capture_tests SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
