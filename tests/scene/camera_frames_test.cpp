@@ -98,6 +98,18 @@ TEST(CameraFrames, SubmittedExposuresBecomeTheMapsTheCameraPipelineMakes) {
                 sum / (3.0 * 64 * 32), largest);
     EXPECT_EQ(largest, 0.0);
     EXPECT_GT(sum, 0.0) << "the environment is black";
+
+    // The exposures travel with the set, reduced, for inspectors: 2 front + 1 back, as the rig took them.
+    ASSERT_EQ(maps->cameraInputs.size(), 3u);
+    for (std::size_t i = 0; i < 3; ++i) {
+        const Rgba8Image& input = maps->cameraInputs[i];
+        EXPECT_EQ(input.width(), 160);
+        EXPECT_EQ(input.height(), 120);
+        const camera::RawFrame& raw = i < 2 ? rig.frames.front[i] : rig.frames.back[0];
+        const std::size_t at = (static_cast<std::size_t>(60) * 160 + 80) * 3;  // RGB24, tightly packed
+        EXPECT_EQ(input.at(80, 60).r, raw.bytes[at]) << "input " << i << " is not the camera's frame";
+        EXPECT_EQ(input.at(80, 60).g, raw.bytes[at + 1]);
+    }
 }
 
 TEST(CameraFrames, BadFramesAreErrorsNamingTheCameraAndKeepTheMaps) {
