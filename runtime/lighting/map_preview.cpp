@@ -87,7 +87,7 @@ std::string previewCaption(const EnvironmentMaps& maps) {
     if (maps.specular.size() > 1) caption += " | specular 1.." + std::to_string(maps.specular.size() - 1);
     caption += " | diffuse " + std::to_string(maps.diffuse.width()) + "x" + std::to_string(maps.diffuse.height());
     if (!maps.cameraInputs.empty()) {
-        caption += " | above: the " + std::to_string(maps.cameraInputs.size()) + " camera exposures, front then back";
+        caption += " | above: " + std::to_string(maps.cameraInputs.size()) + " exposures, front, back";
     }
     return caption;
 }

@@ -105,7 +105,8 @@ Result<std::unique_ptr<Lighting>> Lighting::Builder::build() const {
     std::unique_ptr<Lighting> lighting(new Lighting(std::move(state)));
     // An image is captured with the device at rest (R0 = I), so --orientation turns the lookups; a camera source
     // reports the orientation its frames were taken at.
-    lighting->submit(environment.value().equirect.view(), environment.value().capturedAt);
+    lighting->submit(environment.value().equirect.view(), environment.value().capturedAt,
+                     std::move(environment.value().cameraInputs));
     if (live_ && source.value()->live()) {
         lighting->state_->live = std::make_unique<LiveEnvironment>(std::move(source).value(), *lighting);
     }
