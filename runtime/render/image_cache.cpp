@@ -22,10 +22,7 @@ Result<ImageCache::Entry> ImageCache::load(const std::string& path) {
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, entry.size.width, entry.size.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
                  image.value().data());
     glGenerateMipmap(GL_TEXTURE_2D);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    gl::setClampedSampling(GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR);
     return entries_.emplace(path, entry).first->second;
 }
 

@@ -258,49 +258,65 @@ TEST(EmbedBackend, FrameDrawnThroughTheAppContextMatchesTheHeadlessBackend) {
     EXPECT_GT(stats.maxLuma - stats.minLuma, 20.0) << "the frame is flat";
 }
 
-TEST(EmbedMisuse, RenderFromAThreadWithoutTheContextIsAnError) {
-    std::unique_ptr<Ui> ui = loadMarkup();
-    ASSERT_TRUE(ui);
+// A UI, a small lighting and a renderer over the application's context: where the embedding tests start.
+struct EmbeddedScene {
+    std::unique_ptr<Ui> ui;
+    std::unique_ptr<Lighting> lighting;
+    AppContext app;
+    std::unique_ptr<Renderer> renderer;  // null when any step failed (reported)
+};
+
+EmbeddedScene makeEmbeddedScene() {
+    EmbeddedScene scene;
+    scene.ui = loadMarkup();
     Result<std::unique_ptr<Lighting>> lighting = Lighting::Builder().reflectionWidth(64).build();
-    ASSERT_TRUE(lighting);
-    AppContext app = makeAppContext({200, 100});
-    ASSERT_TRUE(app.external);
-    Result<std::unique_ptr<Renderer>> renderer = Renderer::create(*app.external);
-    ASSERT_TRUE(renderer) << renderer.error();
+    if (!scene.ui || !lighting) {
+        ADD_FAILURE() << (lighting ? "the UI did not load" : lighting.error());
+        return scene;
+    }
+    scene.lighting = std::move(lighting).value();
+    scene.app = makeAppContext({200, 100});
+    if (!scene.app.external) return scene;
+    Result<std::unique_ptr<Renderer>> renderer = Renderer::create(*scene.app.external);
+    if (!renderer) {
+        ADD_FAILURE() << renderer.error();
+        return scene;
+    }
+    scene.renderer = std::move(renderer).value();
+    return scene;
+}
+
+TEST(EmbedMisuse, RenderFromAThreadWithoutTheContextIsAnError) {
+    EmbeddedScene scene = makeEmbeddedScene();
+    ASSERT_TRUE(scene.renderer);
     // GL contexts are current per thread: the application's context stays current on this one.
     std::string error;
     std::thread other([&] {
-        const Result<bool> drawn = renderer.value()->render(*ui, *lighting.value());
+        const Result<bool> drawn = scene.renderer->render(*scene.ui, *scene.lighting);
         error = drawn ? "(drawn)" : drawn.error();
     });
     other.join();
     EXPECT_NE(error.find("context"), std::string::npos) << error;
-    EXPECT_TRUE(renderer.value()->render(*ui, *lighting.value())) << "the owning thread still renders";
+    EXPECT_TRUE(scene.renderer->render(*scene.ui, *scene.lighting)) << "the owning thread still renders";
 }
 
 TEST(EmbedBackend, RenderAfterTheAppReleasedItsContextIsAnErrorAndResizeTakesEffect) {
-    std::unique_ptr<Ui> ui = loadMarkup();
-    ASSERT_TRUE(ui);
-    Result<std::unique_ptr<Lighting>> lighting = Lighting::Builder().reflectionWidth(64).build();
-    ASSERT_TRUE(lighting);
-    AppContext app = makeAppContext({200, 100});
-    ASSERT_TRUE(app.external);
-    Result<std::unique_ptr<Renderer>> renderer = Renderer::create(*app.external);
-    ASSERT_TRUE(renderer) << renderer.error();
+    EmbeddedScene scene = makeEmbeddedScene();
+    ASSERT_TRUE(scene.renderer);
 
     EGLDisplay display = eglGetCurrentDisplay();
     ASSERT_NE(display, EGL_NO_DISPLAY);
     eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-    const Result<bool> drawn = renderer.value()->render(*ui, *lighting.value());
+    const Result<bool> drawn = scene.renderer->render(*scene.ui, *scene.lighting);
     EXPECT_FALSE(drawn) << "render with no current context must fail";
     if (!drawn) {
         EXPECT_NE(drawn.error().find("context"), std::string::npos) << drawn.error();
     }
 
-    ASSERT_TRUE(app.context->makeCurrent());
-    ASSERT_TRUE(app.external->resize({100, 50}));
-    ASSERT_TRUE(renderer.value()->render(*ui, *lighting.value()));
-    const Rgba8Image half = renderer.value()->readPixels();
+    ASSERT_TRUE(scene.app.context->makeCurrent());
+    ASSERT_TRUE(scene.app.external->resize({100, 50}));
+    ASSERT_TRUE(scene.renderer->render(*scene.ui, *scene.lighting));
+    const Rgba8Image half = scene.renderer->readPixels();
     EXPECT_EQ(half.width(), 100);
     EXPECT_EQ(half.height(), 50);
 }
