@@ -20,15 +20,21 @@ public:
 
     // Lays the UI out at the framebuffer's size and draws one frame. Uploads the lighting maps only when
     // Lighting has published a new set since the last frame.
+    // Fails, naming the context and issuing no GL call with the renderer's objects, when no context is current or
+    // the current one is not the context the renderer was created in (destroyed or replaced), and for good once
+    // the driver reports that context reset (GL_KHR_robustness). The Ui and Lighting hold no GL state: a new
+    // Renderer over the new context draws the same frame.
     Result<bool> render(Ui& ui, const Lighting& lighting);
 
     // Lines of text drawn over the UI at its top-left, behind a legibility backing (the viewer's diagnostics and
     // frame statistics); an empty list draws none.
     void setOverlayText(std::vector<std::string> lines);
 
-    // The backend's framebuffer as 8-bit sRGB, top row first.
+    // The backend's framebuffer as 8-bit sRGB, top row first; empty when render would fail for its context.
     Rgba8Image readPixels() const;
 
+    // Deletes the renderer's GL objects when its context is current; otherwise only forgets them, since their
+    // names may belong to another context now (destroy a renderer with its context current to free them).
     ~Renderer();
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;

@@ -1,5 +1,7 @@
 #include "render/environment_textures.h"
 
+#include "render/gl_context.h"
+
 namespace glint {
 namespace {
 
@@ -26,6 +28,7 @@ EnvironmentTextures::EnvironmentTextures() {
 }
 
 EnvironmentTextures::~EnvironmentTextures() {
+    if (gl::objectsAbandoned()) return;
     glDeleteTextures(1, &specular_);
     glDeleteTextures(1, &diffuse_);
 }

@@ -1,5 +1,7 @@
 #include "render/gl_program.h"
 
+#include "render/gl_context.h"
+
 #include "embedded_shaders.h"
 
 #include <sstream>
@@ -120,7 +122,7 @@ GLint Program::uniform(const std::string& uniformName) const {
 }
 
 Program::~Program() {
-    if (name_ != 0) glDeleteProgram(name_);
+    if (name_ != 0 && !objectsAbandoned()) glDeleteProgram(name_);
 }
 
 ShaderLookup embeddedShaders() { return [](std::string_view fileName) { return shaders::find(fileName); }; }

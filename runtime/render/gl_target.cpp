@@ -1,8 +1,11 @@
 #include "render/gl_target.h"
 
+#include "render/gl_context.h"
+
 namespace glint::gl {
 
 ColorTarget::~ColorTarget() {
+    if (objectsAbandoned()) return;
     glDeleteFramebuffers(1, &framebuffer_);
     glDeleteTextures(1, &texture_);
     glDeleteRenderbuffers(1, &depth_);

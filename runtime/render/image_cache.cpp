@@ -1,10 +1,13 @@
 #include "render/image_cache.h"
 
+#include "render/gl_context.h"
+
 #include "io/png_image.h"
 
 namespace glint {
 
 ImageCache::~ImageCache() {
+    if (gl::objectsAbandoned()) return;
     for (auto& [path, entry] : entries_) {
         if (entry) glDeleteTextures(1, &entry.value().texture);
     }

@@ -1,6 +1,7 @@
 #include "render/mesh_cache.h"
 
 #include "io/obj_mesh.h"
+#include "render/gl_context.h"
 
 #include <glm/geometric.hpp>
 
@@ -9,6 +10,7 @@
 namespace glint {
 
 MeshCache::~MeshCache() {
+    if (gl::objectsAbandoned()) return;
     for (auto& [path, entry] : entries_) {
         if (!entry) continue;
         glDeleteVertexArrays(1, &entry.value().vertexArray);

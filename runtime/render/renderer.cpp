@@ -6,6 +6,7 @@
 
 #include "render/environment_textures.h"
 #include "render/gl.h"
+#include "render/gl_context.h"
 #include "render/gl_program.h"
 #include "render/gl_target.h"
 #include "render/image_cache.h"
@@ -24,20 +25,11 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <optional>
 #include <set>
 
 namespace glint {
 namespace {
-
-bool hasGlExtension(const char* name) {
-    GLint count = 0;
-    glGetIntegerv(GL_NUM_EXTENSIONS, &count);
-    for (GLint i = 0; i < count; ++i) {
-        const auto* extension = reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, static_cast<GLuint>(i)));
-        if (extension != nullptr && std::strcmp(extension, name) == 0) return true;
-    }
-    return false;
-}
 
 int toneMapIndex(ToneMapOperator op) {
     switch (op) {
@@ -132,6 +124,8 @@ WindowRect toWindow(Rect r, float margin, PixelSize size) {
 
 struct Renderer::Impl {
     RenderBackend& backend;
+    gl::ContextMark context;
+    std::optional<std::string> lostContext;  // set once the context was reset; the renderer never draws again
     gl::Program surfaceProgram, shadowProgram, focusRingProgram, legibilityProgram, imageProgram, meshProgram, blurProgram,
         bloomPrefilterProgram, bloomDownProgram, bloomUpProgram, postProgram;
     std::unique_ptr<TextRenderer> text;
@@ -160,9 +154,24 @@ struct Renderer::Impl {
         createSurfaceBatch();
     }
     ~Impl() {
+        if (gl::objectsAbandoned()) return;
         glDeleteVertexArrays(1, &emptyVertexArray);
         glDeleteVertexArrays(1, &surfaceVertexArray);
         glDeleteBuffers(1, &surfaceInstanceBuffer);
+    }
+
+    // Makes the backend's context current and checks that it is still the one this renderer's objects live in.
+    Result<bool> useContext() {
+        if (lostContext) return Error{*lostContext};
+        if (!backend.makeCurrent()) return Error{"cannot make the " + backend.description() + " context current"};
+        if (std::optional<gl::ContextMark::Problem> problem = context.problem()) {
+            std::string message = "the renderer's GL context (" + backend.description() + ") " + problem->what +
+                                  "; a context that went takes the renderer's GL objects with it: create a new "
+                                  "Renderer over the current context";
+            if (problem->permanent) lostContext = message;
+            return Error{std::move(message)};
+        }
+        return true;
     }
 
     void reportOnce(const std::string& problem) {
@@ -543,7 +552,7 @@ struct Renderer::Impl {
 
 Result<std::unique_ptr<Renderer>> Renderer::create(RenderBackend& backend) {
     if (!backend.makeCurrent()) return Error{"cannot make the " + backend.description() + " context current"};
-    if (!hasGlExtension("GL_EXT_color_buffer_float")) {
+    if (!gl::hasExtension("GL_EXT_color_buffer_float")) {
         return Error{"the GL driver (" + backend.description() +
                      ") cannot render to float targets (GL_EXT_color_buffer_float is missing)"};
     }
@@ -583,11 +592,15 @@ Result<std::unique_ptr<Renderer>> Renderer::create(RenderBackend& backend) {
 }
 
 Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
-Renderer::~Renderer() = default;
+Renderer::~Renderer() {
+    // Deleting the renderer's names in any context but its own would delete that context's objects.
+    const gl::AbandonObjects abandon(!impl_->useContext());
+    impl_.reset();
+}
 
 Result<bool> Renderer::render(Ui& ui, const Lighting& lighting) {
     Impl& r = *impl_;
-    if (!r.backend.makeCurrent()) return Error{"cannot make the " + r.backend.description() + " context current"};
+    if (Result<bool> current = r.useContext(); !current) return current;
     r.size = r.backend.framebufferSize();
     if (r.size.width <= 0 || r.size.height <= 0) return true;  // a minimised window draws nothing
     if (Result<bool> targets = r.ensureTargets(); !targets) return targets;
@@ -705,6 +718,7 @@ Result<bool> Renderer::render(Ui& ui, const Lighting& lighting) {
 void Renderer::setOverlayText(std::vector<std::string> lines) { impl_->overlayLines = std::move(lines); }
 
 Rgba8Image Renderer::readPixels() const {
+    if (!impl_->useContext()) return {};
     const PixelSize size = impl_->backend.framebufferSize();
     Rgba8Image image(size.width, size.height);
     std::vector<Rgba8> bottomUp(static_cast<std::size_t>(size.width) * size.height);

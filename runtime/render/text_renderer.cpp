@@ -1,5 +1,7 @@
 #include "render/text_renderer.h"
 
+#include "render/gl_context.h"
+
 #include <glint/Color.h>
 
 #include <cmath>
@@ -22,6 +24,7 @@ TextRenderer::TextRenderer(std::shared_ptr<FontLibrary> fonts, gl::Program glyph
 }
 
 TextRenderer::~TextRenderer() {
+    if (gl::objectsAbandoned()) return;
     glDeleteTextures(1, &atlasTexture_);
     glDeleteBuffers(1, &vertexBuffer_);
     glDeleteVertexArrays(1, &vertexArray_);

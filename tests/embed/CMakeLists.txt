@@ -1,5 +1,5 @@
 # The embedding API (embed_api_tests) and the installed package used from outside the tree (embed_package).
-glint_add_test(embed_api_tests SOURCES api_test.cpp custom_widget_test.cpp
+glint_add_test(embed_api_tests SOURCES api_test.cpp custom_widget_test.cpp context_loss_test.cpp
   LIBS glint_render glint_backends glint_markup glint_version PkgConfig::EGL LABELS embed)
 
 add_executable(embed_image_check embed_image_check.cpp)
