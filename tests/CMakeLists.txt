@@ -18,6 +18,7 @@ add_subdirectory(fuzz)
 add_subdirectory(camera)
 add_subdirectory(capture)
 add_subdirectory(embed)
+add_subdirectory(soak)
 
 glint_add_test(markup_tests
   SOURCES markup/xml_scanner_test.cpp markup/ui_loader_test.cpp markup/diagnostics_test.cpp markup/include_test.cpp markup/components_styles_test.cpp markup/elements_test.cpp markup/behaviour_test.cpp markup/reload_test.cpp markup/formatter_test.cpp markup/value_parsing_test.cpp markup/fuzz_regressions_test.cpp
