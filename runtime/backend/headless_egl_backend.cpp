@@ -8,6 +8,7 @@
 #include <EGL/eglext.h>
 
 #include <cstring>
+#include <mutex>
 #include <string>
 
 namespace glint {
@@ -32,6 +33,21 @@ bool hasExtension(const char* extensions, const char* name) {
     return false;
 }
 
+// Every backend gets the same surfaceless display, and EGL does not count eglInitialize: one backend's
+// eglTerminate would destroy the contexts of all the others. The last backend using the display terminates it.
+std::mutex displayMutex;
+int displayUsers = 0;
+
+void useDisplay() {
+    const std::lock_guard lock(displayMutex);
+    ++displayUsers;
+}
+
+void releaseDisplay(EGLDisplay display) {
+    const std::lock_guard lock(displayMutex);
+    if (--displayUsers == 0) eglTerminate(display);
+}
+
 class HeadlessEglBackend final : public RenderBackend {
 public:
     ~HeadlessEglBackend() override {
@@ -42,7 +58,7 @@ public:
         }
         eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
         if (context_ != EGL_NO_CONTEXT) eglDestroyContext(display_, context_);
-        eglTerminate(display_);
+        releaseDisplay(display_);
     }
 
     Result<bool> initialise(PixelSize size) {
@@ -65,6 +81,7 @@ public:
             display_ = EGL_NO_DISPLAY;
             return Error{eglErrorText("eglInitialize")};
         }
+        useDisplay();
         if (!hasExtension(eglQueryString(display_, EGL_EXTENSIONS), "EGL_KHR_surfaceless_context")) {
             return Error{"the EGL display cannot make a context current without a surface"};
         }
