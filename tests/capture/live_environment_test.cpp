@@ -40,15 +40,18 @@ struct Harness {
     std::mutex mutex;
     std::vector<std::uint64_t> submitted;  // sequences, in order
     std::unique_ptr<LiveEnvironment> live;
+    std::chrono::milliseconds stallTimeout{40};
 
     void start(std::unique_ptr<EnvironmentSource> source) {
+        LiveEnvironmentSettings settings = fastSettings(lines, mutex);
+        settings.stallTimeout = stallTimeout;
         live = std::make_unique<LiveEnvironment>(
             std::move(source),
             [this](const EnvironmentCapture& capture) {
                 std::lock_guard lock(mutex);
                 submitted.push_back(capture.sequence);
             },
-            fastSettings(lines, mutex));
+            std::move(settings));
     }
     std::size_t logged(const std::string& word) {
         std::lock_guard lock(mutex);
@@ -74,7 +77,13 @@ std::unique_ptr<EnvironmentSource> faultySource(FaultEvent event) {
 void checkFault(FaultKind kind) {
     Harness harness;
     FaultEvent event{kind, 2, 6, 120ms};
-    if (kind == FaultKind::Stall) event.count = 1;
+    if (kind == FaultKind::Stall) {
+        // A good capture must stay well inside the timeout even instrumented by a sanitizer on a loaded machine,
+        // or it is reported as a second stall.
+        event.count = 1;
+        event.stall = 750ms;
+        harness.stallTimeout = 250ms;
+    }
     harness.start(faultySource(event));
     const bool recovered = harness.live->waitFor(
         [&](const LiveEnvironmentStats& s) { return s.captured >= 5 && s.submitted >= 4 && (kind == FaultKind::Stall ? s.stalls >= 1 : s.recoveries >= 1); },
