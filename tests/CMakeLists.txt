@@ -18,6 +18,7 @@ add_subdirectory(fuzz)
 add_subdirectory(camera)
 add_subdirectory(capture)
 add_subdirectory(embed)
+add_subdirectory(soak)
 
 glint_add_test(markup_tests
   SOURCES markup/xml_scanner_test.cpp markup/ui_loader_test.cpp markup/diagnostics_test.cpp markup/include_test.cpp markup/components_styles_test.cpp markup/elements_test.cpp markup/behaviour_test.cpp markup/reload_test.cpp markup/formatter_test.cpp markup/value_parsing_test.cpp markup/fuzz_regressions_test.cpp
@@ -27,6 +28,7 @@ glint_add_test(widgets_tests SOURCES widgets/layout_test.cpp widgets/property_va
 glint_add_test(input_tests SOURCES widgets/input_test.cpp LIBS glint_markup glint_widgets LABELS widgets)
 glint_add_test(render_tests
   SOURCES render/render_test.cpp render/shader_program_test.cpp render/shading_reference_test.cpp
+    render/missing_assets_test.cpp render/headless_backend_test.cpp
   LIBS glint_render glint_backends glint_markup glint_io LABELS render)
 glint_add_test(snapshot_tests SOURCES snapshots/snapshot_test.cpp LIBS glint_snapshot glint_io LABELS snapshot)
 glint_add_test(scene_tests SOURCES scene/orientation_test.cpp scene/camera_frames_test.cpp
