@@ -132,7 +132,9 @@ void Lighting::submit(RadianceView equirect, Orientation capturedAt, std::vector
     maps.cameraInputs = std::move(cameraInputs);
     auto baked = std::make_shared<const EnvironmentMaps>(std::move(maps));
     std::lock_guard lock(state_->mutex);
-    state_->maps = std::move(baked);
+    // Bakes on two threads (a live source and the application, say) can finish out of order: the set whose bake
+    // started last (the higher generation) wins, so the maps never step back to an older environment.
+    if (!state_->maps || baked->generation > state_->maps->generation) state_->maps = std::move(baked);
 }
 
 Result<bool> Lighting::submitCameraFrames(const CameraFrames& frames) {
