@@ -4,6 +4,7 @@ target_include_directories(glint_shaders PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 glint_embed_shaders(glint_shaders
   ${CMAKE_CURRENT_SOURCE_DIR}/environment_lookup.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shape.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/rect_quad.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shading.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/legibility.frag.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shadow.frag.glsl

@@ -1,5 +1,7 @@
 // Lit surfaces, instanced: every surface of a batch is one instance of a quad, its shape and material given as
 // per-instance attributes, so a thousand buttons cost one draw call.
+#include "rect_quad.glsl"
+
 layout(location = 0) in vec4 aRect;            // x, y, width, height in UI pixels, y down
 layout(location = 1) in vec4 aShape;           // corner radius, bevel profile, bevel width, curvature
 layout(location = 2) in vec4 aAlbedoRoughness;
@@ -18,14 +20,10 @@ flat out vec4 vSpecularOpacity;
 flat out vec4 vAttenuation;
 flat out vec3 vEmission;
 
-const vec2 kCorners[4] = vec2[4](vec2(0.0, 0.0), vec2(1.0, 0.0), vec2(0.0, 1.0), vec2(1.0, 1.0));
-const float kAntialiasMargin = 1.0;
-
 void main() {
     vec2 halfSize = 0.5 * aRect.zw;
-    vec2 centre = aRect.xy + halfSize;
-    vec2 pixel = centre + (2.0 * kCorners[gl_VertexID] - 1.0) * (halfSize + kAntialiasMargin);
-    vLocal = pixel - centre;
+    vec2 pixel = rectQuadCorner(aRect);
+    vLocal = pixel - (aRect.xy + halfSize);
     vPixel = pixel;
     vHalfSize = halfSize;
     vShape = aShape;
@@ -33,5 +31,5 @@ void main() {
     vSpecularOpacity = aSpecularOpacity;
     vAttenuation = aAttenuation;
     vEmission = aEmission.rgb;
-    gl_Position = vec4(2.0 * pixel.x / uViewportSize.x - 1.0, 1.0 - 2.0 * pixel.y / uViewportSize.y, 0.0, 1.0);
+    gl_Position = uiToClip(pixel, uViewportSize);
 }
