@@ -19,6 +19,7 @@ macro(glint_require_config package debian_package)
 endmacro()
 
 glint_require_pkg(TINYXML2 tinyxml2 libtinyxml2-dev)
+glint_require_pkg(YAMLCPP yaml-cpp libyaml-cpp-dev)
 glint_require_pkg(EGL egl libegl-dev)
 glint_require_pkg(GLESV2 glesv2 libgles-dev)
 glint_require_pkg(GLFW glfw3 libglfw3-dev)

@@ -1,5 +1,7 @@
 #include "camera/frame_decode.h"
 
+#include "io/image_decode.h"
+
 #include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
@@ -157,22 +159,17 @@ Result<bool> decodeFrame(const RawFrame& frame, ImageView<Rgba8> out) {
         }
         case PixelFormat::Mjpeg: {
             if (frame.bytes.empty()) return Error{"empty MJPEG frame"};
-            try {
-                const cv::Mat encoded(1, static_cast<int>(frame.bytes.size()), CV_8UC1,
-                                      const_cast<std::uint8_t*>(frame.bytes.data()));
-                const cv::Mat decoded = cv::imdecode(encoded, cv::IMREAD_COLOR);
-                if (decoded.empty()) return Error{"corrupt MJPEG frame (" + std::to_string(frame.bytes.size()) + " bytes)"};
-                if (decoded.cols != frame.width || decoded.rows != frame.height || decoded.type() != CV_8UC3) {
-                    return Error{"MJPEG frame decodes to " + std::to_string(decoded.cols) + "x" +
-                                 std::to_string(decoded.rows) + ", expected " + describe(frame)};
-                }
-                for (int y = 0; y < frame.height; ++y) {
-                    const std::uint8_t* in = decoded.ptr<std::uint8_t>(y);
-                    Rgba8* row = out.row(y);
-                    for (int x = 0; x < frame.width; ++x, in += 3) row[x] = {in[2], in[1], in[0], 255};
-                }
-            } catch (const cv::Exception& exception) {
-                return Error{"corrupt MJPEG frame: " + std::string(exception.what())};
+            Result<cv::Mat> decoded = decodeImageBytes(frame.bytes, cv::IMREAD_COLOR);
+            if (!decoded) return Error{"corrupt MJPEG frame (" + std::to_string(frame.bytes.size()) + " bytes): " + decoded.error()};
+            const cv::Mat& bgr = decoded.value();
+            if (bgr.cols != frame.width || bgr.rows != frame.height || bgr.type() != CV_8UC3) {
+                return Error{"MJPEG frame decodes to " + std::to_string(bgr.cols) + "x" + std::to_string(bgr.rows) +
+                             ", expected " + describe(frame)};
+            }
+            for (int y = 0; y < frame.height; ++y) {
+                const std::uint8_t* in = bgr.ptr<std::uint8_t>(y);
+                Rgba8* row = out.row(y);
+                for (int x = 0; x < frame.width; ++x, in += 3) row[x] = {in[2], in[1], in[0], 255};
             }
             return true;
         }

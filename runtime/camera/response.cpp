@@ -1,6 +1,6 @@
 #include "camera/response.h"
 
-#include "io/storage_text.h"
+#include "io/yaml_document.h"
 
 #include <opencv2/core.hpp>
 
@@ -96,57 +96,58 @@ Result<ResponseProfile> loadResponseProfile(const std::string& path) {
 }
 
 Result<ResponseProfile> parseResponseProfile(const std::string& text, const std::string& name) {
-    if (Result<bool> checked = checkStorageText(text); !checked) {
-        return Error{"cannot read camera profile '" + name + "': " + checked.error()};
-    }
+    const std::string where = "camera profile '" + name + "'";
+    Result<YAML::Node> root = parseYamlMap(text);
+    if (!root) return Error{"cannot read " + where + ": " + root.error()};
     try {
-        cv::FileStorage storage(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
-        if (!storage.isOpened()) return Error{"cannot read camera profile '" + name + "': not a FileStorage file"};
-        const cv::FileNode matrix = storage["inverse_response"];
-        if (!matrix.isMap()) return Error{"camera profile '" + name + "' has no 'inverse_response' matrix"};
-        // The size comes from the matrix's own rows and cols, checked before reading: OpenCV allocates a matrix
-        // at its declared size before it counts the values, so a few bytes could claim gigabytes.
-        const int rows = static_cast<int>(matrix["rows"]);
-        const int cols = static_cast<int>(matrix["cols"]);
-        if (rows != kCodes || (cols != 3 && cols != 1)) {
-            return Error{"camera profile '" + name + "': 'inverse_response' is " + std::to_string(rows) + "x" +
-                         std::to_string(cols) + ", expected 256x3"};
+        const YAML::Node& storage = root.value();
+        if (!isPresent(storage["inverse_response"])) return Error{where + " has no 'inverse_response' matrix"};
+        Result<YamlMatrix> matrix = readYamlMatrix(storage["inverse_response"], where + ": 'inverse_response'");
+        if (!matrix) return Error{matrix.error()};
+        const YamlMatrix& table = matrix.value();
+        if (table.rows != kCodes || (table.cols != 3 && table.cols != 1)) {
+            return Error{where + ": 'inverse_response' is " + std::to_string(table.rows) + "x" + std::to_string(table.cols) +
+                         ", expected 256x3"};
         }
-        cv::Mat table;
-        matrix >> table;
-        if (table.rows != kCodes || table.cols != cols || table.channels() != 1) {
-            return Error{"camera profile '" + name + "': 'inverse_response' is not a 256x3 matrix of one channel"};
-        }
-        table.convertTo(table, CV_32F);
-        std::vector<float> values(static_cast<std::size_t>(table.cols) * kCodes);
+        // The file stores code-major rows; InverseResponse takes one channel after another.
+        std::vector<float> values(table.values.size());
         for (int column = 0; column < table.cols; ++column) {
             for (int code = 0; code < kCodes; ++code) {
-                values[static_cast<std::size_t>(column) * kCodes + static_cast<std::size_t>(code)] = table.at<float>(code, column);
+                values[static_cast<std::size_t>(column) * kCodes + static_cast<std::size_t>(code)] =
+                    static_cast<float>(table.values[static_cast<std::size_t>(code) * static_cast<std::size_t>(table.cols) +
+                                                    static_cast<std::size_t>(column)]);
             }
         }
         Result<InverseResponse> response = InverseResponse::fromTable(values, "profile '" + name + "'");
         if (!response) return Error{response.error()};
         ResponseProfile profile{std::move(response.value()), {}, {}};
-        if (!storage["camera"].empty()) storage["camera"] >> profile.camera;
-        if (!storage["method"].empty()) storage["method"] >> profile.method;
+        for (auto [key, field] : {std::pair{"camera", &profile.camera}, std::pair{"method", &profile.method}}) {
+            if (!isPresent(storage[key])) continue;
+            Result<std::string> value = readYamlString(storage[key], where + ": '" + key + "'");
+            if (!value) return Error{value.error()};
+            *field = value.value();
+        }
         return profile;
-    } catch (const cv::Exception& exception) {
-        return Error{"cannot read camera profile '" + name + "': " + exception.what()};
-    } catch (const std::exception& exception) {
-        // OpenCV's YAML parser lets standard exceptions through on some malformed text (std::length_error, found
-        // by fuzzing the manifest reader, which parses the same way).
-        return Error{"cannot read camera profile '" + name + "': malformed (" + exception.what() + ")"};
+    } catch (const YAML::Exception& exception) {
+        return Error{"cannot read " + where + ": " + describeYamlException(exception)};
     }
 }
 
 Result<bool> saveResponseProfile(const std::string& path, const ResponseProfile& profile) {
+    const std::string extension = std::filesystem::path(path).extension().string();
+    if (extension != ".yml" && extension != ".yaml" && extension != ".json") {
+        return Error{"cannot write camera profile '" + path + "': name it .yml or .json (profiles are YAML)"};
+    }
     try {
         cv::FileStorage storage(path, cv::FileStorage::WRITE);
         if (!storage.isOpened()) return Error{"cannot write camera profile '" + path + "'"};
         storage << "glint_camera_profile" << 1;
         storage << "camera" << profile.camera;
         storage << "method" << profile.method;
-        storage.writeComment("inverse response: code (row) -> relative linear exposure, columns R, G, B; code 255 -> 1");
+        // OpenCV writes comments into JSON too, which JSON (and so the reader) does not allow.
+        if (extension != ".json") {
+            storage.writeComment("inverse response: code (row) -> relative linear exposure, columns R, G, B; code 255 -> 1");
+        }
         cv::Mat table(kCodes, 3, CV_32F);
         for (int channel = 0; channel < 3; ++channel) {
             for (int code = 0; code < kCodes; ++code) table.at<float>(code, channel) = profile.response.linear(channel, code);

@@ -37,7 +37,7 @@ private:
 // "srgb", "gamma:2.2" or the path of a profile written by `glint calibrate` (saveResponseProfile).
 Result<InverseResponse> responseFromSpec(const std::string& spec);
 
-// A camera profile file (cv::FileStorage, YAML or XML by extension): the inverse response as a 256x3 float matrix
+// A camera profile file (YAML as cv::FileStorage writes it, or JSON): the inverse response as a 256x3 float matrix
 // "inverse_response" (columns R, G, B) plus how it was made. The error names the file and the field.
 struct ResponseProfile {
     InverseResponse response;
@@ -45,9 +45,10 @@ struct ResponseProfile {
     std::string method;  // "debevec-malik"
 };
 Result<ResponseProfile> loadResponseProfile(const std::string& path);
-// The same from the file's text (YAML, XML or JSON, recognised from its first line), which is how
-// loadResponseProfile reads it; `name` stands for the file in errors.
+// The same from the file's text, which is how loadResponseProfile reads it; `name` stands for the file in errors.
 Result<ResponseProfile> parseResponseProfile(const std::string& text, const std::string& name);
+// Writes YAML, or JSON when the path ends in .json; other extensions (.xml among them) are refused, since profiles
+// are read as YAML only.
 Result<bool> saveResponseProfile(const std::string& path, const ResponseProfile& profile);
 
 // Linearise stage: relative linear exposure per pixel (alpha ignored). `out` must have the frame's size.

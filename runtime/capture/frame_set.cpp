@@ -1,5 +1,7 @@
 #include "capture/frame_set.h"
 
+#include "io/png_image.h"
+
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
@@ -52,22 +54,23 @@ Result<camera::RigFrames> FrameSetSource::grab() {
     frames.sequence = entry.sequence;
     for (const ManifestFrame& frameEntry : entry.frames) {
         const std::string path = (fs::path(directory_) / frameEntry.file).string();
-        cv::Mat image;
-        try {
-            image = cv::imread(path, cv::IMREAD_COLOR);
-        } catch (const cv::Exception& exception) {
-            return Error{"recorded frame '" + path + "': " + exception.what()};
-        }
-        if (image.empty() || image.type() != CV_8UC3) return Error{"recorded frame '" + path + "': cannot read an 8-bit image"};
+        Result<Rgba8Image> image = readImage8(path);
+        if (!image) return Error{"recorded frame: " + image.error()};
+        const Rgba8Image& pixels = image.value();
         camera::RawFrame frame;
-        frame.format = camera::PixelFormat::Bgr24;
-        frame.width = image.cols;
-        frame.height = image.rows;
-        frame.strideBytes = image.cols * 3;
-        frame.bytes.resize(static_cast<std::size_t>(image.cols) * static_cast<std::size_t>(image.rows) * 3);
-        for (int y = 0; y < image.rows; ++y) {
-            std::copy_n(image.ptr<std::uint8_t>(y), static_cast<std::size_t>(image.cols) * 3,
-                        frame.bytes.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(image.cols) * 3);
+        frame.format = camera::PixelFormat::Rgb24;
+        frame.width = pixels.width();
+        frame.height = pixels.height();
+        frame.strideBytes = pixels.width() * 3;
+        frame.bytes.resize(static_cast<std::size_t>(pixels.width()) * static_cast<std::size_t>(pixels.height()) * 3);
+        std::uint8_t* out = frame.bytes.data();
+        for (int y = 0; y < pixels.height(); ++y) {
+            for (int x = 0; x < pixels.width(); ++x, out += 3) {
+                const Rgba8 pixel = pixels.at(x, y);
+                out[0] = pixel.r;
+                out[1] = pixel.g;
+                out[2] = pixel.b;
+            }
         }
         frame.exposureSeconds = frameEntry.exposureSeconds;
         frame.analogueGain = frameEntry.gain;

@@ -1,18 +1,35 @@
 #include "io/image_decode.h"
 
 #include "io/exr_header_check.h"
+#include "io/radiance_decode.h"
 
 #include <opencv2/imgcodecs.hpp>
 
+#include <algorithm>
 #include <limits>
 
 namespace glint {
+namespace {
+
+bool startsWith(std::span<const std::uint8_t> bytes, std::initializer_list<std::uint8_t> signature) {
+    return bytes.size() >= signature.size() && std::equal(signature.begin(), signature.end(), bytes.begin());
+}
+
+bool isPng(std::span<const std::uint8_t> bytes) { return startsWith(bytes, {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'}); }
+bool isJpeg(std::span<const std::uint8_t> bytes) { return startsWith(bytes, {0xff, 0xd8, 0xff}); }
+
+}  // namespace
 
 Result<cv::Mat> decodeImageBytes(std::span<const std::uint8_t> bytes, int flags) {
     if (bytes.empty()) return Error{"the file is empty"};
     if (bytes.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) return Error{"larger than 2 GiB"};
+    if (isRadianceHdr(bytes)) return decodeRadianceHdr(bytes);
     if (isOpenExr(bytes)) {
         if (Result<bool> headers = checkExrHeaders(bytes); !headers) return Error{headers.error()};
+    } else if (!isPng(bytes) && !isJpeg(bytes)) {
+        // OpenCV would try every decoder it was built with (GDCM's DICOM reader takes seconds and gigabytes to
+        // refuse some small files, found by fuzzing); Glint reads these four formats only.
+        return Error{"not a PNG, JPEG, OpenEXR or Radiance HDR file"};
     }
     try {
         // imdecode reads from the buffer without copying it; the Mat only wraps the bytes.

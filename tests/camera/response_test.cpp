@@ -44,6 +44,16 @@ TEST(Response, ProfileRoundTripsThroughFileStorage) {
         for (int z = 0; z < 256; z += 17) EXPECT_FLOAT_EQ(loaded.value().response.linear(c, z), response.value().linear(c, z));
     Result<InverseResponse> viaSpec = camera::responseFromSpec(path);
     EXPECT_TRUE(viaSpec.ok());
+    // JSON is written and read back too; XML, which the YAML reader cannot read, is refused when writing.
+    const std::string json = test::outputPath("camera/profile_round_trip.json");
+    ASSERT_TRUE(camera::saveResponseProfile(json, {response.value(), "back", "test"}).ok());
+    Result<camera::ResponseProfile> fromJson = camera::loadResponseProfile(json);
+    ASSERT_TRUE(fromJson.ok()) << fromJson.error();
+    EXPECT_EQ(fromJson.value().camera, "back");
+    EXPECT_FLOAT_EQ(fromJson.value().response.linear(1, 100), response.value().linear(1, 100));
+    Result<bool> xml = camera::saveResponseProfile(test::outputPath("camera/profile.xml"), {response.value(), "front", "test"});
+    ASSERT_FALSE(xml.ok());
+    std::printf("%s\n", xml.error().c_str());
 }
 
 TEST(Response, MissingCorruptOrBadProfilesAreErrors) {

@@ -35,11 +35,9 @@ TEST(FrameSet, RecordedSetReplaysTheLiveFramesExactly) {
         ASSERT_EQ(a.value().front.size(), b.value().front.size());
         for (std::size_t e = 0; e < a.value().front.size(); ++e) {
             EXPECT_DOUBLE_EQ(a.value().front[e].exposureSeconds, b.value().front[e].exposureSeconds);
-            // Same pixels: RGB from the rig, BGR from the PNG.
-            const auto& rgb = a.value().front[e].bytes;
-            const auto& bgr = b.value().front[e].bytes;
-            ASSERT_EQ(rgb.size(), bgr.size());
-            for (std::size_t p = 0; p < rgb.size(); p += 3) ASSERT_EQ(rgb[p], bgr[p + 2]);
+            // Same pixels, in the same (RGB) order.
+            EXPECT_EQ(a.value().front[e].format, b.value().front[e].format);
+            EXPECT_EQ(a.value().front[e].bytes, b.value().front[e].bytes);
         }
         const glm::quat qa = a.value().capturedAt.deviceToWorld(), qb = b.value().capturedAt.deviceToWorld();
         EXPECT_NEAR(qa.w, qb.w, 1e-6f);

@@ -18,6 +18,17 @@ TEST(ManifestFuzzRegressions, KeptInputsPassTheFuzzersChecks) {
     EXPECT_GE(regressions.size(), 1u);
 }
 
+// OpenCV's YAML parser never returned on these (found by fuzzing); the YAML reader says where they go wrong.
+TEST(ManifestFuzzRegressions, YamlThatHungOpenCvIsAnErrorWithItsPlace) {
+    for (const test::FuzzInput& input : test::fuzzInputs("tests/fuzz/regressions/manifest")) {
+        if (input.name.find("hung-opencv") == std::string::npos) continue;
+        const Result<capture::FrameManifest> manifest = capture::parseFrameManifest(input.bytes, input.name);
+        ASSERT_FALSE(manifest.ok()) << input.name;
+        std::printf("%s\n", manifest.error().c_str());
+        EXPECT_NE(manifest.error().find("manifest '" + input.name + "'"), std::string::npos);
+    }
+}
+
 // The seeds are valid manifests (the shipped sets' among them) in each format FileStorage reads.
 TEST(ManifestFuzzRegressions, EverySeedIsAManifest) {
     const std::vector<test::FuzzInput> seeds = test::fuzzInputs("tests/fuzz/corpus/manifest");

@@ -32,13 +32,13 @@ if(CMAKE_CXX_COMPILER_ID MATCHES Clang)
   set(runtime ${PROJECT_SOURCE_DIR}/runtime)
   glint_add_fuzzer(image_fuzz
     SOURCES image_fuzz.cpp ${runtime}/lighting/environment_image.cpp ${runtime}/io/png_image.cpp
-            ${runtime}/io/image_decode.cpp ${runtime}/io/exr_header_check.cpp
+            ${runtime}/io/image_decode.cpp ${runtime}/io/exr_header_check.cpp ${runtime}/io/radiance_decode.cpp
     LIBS glm::glm ${OpenCV_LIBS})
   glint_add_fuzzer(profile_fuzz
-    SOURCES profile_fuzz.cpp ${runtime}/camera/response.cpp ${runtime}/io/storage_text.cpp
-    LIBS glm::glm ${OpenCV_LIBS} PkgConfig::TINYXML2)
+    SOURCES profile_fuzz.cpp ${runtime}/camera/response.cpp ${runtime}/io/yaml_document.cpp
+    LIBS glm::glm ${OpenCV_LIBS} PkgConfig::YAMLCPP)
   glint_add_fuzzer(manifest_fuzz
     SOURCES manifest_fuzz.cpp ${runtime}/capture/frame_manifest.cpp ${runtime}/camera/camera_model.cpp
-            ${runtime}/io/storage_text.cpp
-    LIBS glm::glm ${OpenCV_LIBS} PkgConfig::TINYXML2)
+            ${runtime}/io/yaml_document.cpp
+    LIBS glm::glm ${OpenCV_LIBS} PkgConfig::YAMLCPP)
 endif()

@@ -9,6 +9,7 @@ glint_add_test(lighting_tests
     studio_environment_test.cpp
     environment_baker_test.cpp
     image_fuzz_regressions_test.cpp
+    radiance_decode_test.cpp
   LIBS glint_lighting glint_io ${OpenCV_LIBS}
   LABELS lighting)
 target_include_directories(lighting_tests SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
