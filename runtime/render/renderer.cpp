@@ -322,12 +322,14 @@ struct Renderer::Impl {
     // Binds one detail map to `unit`; a map that cannot be read is reported once and left off.
     void bindDetailMap(const std::string& path, const char* flag, const char* sampler, GLenum unit, int unitIndex) {
         if (path.empty()) return;
+        // Selected first: a map loaded on first use is uploaded on the active unit, which must not be the
+        // environment's.
+        glActiveTexture(unit);
         Result<GLuint> texture = images.texture(path);
         if (!texture) {
             reportOnce(texture.error());
             return;
         }
-        glActiveTexture(unit);
         glBindTexture(GL_TEXTURE_2D, texture.value());
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
