@@ -101,6 +101,8 @@ private:
                 if (auto v = readNumber(a, 0.0f, 4.0f, sink_)) material.attReflection = *v;
             } else if (name == "bump-depth") {
                 if (auto v = readNumber(a, 0.0f, 64.0f, sink_)) material.bumpDepth = *v;
+            } else if (name == "parallax") {
+                if (auto v = readBoolean(a, sink_)) material.parallax = *v;
             } else if (name == "ior") {
                 if (auto v = readNumber(a, 1.0f, 3.0f, sink_)) material.indexOfRefraction = *v;
             } else if (name == "frost") {
@@ -125,6 +127,11 @@ private:
         }
         // The tint colours the result, whatever order the attributes were written in.
         if (tint) material = tinted(material, *tint);
+        // Parallax displaces by the bump map's relief; a bump map that failed to resolve is reported already.
+        const MarkupAttribute* parallax = element.attribute("parallax");
+        if (parallax && material.parallax && material.bumpMapPath.empty() && !element.attribute("bump-map")) {
+            sink_.error(parallax->valueSite, "parallax needs a bump-map: its heights are what the view ray meets");
+        }
     }
 
     // Maps are resolved against the defining file and must exist, so that a typo is reported at the attribute.

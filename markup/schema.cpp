@@ -12,10 +12,10 @@ constexpr std::array<std::string_view, 8> kUi = {"width",  "height", "background
                                                  "output", "dither", "bloom",      "legibility-guard"};
 constexpr std::array<std::string_view, 6> kLighting = {"source",  "exposure",    "tone-mapping",
                                                        "diffuse", "reflection-size", "specular-levels"};
-constexpr std::array<std::string_view, 18> kMaterial = {
+constexpr std::array<std::string_view, 19> kMaterial = {
     "name",     "extends",    "albedo",    "specular",   "roughness", "metallic",   "att-diffuse", "att-reflection",
-    "bump-map", "normal-map", "gloss-map", "bump-depth", "tint",      "ior",        "frost",       "transmission",
-    "anisotropy", "brush-angle"};
+    "bump-map", "normal-map", "gloss-map", "bump-depth", "parallax",  "tint",       "ior",         "frost",
+    "transmission", "anisotropy", "brush-angle"};
 constexpr std::array<std::string_view, 1> kName = {"name"};
 constexpr std::array<std::string_view, 1> kSrc = {"src"};
 constexpr std::array<std::string_view, 3> kValue = {"name", "type", "default"};

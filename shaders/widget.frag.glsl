@@ -2,6 +2,7 @@
 // Opaque materials use shadeSurface; glass (uGlass) shows what is behind it, blurred by frost.
 #include "shape.glsl"
 #include "shading.glsl"
+#include "height_field.glsl"
 
 in vec2 vLocal;
 in vec2 vPixel;
@@ -17,12 +18,18 @@ uniform vec3 uViewerPosition;   // the eye, UI pixels: x right, y down, z out of
 uniform bool uHasBumpMap;
 uniform sampler2D uBumpMap;     // height in the red channel
 uniform vec2 uBumpTexel;        // 1 / size of the detail maps (one texel per pixel)
-uniform float uBumpDepth;       // BUMP_DEPTH of the seed, 1.5 by default
+uniform float uBumpDepth;       // BUMP_DEPTH of the seed, 1.5 by default: pixels of relief at full height
+uniform bool uParallax;         // detail maps are read where the view ray meets the bump map's relief
 uniform bool uHasNormalMap;
 uniform sampler2D uNormalMap;   // tangent space, x right, y up (OpenGL convention)
 uniform bool uHasGlossMap;
 uniform sampler2D uGlossMap;    // scales the reflection term per texel, as the seed's texGlossMap does
 uniform vec2 uViewportSize;
+// Relief text: the surface drawn again over a label cut into it, its normal tilted by the label's blurred glyph
+// coverage, held in window coordinates (y up, as the world frame) in a viewport-sized texture.
+uniform bool uHasTextRelief;
+uniform sampler2D uTextRelief;    // height 0..1 in the red channel
+uniform float uTextReliefDepth;   // pixels at full coverage: > 0 raised (embossed), < 0 cut in (engraved)
 // Glass: drawn one panel at a time, with what is behind it in uBackdrop.
 uniform bool uGlass;
 uniform float uTransmission;
@@ -33,6 +40,9 @@ uniform sampler2D uBackdrop;    // what was drawn behind the panel, blurred; pre
 uniform float uGlassThickness;  // pixels: how far refraction at the bevel shifts the content behind
 
 out vec4 fragColor;
+
+// Relief text is drawn where its height exceeds 1 / kTextReliefEdge; below that its slope is too small to show.
+const float kTextReliefEdge = 64.0;
 
 // Glass: Fresnel reflection of the front hemisphere, and through it the content behind the panel composited over
 // the environment behind the device, seen along the refracted view ray (the seed's "glass shows what is behind").
@@ -70,26 +80,31 @@ void main() {
     // A paraboloid face: its slope grows linearly from the centre to the curvature at the edges (world y up).
     vec2 faceSlope = vShape.w * vec2(vLocal.x / vHalfSize.x, -vLocal.y / vHalfSize.y);
     vec3 normal = domedNormal(bevelNormal(int(vShape.y + 0.5), vShape.z, outward, max(-distance, 0.0)), faceSlope);
-    // Detail maps tile at one texel per pixel from the rectangle's corner, so relief keeps its scale whatever the
-    // widget's size; texture v grows downward as UI y does. The screen axes serve as the tangent frame: widgets
-    // lie in the screen plane.
-    vec2 uv = (vLocal + vHalfSize) * uBumpTexel;
-    if (uHasNormalMap) {
-        vec3 detail = texture(uNormalMap, uv).xyz * 2.0 - 1.0;
-        normal = normalize(normal + vec3(detail.xy, 0.0) * normal.z);
-    }
-    if (uHasBumpMap) {
-        // Central differences of the height map (the seed's appendix A, with the two gradients kept apart).
-        float du = 0.5 * (texture(uBumpMap, uv + vec2(uBumpTexel.x, 0.0)).r - texture(uBumpMap, uv - vec2(uBumpTexel.x, 0.0)).r);
-        float dv = 0.5 * (texture(uBumpMap, uv + vec2(0.0, uBumpTexel.y)).r - texture(uBumpMap, uv - vec2(0.0, uBumpTexel.y)).r);
-        // Slope of the height field in world axes: x with u, y against v.
-        normal = normalize(normal + uBumpDepth * vec3(-du, dv, 0.0) * normal.z);
-    }
-    if (uHasGlossMap) m.attReflection *= texture(uGlossMap, uv).r;
     // The eye sits at a finite distance in front of the screen, so reflections shift across the UI as they
     // would on a real device; the screen point is vPixel at z = 0, converted to world axes (y up).
     vec3 toEye = uViewerPosition - vec3(vPixel, 0.0);
     vec3 toViewer = normalize(vec3(toEye.x, -toEye.y, toEye.z));
+    // Detail maps tile at one texel per pixel from the rectangle's corner, so relief keeps its scale whatever the
+    // widget's size; texture v grows downward as UI y does. The screen axes serve as the tangent frame: widgets
+    // lie in the screen plane. They are read at level 0: one texel per pixel is their scale, and a parallax-shifted
+    // uv has no derivatives a mip level could be chosen by.
+    vec2 uv = (vLocal + vHalfSize) * uBumpTexel;
+    if (uParallax) uv = parallaxUv(uBumpMap, uv, uBumpTexel, toViewer, uBumpDepth);
+    if (uHasNormalMap) {
+        vec3 detail = textureLod(uNormalMap, uv, 0.0).xyz * 2.0 - 1.0;
+        normal = normalize(normal + vec3(detail.xy, 0.0) * normal.z);
+    }
+    if (uHasBumpMap) {
+        vec2 gradient = heightGradient(uBumpMap, uv, uBumpTexel);
+        normal = tiltedNormal(normal, vec2(gradient.x, -gradient.y), uBumpDepth);  // world y against v
+    }
+    if (uHasGlossMap) m.attReflection *= textureLod(uGlossMap, uv, 0.0).r;
+    if (uHasTextRelief) {
+        vec2 windowUv = gl_FragCoord.xy / uViewportSize;
+        normal = tiltedNormal(normal, heightGradient(uTextRelief, windowUv, 1.0 / uViewportSize), uTextReliefDepth);
+        // Only where the letters are: beyond the blurred coverage the surface drawn before shows, unchanged.
+        coverage *= clamp(textureLod(uTextRelief, windowUv, 0.0).r * kTextReliefEdge, 0.0, 1.0);
+    }
 
     vec3 color = (uGlass ? shadeGlass(normal, toViewer, m) : shadeSurface(normal, toViewer, m)) + vEmission;
     float alpha = coverage * vSpecularOpacity.a;

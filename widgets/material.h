@@ -28,6 +28,9 @@ struct Material {
     std::string normalMapPath{};    // tangent-space normals
     std::string glossMapPath{};     // scales the reflection term per texel (the seed's texGlossMap)
     float bumpDepth = 1.5f;         // pixels of relief at full height in the bump map
+    // The detail maps are read where the view ray meets the bump map's relief (parallax occlusion mapping), so
+    // the relief keeps its depth as the viewer moves; needs a bump map.
+    bool parallax = false;
 };
 
 // Colours a material's base: the reflectance of a metal, the albedo of a dielectric (whose 4% specular

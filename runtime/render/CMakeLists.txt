@@ -5,7 +5,7 @@ target_include_directories(glint_gl INTERFACE ${PROJECT_SOURCE_DIR}/runtime)
 
 add_library(glint_render STATIC
   renderer.cpp gl_context.cpp gl_program.cpp gl_target.cpp environment_textures.cpp text_renderer.cpp image_cache.cpp
-  mesh_cache.cpp shading_reference.cpp)
+  mesh_cache.cpp shading_reference.cpp height_field_reference.cpp)
 target_include_directories(glint_render PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/runtime
   ${PROJECT_SOURCE_DIR})
 target_link_libraries(glint_render PUBLIC glint_gl glint_widgets glint_scene glint_text PRIVATE glint_shaders glint_io

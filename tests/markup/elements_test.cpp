@@ -53,13 +53,28 @@ TEST(Elements, ControlsTakeTheirValuesAndChangeHandlers) {
     EXPECT_EQ(w[5]->columns, 3);
 }
 
+TEST(Elements, LabelsAndButtonsTakeTextRelief) {
+    auto ui = loadClean(R"(<ui>
+  <label text="Engraved" relief="engraved" relief-depth="3.5"/>
+  <button text="Raised" relief="embossed"/>
+  <label text="Flat"/>
+</ui>)");
+    ASSERT_TRUE(ui);
+    const auto& w = ui->tree().root.children;
+    EXPECT_EQ(w[0]->relief, TextRelief::Engraved);
+    EXPECT_FLOAT_EQ(w[0]->reliefDepth, 3.5f);
+    EXPECT_EQ(w[1]->relief, TextRelief::Embossed);
+    EXPECT_FLOAT_EQ(w[1]->reliefDepth, 2.0f);  // the documented default
+    EXPECT_EQ(w[2]->relief, TextRelief::None);
+}
+
 TEST(Elements, MaterialsExtendABaseAndSetEveryField) {
     const std::string probe = test::sourcePath("assets/probes/studio_small_03_256.hdr");
     auto ui = loadClean(R"(<ui>
   <materials>
     <material name="custom" extends="plastic" albedo="#808080" specular="#0a0a0a" roughness="0.7" metallic="false"
               att-diffuse="0.9" att-reflection="1.2" bump-map=")" + probe + R"(" normal-map=")" + probe +
-                        R"(" gloss-map=")" + probe + R"(" bump-depth="3" ior="1.33" frost="0.2" transmission="0.5"
+                        R"(" gloss-map=")" + probe + R"(" bump-depth="3" parallax="true" ior="1.33" frost="0.2" transmission="0.5"
               anisotropy="0.4" brush-angle="45deg"/>
     <material name="tinted-gold" extends="gold" tint="#ff0000"/>
   </materials>
@@ -78,6 +93,7 @@ TEST(Elements, MaterialsExtendABaseAndSetEveryField) {
     EXPECT_EQ(m.normalMapPath, probe);
     EXPECT_EQ(m.glossMapPath, probe);
     EXPECT_FLOAT_EQ(m.bumpDepth, 3.0f);
+    EXPECT_TRUE(m.parallax);
     EXPECT_FLOAT_EQ(m.indexOfRefraction, 1.33f);
     EXPECT_FLOAT_EQ(m.frost, 0.2f);
     EXPECT_FLOAT_EQ(m.transmission, 0.5f);
@@ -106,6 +122,7 @@ TEST(Elements, MaterialsResolveInAnyOrderAndDefaultsAreDocumented) {
     EXPECT_FLOAT_EQ(top.roughness, 0.9f);
     const Material& plain = ui->tree().root.children.at(1)->material;
     EXPECT_FLOAT_EQ(plain.bumpDepth, 1.5f);
+    EXPECT_FALSE(plain.parallax);
     EXPECT_FLOAT_EQ(plain.roughness, Material{}.roughness);
 }
 
