@@ -62,16 +62,30 @@ void addSlider(const Widget& w, float opacity, std::vector<DrawCommand>& out) {
     out.push_back(knob({track.x + track.width * fraction - 0.5f * thumb, frame.y, thumb, thumb}, opacity));
 }
 
-void collect(const UiTree& tree, const Widget& w, float inheritedOpacity, std::vector<DrawCommand>& out) {
+// A label's or caption's text, engraved into or embossed out of `beneath` when it asks for relief and the surface is
+// opaque (glass has no material for letters to be cut into, so they stay flat there).
+TextRun textOf(const Widget& w, Alignment alignment, float opacity, const LitSurface* beneath) {
+    TextRun run{w.frame, w.text, w.fontSize, w.textColor, alignment, opacity};
+    if (w.relief != TextRelief::None && w.reliefDepth > 0.0f && beneath && beneath->material.transmission <= 0.0f) {
+        run.relief = TextReliefDraw{w.relief, w.reliefDepth, *beneath};
+        run.relief->surface.opacity = opacity;  // the letters fade with the label
+    }
+    return run;
+}
+
+// `beneath` is the lit surface the nearest enclosing widget drew, which relief text is cut into.
+void collect(const UiTree& tree, const Widget& w, float inheritedOpacity, const LitSurface* beneath,
+             std::vector<DrawCommand>& out) {
     if (!w.visible) return;
     const float opacity = inheritedOpacity * w.opacity;
     if (opacity <= 0.0f) return;
+    std::optional<LitSurface> surface;  // what this widget draws that its text and children lie on
     if (w.lift > 0.0f && (w.drawsSurface || w.customType)) out.push_back(LiftShadow{w.frame, w.shape.cornerRadius, w.lift, opacity});
     switch (w.kind) {
         case WidgetKind::Toggle: addToggle(w, opacity, out); break;
         case WidgetKind::Slider: addSlider(w, opacity, out); break;
         case WidgetKind::Label:
-            if (!w.text.empty()) out.push_back(TextRun{w.frame, w.text, w.fontSize, w.textColor, Alignment::Start, opacity});
+            if (!w.text.empty()) out.push_back(textOf(w, Alignment::Start, opacity, beneath));
             break;
         case WidgetKind::Image: out.push_back(ImageQuad{w.frame, w.source, opacity}); break;
         case WidgetKind::Model:
@@ -79,13 +93,17 @@ void collect(const UiTree& tree, const Widget& w, float inheritedOpacity, std::v
             break;
         case WidgetKind::Custom: addCustomWidget(tree, w, opacity, out); break;
         case WidgetKind::Button:
-            out.push_back(LitSurface{w.frame, w.shape, effectiveMaterial(w), opacity, emissionOf(w)});
-            if (!w.text.empty()) {
-                out.push_back(TextRun{w.frame, w.text, w.fontSize, w.textColor, Alignment::Center, opacity});
-            }
+            surface = LitSurface{w.frame, w.shape, effectiveMaterial(w), opacity, emissionOf(w)};
+            out.push_back(*surface);
+            beneath = &*surface;
+            if (!w.text.empty()) out.push_back(textOf(w, Alignment::Center, opacity, beneath));
             break;
         default:
-            if (w.drawsSurface) out.push_back(LitSurface{w.frame, w.shape, effectiveMaterial(w), opacity, emissionOf(w)});
+            if (w.drawsSurface) {
+                surface = LitSurface{w.frame, w.shape, effectiveMaterial(w), opacity, emissionOf(w)};
+                out.push_back(*surface);
+                beneath = &*surface;
+            }
             break;
     }
     if (&w == tree.input.focused) {
@@ -93,14 +111,14 @@ void collect(const UiTree& tree, const Widget& w, float inheritedOpacity, std::v
                                                                                          : w.shape.cornerRadius;
         out.push_back(FocusRing{w.frame, radius, opacity});
     }
-    for (const auto& child : w.children) collect(tree, *child, opacity, out);
+    for (const auto& child : w.children) collect(tree, *child, opacity, beneath, out);
 }
 
 }  // namespace
 
 std::vector<DrawCommand> collectDrawList(const UiTree& tree) {
     std::vector<DrawCommand> commands;
-    collect(tree, tree.root, 1.0f, commands);
+    collect(tree, tree.root, 1.0f, nullptr, commands);
     return commands;
 }
 

@@ -5,6 +5,7 @@
 
 #include <glm/vec4.hpp>
 
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -29,13 +30,23 @@ struct LiftShadow {
     float opacity = 1.0f;
 };
 
+// Engraved or embossed text is the surface beneath it drawn again over the letters, its normal tilted by the slope
+// of their blurred coverage, so the letters take the environment's light through that surface's material.
+struct TextReliefDraw {
+    TextRelief relief = TextRelief::None;
+    float depth = 0.0f;   // pixels into (engraved) or out of (embossed) the surface
+    LitSurface surface;   // the surface the letters are cut into
+};
+
 struct TextRun {
     Rect box;               // the label's frame; the text is centred vertically and placed by `alignment`
     std::string text;       // UTF-8
     float fontSize = 16.0f;
-    glm::vec4 color{1.0f};  // sRGB with alpha
+    glm::vec4 color{1.0f};  // sRGB with alpha; unused by relief text, which has its surface's material
     Alignment alignment = Alignment::Start;
     float opacity = 1.0f;
+    // Set when the text is engraved or embossed into an opaque lit surface beneath it; else it is drawn flat.
+    std::optional<TextReliefDraw> relief{};
 };
 
 struct ImageQuad {

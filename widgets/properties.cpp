@@ -25,6 +25,7 @@ constexpr unsigned kAll = kSurfaces | bit(WidgetKind::Label) | bit(WidgetKind::I
 
 constexpr std::array<std::string_view, 3> kAlignmentNames = {"start", "center", "end"};
 constexpr std::array<std::string_view, 3> kBevelNames = {"flat", "round", "chamfer"};
+constexpr std::array<std::string_view, 3> kReliefNames = {"none", "engraved", "embossed"};
 
 // Accessors for plain fields, so that each table row names its field once.
 template <auto Field>
@@ -110,6 +111,10 @@ const std::array kProperties = {
                        getField<&Widget::fontSize>},
     PropertyDescriptor{"color", PropertyType::Color, kTexts, 0, 0, {}, setField<&Widget::textColor>,
                        getField<&Widget::textColor>},
+    PropertyDescriptor{"relief", PropertyType::Enum, kTexts, 0, 0, kReliefNames,
+                       setEnumField<TextRelief, &Widget::relief>, getEnumField<&Widget::relief>},
+    PropertyDescriptor{"relief-depth", PropertyType::Number, kTexts, 0, 16, {}, setField<&Widget::reliefDepth>,
+                       getField<&Widget::reliefDepth>},
     PropertyDescriptor{"checked", PropertyType::Boolean, bit(WidgetKind::Toggle), 0, 0, {}, setField<&Widget::checked>,
                        getField<&Widget::checked>},
     PropertyDescriptor{"value", PropertyType::Number, bit(WidgetKind::Slider), -1e6f, 1e6f, {},

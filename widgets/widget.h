@@ -31,6 +31,8 @@ struct Rect {
 
 enum class BevelProfile { Flat, Round, Chamfer };
 enum class Alignment { Start, Center, End };
+// Text cut into the lit surface beneath it, or raised out of it; None draws it flat in its colour.
+enum class TextRelief { None, Engraved, Embossed };
 
 // The lit shape of a widget: a rounded rectangle whose normals come from its bevel profile.
 struct Shape {
@@ -81,6 +83,8 @@ struct Widget {
     std::string text;                    // a label's text, a button's caption
     float fontSize = 16.0f;              // pixels
     glm::vec4 textColor{1.0f};           // sRGB with alpha
+    TextRelief relief = TextRelief::None;
+    float reliefDepth = 2.0f;            // pixels the letters go into (or stand out of) the surface
     bool checked = false;                // a toggle's state
     float value = 0.0f;                  // a slider's value, kept within [minimum, maximum]
     float minimum = 0.0f;

@@ -55,6 +55,10 @@ constexpr float kFrostBlurPixels = 24.0f;  // Gaussian sigma of the blur behind 
 constexpr float kGlassThicknessPixels = 10.0f;
 constexpr float kLegibilityContrast = 4.5f;  // WCAG 2 AA for body text
 constexpr float kBackingPadding = 6.0f;
+// Relief text: the Gaussian that rounds the letters' walls, as a fraction of the font size (a bold stem is about
+// 0.15 of it, so each wall, about 3 sigma across, takes half a stem), and never so narrow that it aliases.
+constexpr float kReliefWallPerFontPixel = 0.025f;
+constexpr float kReliefMinimumWallSigma = 0.6f;
 
 // A rectangle in window coordinates (y up), clipped to the viewport, for blits and scissors.
 struct WindowRect {
@@ -133,6 +137,7 @@ struct Renderer::Impl {
     ImageCache images;
     MeshCache meshes;
     gl::ColorTarget scene, backdrop, blurHorizontal, blurVertical;
+    gl::ColorTarget reliefHeight, reliefScratch;  // allocated by the first relief text
     std::array<gl::ColorTarget, kBloomLevels> bloom;
     GLuint emptyVertexArray = 0;
     GLuint surfaceVertexArray = 0;
@@ -252,22 +257,25 @@ struct Renderer::Impl {
         glUniform1i(blurProgram.uniform("uSource"), 0);
         glEnable(GL_SCISSOR_TEST);
         glScissor(w.x / 2, w.y / 2, w.width / 2 + 2, w.height / 2 + 2);
-        auto pass = [&](const gl::ColorTarget& source, const gl::ColorTarget& target, glm::vec2 direction, float scale) {
-            target.bind();
-            glActiveTexture(GL_TEXTURE0);
-            glBindTexture(GL_TEXTURE_2D, source.texture());
-            glUniform2f(blurProgram.uniform("uSourceSize"), static_cast<float>(source.size().width),
-                        static_cast<float>(source.size().height));
-            glUniform2f(blurProgram.uniform("uTargetSize"), static_cast<float>(target.size().width),
-                        static_cast<float>(target.size().height));
-            // Sigma is in source texels: the first pass reads the full-resolution backdrop.
-            glUniform1f(blurProgram.uniform("uSigma"), sigmaPixels * scale);
-            glUniform2f(blurProgram.uniform("uDirection"), direction.x, direction.y);
-            glDrawArrays(GL_TRIANGLES, 0, 3);
-        };
-        pass(backdrop, blurHorizontal, {1.0f, 0.0f}, 1.0f);
-        pass(blurHorizontal, blurVertical, {0.0f, 1.0f}, 0.5f);
+        // Sigma is in source texels: the first pass reads the full-resolution backdrop.
+        blurPass(backdrop, blurHorizontal, {1.0f, 0.0f}, sigmaPixels);
+        blurPass(blurHorizontal, blurVertical, {0.0f, 1.0f}, 0.5f * sigmaPixels);
         glDisable(GL_SCISSOR_TEST);
+    }
+
+    // One direction of the separable blur from `source` into `target` (blur.frag.glsl), inside the scissor set.
+    void blurPass(const gl::ColorTarget& source, const gl::ColorTarget& target, glm::vec2 direction,
+                  float sigmaSourceTexels) {
+        target.bind();
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_2D, source.texture());
+        glUniform2f(blurProgram.uniform("uSourceSize"), static_cast<float>(source.size().width),
+                    static_cast<float>(source.size().height));
+        glUniform2f(blurProgram.uniform("uTargetSize"), static_cast<float>(target.size().width),
+                    static_cast<float>(target.size().height));
+        glUniform1f(blurProgram.uniform("uSigma"), sigmaSourceTexels);
+        glUniform2f(blurProgram.uniform("uDirection"), direction.x, direction.y);
+        glDrawArrays(GL_TRIANGLES, 0, 3);
     }
 
     // Six vec4 per instance, in the attribute order of surface.vert.glsl.
@@ -313,6 +321,8 @@ struct Renderer::Impl {
         glUniform1i(p.uniform("uHasBumpMap"), 0);
         glUniform1i(p.uniform("uHasNormalMap"), 0);
         glUniform1i(p.uniform("uHasGlossMap"), 0);
+        glUniform1i(p.uniform("uParallax"), 0);
+        glUniform1i(p.uniform("uHasTextRelief"), 0);
     }
 
     static bool hasDetailMaps(const Material& m) {
@@ -341,7 +351,14 @@ struct Renderer::Impl {
     void drawDetailedSurface(const LitSurface& s) {
         flushSurfaces();
         useSurfaceProgram(false);
-        const Material& m = s.material;
+        bindDetailMaps(s.material);
+        appendSurface(s);
+        drawQueuedInstances();
+    }
+
+    // With the surface program in use: the material's detail maps, when it has any.
+    void bindDetailMaps(const Material& m) {
+        if (!hasDetailMaps(m)) return;
         bindDetailMap(m.bumpMapPath, "uHasBumpMap", "uBumpMap", GL_TEXTURE3, 3);
         bindDetailMap(m.normalMapPath, "uHasNormalMap", "uNormalMap", GL_TEXTURE4, 4);
         bindDetailMap(m.glossMapPath, "uHasGlossMap", "uGlossMap", GL_TEXTURE5, 5);
@@ -353,8 +370,7 @@ struct Renderer::Impl {
                         1.0f / static_cast<float>(mapSize.value().height));
         }
         glUniform1f(surfaceProgram.uniform("uBumpDepth"), m.bumpDepth);
-        appendSurface(s);
-        drawQueuedInstances();
+        glUniform1i(surfaceProgram.uniform("uParallax"), m.parallax && !m.bumpMapPath.empty() ? 1 : 0);
     }
 
     void createSurfaceBatch() {
@@ -420,16 +436,71 @@ struct Renderer::Impl {
         glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
     }
 
-    // Text runs drawn together, in order, behind one capture of what is beneath them all.
+    // Text runs drawn together, in order, behind one capture of what is beneath them all. Relief text is part of
+    // its surface and needs no legibility backing.
     void drawTextRuns(const std::vector<const TextRun*>& runs) {
-        if (runs.empty()) return;
+        std::vector<const TextRun*> flat;
+        for (const TextRun* run : runs) {
+            if (run->relief) drawReliefText(*run);
+            else flat.push_back(run);
+        }
+        if (flat.empty()) return;
         if (legibilityGuard) {
-            Rect covered = backingRect(text->textBounds(*runs.front()));
-            for (const TextRun* run : runs) covered = unite(covered, backingRect(text->textBounds(*run)));
+            Rect covered = backingRect(text->textBounds(*flat.front()));
+            for (const TextRun* run : flat) covered = unite(covered, backingRect(text->textBounds(*run)));
             captureBackdrop(covered, 1.0f);
             scene.bind();
         }
-        for (const TextRun* run : runs) drawText(*run);
+        for (const TextRun* run : flat) drawText(*run);
+    }
+
+    // Engraved or embossed text: the glyph coverage, blurred into rounded walls, becomes a height field in
+    // reliefHeight (window coordinates); the surface beneath is drawn again over the letters with its normal tilted
+    // by that field's slope (widget.frag.glsl), so the letters take light through the surface's own material.
+    void drawReliefText(const TextRun& run) {
+        if (!reliefHeight.ensure(size) || !reliefScratch.ensure(size)) {
+            reportOnce("the RGBA16F relief text targets are incomplete on " + backend.description());
+            return;
+        }
+        const TextReliefDraw& relief = *run.relief;
+        const float sigma = std::max(kReliefMinimumWallSigma, kReliefWallPerFontPixel * run.fontSize);
+        const Rect bounds = text->textBounds(run);
+        // The blur reads 3 sigma beyond what it writes: clear twice as far as the field reaches.
+        const float reach = 3.0f * sigma + 2.0f;
+        const WindowRect field = toWindow(bounds, reach, size), cleared = toWindow(bounds, 2.0f * reach, size);
+        if (field.width <= 0 || field.height <= 0) return;
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(cleared.x, cleared.y, cleared.width, cleared.height);
+        glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+        for (const gl::ColorTarget* target : {&reliefScratch, &reliefHeight}) {
+            target->bind();
+            glClear(GL_COLOR_BUFFER_BIT);
+        }
+        glScissor(field.x, field.y, field.width, field.height);
+        TextRun coverage = run;  // white glyphs: the red channel is their coverage
+        coverage.color = glm::vec4(1.0f);
+        coverage.opacity = 1.0f;
+        text->drawGlyphs(coverage, viewport());
+        glBindVertexArray(emptyVertexArray);
+        glDisable(GL_BLEND);
+        glUseProgram(blurProgram.name());
+        glUniform1i(blurProgram.uniform("uSource"), 0);
+        blurPass(reliefHeight, reliefScratch, {1.0f, 0.0f}, sigma);
+        blurPass(reliefScratch, reliefHeight, {0.0f, 1.0f}, sigma);
+        glEnable(GL_BLEND);
+
+        scene.bind();
+        useSurfaceProgram(false);
+        const gl::Program& p = surfaceProgram;
+        bindDetailMaps(relief.surface.material);
+        glActiveTexture(GL_TEXTURE6);
+        glBindTexture(GL_TEXTURE_2D, reliefHeight.texture());
+        glUniform1i(p.uniform("uTextRelief"), 6);
+        glUniform1i(p.uniform("uHasTextRelief"), 1);
+        glUniform1f(p.uniform("uTextReliefDepth"), relief.relief == TextRelief::Engraved ? -relief.depth : relief.depth);
+        appendSurface(relief.surface);
+        drawQueuedInstances();
+        glDisable(GL_SCISSOR_TEST);
     }
 
     static Rect backingRect(Rect bounds) {

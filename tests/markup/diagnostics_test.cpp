@@ -85,6 +85,25 @@ const DiagnosticCase kCases[] = {
      "case.xml:2:20: error: invalid value '1.5' for 'opacity': expected a number from 0 to 1\n"
      "   <button opacity=\"1.5\"/>\n"
      "                    ^\n"},
+    {"MisspeltRelief",
+     "<ui>\n  <label text=\"Brass\" relief=\"engrave\"/>\n</ui>",
+     "case.xml:2:31: error: invalid value 'engrave' for 'relief': expected one of none, engraved, embossed; did you mean 'engraved'?\n"
+     "   <label text=\"Brass\" relief=\"engrave\"/>\n"
+     "                               ^\n"},
+    {"ReliefDepthOutOfRange",
+     "<ui>\n  <button relief=\"embossed\" relief-depth=\"20\"/>\n</ui>",
+     "case.xml:2:43: error: invalid value '20' for 'relief-depth': expected a number from 0 to 16\n"
+     "   <button relief=\"embossed\" relief-depth=\"20\"/>\n"
+     "                                           ^\n"},
+    {"ParallaxWithoutBumpMap",
+     "<ui>\n"
+     "  <materials>\n"
+     "    <material name=\"deep\" extends=\"chrome\" parallax=\"true\"/>\n"
+     "  </materials>\n"
+     "</ui>",
+     "case.xml:3:54: error: parallax needs a bump-map: its heights are what the view ray meets\n"
+     "     <material name=\"deep\" extends=\"chrome\" parallax=\"true\"/>\n"
+     "                                                      ^\n"},
     {"AngleNeedsUnit",
      "<ui>\n  <image rotation=\"90\"/>\n</ui>",
      "case.xml:2:20: error: invalid value '90' for 'rotation': expected an angle with its unit (90deg or 1.57rad)\n"

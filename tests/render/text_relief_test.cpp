@@ -1,0 +1,131 @@
+// Engraved and embossed text: the letters are the plate's own surface with its normal tilted by their blurred
+// coverage, so under light from above an engraved letter's lower wall (facing up) is bright and its upper wall
+// (facing down) dark, and an embossed letter the other way round.
+#include <glint/Lighting.h>
+#include <glint/Renderer.h>
+#include <glint/Ui.h>
+
+#include "io/png_image.h"
+#include "pixel_stats.h"
+#include "test_paths.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace glint {
+namespace {
+
+// Bright sky above the horizon, dark ground below (equirect: row 0 is +y).
+RadianceImage lightFromAbove() {
+    RadianceImage image(64, 32);
+    for (int y = 0; y < image.height(); ++y) {
+        for (int x = 0; x < image.width(); ++x) image.at(x, y) = glm::vec3(y < image.height() / 2 ? 1.0f : 0.03f);
+    }
+    return image;
+}
+
+// A flat plastic plate with a label on it: `relief` as the label's; "bare" for the plate alone (the text has no
+// alpha), or "white" for flat white letters on no plate, which shows where the glyphs' coverage is.
+std::string plateMarkup(const std::string& relief) {
+    const bool coverage = relief == "white";
+    const std::string letters = coverage          ? R"(color="#ffffff")"
+                                : relief == "bare" ? R"(color="#00000000")"
+                                                   : R"(relief=")" + relief + R"(" relief-depth="3")";
+    return std::string(R"(<ui width="240" height="100" dither="false" bloom="0" legibility-guard="false" background="#000000">
+  <lighting tone-mapping="clamp"/>
+  <column )") + (coverage ? "" : R"(material="plastic" )") +
+           R"(width="240" height="100" padding="10" bevel="flat" curvature="0" corner-radius="0">
+    <label text="HEH" font-size="64" )" +
+           letters + R"(/>
+  </column>
+</ui>)";
+}
+
+Rgba8Image render(const std::string& relief) {
+    UiLoadResult loaded = Ui::loadString(plateMarkup(relief), "plate.xml");
+    EXPECT_TRUE(loaded.ui) << (loaded.diagnostics.empty() ? "" : formatDiagnostic(loaded.diagnostics[0]));
+    if (!loaded.ui) return {};
+    Result<std::unique_ptr<Lighting>> lighting = Lighting::Builder().build();
+    const RadianceImage sky = lightFromAbove();
+    lighting.value()->submit(sky.view(), Orientation{});
+    Result<std::unique_ptr<RenderBackend>> backend = createHeadlessBackend(loaded.ui->declaredSize());
+    Result<std::unique_ptr<Renderer>> renderer = Renderer::create(*backend.value());
+    EXPECT_TRUE(renderer.value()->render(*loaded.ui, *lighting.value()));
+    Rgba8Image image = renderer.value()->readPixels();
+    writePng(test::outputPath("render/text-relief-" + relief + ".png"), image);
+    return image;
+}
+
+struct EdgeLuma {
+    double upper = 0, lower = 0;  // mean luma on the letters' upper and lower edges
+};
+
+// Upper edges are where the coverage grows downward (UI y down), lower edges where it falls; a few pixels either side
+// of the coverage edge hold the tilted walls.
+EdgeLuma edgeLuma(const Rgba8Image& coverage, const Rgba8Image& image) {
+    double upperSum = 0, lowerSum = 0;
+    int upperCount = 0, lowerCount = 0;
+    for (int y = 2; y < coverage.height() - 2; ++y) {
+        for (int x = 0; x < coverage.width(); ++x) {
+            const double rise = test::luma(coverage.at(x, y + 2)) - test::luma(coverage.at(x, y - 2));
+            if (rise > 128.0) upperSum += test::luma(image.at(x, y)), ++upperCount;
+            if (rise < -128.0) lowerSum += test::luma(image.at(x, y)), ++lowerCount;
+        }
+    }
+    EXPECT_GT(upperCount, 50);
+    EXPECT_GT(lowerCount, 50);
+    return {upperSum / std::max(upperCount, 1), lowerSum / std::max(lowerCount, 1)};
+}
+
+constexpr double kWallContrast = 20.0;  // of 255: how much brighter the wall facing the sky must be
+
+TEST(TextRelief, EngravedLettersAreLitOnTheirLowerWallsByLightFromAbove) {
+    const Rgba8Image coverage = render("white"), engraved = render("engraved"), plate = render("bare");
+    ASSERT_FALSE(coverage.empty() || engraved.empty() || plate.empty());
+    const EdgeLuma edges = edgeLuma(coverage, engraved);
+    const double plateLuma = test::regionStats(plate, 20, 20, 220, 80).meanLuma;
+    std::printf("engraved: upper edges %.1f, lower edges %.1f, plate %.1f (luma of 255; bound %.0f apart)\n",
+                edges.upper, edges.lower, plateLuma, kWallContrast);
+    EXPECT_GT(edges.lower - edges.upper, kWallContrast);
+    EXPECT_LT(edges.upper, plateLuma);
+    EXPECT_GT(edges.lower, plateLuma);
+}
+
+TEST(TextRelief, EmbossedLettersAreLitOnTheirUpperWallsByLightFromAbove) {
+    const Rgba8Image coverage = render("white"), embossed = render("embossed");
+    ASSERT_FALSE(coverage.empty() || embossed.empty());
+    const EdgeLuma edges = edgeLuma(coverage, embossed);
+    std::printf("embossed: upper edges %.1f, lower edges %.1f (luma of 255; bound %.0f apart)\n", edges.upper,
+                edges.lower, kWallContrast);
+    EXPECT_GT(edges.upper - edges.lower, kWallContrast);
+}
+
+// Beyond the reach of the letters' walls (the Gaussian that rounds them is 0.025 of the font size, 1.6 px here, and
+// reaches 3 sigma) the relief pass leaves the plate exactly as it was drawn.
+TEST(TextRelief, PlateAroundTheLettersIsUnchanged) {
+    const Rgba8Image coverage = render("white"), engraved = render("engraved"), plate = render("bare");
+    ASSERT_FALSE(coverage.empty() || engraved.empty() || plate.empty());
+    constexpr int kReach = 7;
+    int largest = 0, compared = 0;
+    for (int y = kReach; y < plate.height() - kReach; ++y) {
+        for (int x = kReach; x < plate.width() - kReach; ++x) {
+            bool nearLetters = false;
+            for (int dy = -kReach; dy <= kReach && !nearLetters; ++dy) {
+                for (int dx = -kReach; dx <= kReach && !nearLetters; ++dx) nearLetters = coverage.at(x + dx, y + dy).r > 0;
+            }
+            if (nearLetters) continue;
+            const Rgba8 &p = engraved.at(x, y), &q = plate.at(x, y);
+            largest = std::max({largest, std::abs(p.r - q.r), std::abs(p.g - q.g), std::abs(p.b - q.b)});
+            ++compared;
+        }
+    }
+    std::printf("%d plate pixels away from the letters: largest difference from the bare plate %d/255 (bound 0)\n",
+                compared, largest);
+    EXPECT_GT(compared, 1000);
+    EXPECT_EQ(largest, 0);
+}
+
+}  // namespace
+}  // namespace glint
