@@ -13,6 +13,10 @@ Result<CameraPipeline> CameraPipeline::build(const PipelineSettings& settings) {
     stitch.fill = settings.fill;
     stitch.equirectWidth = settings.equirectWidth;
     stitch.dualHeight = settings.dualHeight;
+    // The maps hold far less detail than a frame (a 256x128 map's texel spans about 15 pixels of a 640x480 frame at
+    // 56 degrees), so each camera is read on the coarsest grid that still samples the maps' finest texel twice.
+    stitch.frontStride = samplingStride(settings.rig.front, settings.equirectWidth, settings.dualHeight);
+    if (settings.rig.back) stitch.backStride = samplingStride(*settings.rig.back, settings.equirectWidth, settings.dualHeight);
     Result<Stitcher> stitcher = Stitcher::build(stitch);
     if (!stitcher) return Error{stitcher.error()};
     if (!(settings.scale.wellExposedWhite > 0.0f) || !(settings.scale.ceiling >= settings.scale.wellExposedWhite)) {
@@ -23,8 +27,8 @@ Result<CameraPipeline> CameraPipeline::build(const PipelineSettings& settings) {
     pipeline.settings_ = settings;
     pipeline.stitcher_.emplace(std::move(stitcher.value()));
     const auto allocate = [&](CameraFacing facing, CameraBuffers& buffers) {
-        const std::size_t pixels = pipeline.stitcher_->neededPixels(facing).size();
-        buffers.radiance.resize(pixels);
+        const CameraGrid& grid = pipeline.stitcher_->grid(facing);
+        buffers.radiance = RadianceImage(grid.width, grid.height);
     };
     allocate(CameraFacing::Front, pipeline.front_);
     if (settings.rig.back) allocate(CameraFacing::Back, pipeline.back_);
@@ -32,9 +36,6 @@ Result<CameraPipeline> CameraPipeline::build(const PipelineSettings& settings) {
 }
 
 namespace {
-
-// Pixels decoded, merged and scaled together, so that their codes and radiance stay in the cache between stages.
-constexpr std::size_t kChunkPixels = 8192;
 
 // The longest effective exposure (time times gain) of one camera's bracket, or what is wrong with it.
 Result<double> longestExposure(const std::vector<RawFrame>& frames, const char* name) {
@@ -61,32 +62,28 @@ Result<double> longestExposure(const std::vector<RawFrame>& frames, const char* 
 
 Result<MergeStats> CameraPipeline::mergeCamera(const std::vector<RawFrame>& frames, const char* name, const CameraModel& camera,
                                                const InverseResponse& response, float brightest, CameraBuffers& buffers) {
-    const std::vector<std::uint32_t>& pixels = stitcher_->neededPixels(camera.facing());
-    // An MJPEG frame decodes whole (decodePixels), so it is read in one chunk.
-    const bool compressed = std::any_of(frames.begin(), frames.end(), [](const RawFrame& f) { return f.format == PixelFormat::Mjpeg; });
-    const std::size_t chunk = compressed ? pixels.size() : kChunkPixels;
-    for (std::vector<Rgba8>& codes : buffers.codes) codes.resize(std::min(chunk, pixels.size()));
-    MergeStats stats;
-    for (std::size_t first = 0; first < pixels.size(); first += chunk) {
-        const std::span<const std::uint32_t> part = std::span(pixels).subspan(first, std::min(chunk, pixels.size() - first));
-        std::array<PixelExposure, kMaxExposures> exposures{};
-        for (std::size_t i = 0; i < frames.size(); ++i) {
-            Rgba8* codes = buffers.codes[i].data();
-            if (Result<bool> decoded = decodePixels(frames[i], camera.width(), camera.height(), part, codes, mjpegScratch_); !decoded) {
-                return Error{std::string(name) + " exposure " + std::to_string(i) + ": " + decoded.error()};
-            }
-            exposures[i] = {codes, frames[i].exposureSeconds * frames[i].analogueGain};
+    const CameraGrid& grid = stitcher_->grid(camera.facing());
+    std::array<Exposure, kMaxExposures> exposures{};
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+        const RawFrame& frame = frames[i];
+        const std::string exposure = std::string(name) + " exposure " + std::to_string(i) + ": ";
+        if (frame.width != camera.width() || frame.height != camera.height()) {
+            return Error{exposure + "frame is " + std::to_string(frame.width) + "x" + std::to_string(frame.height) +
+                         ", the camera is configured for " + std::to_string(camera.width()) + "x" + std::to_string(camera.height())};
         }
-        const std::span<glm::vec3> radiance = std::span(buffers.radiance).subspan(first, part.size());
-        Result<MergeStats> merged = mergePixels(std::span<const PixelExposure>(exposures.data(), frames.size()), part.size(),
-                                                response, settings_.merge, radiance.data());
-        if (!merged) return Error{std::string(name) + " camera: " + merged.error()};
-        scaleRadiance(radiance, brightest, settings_.scale);
-        stats.pixels += merged.value().pixels;
-        stats.rejectedOverExposed += merged.value().rejectedOverExposed;
-        stats.overExposedInAll += merged.value().overExposedInAll;
+        Rgba8Image& codes = buffers.codes[i];
+        if (codes.width() != grid.width || codes.height() != grid.height) codes = Rgba8Image(grid.width, grid.height);  // first update
+        if (Result<bool> decoded = decodeFrame(frame, codes.view(), grid.stride); !decoded) {
+            return Error{exposure + decoded.error()};
+        }
+        exposures[i] = {codes.view(), frame.exposureSeconds * frame.analogueGain};
     }
-    return stats;
+    Result<MergeStats> merged = mergeExposures(std::span<const Exposure>(exposures.data(), frames.size()), response,
+                                               settings_.merge, buffers.radiance.view());
+    if (!merged) return Error{std::string(name) + " camera: " + merged.error()};
+    const auto samples = static_cast<std::size_t>(grid.width) * static_cast<std::size_t>(grid.height);
+    scaleRadiance(std::span(buffers.radiance.data(), samples), brightest, settings_.scale);
+    return merged.value();
 }
 
 Result<PipelineStats> CameraPipeline::process(const RigFrames& frames, MutableRadianceView equirect, MutableRadianceView dual) {

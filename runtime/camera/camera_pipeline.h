@@ -1,7 +1,8 @@
 #pragma once
 // The camera pipeline of seed Figure 4.3, composed from the stages: decode -> merge (inverse response, rejection,
 // hat weights) -> radiance scale -> stitch. One `process` call is one environment update. Every stage runs only at
-// the pixels the stitch reads (Stitcher::neededPixels, fixed per configuration), and buffers are allocated once.
+// the pixels of each camera's grid (Stitcher::grid: every stride-th pixel, the stride chosen from the map sizes by
+// samplingStride), and buffers are allocated once.
 #include "camera/camera_model.h"
 #include "camera/frame_decode.h"
 #include "camera/hdr_merge.h"
@@ -64,12 +65,12 @@ public:
     const PipelineSettings& settings() const { return settings_; }
 
 private:
-    // One camera's buffers: the codes of each exposure for one chunk, and the scaled radiance at its needed pixels.
+    // One camera's buffers on its grid: the codes of each exposure and the scaled radiance.
     struct CameraBuffers {
-        std::array<std::vector<Rgba8>, kMaxExposures> codes;
-        std::vector<glm::vec3> radiance;
+        std::array<Rgba8Image, kMaxExposures> codes;
+        RadianceImage radiance;
     };
-    // Decodes, merges and scales one camera's needed pixels, chunk by chunk.
+    // Decodes, merges and scales one camera's grid.
     Result<MergeStats> mergeCamera(const std::vector<RawFrame>& frames, const char* name, const CameraModel& camera,
                                    const InverseResponse& response, float brightest, CameraBuffers& buffers);
 
@@ -77,7 +78,6 @@ private:
     std::optional<Stitcher> stitcher_;
     CameraBuffers front_;
     CameraBuffers back_;
-    Rgba8Image mjpegScratch_;
 };
 
 }  // namespace glint::camera

@@ -70,13 +70,8 @@ std::size_t requiredFrameBytes(const RawFrame& frame) {
 
 namespace {
 
-Result<bool> checkFrame(const RawFrame& frame, int width, int height) {
+Result<bool> checkFrame(const RawFrame& frame) {
     if (frame.width <= 0 || frame.height <= 0) return Error{"frame has no pixels (" + describe(frame) + ")"};
-    if (frame.width != width || frame.height != height) {
-        return Error{"frame is " + std::to_string(frame.width) + "x" + std::to_string(frame.height) +
-                     ", the camera is configured for " + std::to_string(width) + "x" +
-                     std::to_string(height)};
-    }
     if (frame.format == PixelFormat::Yuyv && frame.width % 2 != 0) {
         return Error{"YUYV frame width " + std::to_string(frame.width) + " is odd"};
     }
@@ -98,59 +93,59 @@ Result<bool> checkFrame(const RawFrame& frame, int width, int height) {
     return true;
 }
 
-// Calls visit(i, x, y) for each of the ascending row-major pixel indices; the row advances without a division.
-template <typename Visit>
-void forEachPixel(std::span<const std::uint32_t> pixels, int width, Visit visit) {
-    const auto w = static_cast<std::uint32_t>(width);
-    std::uint32_t y = 0, rowStart = 0;
-    for (std::size_t i = 0; i < pixels.size(); ++i) {
-        while (pixels[i] >= rowStart + w) {
-            ++y;
-            rowStart += w;
-        }
-        visit(i, pixels[i] - rowStart, y);
-    }
-}
-
 }  // namespace
 
-Result<bool> decodeFrame(const RawFrame& frame, ImageView<Rgba8> out) {
-    if (Result<bool> valid = checkFrame(frame, out.width(), out.height()); !valid) return valid;
-    const std::size_t stride = static_cast<std::size_t>(rowBytes(frame));
+Result<bool> decodeFrame(const RawFrame& frame, ImageView<Rgba8> out, int stride) {
+    if (stride < 1) return Error{"decode stride " + std::to_string(stride) + " is below 1"};
+    if (Result<bool> valid = checkFrame(frame); !valid) return valid;
+    if (out.width() != frame.width / stride || out.height() != frame.height / stride) {
+        return Error{"frame is " + std::to_string(frame.width) + "x" + std::to_string(frame.height) + ", every " +
+                     std::to_string(stride) + ". pixel of it is " + std::to_string(frame.width / stride) + "x" +
+                     std::to_string(frame.height / stride) + ", the output is " + std::to_string(out.width()) + "x" +
+                     std::to_string(out.height())};
+    }
+    const std::size_t rowStride = static_cast<std::size_t>(rowBytes(frame));
     const std::uint8_t* bytes = frame.bytes.data();
+    const int offset = stride / 2;
+    // Output pixel (x, y) is the frame's pixel (column(x), line(y)).
+    const auto column = [&](int x) { return static_cast<std::size_t>(x * stride + offset); };
+    const auto line = [&](int y) { return static_cast<std::size_t>(y * stride + offset); };
+    const bool fullRange = frame.yuvFullRange;
     switch (frame.format) {
         case PixelFormat::Rgb24:
         case PixelFormat::Bgr24: {
             const bool rgb = frame.format == PixelFormat::Rgb24;
-            for (int y = 0; y < frame.height; ++y) {
-                const std::uint8_t* in = bytes + stride * static_cast<std::size_t>(y);
+            for (int y = 0; y < out.height(); ++y) {
+                const std::uint8_t* in = bytes + rowStride * line(y);
                 Rgba8* row = out.row(y);
-                for (int x = 0; x < frame.width; ++x, in += 3) {
-                    row[x] = rgb ? Rgba8{in[0], in[1], in[2], 255} : Rgba8{in[2], in[1], in[0], 255};
+                for (int x = 0; x < out.width(); ++x) {
+                    const std::uint8_t* pixel = in + 3 * column(x);
+                    row[x] = rgb ? Rgba8{pixel[0], pixel[1], pixel[2], 255} : Rgba8{pixel[2], pixel[1], pixel[0], 255};
                 }
             }
             return true;
         }
         case PixelFormat::Yuyv: {
-            for (int y = 0; y < frame.height; ++y) {
-                const std::uint8_t* in = bytes + stride * static_cast<std::size_t>(y);
+            for (int y = 0; y < out.height(); ++y) {
+                const std::uint8_t* in = bytes + rowStride * line(y);
                 Rgba8* row = out.row(y);
-                for (int x = 0; x < frame.width; x += 2, in += 4) {
-                    row[x] = yuvToRgb(in[0], in[1], in[3], frame.yuvFullRange);
-                    row[x + 1] = yuvToRgb(in[2], in[1], in[3], frame.yuvFullRange);
+                for (int x = 0; x < out.width(); ++x) {
+                    const std::size_t px = column(x);
+                    const std::uint8_t* pair = in + 4 * (px / 2);
+                    row[x] = yuvToRgb(pair[2 * (px % 2)], pair[1], pair[3], fullRange);
                 }
             }
             return true;
         }
         case PixelFormat::Nv12: {
-            const std::uint8_t* chroma = bytes + stride * static_cast<std::size_t>(frame.height);
-            for (int y = 0; y < frame.height; ++y) {
-                const std::uint8_t* luma = bytes + stride * static_cast<std::size_t>(y);
-                const std::uint8_t* cbcr = chroma + stride * static_cast<std::size_t>(y / 2);
+            const std::uint8_t* chroma = bytes + rowStride * static_cast<std::size_t>(frame.height);
+            for (int y = 0; y < out.height(); ++y) {
+                const std::uint8_t* luma = bytes + rowStride * line(y);
+                const std::uint8_t* cbcr = chroma + rowStride * (line(y) / 2);
                 Rgba8* row = out.row(y);
-                for (int x = 0; x < frame.width; ++x) {
-                    const int pair = (x / 2) * 2;
-                    row[x] = yuvToRgb(luma[x], cbcr[pair], cbcr[pair + 1], frame.yuvFullRange);
+                for (int x = 0; x < out.width(); ++x) {
+                    const std::size_t px = column(x);
+                    row[x] = yuvToRgb(luma[px], cbcr[2 * (px / 2)], cbcr[2 * (px / 2) + 1], fullRange);
                 }
             }
             return true;
@@ -166,10 +161,13 @@ Result<bool> decodeFrame(const RawFrame& frame, ImageView<Rgba8> out) {
                     return Error{"MJPEG frame decodes to " + std::to_string(decoded.cols) + "x" +
                                  std::to_string(decoded.rows) + ", expected " + describe(frame)};
                 }
-                for (int y = 0; y < frame.height; ++y) {
-                    const std::uint8_t* in = decoded.ptr<std::uint8_t>(y);
+                for (int y = 0; y < out.height(); ++y) {
+                    const std::uint8_t* in = decoded.ptr<std::uint8_t>(static_cast<int>(line(y)));
                     Rgba8* row = out.row(y);
-                    for (int x = 0; x < frame.width; ++x, in += 3) row[x] = {in[2], in[1], in[0], 255};
+                    for (int x = 0; x < out.width(); ++x) {
+                        const std::uint8_t* pixel = in + 3 * column(x);
+                        row[x] = {pixel[2], pixel[1], pixel[0], 255};
+                    }
                 }
             } catch (const cv::Exception& exception) {
                 return Error{"corrupt MJPEG frame: " + std::string(exception.what())};
@@ -178,49 +176,6 @@ Result<bool> decodeFrame(const RawFrame& frame, ImageView<Rgba8> out) {
         }
     }
     return Error{"unknown pixel format"};
-}
-
-Result<bool> decodePixels(const RawFrame& frame, int width, int height, std::span<const std::uint32_t> pixels, Rgba8* out,
-                          Rgba8Image& scratch) {
-    if (Result<bool> valid = checkFrame(frame, width, height); !valid) return valid;
-    if (frame.format == PixelFormat::Mjpeg) {
-        if (scratch.width() != width || scratch.height() != height) scratch = Rgba8Image(width, height);
-        if (Result<bool> decoded = decodeFrame(frame, scratch.view()); !decoded) return decoded;
-        for (std::size_t i = 0; i < pixels.size(); ++i) out[i] = scratch.data()[pixels[i]];
-        return true;
-    }
-    const std::size_t stride = static_cast<std::size_t>(rowBytes(frame));
-    const std::uint8_t* bytes = frame.bytes.data();
-    const std::uint8_t* chroma = bytes + stride * static_cast<std::size_t>(height);  // NV12
-    const bool fullRange = frame.yuvFullRange;
-    switch (frame.format) {
-        case PixelFormat::Rgb24:
-            forEachPixel(pixels, width, [&](std::size_t i, std::uint32_t x, std::uint32_t y) {
-                const std::uint8_t* in = bytes + stride * y + 3 * x;
-                out[i] = {in[0], in[1], in[2], 255};
-            });
-            break;
-        case PixelFormat::Bgr24:
-            forEachPixel(pixels, width, [&](std::size_t i, std::uint32_t x, std::uint32_t y) {
-                const std::uint8_t* in = bytes + stride * y + 3 * x;
-                out[i] = {in[2], in[1], in[0], 255};
-            });
-            break;
-        case PixelFormat::Yuyv:
-            forEachPixel(pixels, width, [&](std::size_t i, std::uint32_t x, std::uint32_t y) {
-                const std::uint8_t* pair = bytes + stride * y + 4 * (x / 2);
-                out[i] = yuvToRgb(pair[2 * (x % 2)], pair[1], pair[3], fullRange);
-            });
-            break;
-        case PixelFormat::Nv12:
-            forEachPixel(pixels, width, [&](std::size_t i, std::uint32_t x, std::uint32_t y) {
-                const std::uint8_t* cbcr = chroma + stride * (y / 2) + 2 * (x / 2);
-                out[i] = yuvToRgb(bytes[stride * y + x], cbcr[0], cbcr[1], fullRange);
-            });
-            break;
-        case PixelFormat::Mjpeg: break;
-    }
-    return true;
 }
 
 }  // namespace glint::camera

@@ -5,7 +5,6 @@
 #include <glint/Result.h>
 
 #include <cstdint>
-#include <span>
 #include <string_view>
 #include <vector>
 
@@ -34,15 +33,12 @@ struct RawFrame {
 // Bytes a frame of this format needs, for the stride it declares (MJPEG: unknown, returns 0).
 std::size_t requiredFrameBytes(const RawFrame& frame);
 
-// Decodes into a caller-owned view of the frame's size (alpha set to 255). A frame shorter than its format and
-// size need, a stride smaller than a row, a size that does not match `out`, or an MJPEG stream OpenCV cannot
-// decode is an error that says which; nothing is written past the frame's bytes. Only MJPEG allocates (in OpenCV).
-Result<bool> decodeFrame(const RawFrame& frame, ImageView<Rgba8> out);
-
-// Decodes only the listed pixels (row-major indices y * width + x of a width x height frame) into `out`, one per
-// index: an environment update reads a fraction of each frame. The same checks as decodeFrame; MJPEG decodes the
-// whole frame first (into `scratch`).
-Result<bool> decodePixels(const RawFrame& frame, int width, int height, std::span<const std::uint32_t> pixels, Rgba8* out,
-                          Rgba8Image& scratch);
+// Decodes every stride-th pixel of the frame in x and y into a caller-owned view of the frame's size divided by
+// the stride (rounded down; alpha set to 255): output pixel (i, j) is the frame's pixel (stride i + stride / 2,
+// stride j + stride / 2), and stride 1 is the whole frame. An environment update reads only the grid its maps
+// resolve (camera/stitch.h). A frame shorter than its format and size need, a stride smaller than a row, a size
+// that does not match `out`, or an MJPEG stream OpenCV cannot decode is an error that says which; nothing is
+// written past the frame's bytes. Only MJPEG allocates (in OpenCV; it decodes the whole frame).
+Result<bool> decodeFrame(const RawFrame& frame, ImageView<Rgba8> out, int stride = 1);
 
 }  // namespace glint::camera

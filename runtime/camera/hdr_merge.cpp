@@ -134,18 +134,6 @@ Result<MergeStats> mergeExposures(std::span<const Exposure> exposures, const Inv
     return stats;
 }
 
-Result<MergeStats> mergePixels(std::span<const PixelExposure> exposures, std::size_t count, const InverseResponse& response,
-                               const MergeSettings& settings, glm::vec3* out) {
-    const auto seconds = [&](std::size_t i) { return exposures[i].exposureSeconds; };
-    if (Result<bool> valid = checkTimes(exposures.size(), seconds); !valid) return Error{valid.error()};
-    const MergeTables tables(exposures.size(), seconds, response, settings);
-    std::array<const Rgba8*, kMaxExposures> rows{};
-    for (std::size_t k = 0; k < tables.count; ++k) rows[k] = exposures[tables.order[k]].codes;
-    MergeStats stats;
-    tables.merge(rows, count, stats, out);
-    return stats;
-}
-
 float brightestWellExposed(double longestExposureSeconds, const InverseResponse& response, const MergeSettings& settings) {
     const int code = std::clamp(settings.clipCode - 1, 1, kCodes - 1);
     float brightest = 0.0f;

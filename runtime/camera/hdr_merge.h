@@ -39,15 +39,6 @@ struct MergeStats {
 Result<MergeStats> mergeExposures(std::span<const Exposure> exposures, const InverseResponse& response,
                                   const MergeSettings& settings, MutableRadianceView out);
 
-// The same merge at a list of pixels: exposure i's codes of `count` pixels (the pixels the stitch reads, so that
-// an update merges no pixel it does not use). Tables per call: f^-1(Z) w(Z) / t and w(Z) per exposure and code.
-struct PixelExposure {
-    const Rgba8* codes = nullptr;
-    double exposureSeconds = 0.0;
-};
-Result<MergeStats> mergePixels(std::span<const PixelExposure> exposures, std::size_t count, const InverseResponse& response,
-                               const MergeSettings& settings, glm::vec3* out);
-
 // The radiance scale (CONVENTIONS.md): after the merge, `wellExposedWhite` (1.0) is the brightest well-exposed
 // value and values above it are compressed so that the range reaches `ceiling` (1.5), the seed's "upper part
 // simulates overexposure". `Keep` skips the compression for physically based use.

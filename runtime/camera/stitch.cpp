@@ -111,24 +111,36 @@ glm::vec3 samplePixel(RadianceView image, float x, float y) {
 
 namespace {
 
-// The four pixels samplePixel blends at (x, y), as row-major indices, and their weights.
-struct PixelFootprint {
-    std::uint32_t pixel[4];
-    float weight[4];
-};
+// A tap in the frame's pixel coordinates -> the same place on a stride grid, whose pixel i is the frame's pixel
+// s i + s/2: x_grid = (x - s/2 - 0.5) / s + 0.5.
+CameraTap onGrid(CameraTap tap, int stride) {
+    const float s = static_cast<float>(stride), offset = static_cast<float>(stride / 2) + 0.5f;
+    tap.x = (tap.x - offset) / s + 0.5f;
+    tap.y = (tap.y - offset) / s + 0.5f;
+    return tap;
+}
 
-PixelFootprint bilinearFootprint(int width, int height, const CameraTap& tap) {
-    const float fx = std::clamp(tap.x - 0.5f, 0.0f, static_cast<float>(width - 1));
-    const float fy = std::clamp(tap.y - 0.5f, 0.0f, static_cast<float>(height - 1));
-    const int x0 = static_cast<int>(fx), y0 = static_cast<int>(fy);
-    const int x1 = std::min(x0 + 1, width - 1), y1 = std::min(y0 + 1, height - 1);
-    const float tx = fx - static_cast<float>(x0), ty = fy - static_cast<float>(y0);
-    const auto index = [width](int x, int y) { return static_cast<std::uint32_t>(y * width + x); };
-    return {{index(x0, y0), index(x1, y0), index(x0, y1), index(x1, y1)},
-            {(1.0f - tx) * (1.0f - ty), tx * (1.0f - ty), (1.0f - tx) * ty, tx * ty}};
+// A grid of at least 2 x 2 pixels, so that every bilinear footprint has four distinct pixels.
+bool dividesFrame(int stride, const CameraModel& camera) {
+    return stride >= 1 && camera.width() % stride == 0 && camera.height() % stride == 0 && camera.width() / stride >= 2 &&
+           camera.height() / stride >= 2;
 }
 
 }  // namespace
+
+int samplingStride(const CameraModel& camera, int equirectWidth, int dualHeight) {
+    const double finestTexel = std::min(2.0 * std::numbers::pi / equirectWidth, 2.0 * std::numbers::sqrt2 / dualHeight);
+    const double pixelPitch = 1.0 / std::min(camera.intrinsics().fx, camera.intrinsics().fy);
+    int stride = 1;
+    for (int candidate = 2; candidate * pixelPitch <= 0.5 * finestTexel; ++candidate) {
+        if (dividesFrame(candidate, camera)) stride = candidate;
+    }
+    return stride;
+}
+
+CameraGrid CameraGrid::of(const CameraModel& camera, int stride) {
+    return {stride, camera.width() / stride, camera.height() / stride};
+}
 
 Result<Stitcher> Stitcher::build(const StitchSettings& settings) {
     if (settings.dualHeight < 2 || settings.dualHeight > 4096) {
@@ -144,114 +156,72 @@ Result<Stitcher> Stitcher::build(const StitchSettings& settings) {
     if (!(settings.blendHalfWidth >= 0.0f && settings.blendHalfWidth < 1.0f)) {
         return Error{"blend half width " + std::to_string(settings.blendHalfWidth) + " is outside 0..1"};
     }
+    if (!dividesFrame(settings.frontStride, settings.front) || (settings.back && !dividesFrame(settings.backStride, *settings.back))) {
+        return Error{"stitch: a camera's sampling stride must divide its frame's width and height into at least 2 x 2 pixels"};
+    }
     Stitcher stitcher;
     stitcher.settings_ = settings;
+    stitcher.front_.grid = CameraGrid::of(settings.front, settings.frontStride);
+    if (settings.back) stitcher.back_.grid = CameraGrid::of(*settings.back, settings.backStride);
+    const auto tapOf = [&](CameraFacing facing, glm::vec3 direction) {
+        const bool front = facing == CameraFacing::Front;
+        return onGrid(cameraTap(front ? settings.front : *settings.back, settings.fill, direction),
+                      front ? settings.frontStride : settings.backStride);
+    };
+
     const int dualHeight = settings.dualHeight;
     const int dualWidth = 2 * dualHeight;
-    stitcher.dualTaps_.resize(static_cast<std::size_t>(dualWidth) * static_cast<std::size_t>(dualHeight));
+    const std::size_t dualTexels = static_cast<std::size_t>(dualWidth) * static_cast<std::size_t>(dualHeight);
+    stitcher.dualTaps_.resize(dualTexels);
+    stitcher.dualFootprints_.resize(dualTexels);
     for (int y = 0; y < dualHeight; ++y) {
         for (int x = 0; x < dualWidth; ++x) {
-            const glm::vec3 direction = dual::texelDirection(x, y, dualWidth, dualHeight);
             const bool front = x < dualHeight;
-            CameraTap tap;
-            if (front) tap = cameraTap(settings.front, settings.fill, direction);
-            else if (settings.back) tap = cameraTap(*settings.back, settings.fill, direction);
-            stitcher.dualTaps_[static_cast<std::size_t>(y) * static_cast<std::size_t>(dualWidth) + static_cast<std::size_t>(x)] = tap;
+            if (!front && !settings.back) continue;
+            const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(dualWidth) + static_cast<std::size_t>(x);
+            const CameraFacing facing = front ? CameraFacing::Front : CameraFacing::Back;
+            stitcher.dualTaps_[i] = tapOf(facing, dual::texelDirection(x, y, dualWidth, dualHeight));
+            stitcher.dualFootprints_[i] = footprint((front ? stitcher.front_ : stitcher.back_).grid, stitcher.dualTaps_[i]);
         }
     }
+
     const int width = settings.equirectWidth;
     const int height = width / 2;
     const equirect::Tables tables = equirect::Tables::build(width, height);
     const std::size_t texels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
     stitcher.equirectFront_.resize(texels);
     stitcher.equirectBack_.resize(texels);
+    stitcher.equirectFrontFootprints_.resize(texels);
+    stitcher.equirectBackFootprints_.resize(texels);
     stitcher.equirectFrontWeight_.resize(texels);
     for (std::size_t i = 0; i < texels; ++i) {
         const glm::vec3 direction = tables.texelDirections[i];
         const float weight = dual::frontWeight(direction, settings.blendHalfWidth);
         stitcher.equirectFrontWeight_[i] = weight;
-        if (weight > 0.0f) stitcher.equirectFront_[i] = cameraTap(settings.front, settings.fill, direction);
-        if (weight < 1.0f && settings.back) stitcher.equirectBack_[i] = cameraTap(*settings.back, settings.fill, direction);
-    }
-
-    // Footprints, then each camera's needed pixels and the footprints' indices into them.
-    stitcher.frontState_.width = settings.front.width();
-    stitcher.frontState_.height = settings.front.height();
-    if (settings.back) {
-        stitcher.backState_.width = settings.back->width();
-        stitcher.backState_.height = settings.back->height();
-    }
-    const bool wholeImages = settings.fill == FillMethod::Blur;
-    const auto footprints = [&](CameraState& state, const std::vector<CameraTap>& taps, const std::vector<bool>& used,
-                                std::vector<Footprint>& out, std::vector<std::uint32_t>& read) {
-        out.resize(taps.size());
-        for (std::size_t i = 0; i < taps.size(); ++i) {
-            if (!used[i]) continue;
-            const PixelFootprint pixels = bilinearFootprint(state.width, state.height, taps[i]);
-            for (int k = 0; k < 4; ++k) {
-                out[i].sample[k] = pixels.pixel[k];
-                out[i].weight[k] = pixels.weight[k];
-                read.push_back(pixels.pixel[k]);
-            }
+        if (weight > 0.0f) {
+            stitcher.equirectFront_[i] = tapOf(CameraFacing::Front, direction);
+            stitcher.equirectFrontFootprints_[i] = footprint(stitcher.front_.grid, stitcher.equirectFront_[i]);
         }
-    };
-    const auto index = [](const CameraState& state, std::vector<Footprint>& list, const std::vector<bool>& used) {
-        for (std::size_t i = 0; i < list.size(); ++i) {
-            if (!used[i]) continue;
-            for (std::uint32_t& sample : list[i].sample) {
-                sample = static_cast<std::uint32_t>(std::lower_bound(state.neededPixels.begin(), state.neededPixels.end(), sample) -
-                                                    state.neededPixels.begin());
-            }
+        if (weight < 1.0f && settings.back) {
+            stitcher.equirectBack_[i] = tapOf(CameraFacing::Back, direction);
+            stitcher.equirectBackFootprints_[i] = footprint(stitcher.back_.grid, stitcher.equirectBack_[i]);
         }
-    };
-    std::vector<bool> dualFront(stitcher.dualTaps_.size()), dualBack(stitcher.dualTaps_.size());
-    for (std::size_t i = 0; i < stitcher.dualTaps_.size(); ++i) {
-        const bool front = static_cast<int>(i % static_cast<std::size_t>(dualWidth)) < dualHeight;
-        dualFront[i] = front;
-        dualBack[i] = !front && settings.back.has_value();
     }
-    std::vector<bool> equirectFront(texels), equirectBack(texels);
-    for (std::size_t i = 0; i < texels; ++i) {
-        equirectFront[i] = stitcher.equirectFrontWeight_[i] > 0.0f;
-        equirectBack[i] = stitcher.equirectFrontWeight_[i] < 1.0f && settings.back.has_value();
-    }
-    std::vector<Footprint> dualFrontFootprints, dualBackFootprints;
-    const auto collect = [&](CameraState& state, bool whole, const std::vector<std::uint32_t>& read) {
-        const std::size_t pixels = static_cast<std::size_t>(state.width) * static_cast<std::size_t>(state.height);
-        if (whole) {
-            state.neededPixels.resize(pixels);
-            for (std::size_t p = 0; p < pixels; ++p) state.neededPixels[p] = static_cast<std::uint32_t>(p);
-            return;
-        }
-        state.neededPixels = read;
-        std::sort(state.neededPixels.begin(), state.neededPixels.end());
-        state.neededPixels.erase(std::unique(state.neededPixels.begin(), state.neededPixels.end()), state.neededPixels.end());
-    };
-    std::vector<std::uint32_t> frontRead, backRead;
-    footprints(stitcher.frontState_, stitcher.dualTaps_, dualFront, dualFrontFootprints, frontRead);
-    footprints(stitcher.frontState_, stitcher.equirectFront_, equirectFront, stitcher.equirectFrontFootprints_, frontRead);
-    collect(stitcher.frontState_, wholeImages || !settings.back, frontRead);
-    index(stitcher.frontState_, dualFrontFootprints, dualFront);
-    index(stitcher.frontState_, stitcher.equirectFrontFootprints_, equirectFront);
-    if (settings.back) {
-        footprints(stitcher.backState_, stitcher.dualTaps_, dualBack, dualBackFootprints, backRead);
-        footprints(stitcher.backState_, stitcher.equirectBack_, equirectBack, stitcher.equirectBackFootprints_, backRead);
-        collect(stitcher.backState_, wholeImages, backRead);
-        index(stitcher.backState_, dualBackFootprints, dualBack);
-        index(stitcher.backState_, stitcher.equirectBackFootprints_, equirectBack);
-    }
-    stitcher.dualFootprints_.resize(stitcher.dualTaps_.size());
-    for (std::size_t i = 0; i < stitcher.dualTaps_.size(); ++i) {
-        stitcher.dualFootprints_[i] = dualFront[i] ? dualFrontFootprints[i] : (dualBack[i] ? dualBackFootprints[i] : Footprint{});
-    }
-    stitcher.frontState_.blurred = RadianceImage(kBlurWidth, kBlurHeight);
-    stitcher.backState_.blurred = RadianceImage(kBlurWidth, kBlurHeight);
+    stitcher.front_.blurred = RadianceImage(kBlurWidth, kBlurHeight);
+    stitcher.back_.blurred = RadianceImage(kBlurWidth, kBlurHeight);
     return stitcher;
 }
 
-const std::vector<std::uint32_t>& Stitcher::neededPixels(CameraFacing facing) const {
-    return facing == CameraFacing::Front ? frontState_.neededPixels : backState_.neededPixels;
+Stitcher::Footprint Stitcher::footprint(const CameraGrid& grid, const CameraTap& tap) {
+    // samplePixel's clamped bilinear read; at the last column (row) the footprint starts one before it with the
+    // weight 1 on the last, so that its four pixels always exist.
+    const float fx = std::clamp(tap.x - 0.5f, 0.0f, static_cast<float>(grid.width - 1));
+    const float fy = std::clamp(tap.y - 0.5f, 0.0f, static_cast<float>(grid.height - 1));
+    const int x0 = std::min(static_cast<int>(fx), grid.width - 2), y0 = std::min(static_cast<int>(fy), grid.height - 2);
+    return {static_cast<std::uint32_t>(y0 * grid.width + x0), fx - static_cast<float>(x0), fy - static_cast<float>(y0)};
 }
+
+const CameraGrid& Stitcher::grid(CameraFacing facing) const { return facing == CameraFacing::Front ? front_.grid : back_.grid; }
 
 Result<bool> Stitcher::gather(RadianceView front, RadianceView back) {
     const CameraModel& f = settings_.front;
@@ -267,23 +237,26 @@ Result<bool> Stitcher::gather(RadianceView front, RadianceView back) {
         }
     }
     const auto pick = [](RadianceView image, CameraState& state) {
-        state.gathered.resize(state.neededPixels.size());
-        const auto width = static_cast<std::uint32_t>(image.width());
-        for (std::size_t i = 0; i < state.neededPixels.size(); ++i) {
-            const std::uint32_t pixel = state.neededPixels[i];
-            state.gathered[i] = image.row(static_cast<int>(pixel / width))[pixel % width];
+        const CameraGrid& grid = state.grid;
+        if (state.gathered.width() != grid.width || state.gathered.height() != grid.height) {
+            state.gathered = RadianceImage(grid.width, grid.height);
+        }
+        const int offset = grid.stride / 2;
+        for (int y = 0; y < grid.height; ++y) {
+            const glm::vec3* row = image.row(y * grid.stride + offset);
+            for (int x = 0; x < grid.width; ++x) state.gathered.at(x, y) = row[x * grid.stride + offset];
         }
     };
-    pick(front, frontState_);
-    if (settings_.back) pick(back, backState_);
+    pick(front, front_);
+    if (settings_.back) pick(back, back_);
     return true;
 }
 
 void Stitcher::prepare(CameraSamples front, CameraSamples back) {
-    // Box means over the whole image (the samples are every pixel then): the mean and an 8 x 6 grid of blocks
-    // for the blur fill (whole pixels per block).
+    // Box means over the camera's grid: the mean and an 8 x 6 grid of blocks for the blur fill (whole grid
+    // pixels per block).
     const auto summarise = [&](CameraSamples samples, CameraState& state) {
-        const int width = state.width, height = state.height;
+        const int width = state.grid.width, height = state.grid.height;
         glm::dvec3 total(0.0);
         for (int by = 0; by < kBlurHeight; ++by) {
             const int y0 = by * height / kBlurHeight, y1 = std::max(y0 + 1, (by + 1) * height / kBlurHeight);
@@ -301,17 +274,21 @@ void Stitcher::prepare(CameraSamples front, CameraSamples back) {
         state.mean = glm::vec3(total / static_cast<double>(width * height));
     };
     const bool blur = settings_.fill == FillMethod::Blur;
-    if (blur || !settings_.back) summarise(front, frontState_);
-    if (settings_.back && blur) summarise(back, backState_);
-    if (!settings_.back) backState_.mean = frontState_.mean;
+    if (blur || !settings_.back) summarise(front, front_);
+    if (settings_.back && blur) summarise(back, back_);
+    if (!settings_.back) back_.mean = front_.mean;
 }
 
 glm::vec3 Stitcher::read(CameraSamples samples, const CameraState& state, const CameraTap& tap, const Footprint& footprint) const {
-    glm::vec3 value = footprint.weight[0] * samples[footprint.sample[0]] + footprint.weight[1] * samples[footprint.sample[1]] +
-                      footprint.weight[2] * samples[footprint.sample[2]] + footprint.weight[3] * samples[footprint.sample[3]];
-    if (tap.fill > 0.0f) {
-        const float sx = tap.x * static_cast<float>(kBlurWidth) / static_cast<float>(state.width);
-        const float sy = tap.y * static_cast<float>(kBlurHeight) / static_cast<float>(state.height);
+    const glm::vec3* top = samples + footprint.base;
+    const glm::vec3* bottom = top + state.grid.width;
+    const glm::vec3 upper = top[0] + (top[1] - top[0]) * footprint.tx;
+    const glm::vec3 lower = bottom[0] + (bottom[1] - bottom[0]) * footprint.tx;
+    glm::vec3 value = upper + (lower - upper) * footprint.ty;
+    // Only the blur fill replaces part of a tap; the other fills' taps carry no fill weight.
+    if (settings_.fill == FillMethod::Blur && tap.fill > 0.0f) {
+        const float sx = tap.x * static_cast<float>(kBlurWidth) / static_cast<float>(state.grid.width);
+        const float sy = tap.y * static_cast<float>(kBlurHeight) / static_cast<float>(state.grid.height);
         const glm::vec3 blurred = samplePixel(state.blurred.view(), sx, sy);
         const glm::vec3 fill = blurred + (state.mean - blurred) * tap.mean;
         value += (fill - value) * tap.fill;
@@ -326,10 +303,13 @@ void Stitcher::stitchDual(CameraSamples front, CameraSamples back, MutableRadian
     for (int y = 0; y < height; ++y) {
         const std::size_t base = static_cast<std::size_t>(y) * static_cast<std::size_t>(width);
         glm::vec3* row = dual.row(y);
-        for (int x = 0; x < height; ++x) row[x] = read(front, frontState_, dualTaps_[base + static_cast<std::size_t>(x)], dualFootprints_[base + static_cast<std::size_t>(x)]);
+        for (int x = 0; x < height; ++x) {
+            const std::size_t i = base + static_cast<std::size_t>(x);
+            row[x] = read(front, front_, dualTaps_[i], dualFootprints_[i]);
+        }
         for (int x = height; x < width; ++x) {
             const std::size_t i = base + static_cast<std::size_t>(x);
-            row[x] = settings_.back ? read(back, backState_, dualTaps_[i], dualFootprints_[i]) : backState_.mean;
+            row[x] = settings_.back ? read(back, back_, dualTaps_[i], dualFootprints_[i]) : back_.mean;
         }
     }
 }
@@ -344,9 +324,9 @@ void Stitcher::stitchEquirect(CameraSamples front, CameraSamples back, MutableRa
             const std::size_t i = base + static_cast<std::size_t>(x);
             const float weight = equirectFrontWeight_[i];
             glm::vec3 value(0.0f);
-            if (weight > 0.0f) value += weight * read(front, frontState_, equirectFront_[i], equirectFrontFootprints_[i]);
+            if (weight > 0.0f) value += weight * read(front, front_, equirectFront_[i], equirectFrontFootprints_[i]);
             if (weight < 1.0f) {
-                const glm::vec3 backValue = settings_.back ? read(back, backState_, equirectBack_[i], equirectBackFootprints_[i]) : backState_.mean;
+                const glm::vec3 backValue = settings_.back ? read(back, back_, equirectBack_[i], equirectBackFootprints_[i]) : back_.mean;
                 value += (1.0f - weight) * backValue;
             }
             row[x] = value;
@@ -361,7 +341,7 @@ Result<bool> Stitcher::stitchDual(RadianceView front, RadianceView back, Mutable
                      sizeText(2 * height, height)};
     }
     if (Result<bool> gathered = gather(front, back); !gathered) return gathered;
-    stitchDual(frontState_.gathered.data(), settings_.back ? backState_.gathered.data() : nullptr, dual);
+    stitchDual(front_.gathered.data(), settings_.back ? back_.gathered.data() : nullptr, dual);
     return true;
 }
 
@@ -372,7 +352,7 @@ Result<bool> Stitcher::stitchEquirect(RadianceView front, RadianceView back, Mut
                      ", the stitcher is built for " + sizeText(width, width / 2)};
     }
     if (Result<bool> gathered = gather(front, back); !gathered) return gathered;
-    stitchEquirect(frontState_.gathered.data(), settings_.back ? backState_.gathered.data() : nullptr, equirectMap);
+    stitchEquirect(front_.gathered.data(), settings_.back ? back_.gathered.data() : nullptr, equirectMap);
     return true;
 }
 

@@ -1,8 +1,8 @@
 #pragma once
 // Stitch stage: the front and back cameras' radiance -> the dual-hemisphere map (seed section 4.1) and the
 // equirect map that Lighting::submit takes. Tables are built once per configuration: per output texel and camera
-// one tap, its bilinear footprint of four pixels with their weights, and per camera the sorted list of the pixels
-// any footprint reads. The pipeline merges exposures at those pixels only; a stitch is four reads per tap.
+// one tap and its bilinear footprint on the camera's grid (every stride-th pixel, StitchSettings). The pipeline
+// merges exposures at the grid's pixels only; a stitch is four reads per tap.
 #include "camera/camera_model.h"
 
 #include <glint/Image.h>
@@ -36,7 +36,19 @@ struct StitchSettings {
     int equirectWidth = 256;          // equirect map is W x W/2
     FillMethod fill = FillMethod::Mirror;
     float blendHalfWidth = 0.1f;      // seed eq. 4.2
+    // Each camera is read on a grid of every stride-th pixel in x and y, grid pixel (i, j) being the frame's pixel
+    // (s i + s/2, s j + s/2); the stride must divide the frame's width and height. Taps keep the camera's exact
+    // geometry (the fills fold at the frame's own border) and interpolate between the grid's pixels. 1 reads the
+    // frame at full resolution; samplingStride picks the coarsest grid the maps still resolve.
+    int frontStride = 1;
+    int backStride = 1;
 };
+
+// The largest stride dividing the camera's width and height whose grid pitch at the image centre (the coarsest
+// place of a pinhole image) is at most half the finest texel of a W x W/2 equirect map and a 2H x H dual map:
+// 2 pi / W and, at the centre of a half, 2 sqrt(2) / H radians. The grid still samples twice per texel what the
+// maps can hold, and an update decodes and merges about a stride^2-th of the frame. 1 when no coarser grid does.
+int samplingStride(const CameraModel& camera, int equirectWidth, int dualHeight);
 
 // How an output texel reads one camera: a bilinear tap at continuous pixel (x, y); `fill` of it is replaced by
 // the blurred image at the same place, and `mean` of that by the image's mean colour (blur fill only).
@@ -47,19 +59,28 @@ struct CameraTap {
     float mean = 0.0f;
 };
 
-// The tap for a device-frame direction; exposed so that tests can pin each fill's geometry.
+// The tap for a device-frame direction, in the frame's pixel coordinates; exposed so that tests can pin each
+// fill's geometry.
 CameraTap cameraTap(const CameraModel& camera, FillMethod fill, glm::vec3 deviceDirection);
 
-// Radiance of one camera at the pixels the stitch reads (Stitcher::neededPixels), in that order.
+// The pixels of a camera the stitch reads: every stride-th pixel of the frame in x and y, grid pixel (i, j) being
+// the frame's pixel (stride i + stride / 2, stride j + stride / 2).
+struct CameraGrid {
+    int stride = 1;
+    int width = 0;
+    int height = 0;
+    static CameraGrid of(const CameraModel& camera, int stride);
+};
+
+// Radiance of one camera at the pixels of its grid (Stitcher::grid), row-major.
 using CameraSamples = const glm::vec3*;
 
 class Stitcher {
 public:
     static Result<Stitcher> build(const StitchSettings& settings);
 
-    // Row-major pixel indices (y * width + x) every stitch reads from a camera, ascending. Every pixel when the
-    // fill needs the whole image (blur fill, or the front camera's mean colour for a rig with no back camera).
-    const std::vector<std::uint32_t>& neededPixels(CameraFacing facing) const;
+    // The grid the stitch reads from a camera (StitchSettings' stride); the pipeline decodes and merges it whole.
+    const CameraGrid& grid(CameraFacing facing) const;
 
     // From the samples of each camera (`back` null when the rig has none).
     void stitchDual(CameraSamples front, CameraSamples back, MutableRadianceView dual);
@@ -72,33 +93,34 @@ public:
     const StitchSettings& settings() const { return settings_; }
 
 private:
-    // A tap's bilinear footprint: four entries of the camera's needed pixels and their weights.
+    // A tap's bilinear footprint on its camera's grid: grid pixels base, base + 1, base + width, base + width + 1,
+    // blended by tx across and ty down.
     struct Footprint {
-        std::uint32_t sample[4] = {0, 0, 0, 0};
-        float weight[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+        std::uint32_t base = 0;
+        float tx = 0.0f;
+        float ty = 0.0f;
     };
     struct CameraState {
-        int width = 0;  // the camera's image size
-        int height = 0;
-        std::vector<std::uint32_t> neededPixels;
+        CameraGrid grid;
         RadianceImage blurred;  // 8 x 6 box-filtered copy (blur fill)
         glm::vec3 mean{0.0f};
-        std::vector<glm::vec3> gathered;  // samples gathered from a whole image
+        RadianceImage gathered;  // the grid's samples picked from a whole image
     };
+    static Footprint footprint(const CameraGrid& grid, const CameraTap& tap);
     void prepare(CameraSamples front, CameraSamples back);
     Result<bool> gather(RadianceView front, RadianceView back);
     glm::vec3 read(CameraSamples samples, const CameraState& state, const CameraTap& tap, const Footprint& footprint) const;
 
     StitchSettings settings_;
-    std::vector<CameraTap> dualTaps_;       // 2H x H, left half front taps, right half back taps
+    std::vector<CameraTap> dualTaps_;       // 2H x H, left half front taps, right half back taps, on the grids
     std::vector<Footprint> dualFootprints_;
     std::vector<CameraTap> equirectFront_;  // W x W/2
     std::vector<CameraTap> equirectBack_;
     std::vector<Footprint> equirectFrontFootprints_;
     std::vector<Footprint> equirectBackFootprints_;
     std::vector<float> equirectFrontWeight_;
-    CameraState frontState_;
-    CameraState backState_;
+    CameraState front_;
+    CameraState back_;
 };
 
 // Bilinear read of a camera image at a continuous pixel position, clamped at the edges.

@@ -34,6 +34,30 @@ TEST(FrameDecode, PackedRgbOrdersFollowMemory) {
     EXPECT_EQ(tall.at(0, 1), (Rgba8{4, 5, 6, 255}));
 }
 
+// A stride reads the pixel at the centre of each stride x stride block (s i + s / 2) in every format, the same
+// pixel the whole-frame decode gives there.
+TEST(FrameDecode, StrideReadsTheBlockCentresOfEveryFormat) {
+    constexpr int width = 8, height = 6, stride = 3;
+    std::vector<std::uint8_t> rgb, yuyv, nv12(width * height + width * height / 2);
+    for (int i = 0; i < width * height; ++i) {
+        for (int c = 0; c < 3; ++c) rgb.push_back(static_cast<std::uint8_t>(7 * i + 50 * c));
+        nv12[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(16 + 4 * i);
+    }
+    for (int i = 0; i < width * height; i += 2) {
+        for (int v : {40 + 3 * i, 100 + i, 41 + 3 * i, 160 - i}) yuyv.push_back(static_cast<std::uint8_t>(v));
+    }
+    for (std::size_t i = width * height; i < nv12.size(); ++i) nv12[i] = static_cast<std::uint8_t>(90 + 5 * i % 80);
+    for (const RawFrame& frame : {frameOf(PixelFormat::Rgb24, width, height, rgb), frameOf(PixelFormat::Bgr24, width, height, rgb),
+                                  frameOf(PixelFormat::Yuyv, width, height, yuyv), frameOf(PixelFormat::Nv12, width, height, nv12)}) {
+        Rgba8Image whole(width, height), grid(width / stride, height / stride);
+        ASSERT_TRUE(camera::decodeFrame(frame, whole.view()).ok());
+        ASSERT_TRUE(camera::decodeFrame(frame, grid.view(), stride).ok());
+        for (int y = 0; y < grid.height(); ++y)
+            for (int x = 0; x < grid.width(); ++x) EXPECT_EQ(grid.at(x, y), whole.at(stride * x + 1, stride * y + 1));
+        EXPECT_FALSE(camera::decodeFrame(frame, whole.view(), stride).ok());  // the output must be the grid's size
+    }
+}
+
 TEST(FrameDecode, YuvGreyAndPrimariesDecodeToBt601) {
     Rgba8Image out(2, 2);
     // Limited range: Y 235 with neutral chroma is white, Y 16 black.

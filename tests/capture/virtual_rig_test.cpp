@@ -1,5 +1,8 @@
 #include "capture/camera_environment.h"
 #include "capture/virtual_rig.h"
+#include "camera/camera_pipeline.h"
+#include "camera/frame_decode.h"
+#include "camera/hdr_merge.h"
 #include "lighting/environment_image.h"
 #include "camera/stitch.h"
 #include "lighting/equirect.h"
@@ -90,6 +93,95 @@ TEST(VirtualRig, PipelineRecoversTheProbeInsideTheCamerasView) {
         EXPECT_LT(relative, 0.02);
         EXPECT_LT(optics, 0.05);
     }
+}
+
+// The pipeline reads each camera on the grid its maps resolve (camera/stitch.h, samplingStride: every 5th pixel of
+// the 640x480 front frame, every 4th of the back one, for 256x128 maps). The slow reference decodes, merges and
+// stitches the whole frames. Without noise the two differ only where the frame holds detail finer than the grid
+// (finer than half a map texel, which the map cannot hold anyway); with noise, each reads other noisy pixels, and
+// both are compared with the noise-free truth through the full-resolution stitch.
+TEST(VirtualRig, PipelineOnTheMapsGridMatchesTheFullResolutionReference) {
+  for (const bool noise : {false, true}) {
+    capture::VirtualRigSettings rigSettings;
+    if (!noise) rigSettings.readNoise = 0.0, rigSettings.fullWellElectrons = 0.0;
+    rigSettings.probePath = testing::probe();
+    rigSettings.width = 640;
+    rigSettings.height = 480;
+    rigSettings.supersample = 1;
+    Result<std::unique_ptr<capture::VirtualRig>> rig = capture::VirtualRig::open(rigSettings);
+    ASSERT_TRUE(rig.ok()) << rig.error();
+    const Result<camera::RigFrames> frames = rig.value()->grab();
+    ASSERT_TRUE(frames.ok());
+    camera::PipelineSettings settings;
+    settings.rig = rig.value()->rig();
+    Result<camera::CameraPipeline> pipeline = camera::CameraPipeline::build(settings);
+    ASSERT_TRUE(pipeline.ok());
+    RadianceImage equirect(256, 128), dualMap(256, 128);
+    const Result<camera::PipelineStats> stats = pipeline.value().process(frames.value(), equirect.view(), dualMap.view());
+    ASSERT_TRUE(stats.ok());
+    const float brightest = stats.value().brightestWellExposed;
+
+    // The reference: every pixel of every exposure, then the stitch at stride 1.
+    const auto mergeWhole = [&](const std::vector<camera::RawFrame>& bracket, const camera::InverseResponse& response) {
+        std::vector<Rgba8Image> codes;
+        std::vector<camera::Exposure> exposures;
+        for (const camera::RawFrame& frame : bracket) {
+            codes.emplace_back(frame.width, frame.height);
+            EXPECT_TRUE(camera::decodeFrame(frame, codes.back().view()).ok());
+        }
+        for (std::size_t i = 0; i < bracket.size(); ++i) exposures.push_back({codes[i].view(), bracket[i].exposureSeconds * bracket[i].analogueGain});
+        RadianceImage radiance(bracket[0].width, bracket[0].height);
+        EXPECT_TRUE(camera::mergeExposures(exposures, response, settings.merge, radiance.view()).ok());
+        camera::scaleRadiance(std::span(radiance.data(), std::size_t{640} * 480), brightest, settings.scale);
+        return radiance;
+    };
+    const auto truthOf = [&](camera::CameraFacing facing) {
+        RadianceImage radiance = rig.value()->trueRadiance(facing, frames.value().capturedAt);
+        camera::scaleRadiance(std::span(radiance.data(), std::size_t{640} * 480), brightest, settings.scale);
+        return radiance;
+    };
+    camera::StitchSettings full;
+    full.front = settings.rig.front;
+    full.back = settings.rig.back;
+    Result<camera::Stitcher> stitcher = camera::Stitcher::build(full);
+    ASSERT_TRUE(stitcher.ok());
+    const RadianceImage front = mergeWhole(frames.value().front, settings.frontResponse);
+    const RadianceImage back = mergeWhole(frames.value().back, settings.backResponse);
+    const RadianceImage frontTruth = truthOf(camera::CameraFacing::Front), backTruth = truthOf(camera::CameraFacing::Back);
+    RadianceImage referenceEquirect(256, 128), referenceDual(256, 128), truthEquirect(256, 128), truthDual(256, 128);
+    ASSERT_TRUE(stitcher.value().stitchEquirect(front.view(), back.view(), referenceEquirect.view()).ok());
+    ASSERT_TRUE(stitcher.value().stitchDual(front.view(), back.view(), referenceDual.view()).ok());
+    ASSERT_TRUE(stitcher.value().stitchEquirect(frontTruth.view(), backTruth.view(), truthEquirect.view()).ok());
+    ASSERT_TRUE(stitcher.value().stitchDual(frontTruth.view(), backTruth.view(), truthDual.view()).ok());
+
+    // Mean |a - b| over the texels relative to the mean |b|.
+    const auto meanError = [](const RadianceImage& a, const RadianceImage& b) {
+        double sum = 0.0, sumValue = 0.0;
+        for (int y = 0; y < a.height(); ++y) {
+            for (int x = 0; x < a.width(); ++x) {
+                sum += glm::length(glm::dvec3(a.at(x, y) - b.at(x, y)));
+                sumValue += glm::length(glm::dvec3(b.at(x, y)));
+            }
+        }
+        return sum / sumValue;
+    };
+    const double gridVsReference = meanError(equirect, referenceEquirect), dualGridVsReference = meanError(dualMap, referenceDual);
+    const double gridVsTruth = meanError(equirect, truthEquirect), referenceVsTruth = meanError(referenceEquirect, truthEquirect);
+    const double dualGridVsTruth = meanError(dualMap, truthDual), dualReferenceVsTruth = meanError(referenceDual, truthDual);
+    std::printf("640x480 frames, noise %s, 256x128 maps, strides front %d back %d: grid vs full-resolution reference, mean |difference| "
+                "%.2f%% (equirect) %.2f%% (dual); against the noise-free truth: grid %.2f%% / %.2f%%, reference %.2f%% / "
+                "%.2f%% (bounds: without noise the difference below 2%%; the grid's error at most the reference's + 1%%)\n",
+                noise ? "on" : "off", camera::samplingStride(settings.rig.front, 256, 128),
+                camera::samplingStride(*settings.rig.back, 256, 128), 100.0 * gridVsReference, 100.0 * dualGridVsReference,
+                100.0 * gridVsTruth, 100.0 * dualGridVsTruth, 100.0 * referenceVsTruth, 100.0 * dualReferenceVsTruth);
+    EXPECT_GT(camera::samplingStride(settings.rig.front, 256, 128), 1);
+    if (!noise) {
+        EXPECT_LT(gridVsReference, 0.02);
+        EXPECT_LT(dualGridVsReference, 0.02);
+    }
+    EXPECT_LT(gridVsTruth, referenceVsTruth + 0.01);
+    EXPECT_LT(dualGridVsTruth, dualReferenceVsTruth + 0.01);
+  }
 }
 
 // d_map = R0 R^-1 d (Orientation::lookupRotation): two maps captured at different orientations agree once each is
