@@ -35,8 +35,8 @@ Result<bool> checkTimes(std::size_t count, const auto& exposureSeconds) {
 struct MergeTables {
     std::size_t count = 0;
     std::array<std::size_t, kMaxExposures> order{};
-    // Filled for the first `count` exposures only (not zeroed: 74 KiB for eight, and a chunk merges a few thousand
-    // pixels).
+    // Filled for the first `count` exposures only (not zeroed: 74 KiB for eight, and an update merges a grid of a
+    // few ten thousand pixels).
     std::array<std::array<float, kCodes>, kMaxExposures> weight;
     std::array<std::array<std::array<float, kCodes>, 3>, kMaxExposures> weightedRadiance;
     std::array<std::array<std::array<float, kCodes>, 3>, kMaxExposures> radiance;  // f^-1(Z) / t, for the fallbacks
