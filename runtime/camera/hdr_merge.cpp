@@ -35,8 +35,8 @@ Result<bool> checkTimes(std::size_t count, const auto& exposureSeconds) {
 struct MergeTables {
     std::size_t count = 0;
     std::array<std::size_t, kMaxExposures> order{};
-    // Filled for the first `count` exposures only (not zeroed: 74 KiB for eight, and a chunk merges a few thousand
-    // pixels).
+    // Filled for the first `count` exposures only (not zeroed: 74 KiB for eight, and an update merges a grid of a
+    // few ten thousand pixels).
     std::array<std::array<float, kCodes>, kMaxExposures> weight;
     std::array<std::array<std::array<float, kCodes>, 3>, kMaxExposures> weightedRadiance;
     std::array<std::array<std::array<float, kCodes>, 3>, kMaxExposures> radiance;  // f^-1(Z) / t, for the fallbacks
@@ -131,18 +131,6 @@ Result<MergeStats> mergeExposures(std::span<const Exposure> exposures, const Inv
         for (std::size_t k = 0; k < tables.count; ++k) rows[k] = exposures[tables.order[k]].frame.row(y);
         tables.merge(rows, static_cast<std::size_t>(out.width()), stats, out.row(y));
     }
-    return stats;
-}
-
-Result<MergeStats> mergePixels(std::span<const PixelExposure> exposures, std::size_t count, const InverseResponse& response,
-                               const MergeSettings& settings, glm::vec3* out) {
-    const auto seconds = [&](std::size_t i) { return exposures[i].exposureSeconds; };
-    if (Result<bool> valid = checkTimes(exposures.size(), seconds); !valid) return Error{valid.error()};
-    const MergeTables tables(exposures.size(), seconds, response, settings);
-    std::array<const Rgba8*, kMaxExposures> rows{};
-    for (std::size_t k = 0; k < tables.count; ++k) rows[k] = exposures[tables.order[k]].codes;
-    MergeStats stats;
-    tables.merge(rows, count, stats, out);
     return stats;
 }
 
