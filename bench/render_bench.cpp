@@ -111,6 +111,13 @@ void BM_FirstFrameFromRawHdr(benchmark::State& state) {
 }
 BENCHMARK(BM_FirstFrameFromRawHdr)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// The lighting part of the first frame alone: read the probe, bake its maps.
+void BM_LightingFromRawHdr(benchmark::State& state) {
+    const std::string probe = std::string(GLINT_SOURCE_DIR) + "/assets/probes/studio_small_03_256.hdr";
+    for (auto _ : state) benchmark::DoNotOptimize(Lighting::Builder().source(probe).build().value());
+}
+BENCHMARK(BM_LightingFromRawHdr)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 // A frame that must upload a new map set (a new generation) against one that reuses the resident set.
 void BM_FrameWithNewMapSet(benchmark::State& state) {
     Scene scene = makeScene(buttonGrid(1), {64, 64});

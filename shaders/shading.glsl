@@ -37,7 +37,12 @@ vec3 shadeSurface(vec3 normal, vec3 toViewer, SurfaceMaterial m) {
     vec3 reflection = reflect(-toViewer, normal);
     float cosView = max(dot(normal, toViewer), 0.0);
     vec3 fresnel = fresnelSchlickRoughness(cosView, m.specularColor, m.roughness);
-    vec3 specular = m.anisotropy > 0.0 ? anisotropicSpecular(reflection, normal, m)
-                                       : specularLight(reflection, m.roughness);
+    // Brushed metal (anisotropy > 0) is a variant of its own: a software rasteriser would pay for the stretched
+    // lobe's taps on every surface if it were a branch.
+#ifdef GLINT_ANISOTROPIC
+    vec3 specular = anisotropicSpecular(reflection, normal, m);
+#else
+    vec3 specular = specularLight(reflection, m.roughness);
+#endif
     return diffuseLight(normal) * m.albedo * m.attDiffuse + specular * fresnel * m.attReflection;
 }

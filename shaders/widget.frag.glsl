@@ -1,5 +1,9 @@
 // A lit widget surface: a rounded rectangle whose normal comes from its bevel profile and domed face.
-// Opaque materials use shadeSurface; glass (uGlass) shows what is behind it, blurred by frost.
+// Opaque materials use shadeSurface; glass (GLINT_GLASS) shows what is behind it, blurred by frost.
+// Optional features are compiled in by defines (runtime/render/surface_programs.h), not chosen by uniform flags:
+// a software rasteriser such as llvmpipe runs both sides of every branch, so a feature a surface lacks would
+// still cost every pixel its texture reads. GLINT_BUMP_MAP, GLINT_NORMAL_MAP, GLINT_GLOSS_MAP, GLINT_PARALLAX
+// (with a bump map), GLINT_TEXT_RELIEF, GLINT_GLASS, and GLINT_ANISOTROPIC in shading.glsl.
 #include "shape.glsl"
 #include "shading.glsl"
 #include "height_field.glsl"
@@ -14,24 +18,19 @@ flat in vec4 vAttenuation;       // attDiffuse, attReflection, anisotropy, brush
 flat in vec3 vEmission;          // linear radiance the surface gives off
 
 uniform vec3 uViewerPosition;   // the eye, UI pixels: x right, y down, z out of the screen
-// Surface detail maps over the widget's rectangle (a surface with maps is drawn on its own).
-uniform bool uHasBumpMap;
+// Surface detail maps over the widget's rectangle (a surface with maps is drawn on its own). With GLINT_PARALLAX
+// they are read where the view ray meets the bump map's relief.
 uniform sampler2D uBumpMap;     // height in the red channel
 uniform vec2 uBumpTexel;        // 1 / size of the detail maps (one texel per pixel)
 uniform float uBumpDepth;       // BUMP_DEPTH of the seed, 1.5 by default: pixels of relief at full height
-uniform bool uParallax;         // detail maps are read where the view ray meets the bump map's relief
-uniform bool uHasNormalMap;
 uniform sampler2D uNormalMap;   // tangent space, x right, y up (OpenGL convention)
-uniform bool uHasGlossMap;
 uniform sampler2D uGlossMap;    // scales the reflection term per texel, as the seed's texGlossMap does
 uniform vec2 uViewportSize;
 // Relief text: the surface drawn again over a label cut into it, its normal tilted by the label's blurred glyph
 // coverage, held in window coordinates (y up, as the world frame) in a viewport-sized texture.
-uniform bool uHasTextRelief;
 uniform sampler2D uTextRelief;    // height 0..1 in the red channel
 uniform float uTextReliefDepth;   // pixels at full coverage: > 0 raised (embossed), < 0 cut in (engraved)
 // Glass: drawn one panel at a time, with what is behind it in uBackdrop.
-uniform bool uGlass;
 uniform float uTransmission;
 uniform float uIndexOfRefraction;
 uniform float uFrost;
@@ -44,6 +43,7 @@ out vec4 fragColor;
 // Relief text is drawn where its height exceeds 1 / kTextReliefEdge; below that its slope is too small to show.
 const float kTextReliefEdge = 64.0;
 
+#ifdef GLINT_GLASS
 // Glass: Fresnel reflection of the front hemisphere, and through it the content behind the panel composited over
 // the environment behind the device, seen along the refracted view ray (the seed's "glass shows what is behind").
 vec3 shadeGlass(vec3 normal, vec3 toViewer, SurfaceMaterial m) {
@@ -60,6 +60,7 @@ vec3 shadeGlass(vec3 normal, vec3 toViewer, SurfaceMaterial m) {
     return specularLight(reflection, m.roughness) * fresnel * m.attReflection +
            (1.0 - fresnel) * transmitted * uTransmission;
 }
+#endif
 
 void main() {
     float radius = min(vShape.x, min(vHalfSize.x, vHalfSize.y));
@@ -89,24 +90,32 @@ void main() {
     // lie in the screen plane. They are read at level 0: one texel per pixel is their scale, and a parallax-shifted
     // uv has no derivatives a mip level could be chosen by.
     vec2 uv = (vLocal + vHalfSize) * uBumpTexel;
-    if (uParallax) uv = parallaxUv(uBumpMap, uv, uBumpTexel, toViewer, uBumpDepth);
-    if (uHasNormalMap) {
-        vec3 detail = textureLod(uNormalMap, uv, 0.0).xyz * 2.0 - 1.0;
-        normal = normalize(normal + vec3(detail.xy, 0.0) * normal.z);
-    }
-    if (uHasBumpMap) {
-        vec2 gradient = heightGradient(uBumpMap, uv, uBumpTexel);
-        normal = tiltedNormal(normal, vec2(gradient.x, -gradient.y), uBumpDepth);  // world y against v
-    }
-    if (uHasGlossMap) m.attReflection *= textureLod(uGlossMap, uv, 0.0).r;
-    if (uHasTextRelief) {
-        vec2 windowUv = gl_FragCoord.xy / uViewportSize;
-        normal = tiltedNormal(normal, heightGradient(uTextRelief, windowUv, 1.0 / uViewportSize), uTextReliefDepth);
-        // Only where the letters are: beyond the blurred coverage the surface drawn before shows, unchanged.
-        coverage *= clamp(textureLod(uTextRelief, windowUv, 0.0).r * kTextReliefEdge, 0.0, 1.0);
-    }
+#ifdef GLINT_PARALLAX
+    uv = parallaxUv(uBumpMap, uv, uBumpTexel, toViewer, uBumpDepth);
+#endif
+#ifdef GLINT_NORMAL_MAP
+    vec3 detail = textureLod(uNormalMap, uv, 0.0).xyz * 2.0 - 1.0;
+    normal = normalize(normal + vec3(detail.xy, 0.0) * normal.z);
+#endif
+#ifdef GLINT_BUMP_MAP
+    vec2 gradient = heightGradient(uBumpMap, uv, uBumpTexel);
+    normal = tiltedNormal(normal, vec2(gradient.x, -gradient.y), uBumpDepth);  // world y against v
+#endif
+#ifdef GLINT_GLOSS_MAP
+    m.attReflection *= textureLod(uGlossMap, uv, 0.0).r;
+#endif
+#ifdef GLINT_TEXT_RELIEF
+    vec2 windowUv = gl_FragCoord.xy / uViewportSize;
+    normal = tiltedNormal(normal, heightGradient(uTextRelief, windowUv, 1.0 / uViewportSize), uTextReliefDepth);
+    // Only where the letters are: beyond the blurred coverage the surface drawn before shows, unchanged.
+    coverage *= clamp(textureLod(uTextRelief, windowUv, 0.0).r * kTextReliefEdge, 0.0, 1.0);
+#endif
 
-    vec3 color = (uGlass ? shadeGlass(normal, toViewer, m) : shadeSurface(normal, toViewer, m)) + vEmission;
+#ifdef GLINT_GLASS
+    vec3 color = shadeGlass(normal, toViewer, m) + vEmission;
+#else
+    vec3 color = shadeSurface(normal, toViewer, m) + vEmission;
+#endif
     float alpha = coverage * vSpecularOpacity.a;
     fragColor = vec4(color * alpha, alpha);  // premultiplied
 }

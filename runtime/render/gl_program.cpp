@@ -74,17 +74,20 @@ std::string mapLog(const std::string& log, const SourceFiles& files) {
     return mapped;
 }
 
-Result<std::string> expandWithHeader(std::string_view fileName, const ShaderLookup& lookup, SourceFiles& files) {
+Result<std::string> expandWithHeader(std::string_view fileName, const ShaderLookup& lookup, SourceFiles& files,
+                                     std::span<const std::string_view> defines) {
     std::string source(kHeader);
+    for (std::string_view define : defines) source += "#define " + std::string(define) + "\n";
     if (Result<bool> expanded = expandInto(fileName, lookup, files, source, 0); !expanded) {
         return Error{expanded.error()};
     }
     return source;
 }
 
-Result<GLuint> compile(GLenum stage, std::string_view fileName, const ShaderLookup& lookup) {
+Result<GLuint> compile(GLenum stage, std::string_view fileName, const ShaderLookup& lookup,
+                       std::span<const std::string_view> defines) {
     SourceFiles files;
-    Result<std::string> source = expandWithHeader(fileName, lookup, files);
+    Result<std::string> source = expandWithHeader(fileName, lookup, files, defines);
     if (!source) return Error{source.error()};
     const GLuint shader = glCreateShader(stage);
     const char* text = source.value().c_str();
@@ -127,15 +130,17 @@ Program::~Program() {
 
 ShaderLookup embeddedShaders() { return [](std::string_view fileName) { return shaders::find(fileName); }; }
 
-Result<std::string> expandShaderSource(std::string_view fileName, const ShaderLookup& lookup) {
+Result<std::string> expandShaderSource(std::string_view fileName, const ShaderLookup& lookup,
+                                       std::span<const std::string_view> defines) {
     SourceFiles files;
-    return expandWithHeader(fileName, lookup, files);
+    return expandWithHeader(fileName, lookup, files, defines);
 }
 
-Result<Program> buildProgram(std::string_view vertexFile, std::string_view fragmentFile, const ShaderLookup& lookup) {
-    Result<GLuint> vertex = compile(GL_VERTEX_SHADER, vertexFile, lookup);
+Result<Program> buildProgram(std::string_view vertexFile, std::string_view fragmentFile, const ShaderLookup& lookup,
+                             std::span<const std::string_view> defines) {
+    Result<GLuint> vertex = compile(GL_VERTEX_SHADER, vertexFile, lookup, defines);
     if (!vertex) return Error{vertex.error()};
-    Result<GLuint> fragment = compile(GL_FRAGMENT_SHADER, fragmentFile, lookup);
+    Result<GLuint> fragment = compile(GL_FRAGMENT_SHADER, fragmentFile, lookup, defines);
     if (!fragment) {
         glDeleteShader(vertex.value());
         return Error{fragment.error()};

@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -36,11 +37,14 @@ private:
 using ShaderLookup = std::function<std::optional<std::string_view>(std::string_view fileName)>;
 ShaderLookup embeddedShaders();
 
-// Expands `#include "file"` lines, prefixes the GLSL ES 3.00 header and marks each part with `#line` so that
-// compiler messages map back to the file and line they came from ("widget.frag.glsl:42: error: ...").
-Result<std::string> expandShaderSource(std::string_view fileName, const ShaderLookup& lookup = embeddedShaders());
+// Expands `#include "file"` lines, prefixes the GLSL ES 3.00 header and a `#define` for each of `defines`, and
+// marks each part with `#line` so that compiler messages map back to the file and line they came from
+// ("widget.frag.glsl:42: error: ..."). Defines select the variant of a shader with optional features.
+Result<std::string> expandShaderSource(std::string_view fileName, const ShaderLookup& lookup = embeddedShaders(),
+                                       std::span<const std::string_view> defines = {});
 
 Result<Program> buildProgram(std::string_view vertexFile, std::string_view fragmentFile,
-                             const ShaderLookup& lookup = embeddedShaders());
+                             const ShaderLookup& lookup = embeddedShaders(),
+                             std::span<const std::string_view> defines = {});
 
 }  // namespace glint::gl

@@ -11,6 +11,7 @@
 #include "render/gl_target.h"
 #include "render/image_cache.h"
 #include "render/mesh_cache.h"
+#include "render/surface_programs.h"
 #include "render/text_renderer.h"
 #include "widgets/draw_list.h"
 #include "widgets/layout.h"
@@ -130,8 +131,9 @@ struct Renderer::Impl {
     RenderBackend& backend;
     gl::ContextMark context;
     std::optional<std::string> lostContext;  // set once the context was reset; the renderer never draws again
-    gl::Program surfaceProgram, shadowProgram, focusRingProgram, legibilityProgram, imageProgram, meshProgram, blurProgram,
-        bloomPrefilterProgram, bloomDownProgram, bloomUpProgram, postProgram;
+    SurfacePrograms surfacePrograms;
+    gl::Program shadowProgram, focusRingProgram, legibilityProgram, imageProgram, blurProgram, bloomPrefilterProgram,
+        bloomDownProgram, bloomUpProgram, postProgram;
     std::unique_ptr<TextRenderer> text;
     EnvironmentTextures environment;
     ImageCache images;
@@ -143,6 +145,8 @@ struct Renderer::Impl {
     GLuint surfaceVertexArray = 0;
     GLuint surfaceInstanceBuffer = 0;
     std::vector<float> surfaceInstances;  // the batch of opaque surfaces not yet drawn
+    unsigned batchFeatures = 0;           // the surface variant the batch is drawn with
+    const gl::Program* surfaceProgram = nullptr;  // the variant in use, set by useSurfaceProgram
     std::set<std::string> reportedProblems;  // each reported once, not once per frame
     std::vector<std::string> overlayLines;
     GLuint overlayTexture = 0;
@@ -293,11 +297,20 @@ struct Renderer::Impl {
         surfaceInstances.insert(surfaceInstances.end(), std::begin(instance), std::end(instance));
     }
 
+    // Queues an opaque surface without detail maps. Surfaces of another variant than the queue's are drawn in a
+    // batch of their own, after the queue, so the order of the draw list stays.
+    void queueSurface(const LitSurface& s) {
+        const unsigned features = shadingFeatures(s.material);
+        if (features != batchFeatures) flushSurfaces();
+        batchFeatures = features;
+        appendSurface(s);
+    }
+
     // Draws the queued opaque surfaces as one instanced draw, in the order they were queued.
     void flushSurfaces() {
         if (surfaceInstances.empty()) return;
-        useSurfaceProgram(false);
-        drawQueuedInstances();
+        if (useSurfaceProgram(batchFeatures)) drawQueuedInstances();
+        surfaceInstances.clear();
     }
 
     // With the surface program set up: one instanced draw of the queue, then an empty queue.
@@ -311,66 +324,87 @@ struct Renderer::Impl {
         surfaceInstances.clear();
     }
 
-    void useSurfaceProgram(bool glass) {
-        const gl::Program& p = surfaceProgram;
+    // Makes the surface variant with `features` current (surfaceProgram) with the frame's uniforms; a variant
+    // that does not compile is reported once and its surfaces are not drawn.
+    bool useSurfaceProgram(unsigned features) {
+        Result<const gl::Program*> program = surfacePrograms.surface(features);
+        if (!program) {
+            reportOnce(program.error());
+            return false;
+        }
+        surfaceProgram = program.value();
+        const gl::Program& p = *surfaceProgram;
         glUseProgram(p.name());
         bindEnvironment(p);
         glUniform2f(p.uniform("uViewportSize"), viewport().x, viewport().y);
         glUniform3fv(p.uniform("uViewerPosition"), 1, glm::value_ptr(viewerPosition));
-        glUniform1i(p.uniform("uGlass"), glass ? 1 : 0);
-        glUniform1i(p.uniform("uHasBumpMap"), 0);
-        glUniform1i(p.uniform("uHasNormalMap"), 0);
-        glUniform1i(p.uniform("uHasGlossMap"), 0);
-        glUniform1i(p.uniform("uParallax"), 0);
-        glUniform1i(p.uniform("uHasTextRelief"), 0);
+        return true;
     }
 
     static bool hasDetailMaps(const Material& m) {
         return !m.bumpMapPath.empty() || !m.normalMapPath.empty() || !m.glossMapPath.empty();
     }
 
-    // Binds one detail map to `unit`; a map that cannot be read is reported once and left off.
-    void bindDetailMap(const std::string& path, const char* flag, const char* sampler, GLenum unit, int unitIndex) {
-        if (path.empty()) return;
-        // Selected first: a map loaded on first use is uploaded on the active unit, which must not be the
-        // environment's.
-        glActiveTexture(unit);
-        Result<GLuint> texture = images.texture(path);
-        if (!texture) {
-            reportOnce(texture.error());
-            return;
+    // A material's detail maps as textures; a map that cannot be read is reported once and left off.
+    struct DetailMaps {
+        GLuint bump = 0, normal = 0, gloss = 0;
+        std::optional<PixelSize> size;  // of the first map, which sets the scale of all three
+        unsigned features = 0;
+    };
+    DetailMaps loadDetailMaps(const Material& m) {
+        DetailMaps maps;
+        const auto load = [this, &maps](const std::string& path, GLuint& texture, SurfaceFeature feature) {
+            if (path.empty()) return;
+            // Selected first: a map loaded on first use is uploaded on the active unit, which must not be one the
+            // environment or another map is bound to.
+            glActiveTexture(GL_TEXTURE7);
+            Result<GLuint> loaded = images.texture(path);
+            if (!loaded) {
+                reportOnce(loaded.error());
+                return;
+            }
+            texture = loaded.value();
+            maps.features |= feature;
+            if (!maps.size) {
+                if (Result<PixelSize> mapSize = images.size(path)) maps.size = mapSize.value();
+            }
+        };
+        load(m.bumpMapPath, maps.bump, kSurfaceBumpMap);
+        load(m.normalMapPath, maps.normal, kSurfaceNormalMap);
+        load(m.glossMapPath, maps.gloss, kSurfaceGlossMap);
+        if (m.parallax && (maps.features & kSurfaceBumpMap)) maps.features |= kSurfaceParallax;
+        return maps;
+    }
+
+    // With the variant for `maps.features` in use: binds the maps and their uniforms.
+    void bindDetailMaps(const DetailMaps& maps, const Material& m) {
+        const gl::Program& p = *surfaceProgram;
+        const auto bind = [&p](GLuint texture, const char* sampler, GLenum unit, int unitIndex) {
+            if (texture == 0) return;
+            glActiveTexture(unit);
+            glBindTexture(GL_TEXTURE_2D, texture);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+            glUniform1i(p.uniform(sampler), unitIndex);
+        };
+        bind(maps.bump, "uBumpMap", GL_TEXTURE3, 3);
+        bind(maps.normal, "uNormalMap", GL_TEXTURE4, 4);
+        bind(maps.gloss, "uGlossMap", GL_TEXTURE5, 5);
+        if (maps.size) {
+            glUniform2f(p.uniform("uBumpTexel"), 1.0f / static_cast<float>(maps.size->width),
+                        1.0f / static_cast<float>(maps.size->height));
         }
-        glBindTexture(GL_TEXTURE_2D, texture.value());
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
-        glUniform1i(surfaceProgram.uniform(sampler), unitIndex);
-        glUniform1i(surfaceProgram.uniform(flag), 1);
+        glUniform1f(p.uniform("uBumpDepth"), m.bumpDepth);
     }
 
     // A surface with bump, normal or gloss maps: drawn alone, its maps bound.
     void drawDetailedSurface(const LitSurface& s) {
         flushSurfaces();
-        useSurfaceProgram(false);
-        bindDetailMaps(s.material);
+        const DetailMaps maps = loadDetailMaps(s.material);
+        if (!useSurfaceProgram(shadingFeatures(s.material) | maps.features)) return;
+        bindDetailMaps(maps, s.material);
         appendSurface(s);
         drawQueuedInstances();
-    }
-
-    // With the surface program in use: the material's detail maps, when it has any.
-    void bindDetailMaps(const Material& m) {
-        if (!hasDetailMaps(m)) return;
-        bindDetailMap(m.bumpMapPath, "uHasBumpMap", "uBumpMap", GL_TEXTURE3, 3);
-        bindDetailMap(m.normalMapPath, "uHasNormalMap", "uNormalMap", GL_TEXTURE4, 4);
-        bindDetailMap(m.glossMapPath, "uHasGlossMap", "uGlossMap", GL_TEXTURE5, 5);
-        const std::string& sizedMap = !m.bumpMapPath.empty() ? m.bumpMapPath
-                                      : !m.normalMapPath.empty() ? m.normalMapPath
-                                                                 : m.glossMapPath;
-        if (Result<PixelSize> mapSize = images.size(sizedMap)) {
-            glUniform2f(surfaceProgram.uniform("uBumpTexel"), 1.0f / static_cast<float>(mapSize.value().width),
-                        1.0f / static_cast<float>(mapSize.value().height));
-        }
-        glUniform1f(surfaceProgram.uniform("uBumpDepth"), m.bumpDepth);
-        glUniform1i(surfaceProgram.uniform("uParallax"), m.parallax && !m.bumpMapPath.empty() ? 1 : 0);
     }
 
     void createSurfaceBatch() {
@@ -395,8 +429,8 @@ struct Renderer::Impl {
         const WindowRect w = captureBackdrop(s.rect, 3.0f * sigma + kGlassThicknessPixels + 2.0f);
         blurBackdrop(w, sigma);
         scene.bind();
-        useSurfaceProgram(true);
-        const gl::Program& p = surfaceProgram;
+        if (!useSurfaceProgram(kSurfaceGlass)) return;
+        const gl::Program& p = *surfaceProgram;
         glUniform1f(p.uniform("uTransmission"), m.transmission);
         glUniform1f(p.uniform("uIndexOfRefraction"), m.indexOfRefraction);
         glUniform1f(p.uniform("uFrost"), m.frost);
@@ -490,13 +524,17 @@ struct Renderer::Impl {
         glEnable(GL_BLEND);
 
         scene.bind();
-        useSurfaceProgram(false);
-        const gl::Program& p = surfaceProgram;
-        bindDetailMaps(relief.surface.material);
+        const Material& material = relief.surface.material;
+        const DetailMaps maps = loadDetailMaps(material);
+        if (!useSurfaceProgram(shadingFeatures(material) | maps.features | kSurfaceTextRelief)) {
+            glDisable(GL_SCISSOR_TEST);
+            return;
+        }
+        const gl::Program& p = *surfaceProgram;
+        bindDetailMaps(maps, material);
         glActiveTexture(GL_TEXTURE6);
         glBindTexture(GL_TEXTURE_2D, reliefHeight.texture());
         glUniform1i(p.uniform("uTextRelief"), 6);
-        glUniform1i(p.uniform("uHasTextRelief"), 1);
         glUniform1f(p.uniform("uTextReliefDepth"), relief.relief == TextRelief::Engraved ? -relief.depth : relief.depth);
         appendSurface(relief.surface);
         drawQueuedInstances();
@@ -584,7 +622,7 @@ struct Renderer::Impl {
         glScissor(w.x, w.y, w.width, w.height);
         glClear(GL_DEPTH_BUFFER_BIT);
         glEnable(GL_DEPTH_TEST);
-        const gl::Program& p = meshProgram;
+        const gl::Program& p = surfacePrograms.model(shadingFeatures(model.material));
         glUseProgram(p.name());
         bindEnvironment(p);
         setMaterial(p, model.material);
@@ -668,12 +706,10 @@ Result<std::unique_ptr<Renderer>> Renderer::create(RenderBackend& backend) {
     };
     gl::Program glyphProgram;
     const ProgramSource sources[] = {
-        {&impl->surfaceProgram, "surface.vert.glsl", "widget.frag.glsl"},
         {&impl->shadowProgram, "quad.vert.glsl", "shadow.frag.glsl"},
         {&impl->focusRingProgram, "quad.vert.glsl", "focus_ring.frag.glsl"},
         {&impl->legibilityProgram, "quad.vert.glsl", "legibility.frag.glsl"},
         {&impl->imageProgram, "quad.vert.glsl", "image.frag.glsl"},
-        {&impl->meshProgram, "mesh.vert.glsl", "mesh.frag.glsl"},
         {&impl->blurProgram, "fullscreen.vert.glsl", "blur.frag.glsl"},
         {&impl->bloomPrefilterProgram, "fullscreen.vert.glsl", "bloom_prefilter.frag.glsl"},
         {&impl->bloomDownProgram, "fullscreen.vert.glsl", "bloom_downsample.frag.glsl"},
@@ -681,6 +717,9 @@ Result<std::unique_ptr<Renderer>> Renderer::create(RenderBackend& backend) {
         {&impl->postProgram, "fullscreen.vert.glsl", "tonemap.frag.glsl"},
         {&glyphProgram, "text.vert.glsl", "text.frag.glsl"},
     };
+    Result<SurfacePrograms> surfaces = SurfacePrograms::create();
+    if (!surfaces) return Error{surfaces.error()};
+    impl->surfacePrograms = std::move(surfaces).value();
     for (const ProgramSource& source : sources) {
         Result<gl::Program> built = gl::buildProgram(source.vertex, source.fragment);
         if (!built) return Error{built.error()};
@@ -743,7 +782,7 @@ Result<bool> Renderer::render(Ui& ui, const Lighting& lighting) {
                     // Opaque surfaces join the batch; glass flushes it and draws alone.
                     if (c.material.transmission > 0.0f) r.drawGlass(c);
                     else if (Impl::hasDetailMaps(c.material)) r.drawDetailedSurface(c);
-                    else r.appendSurface(c);
+                    else r.queueSurface(c);
                 } else {
                     r.flushSurfaces();
                     if constexpr (std::is_same_v<T, LiftShadow>) r.drawShadow(c);
