@@ -1,14 +1,14 @@
 // HDR frame -> display: the background under everything, bloom, exposure, tone mapping, sRGB encoding, and a
 // triangular dither before quantising to the output format (8-bit, or the seed's RGB565 with its banding).
+// The tone map (GLINT_TONE_ACES, GLINT_TONE_REINHARD, GLINT_TONE_CLAMP; none: the highlight shoulder), GLINT_DITHER
+// and GLINT_BLOOM select the variant (runtime/render/program_variants.h): branches would run every operator.
 uniform sampler2D uHdrFrame;   // premultiplied, alpha = coverage of the widgets
 uniform sampler2D uBloom;      // half resolution
 uniform vec2 uViewportSize;
 uniform vec3 uBackground;      // linear
 uniform float uBloomStrength;
 uniform float uExposureScale;  // 2^EV
-uniform int uOperator;         // 0 highlight, 1 ACES, 2 Reinhard, 3 clamp
 uniform vec3 uQuantisationSteps;  // 1/255 per channel, or 1/31, 1/63, 1/31 for RGB565
-uniform bool uDither;
 
 out vec4 fragColor;
 
@@ -38,16 +38,27 @@ float hash(vec2 p) {
 
 void main() {
     vec4 scene = texelFetch(uHdrFrame, ivec2(gl_FragCoord.xy), 0);
-    vec3 bloom = texture(uBloom, gl_FragCoord.xy / uViewportSize).rgb;
-    vec3 hdr = (scene.rgb + (1.0 - scene.a) * uBackground + bloom * uBloomStrength) * uExposureScale;
-    vec3 mapped;
-    if (uOperator == 0) mapped = highlightShoulder(hdr);
-    else if (uOperator == 1) mapped = acesFilmic(hdr);
-    else if (uOperator == 2) mapped = hdr / (1.0 + hdr);
-    else mapped = hdr;
+    vec3 hdr = scene.rgb + (1.0 - scene.a) * uBackground;
+#ifdef GLINT_BLOOM
+    hdr += texture(uBloom, gl_FragCoord.xy / uViewportSize).rgb * uBloomStrength;
+#endif
+    hdr *= uExposureScale;
+#if defined(GLINT_TONE_ACES)
+    vec3 mapped = acesFilmic(hdr);
+#elif defined(GLINT_TONE_REINHARD)
+    vec3 mapped = hdr / (1.0 + hdr);
+#elif defined(GLINT_TONE_CLAMP)
+    vec3 mapped = hdr;
+#else
+    vec3 mapped = highlightShoulder(hdr);
+#endif
     vec3 display = encodeSrgb(mapped);
+#ifdef GLINT_DITHER
     // Triangular noise of +-1 step of the output format hides banding in smooth reflections (seed section 6.2).
-    float noise = uDither ? hash(gl_FragCoord.xy) + hash(gl_FragCoord.xy + 17.0) - 1.0 : 0.0;
+    float noise = hash(gl_FragCoord.xy) + hash(gl_FragCoord.xy + 17.0) - 1.0;
+#else
+    float noise = 0.0;
+#endif
     vec3 quantised = floor(display / uQuantisationSteps + 0.5 + noise) * uQuantisationSteps;
     fragColor = vec4(clamp(quantised, 0.0, 1.0), 1.0);
 }

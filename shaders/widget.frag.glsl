@@ -1,6 +1,6 @@
 // A lit widget surface: a rounded rectangle whose normal comes from its bevel profile and domed face.
 // Opaque materials use shadeSurface; glass (GLINT_GLASS) shows what is behind it, blurred by frost.
-// Optional features are compiled in by defines (runtime/render/surface_programs.h), not chosen by uniform flags:
+// Optional features are compiled in by defines (runtime/render/program_variants.h), not chosen by uniform flags:
 // a software rasteriser such as llvmpipe runs both sides of every branch, so a feature a surface lacks would
 // still cost every pixel its texture reads. GLINT_BUMP_MAP, GLINT_NORMAL_MAP, GLINT_GLOSS_MAP, GLINT_PARALLAX
 // (with a bump map), GLINT_TEXT_RELIEF, GLINT_GLASS, and GLINT_ANISOTROPIC in shading.glsl.

@@ -11,7 +11,7 @@
 #include "render/gl_target.h"
 #include "render/image_cache.h"
 #include "render/mesh_cache.h"
-#include "render/surface_programs.h"
+#include "render/program_variants.h"
 #include "render/text_renderer.h"
 #include "widgets/draw_list.h"
 #include "widgets/layout.h"
@@ -32,14 +32,18 @@
 namespace glint {
 namespace {
 
-int toneMapIndex(ToneMapOperator op) {
-    switch (op) {
-        case ToneMapOperator::Highlight: return 0;
-        case ToneMapOperator::Aces: return 1;
-        case ToneMapOperator::Reinhard: return 2;
-        case ToneMapOperator::Clamp: return 3;
+// The post pass's variant for the UI's tone map, dither and bloom.
+unsigned postFeatures(const UiTree& tree) {
+    unsigned features = 0;
+    switch (tree.lighting.toneMap) {
+        case ToneMapOperator::Highlight: break;
+        case ToneMapOperator::Aces: features |= kPostAces; break;
+        case ToneMapOperator::Reinhard: features |= kPostReinhard; break;
+        case ToneMapOperator::Clamp: features |= kPostClamp; break;
     }
-    return 0;
+    if (tree.display.dither) features |= kPostDither;
+    if (tree.display.bloom > 0.0f) features |= kPostBloom;
+    return features;
 }
 
 int bevelIndex(BevelProfile profile) {
@@ -131,9 +135,11 @@ struct Renderer::Impl {
     RenderBackend& backend;
     gl::ContextMark context;
     std::optional<std::string> lostContext;  // set once the context was reset; the renderer never draws again
-    SurfacePrograms surfacePrograms;
+    ProgramVariants surfacePrograms = surfaceVariants();
+    ProgramVariants modelPrograms = modelVariants();
+    ProgramVariants postPrograms = postVariants();
     gl::Program shadowProgram, focusRingProgram, legibilityProgram, imageProgram, blurProgram, bloomPrefilterProgram,
-        bloomDownProgram, bloomUpProgram, postProgram;
+        bloomDownProgram, bloomUpProgram;
     std::unique_ptr<TextRenderer> text;
     EnvironmentTextures environment;
     ImageCache images;
@@ -327,7 +333,7 @@ struct Renderer::Impl {
     // Makes the surface variant with `features` current (surfaceProgram) with the frame's uniforms; a variant
     // that does not compile is reported once and its surfaces are not drawn.
     bool useSurfaceProgram(unsigned features) {
-        Result<const gl::Program*> program = surfacePrograms.surface(features);
+        Result<const gl::Program*> program = surfacePrograms.get(features);
         if (!program) {
             reportOnce(program.error());
             return false;
@@ -602,6 +608,11 @@ struct Renderer::Impl {
         }
         const WindowRect w = toWindow(model.rect, 0.0f, size);
         if (w.width <= 0 || w.height <= 0) return;
+        Result<const gl::Program*> program = modelPrograms.get(shadingFeatures(model.material) & kSurfaceAnisotropic);
+        if (!program) {
+            reportOnce(program.error());
+            return;
+        }
         const GpuMesh& m = mesh.value();
         constexpr float kFieldOfView = glm::radians(30.0f);
         const float aspect = static_cast<float>(w.width) / static_cast<float>(w.height);
@@ -622,7 +633,7 @@ struct Renderer::Impl {
         glScissor(w.x, w.y, w.width, w.height);
         glClear(GL_DEPTH_BUFFER_BIT);
         glEnable(GL_DEPTH_TEST);
-        const gl::Program& p = surfacePrograms.model(shadingFeatures(model.material));
+        const gl::Program& p = *program.value();
         glUseProgram(p.name());
         bindEnvironment(p);
         setMaterial(p, model.material);
@@ -714,12 +725,13 @@ Result<std::unique_ptr<Renderer>> Renderer::create(RenderBackend& backend) {
         {&impl->bloomPrefilterProgram, "fullscreen.vert.glsl", "bloom_prefilter.frag.glsl"},
         {&impl->bloomDownProgram, "fullscreen.vert.glsl", "bloom_downsample.frag.glsl"},
         {&impl->bloomUpProgram, "fullscreen.vert.glsl", "bloom_upsample.frag.glsl"},
-        {&impl->postProgram, "fullscreen.vert.glsl", "tonemap.frag.glsl"},
         {&glyphProgram, "text.vert.glsl", "text.frag.glsl"},
     };
-    Result<SurfacePrograms> surfaces = SurfacePrograms::create();
-    if (!surfaces) return Error{surfaces.error()};
-    impl->surfacePrograms = std::move(surfaces).value();
+    // The variants every UI draws with are compiled now, so that a shader that does not compile is an error here.
+    for (auto [variants, features] : {std::pair{&impl->surfacePrograms, 0u}, std::pair{&impl->surfacePrograms, unsigned{kSurfaceGlass}},
+                                      std::pair{&impl->postPrograms, unsigned{kPostDither}}}) {
+        if (Result<const gl::Program*> built = variants->get(features); !built) return Error{built.error()};
+    }
     for (const ProgramSource& source : sources) {
         Result<gl::Program> built = gl::buildProgram(source.vertex, source.fragment);
         if (!built) return Error{built.error()};
@@ -816,17 +828,13 @@ Result<bool> Renderer::render(Ui& ui, const Lighting& lighting) {
     glDisable(GL_BLEND);
 
     const DisplayDeclaration& display = tree.display;
-    if (display.bloom > 0.0f) {
-        r.drawBloom();
-    } else {
-        r.bloom[0].bind();
-        glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
-        glClear(GL_COLOR_BUFFER_BIT);
-    }
+    if (display.bloom > 0.0f) r.drawBloom();  // without bloom, the post pass's variant reads no bloom texture
 
     glBindFramebuffer(GL_FRAMEBUFFER, r.backend.framebuffer());
     glViewport(0, 0, r.size.width, r.size.height);
-    const gl::Program& post = r.postProgram;
+    Result<const gl::Program*> postProgram = r.postPrograms.get(postFeatures(tree));
+    if (!postProgram) return Error{postProgram.error()};
+    const gl::Program& post = *postProgram.value();
     glUseProgram(post.name());
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, r.scene.texture());
@@ -838,11 +846,9 @@ Result<bool> Renderer::render(Ui& ui, const Lighting& lighting) {
     glUniform3fv(post.uniform("uBackground"), 1, glm::value_ptr(tree.background));
     glUniform1f(post.uniform("uBloomStrength"), display.bloom);
     glUniform1f(post.uniform("uExposureScale"), std::exp2(tree.lighting.exposureEv));
-    glUniform1i(post.uniform("uOperator"), toneMapIndex(tree.lighting.toneMap));
     const glm::vec3 steps = display.output == OutputFormat::Rgb565 ? glm::vec3(1.0f / 31.0f, 1.0f / 63.0f, 1.0f / 31.0f)
                                                                    : glm::vec3(1.0f / 255.0f);
     glUniform3fv(post.uniform("uQuantisationSteps"), 1, glm::value_ptr(steps));
-    glUniform1i(post.uniform("uDither"), display.dither ? 1 : 0);
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glBindVertexArray(0);
 
