@@ -10,6 +10,34 @@ namespace {
 // Lanes per transform block: 32 lanes of a 256-point row (64 KiB of re and im) stay in the first-level cache.
 constexpr int kBlockLanes = 32;
 
+// Sums and differences of mirrored rows, four frequencies per register (EquirectSpectrum::mirroredRows).
+void mirrorRows(EquirectSpectrum& spectrum) {
+    const int height = spectrum.height, half = spectrum.halfHeight(), frequencies = spectrum.frequencies();
+    spectrum.mirroredRows.assign(static_cast<std::size_t>(spectrum.frequencyBlocks()) * 2 * half * 6, FloatLanes{});
+    for (int m = 0; m < frequencies; ++m) {
+        const int block = m / kFloatLanes, lane = m % kFloatLanes;
+        FloatLanes* sums = spectrum.mirroredRows.data() + static_cast<std::ptrdiff_t>(2 * block) * half * 6;
+        FloatLanes* differences = sums + static_cast<std::ptrdiff_t>(half) * 6;
+        for (int c = 0; c < 3; ++c) {
+            const float* re = spectrum.real(m) + c * height;
+            const float* im = spectrum.imaginary(m) + c * height;
+            for (int s = 0; s < half; ++s) {
+                const int partner = height - 1 - s;
+                const std::ptrdiff_t at = static_cast<std::ptrdiff_t>(s) * 6 + 2 * c;
+                if (partner == s) {
+                    sums[at][lane] = re[s];
+                    sums[at + 1][lane] = im[s];
+                    continue;
+                }
+                sums[at][lane] = re[s] + re[partner];
+                sums[at + 1][lane] = im[s] + im[partner];
+                differences[at][lane] = re[s] - re[partner];
+                differences[at + 1][lane] = im[s] - im[partner];
+            }
+        }
+    }
+}
+
 }  // namespace
 
 void computeSpectrum(RadianceView map, EquirectSpectrum& out) {
@@ -21,7 +49,10 @@ void computeSpectrum(RadianceView map, EquirectSpectrum& out) {
     const std::size_t values = static_cast<std::size_t>(out.frequencies()) * static_cast<std::size_t>(signals);
     out.re.resize(values);
     out.im.resize(values);
-    if (map.empty()) return;
+    if (map.empty()) {
+        out.mirroredRows.clear();
+        return;
+    }
 
     // Two real rows per complex transform: signal l in the real part, signal l + pairs in the imaginary part.
     const int pairs = (signals + 1) / 2;
@@ -64,6 +95,7 @@ void computeSpectrum(RadianceView map, EquirectSpectrum& out) {
             }
         }
     }
+    mirrorRows(out);
 }
 
 }  // namespace glint

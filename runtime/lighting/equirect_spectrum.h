@@ -3,6 +3,8 @@
 // between two directions (the cosine lobe, GGX with n = v = r) act on one row pair as a circular convolution in
 // longitude, which this spectrum turns into a product per frequency (zonal_filter.h); SH9 reads its lowest three
 // frequencies. One transform of the map serves every stage of a bake.
+#include "lighting/float_lanes.h"
+
 #include <glint/Image.h>
 
 #include <vector>
@@ -16,8 +18,19 @@ struct EquirectSpectrum {
     int height = 0;
     std::vector<float> re;  // [m][c][s], m < frequencies()
     std::vector<float> im;
+    // The same spectrum as the zonal filter reads it. The map is symmetric about the equator, and so is every
+    // zonal kernel's weight between rows, so the filter works on the sum (parity 0) and the difference
+    // (parity 1) of rows s and height - 1 - s, s < halfHeight() (an odd height's middle row alone, in the sum),
+    // with four consecutive frequencies in the lanes of one register: [block][parity][s][c re, c im][lane].
+    std::vector<FloatLanes> mirroredRows;
 
     int frequencies() const { return width / 2 + 1; }
+    int frequencyBlocks() const { return (frequencies() + kFloatLanes - 1) / kFloatLanes; }
+    int halfHeight() const { return (height + 1) / 2; }
+    // The 6 * halfHeight() registers of one block and parity: [s][c re, c im].
+    const FloatLanes* mirrored(int block, int parity) const {
+        return mirroredRows.data() + static_cast<std::ptrdiff_t>(2 * block + parity) * halfHeight() * 6;
+    }
     // The 3 * height values of frequency m, channel-major: [c * height + s].
     const float* real(int m) const { return re.data() + static_cast<std::ptrdiff_t>(m) * 3 * height; }
     const float* imaginary(int m) const { return im.data() + static_cast<std::ptrdiff_t>(m) * 3 * height; }

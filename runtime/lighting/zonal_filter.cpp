@@ -35,9 +35,13 @@ double kernelWeight(const ZonalKernel& kernel, double cosAngle) {
 // with that kernel: per frequency m the product kappa_os(m) Lhat_s(m), kappa real because the kernel is even.
 // Output row o's spectrum is the sum over s, shifted by the output columns' phase (F - 1) / 2 source columns
 // and folded onto the output's Wo frequencies (sampling every F-th column of the convolution).
-struct Band {
-    int sourceRow = 0;
-    int firstOutputRow = 0;
+//
+// Mirroring both rows about the equator leaves kappa unchanged: kappa_o's = kappa_os' (o' = Ho - 1 - o,
+// s' = Hs - 1 - s). So with P_o = sum_s (kappa_os + kappa_os') / 2 (L_s + L_s') and
+// Q_o = sum_s (kappa_os - kappa_os') / 2 (L_s - L_s') over the upper half of the source rows, row o's spectrum
+// is P_o + Q_o and row o''s is P_o - Q_o: half the products of the full sum over every (o, s).
+struct Run {
+    int firstSourceRow = 0;
     int count = 0;
     std::size_t offset = 0;  // into coefficients
 };
@@ -45,13 +49,17 @@ struct Band {
 struct FilterTables {
     ZonalKernel kernel;
     int sourceWidth = 0, sourceHeight = 0, outWidth = 0, outHeight = 0;
-    int frequencies = 0;                 // harmonics 0 .. frequencies - 1 have bands
-    std::vector<std::size_t> bandStart;  // per frequency, into bands; frequencies + 1 entries
-    std::vector<Band> bands;
-    std::vector<float> coefficients;     // kappa per band, output rows contiguous
-    std::vector<float> phaseRe, phaseIm; // per frequency
-    std::vector<float> rowScale;         // per output row: 1 / (Ws * weight sum) or 1 / Ws
+    int blocks = 0;                          // blocks of kFloatLanes frequencies
+    std::vector<Run> runs;                   // [block][output row < (Ho + 1) / 2][parity]
+    std::vector<FloatLanes> coefficients;    // per run, one register of kappa per source row
+    std::vector<float> phaseRe, phaseIm;     // per frequency
+    std::vector<float> rowScale;             // per output row: 1 / (Ws * weight sum) or 1 / Ws
     LaneFft inverse{1};
+
+    const Run& run(int block, int row, int parity) const {
+        return runs[(static_cast<std::size_t>(block) * ((outHeight + 1) / 2) + static_cast<std::size_t>(row)) * 2 +
+                    static_cast<std::size_t>(parity)];
+    }
 };
 
 std::unique_ptr<FilterTables> buildTables(const ZonalKernel& kernel, int sourceWidth, int sourceHeight, int outWidth, int outHeight) {
@@ -65,10 +73,12 @@ std::unique_ptr<FilterTables> buildTables(const ZonalKernel& kernel, int sourceW
     const int factor = sourceWidth / outWidth;
     const double shift = factor % 2 == 0 ? 0.5 : 0.0;
     const int harmonics = sourceWidth / 2 + 1;
+    const int halfOut = (outHeight + 1) / 2, halfSource = (sourceHeight + 1) / 2;
+    tables->blocks = (harmonics + kFloatLanes - 1) / kFloatLanes;
 
-    // kappa[(o * harmonics + m) * Hs + s]; the zeroth harmonic summed in double, it sets the normalisation.
-    std::vector<float> kappa(static_cast<std::size_t>(outHeight) * harmonics * sourceHeight);
-    std::vector<double> mean(static_cast<std::size_t>(outHeight) * sourceHeight);
+    // kappa[(o * harmonics + m) * Hs + s] for the upper half of the output rows; the zeroth harmonic summed in
+    // double, it sets the normalisation.
+    std::vector<float> kappa(static_cast<std::size_t>(halfOut) * harmonics * sourceHeight);
     std::vector<double> rowWeights;
     std::vector<double> solidAngles, sinSource, cosSource, cosOffsets;
     for (int s = 0; s < sourceHeight; ++s) {
@@ -80,6 +90,7 @@ std::unique_ptr<FilterTables> buildTables(const ZonalKernel& kernel, int sourceW
     for (int n = 0; n < sourceWidth; ++n) cosOffsets.push_back(std::cos(2.0 * kPi * (n + shift) / sourceWidth));
     const LaneFft forward(sourceWidth);
     std::vector<float> re(static_cast<std::size_t>(sourceWidth) * sourceHeight), im(re.size());
+    std::vector<double> mean(static_cast<std::size_t>(sourceHeight));
     for (int o = 0; o < outHeight; ++o) {
         const double theta = kPi * (o + 0.5) / outHeight;
         double weightSum = 0.0;
@@ -94,9 +105,13 @@ std::unique_ptr<FilterTables> buildTables(const ZonalKernel& kernel, int sourceW
                 im[static_cast<std::size_t>(n) * sourceHeight + s] = 0.0f;
                 sum += weight;
             }
-            mean[static_cast<std::size_t>(o) * sourceHeight + s] = sum;
+            mean[static_cast<std::size_t>(s)] = sum;
             weightSum += sum;
         }
+        rowWeights.push_back(weightSum);
+        const bool normalise = kernel.shape == ZonalKernel::Shape::Ggx;
+        tables->rowScale.push_back(static_cast<float>(1.0 / (sourceWidth * (normalise ? std::max(weightSum, 1e-300) : 1.0))));
+        if (o >= halfOut) continue;  // the lower half's kappa is the upper half's, mirrored
         forward.forward(re.data(), im.data(), sourceHeight);
         for (int m = 0; m < harmonics; ++m) {
             // kappa_m = Ghat_m exp(-2 pi i m e / Ws), real.
@@ -105,35 +120,52 @@ std::unique_ptr<FilterTables> buildTables(const ZonalKernel& kernel, int sourceW
             for (int s = 0; s < sourceHeight; ++s) {
                 const std::size_t from = static_cast<std::size_t>(m) * sourceHeight + s;
                 kappa[(static_cast<std::size_t>(o) * harmonics + m) * sourceHeight + s] =
-                    m == 0 ? static_cast<float>(mean[static_cast<std::size_t>(o) * sourceHeight + s]) : re[from] * c + im[from] * sn;
+                    m == 0 ? static_cast<float>(mean[static_cast<std::size_t>(s)]) : re[from] * c + im[from] * sn;
             }
         }
-        rowWeights.push_back(weightSum);
-        const bool normalise = kernel.shape == ZonalKernel::Shape::Ggx;
-        tables->rowScale.push_back(static_cast<float>(1.0 / (sourceWidth * (normalise ? std::max(weightSum, 1e-300) : 1.0))));
     }
 
-    // Per harmonic and source row, the run of output rows where the harmonic is kept.
-    tables->bandStart.push_back(0);
-    for (int m = 0; m < harmonics; ++m) {
-        for (int s = 0; s < sourceHeight; ++s) {
-            int first = -1, last = -1;
-            for (int o = 0; o < outHeight; ++o) {
-                const double zeroth = mean[static_cast<std::size_t>(o) * sourceHeight + s];
-                const float value = kappa[(static_cast<std::size_t>(o) * harmonics + m) * sourceHeight + s];
-                if (!(zeroth > 0.0) || std::abs(value) < kDroppedHarmonic * rowWeights[static_cast<std::size_t>(o)]) continue;
-                if (first < 0) first = o;
-                last = o;
+    // The coefficient of a mirrored row pair's sum (parity 0) or difference (parity 1); an odd height's middle
+    // row enters the sum alone.
+    const auto coefficient = [&](int o, int m, int s, int parity) -> float {
+        if (m >= harmonics) return 0.0f;
+        const float* row = kappa.data() + (static_cast<std::size_t>(o) * harmonics + m) * sourceHeight;
+        const int partner = sourceHeight - 1 - s;
+        if (partner == s) return parity == 0 ? row[s] : 0.0f;
+        return 0.5f * (parity == 0 ? row[s] + row[partner] : row[s] - row[partner]);
+    };
+    // A pair's sum and difference are kept where either row's kappa is, so that every product the full sum would
+    // keep is kept.
+    const auto kept = [&](int o, int m, int s, double dropped) {
+        if (m >= harmonics) return false;
+        const float* row = kappa.data() + (static_cast<std::size_t>(o) * harmonics + m) * sourceHeight;
+        return std::max(std::abs(row[s]), std::abs(row[sourceHeight - 1 - s])) >= dropped;
+    };
+    // Per block, output row and parity, the run of source rows where a lane is kept.
+    for (int block = 0; block < tables->blocks; ++block) {
+        for (int o = 0; o < halfOut; ++o) {
+            const double dropped = kDroppedHarmonic * rowWeights[static_cast<std::size_t>(o)];
+            for (int parity = 0; parity < 2; ++parity) {
+                int first = -1, last = -1;
+                for (int s = 0; s < halfSource; ++s) {
+                    if (parity == 1 && 2 * s + 1 == sourceHeight) continue;  // the middle row has no difference
+                    for (int lane = 0; lane < kFloatLanes; ++lane) {
+                        if (!kept(o, block * kFloatLanes + lane, s, dropped)) continue;
+                        if (first < 0) first = s;
+                        last = s;
+                    }
+                }
+                Run run{std::max(first, 0), first < 0 ? 0 : last - first + 1, tables->coefficients.size()};
+                for (int s = run.firstSourceRow; s < run.firstSourceRow + run.count; ++s) {
+                    FloatLanes lanes{};
+                    for (int lane = 0; lane < kFloatLanes; ++lane) lanes[lane] = coefficient(o, block * kFloatLanes + lane, s, parity);
+                    tables->coefficients.push_back(lanes);
+                }
+                tables->runs.push_back(run);
             }
-            if (first < 0) continue;
-            Band band{s, first, last - first + 1, tables->coefficients.size()};
-            for (int o = first; o <= last; ++o) {
-                tables->coefficients.push_back(kappa[(static_cast<std::size_t>(o) * harmonics + m) * sourceHeight + s]);
-            }
-            tables->bands.push_back(band);
         }
-        tables->bandStart.push_back(tables->bands.size());
-        if (tables->bandStart[static_cast<std::size_t>(m) + 1] > tables->bandStart[static_cast<std::size_t>(m)]) tables->frequencies = m + 1;
+    }
+    for (int m = 0; m < harmonics; ++m) {
         const double angle = 2.0 * kPi * m * 0.5 * (factor - 1) / sourceWidth;
         tables->phaseRe.push_back(static_cast<float>(std::cos(angle)));
         tables->phaseIm.push_back(static_cast<float>(std::sin(angle)));
@@ -157,31 +189,31 @@ const FilterTables& cachedTables(const ZonalKernel& kernel, int sourceWidth, int
 
 // Per-thread buffers, so that a bake allocates nothing once warm.
 struct Workspace {
-    std::vector<float> accumulator;  // [channel][re, im][output row] of one harmonic
-    std::vector<float> re, im;       // output spectra, [frequency][lane]
+    std::vector<float> re, im;  // output spectra, [frequency][lane]
 };
 
-// accumulator[c][part][o] += kappa[o] * spectrum[c][part] over one band: the inner loop of every zonal filter.
-void accumulateBand(const float* __restrict kappa, int count, float r0, float i0, float r1, float i1, float r2, float i2,
-                    float* __restrict a0r, float* __restrict a0i, float* __restrict a1r, float* __restrict a1i,
-                    float* __restrict a2r, float* __restrict a2i) {
-    for (int i = 0; i < count; ++i) {
-        const float k = kappa[i];
-        a0r[i] += k * r0;
-        a0i[i] += k * i0;
-        a1r[i] += k * r1;
-        a1i[i] += k * i1;
-        a2r[i] += k * r2;
-        a2i[i] += k * i2;
+// sums[k] = sum over the run's source rows of kappa * rows[k], k = channel re, channel im: the inner loop of every
+// zonal filter. The six sums stay in registers, one lane per frequency, so each source row costs seven loads and
+// six multiply-adds and nothing is stored until the run ends.
+void accumulateRun(const FloatLanes* __restrict kappa, const FloatLanes* __restrict rows, int count, FloatLanes* sums) {
+    FloatLanes s0{}, s1{}, s2{}, s3{}, s4{}, s5{};
+    for (int i = 0; i < count; ++i, rows += 6) {
+        const FloatLanes k = kappa[i];
+        s0 += k * rows[0];
+        s1 += k * rows[1];
+        s2 += k * rows[2];
+        s3 += k * rows[3];
+        s4 += k * rows[4];
+        s5 += k * rows[5];
     }
+    sums[0] = s0, sums[1] = s1, sums[2] = s2, sums[3] = s3, sums[4] = s4, sums[5] = s5;
 }
 
 void filterAligned(const EquirectSpectrum& source, const FilterTables& tables, MutableRadianceView destination) {
     thread_local Workspace workspace;
-    const int outWidth = tables.outWidth, outHeight = tables.outHeight, sourceHeight = tables.sourceHeight;
+    const int outWidth = tables.outWidth, outHeight = tables.outHeight, halfOut = (outHeight + 1) / 2;
     const int signals = 3 * outHeight;  // c * Ho + o
     const int pairs = (signals + 1) / 2;  // two real output rows per complex inverse transform
-    workspace.accumulator.resize(static_cast<std::size_t>(6) * outHeight);
     workspace.re.assign(static_cast<std::size_t>(outWidth) * pairs, 0.0f);
     workspace.im.assign(workspace.re.size(), 0.0f);
     float* zRe = workspace.re.data();
@@ -192,35 +224,39 @@ void filterAligned(const EquirectSpectrum& source, const FilterTables& tables, M
         zRe[at] += real ? vr : -vi;  // the imaginary-part signal enters as i v
         zIm[at] += real ? vi : vr;
     };
-
-    const int frequencies = std::min(tables.frequencies, source.frequencies());
-    for (int m = 0; m < frequencies; ++m) {
-        float* accumulator = workspace.accumulator.data();
-        std::fill(workspace.accumulator.begin(), workspace.accumulator.end(), 0.0f);
-        const float* lr = source.real(m);
-        const float* li = source.imaginary(m);
-        for (std::size_t b = tables.bandStart[static_cast<std::size_t>(m)]; b < tables.bandStart[static_cast<std::size_t>(m) + 1]; ++b) {
-            const Band& band = tables.bands[b];
-            const int s = band.sourceRow;
-            const float r0 = lr[s], r1 = lr[sourceHeight + s], r2 = lr[2 * sourceHeight + s];
-            const float i0 = li[s], i1 = li[sourceHeight + s], i2 = li[2 * sourceHeight + s];
-            float* rows = accumulator + band.firstOutputRow;
-            accumulateBand(tables.coefficients.data() + band.offset, band.count, r0, i0, r1, i1, r2, i2, rows, rows + outHeight,
-                           rows + 2 * outHeight, rows + 3 * outHeight, rows + 4 * outHeight, rows + 5 * outHeight);
-        }
-        // Shift to the output columns, then fold: harmonic m lands on m mod Wo, its conjugate (-m) on -m mod Wo.
+    // Shift to the output columns, then fold: harmonic m lands on m mod Wo, its conjugate (-m) on -m mod Wo.
+    const auto deposit = [&](int o, int m, const FloatLanes* spectrum, int lane) {
         const float pr = tables.phaseRe[static_cast<std::size_t>(m)], pi = tables.phaseIm[static_cast<std::size_t>(m)];
         const int q = m % outWidth;
         const bool conjugateToo = m > 0 && 2 * m < source.width;
         const int mirrored = (outWidth - q) % outWidth;
         for (int c = 0; c < 3; ++c) {
-            const float* ar = accumulator + 2 * c * outHeight;
-            const float* ai = ar + outHeight;
-            for (int o = 0; o < outHeight; ++o) {
-                const float br = ar[o] * pr - ai[o] * pi;
-                const float bi = ar[o] * pi + ai[o] * pr;
-                add(c * outHeight + o, q, br, bi);
-                if (conjugateToo) add(c * outHeight + o, mirrored, br, -bi);
+            const float ar = spectrum[2 * c][lane], ai = spectrum[2 * c + 1][lane];
+            const float br = ar * pr - ai * pi;
+            const float bi = ar * pi + ai * pr;
+            add(c * outHeight + o, q, br, bi);
+            if (conjugateToo) add(c * outHeight + o, mirrored, br, -bi);
+        }
+    };
+
+    const int frequencies = source.frequencies();
+    for (int block = 0; block < tables.blocks; ++block) {
+        const FloatLanes* sums = source.mirrored(block, 0);
+        const FloatLanes* differences = source.mirrored(block, 1);
+        for (int o = 0; o < halfOut; ++o) {
+            FloatLanes p[6], q[6];
+            const Run& even = tables.run(block, o, 0);
+            const Run& odd = tables.run(block, o, 1);
+            accumulateRun(tables.coefficients.data() + even.offset, sums + static_cast<std::ptrdiff_t>(even.firstSourceRow) * 6,
+                          even.count, p);
+            accumulateRun(tables.coefficients.data() + odd.offset, differences + static_cast<std::ptrdiff_t>(odd.firstSourceRow) * 6,
+                          odd.count, q);
+            FloatLanes upper[6], lower[6];
+            for (int k = 0; k < 6; ++k) upper[k] = p[k] + q[k], lower[k] = p[k] - q[k];
+            const int mirrorRow = outHeight - 1 - o;
+            for (int lane = 0; lane < kFloatLanes && block * kFloatLanes + lane < frequencies; ++lane) {
+                deposit(o, block * kFloatLanes + lane, upper, lane);
+                if (mirrorRow != o) deposit(mirrorRow, block * kFloatLanes + lane, lower, lane);
             }
         }
     }
