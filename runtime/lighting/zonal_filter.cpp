@@ -52,7 +52,7 @@ struct FilterTables {
     int blocks = 0;                          // blocks of kFloatLanes frequencies
     std::vector<Run> runs;                   // [block][output row < (Ho + 1) / 2][parity]
     std::vector<FloatLanes> coefficients;    // per run, one register of kappa per source row
-    std::vector<float> phaseRe, phaseIm;     // per frequency
+    std::vector<FloatLanes> phaseRe, phaseIm;  // per block, a frequency per lane
     std::vector<float> rowScale;             // per output row: 1 / (Ws * weight sum) or 1 / Ws
     LaneFft inverse{1};
 
@@ -165,10 +165,12 @@ std::unique_ptr<FilterTables> buildTables(const ZonalKernel& kernel, int sourceW
             }
         }
     }
+    tables->phaseRe.assign(static_cast<std::size_t>(tables->blocks), FloatLanes{});
+    tables->phaseIm.assign(static_cast<std::size_t>(tables->blocks), FloatLanes{});
     for (int m = 0; m < harmonics; ++m) {
         const double angle = 2.0 * kPi * m * 0.5 * (factor - 1) / sourceWidth;
-        tables->phaseRe.push_back(static_cast<float>(std::cos(angle)));
-        tables->phaseIm.push_back(static_cast<float>(std::sin(angle)));
+        tables->phaseRe[static_cast<std::size_t>(m / kFloatLanes)][m % kFloatLanes] = static_cast<float>(std::cos(angle));
+        tables->phaseIm[static_cast<std::size_t>(m / kFloatLanes)][m % kFloatLanes] = static_cast<float>(std::sin(angle));
     }
     return tables;
 }
@@ -189,7 +191,8 @@ const FilterTables& cachedTables(const ZonalKernel& kernel, int sourceWidth, int
 
 // Per-thread buffers, so that a bake allocates nothing once warm.
 struct Workspace {
-    std::vector<float> re, im;  // output spectra, [frequency][lane]
+    std::vector<float> re, im;                // output spectra, [frequency][lane]
+    std::vector<float> harmonicRe, harmonicIm; // one block's spectra, [lane][signal]
 };
 
 // sums[k] = sum over the run's source rows of kappa * rows[k], k = channel re, channel im: the inner loop of every
@@ -209,6 +212,25 @@ void accumulateRun(const FloatLanes* __restrict kappa, const FloatLanes* __restr
     sums[0] = s0, sums[1] = s1, sums[2] = s2, sums[3] = s3, sums[4] = s4, sums[5] = s5;
 }
 
+// Adds harmonic m of every output signal (re[signal], im[signal], already shifted to the output columns) to the
+// inverse transform's input: it lands on m mod Wo, its conjugate (-m) on -m mod Wo. Signal l < pairs is the real
+// part of lane l, signal l >= pairs the imaginary part of lane l - pairs, entering as i times its value.
+void fold(int m, int sourceWidth, int outWidth, int signals, const float* __restrict re, const float* __restrict im,
+          float* __restrict zRe, float* __restrict zIm) {
+    const int pairs = (signals + 1) / 2;
+    const int q = m % outWidth;
+    float* toRe = zRe + static_cast<std::ptrdiff_t>(q) * pairs;
+    float* toIm = zIm + static_cast<std::ptrdiff_t>(q) * pairs;
+    for (int l = 0; l < pairs; ++l) toRe[l] += re[l], toIm[l] += im[l];
+    for (int l = 0; l < signals - pairs; ++l) toRe[l] -= im[pairs + l], toIm[l] += re[pairs + l];
+    if (m == 0 || 2 * m >= sourceWidth) return;  // no distinct conjugate
+    const int mirrored = (outWidth - q) % outWidth;
+    toRe = zRe + static_cast<std::ptrdiff_t>(mirrored) * pairs;
+    toIm = zIm + static_cast<std::ptrdiff_t>(mirrored) * pairs;
+    for (int l = 0; l < pairs; ++l) toRe[l] += re[l], toIm[l] -= im[l];
+    for (int l = 0; l < signals - pairs; ++l) toRe[l] += im[pairs + l], toIm[l] += re[pairs + l];
+}
+
 void filterAligned(const EquirectSpectrum& source, const FilterTables& tables, MutableRadianceView destination) {
     thread_local Workspace workspace;
     const int outWidth = tables.outWidth, outHeight = tables.outHeight, halfOut = (outHeight + 1) / 2;
@@ -216,26 +238,20 @@ void filterAligned(const EquirectSpectrum& source, const FilterTables& tables, M
     const int pairs = (signals + 1) / 2;  // two real output rows per complex inverse transform
     workspace.re.assign(static_cast<std::size_t>(outWidth) * pairs, 0.0f);
     workspace.im.assign(workspace.re.size(), 0.0f);
+    workspace.harmonicRe.resize(static_cast<std::size_t>(kFloatLanes) * signals);
+    workspace.harmonicIm.resize(workspace.harmonicRe.size());
     float* zRe = workspace.re.data();
     float* zIm = workspace.im.data();
-    const auto add = [&](int signal, int q, float vr, float vi) {
-        const bool real = signal < pairs;
-        const std::size_t at = static_cast<std::size_t>(q) * pairs + static_cast<std::size_t>(real ? signal : signal - pairs);
-        zRe[at] += real ? vr : -vi;  // the imaginary-part signal enters as i v
-        zIm[at] += real ? vi : vr;
-    };
-    // Shift to the output columns, then fold: harmonic m lands on m mod Wo, its conjugate (-m) on -m mod Wo.
-    const auto deposit = [&](int o, int m, const FloatLanes* spectrum, int lane) {
-        const float pr = tables.phaseRe[static_cast<std::size_t>(m)], pi = tables.phaseIm[static_cast<std::size_t>(m)];
-        const int q = m % outWidth;
-        const bool conjugateToo = m > 0 && 2 * m < source.width;
-        const int mirrored = (outWidth - q) % outWidth;
+    // Row o's harmonics of channel c, shifted to the output columns, into the block's [lane][signal] buffers.
+    const auto keep = [&](int o, const FloatLanes* spectrum, FloatLanes pr, FloatLanes pi) {
         for (int c = 0; c < 3; ++c) {
-            const float ar = spectrum[2 * c][lane], ai = spectrum[2 * c + 1][lane];
-            const float br = ar * pr - ai * pi;
-            const float bi = ar * pi + ai * pr;
-            add(c * outHeight + o, q, br, bi);
-            if (conjugateToo) add(c * outHeight + o, mirrored, br, -bi);
+            const FloatLanes re = spectrum[2 * c] * pr - spectrum[2 * c + 1] * pi;
+            const FloatLanes im = spectrum[2 * c] * pi + spectrum[2 * c + 1] * pr;
+            for (int lane = 0; lane < kFloatLanes; ++lane) {
+                const std::size_t at = static_cast<std::size_t>(lane) * signals + static_cast<std::size_t>(c * outHeight + o);
+                workspace.harmonicRe[at] = re[lane];
+                workspace.harmonicIm[at] = im[lane];
+            }
         }
     };
 
@@ -243,6 +259,7 @@ void filterAligned(const EquirectSpectrum& source, const FilterTables& tables, M
     for (int block = 0; block < tables.blocks; ++block) {
         const FloatLanes* sums = source.mirrored(block, 0);
         const FloatLanes* differences = source.mirrored(block, 1);
+        const FloatLanes pr = tables.phaseRe[static_cast<std::size_t>(block)], pi = tables.phaseIm[static_cast<std::size_t>(block)];
         for (int o = 0; o < halfOut; ++o) {
             FloatLanes p[6], q[6];
             const Run& even = tables.run(block, o, 0);
@@ -253,11 +270,13 @@ void filterAligned(const EquirectSpectrum& source, const FilterTables& tables, M
                           odd.count, q);
             FloatLanes upper[6], lower[6];
             for (int k = 0; k < 6; ++k) upper[k] = p[k] + q[k], lower[k] = p[k] - q[k];
-            const int mirrorRow = outHeight - 1 - o;
-            for (int lane = 0; lane < kFloatLanes && block * kFloatLanes + lane < frequencies; ++lane) {
-                deposit(o, block * kFloatLanes + lane, upper, lane);
-                if (mirrorRow != o) deposit(mirrorRow, block * kFloatLanes + lane, lower, lane);
-            }
+            keep(o, upper, pr, pi);
+            if (outHeight - 1 - o != o) keep(outHeight - 1 - o, lower, pr, pi);
+        }
+        for (int lane = 0; lane < kFloatLanes && block * kFloatLanes + lane < frequencies; ++lane) {
+            const std::size_t at = static_cast<std::size_t>(lane) * signals;
+            fold(block * kFloatLanes + lane, source.width, outWidth, signals, workspace.harmonicRe.data() + at,
+                 workspace.harmonicIm.data() + at, zRe, zIm);
         }
     }
     tables.inverse.inverse(zRe, zIm, pairs);
