@@ -58,20 +58,27 @@ void computeSpectrum(RadianceView map, EquirectSpectrum& out) {
     const int pairs = (signals + 1) / 2;
     const LaneFft fft(width);
     std::vector<float> re(static_cast<std::size_t>(width) * kBlockLanes), im(re.size());
-    const auto load = [&](int signal, float* column, int lanes) {
-        if (signal >= signals) {
-            for (int j = 0; j < width; ++j) column[static_cast<std::ptrdiff_t>(j) * lanes] = 0.0f;
-            return;
-        }
-        const glm::vec3* row = map.row(signal % height);
-        const int channel = signal / height;
-        for (int j = 0; j < width; ++j) column[static_cast<std::ptrdiff_t>(j) * lanes] = row[j][channel];
+    // Signal l is channel l / height of row l % height; a lane past the last signal reads a row of zeros.
+    const std::vector<float> zeros(static_cast<std::size_t>(width) * 3, 0.0f);
+    const auto signalStart = [&](int signal) {
+        if (signal >= signals) return zeros.data();
+        return &map.row(signal % height)[0][0] + signal / height;
     };
+    std::vector<const float*> realRows(kBlockLanes), imaginaryRows(kBlockLanes);
     for (int first = 0; first < pairs; first += kBlockLanes) {
         const int lanes = std::min(kBlockLanes, pairs - first);
         for (int l = 0; l < lanes; ++l) {
-            load(first + l, re.data() + l, lanes);
-            load(first + l + pairs, im.data() + l, lanes);
+            realRows[static_cast<std::size_t>(l)] = signalStart(first + l);
+            imaginaryRows[static_cast<std::size_t>(l)] = signalStart(first + l + pairs);
+        }
+        // Column by column, so that the writes are contiguous; each lane reads its own row in order.
+        for (int j = 0; j < width; ++j) {
+            float* toRe = re.data() + static_cast<std::ptrdiff_t>(j) * lanes;
+            float* toIm = im.data() + static_cast<std::ptrdiff_t>(j) * lanes;
+            for (int l = 0; l < lanes; ++l) {
+                toRe[l] = realRows[static_cast<std::size_t>(l)][3 * j];
+                toIm[l] = imaginaryRows[static_cast<std::size_t>(l)][3 * j];
+            }
         }
         fft.forward(re.data(), im.data(), lanes);
         // Z = X + iY with X, Y real: X_m = (Z_m + conj Z_-m) / 2, Y_m = (Z_m - conj Z_-m) / 2i.
@@ -84,14 +91,13 @@ void computeSpectrum(RadianceView map, EquirectSpectrum& out) {
             float* toRe = out.re.data() + static_cast<std::ptrdiff_t>(m) * signals;
             float* toIm = out.im.data() + static_cast<std::ptrdiff_t>(m) * signals;
             for (int l = 0; l < lanes; ++l) {
-                const int x = first + l;
-                toRe[x] = 0.5f * (zr[l] + wr[l]);
-                toIm[x] = 0.5f * (zi[l] - wi[l]);
-                const int y = x + pairs;
-                if (y < signals) {
-                    toRe[y] = 0.5f * (zi[l] + wi[l]);
-                    toIm[y] = -0.5f * (zr[l] - wr[l]);
-                }
+                toRe[first + l] = 0.5f * (zr[l] + wr[l]);
+                toIm[first + l] = 0.5f * (zi[l] - wi[l]);
+            }
+            const int imaginaryLanes = std::min(lanes, signals - pairs - first);
+            for (int l = 0; l < imaginaryLanes; ++l) {
+                toRe[first + pairs + l] = 0.5f * (zi[l] + wi[l]);
+                toIm[first + pairs + l] = -0.5f * (zr[l] - wr[l]);
             }
         }
     }
