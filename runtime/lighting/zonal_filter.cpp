@@ -242,8 +242,12 @@ void filterAligned(const EquirectSpectrum& source, const FilterTables& tables, M
     workspace.harmonicIm.resize(workspace.harmonicRe.size());
     float* zRe = workspace.re.data();
     float* zIm = workspace.im.data();
-    // Row o's harmonics of channel c, shifted to the output columns, into the block's [lane][signal] buffers.
+    // Row o's harmonics of channel c, shifted to the output columns and scaled by the row's normalisation (the
+    // inverse transform is linear), into the block's [lane][signal] buffers.
     const auto keep = [&](int o, const FloatLanes* spectrum, FloatLanes pr, FloatLanes pi) {
+        const float scale = tables.rowScale[static_cast<std::size_t>(o)];
+        pr *= scale;
+        pi *= scale;
         for (int c = 0; c < 3; ++c) {
             const FloatLanes re = spectrum[2 * c] * pr - spectrum[2 * c + 1] * pi;
             const FloatLanes im = spectrum[2 * c] * pi + spectrum[2 * c + 1] * pr;
@@ -280,15 +284,15 @@ void filterAligned(const EquirectSpectrum& source, const FilterTables& tables, M
         }
     }
     tables.inverse.inverse(zRe, zIm, pairs);
+    // Rounding leaves tiny negatives where every weight is zero; radiance is never negative.
+    for (std::size_t i = 0; i < workspace.re.size(); ++i) zRe[i] = std::max(zRe[i], 0.0f), zIm[i] = std::max(zIm[i], 0.0f);
     for (int o = 0; o < outHeight; ++o) {
         glm::vec3* row = destination.row(o);
-        const float scale = tables.rowScale[static_cast<std::size_t>(o)];
         for (int c = 0; c < 3; ++c) {
             const int signal = c * outHeight + o;
             const bool real = signal < pairs;
             const float* values = (real ? zRe : zIm) + (real ? signal : signal - pairs);
-            // Rounding leaves tiny negatives where every weight is zero; radiance is never negative.
-            for (int x = 0; x < outWidth; ++x) row[x][c] = std::max(values[static_cast<std::ptrdiff_t>(x) * pairs] * scale, 0.0f);
+            for (int x = 0; x < outWidth; ++x) row[x][c] = values[static_cast<std::ptrdiff_t>(x) * pairs];
         }
     }
 }
