@@ -6,6 +6,7 @@
 #include "lighting/specular_chain.h"
 
 #include <algorithm>
+#include <utility>
 #include <atomic>
 
 namespace glint {
@@ -30,7 +31,8 @@ EnvironmentMaps bakeEnvironment(RadianceView equirect, const BakeSettings& setti
     // diffuse source too (the defaults), the diffuse map. Per thread, so that its 400 KB are allocated once.
     thread_local EquirectSpectrum mirrorSpectrum;
     specularSourceSpectrum(mirror.view(), mirrorSpectrum);
-    maps.specular = buildSpecularChain(mirror.view(), mirrorSpectrum, settings.specularLevels);
+    maps.specular = buildSpecularChain(std::move(mirror), mirrorSpectrum, settings.specularLevels);
+    const RadianceView mirrorView = maps.specular.front().view();
     maps.sh9 = projectSh9(mirrorSpectrum);
 
     const int diffuseWidth = std::max(2, settings.diffuseWidth);
@@ -54,7 +56,7 @@ EnvironmentMaps bakeEnvironment(RadianceView equirect, const BakeSettings& setti
             break;
         }
         case DiffuseMethod::Sh9: diffuseFromSh9(maps.sh9, maps.diffuse.view()); break;
-        case DiffuseMethod::SeedApprox: seedApproxDiffuse(mirror.view(), maps.diffuse.view()); break;
+        case DiffuseMethod::SeedApprox: seedApproxDiffuse(mirrorView, maps.diffuse.view()); break;
     }
     maps.capturedAt = capturedAt;
     maps.generation = bakeCounter.fetch_add(1, std::memory_order_relaxed) + 1;

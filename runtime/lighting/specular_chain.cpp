@@ -4,6 +4,7 @@
 #include "lighting/zonal_filter.h"
 
 #include <algorithm>
+#include <utility>
 
 namespace glint {
 
@@ -28,20 +29,25 @@ void specularSourceSpectrum(RadianceView mirror, EquirectSpectrum& out) {
     computeSpectrum(copy.view(), out);
 }
 
-std::vector<RadianceImage> buildSpecularChain(RadianceView mirror, const EquirectSpectrum& source, int levels) {
+std::vector<RadianceImage> buildSpecularChain(RadianceImage mirror, const EquirectSpectrum& source, int levels) {
     std::vector<RadianceImage> chain;
     levels = std::max(levels, 1);
-    RadianceImage level0(mirror.width(), mirror.height());
-    for (int y = 0; y < mirror.height(); ++y) std::copy_n(mirror.row(y), mirror.width(), &level0.at(0, y));
-    chain.push_back(std::move(level0));
-    if (levels == 1 || mirror.empty()) return chain;
+    const int width = mirror.width(), height = mirror.height();
+    chain.push_back(std::move(mirror));
+    if (levels == 1 || width == 0 || height == 0) return chain;
     // Every level from the full-resolution source, never from the previous level: GGX of GGX is not GGX.
     for (int k = 1; k < levels; ++k) {
-        RadianceImage level(std::max(1, mirror.width() >> k), std::max(1, mirror.height() >> k));
+        RadianceImage level(std::max(1, width >> k), std::max(1, height >> k));
         applyZonalFilter(source, ZonalKernel::ggx(static_cast<double>(k) / (levels - 1)), level.view());
         chain.push_back(std::move(level));
     }
     return chain;
+}
+
+std::vector<RadianceImage> buildSpecularChain(RadianceView mirror, const EquirectSpectrum& source, int levels) {
+    RadianceImage level0(mirror.width(), mirror.height());
+    for (int y = 0; y < mirror.height(); ++y) std::copy_n(mirror.row(y), mirror.width(), &level0.at(0, y));
+    return buildSpecularChain(std::move(level0), source, levels);
 }
 
 std::vector<RadianceImage> buildSpecularChain(RadianceView mirror, int levels) {

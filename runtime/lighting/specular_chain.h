@@ -19,6 +19,8 @@ void prefilterGgx(RadianceView source, float roughness, MutableRadianceView dest
 // Level 0 is `mirror` itself; level k has half the size of level k-1 and roughness k / (levels - 1), filtered
 // from `source`, the spectrum of the mirror (or of its kMaxSpecularSourceWidth copy when it is wider).
 std::vector<RadianceImage> buildSpecularChain(RadianceView mirror, const EquirectSpectrum& source, int levels);
+// The same, with `mirror` moved into level 0 instead of copied.
+std::vector<RadianceImage> buildSpecularChain(RadianceImage mirror, const EquirectSpectrum& source, int levels);
 // The same, transforming the mirror (or its copy) first.
 std::vector<RadianceImage> buildSpecularChain(RadianceView mirror, int levels);
 
