@@ -115,7 +115,7 @@ void GlintStageSpectrum(benchmark::State& state) {
     EquirectSpectrum spectrum;
     for (auto _ : state) {
         computeSpectrum(glint256().equirect.view(), spectrum);
-        benchmark::DoNotOptimize(spectrum.re.data());
+        benchmark::DoNotOptimize(spectrum.mirroredRows.data());
     }
 }
 BENCHMARK(GlintStageSpectrum)->Unit(benchmark::kMillisecond);

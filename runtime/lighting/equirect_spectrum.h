@@ -7,21 +7,22 @@
 
 #include <glint/Image.h>
 
+#include <glm/vec2.hpp>
+
 #include <vector>
 
 namespace glint {
 
 // Row s, channel c, frequency m in [0, width / 2]: sum over columns j of L_j exp(-2 pi i m j / width).
 // Column j lies at longitude 2 pi ((j + 0.5) / width - 0.5) (CONVENTIONS.md).
+//
+// Stored as the zonal filter reads it. The map's grid is symmetric about the equator, and so is every zonal
+// kernel's weight between rows, so the filter works on the sum (parity 0) and the difference (parity 1) of rows
+// s and height - 1 - s, s < halfHeight() (an odd height's middle row is paired with a row of zeros), with four
+// consecutive frequencies in the lanes of one register: [block][parity][s][c re, c im][lane].
 struct EquirectSpectrum {
     int width = 0;
     int height = 0;
-    std::vector<float> re;  // [m][c][s], m < frequencies()
-    std::vector<float> im;
-    // The same spectrum as the zonal filter reads it. The map is symmetric about the equator, and so is every
-    // zonal kernel's weight between rows, so the filter works on the sum (parity 0) and the difference
-    // (parity 1) of rows s and height - 1 - s, s < halfHeight() (an odd height's middle row alone, in the sum),
-    // with four consecutive frequencies in the lanes of one register: [block][parity][s][c re, c im][lane].
     std::vector<FloatLanes> mirroredRows;
 
     int frequencies() const { return width / 2 + 1; }
@@ -31,9 +32,16 @@ struct EquirectSpectrum {
     const FloatLanes* mirrored(int block, int parity) const {
         return mirroredRows.data() + static_cast<std::ptrdiff_t>(2 * block + parity) * halfHeight() * 6;
     }
-    // The 3 * height values of frequency m, channel-major: [c * height + s].
-    const float* real(int m) const { return re.data() + static_cast<std::ptrdiff_t>(m) * 3 * height; }
-    const float* imaginary(int m) const { return im.data() + static_cast<std::ptrdiff_t>(m) * 3 * height; }
+    // Frequency m of one row and channel, (re, im), from its pair's sum and difference.
+    glm::vec2 harmonic(int m, int channel, int row) const {
+        const int upper = row < height - 1 - row ? row : height - 1 - row;
+        const std::ptrdiff_t at = static_cast<std::ptrdiff_t>(upper) * 6 + 2 * channel;
+        const int lane = m % kFloatLanes;
+        const FloatLanes* sums = mirrored(m / kFloatLanes, 0) + at;
+        const FloatLanes* differences = mirrored(m / kFloatLanes, 1) + at;
+        const float sign = row == upper ? 1.0f : -1.0f;
+        return 0.5f * glm::vec2(sums[0][lane] + sign * differences[0][lane], sums[1][lane] + sign * differences[1][lane]);
+    }
 };
 
 // Any size; a power-of-two width takes the fast path. `out`'s buffers are reused when the size is unchanged.

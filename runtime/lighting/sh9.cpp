@@ -29,7 +29,7 @@ namespace {
 
 // sum over the columns j of row s of L_j exp(i m phi_j), phi_j = 2 pi ((j + 0.5) / W - 0.5), from the row's DFT
 // Lhat_m = sum L_j exp(-2 pi i m j / W): conj(Lhat_m) exp(i pi m (1 / W - 1)).
-glm::dvec2 rowHarmonic(const EquirectSpectrum& spectrum, int m, int signal) {
+glm::dvec2 rowHarmonic(const EquirectSpectrum& spectrum, int m, int channel, int row) {
     const int width = spectrum.width;
     int index = m % width;
     double sign = -1.0;  // conj
@@ -37,8 +37,9 @@ glm::dvec2 rowHarmonic(const EquirectSpectrum& spectrum, int m, int signal) {
         index = width - index;  // Lhat_(W - m) = conj(Lhat_m)
         sign = 1.0;
     }
-    const double re = spectrum.real(index)[signal];
-    const double im = sign * spectrum.imaginary(index)[signal];
+    const glm::vec2 harmonic = spectrum.harmonic(index, channel, row);
+    const double re = harmonic.x;
+    const double im = sign * harmonic.y;
     const double angle = std::numbers::pi * m * (1.0 / width - 1.0);
     return {re * std::cos(angle) - im * std::sin(angle), re * std::sin(angle) + im * std::cos(angle)};
 }
@@ -55,12 +56,11 @@ SphericalHarmonics9 projectSh9(const EquirectSpectrum& equirect) {
         const double theta = std::numbers::pi * (s + 0.5) / equirect.height;
         const double st = std::sin(theta), ct = std::cos(theta);
         const double solidAngle = equirect::texelSolidAngle(s, equirect.width, equirect.height);
-        glm::dvec3 s0, c1, s1, c2, s2;
+        glm::dvec3 s0(0.0), c1(0.0), s1(0.0), c2(0.0), s2(0.0);
         for (int c = 0; c < 3; ++c) {
-            const int signal = c * equirect.height + s;
-            s0[c] = rowHarmonic(equirect, 0, signal).x;
-            const glm::dvec2 first = rowHarmonic(equirect, 1, signal);
-            const glm::dvec2 second = rowHarmonic(equirect, 2, signal);
+            s0[c] = rowHarmonic(equirect, 0, c, s).x;
+            const glm::dvec2 first = rowHarmonic(equirect, 1, c, s);
+            const glm::dvec2 second = rowHarmonic(equirect, 2, c, s);
             c1[c] = first.x;
             s1[c] = first.y;
             c2[c] = second.x;
