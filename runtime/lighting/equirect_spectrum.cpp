@@ -26,8 +26,13 @@ void computeSpectrum(RadianceView map, EquirectSpectrum& out) {
     // One complex transform per mirrored row pair and channel, lane l = 3 s + c: row s in the real part, row
     // height - 1 - s in the imaginary part, so that their sum and difference come out of the same lane.
     const int pairs = 3 * half;
-    const LaneFft fft(width);
-    std::vector<float> re(static_cast<std::size_t>(width) * kBlockLanes), im(re.size());
+    // Per thread and kept while the width stays, so that a bake's transform neither allocates nor evaluates its
+    // twiddle factors again.
+    thread_local LaneFft fft(1);
+    thread_local std::vector<float> re, im;
+    if (fft.size() != width) fft = LaneFft(width);
+    re.resize(static_cast<std::size_t>(width) * kBlockLanes);
+    im.resize(re.size());
     const std::vector<float> zeros(static_cast<std::size_t>(width) * 3, 0.0f);
     std::vector<const float*> realRows(kBlockLanes), imaginaryRows(kBlockLanes);
     for (int first = 0; first < pairs; first += kBlockLanes) {
