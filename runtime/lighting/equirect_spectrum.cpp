@@ -17,50 +17,59 @@ void computeSpectrum(RadianceView map, EquirectSpectrum& out) {
     const int height = map.height();
     out.width = width;
     out.height = height;
-    const int signals = 3 * height;  // signal c * height + s: channel c of row s
-    const std::size_t values = static_cast<std::size_t>(out.frequencies()) * static_cast<std::size_t>(signals);
-    out.re.resize(values);
-    out.im.resize(values);
+    const int half = out.halfHeight();
+    out.mirroredRows.resize(static_cast<std::size_t>(out.frequencyBlocks()) * 2 * half * 6);
     if (map.empty()) return;
+    // The last block's lanes past the last frequency stay zero.
+    std::fill(out.mirroredRows.end() - 2 * half * 6, out.mirroredRows.end(), FloatLanes{});
 
-    // Two real rows per complex transform: signal l in the real part, signal l + pairs in the imaginary part.
-    const int pairs = (signals + 1) / 2;
-    const LaneFft fft(width);
-    std::vector<float> re(static_cast<std::size_t>(width) * kBlockLanes), im(re.size());
-    const auto load = [&](int signal, float* column, int lanes) {
-        if (signal >= signals) {
-            for (int j = 0; j < width; ++j) column[static_cast<std::ptrdiff_t>(j) * lanes] = 0.0f;
-            return;
-        }
-        const glm::vec3* row = map.row(signal % height);
-        const int channel = signal / height;
-        for (int j = 0; j < width; ++j) column[static_cast<std::ptrdiff_t>(j) * lanes] = row[j][channel];
-    };
+    // One complex transform per mirrored row pair and channel, lane l = 3 s + c: row s in the real part, row
+    // height - 1 - s in the imaginary part, so that their sum and difference come out of the same lane.
+    const int pairs = 3 * half;
+    // Per thread and kept while the width stays, so that a bake's transform neither allocates nor evaluates its
+    // twiddle factors again.
+    thread_local LaneFft fft(1);
+    thread_local std::vector<float> re, im;
+    if (fft.size() != width) fft = LaneFft(width);
+    re.resize(static_cast<std::size_t>(width) * kBlockLanes);
+    im.resize(re.size());
+    const std::vector<float> zeros(static_cast<std::size_t>(width) * 3, 0.0f);
+    std::vector<const float*> realRows(kBlockLanes), imaginaryRows(kBlockLanes);
     for (int first = 0; first < pairs; first += kBlockLanes) {
         const int lanes = std::min(kBlockLanes, pairs - first);
         for (int l = 0; l < lanes; ++l) {
-            load(first + l, re.data() + l, lanes);
-            load(first + l + pairs, im.data() + l, lanes);
+            const int s = (first + l) / 3, channel = (first + l) % 3, partner = height - 1 - s;
+            realRows[static_cast<std::size_t>(l)] = &map.row(s)[0][0] + channel;
+            imaginaryRows[static_cast<std::size_t>(l)] = partner == s ? zeros.data() : &map.row(partner)[0][0] + channel;
+        }
+        // Column by column, so that the writes are contiguous; each lane reads its own row in order.
+        for (int j = 0; j < width; ++j) {
+            float* toRe = re.data() + static_cast<std::ptrdiff_t>(j) * lanes;
+            float* toIm = im.data() + static_cast<std::ptrdiff_t>(j) * lanes;
+            for (int l = 0; l < lanes; ++l) {
+                toRe[l] = realRows[static_cast<std::size_t>(l)][3 * j];
+                toIm[l] = imaginaryRows[static_cast<std::size_t>(l)][3 * j];
+            }
         }
         fft.forward(re.data(), im.data(), lanes);
-        // Z = X + iY with X, Y real: X_m = (Z_m + conj Z_-m) / 2, Y_m = (Z_m - conj Z_-m) / 2i.
+        // Z = X + iY with X, Y real: X_m = (Z_m + conj Z_-m) / 2, Y_m = (Z_m - conj Z_-m) / 2i; the pair's sum is
+        // X + Y, its difference X - Y. Lane l's (c re, c im) are registers 2 l and 2 l + 1 of its block.
         for (int m = 0; m < out.frequencies(); ++m) {
             const int mirrored = (width - m) % width;
             const float* zr = re.data() + static_cast<std::ptrdiff_t>(m) * lanes;
             const float* zi = im.data() + static_cast<std::ptrdiff_t>(m) * lanes;
             const float* wr = re.data() + static_cast<std::ptrdiff_t>(mirrored) * lanes;
             const float* wi = im.data() + static_cast<std::ptrdiff_t>(mirrored) * lanes;
-            float* toRe = out.re.data() + static_cast<std::ptrdiff_t>(m) * signals;
-            float* toIm = out.im.data() + static_cast<std::ptrdiff_t>(m) * signals;
+            const int lane = m % kFloatLanes;
+            FloatLanes* sums = out.mirroredRows.data() + (static_cast<std::ptrdiff_t>(2 * (m / kFloatLanes)) * half * 6) + 2 * first;
+            FloatLanes* differences = sums + static_cast<std::ptrdiff_t>(half) * 6;
             for (int l = 0; l < lanes; ++l) {
-                const int x = first + l;
-                toRe[x] = 0.5f * (zr[l] + wr[l]);
-                toIm[x] = 0.5f * (zi[l] - wi[l]);
-                const int y = x + pairs;
-                if (y < signals) {
-                    toRe[y] = 0.5f * (zi[l] + wi[l]);
-                    toIm[y] = -0.5f * (zr[l] - wr[l]);
-                }
+                const float xr = 0.5f * (zr[l] + wr[l]), xi = 0.5f * (zi[l] - wi[l]);
+                const float yr = 0.5f * (zi[l] + wi[l]), yi = -0.5f * (zr[l] - wr[l]);
+                sums[2 * l][lane] = xr + yr;
+                sums[2 * l + 1][lane] = xi + yi;
+                differences[2 * l][lane] = xr - yr;
+                differences[2 * l + 1][lane] = xi - yi;
             }
         }
     }
