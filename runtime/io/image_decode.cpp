@@ -6,6 +6,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
+#include <string_view>
 #include <limits>
 
 namespace glint {
@@ -17,6 +18,18 @@ bool startsWith(std::span<const std::uint8_t> bytes, std::initializer_list<std::
 
 bool isPng(std::span<const std::uint8_t> bytes) { return startsWith(bytes, {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'}); }
 bool isJpeg(std::span<const std::uint8_t> bytes) { return startsWith(bytes, {0xff, 0xd8, 0xff}); }
+
+// cv::imdecode hands the bytes to the first of its decoders whose signature matches, and two look past the start
+// of the file: DICOM ("DICM" at byte 128, GDCM) and GDAL's DTED ("DTED" at byte 140). A PNG, JPEG or OpenEXR file
+// with either there would go to that decoder instead of its own (GDCM asserts and aborts on such an EXR, found by
+// fuzzing), so such files are refused: the decoder OpenCV picks must be the one the signature names.
+bool claimedByAnotherDecoder(std::span<const std::uint8_t> bytes) {
+    const auto has = [bytes](std::size_t offset, std::string_view signature) {
+        return bytes.size() >= offset + signature.size() &&
+               std::equal(signature.begin(), signature.end(), bytes.begin() + static_cast<std::ptrdiff_t>(offset));
+    };
+    return has(128, "DICM") || has(140, "DTED");
+}
 
 }  // namespace
 
@@ -30,6 +43,9 @@ Result<cv::Mat> decodeImageBytes(std::span<const std::uint8_t> bytes, int flags)
         // OpenCV would try every decoder it was built with (GDCM's DICOM reader takes seconds and gigabytes to
         // refuse some small files, found by fuzzing); Glint reads these four formats only.
         return Error{"not a PNG, JPEG, OpenEXR or Radiance HDR file"};
+    }
+    if (claimedByAnotherDecoder(bytes)) {
+        return Error{"its bytes 128-143 carry a DICOM or DTED signature, which would send it to another decoder"};
     }
     try {
         // imdecode reads from the buffer without copying it; the Mat only wraps the bytes.

@@ -142,6 +142,12 @@ TEST(RadianceDecode, FormatsGlintDoesNotReadAreRefusedBeforeOpenCvSeesThem) {
     std::printf("%s (after %.6f s)\n", decoded.error().c_str(), seconds);
     EXPECT_NE(decoded.error().find("not a PNG, JPEG, OpenEXR or Radiance HDR file"), std::string::npos);
     EXPECT_FALSE(decodeImageBytes(bytesOf(std::string("BM\x36\0\0\0", 6)), cv::IMREAD_UNCHANGED).ok());
+    // An OpenEXR signature with "DICM" at byte 128: OpenCV would give it to GDCM, which aborts (found by fuzzing).
+    const std::string exr = readBytes(test::sourcePath("tests/fuzz/regressions/image/exr-with-a-dicom-signature.exr"));
+    const Result<cv::Mat> claimed = decodeImageBytes(bytesOf(exr), cv::IMREAD_UNCHANGED);
+    ASSERT_FALSE(claimed.ok());
+    std::printf("%s\n", claimed.error().c_str());
+    EXPECT_NE(claimed.error().find("DICOM or DTED signature"), std::string::npos);
 }
 
 }  // namespace
