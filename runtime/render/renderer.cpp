@@ -728,8 +728,9 @@ Result<std::unique_ptr<Renderer>> Renderer::create(RenderBackend& backend) {
         {&glyphProgram, "text.vert.glsl", "text.frag.glsl"},
     };
     // The variants every UI draws with are compiled now, so that a shader that does not compile is an error here.
-    for (auto [variants, features] : {std::pair{&impl->surfacePrograms, 0u}, std::pair{&impl->surfacePrograms, unsigned{kSurfaceGlass}},
-                                      std::pair{&impl->postPrograms, unsigned{kPostDither}}}) {
+    const std::pair<ProgramVariants*, unsigned> firstVariants[] = {
+        {&impl->surfacePrograms, 0u}, {&impl->surfacePrograms, kSurfaceGlass}, {&impl->postPrograms, kPostDither}};
+    for (auto [variants, features] : firstVariants) {
         if (Result<const gl::Program*> built = variants->get(features); !built) return Error{built.error()};
     }
     for (const ProgramSource& source : sources) {
