@@ -4,14 +4,17 @@
 
 namespace glint {
 
-ProgramVariants::ProgramVariants(std::string vertexFile, std::string fragmentFile, std::vector<std::string_view> defines)
-    : vertexFile_(std::move(vertexFile)), fragmentFile_(std::move(fragmentFile)), defines_(std::move(defines)) {}
+ProgramVariants::ProgramVariants(std::string vertexFile, std::string fragmentFile, std::vector<FeatureDefine> defines)
+    : vertexFile_(std::move(vertexFile)), fragmentFile_(std::move(fragmentFile)), defines_(std::move(defines)) {
+    for (const FeatureDefine& entry : defines_) known_ |= entry.feature;
+}
 
 Result<const gl::Program*> ProgramVariants::get(unsigned features) {
+    features &= known_;
     if (const auto found = programs_.find(features); found != programs_.end()) return &found->second;
     std::vector<std::string_view> defines;
-    for (std::size_t bit = 0; bit < defines_.size(); ++bit) {
-        if (features & (1u << bit)) defines.push_back(defines_[bit]);
+    for (const FeatureDefine& entry : defines_) {
+        if (features & entry.feature) defines.push_back(entry.define);
     }
     Result<gl::Program> built = gl::buildProgram(vertexFile_, fragmentFile_, gl::embeddedShaders(), defines);
     if (!built) return Error{built.error()};
@@ -19,12 +22,20 @@ Result<const gl::Program*> ProgramVariants::get(unsigned features) {
 }
 
 ProgramVariants surfaceVariants() {
-    return {"surface.vert.glsl", "widget.frag.glsl",
-            {"GLINT_GLASS", "GLINT_ANISOTROPIC", "GLINT_BUMP_MAP", "GLINT_NORMAL_MAP", "GLINT_GLOSS_MAP", "GLINT_PARALLAX",
-             "GLINT_TEXT_RELIEF"}};
+    return {"surface.vert.glsl",
+            "widget.frag.glsl",
+            {{kSurfaceGlass, "GLINT_GLASS"},
+             {kSurfaceAnisotropic, "GLINT_ANISOTROPIC"},
+             {kSurfaceBumpMap, "GLINT_BUMP_MAP"},
+             {kSurfaceNormalMap, "GLINT_NORMAL_MAP"},
+             {kSurfaceGlossMap, "GLINT_GLOSS_MAP"},
+             {kSurfaceParallax, "GLINT_PARALLAX"},
+             {kSurfaceTextRelief, "GLINT_TEXT_RELIEF"}}};
 }
 
-ProgramVariants modelVariants() { return {"mesh.vert.glsl", "mesh.frag.glsl", {"GLINT_GLASS", "GLINT_ANISOTROPIC"}}; }
+ProgramVariants modelVariants() {
+    return {"mesh.vert.glsl", "mesh.frag.glsl", {{kSurfaceAnisotropic, "GLINT_ANISOTROPIC"}}};
+}
 
 unsigned shadingFeatures(const Material& material) {
     if (material.transmission > 0.0f) return kSurfaceGlass;
@@ -32,8 +43,13 @@ unsigned shadingFeatures(const Material& material) {
 }
 
 ProgramVariants postVariants() {
-    return {"fullscreen.vert.glsl", "tonemap.frag.glsl",
-            {"GLINT_TONE_ACES", "GLINT_TONE_REINHARD", "GLINT_TONE_CLAMP", "GLINT_DITHER", "GLINT_BLOOM"}};
+    return {"fullscreen.vert.glsl",
+            "tonemap.frag.glsl",
+            {{kPostAces, "GLINT_TONE_ACES"},
+             {kPostReinhard, "GLINT_TONE_REINHARD"},
+             {kPostClamp, "GLINT_TONE_CLAMP"},
+             {kPostDither, "GLINT_DITHER"},
+             {kPostBloom, "GLINT_BLOOM"}}};
 }
 
 }  // namespace glint

@@ -16,17 +16,25 @@ namespace glint {
 
 struct Material;
 
-// One vertex + fragment pair and its optional features: bit i of a variant's features defines `defines[i]`.
+// A feature bit and the define that compiles it in.
+struct FeatureDefine {
+    unsigned feature;
+    std::string_view define;
+};
+
+// One vertex + fragment pair and the optional features its shaders know.
 class ProgramVariants {
 public:
-    ProgramVariants(std::string vertexFile, std::string fragmentFile, std::vector<std::string_view> defines);
+    ProgramVariants(std::string vertexFile, std::string fragmentFile, std::vector<FeatureDefine> defines);
 
-    // The variant with exactly `features`, compiled on first use.
+    // The variant with the known ones of `features`, compiled on first use; bits the shaders do not know are
+    // ignored, so callers can pass a material's whole feature set.
     Result<const gl::Program*> get(unsigned features);
 
 private:
     std::string vertexFile_, fragmentFile_;
-    std::vector<std::string_view> defines_;
+    std::vector<FeatureDefine> defines_;
+    unsigned known_ = 0;
     std::unordered_map<unsigned, gl::Program> programs_;
 };
 

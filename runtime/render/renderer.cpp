@@ -608,7 +608,7 @@ struct Renderer::Impl {
         }
         const WindowRect w = toWindow(model.rect, 0.0f, size);
         if (w.width <= 0 || w.height <= 0) return;
-        Result<const gl::Program*> program = modelPrograms.get(shadingFeatures(model.material) & kSurfaceAnisotropic);
+        Result<const gl::Program*> program = modelPrograms.get(shadingFeatures(model.material));
         if (!program) {
             reportOnce(program.error());
             return;
