@@ -16,6 +16,7 @@ glint_embed_shaders(glint_shaders
   ${CMAKE_CURRENT_SOURCE_DIR}/mesh.vert.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/mesh.frag.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/blur.frag.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/box_downsample.frag.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/bloom_prefilter.frag.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/bloom_downsample.frag.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/bloom_upsample.frag.glsl

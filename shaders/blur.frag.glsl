@@ -1,15 +1,14 @@
 // One direction of a separable Gaussian blur. Taps fall between texel pairs so that bilinear filtering does
 // half the work (two texels per fetch).
 uniform sampler2D uSource;
-uniform vec2 uSourceSize;  // texels
-uniform vec2 uTargetSize;  // texels; may be half the source, downsampling as it blurs
+uniform vec2 uSourceSize;  // texels, the target's size too
 uniform vec2 uDirection;   // (1, 0) or (0, 1), in source texels
 uniform float uSigma;      // source texels
 
 out vec4 fragColor;
 
 void main() {
-    vec2 uv = gl_FragCoord.xy / uTargetSize;
+    vec2 uv = gl_FragCoord.xy / uSourceSize;
     if (uSigma < 0.5) {
         fragColor = texture(uSource, uv);
         return;

@@ -36,6 +36,7 @@ uniform float uIndexOfRefraction;
 uniform float uFrost;
 uniform vec3 uTransmissionTint;
 uniform sampler2D uBackdrop;    // what was drawn behind the panel, blurred; premultiplied, alpha = coverage
+uniform vec2 uBackdropUvPerPixel;  // its coordinates of a window pixel: it may be reduced (render/blur.h)
 uniform float uGlassThickness;  // pixels: how far refraction at the bevel shifts the content behind
 
 out vec4 fragColor;
@@ -55,7 +56,7 @@ vec3 shadeGlass(vec3 normal, vec3 toViewer, SurfaceMaterial m) {
     // The bevel bends the ray: shift where the content behind is read. Window coordinates have y up, as the
     // world frame does, and the backdrop is a copy of the frame in the same orientation.
     vec2 shift = (refracted.xy + toViewer.xy) * uGlassThickness;
-    vec4 behind = texture(uBackdrop, (gl_FragCoord.xy + shift) / uViewportSize);
+    vec4 behind = texture(uBackdrop, (gl_FragCoord.xy + shift) * uBackdropUvPerPixel);
     vec3 transmitted = (behind.rgb + (1.0 - behind.a) * behindDevice) * uTransmissionTint;
     return specularLight(reflection, m.roughness) * fresnel * m.attReflection +
            (1.0 - fresnel) * transmitted * uTransmission;

@@ -7,6 +7,11 @@
 
 namespace glint::gl {
 
+// A rectangle of a target's pixels in window coordinates (y up), for blits and scissors.
+struct WindowRect {
+    int x = 0, y = 0, width = 0, height = 0;
+};
+
 class ColorTarget {
 public:
     ColorTarget() = default;

@@ -4,6 +4,7 @@
 
 #include <glint/Color.h>
 
+#include "render/blur.h"
 #include "render/environment_textures.h"
 #include "render/gl.h"
 #include "render/gl_context.h"
@@ -65,10 +66,7 @@ constexpr float kBackingPadding = 6.0f;
 constexpr float kReliefWallPerFontPixel = 0.025f;
 constexpr float kReliefMinimumWallSigma = 0.6f;
 
-// A rectangle in window coordinates (y up), clipped to the viewport, for blits and scissors.
-struct WindowRect {
-    int x = 0, y = 0, width = 0, height = 0;
-};
+using gl::WindowRect;
 
 Rect unite(Rect a, Rect b) {
     const float x0 = std::min(a.x, b.x), y0 = std::min(a.y, b.y);
@@ -138,13 +136,14 @@ struct Renderer::Impl {
     ProgramVariants surfacePrograms = surfaceVariants();
     ProgramVariants modelPrograms = modelVariants();
     ProgramVariants postPrograms = postVariants();
-    gl::Program shadowProgram, focusRingProgram, legibilityProgram, imageProgram, blurProgram, bloomPrefilterProgram,
-        bloomDownProgram, bloomUpProgram;
+    gl::Program shadowProgram, focusRingProgram, legibilityProgram, imageProgram, blurProgram, boxDownsampleProgram,
+        bloomPrefilterProgram, bloomDownProgram, bloomUpProgram;
     std::unique_ptr<TextRenderer> text;
     EnvironmentTextures environment;
     ImageCache images;
     MeshCache meshes;
-    gl::ColorTarget scene, backdrop, blurHorizontal, blurVertical;
+    gl::ColorTarget scene, backdrop;
+    gl::BackdropBlur glassBlur;
     gl::ColorTarget reliefHeight, reliefScratch;  // allocated by the first relief text
     std::array<gl::ColorTarget, kBloomLevels> bloom;
     GLuint emptyVertexArray = 0;
@@ -259,33 +258,6 @@ struct Renderer::Impl {
         glBlitFramebuffer(w.x, w.y, w.x + w.width, w.y + w.height, w.x, w.y, w.x + w.width, w.y + w.height,
                           GL_COLOR_BUFFER_BIT, GL_NEAREST);
         return w;
-    }
-
-    // Blurs the backdrop at half resolution inside `w`; the result is in blurVertical.
-    void blurBackdrop(WindowRect w, float sigmaPixels) {
-        glUseProgram(blurProgram.name());
-        glUniform1i(blurProgram.uniform("uSource"), 0);
-        glEnable(GL_SCISSOR_TEST);
-        glScissor(w.x / 2, w.y / 2, w.width / 2 + 2, w.height / 2 + 2);
-        // Sigma is in source texels: the first pass reads the full-resolution backdrop.
-        blurPass(backdrop, blurHorizontal, {1.0f, 0.0f}, sigmaPixels);
-        blurPass(blurHorizontal, blurVertical, {0.0f, 1.0f}, 0.5f * sigmaPixels);
-        glDisable(GL_SCISSOR_TEST);
-    }
-
-    // One direction of the separable blur from `source` into `target` (blur.frag.glsl), inside the scissor set.
-    void blurPass(const gl::ColorTarget& source, const gl::ColorTarget& target, glm::vec2 direction,
-                  float sigmaSourceTexels) {
-        target.bind();
-        glActiveTexture(GL_TEXTURE0);
-        glBindTexture(GL_TEXTURE_2D, source.texture());
-        glUniform2f(blurProgram.uniform("uSourceSize"), static_cast<float>(source.size().width),
-                    static_cast<float>(source.size().height));
-        glUniform2f(blurProgram.uniform("uTargetSize"), static_cast<float>(target.size().width),
-                    static_cast<float>(target.size().height));
-        glUniform1f(blurProgram.uniform("uSigma"), sigmaSourceTexels);
-        glUniform2f(blurProgram.uniform("uDirection"), direction.x, direction.y);
-        glDrawArrays(GL_TRIANGLES, 0, 3);
     }
 
     // Six vec4 per instance, in the attribute order of surface.vert.glsl.
@@ -433,8 +405,12 @@ struct Renderer::Impl {
         const Material& m = s.material;
         const float sigma = m.frost * kFrostBlurPixels;
         const WindowRect w = captureBackdrop(s.rect, 3.0f * sigma + kGlassThicknessPixels + 2.0f);
-        blurBackdrop(w, sigma);
+        Result<gl::BlurredBackdrop> behind = glassBlur.blur(backdrop, w, sigma, boxDownsampleProgram, blurProgram);
         scene.bind();
+        if (!behind) {
+            reportOnce(behind.error() + " on " + backend.description());
+            return;
+        }
         if (!useSurfaceProgram(kSurfaceGlass)) return;
         const gl::Program& p = *surfaceProgram;
         glUniform1f(p.uniform("uTransmission"), m.transmission);
@@ -443,8 +419,9 @@ struct Renderer::Impl {
         glUniform3fv(p.uniform("uTransmissionTint"), 1, glm::value_ptr(m.transmissionTint));
         glUniform1f(p.uniform("uGlassThickness"), kGlassThicknessPixels);
         glActiveTexture(GL_TEXTURE2);
-        glBindTexture(GL_TEXTURE_2D, blurVertical.texture());
+        glBindTexture(GL_TEXTURE_2D, behind.value().texture);
         glUniform1i(p.uniform("uBackdrop"), 2);
+        glUniform2fv(p.uniform("uBackdropUvPerPixel"), 1, glm::value_ptr(behind.value().uvPerPixel));
         appendSurface(s);
         drawQueuedInstances();
     }
@@ -524,9 +501,8 @@ struct Renderer::Impl {
         glBindVertexArray(emptyVertexArray);
         glDisable(GL_BLEND);
         glUseProgram(blurProgram.name());
-        glUniform1i(blurProgram.uniform("uSource"), 0);
-        blurPass(reliefHeight, reliefScratch, {1.0f, 0.0f}, sigma);
-        blurPass(reliefScratch, reliefHeight, {0.0f, 1.0f}, sigma);
+        gl::blurPass(blurProgram, reliefHeight, reliefScratch, {1.0f, 0.0f}, sigma);
+        gl::blurPass(blurProgram, reliefScratch, reliefHeight, {0.0f, 1.0f}, sigma);
         glEnable(GL_BLEND);
 
         scene.bind();
@@ -686,8 +662,7 @@ struct Renderer::Impl {
 
     Result<bool> ensureTargets() {
         const PixelSize half{(size.width + 1) / 2, (size.height + 1) / 2};
-        bool complete = scene.ensure(size, true) && backdrop.ensure(size) && blurHorizontal.ensure(half) &&
-                        blurVertical.ensure(half);
+        bool complete = scene.ensure(size, true) && backdrop.ensure(size);
         PixelSize level{(half.width + 1) / 2, (half.height + 1) / 2};  // bloom starts at quarter resolution
         for (gl::ColorTarget& target : bloom) {
             complete = complete && target.ensure(level);
@@ -722,6 +697,7 @@ Result<std::unique_ptr<Renderer>> Renderer::create(RenderBackend& backend) {
         {&impl->legibilityProgram, "quad.vert.glsl", "legibility.frag.glsl"},
         {&impl->imageProgram, "quad.vert.glsl", "image.frag.glsl"},
         {&impl->blurProgram, "fullscreen.vert.glsl", "blur.frag.glsl"},
+        {&impl->boxDownsampleProgram, "fullscreen.vert.glsl", "box_downsample.frag.glsl"},
         {&impl->bloomPrefilterProgram, "fullscreen.vert.glsl", "bloom_prefilter.frag.glsl"},
         {&impl->bloomDownProgram, "fullscreen.vert.glsl", "bloom_downsample.frag.glsl"},
         {&impl->bloomUpProgram, "fullscreen.vert.glsl", "bloom_upsample.frag.glsl"},

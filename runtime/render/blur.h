@@ -1,0 +1,50 @@
+#pragma once
+// Separable Gaussian blur passes (blur.frag.glsl), and the blur behind glass built on them.
+#include <glint/Result.h>
+
+#include "render/gl_program.h"
+#include "render/gl_target.h"
+
+#include <glm/vec2.hpp>
+
+#include <array>
+
+namespace glint::gl {
+
+// One direction of blur.frag.glsl from `source` into `target` of the same size, inside the scissor set, with a
+// Gaussian of `sigmaTexels`. `blur` must be the program in use, and blending off: the pass replaces the target.
+void blurPass(const Program& blur, const ColorTarget& source, const ColorTarget& target, glm::vec2 direction,
+              float sigmaTexels);
+
+// What glass reads: window pixel p (y up) is at texture coordinate p * uvPerPixel of `texture`.
+struct BlurredBackdrop {
+    GLuint texture = 0;
+    glm::vec2 uvPerPixel{0.0f};
+};
+
+// The content behind a glass panel blurred with a Gaussian of sigma window pixels. A wide Gaussian has no detail
+// that needs every pixel, so the backdrop is first reduced by 2 or 4 with a box filter (box_downsample.frag.glsl)
+// and blurred at that resolution, where the kernel is 2 or 4 times narrower and covers 4 or 16 times fewer
+// pixels. The box, and the bilinear reads that bring the result back to full resolution, widen the Gaussian a
+// little; the sigma blurred at the reduced resolution is narrowed to make up for it.
+class BackdropBlur {
+public:
+    // By how much the backdrop is reduced for `sigmaPixels`: 1 (the backdrop itself, unblurred) below half a
+    // pixel, 4 from 8 pixels on (the narrowed sigma is then at least about 1.9 reduced texels), else 2.
+    static int reductionFor(float sigmaPixels);
+
+    // The sigma, in reduced texels, that the separable passes blur with so that the whole chain (box of
+    // `reduction` pixels, Gaussian, bilinear upsampling) has a variance of sigmaPixels^2.
+    static float reducedSigma(float sigmaPixels, int reduction);
+
+    // Blurs `backdrop` inside `region` (window pixels, y up). The backdrop must hold the content 3 sigma beyond
+    // the part of `region` that is read back. Targets are allocated on first use; an error names the one that
+    // the driver could not complete.
+    Result<BlurredBackdrop> blur(const ColorTarget& backdrop, WindowRect region, float sigmaPixels,
+                                 const Program& downsample, const Program& blur);
+
+private:
+    std::array<ColorTarget, 2> reduced_, scratch_;  // for reductions 2 and 4
+};
+
+}  // namespace glint::gl

@@ -1,0 +1,126 @@
+// The blur behind glass against the Gaussian it stands for: a bright quadrant with a sharp corner, blurred on the
+// GL path (reduced, blurred, read back bilinearly as the glass shader reads it), compared at every window pixel
+// with the product of two Gaussian edge profiles, the exact blur of that corner.
+#include <glint/RenderBackend.h>
+
+#include "render/blur.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+namespace glint {
+namespace {
+
+constexpr int kWidth = 320, kHeight = 256;
+constexpr int kCornerX = 150, kCornerY = 120;  // pixels x >= kCornerX and y >= kCornerY are 1, the rest 0
+
+struct Texel {
+    float r, g, b, a;
+};
+
+// Bilinear read of an RGBA32F image at texture coordinate uv, clamped at the edges as GL reads it.
+float bilinearRed(const std::vector<Texel>& image, int width, int height, float u, float v) {
+    const float x = u * static_cast<float>(width) - 0.5f, y = v * static_cast<float>(height) - 0.5f;
+    const int x0 = static_cast<int>(std::floor(x)), y0 = static_cast<int>(std::floor(y));
+    const float fx = x - static_cast<float>(x0), fy = y - static_cast<float>(y0);
+    const auto at = [&](int xi, int yi) {
+        xi = std::clamp(xi, 0, width - 1);
+        yi = std::clamp(yi, 0, height - 1);
+        return image[static_cast<std::size_t>(yi) * width + xi].r;
+    };
+    return (1 - fy) * ((1 - fx) * at(x0, y0) + fx * at(x0 + 1, y0)) +
+           fy * ((1 - fx) * at(x0, y0 + 1) + fx * at(x0 + 1, y0 + 1));
+}
+
+// The fraction of a Gaussian of `sigma` centred on pixel centre c that falls on pixels >= edge.
+float edgeProfile(float centre, float edge, float sigma) {
+    if (sigma <= 0.0f) return centre >= edge ? 1.0f : 0.0f;
+    return 0.5f * std::erfc((edge - centre) / (sigma * std::sqrt(2.0f)));
+}
+
+struct BlurError {
+    float largest = 0.0f, mean = 0.0f;
+};
+
+BlurError blurCorner(float sigma) {
+    gl::ColorTarget backdrop;
+    EXPECT_TRUE(backdrop.ensure({kWidth, kHeight}));
+    std::vector<Texel> corner(static_cast<std::size_t>(kWidth) * kHeight, Texel{0, 0, 0, 0});
+    for (int y = kCornerY; y < kHeight; ++y) {
+        for (int x = kCornerX; x < kWidth; ++x) corner[static_cast<std::size_t>(y) * kWidth + x] = {1, 1, 1, 1};
+    }
+    glBindTexture(GL_TEXTURE_2D, backdrop.texture());
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, kWidth, kHeight, GL_RGBA, GL_FLOAT, corner.data());
+
+    Result<gl::Program> downsample = gl::buildProgram("fullscreen.vert.glsl", "box_downsample.frag.glsl");
+    Result<gl::Program> blur = gl::buildProgram("fullscreen.vert.glsl", "blur.frag.glsl");
+    EXPECT_TRUE(downsample && blur);
+    if (!downsample || !blur) return {1.0f, 1.0f};
+    GLuint vertexArray = 0;
+    glGenVertexArrays(1, &vertexArray);
+    glBindVertexArray(vertexArray);
+    gl::BackdropBlur backdropBlur;
+    const gl::WindowRect region{0, 0, kWidth, kHeight};
+    Result<gl::BlurredBackdrop> blurred = backdropBlur.blur(backdrop, region, sigma, downsample.value(), blur.value());
+    EXPECT_TRUE(blurred) << blurred.error();
+    if (!blurred) return {1.0f, 1.0f};
+
+    // Read the result texture back through a framebuffer of its own.
+    GLint width = 0, height = 0;
+    glBindTexture(GL_TEXTURE_2D, blurred.value().texture);
+    GLuint framebuffer = 0;
+    glGenFramebuffers(1, &framebuffer);
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, blurred.value().texture, 0);
+    const int reduction = gl::BackdropBlur::reductionFor(sigma);
+    width = (kWidth + reduction - 1) / reduction;
+    height = (kHeight + reduction - 1) / reduction;
+    std::vector<Texel> result(static_cast<std::size_t>(width) * height);
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, result.data());
+    glDeleteFramebuffers(1, &framebuffer);
+    glDeleteVertexArrays(1, &vertexArray);
+    EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+
+    // Away from the image's edges, where the blur would read beyond the content.
+    const int margin = static_cast<int>(std::ceil(3.0f * sigma)) + 2 * reduction;
+    // Below half a pixel the backdrop is read as it is (BackdropBlur::reductionFor).
+    const float expectedSigma = reduction == 1 ? 0.0f : sigma;
+    BlurError error;
+    double sum = 0.0;
+    int count = 0;
+    for (int y = margin; y < kHeight - margin; ++y) {
+        for (int x = margin; x < kWidth - margin; ++x) {
+            const float cx = static_cast<float>(x) + 0.5f, cy = static_cast<float>(y) + 0.5f;
+            const float expected = edgeProfile(cx, kCornerX, expectedSigma) * edgeProfile(cy, kCornerY, expectedSigma);
+            const float got = bilinearRed(result, width, height, cx * blurred.value().uvPerPixel.x,
+                                          cy * blurred.value().uvPerPixel.y);
+            const float difference = std::abs(got - expected);
+            error.largest = std::max(error.largest, difference);
+            sum += difference;
+            ++count;
+        }
+    }
+    error.mean = static_cast<float>(sum / std::max(count, 1));
+    return error;
+}
+
+// Sigmas of each reduction: none (clear glass reads the backdrop itself), by 2, and by 4 (frost 0.45 and 1).
+TEST(BackdropBlur, MatchesTheGaussianOfItsSigmaAtEveryReduction) {
+    Result<std::unique_ptr<RenderBackend>> backend = createHeadlessBackend({8, 8});
+    ASSERT_TRUE(backend) << backend.error();
+    for (const float sigma : {0.3f, 3.0f, 6.0f, 10.8f, 24.0f}) {
+        const BlurError error = blurCorner(sigma);
+        std::printf("sigma %5.1f px, reduced by %d: largest difference %.4f, mean %.5f (of a step of 1)\n", sigma,
+                    gl::BackdropBlur::reductionFor(sigma), error.largest, error.mean);
+        // A step of 1 is 255 levels on a white-on-black edge: 2% is 5/255 there, and far less on real content.
+        EXPECT_LT(error.largest, 0.02f) << "sigma " << sigma;
+        EXPECT_LT(error.mean, 0.002f) << "sigma " << sigma;
+    }
+}
+
+}  // namespace
+}  // namespace glint
