@@ -31,12 +31,12 @@ float BackdropBlur::reducedSigma(float sigmaPixels, int reduction) {
     return std::sqrt(std::max(sigmaPixels * sigmaPixels - added, 0.0f)) / f;
 }
 
-Result<BlurredBackdrop> BackdropBlur::blur(const ColorTarget& backdrop, WindowRect region, float sigmaPixels,
+Result<BlurredBackdrop> BackdropBlur::blur(const ColorTarget& source, WindowRect region, float sigmaPixels,
                                            const Program& downsample, const Program& blur) {
     const int reduction = reductionFor(sigmaPixels);
-    const PixelSize full = backdrop.size();
+    const PixelSize full = source.size();
     if (reduction == 1) {
-        return BlurredBackdrop{backdrop.texture(), {1.0f / static_cast<float>(full.width),
+        return BlurredBackdrop{source.texture(), {1.0f / static_cast<float>(full.width),
                                                     1.0f / static_cast<float>(full.height)}};
     }
     // Reduced texel i covers window pixels [f i, f i + f): sizes round up so that every pixel is covered.
@@ -60,7 +60,7 @@ Result<BlurredBackdrop> BackdropBlur::blur(const ColorTarget& backdrop, WindowRe
     glUseProgram(downsample.name());
     reduced.bind();
     glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, backdrop.texture());
+    glBindTexture(GL_TEXTURE_2D, source.texture());
     glUniform1i(downsample.uniform("uSource"), 0);
     glUniform2f(downsample.uniform("uSourceSize"), static_cast<float>(full.width), static_cast<float>(full.height));
     glUniform1i(downsample.uniform("uFactor"), reduction);

@@ -37,10 +37,11 @@ public:
     // `reduction` pixels, Gaussian, bilinear upsampling) has a variance of sigmaPixels^2.
     static float reducedSigma(float sigmaPixels, int reduction);
 
-    // Blurs `backdrop` inside `region` (window pixels, y up). The backdrop must hold the content 3 sigma beyond
-    // the part of `region` that is read back. Targets are allocated on first use; an error names the one that
-    // the driver could not complete.
-    Result<BlurredBackdrop> blur(const ColorTarget& backdrop, WindowRect region, float sigmaPixels,
+    // Blurs `source` inside `region` (window pixels, y up); the region must reach 3 sigma beyond what is read
+    // back. The passes draw into targets of their own, so `source` may be the scene being drawn; with a
+    // reduction of 1 the result is `source` itself, which must then be a copy. Targets are allocated on first
+    // use; an error says when the driver could not complete them.
+    Result<BlurredBackdrop> blur(const ColorTarget& source, WindowRect region, float sigmaPixels,
                                  const Program& downsample, const Program& blur);
 
 private:

@@ -404,8 +404,13 @@ struct Renderer::Impl {
         flushSurfaces();
         const Material& m = s.material;
         const float sigma = m.frost * kFrostBlurPixels;
-        const WindowRect w = captureBackdrop(s.rect, 3.0f * sigma + kGlassThicknessPixels + 2.0f);
-        Result<gl::BlurredBackdrop> behind = glassBlur.blur(backdrop, w, sigma, boxDownsampleProgram, blurProgram);
+        const float margin = 3.0f * sigma + kGlassThicknessPixels + 2.0f;
+        // A blur reads the scene itself, drawing into targets of its own; clear glass reads a copy of what is
+        // behind it, since a draw cannot read the target it draws into.
+        const bool clear = gl::BackdropBlur::reductionFor(sigma) == 1;
+        const WindowRect w = clear ? captureBackdrop(s.rect, margin) : toWindow(s.rect, margin, size);
+        Result<gl::BlurredBackdrop> behind =
+            glassBlur.blur(clear ? backdrop : scene, w, sigma, boxDownsampleProgram, blurProgram);
         scene.bind();
         if (!behind) {
             reportOnce(behind.error() + " on " + backend.description());
