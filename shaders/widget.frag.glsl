@@ -106,10 +106,11 @@ void main() {
     m.attReflection *= textureLod(uGlossMap, uv, 0.0).r;
 #endif
 #ifdef GLINT_TEXT_RELIEF
+    vec3 plateNormal = normal;
     vec2 windowUv = gl_FragCoord.xy / uViewportSize;
     normal = tiltedNormal(normal, heightGradient(uTextRelief, windowUv, 1.0 / uViewportSize), uTextReliefDepth);
     // Only where the letters are: beyond the blurred coverage the surface drawn before shows, unchanged.
-    coverage *= clamp(textureLod(uTextRelief, windowUv, 0.0).r * kTextReliefEdge, 0.0, 1.0);
+    float letters = clamp(textureLod(uTextRelief, windowUv, 0.0).r * kTextReliefEdge, 0.0, 1.0);
 #endif
 
 #ifdef GLINT_GLASS
@@ -118,5 +119,12 @@ void main() {
     vec3 color = shadeSurface(normal, toViewer, m) + vEmission;
 #endif
     float alpha = coverage * vSpecularOpacity.a;
+#ifdef GLINT_TEXT_RELIEF
+    // Added onto the surface as it was first drawn (additive blending): the change the letters make, so that a
+    // translucent surface is not composited a second time where they are.
+    vec3 plate = shadeSurface(plateNormal, toViewer, m) + vEmission;
+    fragColor = vec4((color - plate) * alpha * letters, 0.0);
+#else
     fragColor = vec4(color * alpha, alpha);  // premultiplied
+#endif
 }

@@ -524,7 +524,9 @@ struct Renderer::Impl {
         glUniform1i(p.uniform("uTextRelief"), 6);
         glUniform1f(p.uniform("uTextReliefDepth"), relief.relief == TextRelief::Engraved ? -relief.depth : relief.depth);
         appendSurface(relief.surface);
+        glBlendFunc(GL_ONE, GL_ONE);  // the variant writes the change the letters make to the surface
         drawQueuedInstances();
+        glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
         glDisable(GL_SCISSOR_TEST);
     }
 

@@ -28,14 +28,14 @@ RadianceImage lightFromAbove() {
 
 // A flat plastic plate with a label on it: `relief` as the label's; "bare" for the plate alone (the text has no
 // alpha), or "white" for flat white letters on no plate, which shows where the glyphs' coverage is.
-std::string plateMarkup(const std::string& relief) {
+std::string plateMarkup(const std::string& relief, const std::string& depth = "3", float opacity = 1.0f) {
     const bool coverage = relief == "white";
     const std::string letters = coverage          ? R"(color="#ffffff")"
                                 : relief == "bare" ? R"(color="#00000000")"
-                                                   : R"(relief=")" + relief + R"(" relief-depth="3")";
+                                                   : R"(relief=")" + relief + R"(" relief-depth=")" + depth + R"(")";
     return std::string(R"(<ui width="240" height="100" dither="false" bloom="0" legibility-guard="false" background="#000000">
   <lighting tone-mapping="clamp"/>
-  <column )") + (coverage ? "" : R"(material="plastic" )") +
+  <column opacity=")") + std::to_string(opacity) + R"(" )" + (coverage ? "" : R"(material="plastic" )") +
            R"(width="240" height="100" padding="10" bevel="flat" curvature="0" corner-radius="0">
     <label text="HEH" font-size="64" )" +
            letters + R"(/>
@@ -43,8 +43,8 @@ std::string plateMarkup(const std::string& relief) {
 </ui>)";
 }
 
-Rgba8Image render(const std::string& relief) {
-    UiLoadResult loaded = Ui::loadString(plateMarkup(relief), "plate.xml");
+Rgba8Image render(const std::string& relief, const std::string& depth = "3", float opacity = 1.0f) {
+    UiLoadResult loaded = Ui::loadString(plateMarkup(relief, depth, opacity), "plate.xml");
     EXPECT_TRUE(loaded.ui) << (loaded.diagnostics.empty() ? "" : formatDiagnostic(loaded.diagnostics[0]));
     if (!loaded.ui) return {};
     Result<std::unique_ptr<Lighting>> lighting = Lighting::Builder().build();
@@ -54,7 +54,8 @@ Rgba8Image render(const std::string& relief) {
     Result<std::unique_ptr<Renderer>> renderer = Renderer::create(*backend.value());
     EXPECT_TRUE(renderer.value()->render(*loaded.ui, *lighting.value()));
     Rgba8Image image = renderer.value()->readPixels();
-    writePng(test::outputPath("render/text-relief-" + relief + ".png"), image);
+    writePng(test::outputPath("render/text-relief-" + relief + (opacity < 1.0f ? "-translucent" : "") + ".png"),
+             image);
     return image;
 }
 
@@ -125,6 +126,28 @@ TEST(TextRelief, PlateAroundTheLettersIsUnchanged) {
                 compared, largest);
     EXPECT_GT(compared, 1000);
     EXPECT_EQ(largest, 0);
+}
+
+// Letters too shallow to tilt the light (0.001 px) on a half-transparent plate: the relief pass adds the change the
+// letters make, so the plate keeps its opacity there. Drawn over the plate instead, the letters would be the plate
+// composited twice (three quarters opaque where the plate is half).
+TEST(TextRelief, ShallowLettersOnATranslucentPlateLeaveItAsItWas) {
+    const Rgba8Image coverage = render("white"), plate = render("bare", "3", 0.5f),
+                     letters = render("engraved", "0.001", 0.5f);
+    ASSERT_FALSE(coverage.empty() || plate.empty() || letters.empty());
+    int largest = 0, compared = 0;
+    for (int y = 0; y < plate.height(); ++y) {
+        for (int x = 0; x < plate.width(); ++x) {
+            if (coverage.at(x, y).r < 128) continue;  // on the letters
+            const Rgba8 &p = letters.at(x, y), &q = plate.at(x, y);
+            largest = std::max({largest, std::abs(p.r - q.r), std::abs(p.g - q.g), std::abs(p.b - q.b)});
+            ++compared;
+        }
+    }
+    std::printf("%d pixels on the letters: largest difference from the bare half-transparent plate %d/255 (bound 1)\n",
+                compared, largest);
+    EXPECT_GT(compared, 500);
+    EXPECT_LE(largest, 1);
 }
 
 }  // namespace
