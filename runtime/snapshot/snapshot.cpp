@@ -2,10 +2,6 @@
 
 #include "lighting/map_preview.h"
 
-#include <glint/Lighting.h>
-#include <glint/Renderer.h>
-#include <glint/Ui.h>
-
 namespace glint {
 
 namespace {
@@ -53,18 +49,18 @@ Result<bool> applyAction(Ui& ui, const std::string& action, PixelSize size) {
 
 }  // namespace
 
-SnapshotResult renderSnapshot(const SnapshotRequest& request) {
-    SnapshotResult result;
+HeadlessScene openHeadlessScene(const SnapshotRequest& request) {
+    HeadlessScene scene;
     UiLoadResult loaded = Ui::loadFile(request.uiPath);
-    result.diagnostics = std::move(loaded.diagnostics);
-    if (!loaded.ui) return result;
+    scene.diagnostics = std::move(loaded.diagnostics);
+    if (!loaded.ui) return scene;
     Ui& ui = *loaded.ui;
     const PixelSize size = request.size.value_or(ui.declaredSize());
     ui.layout(size);
     for (const std::string& action : request.actions) {
         if (Result<bool> applied = applyAction(ui, action, size); !applied) {
-            result.error = applied.error();
-            return result;
+            scene.error = applied.error();
+            return scene;
         }
     }
     ui.update(60.0);  // every transition finished
@@ -79,31 +75,43 @@ SnapshotResult renderSnapshot(const SnapshotRequest& request) {
                                                      .live(false)  // one capture: a snapshot is one moment
                                                      .build();
     if (!lighting) {
-        result.error = lighting.error();
-        return result;
+        scene.error = lighting.error();
+        return scene;
     }
-
     Result<std::unique_ptr<RenderBackend>> backend = createHeadlessBackend(size);
     if (!backend) {
-        result.error = backend.error();
-        return result;
+        scene.error = backend.error();
+        return scene;
     }
-    result.backend = backend.value()->description();
     Result<std::unique_ptr<Renderer>> renderer = Renderer::create(*backend.value());
     if (!renderer) {
-        result.error = renderer.error();
-        return result;
+        scene.error = renderer.error();
+        return scene;
     }
     if (request.inspector) {
         const std::shared_ptr<const EnvironmentMaps> maps = lighting.value()->maps();
         renderer.value()->setOverlayText({previewCaption(*maps)});
         renderer.value()->setOverlayImage(previewMaps(*maps));
     }
-    if (Result<bool> drawn = renderer.value()->render(ui, *lighting.value()); !drawn) {
+    scene.ui = std::move(loaded.ui);
+    scene.lighting = std::move(lighting).value();
+    scene.backend = std::move(backend).value();
+    scene.renderer = std::move(renderer).value();
+    return scene;
+}
+
+SnapshotResult renderSnapshot(const SnapshotRequest& request) {
+    HeadlessScene scene = openHeadlessScene(request);
+    SnapshotResult result;
+    result.diagnostics = std::move(scene.diagnostics);
+    result.error = std::move(scene.error);
+    if (!scene.ready()) return result;
+    result.backend = scene.backend->description();
+    if (Result<bool> drawn = scene.renderer->render(*scene.ui, *scene.lighting); !drawn) {
         result.error = drawn.error();
         return result;
     }
-    result.image = renderer.value()->readPixels();
+    result.image = scene.renderer->readPixels();
     return result;
 }
 

@@ -2,9 +2,13 @@
 // One headless frame of a UI file: what `glint snap` writes and what the snapshot tests compare.
 #include <glint/Diagnostic.h>
 #include <glint/Image.h>
+#include <glint/Lighting.h>
 #include <glint/Orientation.h>
 #include <glint/RenderBackend.h>
+#include <glint/Renderer.h>
+#include <glint/Ui.h>
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -33,5 +37,19 @@ struct SnapshotResult {
 };
 
 SnapshotResult renderSnapshot(const SnapshotRequest& request);
+
+// A request made ready to draw, as many frames as wanted: the UI loaded, laid out and acted on, its lighting,
+// a headless backend and a renderer. `glint snap` draws it once, `glint bench` many times.
+struct HeadlessScene {
+    std::unique_ptr<Ui> ui;
+    std::unique_ptr<Lighting> lighting;
+    std::unique_ptr<RenderBackend> backend;
+    std::unique_ptr<Renderer> renderer;
+    std::vector<Diagnostic> diagnostics;  // from the markup
+    std::string error;                    // what stopped it outside the markup, or empty
+    bool ready() const { return renderer != nullptr; }
+};
+
+HeadlessScene openHeadlessScene(const SnapshotRequest& request);
 
 }  // namespace glint

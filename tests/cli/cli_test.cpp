@@ -63,5 +63,23 @@ TEST(Cli, BadOptionsAreNamed) {
     EXPECT_EQ(runGlint("frobnicate").exitCode, 2);
 }
 
+// glint bench draws the frames it is asked for and prints their times; what it cannot use is named.
+TEST(Cli, BenchTimesTheFramesItIsAskedFor) {
+    const std::string ui = test::sourcePath("samples/first-button/first-button.xml");
+    const ProgramRun run = runGlint("bench " + ui + " --size 160x90 --frames 3 --action hover:play");
+    std::printf("%s", run.output.c_str());
+    EXPECT_EQ(run.exitCode, 0) << run.output;
+    EXPECT_NE(run.output.find("at 160x90 on headless EGL"), std::string::npos);
+    EXPECT_NE(run.output.find("3 frames: median "), std::string::npos);
+    EXPECT_NE(run.output.find(" frames/s"), std::string::npos);
+
+    const ProgramRun badCount = runGlint("bench " + ui + " --frames 0");
+    EXPECT_EQ(badCount.exitCode, 2);
+    EXPECT_NE(badCount.output.find("--frames '0'"), std::string::npos) << badCount.output;
+    const ProgramRun missing = runGlint("bench " + test::outputPath("cli/no-such-ui.xml"));
+    EXPECT_EQ(missing.exitCode, 1);
+    EXPECT_NE(missing.output.find("no-such-ui.xml"), std::string::npos) << missing.output;
+}
+
 }  // namespace
 }  // namespace glint

@@ -10,5 +10,6 @@ int lintCommand(const std::vector<std::string>& arguments);
 int fmtCommand(const std::vector<std::string>& arguments);
 int viewCommand(const std::vector<std::string>& arguments);
 int bakeCommand(const std::vector<std::string>& arguments);
+int benchCommand(const std::vector<std::string>& arguments);
 
 }  // namespace glint::cli

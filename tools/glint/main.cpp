@@ -19,6 +19,8 @@ constexpr const char* kUsage =
     "        render one frame headless and write an 8-bit sRGB PNG; actions act before the frame:\n"
     "        hover:ID, press:ID, focus:ID, set:ID.PROPERTY=VALUE;\n"
     "        --orientation-source SPEC [--time SECONDS] samples an orientation source instead\n"
+    "  bench UI.xml [--size WxH] [--env SOURCE] [--frames N] [--action A]...\n"
+    "        render N frames headless (60 by default) and print their times\n"
     "  view UI.xml [--env SOURCE] [--size WxH] [--orientation-source SPEC]\n"
     "        open the UI in a window, rendered live\n"
     "  record SOURCE -o DIR [--count N]\n"
@@ -51,6 +53,7 @@ int main(int argc, char** argv) {
     if (command == "fmt") return glint::cli::fmtCommand(arguments);
     if (command == "view") return glint::cli::viewCommand(arguments);
     if (command == "bake") return glint::cli::bakeCommand(arguments);
+    if (command == "bench") return glint::cli::benchCommand(arguments);
     if (command == "record") return glint::cli::recordCommand(arguments);
     if (command == "calibrate") return glint::cli::calibrateCommand(arguments);
     if (command == "version" || command == "--version") {

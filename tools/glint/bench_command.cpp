@@ -1,0 +1,106 @@
+// glint bench: how long a UI's frames take on the headless backend, for measuring one's own UI the way
+// bench/render_bench measures the samples.
+#include "command_line.h"
+#include "commands.h"
+#include "snapshot/snapshot.h"
+
+#include <algorithm>
+#include <charconv>
+#include <chrono>
+#include <cstdio>
+#include <vector>
+
+namespace glint::cli {
+namespace {
+
+double millisecondsSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The value below which `fraction` of the sorted times lie (nearest rank).
+double percentile(const std::vector<double>& sorted, double fraction) {
+    const std::size_t rank = static_cast<std::size_t>(fraction * static_cast<double>(sorted.size() - 1) + 0.5);
+    return sorted[std::min(rank, sorted.size() - 1)];
+}
+
+}  // namespace
+
+int benchCommand(const std::vector<std::string>& arguments) {
+    Result<ParsedArguments> parsed = parseArguments(arguments, {"--size", "--env", "--frames", "--action"}, {});
+    if (!parsed) {
+        std::fprintf(stderr, "glint bench: %s\n", parsed.error().c_str());
+        return 2;
+    }
+    const ParsedArguments& args = parsed.value();
+    if (args.positionals.size() != 1) {
+        std::fputs("usage: glint bench UI.xml [--size WxH] [--env SOURCE] [--frames N] [--action A]...\n", stderr);
+        return 2;
+    }
+    SnapshotRequest request;
+    request.uiPath = args.positionals.front();
+    request.environment = args.option("--env");
+    for (const auto& [name, value] : args.options) {
+        if (name == "--action") request.actions.push_back(value);
+    }
+    if (const auto size = args.option("--size")) {
+        Result<PixelSize> parsedSize = parseSize(*size);
+        if (!parsedSize) {
+            std::fprintf(stderr, "glint bench: %s\n", parsedSize.error().c_str());
+            return 2;
+        }
+        request.size = parsedSize.value();
+    }
+    int frames = 60;
+    if (const auto count = args.option("--frames")) {
+        const auto [end, error] = std::from_chars(count->data(), count->data() + count->size(), frames);
+        if (error != std::errc() || end != count->data() + count->size() || frames < 1 || frames > 100000) {
+            std::fprintf(stderr, "glint bench: --frames '%s' is not a number of frames from 1 to 100000\n",
+                         count->c_str());
+            return 2;
+        }
+    }
+
+    const auto opening = std::chrono::steady_clock::now();
+    HeadlessScene scene = openHeadlessScene(request);
+    for (const Diagnostic& diagnostic : scene.diagnostics) std::fputs(formatDiagnostic(diagnostic).c_str(), stderr);
+    if (!scene.ready()) {
+        if (!scene.error.empty()) std::fprintf(stderr, "glint bench: %s\n", scene.error.c_str());
+        return 1;
+    }
+    const double openMs = millisecondsSince(opening);
+    // Each frame ends with the backend's present (glFinish headless): a frame is done when its pixels are.
+    const auto drawFrame = [&scene]() -> Result<bool> {
+        Result<bool> drawn = scene.renderer->render(*scene.ui, *scene.lighting);
+        scene.backend->present();
+        return drawn;
+    };
+    const auto first = std::chrono::steady_clock::now();
+    if (Result<bool> drawn = drawFrame(); !drawn) {
+        std::fprintf(stderr, "glint bench: %s\n", drawn.error().c_str());
+        return 1;
+    }
+    const double firstMs = millisecondsSince(first);
+    std::vector<double> times;
+    times.reserve(static_cast<std::size_t>(frames));
+    for (int i = 0; i < frames; ++i) {
+        const auto start = std::chrono::steady_clock::now();
+        if (Result<bool> drawn = drawFrame(); !drawn) {
+            std::fprintf(stderr, "glint bench: frame %d: %s\n", i + 1, drawn.error().c_str());
+            return 1;
+        }
+        times.push_back(millisecondsSince(start));
+    }
+    std::sort(times.begin(), times.end());
+    double total = 0.0;
+    for (double t : times) total += t;
+    const PixelSize size = scene.backend->framebufferSize();
+    std::printf("%s at %dx%d on %s\n", request.uiPath.c_str(), size.width, size.height,
+                scene.backend->description().c_str());
+    std::printf("  load, light and compile %.1f ms; first frame %.1f ms\n", openMs, firstMs);
+    std::printf("  %d frames: median %.2f ms, least %.2f, 90th percentile %.2f, most %.2f; %.1f frames/s\n", frames,
+                percentile(times, 0.5), times.front(), percentile(times, 0.9), times.back(),
+                1000.0 * frames / total);
+    return 0;
+}
+
+}  // namespace glint::cli
