@@ -4,6 +4,7 @@
 
 #include <glint/Color.h>
 
+#include "render/bloom.h"
 #include "render/blur.h"
 #include "render/environment_textures.h"
 #include "render/gl.h"
@@ -56,7 +57,6 @@ int bevelIndex(BevelProfile profile) {
     return 0;
 }
 
-constexpr int kBloomLevels = 4;
 constexpr float kFrostBlurPixels = 24.0f;  // Gaussian sigma of the blur behind glass at frost 1
 constexpr float kGlassThicknessPixels = 10.0f;
 constexpr float kLegibilityContrast = 4.5f;  // WCAG 2 AA for body text
@@ -136,8 +136,8 @@ struct Renderer::Impl {
     ProgramVariants surfacePrograms = surfaceVariants();
     ProgramVariants modelPrograms = modelVariants();
     ProgramVariants postPrograms = postVariants();
-    gl::Program shadowProgram, focusRingProgram, legibilityProgram, imageProgram, blurProgram, boxDownsampleProgram,
-        bloomPrefilterProgram, bloomDownProgram, bloomUpProgram;
+    gl::Program shadowProgram, focusRingProgram, legibilityProgram, imageProgram, blurProgram, boxDownsampleProgram;
+    std::unique_ptr<gl::Bloom> bloom;
     std::unique_ptr<TextRenderer> text;
     EnvironmentTextures environment;
     ImageCache images;
@@ -145,7 +145,6 @@ struct Renderer::Impl {
     gl::ColorTarget scene, backdrop;
     gl::BackdropBlur glassBlur;
     gl::ColorTarget reliefHeight, reliefScratch;  // allocated by the first relief text
-    std::array<gl::ColorTarget, kBloomLevels> bloom;
     GLuint emptyVertexArray = 0;
     GLuint surfaceVertexArray = 0;
     GLuint surfaceInstanceBuffer = 0;
@@ -633,48 +632,8 @@ struct Renderer::Impl {
         glViewport(0, 0, size.width, size.height);
     }
 
-    static void setSourceAndTarget(const gl::Program& p, const gl::ColorTarget& source, const gl::ColorTarget& target) {
-        target.bind();
-        glActiveTexture(GL_TEXTURE0);
-        glBindTexture(GL_TEXTURE_2D, source.texture());
-        glUniform1i(p.uniform("uSource"), 0);
-        glUniform2f(p.uniform("uSourceSize"), static_cast<float>(source.size().width),
-                    static_cast<float>(source.size().height));
-        glUniform2f(p.uniform("uTargetSize"), static_cast<float>(target.size().width),
-                    static_cast<float>(target.size().height));
-    }
-
-    void drawBloom() {
-        // Down: threshold straight into quarter resolution, then halve four more times.
-        glUseProgram(bloomPrefilterProgram.name());
-        setSourceAndTarget(bloomPrefilterProgram, scene, bloom[0]);
-        glUniform1f(bloomPrefilterProgram.uniform("uThreshold"), 1.0f);
-        glDrawArrays(GL_TRIANGLES, 0, 3);
-        glUseProgram(bloomDownProgram.name());
-        for (int level = 1; level < kBloomLevels; ++level) {
-            setSourceAndTarget(bloomDownProgram, bloom[level - 1], bloom[level]);
-            glDrawArrays(GL_TRIANGLES, 0, 3);
-        }
-        // Up: add each smaller level onto the next larger one.
-        glUseProgram(bloomUpProgram.name());
-        glUniform1i(bloomUpProgram.uniform("uSource"), 0);
-        glEnable(GL_BLEND);
-        glBlendFunc(GL_ONE, GL_ONE);
-        for (int level = kBloomLevels - 2; level >= 0; --level) {
-            setSourceAndTarget(bloomUpProgram, bloom[level + 1], bloom[level]);
-            glDrawArrays(GL_TRIANGLES, 0, 3);
-        }
-        glDisable(GL_BLEND);
-    }
-
     Result<bool> ensureTargets() {
-        const PixelSize half{(size.width + 1) / 2, (size.height + 1) / 2};
-        bool complete = scene.ensure(size, true) && backdrop.ensure(size);
-        PixelSize level{(half.width + 1) / 2, (half.height + 1) / 2};  // bloom starts at quarter resolution
-        for (gl::ColorTarget& target : bloom) {
-            complete = complete && target.ensure(level);
-            level = {std::max(level.width / 2, 1), std::max(level.height / 2, 1)};
-        }
+        const bool complete = scene.ensure(size, true) && backdrop.ensure(size);
         if (!complete) return Error{"the RGBA16F render targets are incomplete on " + backend.description()};
         return true;
     }
@@ -705,9 +664,6 @@ Result<std::unique_ptr<Renderer>> Renderer::create(RenderBackend& backend) {
         {&impl->imageProgram, "quad.vert.glsl", "image.frag.glsl"},
         {&impl->blurProgram, "fullscreen.vert.glsl", "blur.frag.glsl"},
         {&impl->boxDownsampleProgram, "fullscreen.vert.glsl", "box_downsample.frag.glsl"},
-        {&impl->bloomPrefilterProgram, "fullscreen.vert.glsl", "bloom_prefilter.frag.glsl"},
-        {&impl->bloomDownProgram, "fullscreen.vert.glsl", "bloom_downsample.frag.glsl"},
-        {&impl->bloomUpProgram, "fullscreen.vert.glsl", "bloom_upsample.frag.glsl"},
         {&glyphProgram, "text.vert.glsl", "text.frag.glsl"},
     };
     // The variants every UI draws with are compiled now, so that a shader that does not compile is an error here.
@@ -721,6 +677,9 @@ Result<std::unique_ptr<Renderer>> Renderer::create(RenderBackend& backend) {
         if (!built) return Error{built.error()};
         *source.program = std::move(built).value();
     }
+    Result<std::unique_ptr<gl::Bloom>> bloom = gl::Bloom::create();
+    if (!bloom) return Error{bloom.error()};
+    impl->bloom = std::move(bloom).value();
     impl->text = std::make_unique<TextRenderer>(std::move(fonts), std::move(glyphProgram));
     return std::unique_ptr<Renderer>(new Renderer(std::move(impl)));
 }
@@ -812,7 +771,11 @@ Result<bool> Renderer::render(Ui& ui, const Lighting& lighting) {
     glDisable(GL_BLEND);
 
     const DisplayDeclaration& display = tree.display;
-    if (display.bloom > 0.0f) r.drawBloom();  // without bloom, the post pass's variant reads no bloom texture
+    // Without bloom, the post pass's variant reads no bloom texture.
+    if (display.bloom > 0.0f) {
+        Result<bool> drawn = r.bloom->draw(r.scene);
+        if (!drawn) return Error{drawn.error() + " on " + r.backend.description()};
+    }
 
     glBindFramebuffer(GL_FRAMEBUFFER, r.backend.framebuffer());
     glViewport(0, 0, r.size.width, r.size.height);
@@ -824,7 +787,7 @@ Result<bool> Renderer::render(Ui& ui, const Lighting& lighting) {
     glBindTexture(GL_TEXTURE_2D, r.scene.texture());
     glUniform1i(post.uniform("uHdrFrame"), 0);
     glActiveTexture(GL_TEXTURE1);
-    glBindTexture(GL_TEXTURE_2D, r.bloom[0].texture());
+    glBindTexture(GL_TEXTURE_2D, display.bloom > 0.0f ? r.bloom->texture() : 0);
     glUniform1i(post.uniform("uBloom"), 1);
     glUniform2f(post.uniform("uViewportSize"), width, height);
     glUniform3fv(post.uniform("uBackground"), 1, glm::value_ptr(tree.background));
