@@ -36,18 +36,18 @@ EnvironmentTextures::~EnvironmentTextures() {
 void EnvironmentTextures::update(const EnvironmentMaps& maps) {
     if (resident_ && residentGeneration_ == maps.generation) return;
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-    glBindTexture(GL_TEXTURE_2D, specular_);
-    for (std::size_t level = 0; level < maps.specular.size(); ++level) {
-        uploadLevel(static_cast<GLint>(level), maps.specular[level]);
+    {
+        const gl::UploadBinding binding(specular_);
+        for (std::size_t level = 0; level < maps.specular.size(); ++level) {
+            uploadLevel(static_cast<GLint>(level), maps.specular[level]);
+        }
+        const GLint maxLevel = static_cast<GLint>(maps.specular.size()) - 1;
+        setEquirectSampling(GL_LINEAR_MIPMAP_LINEAR, maxLevel);
+        specularMaxLevel_ = static_cast<float>(maxLevel);
     }
-    const GLint maxLevel = static_cast<GLint>(maps.specular.size()) - 1;
-    setEquirectSampling(GL_LINEAR_MIPMAP_LINEAR, maxLevel);
-    specularMaxLevel_ = static_cast<float>(maxLevel);
-
-    glBindTexture(GL_TEXTURE_2D, diffuse_);
+    const gl::UploadBinding binding(diffuse_);
     uploadLevel(0, maps.diffuse);
     setEquirectSampling(GL_LINEAR, 0);
-    glBindTexture(GL_TEXTURE_2D, 0);
 
     residentGeneration_ = maps.generation;
     resident_ = true;

@@ -19,7 +19,7 @@ bool ColorTarget::ensure(PixelSize size, bool withDepth) {
     }
     if (texture_ == 0) glGenTextures(1, &texture_);
     if (framebuffer_ == 0) glGenFramebuffers(1, &framebuffer_);
-    glBindTexture(GL_TEXTURE_2D, texture_);
+    const UploadBinding binding(texture_);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA16F, size.width, size.height, 0, GL_RGBA, GL_HALF_FLOAT, nullptr);
     setClampedSampling(GL_LINEAR, GL_LINEAR);
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);

@@ -20,7 +20,7 @@ Result<ImageCache::Entry> ImageCache::load(const std::string& path) {
     Entry entry;
     entry.size = {image.value().width(), image.value().height()};
     glGenTextures(1, &entry.texture);
-    glBindTexture(GL_TEXTURE_2D, entry.texture);
+    const gl::UploadBinding binding(entry.texture);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, entry.size.width, entry.size.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
                  image.value().data());

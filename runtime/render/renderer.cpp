@@ -180,7 +180,7 @@ struct Renderer::Impl {
         overlaySize = {image.width(), image.height()};
         if (image.width() == 0 || image.height() == 0) return;
         if (overlayTexture == 0) glGenTextures(1, &overlayTexture);
-        glBindTexture(GL_TEXTURE_2D, overlayTexture);
+        const gl::UploadBinding binding(overlayTexture);
         glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
         glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width(), image.height(), 0, GL_RGBA, GL_UNSIGNED_BYTE, image.data());
         gl::setClampedSampling(GL_NEAREST, GL_NEAREST);
@@ -332,9 +332,6 @@ struct Renderer::Impl {
         DetailMaps maps;
         const auto load = [this, &maps](const std::string& path, GLuint& texture, SurfaceFeature feature) {
             if (path.empty()) return;
-            // Selected first: a map loaded on first use is uploaded on the active unit, which must not be one the
-            // environment or another map is bound to.
-            glActiveTexture(GL_TEXTURE7);
             Result<GLuint> loaded = images.texture(path);
             if (!loaded) {
                 reportOnce(loaded.error());

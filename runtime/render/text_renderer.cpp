@@ -53,7 +53,7 @@ Rect TextRenderer::textBounds(const TextRun& run) {
 void TextRenderer::uploadAtlas() {
     if (fonts_->atlasVersion() == uploadedVersion_) return;
     const Image<std::uint8_t>& atlas = fonts_->atlas();
-    glBindTexture(GL_TEXTURE_2D, atlasTexture_);
+    const gl::UploadBinding binding(atlasTexture_);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, atlas.width(), atlas.height(), 0, GL_RED, GL_UNSIGNED_BYTE, atlas.data());
     gl::setClampedSampling(GL_LINEAR, GL_LINEAR);
