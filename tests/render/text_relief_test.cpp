@@ -80,6 +80,26 @@ EdgeLuma edgeLuma(const Rgba8Image& coverage, const Rgba8Image& image) {
     return {upperSum / std::max(upperCount, 1), lowerSum / std::max(lowerCount, 1)};
 }
 
+struct Difference {
+    int largest = 0;   // of 255, over the channels
+    int compared = 0;  // pixels
+};
+
+// The largest channel difference between `a` and `b` over the pixels `where(x, y)` selects.
+template <typename Where>
+Difference largestDifference(const Rgba8Image& a, const Rgba8Image& b, Where where) {
+    Difference d;
+    for (int y = 0; y < a.height(); ++y) {
+        for (int x = 0; x < a.width(); ++x) {
+            if (!where(x, y)) continue;
+            const Rgba8 &p = a.at(x, y), &q = b.at(x, y);
+            d.largest = std::max({d.largest, std::abs(p.r - q.r), std::abs(p.g - q.g), std::abs(p.b - q.b)});
+            ++d.compared;
+        }
+    }
+    return d;
+}
+
 constexpr double kWallContrast = 20.0;  // of 255: how much brighter the wall facing the sky must be
 
 TEST(TextRelief, EngravedLettersAreLitOnTheirLowerWallsByLightFromAbove) {
@@ -109,19 +129,15 @@ TEST(TextRelief, PlateAroundTheLettersIsUnchanged) {
     const Rgba8Image coverage = render("white"), engraved = render("engraved"), plate = render("bare");
     ASSERT_FALSE(coverage.empty() || engraved.empty() || plate.empty());
     constexpr int kReach = 7;
-    int largest = 0, compared = 0;
-    for (int y = kReach; y < plate.height() - kReach; ++y) {
-        for (int x = kReach; x < plate.width() - kReach; ++x) {
-            bool nearLetters = false;
-            for (int dy = -kReach; dy <= kReach && !nearLetters; ++dy) {
-                for (int dx = -kReach; dx <= kReach && !nearLetters; ++dx) nearLetters = coverage.at(x + dx, y + dy).r > 0;
+    const auto [largest, compared] = largestDifference(engraved, plate, [&](int x, int y) {
+        if (x < kReach || y < kReach || x >= plate.width() - kReach || y >= plate.height() - kReach) return false;
+        for (int dy = -kReach; dy <= kReach; ++dy) {
+            for (int dx = -kReach; dx <= kReach; ++dx) {
+                if (coverage.at(x + dx, y + dy).r > 0) return false;  // near the letters
             }
-            if (nearLetters) continue;
-            const Rgba8 &p = engraved.at(x, y), &q = plate.at(x, y);
-            largest = std::max({largest, std::abs(p.r - q.r), std::abs(p.g - q.g), std::abs(p.b - q.b)});
-            ++compared;
         }
-    }
+        return true;
+    });
     std::printf("%d plate pixels away from the letters: largest difference from the bare plate %d/255 (bound 0)\n",
                 compared, largest);
     EXPECT_GT(compared, 1000);
@@ -135,15 +151,8 @@ TEST(TextRelief, ShallowLettersOnATranslucentPlateLeaveItAsItWas) {
     const Rgba8Image coverage = render("white"), plate = render("bare", "3", 0.5f),
                      letters = render("engraved", "0.001", 0.5f);
     ASSERT_FALSE(coverage.empty() || plate.empty() || letters.empty());
-    int largest = 0, compared = 0;
-    for (int y = 0; y < plate.height(); ++y) {
-        for (int x = 0; x < plate.width(); ++x) {
-            if (coverage.at(x, y).r < 128) continue;  // on the letters
-            const Rgba8 &p = letters.at(x, y), &q = plate.at(x, y);
-            largest = std::max({largest, std::abs(p.r - q.r), std::abs(p.g - q.g), std::abs(p.b - q.b)});
-            ++compared;
-        }
-    }
+    const auto [largest, compared] =
+        largestDifference(letters, plate, [&](int x, int y) { return coverage.at(x, y).r >= 128; });  // on the letters
     std::printf("%d pixels on the letters: largest difference from the bare half-transparent plate %d/255 (bound 1)\n",
                 compared, largest);
     EXPECT_GT(compared, 500);

@@ -36,20 +36,12 @@ int benchCommand(const std::vector<std::string>& arguments) {
         std::fputs("usage: glint bench UI.xml [--size WxH] [--env SOURCE] [--frames N] [--action A]...\n", stderr);
         return 2;
     }
-    SnapshotRequest request;
-    request.uiPath = args.positionals.front();
-    request.environment = args.option("--env");
-    for (const auto& [name, value] : args.options) {
-        if (name == "--action") request.actions.push_back(value);
+    Result<SnapshotRequest> read = sceneRequest(args);
+    if (!read) {
+        std::fprintf(stderr, "glint bench: %s\n", read.error().c_str());
+        return 2;
     }
-    if (const auto size = args.option("--size")) {
-        Result<PixelSize> parsedSize = parseSize(*size);
-        if (!parsedSize) {
-            std::fprintf(stderr, "glint bench: %s\n", parsedSize.error().c_str());
-            return 2;
-        }
-        request.size = parsedSize.value();
-    }
+    const SnapshotRequest& request = read.value();
     int frames = 60;
     if (const auto count = args.option("--frames")) {
         const auto [end, error] = std::from_chars(count->data(), count->data() + count->size(), frames);

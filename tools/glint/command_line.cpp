@@ -82,4 +82,19 @@ Result<YawPitchRollDegrees> parseOrientation(std::string_view text) {
     return YawPitchRollDegrees{angles[0], angles[1], angles[2]};
 }
 
+Result<SnapshotRequest> sceneRequest(const ParsedArguments& args) {
+    SnapshotRequest request;
+    request.uiPath = args.positionals.front();
+    request.environment = args.option("--env");
+    for (const auto& [name, value] : args.options) {
+        if (name == "--action") request.actions.push_back(value);
+    }
+    if (const auto size = args.option("--size")) {
+        Result<PixelSize> parsedSize = parseSize(*size);
+        if (!parsedSize) return Error{parsedSize.error()};
+        request.size = parsedSize.value();
+    }
+    return request;
+}
+
 }  // namespace glint::cli

@@ -4,6 +4,8 @@
 #include <glint/RenderBackend.h>
 #include <glint/Result.h>
 
+#include "snapshot/snapshot.h"
+
 #include <optional>
 #include <string>
 #include <string_view>
@@ -26,5 +28,8 @@ Result<ParsedArguments> parseArguments(const std::vector<std::string>& arguments
 Result<PixelSize> parseSize(std::string_view text);
 // "yaw,pitch,roll" in degrees.
 Result<YawPitchRollDegrees> parseOrientation(std::string_view text);
+
+// What snap and bench read alike: the UI file (the one positional), --env, --size and each --action in order.
+Result<SnapshotRequest> sceneRequest(const ParsedArguments& args);
 
 }  // namespace glint::cli

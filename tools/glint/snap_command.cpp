@@ -28,21 +28,13 @@ int snapCommand(const std::vector<std::string>& arguments) {
         return 2;
     }
 
-    SnapshotRequest request;
-    request.uiPath = args.positionals.front();
-    request.environment = args.option("--env");
+    Result<SnapshotRequest> read = sceneRequest(args);
+    if (!read) {
+        std::fprintf(stderr, "glint snap: %s\n", read.error().c_str());
+        return 2;
+    }
+    SnapshotRequest request = std::move(read).value();
     request.inspector = args.option("--inspector").has_value();
-    for (const auto& [name, value] : args.options) {
-        if (name == "--action") request.actions.push_back(value);
-    }
-    if (const auto size = args.option("--size")) {
-        Result<PixelSize> parsedSize = parseSize(*size);
-        if (!parsedSize) {
-            std::fprintf(stderr, "glint snap: %s\n", parsedSize.error().c_str());
-            return 2;
-        }
-        request.size = parsedSize.value();
-    }
     if (const auto orientation = args.option("--orientation")) {
         Result<YawPitchRollDegrees> angles = parseOrientation(*orientation);
         if (!angles) {
