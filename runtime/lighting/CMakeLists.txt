@@ -11,6 +11,7 @@ add_library(glint_lighting STATIC
   environment_image.cpp
   environment_baker.cpp
   orientation.cpp
+  simd.cpp
   map_preview.cpp)
 target_include_directories(glint_lighting PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/runtime)
 target_link_libraries(glint_lighting PUBLIC glm::glm PRIVATE glint_io ${OpenCV_LIBS} glint_warnings)
@@ -19,3 +20,6 @@ target_include_directories(glint_lighting SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 # multiply-adds written for the vectoriser. GCC 12 at -O2 (the RelWithDebInfo default) uses the "very cheap" cost
 # model, which leaves them scalar. The -O3 cost model fixes that without -O3's other changes.
 target_compile_options(glint_lighting PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fvect-cost-model=dynamic>)
+# The wide copies (simd.h) pass 8-lane vectors through always-inline templates that GCC instantiates for the
+# baseline first and warns that a baseline call would pass them differently; no such call is made.
+target_compile_options(glint_lighting PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-psabi>)

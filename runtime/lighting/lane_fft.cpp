@@ -1,5 +1,7 @@
 #include "lighting/lane_fft.h"
 
+#include "lighting/simd.h"
+
 #include <cmath>
 #include <algorithm>
 #include <numbers>
@@ -25,28 +27,34 @@ LaneFft::LaneFft(int size) : size_(size < 1 ? 1 : size) {
     }
 }
 
-void LaneFft::transform(float* re, float* im, int lanes, float sign) const {
-    if (!powerOfTwo_) {
-        direct(re, im, lanes, sign);
-        return;
-    }
+namespace {
+
+// The radix-2 transform; its butterflies are loops over the lanes, which the vectoriser widens to the target's
+// registers: compiled once for the baseline and once for AVX2 (simd.h), the same operations per lane in each.
+GLINT_ALWAYS_INLINE void radix2(float* re, float* im, int lanes, float sign, int size, const int* bitReversed,
+                                const float* cosines, const float* sines) {
     const auto at = [lanes](float* data, int k) { return data + static_cast<std::ptrdiff_t>(k) * lanes; };
-    for (int k = 0; k < size_; ++k) {
-        const int partner = bitReversed_[static_cast<std::size_t>(k)];
+    for (int k = 0; k < size; ++k) {
+        const int partner = bitReversed[k];
         if (partner <= k) continue;
+        float* __restrict aRe = at(re, k);
+        float* __restrict bRe = at(re, partner);
+        float* __restrict aIm = at(im, k);
+        float* __restrict bIm = at(im, partner);
         for (int l = 0; l < lanes; ++l) {
-            std::swap(at(re, k)[l], at(re, partner)[l]);
-            std::swap(at(im, k)[l], at(im, partner)[l]);
+            const float r = aRe[l], i = aIm[l];
+            aRe[l] = bRe[l], aIm[l] = bIm[l];
+            bRe[l] = r, bIm[l] = i;
         }
     }
     // Iterative Cooley-Tukey (decimation in time) after the bit-reversal permutation.
-    for (int length = 2; length <= size_; length <<= 1) {
+    for (int length = 2; length <= size; length <<= 1) {
         const int half = length / 2;
-        const int step = size_ / length;
-        for (int start = 0; start < size_; start += length) {
+        const int step = size / length;
+        for (int start = 0; start < size; start += length) {
             for (int k = 0; k < half; ++k) {
-                const float wr = cos_[static_cast<std::size_t>(k * step)];
-                const float wi = sign * sin_[static_cast<std::size_t>(k * step)];
+                const float wr = cosines[k * step];
+                const float wi = sign * sines[k * step];
                 float* __restrict aRe = at(re, start + k);
                 float* __restrict aIm = at(im, start + k);
                 float* __restrict bRe = at(re, start + k + half);
@@ -62,6 +70,34 @@ void LaneFft::transform(float* re, float* im, int lanes, float sign) const {
             }
         }
     }
+}
+
+void radix2Baseline(float* re, float* im, int lanes, float sign, int size, const int* bitReversed, const float* cosines,
+                    const float* sines) {
+    radix2(re, im, lanes, sign, size, bitReversed, cosines, sines);
+}
+
+#if GLINT_HAVE_AVX2_PATH
+GLINT_TARGET_AVX2 void radix2Wide(float* re, float* im, int lanes, float sign, int size, const int* bitReversed,
+                                  const float* cosines, const float* sines) {
+    radix2(re, im, lanes, sign, size, bitReversed, cosines, sines);
+}
+#endif
+
+}  // namespace
+
+void LaneFft::transform(float* re, float* im, int lanes, float sign) const {
+    if (!powerOfTwo_) {
+        direct(re, im, lanes, sign);
+        return;
+    }
+#if GLINT_HAVE_AVX2_PATH
+    if (simd::wide()) {
+        radix2Wide(re, im, lanes, sign, size_, bitReversed_.data(), cos_.data(), sin_.data());
+        return;
+    }
+#endif
+    radix2Baseline(re, im, lanes, sign, size_, bitReversed_.data(), cos_.data(), sin_.data());
 }
 
 // Sizes that are not powers of two only come from unusual map sizes (tools, tests): a plain O(n^2) transform.

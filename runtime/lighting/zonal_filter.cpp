@@ -2,6 +2,7 @@
 
 #include "lighting/equirect.h"
 #include "lighting/lane_fft.h"
+#include "lighting/simd.h"
 
 #include <algorithm>
 #include <cmath>
@@ -40,10 +41,19 @@ double kernelWeight(const ZonalKernel& kernel, double cosAngle) {
 // s' = Hs - 1 - s). So with P_o = sum_s (kappa_os + kappa_os') / 2 (L_s + L_s') and
 // Q_o = sum_s (kappa_os - kappa_os') / 2 (L_s - L_s') over the upper half of the source rows, row o's spectrum
 // is P_o + Q_o and row o''s is P_o - Q_o: half the products of the full sum over every (o, s).
+//
+// The tables keep, per block of kFloatLanes frequencies, output row and parity, a run of source rows for each half
+// of the block (kHalfLanes frequencies: where one of its lanes is kept) and the coefficients over their union,
+// zero in a half outside its own run. The baseline path walks each half over its own run; the wide path walks the
+// union, where the zeros add exactly nothing (s + 0 * x = s for finite x), so both give the same sums.
+constexpr int kHalfLanes = kFloatLanes / 2;
+
 struct Run {
-    int firstSourceRow = 0;
+    int firstSourceRow = 0;  // the union of the halves' runs
     int count = 0;
-    std::size_t offset = 0;  // into coefficients
+    std::size_t offset = 0;  // into coefficients, one block per source row of the union
+    int halfFirst[2] = {0, 0};
+    int halfCount[2] = {0, 0};
 };
 
 struct FilterTables {
@@ -146,19 +156,34 @@ std::unique_ptr<FilterTables> buildTables(const ZonalKernel& kernel, int sourceW
         for (int o = 0; o < halfOut; ++o) {
             const double dropped = kDroppedHarmonic * rowWeights[static_cast<std::size_t>(o)];
             for (int parity = 0; parity < 2; ++parity) {
-                int first = -1, last = -1;
-                for (int s = 0; s < halfSource; ++s) {
-                    if (parity == 1 && 2 * s + 1 == sourceHeight) continue;  // the middle row has no difference
-                    for (int lane = 0; lane < kFloatLanes; ++lane) {
-                        if (!kept(o, block * kFloatLanes + lane, s, dropped)) continue;
-                        if (first < 0) first = s;
-                        last = s;
+                Run run;
+                run.offset = tables->coefficients.size();
+                int unionFirst = -1, unionEnd = -1;
+                for (int half = 0; half < 2; ++half) {
+                    int first = -1, last = -1;
+                    for (int s = 0; s < halfSource; ++s) {
+                        if (parity == 1 && 2 * s + 1 == sourceHeight) continue;  // the middle row has no difference
+                        for (int lane = half * kHalfLanes; lane < (half + 1) * kHalfLanes; ++lane) {
+                            if (!kept(o, block * kFloatLanes + lane, s, dropped)) continue;
+                            if (first < 0) first = s;
+                            last = s;
+                        }
                     }
+                    run.halfFirst[half] = std::max(first, 0);
+                    run.halfCount[half] = first < 0 ? 0 : last - first + 1;
+                    if (first < 0) continue;
+                    unionFirst = unionFirst < 0 ? first : std::min(unionFirst, first);
+                    unionEnd = std::max(unionEnd, last + 1);
                 }
-                Run run{std::max(first, 0), first < 0 ? 0 : last - first + 1, tables->coefficients.size()};
+                run.firstSourceRow = std::max(unionFirst, 0);
+                run.count = unionFirst < 0 ? 0 : unionEnd - unionFirst;
                 for (int s = run.firstSourceRow; s < run.firstSourceRow + run.count; ++s) {
                     FloatLanes lanes{};
-                    for (int lane = 0; lane < kFloatLanes; ++lane) lanes[lane] = coefficient(o, block * kFloatLanes + lane, s, parity);
+                    for (int lane = 0; lane < kFloatLanes; ++lane) {
+                        const int half = lane / kHalfLanes;
+                        const bool inside = s >= run.halfFirst[half] && s < run.halfFirst[half] + run.halfCount[half];
+                        lanes[lane] = inside ? coefficient(o, block * kFloatLanes + lane, s, parity) : 0.0f;
+                    }
                     tables->coefficients.push_back(lanes);
                 }
                 tables->runs.push_back(run);
@@ -197,26 +222,38 @@ struct Workspace {
 
 // sums[k] = sum over the run's source rows of kappa * rows[k], k = channel re, channel im: the inner loop of every
 // zonal filter. The six sums stay in registers, one lane per frequency, so each source row costs seven loads and
-// six multiply-adds and nothing is stored until the run ends.
-void accumulateRun(const FloatLanes* __restrict kappa, const FloatLanes* __restrict rows, int count, FloatLanes* sums) {
-    FloatLanes s0{}, s1{}, s2{}, s3{}, s4{}, s5{};
-    for (int i = 0; i < count; ++i, rows += 6) {
-        const FloatLanes k = kappa[i];
-        s0 += k * rows[0];
-        s1 += k * rows[1];
-        s2 += k * rows[2];
-        s3 += k * rows[3];
-        s4 += k * rows[4];
-        s5 += k * rows[5];
+// six multiply-adds and nothing is stored until the run ends. V is Lanes4 (a half of the block per pass, over
+// that half's run) or Lanes8 (the whole block over the union).
+template <class V>
+GLINT_ALWAYS_INLINE void accumulateRun(const Run& run, const FloatLanes* __restrict coefficients,
+                                       const FloatLanes* __restrict rows, FloatLanes* __restrict sums) {
+    constexpr int width = kLaneWidth<V>;
+    for (int part = 0; part < kFloatLanes / width; ++part) {
+        const bool whole = width == kFloatLanes;
+        const int first = whole ? run.firstSourceRow : run.halfFirst[part];
+        const int count = whole ? run.count : run.halfCount[part];
+        const FloatLanes* kappa = coefficients + run.offset + static_cast<std::size_t>(first - run.firstSourceRow);
+        const FloatLanes* row = rows + static_cast<std::ptrdiff_t>(first) * 6;
+        V s0{}, s1{}, s2{}, s3{}, s4{}, s5{};
+        for (int i = 0; i < count; ++i, row += 6) {
+            const V k = loadLanes<V>(kappa[i], part);
+            s0 += k * loadLanes<V>(row[0], part);
+            s1 += k * loadLanes<V>(row[1], part);
+            s2 += k * loadLanes<V>(row[2], part);
+            s3 += k * loadLanes<V>(row[3], part);
+            s4 += k * loadLanes<V>(row[4], part);
+            s5 += k * loadLanes<V>(row[5], part);
+        }
+        storeLanes<V>(sums[0], part, s0), storeLanes<V>(sums[1], part, s1), storeLanes<V>(sums[2], part, s2);
+        storeLanes<V>(sums[3], part, s3), storeLanes<V>(sums[4], part, s4), storeLanes<V>(sums[5], part, s5);
     }
-    sums[0] = s0, sums[1] = s1, sums[2] = s2, sums[3] = s3, sums[4] = s4, sums[5] = s5;
 }
 
 // Adds harmonic m of every output signal (re[signal], im[signal], already shifted to the output columns) to the
 // inverse transform's input: it lands on m mod Wo, its conjugate (-m) on -m mod Wo. Signal l < pairs is the real
 // part of lane l, signal l >= pairs the imaginary part of lane l - pairs, entering as i times its value.
-void fold(int m, int sourceWidth, int outWidth, int signals, const float* __restrict re, const float* __restrict im,
-          float* __restrict zRe, float* __restrict zIm) {
+GLINT_ALWAYS_INLINE void fold(int m, int sourceWidth, int outWidth, int signals, const float* __restrict re,
+                              const float* __restrict im, float* __restrict zRe, float* __restrict zIm) {
     const int pairs = (signals + 1) / 2;
     const int q = m % outWidth;
     float* toRe = zRe + static_cast<std::ptrdiff_t>(q) * pairs;
@@ -231,51 +268,54 @@ void fold(int m, int sourceWidth, int outWidth, int signals, const float* __rest
     for (int l = 0; l < signals - pairs; ++l) toRe[l] += im[pairs + l], toIm[l] += re[pairs + l];
 }
 
-void filterAligned(const EquirectSpectrum& source, const FilterTables& tables, MutableRadianceView destination) {
-    thread_local Workspace workspace;
+// Row o's harmonics of channel c, shifted to the output columns and scaled by the row's normalisation (the
+// inverse transform is linear), into the block's [lane][signal] buffers.
+GLINT_ALWAYS_INLINE void keep(int o, int outHeight, int signals, float scale, const FloatLanes* spectrum, const FloatLanes& phaseRe,
+                              const FloatLanes& phaseIm, float* __restrict harmonicRe, float* __restrict harmonicIm) {
+    for (int c = 0; c < 3; ++c) {
+        const FloatLanes& sre = spectrum[2 * c];
+        const FloatLanes& sim = spectrum[2 * c + 1];
+        for (int lane = 0; lane < kFloatLanes; ++lane) {
+            const float pr = phaseRe[lane] * scale, pi = phaseIm[lane] * scale;
+            const std::size_t at = static_cast<std::size_t>(lane) * signals + static_cast<std::size_t>(c * outHeight + o);
+            harmonicRe[at] = sre[lane] * pr - sim[lane] * pi;
+            harmonicIm[at] = sre[lane] * pi + sim[lane] * pr;
+        }
+    }
+}
+
+// The per-block work of filterAligned: the accumulation over source rows, the split into mirrored rows and the
+// scatter of the harmonics into the inverse transform's input.
+template <class V>
+GLINT_ALWAYS_INLINE void filterBlocks(const EquirectSpectrum& source, const FilterTables& tables, Workspace& workspace) {
     const int outWidth = tables.outWidth, outHeight = tables.outHeight, halfOut = (outHeight + 1) / 2;
-    const int signals = 3 * outHeight;  // c * Ho + o
-    const int pairs = (signals + 1) / 2;  // two real output rows per complex inverse transform
-    workspace.re.assign(static_cast<std::size_t>(outWidth) * pairs, 0.0f);
-    workspace.im.assign(workspace.re.size(), 0.0f);
-    workspace.harmonicRe.resize(static_cast<std::size_t>(kFloatLanes) * signals);
-    workspace.harmonicIm.resize(workspace.harmonicRe.size());
+    const int signals = 3 * outHeight;
     float* zRe = workspace.re.data();
     float* zIm = workspace.im.data();
-    // Row o's harmonics of channel c, shifted to the output columns and scaled by the row's normalisation (the
-    // inverse transform is linear), into the block's [lane][signal] buffers.
-    const auto keep = [&](int o, const FloatLanes* spectrum, FloatLanes pr, FloatLanes pi) {
-        const float scale = tables.rowScale[static_cast<std::size_t>(o)];
-        pr *= scale;
-        pi *= scale;
-        for (int c = 0; c < 3; ++c) {
-            const FloatLanes re = spectrum[2 * c] * pr - spectrum[2 * c + 1] * pi;
-            const FloatLanes im = spectrum[2 * c] * pi + spectrum[2 * c + 1] * pr;
-            for (int lane = 0; lane < kFloatLanes; ++lane) {
-                const std::size_t at = static_cast<std::size_t>(lane) * signals + static_cast<std::size_t>(c * outHeight + o);
-                workspace.harmonicRe[at] = re[lane];
-                workspace.harmonicIm[at] = im[lane];
-            }
-        }
-    };
-
     const int frequencies = source.frequencies();
     for (int block = 0; block < tables.blocks; ++block) {
         const FloatLanes* sums = source.mirrored(block, 0);
         const FloatLanes* differences = source.mirrored(block, 1);
-        const FloatLanes pr = tables.phaseRe[static_cast<std::size_t>(block)], pi = tables.phaseIm[static_cast<std::size_t>(block)];
+        const FloatLanes& pr = tables.phaseRe[static_cast<std::size_t>(block)];
+        const FloatLanes& pi = tables.phaseIm[static_cast<std::size_t>(block)];
         for (int o = 0; o < halfOut; ++o) {
             FloatLanes p[6], q[6];
-            const Run& even = tables.run(block, o, 0);
-            const Run& odd = tables.run(block, o, 1);
-            accumulateRun(tables.coefficients.data() + even.offset, sums + static_cast<std::ptrdiff_t>(even.firstSourceRow) * 6,
-                          even.count, p);
-            accumulateRun(tables.coefficients.data() + odd.offset, differences + static_cast<std::ptrdiff_t>(odd.firstSourceRow) * 6,
-                          odd.count, q);
+            accumulateRun<V>(tables.run(block, o, 0), tables.coefficients.data(), sums, p);
+            accumulateRun<V>(tables.run(block, o, 1), tables.coefficients.data(), differences, q);
             FloatLanes upper[6], lower[6];
-            for (int k = 0; k < 6; ++k) upper[k] = p[k] + q[k], lower[k] = p[k] - q[k];
-            keep(o, upper, pr, pi);
-            if (outHeight - 1 - o != o) keep(outHeight - 1 - o, lower, pr, pi);
+            for (int k = 0; k < 6; ++k) {
+                for (int part = 0; part < kFloatLanes / kLaneWidth<V>; ++part) {
+                    const V a = loadLanes<V>(p[k], part), b = loadLanes<V>(q[k], part);
+                    storeLanes<V>(upper[k], part, a + b);
+                    storeLanes<V>(lower[k], part, a - b);
+                }
+            }
+            keep(o, outHeight, signals, tables.rowScale[static_cast<std::size_t>(o)], upper, pr, pi,
+                 workspace.harmonicRe.data(), workspace.harmonicIm.data());
+            if (outHeight - 1 - o != o) {
+                keep(outHeight - 1 - o, outHeight, signals, tables.rowScale[static_cast<std::size_t>(outHeight - 1 - o)],
+                     lower, pr, pi, workspace.harmonicRe.data(), workspace.harmonicIm.data());
+            }
         }
         for (int lane = 0; lane < kFloatLanes && block * kFloatLanes + lane < frequencies; ++lane) {
             const std::size_t at = static_cast<std::size_t>(lane) * signals;
@@ -283,6 +323,38 @@ void filterAligned(const EquirectSpectrum& source, const FilterTables& tables, M
                  workspace.harmonicIm.data() + at, zRe, zIm);
         }
     }
+}
+
+void filterBlocksBaseline(const EquirectSpectrum& source, const FilterTables& tables, Workspace& workspace) {
+    filterBlocks<Lanes4>(source, tables, workspace);
+}
+
+#if GLINT_HAVE_AVX2_PATH
+GLINT_TARGET_AVX2 void filterBlocksWide(const EquirectSpectrum& source, const FilterTables& tables, Workspace& workspace) {
+    filterBlocks<Lanes8>(source, tables, workspace);
+}
+#endif
+
+void filterAligned(const EquirectSpectrum& source, const FilterTables& tables, MutableRadianceView destination) {
+    thread_local Workspace workspace;
+    const int outWidth = tables.outWidth, outHeight = tables.outHeight;
+    const int signals = 3 * outHeight;  // c * Ho + o
+    const int pairs = (signals + 1) / 2;  // two real output rows per complex inverse transform
+    workspace.re.assign(static_cast<std::size_t>(outWidth) * pairs, 0.0f);
+    workspace.im.assign(workspace.re.size(), 0.0f);
+    workspace.harmonicRe.resize(static_cast<std::size_t>(kFloatLanes) * signals);
+    workspace.harmonicIm.resize(workspace.harmonicRe.size());
+#if GLINT_HAVE_AVX2_PATH
+    if (simd::wide()) {
+        filterBlocksWide(source, tables, workspace);
+    } else {
+        filterBlocksBaseline(source, tables, workspace);
+    }
+#else
+    filterBlocksBaseline(source, tables, workspace);
+#endif
+    float* zRe = workspace.re.data();
+    float* zIm = workspace.im.data();
     tables.inverse.inverse(zRe, zIm, pairs);
     // Rounding leaves tiny negatives where every weight is zero; radiance is never negative.
     for (std::size_t i = 0; i < workspace.re.size(); ++i) zRe[i] = std::max(zRe[i], 0.0f), zIm[i] = std::max(zIm[i], 0.0f);

@@ -10,6 +10,11 @@ glint_add_test(lighting_tests
     environment_baker_test.cpp
     image_fuzz_regressions_test.cpp
     radiance_decode_test.cpp
+    simd_paths_test.cpp
   LIBS glint_lighting glint_io ${OpenCV_LIBS}
   LABELS lighting)
 target_include_directories(lighting_tests SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+# Every test again on the baseline copies of the wide loops (runtime/lighting/simd.h), so that both paths meet
+# the accuracy bounds; a no-op difference on machines without AVX2.
+gtest_discover_tests(lighting_tests TEST_SUFFIX .BaselineSimd DISCOVERY_TIMEOUT 60
+  PROPERTIES LABELS lighting ENVIRONMENT GLINT_SIMD=default)

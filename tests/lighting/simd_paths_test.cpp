@@ -1,0 +1,57 @@
+// The filters' wide (AVX2) and baseline copies (lighting/simd.h) are one source compiled twice, with the same
+// operations per lane: they must give the same bits. On a machine without AVX2 both runs take the baseline.
+// The whole suite also runs again with GLINT_SIMD=default (tests/lighting/CMakeLists.txt), so every accuracy
+// bound holds for the baseline as well.
+#include "lighting/diffuse_map.h"
+#include "lighting/equirect_spectrum.h"
+#include "lighting/simd.h"
+#include "lighting/specular_chain.h"
+#include "test_probes.h"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <vector>
+
+namespace glint {
+namespace {
+
+struct Bake {
+    EquirectSpectrum spectrum;
+    std::vector<RadianceImage> chain;
+    RadianceImage diffuse{64, 32};
+};
+
+Bake bake(const RadianceImage& probe, bool baseline) {
+    simd::forceBaseline(baseline);
+    Bake out;
+    computeSpectrum(probe.view(), out.spectrum);
+    out.chain = buildSpecularChain(probe.view(), out.spectrum, 5);
+    convolveDiffuse(out.spectrum, out.diffuse.view());
+    simd::forceBaseline(false);
+    return out;
+}
+
+bool sameBits(const RadianceImage& a, const RadianceImage& b) {
+    return a.width() == b.width() && a.height() == b.height() &&
+           std::memcmp(a.data(), b.data(), sizeof(glm::vec3) * static_cast<std::size_t>(a.width()) * a.height()) == 0;
+}
+
+TEST(LightingSimd, WideAndBaselineFiltersGiveTheSameBits) {
+    std::printf("wide path %s on this machine\n", simd::wide() ? "runs" : "does not run");
+    for (const testing::Probe& probe : testing::kProbes) {
+        const RadianceImage source = testing::loadProbe(probe);
+        const Bake wide = bake(source, false), baseline = bake(source, true);
+        ASSERT_EQ(wide.spectrum.mirroredRows.size(), baseline.spectrum.mirroredRows.size());
+        EXPECT_EQ(std::memcmp(wide.spectrum.mirroredRows.data(), baseline.spectrum.mirroredRows.data(),
+                              sizeof(FloatLanes) * wide.spectrum.mirroredRows.size()),
+                  0)
+            << probe.name << ": spectrum";
+        ASSERT_EQ(wide.chain.size(), baseline.chain.size());
+        for (std::size_t k = 0; k < wide.chain.size(); ++k) EXPECT_TRUE(sameBits(wide.chain[k], baseline.chain[k])) << probe.name << ": level " << k;
+        EXPECT_TRUE(sameBits(wide.diffuse, baseline.diffuse)) << probe.name << ": diffuse";
+    }
+}
+
+}  // namespace
+}  // namespace glint
