@@ -2,6 +2,7 @@
 
 #include "camera/dual_hemisphere.h"
 #include "lighting/equirect.h"
+#include "lighting/simd.h"
 
 #include <glm/geometric.hpp>
 
@@ -279,59 +280,138 @@ void Stitcher::prepare(CameraSamples front, CameraSamples back) {
     if (!settings_.back) back_.mean = front_.mean;
 }
 
-glm::vec3 Stitcher::read(CameraSamples samples, const CameraState& state, const CameraTap& tap, const Footprint& footprint) const {
-    const glm::vec3* top = samples + footprint.base;
-    const glm::vec3* bottom = top + state.grid.width;
-    const glm::vec3 upper = top[0] + (top[1] - top[0]) * footprint.tx;
-    const glm::vec3 lower = bottom[0] + (bottom[1] - bottom[0]) * footprint.tx;
-    glm::vec3 value = upper + (lower - upper) * footprint.ty;
-    // Only the blur fill replaces part of a tap; the other fills' taps carry no fill weight.
-    if (settings_.fill == FillMethod::Blur && tap.fill > 0.0f) {
-        const float sx = tap.x * static_cast<float>(kBlurWidth) / static_cast<float>(state.grid.width);
-        const float sy = tap.y * static_cast<float>(kBlurHeight) / static_cast<float>(state.grid.height);
-        const glm::vec3 blurred = samplePixel(state.blurred.view(), sx, sy);
-        const glm::vec3 fill = blurred + (state.mean - blurred) * tap.mean;
-        value += (fill - value) * tap.fill;
-    }
-    return value;
+glm::vec3 Stitcher::blurFill(const CameraState& state, const CameraTap& tap, glm::vec3 value) const {
+    const float sx = tap.x * static_cast<float>(kBlurWidth) / static_cast<float>(state.grid.width);
+    const float sy = tap.y * static_cast<float>(kBlurHeight) / static_cast<float>(state.grid.height);
+    const glm::vec3 blurred = samplePixel(state.blurred.view(), sx, sy);
+    const glm::vec3 fill = blurred + (state.mean - blurred) * tap.mean;
+    return value + (fill - value) * tap.fill;
 }
+
+namespace {
+
+// A tap's bilinear read as one vector per pixel, (r, g, b) in lanes 0-2: each lane sees the operations of
+// glm's a + (b - a) * t, so the values are those of the scalar formula. Every load stays within the two pixels
+// of a footprint row (the second pixel is read at float offset 2 and shifted down a lane), so nothing past the
+// grid's last pixel is touched.
+using Pixel4 = float __attribute__((vector_size(16)));
+using UnalignedPixel4 = float __attribute__((vector_size(16), aligned(4), may_alias));
+
+GLINT_ALWAYS_INLINE Pixel4 pixelPair(const float* first, Pixel4& second) {
+    const Pixel4 next = *reinterpret_cast<const UnalignedPixel4*>(first + 2);  // (z0, r1, g1, b1)
+    second = __builtin_shufflevector(next, next, 1, 2, 3, 3);
+    return *reinterpret_cast<const UnalignedPixel4*>(first);  // (r0, g0, b0, r1)
+}
+
+GLINT_ALWAYS_INLINE Pixel4 bilinear(const glm::vec3* top, int gridWidth, float tx, float ty) {
+    Pixel4 topRight, bottomRight;
+    const Pixel4 topLeft = pixelPair(&top->x, topRight);
+    const Pixel4 bottomLeft = pixelPair(&top[gridWidth].x, bottomRight);
+    const Pixel4 upper = topLeft + (topRight - topLeft) * tx;
+    const Pixel4 lower = bottomLeft + (bottomRight - bottomLeft) * tx;
+    return upper + (lower - upper) * ty;
+}
+
+GLINT_ALWAYS_INLINE void storePixel(glm::vec3& to, Pixel4 value) { to = glm::vec3(value[0], value[1], value[2]); }
+GLINT_ALWAYS_INLINE Pixel4 toPixel4(glm::vec3 value) { return Pixel4{value.x, value.y, value.z, 0.0f}; }
+
+}  // namespace
+
+// The stitches' texel loops, compiled for the baseline and for AVX2 (simd.h). The tables' pointers are taken
+// once per call: the compiler cannot tell that the maps' stores leave the Stitcher's members alone.
+struct Stitcher::Loops {
+    struct Camera {
+        const Stitcher& stitcher;
+        CameraSamples samples;
+        const CameraState& state;
+        const CameraTap* __restrict taps;
+        const Footprint* __restrict footprints;
+        bool blur;
+
+        GLINT_ALWAYS_INLINE Pixel4 read(std::size_t i) const {
+            const Footprint& footprint = footprints[i];
+            Pixel4 value = bilinear(samples + footprint.base, state.grid.width, footprint.tx, footprint.ty);
+            // Only the blur fill replaces part of a tap; the other fills' taps carry no fill weight.
+            if (blur && taps[i].fill > 0.0f) value = toPixel4(stitcher.blurFill(state, taps[i], glm::vec3(value[0], value[1], value[2])));
+            return value;
+        }
+    };
+
+    GLINT_ALWAYS_INLINE static void dual(const Stitcher& stitcher, CameraSamples front, CameraSamples back, MutableRadianceView dual) {
+        const int height = stitcher.settings_.dualHeight;
+        const int width = 2 * height;
+        const bool blur = stitcher.settings_.fill == FillMethod::Blur;
+        const Camera frontCamera{stitcher, front, stitcher.front_, stitcher.dualTaps_.data(), stitcher.dualFootprints_.data(), blur};
+        const Camera backCamera{stitcher, back, stitcher.back_, stitcher.dualTaps_.data(), stitcher.dualFootprints_.data(), blur};
+        const bool hasBack = stitcher.settings_.back.has_value();
+        for (int y = 0; y < height; ++y) {
+            const std::size_t base = static_cast<std::size_t>(y) * static_cast<std::size_t>(width);
+            glm::vec3* row = dual.row(y);
+            for (int x = 0; x < height; ++x) storePixel(row[x], frontCamera.read(base + static_cast<std::size_t>(x)));
+            if (!hasBack) {
+                std::fill(row + height, row + width, stitcher.back_.mean);
+                continue;
+            }
+            for (int x = height; x < width; ++x) storePixel(row[x], backCamera.read(base + static_cast<std::size_t>(x)));
+        }
+    }
+
+    GLINT_ALWAYS_INLINE static void equirect(const Stitcher& stitcher, CameraSamples front, CameraSamples back,
+                                             MutableRadianceView equirectMap) {
+        const int width = stitcher.settings_.equirectWidth;
+        const bool blur = stitcher.settings_.fill == FillMethod::Blur;
+        const Camera frontCamera{stitcher, front, stitcher.front_, stitcher.equirectFront_.data(),
+                                 stitcher.equirectFrontFootprints_.data(), blur};
+        const Camera backCamera{stitcher, back, stitcher.back_, stitcher.equirectBack_.data(),
+                                stitcher.equirectBackFootprints_.data(), blur};
+        const bool hasBack = stitcher.settings_.back.has_value();
+        const float* __restrict weights = stitcher.equirectFrontWeight_.data();
+        const Pixel4 backMean = toPixel4(stitcher.back_.mean);
+        for (int y = 0; y < width / 2; ++y) {
+            const std::size_t base = static_cast<std::size_t>(y) * static_cast<std::size_t>(width);
+            glm::vec3* row = equirectMap.row(y);
+            for (int x = 0; x < width; ++x) {
+                const std::size_t i = base + static_cast<std::size_t>(x);
+                const float weight = weights[i];
+                Pixel4 value{};
+                if (weight > 0.0f) value += weight * frontCamera.read(i);
+                if (weight < 1.0f) value += (1.0f - weight) * (hasBack ? backCamera.read(i) : backMean);
+                storePixel(row[x], value);
+            }
+        }
+    }
+
+    static void dualBaseline(const Stitcher& stitcher, CameraSamples front, CameraSamples back, MutableRadianceView map) {
+        dual(stitcher, front, back, map);
+    }
+    static void equirectBaseline(const Stitcher& stitcher, CameraSamples front, CameraSamples back, MutableRadianceView map) {
+        equirect(stitcher, front, back, map);
+    }
+#if GLINT_HAVE_AVX2_PATH
+    GLINT_TARGET_AVX2 static void dualWide(const Stitcher& stitcher, CameraSamples front, CameraSamples back, MutableRadianceView map) {
+        dual(stitcher, front, back, map);
+    }
+    GLINT_TARGET_AVX2 static void equirectWide(const Stitcher& stitcher, CameraSamples front, CameraSamples back,
+                                               MutableRadianceView map) {
+        equirect(stitcher, front, back, map);
+    }
+#endif
+};
 
 void Stitcher::stitchDual(CameraSamples front, CameraSamples back, MutableRadianceView dual) {
     prepare(front, back);
-    const int height = settings_.dualHeight;
-    const int width = 2 * height;
-    for (int y = 0; y < height; ++y) {
-        const std::size_t base = static_cast<std::size_t>(y) * static_cast<std::size_t>(width);
-        glm::vec3* row = dual.row(y);
-        for (int x = 0; x < height; ++x) {
-            const std::size_t i = base + static_cast<std::size_t>(x);
-            row[x] = read(front, front_, dualTaps_[i], dualFootprints_[i]);
-        }
-        for (int x = height; x < width; ++x) {
-            const std::size_t i = base + static_cast<std::size_t>(x);
-            row[x] = settings_.back ? read(back, back_, dualTaps_[i], dualFootprints_[i]) : back_.mean;
-        }
-    }
+#if GLINT_HAVE_AVX2_PATH
+    if (simd::wide()) return Loops::dualWide(*this, front, back, dual);
+#endif
+    Loops::dualBaseline(*this, front, back, dual);
 }
 
 void Stitcher::stitchEquirect(CameraSamples front, CameraSamples back, MutableRadianceView equirectMap) {
     prepare(front, back);
-    const int width = settings_.equirectWidth;
-    for (int y = 0; y < width / 2; ++y) {
-        const std::size_t base = static_cast<std::size_t>(y) * static_cast<std::size_t>(width);
-        glm::vec3* row = equirectMap.row(y);
-        for (int x = 0; x < width; ++x) {
-            const std::size_t i = base + static_cast<std::size_t>(x);
-            const float weight = equirectFrontWeight_[i];
-            glm::vec3 value(0.0f);
-            if (weight > 0.0f) value += weight * read(front, front_, equirectFront_[i], equirectFrontFootprints_[i]);
-            if (weight < 1.0f) {
-                const glm::vec3 backValue = settings_.back ? read(back, back_, equirectBack_[i], equirectBackFootprints_[i]) : back_.mean;
-                value += (1.0f - weight) * backValue;
-            }
-            row[x] = value;
-        }
-    }
+#if GLINT_HAVE_AVX2_PATH
+    if (simd::wide()) return Loops::equirectWide(*this, front, back, equirectMap);
+#endif
+    Loops::equirectBaseline(*this, front, back, equirectMap);
 }
 
 Result<bool> Stitcher::stitchDual(RadianceView front, RadianceView back, MutableRadianceView dual) {

@@ -109,7 +109,9 @@ private:
     static Footprint footprint(const CameraGrid& grid, const CameraTap& tap);
     void prepare(CameraSamples front, CameraSamples back);
     Result<bool> gather(RadianceView front, RadianceView back);
-    glm::vec3 read(CameraSamples samples, const CameraState& state, const CameraTap& tap, const Footprint& footprint) const;
+    // The blur fill's share of a tap whose bilinear read is `value`.
+    glm::vec3 blurFill(const CameraState& state, const CameraTap& tap, glm::vec3 value) const;
+    struct Loops;
 
     StitchSettings settings_;
     std::vector<CameraTap> dualTaps_;       // 2H x H, left half front taps, right half back taps, on the grids

@@ -2,6 +2,7 @@
 
 #include "camera/dual_hemisphere.h"
 #include "lighting/equirect.h"
+#include "lighting/simd.h"
 #include "stitch_reference.h"
 
 #include <gtest/gtest.h>
@@ -10,6 +11,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <numbers>
 
 namespace glint {
@@ -285,6 +287,42 @@ TEST(DualHemisphere, ResamplingToEquirectAgreesWithDirectStitch) {
                 sum / (256.0 * 128.0), worst);
     EXPECT_LT(sum / (256.0 * 128.0), 0.01);
     EXPECT_LT(worst, 0.1);
+}
+
+// The stitch's wide (AVX2) and baseline texel loops (lighting/simd.h) give the same bits, for every fill, with
+// and without a back camera.
+TEST(Stitch, WideAndBaselineLoopsGiveTheSameBits) {
+    const CameraModel front = model(CameraFacing::Front, 96, 72, 56.0);
+    Result<CameraModel> back = CameraModel::fromIntrinsics(CameraFacing::Back, 80, 60, {55.0, 57.0, 43.0, 28.0});
+    ASSERT_TRUE(back.ok());
+    const RadianceImage frontImage = pattern(96, 72, 0.0f), backImage = pattern(80, 60, 1.3f);
+    for (bool withBack : {true, false}) {
+        for (FillMethod fill : {FillMethod::Stretch, FillMethod::Mirror, FillMethod::Blur}) {
+            camera::StitchSettings settings;
+            settings.front = front;
+            if (withBack) settings.back = back.value();
+            settings.fill = fill;
+            settings.equirectWidth = 128;
+            settings.dualHeight = 48;
+            settings.frontStride = 2;
+            Result<camera::Stitcher> stitcher = camera::Stitcher::build(settings);
+            ASSERT_TRUE(stitcher.ok());
+            RadianceImage maps[2][2] = {{RadianceImage(128, 64), RadianceImage(96, 48)}, {RadianceImage(128, 64), RadianceImage(96, 48)}};
+            for (int baseline = 0; baseline < 2; ++baseline) {
+                simd::forceBaseline(baseline == 1);
+                const RadianceView backView = withBack ? backImage.view() : RadianceView();
+                ASSERT_TRUE(stitcher.value().stitchEquirect(frontImage.view(), backView, maps[baseline][0].view()).ok());
+                ASSERT_TRUE(stitcher.value().stitchDual(frontImage.view(), backView, maps[baseline][1].view()).ok());
+            }
+            simd::forceBaseline(false);
+            for (int k = 0; k < 2; ++k) {
+                const RadianceImage& a = maps[0][k];
+                const RadianceImage& b = maps[1][k];
+                EXPECT_EQ(std::memcmp(a.data(), b.data(), sizeof(glm::vec3) * static_cast<std::size_t>(a.width()) * a.height()), 0)
+                    << camera::fillMethodName(fill) << (withBack ? " with" : " without") << " back camera, " << (k == 0 ? "equirect" : "dual");
+            }
+        }
+    }
 }
 
 }  // namespace
