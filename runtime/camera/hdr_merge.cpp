@@ -74,9 +74,11 @@ struct MergeTables {
             }
             return;
         }
+        // The three channels in the lanes of one vector, so that a pixel costs one division instead of three:
+        // each lane sees the additions and the division of the scalar formula, in the same order.
+        using Lanes = float __attribute__((vector_size(16)));
         for (std::size_t x = 0; x < pixels; ++x) {
-            float sum[3] = {0.0f, 0.0f, 0.0f};
-            float weightSum[3] = {0.0f, 0.0f, 0.0f};
+            Lanes sum{}, weightSum{};
             for (std::size_t k = 0; k < count; ++k) {
                 const Rgba8 pixel = rows[k][x];
                 // Rejection (seed 4.4): a longer exposure that reaches the clip code anywhere is not credible.
@@ -84,25 +86,21 @@ struct MergeTables {
                     ++stats.rejectedOverExposed;
                     continue;
                 }
-                const unsigned char codes[3] = {pixel.r, pixel.g, pixel.b};
-                for (std::size_t c = 0; c < 3; ++c) {
-                    sum[c] += weightedRadiance[k][c][codes[c]];
-                    weightSum[c] += weight[k][codes[c]];
-                }
+                sum += Lanes{weightedRadiance[k][0][pixel.r], weightedRadiance[k][1][pixel.g], weightedRadiance[k][2][pixel.b], 0.0f};
+                weightSum += Lanes{weight[k][pixel.r], weight[k][pixel.g], weight[k][pixel.b], 1.0f};
             }
             const Rgba8 shortest = rows[0][x];
             if (maxCode(shortest) >= clipCode) ++stats.overExposedInAll;
-            const Rgba8 longest = rows[count - 1][x];
-            const unsigned char shortCodes[3] = {shortest.r, shortest.g, shortest.b};
-            const unsigned char longCodes[3] = {longest.r, longest.g, longest.b};
-            glm::vec3 value;
-            for (std::size_t c = 0; c < 3; ++c) {
-                if (weightSum[c] > 0.0f) {
-                    value[static_cast<glm::length_t>(c)] = sum[c] / weightSum[c];
-                } else if (shortCodes[c] >= 128) {
-                    value[static_cast<glm::length_t>(c)] = radiance[0][c][shortCodes[c]];
-                } else {
-                    value[static_cast<glm::length_t>(c)] = radiance[count - 1][c][longCodes[c]];
+            const Lanes mean = sum / weightSum;
+            glm::vec3 value(mean[0], mean[1], mean[2]);
+            if (!(weightSum[0] > 0.0f && weightSum[1] > 0.0f && weightSum[2] > 0.0f)) {
+                const Rgba8 longest = rows[count - 1][x];
+                const unsigned char shortCodes[3] = {shortest.r, shortest.g, shortest.b};
+                const unsigned char longCodes[3] = {longest.r, longest.g, longest.b};
+                for (std::size_t c = 0; c < 3; ++c) {
+                    if (weightSum[static_cast<int>(c)] > 0.0f) continue;
+                    value[static_cast<glm::length_t>(c)] = shortCodes[c] >= 128 ? radiance[0][c][shortCodes[c]]
+                                                                                : radiance[count - 1][c][longCodes[c]];
                 }
             }
             out[x] = value;
@@ -162,12 +160,21 @@ float scaleValue(float radiance, float brightest, const RadianceScale& scale) {
 void scaleRadiance(std::span<glm::vec3> values, float brightest, const RadianceScale& scale) {
     const float factor = scale.wellExposedWhite / brightest;
     const float white = scale.wellExposedWhite;
-    for (glm::vec3& value : values) {
-        value *= factor;
-        // Only highlights (a lamp's few pixels) need the mapping.
-        if (value.x > white || value.y > white || value.z > white) {
-            value = {mapHighlight(value.x, scale), mapHighlight(value.y, scale), mapHighlight(value.z, scale)};
+    // Channel by channel over the floats, so that the scaling vectorises: the mapping leaves every value up to
+    // white as it is, so mapping only the channels above it is mapping the whole pixel. Only highlights (a lamp's
+    // few pixels) need it; a block of 64 floats is checked at once.
+    float* floats = &values.data()->x;
+    const std::size_t count = 3 * values.size();
+    constexpr std::size_t kBlock = 64;
+    for (std::size_t start = 0; start < count; start += kBlock) {
+        const std::size_t end = std::min(count, start + kBlock);
+        bool highlight = false;
+        for (std::size_t i = start; i < end; ++i) {
+            floats[i] *= factor;
+            highlight |= floats[i] > white;
         }
+        if (!highlight) continue;
+        for (std::size_t i = start; i < end; ++i) floats[i] = mapHighlight(floats[i], scale);
     }
 }
 
