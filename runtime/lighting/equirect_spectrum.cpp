@@ -3,12 +3,15 @@
 #include "lighting/lane_fft.h"
 
 #include <algorithm>
+#include <array>
 
 namespace glint {
 namespace {
 
-// Lanes per transform block: 32 lanes of a 256-point row (64 KiB of re and im) stay in the first-level cache.
-constexpr int kBlockLanes = 32;
+// Lanes per transform block: the three channels of 16 row pairs, so that a block holds whole pixels (the
+// gather copies a pixel's three channels at once) and fills whole AVX2 registers. 32 and 24 lanes measured the
+// same.
+constexpr int kBlockLanes = 48;
 
 }  // namespace
 
@@ -33,22 +36,27 @@ void computeSpectrum(RadianceView map, EquirectSpectrum& out) {
     if (fft.size() != width) fft = LaneFft(width);
     re.resize(static_cast<std::size_t>(width) * kBlockLanes);
     im.resize(re.size());
-    const std::vector<float> zeros(static_cast<std::size_t>(width) * 3, 0.0f);
-    std::vector<const float*> realRows(kBlockLanes), imaginaryRows(kBlockLanes);
+    thread_local std::vector<glm::vec3> zeros;
+    zeros.assign(static_cast<std::size_t>(width), glm::vec3(0.0f));
+    std::array<const glm::vec3*, kBlockLanes / 3> realRows{}, imaginaryRows{};
     for (int first = 0; first < pairs; first += kBlockLanes) {
         const int lanes = std::min(kBlockLanes, pairs - first);
-        for (int l = 0; l < lanes; ++l) {
-            const int s = (first + l) / 3, channel = (first + l) % 3, partner = height - 1 - s;
-            realRows[static_cast<std::size_t>(l)] = &map.row(s)[0][0] + channel;
-            imaginaryRows[static_cast<std::size_t>(l)] = partner == s ? zeros.data() : &map.row(partner)[0][0] + channel;
+        // Column by column, so that the writes are contiguous: a pixel's three channels to three consecutive
+        // lanes; each row pair is read in order.
+        const int rowPairs = lanes / 3;
+        for (int pair = 0; pair < rowPairs; ++pair) {
+            const int s = first / 3 + pair, partner = height - 1 - s;
+            realRows[static_cast<std::size_t>(pair)] = map.row(s);
+            imaginaryRows[static_cast<std::size_t>(pair)] = partner == s ? zeros.data() : map.row(partner);
         }
-        // Column by column, so that the writes are contiguous; each lane reads its own row in order.
         for (int j = 0; j < width; ++j) {
             float* toRe = re.data() + static_cast<std::ptrdiff_t>(j) * lanes;
             float* toIm = im.data() + static_cast<std::ptrdiff_t>(j) * lanes;
-            for (int l = 0; l < lanes; ++l) {
-                toRe[l] = realRows[static_cast<std::size_t>(l)][3 * j];
-                toIm[l] = imaginaryRows[static_cast<std::size_t>(l)][3 * j];
+            for (int pair = 0; pair < rowPairs; ++pair) {
+                const glm::vec3 a = realRows[static_cast<std::size_t>(pair)][j];
+                const glm::vec3 b = imaginaryRows[static_cast<std::size_t>(pair)][j];
+                toRe[3 * pair] = a.x, toRe[3 * pair + 1] = a.y, toRe[3 * pair + 2] = a.z;
+                toIm[3 * pair] = b.x, toIm[3 * pair + 1] = b.y, toIm[3 * pair + 2] = b.z;
             }
         }
         fft.forward(re.data(), im.data(), lanes);
