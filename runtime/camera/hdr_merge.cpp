@@ -168,12 +168,12 @@ void scaleRadiance(std::span<glm::vec3> values, float brightest, const RadianceS
     constexpr std::size_t kBlock = 64;
     for (std::size_t start = 0; start < count; start += kBlock) {
         const std::size_t end = std::min(count, start + kBlock);
-        bool highlight = false;
+        int highlight = 0;  // an int, so that the loop vectorises as an OR of comparisons
         for (std::size_t i = start; i < end; ++i) {
             floats[i] *= factor;
-            highlight |= floats[i] > white;
+            highlight |= floats[i] > white ? 1 : 0;
         }
-        if (!highlight) continue;
+        if (highlight == 0) continue;
         for (std::size_t i = start; i < end; ++i) floats[i] = mapHighlight(floats[i], scale);
     }
 }
