@@ -115,7 +115,7 @@ void GlintStageSpectrum(benchmark::State& state) {
     EquirectSpectrum spectrum;
     for (auto _ : state) {
         computeSpectrum(glint256().equirect.view(), spectrum);
-        benchmark::DoNotOptimize(spectrum.mirroredRows.data());
+        benchmark::DoNotOptimize(spectrum.data());
     }
 }
 BENCHMARK(GlintStageSpectrum)->Unit(benchmark::kMillisecond);

@@ -1,6 +1,7 @@
 #include "lighting/equirect_spectrum.h"
 
 #include "lighting/lane_fft.h"
+#include "lighting/simd.h"
 
 #include <algorithm>
 #include <array>
@@ -20,11 +21,14 @@ void computeSpectrum(RadianceView map, EquirectSpectrum& out) {
     const int height = map.height();
     out.width = width;
     out.height = height;
-    const int half = out.halfHeight();
-    out.mirroredRows.resize(static_cast<std::size_t>(out.frequencyBlocks()) * 2 * half * 6);
+    out.lanes = simd::wide() ? 8 : 4;
+    const int half = out.halfHeight(), lanesPerBlock = out.lanes;
+    out.storage.resize((out.floats() + kFloatLanes - 1) / kFloatLanes);
     if (map.empty()) return;
+    float* const spectrum = out.storage.front().lane;
     // The last block's lanes past the last frequency stay zero.
-    std::fill(out.mirroredRows.end() - 2 * half * 6, out.mirroredRows.end(), FloatLanes{});
+    std::fill_n(spectrum + out.floats() - static_cast<std::size_t>(2 * half * 6 * lanesPerBlock),
+                2 * half * 6 * lanesPerBlock, 0.0f);
 
     // One complex transform per mirrored row pair and channel, lane l = 3 s + c: row s in the real part, row
     // height - 1 - s in the imaginary part, so that their sum and difference come out of the same lane.
@@ -68,16 +72,16 @@ void computeSpectrum(RadianceView map, EquirectSpectrum& out) {
             const float* zi = im.data() + static_cast<std::ptrdiff_t>(m) * lanes;
             const float* wr = re.data() + static_cast<std::ptrdiff_t>(mirrored) * lanes;
             const float* wi = im.data() + static_cast<std::ptrdiff_t>(mirrored) * lanes;
-            const int lane = m % kFloatLanes;
-            FloatLanes* sums = out.mirroredRows.data() + (static_cast<std::ptrdiff_t>(2 * (m / kFloatLanes)) * half * 6) + 2 * first;
-            FloatLanes* differences = sums + static_cast<std::ptrdiff_t>(half) * 6;
+            const int lane = m % lanesPerBlock;
+            float* sums = spectrum + (static_cast<std::ptrdiff_t>(2 * (m / lanesPerBlock)) * half * 6 + 2 * first) * lanesPerBlock + lane;
+            float* differences = sums + static_cast<std::ptrdiff_t>(half) * 6 * lanesPerBlock;
             for (int l = 0; l < lanes; ++l) {
                 const float xr = 0.5f * (zr[l] + wr[l]), xi = 0.5f * (zi[l] - wi[l]);
                 const float yr = 0.5f * (zi[l] + wi[l]), yi = -0.5f * (zr[l] - wr[l]);
-                sums[2 * l][lane] = xr + yr;
-                sums[2 * l + 1][lane] = xi + yi;
-                differences[2 * l][lane] = xr - yr;
-                differences[2 * l + 1][lane] = xi - yi;
+                sums[2 * l * lanesPerBlock] = xr + yr;
+                sums[(2 * l + 1) * lanesPerBlock] = xi + yi;
+                differences[2 * l * lanesPerBlock] = xr - yr;
+                differences[(2 * l + 1) * lanesPerBlock] = xi - yi;
             }
         }
     }

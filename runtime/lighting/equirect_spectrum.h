@@ -18,29 +18,33 @@ namespace glint {
 //
 // Stored as the zonal filter reads it. The map's grid is symmetric about the equator, and so is every zonal
 // kernel's weight between rows, so the filter works on the sum (parity 0) and the difference (parity 1) of rows
-// s and height - 1 - s, s < halfHeight() (an odd height's middle row is paired with a row of zeros), with four
-// consecutive frequencies in the lanes of one register: [block][parity][s][c re, c im][lane].
+// s and height - 1 - s, s < halfHeight() (an odd height's middle row is paired with a row of zeros), with `lanes`
+// consecutive frequencies in the lanes of one vector: [block][parity][s][c re, c im][lane]. `lanes` is the width
+// of the filter's vectors on this machine (4, or 8 where the AVX2 copies run: simd.h), so that each of its
+// loads is one block; the values do not depend on it.
 struct EquirectSpectrum {
     int width = 0;
     int height = 0;
-    std::vector<FloatLanes> mirroredRows;
+    int lanes = 4;
+    std::vector<FloatLanes> storage;  // the floats, 32-byte aligned
 
     int frequencies() const { return width / 2 + 1; }
-    int frequencyBlocks() const { return (frequencies() + kFloatLanes - 1) / kFloatLanes; }
+    int frequencyBlocks() const { return (frequencies() + lanes - 1) / lanes; }
     int halfHeight() const { return (height + 1) / 2; }
-    // The 6 * halfHeight() registers of one block and parity: [s][c re, c im].
-    const FloatLanes* mirrored(int block, int parity) const {
-        return mirroredRows.data() + static_cast<std::ptrdiff_t>(2 * block + parity) * halfHeight() * 6;
+    std::size_t floats() const { return static_cast<std::size_t>(frequencyBlocks()) * 2 * halfHeight() * 6 * lanes; }
+    const float* data() const { return storage.empty() ? nullptr : storage.front().lane; }
+    // The 6 * halfHeight() vectors of one block and parity: [s][c re, c im][lane].
+    const float* mirrored(int block, int parity) const {
+        return data() + static_cast<std::ptrdiff_t>(2 * block + parity) * halfHeight() * 6 * lanes;
     }
     // Frequency m of one row and channel, (re, im), from its pair's sum and difference.
     glm::vec2 harmonic(int m, int channel, int row) const {
         const int upper = row < height - 1 - row ? row : height - 1 - row;
-        const std::ptrdiff_t at = static_cast<std::ptrdiff_t>(upper) * 6 + 2 * channel;
-        const int lane = m % kFloatLanes;
-        const FloatLanes* sums = mirrored(m / kFloatLanes, 0) + at;
-        const FloatLanes* differences = mirrored(m / kFloatLanes, 1) + at;
+        const std::ptrdiff_t at = (static_cast<std::ptrdiff_t>(upper) * 6 + 2 * channel) * lanes + m % lanes;
+        const float* sums = mirrored(m / lanes, 0) + at;
+        const float* differences = mirrored(m / lanes, 1) + at;
         const float sign = row == upper ? 1.0f : -1.0f;
-        return 0.5f * glm::vec2(sums[0][lane] + sign * differences[0][lane], sums[1][lane] + sign * differences[1][lane]);
+        return 0.5f * glm::vec2(sums[0] + sign * differences[0], sums[lanes] + sign * differences[lanes]);
     }
 };
 

@@ -1,5 +1,6 @@
 #include "lighting/simd.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cstdlib>
 #include <cstring>
@@ -7,24 +8,26 @@
 namespace glint::simd {
 namespace {
 
-bool detect() {
-    if (const char* choice = std::getenv("GLINT_SIMD"); choice && std::strcmp(choice, "default") == 0) return false;
+Level detect() {
+    Level highest = Level::Baseline;
 #if GLINT_HAVE_AVX2_PATH
-    return __builtin_cpu_supports("avx2");
-#else
-    return false;
+    if (__builtin_cpu_supports("avx2")) highest = Level::Avx2;
 #endif
+    if (const char* choice = std::getenv("GLINT_SIMD")) {
+        if (std::strcmp(choice, "default") == 0 || std::strcmp(choice, "baseline") == 0) highest = Level::Baseline;
+    }
+    return highest;
 }
 
-std::atomic<bool> forced{false};
+std::atomic<int> capped{static_cast<int>(Level::Avx2)};
 
 }  // namespace
 
-bool wide() {
-    static const bool available = detect();
-    return available && !forced.load(std::memory_order_relaxed);
+Level level() {
+    static const Level available = detect();
+    return std::min(available, static_cast<Level>(capped.load(std::memory_order_relaxed)));
 }
 
-void forceBaseline(bool baseline) { forced.store(baseline, std::memory_order_relaxed); }
+void cap(Level highest) { capped.store(static_cast<int>(highest), std::memory_order_relaxed); }
 
 }  // namespace glint::simd

@@ -1,9 +1,9 @@
 #pragma once
-// Run-time choice of the vector width for the hottest loops (the zonal filter, the lane FFT, the spectrum's
-// transposes, the stitch). The build targets the x86-64 baseline (SSE2), where the machine that runs it may have
-// wider registers; each such loop is written once, as an always-inline body over generic vectors, and compiled
-// twice: for the baseline and, on x86-64, under target("avx2") (GLINT_TARGET_AVX2). The caller picks the copy by
-// simd::wide() once per call. Neither copy contracts multiply-adds (no FMA), so both give the same bits.
+// Run-time choice of the vector width for the hottest loops (the zonal filter, the lane FFT, the stitch). The
+// build targets the x86-64 baseline (SSE2), where the machine that runs it may have wider registers; each such
+// loop is written once, as an always-inline body over generic vectors, and compiled for the baseline and, on
+// x86-64, under target("avx2") (GLINT_TARGET_AVX2). The caller picks the copy by simd::level() once per call. No copy contracts multiply-adds (no FMA) or reorders a lane's
+// sums, so all give the same bits.
 namespace glint::simd {
 
 #if (defined(__x86_64__) || defined(__i386__)) && (defined(__GNUC__) || defined(__clang__))
@@ -15,12 +15,16 @@ namespace glint::simd {
 #endif
 #define GLINT_ALWAYS_INLINE inline __attribute__((always_inline))
 
-// Whether the wide (AVX2) copies run: the CPU has AVX2, the build has the copies, GLINT_SIMD is not "default"
-// in the environment at the first call, and no test forced the baseline.
-bool wide();
+enum class Level { Baseline = 0, Avx2 = 1 };
 
-// Tests run the baseline and the wide copies in one process: true forces the baseline, false returns to what the
-// machine and the environment choose.
-void forceBaseline(bool baseline);
+// The widest copies that run: what the CPU has and the build compiled, capped by GLINT_SIMD in the environment
+// at the first call ("default" or "baseline": the baseline; "avx2": at most AVX2) and by cap().
+Level level();
+inline bool wide() { return level() >= Level::Avx2; }
+
+// Tests run every copy in one process: the level is at most `highest` until the next call (the widest level
+// lifts the cap).
+void cap(Level highest);
+inline void forceBaseline(bool baseline) { cap(baseline ? Level::Baseline : Level::Avx2); }
 
 }  // namespace glint::simd

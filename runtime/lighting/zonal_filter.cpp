@@ -42,27 +42,29 @@ double kernelWeight(const ZonalKernel& kernel, double cosAngle) {
 // Q_o = sum_s (kappa_os - kappa_os') / 2 (L_s - L_s') over the upper half of the source rows, row o's spectrum
 // is P_o + Q_o and row o''s is P_o - Q_o: half the products of the full sum over every (o, s).
 //
-// The tables keep, per block of kFloatLanes frequencies, output row and parity, a run of source rows for each half
-// of the block (kHalfLanes frequencies: where one of its lanes is kept) and the coefficients over their union,
-// zero in a half outside its own run. The baseline path walks each half over its own run; the wide path walks the
-// union, where the zeros add exactly nothing (s + 0 * x = s for finite x), so both give the same sums.
-constexpr int kHalfLanes = kFloatLanes / 2;
+// The spectrum holds blocks of as many frequencies as the filter's vectors have lanes (4, or 8 with AVX2:
+// EquirectSpectrum::lanes), and the tables are built for that width. Per block, output row and parity, each
+// group of kGroupLanes frequencies has a run of source rows where one of its lanes is kept; a block walks the
+// union of its groups' runs, with the coefficients zero in a group outside its own run. The zeros add exactly
+// nothing (s + 0 * x = s for finite x), so every width gives the sums of 4-lane blocks, whose runs are the
+// tightest.
+constexpr int kGroupLanes = 4;
+constexpr int kMaxGroups = kFloatLanes / kGroupLanes;
 
 struct Run {
-    int firstSourceRow = 0;  // the union of the halves' runs
+    int firstSourceRow = 0;
     int count = 0;
-    std::size_t offset = 0;  // into coefficients, one block per source row of the union
-    int halfFirst[2] = {0, 0};
-    int halfCount[2] = {0, 0};
+    std::size_t offset = 0;  // into coefficients, in floats: `lanes` per source row
 };
 
 struct FilterTables {
     ZonalKernel kernel;
     int sourceWidth = 0, sourceHeight = 0, outWidth = 0, outHeight = 0;
-    int blocks = 0;                          // blocks of kFloatLanes frequencies
+    int lanes = kGroupLanes;                 // frequencies per block
+    int blocks = 0;
     std::vector<Run> runs;                   // [block][output row < (Ho + 1) / 2][parity]
-    std::vector<FloatLanes> coefficients;    // per run, one register of kappa per source row
-    std::vector<FloatLanes> phaseRe, phaseIm;  // per block, a frequency per lane
+    std::vector<FloatLanes> coefficients;    // kappa, `lanes` floats per run and source row
+    std::vector<float> phaseRe, phaseIm;     // per frequency (blocks * lanes)
     std::vector<float> rowScale;             // per output row: 1 / (Ws * weight sum) or 1 / Ws
     LaneFft inverse{1};
 
@@ -70,21 +72,24 @@ struct FilterTables {
         return runs[(static_cast<std::size_t>(block) * ((outHeight + 1) / 2) + static_cast<std::size_t>(row)) * 2 +
                     static_cast<std::size_t>(parity)];
     }
+    const float* coefficientFloats() const { return coefficients.front().lane; }
 };
 
-std::unique_ptr<FilterTables> buildTables(const ZonalKernel& kernel, int sourceWidth, int sourceHeight, int outWidth, int outHeight) {
+std::unique_ptr<FilterTables> buildTables(const ZonalKernel& kernel, int sourceWidth, int sourceHeight, int outWidth, int outHeight,
+                                          int lanes) {
     auto tables = std::make_unique<FilterTables>();
     tables->kernel = kernel;
     tables->sourceWidth = sourceWidth;
     tables->sourceHeight = sourceHeight;
     tables->outWidth = outWidth;
     tables->outHeight = outHeight;
+    tables->lanes = lanes;
     tables->inverse = LaneFft(outWidth);
     const int factor = sourceWidth / outWidth;
     const double shift = factor % 2 == 0 ? 0.5 : 0.0;
     const int harmonics = sourceWidth / 2 + 1;
     const int halfOut = (outHeight + 1) / 2, halfSource = (sourceHeight + 1) / 2;
-    tables->blocks = (harmonics + kFloatLanes - 1) / kFloatLanes;
+    tables->blocks = (harmonics + lanes - 1) / lanes;
 
     // kappa[(o * harmonics + m) * Hs + s] for the upper half of the output rows; the zeroth harmonic summed in
     // double, it sets the normalisation.
@@ -151,66 +156,66 @@ std::unique_ptr<FilterTables> buildTables(const ZonalKernel& kernel, int sourceW
         const float* row = kappa.data() + (static_cast<std::size_t>(o) * harmonics + m) * sourceHeight;
         return std::max(std::abs(row[s]), std::abs(row[sourceHeight - 1 - s])) >= dropped;
     };
-    // Per block, output row and parity, the run of source rows where a lane is kept.
+    // Per block, output row and parity, each group's run of source rows where one of its lanes is kept, and the
+    // union of the groups' runs.
+    const int groups = lanes / kGroupLanes;
+    std::vector<float> coefficients;
     for (int block = 0; block < tables->blocks; ++block) {
         for (int o = 0; o < halfOut; ++o) {
             const double dropped = kDroppedHarmonic * rowWeights[static_cast<std::size_t>(o)];
             for (int parity = 0; parity < 2; ++parity) {
-                Run run;
-                run.offset = tables->coefficients.size();
-                int unionFirst = -1, unionEnd = -1;
-                for (int half = 0; half < 2; ++half) {
-                    int first = -1, last = -1;
+                int groupFirst[kMaxGroups], groupEnd[kMaxGroups];
+                int first = -1, end = -1;
+                for (int group = 0; group < groups; ++group) {
+                    groupFirst[group] = -1, groupEnd[group] = -1;
                     for (int s = 0; s < halfSource; ++s) {
                         if (parity == 1 && 2 * s + 1 == sourceHeight) continue;  // the middle row has no difference
-                        for (int lane = half * kHalfLanes; lane < (half + 1) * kHalfLanes; ++lane) {
-                            if (!kept(o, block * kFloatLanes + lane, s, dropped)) continue;
-                            if (first < 0) first = s;
-                            last = s;
+                        for (int lane = group * kGroupLanes; lane < (group + 1) * kGroupLanes; ++lane) {
+                            if (!kept(o, block * lanes + lane, s, dropped)) continue;
+                            if (groupFirst[group] < 0) groupFirst[group] = s;
+                            groupEnd[group] = s + 1;
                         }
                     }
-                    run.halfFirst[half] = std::max(first, 0);
-                    run.halfCount[half] = first < 0 ? 0 : last - first + 1;
-                    if (first < 0) continue;
-                    unionFirst = unionFirst < 0 ? first : std::min(unionFirst, first);
-                    unionEnd = std::max(unionEnd, last + 1);
+                    if (groupFirst[group] < 0) continue;
+                    first = first < 0 ? groupFirst[group] : std::min(first, groupFirst[group]);
+                    end = std::max(end, groupEnd[group]);
                 }
-                run.firstSourceRow = std::max(unionFirst, 0);
-                run.count = unionFirst < 0 ? 0 : unionEnd - unionFirst;
+                Run run{std::max(first, 0), first < 0 ? 0 : end - first, coefficients.size()};
                 for (int s = run.firstSourceRow; s < run.firstSourceRow + run.count; ++s) {
-                    FloatLanes lanes{};
-                    for (int lane = 0; lane < kFloatLanes; ++lane) {
-                        const int half = lane / kHalfLanes;
-                        const bool inside = s >= run.halfFirst[half] && s < run.halfFirst[half] + run.halfCount[half];
-                        lanes[lane] = inside ? coefficient(o, block * kFloatLanes + lane, s, parity) : 0.0f;
+                    for (int lane = 0; lane < lanes; ++lane) {
+                        const int group = lane / kGroupLanes;
+                        const bool inside = groupFirst[group] >= 0 && s >= groupFirst[group] && s < groupEnd[group];
+                        coefficients.push_back(inside ? coefficient(o, block * lanes + lane, s, parity) : 0.0f);
                     }
-                    tables->coefficients.push_back(lanes);
                 }
                 tables->runs.push_back(run);
             }
         }
     }
-    tables->phaseRe.assign(static_cast<std::size_t>(tables->blocks), FloatLanes{});
-    tables->phaseIm.assign(static_cast<std::size_t>(tables->blocks), FloatLanes{});
+    tables->coefficients.assign(coefficients.size() / kFloatLanes + 1, FloatLanes{});
+    std::copy(coefficients.begin(), coefficients.end(), tables->coefficients.front().lane);
+    tables->phaseRe.assign(static_cast<std::size_t>(tables->blocks) * lanes, 0.0f);
+    tables->phaseIm.assign(tables->phaseRe.size(), 0.0f);
     for (int m = 0; m < harmonics; ++m) {
         const double angle = 2.0 * kPi * m * 0.5 * (factor - 1) / sourceWidth;
-        tables->phaseRe[static_cast<std::size_t>(m / kFloatLanes)][m % kFloatLanes] = static_cast<float>(std::cos(angle));
-        tables->phaseIm[static_cast<std::size_t>(m / kFloatLanes)][m % kFloatLanes] = static_cast<float>(std::sin(angle));
+        tables->phaseRe[static_cast<std::size_t>(m)] = static_cast<float>(std::cos(angle));
+        tables->phaseIm[static_cast<std::size_t>(m)] = static_cast<float>(std::sin(angle));
     }
     return tables;
 }
 
-const FilterTables& cachedTables(const ZonalKernel& kernel, int sourceWidth, int sourceHeight, int outWidth, int outHeight) {
+const FilterTables& cachedTables(const ZonalKernel& kernel, int sourceWidth, int sourceHeight, int outWidth, int outHeight,
+                                 int lanes) {
     static std::mutex mutex;
     static std::vector<std::unique_ptr<FilterTables>> cache;
     std::lock_guard lock(mutex);
     for (const auto& tables : cache) {
         if (tables->kernel == kernel && tables->sourceWidth == sourceWidth && tables->sourceHeight == sourceHeight &&
-            tables->outWidth == outWidth && tables->outHeight == outHeight) {
+            tables->outWidth == outWidth && tables->outHeight == outHeight && tables->lanes == lanes) {
             return *tables;
         }
     }
-    cache.push_back(buildTables(kernel, sourceWidth, sourceHeight, outWidth, outHeight));
+    cache.push_back(buildTables(kernel, sourceWidth, sourceHeight, outWidth, outHeight, lanes));
     return *cache.back();
 }
 
@@ -222,31 +227,24 @@ struct Workspace {
 
 // sums[k] = sum over the run's source rows of kappa * rows[k], k = channel re, channel im: the inner loop of every
 // zonal filter. The six sums stay in registers, one lane per frequency, so each source row costs seven loads and
-// six multiply-adds and nothing is stored until the run ends. V is Lanes4 (a half of the block per pass, over
-// that half's run) or Lanes8 (the whole block over the union).
+// six multiply-adds and nothing is stored until the run ends. V has the block's lanes.
 template <class V>
-GLINT_ALWAYS_INLINE void accumulateRun(const Run& run, const FloatLanes* __restrict coefficients,
-                                       const FloatLanes* __restrict rows, FloatLanes* __restrict sums) {
-    constexpr int width = kLaneWidth<V>;
-    for (int part = 0; part < kFloatLanes / width; ++part) {
-        const bool whole = width == kFloatLanes;
-        const int first = whole ? run.firstSourceRow : run.halfFirst[part];
-        const int count = whole ? run.count : run.halfCount[part];
-        const FloatLanes* kappa = coefficients + run.offset + static_cast<std::size_t>(first - run.firstSourceRow);
-        const FloatLanes* row = rows + static_cast<std::ptrdiff_t>(first) * 6;
-        V s0{}, s1{}, s2{}, s3{}, s4{}, s5{};
-        for (int i = 0; i < count; ++i, row += 6) {
-            const V k = loadLanes<V>(kappa[i], part);
-            s0 += k * loadLanes<V>(row[0], part);
-            s1 += k * loadLanes<V>(row[1], part);
-            s2 += k * loadLanes<V>(row[2], part);
-            s3 += k * loadLanes<V>(row[3], part);
-            s4 += k * loadLanes<V>(row[4], part);
-            s5 += k * loadLanes<V>(row[5], part);
-        }
-        storeLanes<V>(sums[0], part, s0), storeLanes<V>(sums[1], part, s1), storeLanes<V>(sums[2], part, s2);
-        storeLanes<V>(sums[3], part, s3), storeLanes<V>(sums[4], part, s4), storeLanes<V>(sums[5], part, s5);
+GLINT_ALWAYS_INLINE void accumulateRun(const Run& run, const float* __restrict coefficients, const float* __restrict rows,
+                                       V* __restrict sums) {
+    constexpr int lanes = kLaneWidth<V>;
+    const float* kappa = coefficients + run.offset;
+    const float* row = rows + static_cast<std::ptrdiff_t>(run.firstSourceRow) * 6 * lanes;
+    V s0{}, s1{}, s2{}, s3{}, s4{}, s5{};
+    for (int i = 0; i < run.count; ++i, row += 6 * lanes, kappa += lanes) {
+        const V k = loadFloats<V>(kappa);
+        s0 += k * loadFloats<V>(row);
+        s1 += k * loadFloats<V>(row + lanes);
+        s2 += k * loadFloats<V>(row + 2 * lanes);
+        s3 += k * loadFloats<V>(row + 3 * lanes);
+        s4 += k * loadFloats<V>(row + 4 * lanes);
+        s5 += k * loadFloats<V>(row + 5 * lanes);
     }
+    sums[0] = s0, sums[1] = s1, sums[2] = s2, sums[3] = s3, sums[4] = s4, sums[5] = s5;
 }
 
 // Adds harmonic m of every output signal (re[signal], im[signal], already shifted to the output columns) to the
@@ -270,16 +268,18 @@ GLINT_ALWAYS_INLINE void fold(int m, int sourceWidth, int outWidth, int signals,
 
 // Row o's harmonics of channel c, shifted to the output columns and scaled by the row's normalisation (the
 // inverse transform is linear), into the block's [lane][signal] buffers.
-GLINT_ALWAYS_INLINE void keep(int o, int outHeight, int signals, float scale, const FloatLanes* spectrum, const FloatLanes& phaseRe,
-                              const FloatLanes& phaseIm, float* __restrict harmonicRe, float* __restrict harmonicIm) {
+template <class V>
+GLINT_ALWAYS_INLINE void keep(int o, int outHeight, int signals, float scale, const V* spectrum, V phaseRe, V phaseIm,
+                              float* __restrict harmonicRe, float* __restrict harmonicIm) {
+    phaseRe *= scale;
+    phaseIm *= scale;
     for (int c = 0; c < 3; ++c) {
-        const FloatLanes& sre = spectrum[2 * c];
-        const FloatLanes& sim = spectrum[2 * c + 1];
-        for (int lane = 0; lane < kFloatLanes; ++lane) {
-            const float pr = phaseRe[lane] * scale, pi = phaseIm[lane] * scale;
+        const V re = spectrum[2 * c] * phaseRe - spectrum[2 * c + 1] * phaseIm;
+        const V im = spectrum[2 * c] * phaseIm + spectrum[2 * c + 1] * phaseRe;
+        for (int lane = 0; lane < kLaneWidth<V>; ++lane) {
             const std::size_t at = static_cast<std::size_t>(lane) * signals + static_cast<std::size_t>(c * outHeight + o);
-            harmonicRe[at] = sre[lane] * pr - sim[lane] * pi;
-            harmonicIm[at] = sre[lane] * pi + sim[lane] * pr;
+            harmonicRe[at] = re[lane];
+            harmonicIm[at] = im[lane];
         }
     }
 }
@@ -288,38 +288,33 @@ GLINT_ALWAYS_INLINE void keep(int o, int outHeight, int signals, float scale, co
 // scatter of the harmonics into the inverse transform's input.
 template <class V>
 GLINT_ALWAYS_INLINE void filterBlocks(const EquirectSpectrum& source, const FilterTables& tables, Workspace& workspace) {
+    constexpr int lanes = kLaneWidth<V>;
     const int outWidth = tables.outWidth, outHeight = tables.outHeight, halfOut = (outHeight + 1) / 2;
     const int signals = 3 * outHeight;
     float* zRe = workspace.re.data();
     float* zIm = workspace.im.data();
     const int frequencies = source.frequencies();
     for (int block = 0; block < tables.blocks; ++block) {
-        const FloatLanes* sums = source.mirrored(block, 0);
-        const FloatLanes* differences = source.mirrored(block, 1);
-        const FloatLanes& pr = tables.phaseRe[static_cast<std::size_t>(block)];
-        const FloatLanes& pi = tables.phaseIm[static_cast<std::size_t>(block)];
+        const float* sums = source.mirrored(block, 0);
+        const float* differences = source.mirrored(block, 1);
+        const V pr = loadFloats<V>(tables.phaseRe.data() + static_cast<std::ptrdiff_t>(block) * lanes);
+        const V pi = loadFloats<V>(tables.phaseIm.data() + static_cast<std::ptrdiff_t>(block) * lanes);
         for (int o = 0; o < halfOut; ++o) {
-            FloatLanes p[6], q[6];
-            accumulateRun<V>(tables.run(block, o, 0), tables.coefficients.data(), sums, p);
-            accumulateRun<V>(tables.run(block, o, 1), tables.coefficients.data(), differences, q);
-            FloatLanes upper[6], lower[6];
-            for (int k = 0; k < 6; ++k) {
-                for (int part = 0; part < kFloatLanes / kLaneWidth<V>; ++part) {
-                    const V a = loadLanes<V>(p[k], part), b = loadLanes<V>(q[k], part);
-                    storeLanes<V>(upper[k], part, a + b);
-                    storeLanes<V>(lower[k], part, a - b);
-                }
-            }
-            keep(o, outHeight, signals, tables.rowScale[static_cast<std::size_t>(o)], upper, pr, pi,
-                 workspace.harmonicRe.data(), workspace.harmonicIm.data());
+            V p[6], q[6];
+            accumulateRun<V>(tables.run(block, o, 0), tables.coefficientFloats(), sums, p);
+            accumulateRun<V>(tables.run(block, o, 1), tables.coefficientFloats(), differences, q);
+            V upper[6], lower[6];
+            for (int k = 0; k < 6; ++k) upper[k] = p[k] + q[k], lower[k] = p[k] - q[k];
+            keep<V>(o, outHeight, signals, tables.rowScale[static_cast<std::size_t>(o)], upper, pr, pi,
+                    workspace.harmonicRe.data(), workspace.harmonicIm.data());
             if (outHeight - 1 - o != o) {
-                keep(outHeight - 1 - o, outHeight, signals, tables.rowScale[static_cast<std::size_t>(outHeight - 1 - o)],
-                     lower, pr, pi, workspace.harmonicRe.data(), workspace.harmonicIm.data());
+                keep<V>(outHeight - 1 - o, outHeight, signals, tables.rowScale[static_cast<std::size_t>(outHeight - 1 - o)],
+                        lower, pr, pi, workspace.harmonicRe.data(), workspace.harmonicIm.data());
             }
         }
-        for (int lane = 0; lane < kFloatLanes && block * kFloatLanes + lane < frequencies; ++lane) {
+        for (int lane = 0; lane < lanes && block * lanes + lane < frequencies; ++lane) {
             const std::size_t at = static_cast<std::size_t>(lane) * signals;
-            fold(block * kFloatLanes + lane, source.width, outWidth, signals, workspace.harmonicRe.data() + at,
+            fold(block * lanes + lane, source.width, outWidth, signals, workspace.harmonicRe.data() + at,
                  workspace.harmonicIm.data() + at, zRe, zIm);
         }
     }
@@ -330,7 +325,7 @@ void filterBlocksBaseline(const EquirectSpectrum& source, const FilterTables& ta
 }
 
 #if GLINT_HAVE_AVX2_PATH
-GLINT_TARGET_AVX2 void filterBlocksWide(const EquirectSpectrum& source, const FilterTables& tables, Workspace& workspace) {
+GLINT_TARGET_AVX2 void filterBlocksAvx2(const EquirectSpectrum& source, const FilterTables& tables, Workspace& workspace) {
     filterBlocks<Lanes8>(source, tables, workspace);
 }
 #endif
@@ -344,9 +339,10 @@ void filterAligned(const EquirectSpectrum& source, const FilterTables& tables, M
     workspace.im.assign(workspace.re.size(), 0.0f);
     workspace.harmonicRe.resize(static_cast<std::size_t>(kFloatLanes) * signals);
     workspace.harmonicIm.resize(workspace.harmonicRe.size());
+    // The tables were built for the spectrum's width (applyZonalFilter), which names the copy that walks them.
 #if GLINT_HAVE_AVX2_PATH
-    if (simd::wide()) {
-        filterBlocksWide(source, tables, workspace);
+    if (tables.lanes == kLaneWidth<Lanes8>) {
+        filterBlocksAvx2(source, tables, workspace);
     } else {
         filterBlocksBaseline(source, tables, workspace);
     }
@@ -379,7 +375,7 @@ void applyZonalFilter(const EquirectSpectrum& source, const ZonalKernel& kernel,
     }
     int width = std::min(destination.width(), source.width);
     while (source.width % width != 0) --width;
-    const FilterTables& tables = cachedTables(kernel, source.width, source.height, width, destination.height());
+    const FilterTables& tables = cachedTables(kernel, source.width, source.height, width, destination.height(), source.lanes);
     if (width == destination.width()) {
         filterAligned(source, tables, destination);
         return;

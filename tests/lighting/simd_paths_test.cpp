@@ -42,11 +42,16 @@ TEST(LightingSimd, WideAndBaselineFiltersGiveTheSameBits) {
     for (const testing::Probe& probe : testing::kProbes) {
         const RadianceImage source = testing::loadProbe(probe);
         const Bake wide = bake(source, false), baseline = bake(source, true);
-        ASSERT_EQ(wide.spectrum.mirroredRows.size(), baseline.spectrum.mirroredRows.size());
-        EXPECT_EQ(std::memcmp(wide.spectrum.mirroredRows.data(), baseline.spectrum.mirroredRows.data(),
-                              sizeof(FloatLanes) * wide.spectrum.mirroredRows.size()),
-                  0)
-            << probe.name << ": spectrum";
+        // The layouts differ (blocks of 8 or 4 frequencies); every harmonic is compared.
+        const EquirectSpectrum& a = wide.spectrum;
+        const EquirectSpectrum& b = baseline.spectrum;
+        ASSERT_EQ(a.width, b.width);
+        ASSERT_EQ(a.height, b.height);
+        int differing = 0;
+        for (int row = 0; row < a.height; ++row)
+            for (int c = 0; c < 3; ++c)
+                for (int m = 0; m < a.frequencies(); ++m) differing += a.harmonic(m, c, row) != b.harmonic(m, c, row) ? 1 : 0;
+        EXPECT_EQ(differing, 0) << probe.name << ": spectrum";
         ASSERT_EQ(wide.chain.size(), baseline.chain.size());
         for (std::size_t k = 0; k < wide.chain.size(); ++k) EXPECT_TRUE(sameBits(wide.chain[k], baseline.chain[k])) << probe.name << ": level " << k;
         EXPECT_TRUE(sameBits(wide.diffuse, baseline.diffuse)) << probe.name << ": diffuse";
