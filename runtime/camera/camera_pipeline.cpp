@@ -122,8 +122,7 @@ Result<PipelineStats> CameraPipeline::process(const RigFrames& frames, MutableRa
     }
 
     const CameraSamples back = settings_.rig.back ? back_.radiance.data() : nullptr;
-    stitcher_->stitchEquirect(front_.radiance.data(), back, equirect);
-    if (!dual.empty()) stitcher_->stitchDual(front_.radiance.data(), back, dual);
+    stitcher_->stitch(front_.radiance.data(), back, equirect, dual);
     return stats;
 }
 

@@ -414,6 +414,19 @@ void Stitcher::stitchEquirect(CameraSamples front, CameraSamples back, MutableRa
     Loops::equirectBaseline(*this, front, back, equirectMap);
 }
 
+void Stitcher::stitch(CameraSamples front, CameraSamples back, MutableRadianceView equirectMap, MutableRadianceView dual) {
+    prepare(front, back);
+#if GLINT_HAVE_AVX2_PATH
+    if (simd::wide()) {
+        Loops::equirectWide(*this, front, back, equirectMap);
+        if (!dual.empty()) Loops::dualWide(*this, front, back, dual);
+        return;
+    }
+#endif
+    Loops::equirectBaseline(*this, front, back, equirectMap);
+    if (!dual.empty()) Loops::dualBaseline(*this, front, back, dual);
+}
+
 Result<bool> Stitcher::stitchDual(RadianceView front, RadianceView back, MutableRadianceView dual) {
     const int height = settings_.dualHeight;
     if (dual.width() != 2 * height || dual.height() != height) {
