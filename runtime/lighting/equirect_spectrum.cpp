@@ -1,14 +1,18 @@
 #include "lighting/equirect_spectrum.h"
 
 #include "lighting/lane_fft.h"
+#include "lighting/simd.h"
 
 #include <algorithm>
+#include <array>
 
 namespace glint {
 namespace {
 
-// Lanes per transform block: 32 lanes of a 256-point row (64 KiB of re and im) stay in the first-level cache.
-constexpr int kBlockLanes = 32;
+// Lanes per transform block: the three channels of 16 row pairs, so that a block holds whole pixels (the
+// gather copies a pixel's three channels at once) and fills whole AVX2 registers. 32 and 24 lanes measured the
+// same.
+constexpr int kBlockLanes = 48;
 
 }  // namespace
 
@@ -17,11 +21,14 @@ void computeSpectrum(RadianceView map, EquirectSpectrum& out) {
     const int height = map.height();
     out.width = width;
     out.height = height;
-    const int half = out.halfHeight();
-    out.mirroredRows.resize(static_cast<std::size_t>(out.frequencyBlocks()) * 2 * half * 6);
+    out.lanes = simd::wide() ? 8 : 4;
+    const int half = out.halfHeight(), lanesPerBlock = out.lanes;
+    out.storage.resize((out.floats() + kFloatLanes - 1) / kFloatLanes);
     if (map.empty()) return;
+    float* const spectrum = out.storage.front().lane;
     // The last block's lanes past the last frequency stay zero.
-    std::fill(out.mirroredRows.end() - 2 * half * 6, out.mirroredRows.end(), FloatLanes{});
+    std::fill_n(spectrum + out.floats() - static_cast<std::size_t>(2 * half * 6 * lanesPerBlock),
+                2 * half * 6 * lanesPerBlock, 0.0f);
 
     // One complex transform per mirrored row pair and channel, lane l = 3 s + c: row s in the real part, row
     // height - 1 - s in the imaginary part, so that their sum and difference come out of the same lane.
@@ -33,22 +40,27 @@ void computeSpectrum(RadianceView map, EquirectSpectrum& out) {
     if (fft.size() != width) fft = LaneFft(width);
     re.resize(static_cast<std::size_t>(width) * kBlockLanes);
     im.resize(re.size());
-    const std::vector<float> zeros(static_cast<std::size_t>(width) * 3, 0.0f);
-    std::vector<const float*> realRows(kBlockLanes), imaginaryRows(kBlockLanes);
+    thread_local std::vector<glm::vec3> zeros;
+    zeros.assign(static_cast<std::size_t>(width), glm::vec3(0.0f));
+    std::array<const glm::vec3*, kBlockLanes / 3> realRows{}, imaginaryRows{};
     for (int first = 0; first < pairs; first += kBlockLanes) {
         const int lanes = std::min(kBlockLanes, pairs - first);
-        for (int l = 0; l < lanes; ++l) {
-            const int s = (first + l) / 3, channel = (first + l) % 3, partner = height - 1 - s;
-            realRows[static_cast<std::size_t>(l)] = &map.row(s)[0][0] + channel;
-            imaginaryRows[static_cast<std::size_t>(l)] = partner == s ? zeros.data() : &map.row(partner)[0][0] + channel;
+        // Column by column, so that the writes are contiguous: a pixel's three channels to three consecutive
+        // lanes; each row pair is read in order.
+        const int rowPairs = lanes / 3;
+        for (int pair = 0; pair < rowPairs; ++pair) {
+            const int s = first / 3 + pair, partner = height - 1 - s;
+            realRows[static_cast<std::size_t>(pair)] = map.row(s);
+            imaginaryRows[static_cast<std::size_t>(pair)] = partner == s ? zeros.data() : map.row(partner);
         }
-        // Column by column, so that the writes are contiguous; each lane reads its own row in order.
         for (int j = 0; j < width; ++j) {
             float* toRe = re.data() + static_cast<std::ptrdiff_t>(j) * lanes;
             float* toIm = im.data() + static_cast<std::ptrdiff_t>(j) * lanes;
-            for (int l = 0; l < lanes; ++l) {
-                toRe[l] = realRows[static_cast<std::size_t>(l)][3 * j];
-                toIm[l] = imaginaryRows[static_cast<std::size_t>(l)][3 * j];
+            for (int pair = 0; pair < rowPairs; ++pair) {
+                const glm::vec3 a = realRows[static_cast<std::size_t>(pair)][j];
+                const glm::vec3 b = imaginaryRows[static_cast<std::size_t>(pair)][j];
+                toRe[3 * pair] = a.x, toRe[3 * pair + 1] = a.y, toRe[3 * pair + 2] = a.z;
+                toIm[3 * pair] = b.x, toIm[3 * pair + 1] = b.y, toIm[3 * pair + 2] = b.z;
             }
         }
         fft.forward(re.data(), im.data(), lanes);
@@ -60,16 +72,16 @@ void computeSpectrum(RadianceView map, EquirectSpectrum& out) {
             const float* zi = im.data() + static_cast<std::ptrdiff_t>(m) * lanes;
             const float* wr = re.data() + static_cast<std::ptrdiff_t>(mirrored) * lanes;
             const float* wi = im.data() + static_cast<std::ptrdiff_t>(mirrored) * lanes;
-            const int lane = m % kFloatLanes;
-            FloatLanes* sums = out.mirroredRows.data() + (static_cast<std::ptrdiff_t>(2 * (m / kFloatLanes)) * half * 6) + 2 * first;
-            FloatLanes* differences = sums + static_cast<std::ptrdiff_t>(half) * 6;
+            const int lane = m % lanesPerBlock;
+            float* sums = spectrum + (static_cast<std::ptrdiff_t>(2 * (m / lanesPerBlock)) * half * 6 + 2 * first) * lanesPerBlock + lane;
+            float* differences = sums + static_cast<std::ptrdiff_t>(half) * 6 * lanesPerBlock;
             for (int l = 0; l < lanes; ++l) {
                 const float xr = 0.5f * (zr[l] + wr[l]), xi = 0.5f * (zi[l] - wi[l]);
                 const float yr = 0.5f * (zi[l] + wi[l]), yi = -0.5f * (zr[l] - wr[l]);
-                sums[2 * l][lane] = xr + yr;
-                sums[2 * l + 1][lane] = xi + yi;
-                differences[2 * l][lane] = xr - yr;
-                differences[2 * l + 1][lane] = xi - yi;
+                sums[2 * l * lanesPerBlock] = xr + yr;
+                sums[(2 * l + 1) * lanesPerBlock] = xi + yi;
+                differences[2 * l * lanesPerBlock] = xr - yr;
+                differences[(2 * l + 1) * lanesPerBlock] = xi - yi;
             }
         }
     }
