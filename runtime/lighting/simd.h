@@ -2,8 +2,8 @@
 // Run-time choice of the vector width for the hottest loops (the zonal filter, the lane FFT, the stitch). The
 // build targets the x86-64 baseline (SSE2), where the machine that runs it may have wider registers; each such
 // loop is written once, as an always-inline body over generic vectors, and compiled for the baseline and, on
-// x86-64, under target("avx2") (GLINT_TARGET_AVX2). The caller picks the copy by simd::level() once per call. No copy contracts multiply-adds (no FMA) or reorders a lane's
-// sums, so all give the same bits.
+// x86-64, under target("avx2") (GLINT_TARGET_AVX2). The caller picks the copy by simd::level() once per call.
+// No copy contracts multiply-adds (no FMA) or reorders a lane's sums, so all give the same bits.
 namespace glint::simd {
 
 #if (defined(__x86_64__) || defined(__i386__)) && (defined(__GNUC__) || defined(__clang__))
