@@ -337,7 +337,8 @@ struct Stitcher::Loops {
         }
     };
 
-    GLINT_ALWAYS_INLINE static void dual(const Stitcher& stitcher, CameraSamples front, CameraSamples back, MutableRadianceView dual) {
+    GLINT_ALWAYS_INLINE static void fillDual(const Stitcher& stitcher, CameraSamples front, CameraSamples back,
+                                             MutableRadianceView dual) {
         const int height = stitcher.settings_.dualHeight;
         const int width = 2 * height;
         const bool blur = stitcher.settings_.fill == FillMethod::Blur;
@@ -356,8 +357,8 @@ struct Stitcher::Loops {
         }
     }
 
-    GLINT_ALWAYS_INLINE static void equirect(const Stitcher& stitcher, CameraSamples front, CameraSamples back,
-                                             MutableRadianceView equirectMap) {
+    GLINT_ALWAYS_INLINE static void fillEquirect(const Stitcher& stitcher, CameraSamples front, CameraSamples back,
+                                                 MutableRadianceView equirectMap) {
         const int width = stitcher.settings_.equirectWidth;
         const bool blur = stitcher.settings_.fill == FillMethod::Blur;
         const Camera frontCamera{stitcher, front, stitcher.front_, stitcher.equirectFront_.data(),
@@ -381,50 +382,38 @@ struct Stitcher::Loops {
         }
     }
 
-    static void dualBaseline(const Stitcher& stitcher, CameraSamples front, CameraSamples back, MutableRadianceView map) {
-        dual(stitcher, front, back, map);
+    // Either map may be empty.
+    GLINT_ALWAYS_INLINE static void fill(const Stitcher& stitcher, CameraSamples front, CameraSamples back,
+                                         MutableRadianceView equirectMap, MutableRadianceView dual) {
+        if (!equirectMap.empty()) fillEquirect(stitcher, front, back, equirectMap);
+        if (!dual.empty()) fillDual(stitcher, front, back, dual);
     }
-    static void equirectBaseline(const Stitcher& stitcher, CameraSamples front, CameraSamples back, MutableRadianceView map) {
-        equirect(stitcher, front, back, map);
+    static void baseline(const Stitcher& stitcher, CameraSamples front, CameraSamples back,
+                         MutableRadianceView equirectMap, MutableRadianceView dual) {
+        fill(stitcher, front, back, equirectMap, dual);
     }
 #if GLINT_HAVE_AVX2_PATH
-    GLINT_TARGET_AVX2 static void dualWide(const Stitcher& stitcher, CameraSamples front, CameraSamples back, MutableRadianceView map) {
-        dual(stitcher, front, back, map);
-    }
-    GLINT_TARGET_AVX2 static void equirectWide(const Stitcher& stitcher, CameraSamples front, CameraSamples back,
-                                               MutableRadianceView map) {
-        equirect(stitcher, front, back, map);
+    GLINT_TARGET_AVX2 static void wide(const Stitcher& stitcher, CameraSamples front, CameraSamples back,
+                                       MutableRadianceView equirectMap, MutableRadianceView dual) {
+        fill(stitcher, front, back, equirectMap, dual);
     }
 #endif
 };
 
 void Stitcher::stitchDual(CameraSamples front, CameraSamples back, MutableRadianceView dual) {
-    prepare(front, back);
-#if GLINT_HAVE_AVX2_PATH
-    if (simd::wide()) return Loops::dualWide(*this, front, back, dual);
-#endif
-    Loops::dualBaseline(*this, front, back, dual);
+    stitch(front, back, {}, dual);
 }
 
 void Stitcher::stitchEquirect(CameraSamples front, CameraSamples back, MutableRadianceView equirectMap) {
-    prepare(front, back);
-#if GLINT_HAVE_AVX2_PATH
-    if (simd::wide()) return Loops::equirectWide(*this, front, back, equirectMap);
-#endif
-    Loops::equirectBaseline(*this, front, back, equirectMap);
+    stitch(front, back, equirectMap, {});
 }
 
 void Stitcher::stitch(CameraSamples front, CameraSamples back, MutableRadianceView equirectMap, MutableRadianceView dual) {
     prepare(front, back);
 #if GLINT_HAVE_AVX2_PATH
-    if (simd::wide()) {
-        Loops::equirectWide(*this, front, back, equirectMap);
-        if (!dual.empty()) Loops::dualWide(*this, front, back, dual);
-        return;
-    }
+    if (simd::wide()) return Loops::wide(*this, front, back, equirectMap, dual);
 #endif
-    Loops::equirectBaseline(*this, front, back, equirectMap);
-    if (!dual.empty()) Loops::dualBaseline(*this, front, back, dual);
+    Loops::baseline(*this, front, back, equirectMap, dual);
 }
 
 Result<bool> Stitcher::stitchDual(RadianceView front, RadianceView back, MutableRadianceView dual) {

@@ -85,7 +85,7 @@ public:
     // From the samples of each camera (`back` null when the rig has none).
     void stitchDual(CameraSamples front, CameraSamples back, MutableRadianceView dual);
     void stitchEquirect(CameraSamples front, CameraSamples back, MutableRadianceView equirect);
-    // Both maps from the same samples (`dual` may be empty): the cameras' summaries for the blur fill and a
+    // Both maps from the same samples (either may be empty): the cameras' summaries for the blur fill and a
     // missing back camera (mean, 8 x 6 box means) are computed once for the two.
     void stitch(CameraSamples front, CameraSamples back, MutableRadianceView equirect, MutableRadianceView dual);
     // From whole radiance images at the cameras' sizes (`back` empty when the rig has none). The views must match

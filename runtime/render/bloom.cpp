@@ -9,11 +9,7 @@ constexpr float kThreshold = 1.0f;  // radiance above which a pixel glows
 
 void setSourceAndTarget(const Program& p, const ColorTarget& source, const ColorTarget& target) {
     target.bind();
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, source.texture());
-    glUniform1i(p.uniform("uSource"), 0);
-    glUniform2f(p.uniform("uSourceSize"), static_cast<float>(source.size().width),
-                static_cast<float>(source.size().height));
+    bindPassSource(p, source);
     glUniform2f(p.uniform("uTargetSize"), static_cast<float>(target.size().width),
                 static_cast<float>(target.size().height));
 }

@@ -8,11 +8,7 @@ namespace glint::gl {
 void blurPass(const Program& blur, const ColorTarget& source, const ColorTarget& target, glm::vec2 direction,
               float sigmaTexels) {
     target.bind();
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, source.texture());
-    glUniform1i(blur.uniform("uSource"), 0);
-    glUniform2f(blur.uniform("uSourceSize"), static_cast<float>(source.size().width),
-                static_cast<float>(source.size().height));
+    bindPassSource(blur, source);
     glUniform1f(blur.uniform("uSigma"), sigmaTexels);
     glUniform2f(blur.uniform("uDirection"), direction.x, direction.y);
     glDrawArrays(GL_TRIANGLES, 0, 3);
@@ -59,10 +55,7 @@ Result<BlurredBackdrop> BackdropBlur::blur(const ColorTarget& source, WindowRect
 
     glUseProgram(downsample.name());
     reduced.bind();
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, source.texture());
-    glUniform1i(downsample.uniform("uSource"), 0);
-    glUniform2f(downsample.uniform("uSourceSize"), static_cast<float>(full.width), static_cast<float>(full.height));
+    bindPassSource(downsample, source);
     glUniform1i(downsample.uniform("uFactor"), reduction);
     glDrawArrays(GL_TRIANGLES, 0, 3);
 

@@ -40,4 +40,12 @@ void ColorTarget::bind() const {
     glViewport(0, 0, size_.width, size_.height);
 }
 
+void bindPassSource(const Program& program, const ColorTarget& source) {
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, source.texture());
+    glUniform1i(program.uniform("uSource"), 0);
+    glUniform2f(program.uniform("uSourceSize"), static_cast<float>(source.size().width),
+                static_cast<float>(source.size().height));
+}
+
 }  // namespace glint::gl

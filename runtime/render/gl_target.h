@@ -4,6 +4,7 @@
 #include <glint/RenderBackend.h>
 
 #include "render/gl.h"
+#include "render/gl_program.h"
 
 namespace glint::gl {
 
@@ -36,5 +37,9 @@ private:
     PixelSize size_;
     bool hasDepth_ = false;
 };
+
+// How every full-screen pass reads its input: `source`'s texture on unit 0 as `uSource` of `program`, which must
+// be in use, and its size in texels as `uSourceSize`.
+void bindPassSource(const Program& program, const ColorTarget& source);
 
 }  // namespace glint::gl
