@@ -26,7 +26,7 @@ uniform float uBumpDepth;       // BUMP_DEPTH of the seed, 1.5 by default: pixel
 uniform sampler2D uNormalMap;   // tangent space, x right, y up (OpenGL convention)
 uniform sampler2D uGlossMap;    // scales the reflection term per texel, as the seed's texGlossMap does
 uniform vec2 uViewportSize;
-// Relief text: the surface drawn again over a label cut into it, its normal tilted by the label's blurred glyph
+// Relief text: the surface shaded again over a label cut into it, its normal tilted by the label's blurred glyph
 // coverage, held in window coordinates (y up, as the world frame) in a viewport-sized texture.
 uniform sampler2D uTextRelief;    // height 0..1 in the red channel
 uniform float uTextReliefDepth;   // pixels at full coverage: > 0 raised (embossed), < 0 cut in (engraved)

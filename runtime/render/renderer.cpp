@@ -473,8 +473,9 @@ struct Renderer::Impl {
     }
 
     // Engraved or embossed text: the glyph coverage, blurred into rounded walls, becomes a height field in
-    // reliefHeight (window coordinates); the surface beneath is drawn again over the letters with its normal tilted
-    // by that field's slope (widget.frag.glsl), so the letters take light through the surface's own material.
+    // reliefHeight (window coordinates); over the letters, the surface beneath is shaded again with its normal
+    // tilted by that field's slope and the change from the surface as first drawn is added (widget.frag.glsl), so
+    // the letters take light through the surface's own material.
     void drawReliefText(const TextRun& run) {
         if (!reliefHeight.ensure(size) || !reliefScratch.ensure(size)) {
             reportOnce("the RGBA16F relief text targets are incomplete on " + backend.description());

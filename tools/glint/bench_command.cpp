@@ -8,6 +8,7 @@
 #include <charconv>
 #include <chrono>
 #include <cstdio>
+#include <numeric>
 #include <vector>
 
 namespace glint::cli {
@@ -83,8 +84,7 @@ int benchCommand(const std::vector<std::string>& arguments) {
         times.push_back(millisecondsSince(start));
     }
     std::sort(times.begin(), times.end());
-    double total = 0.0;
-    for (double t : times) total += t;
+    const double total = std::accumulate(times.begin(), times.end(), 0.0);
     const PixelSize size = scene.backend->framebufferSize();
     std::printf("%s at %dx%d on %s\n", request.uiPath.c_str(), size.width, size.height,
                 scene.backend->description().c_str());
