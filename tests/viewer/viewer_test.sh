@@ -10,18 +10,24 @@ ui="$work/showcase.xml"
 cp "$source_dir/samples/showcase/showcase.xml" "$ui"
 # The UI names its assets relative to its own folder; the showcase has none, so a copy renders the same.
 
-display=":$((90 + RANDOM % 9))"
-Xvfb "$display" -screen 0 1024x768x24 -nolisten tcp >"$work/xvfb.log" 2>&1 &
+# Xvfb picks a free display itself and writes its number once it accepts connections, so neither a display
+# another program holds nor a slow start under a loaded machine can make the viewer connect to nothing.
+Xvfb -displayfd 3 -screen 0 1024x768x24 -nolisten tcp 3>"$work/display" >"$work/xvfb.log" 2>&1 &
 xvfb=$!
-trap 'kill $xvfb 2>/dev/null || true; kill $viewer 2>/dev/null || true' EXIT
-export DISPLAY="$display"
-for _ in $(seq 50); do xdpyinfo >/dev/null 2>&1 && break || sleep 0.1; done 2>/dev/null || true
-sleep 1
+viewer=""
+trap 'kill $xvfb 2>/dev/null || true; [ -z "$viewer" ] || kill $viewer 2>/dev/null || true' EXIT
+for _ in $(seq 300); do
+  [ -s "$work/display" ] && break
+  kill -0 $xvfb 2>/dev/null || { echo "FAIL: Xvfb exited"; cat "$work/xvfb.log"; exit 1; }
+  sleep 0.1
+done
+[ -s "$work/display" ] || { echo "FAIL: Xvfb did not start in 30 s"; cat "$work/xvfb.log"; exit 1; }
+export DISPLAY=":$(head -n 1 "$work/display")"
 
 "$glint" view "$ui" --screenshot-prefix "$work/shot" >"$work/viewer.log" 2>&1 &
 viewer=$!
 window=""
-for _ in $(seq 100); do
+for _ in $(seq 300); do
   window=$(xdotool search --name "Glint" 2>/dev/null | head -n 1 || true)
   [ -n "$window" ] && break
   sleep 0.2
@@ -38,15 +44,18 @@ sleep 2
 
 # A bad edit: the viewer keeps the last good UI and reports the error with its position.
 sed -i 's|<label id="title"|<labl id="title"|' "$ui"
-sleep 3
+reported=""
+for _ in $(seq 150); do
+  grep -q "error: unknown element <labl>; did you mean <label>?" "$work/viewer.log" && { reported=yes; break; }
+  sleep 0.2
+done
+[ -n "$reported" ] || { echo "FAIL: the bad edit's diagnostic was not reported"; cat "$work/viewer.log"; exit 1; }
 xdotool key --window "$window" s
 sleep 2
-grep -q "error: unknown element <labl>; did you mean <label>?" "$work/viewer.log" ||
-  { echo "FAIL: the bad edit's diagnostic was not reported"; cat "$work/viewer.log"; exit 1; }
 sed -i 's|<labl id="title"|<label id="title"|' "$ui"
 sleep 3
 xdotool key --window "$window" Escape
-for _ in $(seq 50); do kill -0 $viewer 2>/dev/null || break; sleep 0.2; done
+for _ in $(seq 150); do kill -0 $viewer 2>/dev/null || break; sleep 0.2; done
 if kill -0 $viewer 2>/dev/null; then echo "FAIL: the viewer did not quit on Escape"; exit 1; fi
 wait $viewer || { echo "FAIL: the viewer exited with an error"; cat "$work/viewer.log"; exit 1; }
 
