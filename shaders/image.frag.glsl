@@ -1,4 +1,6 @@
-// An image widget: the picture (sRGB-encoded texels) drawn into its rectangle, in linear light.
+// An image widget: the picture drawn into its rectangle, in linear light. Its texture is sRGB8_ALPHA8, so the
+// sampler decodes each texel before filtering: blending between texels and mip levels happens in linear light,
+// as it would for light itself, and no pow() runs per pixel.
 in vec2 vLocal;
 
 uniform vec2 uHalfSize;
@@ -7,12 +9,10 @@ uniform float uOpacity;
 
 out vec4 fragColor;
 
-vec3 decodeSrgb(vec3 c) { return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), step(vec3(0.04045), c)); }
-
 void main() {
     vec2 uv = vLocal / (2.0 * uHalfSize) + 0.5;
     if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0)))) discard;
     vec4 texel = texture(uImage, uv);
     float alpha = texel.a * uOpacity;
-    fragColor = vec4(decodeSrgb(texel.rgb) * alpha, alpha);
+    fragColor = vec4(texel.rgb * alpha, alpha);
 }

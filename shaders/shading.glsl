@@ -16,7 +16,9 @@ struct SurfaceMaterial {
 // Schlick's Fresnel with the grazing value limited on rough surfaces (Fdez-Aguera 2019).
 vec3 fresnelSchlickRoughness(float cosView, vec3 f0, float roughness) {
     vec3 grazing = max(vec3(1.0 - roughness), f0);
-    return f0 + (grazing - f0) * pow(1.0 - cosView, 5.0);
+    // (1 - cos)^5 as products: pow() is exp2(5 log2 x) on a software rasteriser.
+    float x = 1.0 - cosView, x2 = x * x;
+    return f0 + (grazing - f0) * (x2 * x2 * x);
 }
 
 // Brushed metal: the highlight is stretched along the brush direction, so average the prefiltered reflection

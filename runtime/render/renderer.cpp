@@ -182,7 +182,7 @@ struct Renderer::Impl {
         if (overlayTexture == 0) glGenTextures(1, &overlayTexture);
         const gl::UploadBinding binding(overlayTexture);
         glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width(), image.height(), 0, GL_RGBA, GL_UNSIGNED_BYTE, image.data());
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_SRGB8_ALPHA8, image.width(), image.height(), 0, GL_RGBA, GL_UNSIGNED_BYTE, image.data());
         gl::setClampedSampling(GL_NEAREST, GL_NEAREST);
     }
 
@@ -332,7 +332,7 @@ struct Renderer::Impl {
         DetailMaps maps;
         const auto load = [this, &maps](const std::string& path, GLuint& texture, SurfaceFeature feature) {
             if (path.empty()) return;
-            Result<GLuint> loaded = images.texture(path);
+            Result<GLuint> loaded = images.texture(path, ImageEncoding::Linear);
             if (!loaded) {
                 reportOnce(loaded.error());
                 return;
@@ -340,7 +340,7 @@ struct Renderer::Impl {
             texture = loaded.value();
             maps.features |= feature;
             if (!maps.size) {
-                if (Result<PixelSize> mapSize = images.size(path)) maps.size = mapSize.value();
+                if (Result<PixelSize> mapSize = images.size(path, ImageEncoding::Linear)) maps.size = mapSize.value();
             }
         };
         load(m.bumpMapPath, maps.bump, kSurfaceBumpMap);
@@ -562,7 +562,7 @@ struct Renderer::Impl {
     void drawImage(const ImageQuad& image) {
         std::filesystem::path path(image.source);
         if (path.is_relative()) path = uiDirectory / path;
-        Result<GLuint> texture = images.texture(path.string());
+        Result<GLuint> texture = images.texture(path.string(), ImageEncoding::Srgb);
         if (!texture) {
             reportOnce(texture.error());
             return;

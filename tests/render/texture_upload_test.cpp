@@ -34,7 +34,7 @@ TEST(TextureUploads, LeaveTheActiveUnitAndItsTextureAsTheyWere) {
     glBindTexture(GL_TEXTURE_2D, drawn);
 
     ImageCache images;
-    ASSERT_TRUE(images.texture(test::sourcePath("assets/textures/hammered-height.png")));
+    ASSERT_TRUE(images.texture(test::sourcePath("assets/textures/hammered-height.png"), ImageEncoding::Linear));
     UnitState after = unitState();
     EXPECT_EQ(after.activeUnit, GL_TEXTURE3) << "loading an image";
     EXPECT_EQ(after.bound, static_cast<GLint>(drawn)) << "loading an image";
