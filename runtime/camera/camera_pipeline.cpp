@@ -94,7 +94,9 @@ Result<PipelineStats> CameraPipeline::process(const RigFrames& frames, MutableRa
     }
     if (!dual.empty() && (dual.width() != 2 * settings_.dualHeight || dual.height() != settings_.dualHeight)) {
         return Error{"dual map is " + std::to_string(dual.width()) + "x" + std::to_string(dual.height()) +
-                     ", the pipeline makes " + std::to_string(2 * settings_.dualHeight) + "x" + std::to_string(settings_.dualHeight)};
+                     (settings_.dualHeight == 0 ? std::string(", the pipeline makes none")
+                                                : ", the pipeline makes " + std::to_string(2 * settings_.dualHeight) + "x" +
+                                                      std::to_string(settings_.dualHeight))};
     }
     Result<double> frontLongest = longestExposure(frames.front, "front");
     if (!frontLongest) return Error{frontLongest.error()};

@@ -44,7 +44,7 @@ struct PipelineSettings {
     RadianceScale scale;
     FillMethod fill = FillMethod::Mirror;
     int equirectWidth = 256;
-    int dualHeight = 128;
+    int dualHeight = 128;  // 0: no dual map; the cameras' grids then only have to resolve the equirect map
 };
 
 struct PipelineStats {

@@ -130,7 +130,8 @@ bool dividesFrame(int stride, const CameraModel& camera) {
 }  // namespace
 
 int samplingStride(const CameraModel& camera, int equirectWidth, int dualHeight) {
-    const double finestTexel = std::min(2.0 * std::numbers::pi / equirectWidth, 2.0 * std::numbers::sqrt2 / dualHeight);
+    const double equirectTexel = 2.0 * std::numbers::pi / equirectWidth;
+    const double finestTexel = dualHeight > 0 ? std::min(equirectTexel, 2.0 * std::numbers::sqrt2 / dualHeight) : equirectTexel;
     const double pixelPitch = 1.0 / std::min(camera.intrinsics().fx, camera.intrinsics().fy);
     int stride = 1;
     for (int candidate = 2; candidate * pixelPitch <= 0.5 * finestTexel; ++candidate) {
@@ -144,8 +145,8 @@ CameraGrid CameraGrid::of(const CameraModel& camera, int stride) {
 }
 
 Result<Stitcher> Stitcher::build(const StitchSettings& settings) {
-    if (settings.dualHeight < 2 || settings.dualHeight > 4096) {
-        return Error{"dual map height " + std::to_string(settings.dualHeight) + " is outside 2..4096"};
+    if (settings.dualHeight != 0 && (settings.dualHeight < 2 || settings.dualHeight > 4096)) {
+        return Error{"dual map height " + std::to_string(settings.dualHeight) + " is outside 2..4096 (or 0 for none)"};
     }
     if (settings.equirectWidth < 4 || settings.equirectWidth > 8192 || settings.equirectWidth % 2 != 0) {
         return Error{"equirect width " + std::to_string(settings.equirectWidth) + " must be even and within 4..8192"};
@@ -418,6 +419,7 @@ void Stitcher::stitch(CameraSamples front, CameraSamples back, MutableRadianceVi
 
 Result<bool> Stitcher::stitchDual(RadianceView front, RadianceView back, MutableRadianceView dual) {
     const int height = settings_.dualHeight;
+    if (height == 0) return Error{"the stitcher is built without a dual map"};
     if (dual.width() != 2 * height || dual.height() != height) {
         return Error{"dual map is " + sizeText(dual.width(), dual.height()) + ", the stitcher is built for " +
                      sizeText(2 * height, height)};

@@ -32,7 +32,7 @@ std::string_view fillMethodName(FillMethod method);
 struct StitchSettings {
     CameraModel front;
     std::optional<CameraModel> back;  // none: the back hemisphere takes the front camera's mean colour
-    int dualHeight = 128;             // dual map is 2H x H
+    int dualHeight = 128;             // dual map is 2H x H; 0: no dual map (only the equirect one is stitched)
     int equirectWidth = 256;          // equirect map is W x W/2
     FillMethod fill = FillMethod::Mirror;
     float blendHalfWidth = 0.1f;      // seed eq. 4.2
@@ -48,6 +48,7 @@ struct StitchSettings {
 // place of a pinhole image) is at most half the finest texel of a W x W/2 equirect map and a 2H x H dual map:
 // 2 pi / W and, at the centre of a half, 2 sqrt(2) / H radians. The grid still samples twice per texel what the
 // maps can hold, and an update decodes and merges about a stride^2-th of the frame. 1 when no coarser grid does.
+// A dualHeight of 0 leaves the dual map out.
 int samplingStride(const CameraModel& camera, int equirectWidth, int dualHeight);
 
 // How an output texel reads one camera: a bilinear tap at continuous pixel (x, y); `fill` of it is replaced by

@@ -57,7 +57,7 @@ Result<camera::PipelineSettings> pipelineSettingsFor(const SourceSpec& spec, con
     if (!map) return Error{map.error()};
     if (map.value() % 2 != 0) return Error{"source '" + spec.text + "': map width must be even"};
     settings.equirectWidth = map.value();
-    settings.dualHeight = map.value() / 2;
+    settings.dualHeight = 0;  // the lighting filters the equirect map; nothing reads a dual one
     const std::optional<std::string> profile = spec.option("profile") ? spec.option("profile") : rig.responseProfile();
     if (profile) {
         Result<camera::InverseResponse> response = camera::responseFromSpec(*profile);
@@ -74,15 +74,14 @@ Result<camera::PipelineSettings> pipelineSettingsFor(const SourceSpec& spec, con
 }
 
 CameraEnvironmentSource::CameraEnvironmentSource(std::unique_ptr<RigSource> rig, camera::CameraPipeline pipeline, std::string description)
-    : rig_(std::move(rig)), pipeline_(std::move(pipeline)), description_(std::move(description)),
-      dual_(2 * pipeline_.settings().dualHeight, pipeline_.settings().dualHeight) {}
+    : rig_(std::move(rig)), pipeline_(std::move(pipeline)), description_(std::move(description)) {}
 
 Result<EnvironmentCapture> CameraEnvironmentSource::capture() {
     Result<camera::RigFrames> frames = rig_->grab();
     if (!frames) return Error{frames.error()};
     EnvironmentCapture captured;
     captured.equirect = RadianceImage(pipeline_.settings().equirectWidth, pipeline_.settings().equirectWidth / 2);
-    Result<camera::PipelineStats> stats = pipeline_.process(frames.value(), captured.equirect.view(), dual_.view());
+    Result<camera::PipelineStats> stats = pipeline_.process(frames.value(), captured.equirect.view(), MutableRadianceView());
     if (!stats) return Error{stats.error()};
     stats_ = stats.value();
     for (int y = 0; y < captured.equirect.height(); ++y) {

@@ -1,6 +1,7 @@
 #pragma once
 // An environment source made of a camera rig and the camera pipeline: each capture grabs one bracket per camera,
-// merges, scales and stitches it into the equirect map (and the dual-hemisphere map, kept for tools).
+// merges, scales and stitches it into the equirect map the lighting filters. (The dual-hemisphere map is not
+// stitched: nothing downstream reads it, and it would cost every update a second stitch.)
 #include "capture/rig_source.h"
 #include "capture/source_spec.h"
 #include "scene/environment_source.h"
@@ -27,14 +28,12 @@ public:
     bool live() const override { return true; }
 
     RigSource& rig() { return *rig_; }
-    const RadianceImage& dualMap() const { return dual_; }
     const camera::PipelineStats& lastStats() const { return stats_; }
 
 private:
     std::unique_ptr<RigSource> rig_;
     camera::CameraPipeline pipeline_;
     std::string description_;
-    RadianceImage dual_;
     camera::PipelineStats stats_;
 };
 

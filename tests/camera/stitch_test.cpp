@@ -233,6 +233,39 @@ TEST(Stitch, WrongSizesAreErrorsThatNameTheCamera) {
     EXPECT_FALSE(camera::parseFillMethod("smear").ok());
 }
 
+// The live update makes only the equirect map (capture/camera_environment.h): a stitcher built without a dual map
+// writes the same equirect map, refuses a dual one with a reason, and lets the cameras' grids be as coarse as the
+// equirect map alone allows.
+TEST(Stitch, WithoutADualMapTheEquirectIsTheSameAndTheGridsMayBeCoarser) {
+    camera::StitchSettings both;
+    both.front = model(CameraFacing::Front, 640, 480, 56.0);
+    both.back = model(CameraFacing::Back, 640, 480, 75.0);
+    camera::StitchSettings equirectOnly = both;
+    equirectOnly.dualHeight = 0;
+    Result<camera::Stitcher> withDual = camera::Stitcher::build(both);
+    Result<camera::Stitcher> withoutDual = camera::Stitcher::build(equirectOnly);
+    ASSERT_TRUE(withDual.ok()) << withDual.error();
+    ASSERT_TRUE(withoutDual.ok()) << withoutDual.error();
+    const RadianceImage front = pattern(640, 480, 0.0f), back = pattern(640, 480, 1.5f);
+    RadianceImage a(256, 128), b(256, 128), dual(256, 128);
+    ASSERT_TRUE(withDual.value().stitchEquirect(front.view(), back.view(), a.view()).ok());
+    ASSERT_TRUE(withoutDual.value().stitchEquirect(front.view(), back.view(), b.view()).ok());
+    EXPECT_EQ(std::memcmp(a.data(), b.data(), sizeof(glm::vec3) * 256 * 128), 0);
+    const Result<bool> refused = withoutDual.value().stitchDual(front.view(), back.view(), dual.view());
+    ASSERT_FALSE(refused.ok());
+    EXPECT_NE(refused.error().find("without a dual map"), std::string::npos) << refused.error();
+
+    for (const CameraModel& camera : {*both.back, both.front}) {
+        const int withDualStride = camera::samplingStride(camera, 256, 128);
+        const int equirectStride = camera::samplingStride(camera, 256, 0);
+        std::printf("%s camera: grid stride %d with the dual map, %d without\n",
+                    camera.facing() == CameraFacing::Front ? "front" : "back", withDualStride, equirectStride);
+        EXPECT_GE(equirectStride, withDualStride);
+    }
+    EXPECT_GT(camera::samplingStride(*both.back, 256, 0), camera::samplingStride(*both.back, 256, 128))
+        << "at 75 degrees the dual map's centre texel is what limits the back camera's grid";
+}
+
 TEST(DualHemisphere, TexelsRoundTripAndShareOneSolidAngle) {
     constexpr int kWidth = 128, kHeight = 64;
     double worstUv = 0.0, hemisphereTexels = 0.0, worstReference = 0.0;
