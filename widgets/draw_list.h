@@ -1,6 +1,7 @@
 #pragma once
 // The renderer's input: what a laid-out widget tree draws, back to front. Widgets decide what they look like
-// here (a toggle is a track and a knob); the renderer only knows how to draw each command.
+// here (a toggle is a track and a knob); the renderer only knows how to draw each command. Commands compare
+// equal when they draw the same pixels, so that a frame whose list is unchanged need not be drawn again.
 #include "widget.h"
 
 #include <glm/vec4.hpp>
@@ -20,6 +21,7 @@ struct LitSurface {
     Material material;
     float opacity = 1.0f;
     glm::vec3 emission{0.0f};  // linear radiance added to the shaded colour
+    bool operator==(const LitSurface&) const = default;
 };
 
 // The soft shadow a lifted widget casts on what is beneath it.
@@ -28,6 +30,7 @@ struct LiftShadow {
     float cornerRadius = 0.0f;
     float lift = 0.0f;  // pixels; the shadow falls lift/2 below and blurs over `lift`
     float opacity = 1.0f;
+    bool operator==(const LiftShadow&) const = default;
 };
 
 // Engraved or embossed text is the surface beneath it drawn again over the letters, its normal tilted by the slope
@@ -36,6 +39,7 @@ struct TextReliefDraw {
     TextRelief relief = TextRelief::None;
     float depth = 0.0f;   // pixels into (engraved) or out of (embossed) the surface
     LitSurface surface;   // the surface the letters are cut into
+    bool operator==(const TextReliefDraw&) const = default;
 };
 
 struct TextRun {
@@ -47,12 +51,14 @@ struct TextRun {
     float opacity = 1.0f;
     // Set when the text is engraved or embossed into an opaque lit surface beneath it; else it is drawn flat.
     std::optional<TextReliefDraw> relief{};
+    bool operator==(const TextRun&) const = default;
 };
 
 struct ImageQuad {
     Rect rect;
     std::string source;
     float opacity = 1.0f;
+    bool operator==(const ImageQuad&) const = default;
 };
 
 struct ModelDraw {
@@ -62,6 +68,7 @@ struct ModelDraw {
     float yawDegrees = 0.0f;
     float pitchDegrees = 0.0f;
     float opacity = 1.0f;
+    bool operator==(const ModelDraw&) const = default;
 };
 
 // The keyboard focus indicator around a widget.
@@ -69,6 +76,7 @@ struct FocusRing {
     Rect rect;
     float cornerRadius = 0.0f;
     float opacity = 1.0f;
+    bool operator==(const FocusRing&) const = default;
 };
 
 using DrawCommand = std::variant<LitSurface, LiftShadow, TextRun, ImageQuad, ModelDraw, FocusRing>;

@@ -31,6 +31,7 @@ struct Material {
     // The detail maps are read where the view ray meets the bump map's relief (parallax occlusion mapping), so
     // the relief keeps its depth as the viewer moves; needs a bump map.
     bool parallax = false;
+    bool operator==(const Material&) const = default;
 };
 
 // Colours a material's base: the reflectance of a metal, the albedo of a dielectric (whose 4% specular

@@ -27,6 +27,7 @@ struct Rect {
     float width = 0.0f;
     float height = 0.0f;
     bool contains(float px, float py) const { return px >= x && py >= y && px < x + width && py < y + height; }
+    bool operator==(const Rect&) const = default;
 };
 
 enum class BevelProfile { Flat, Round, Chamfer };
@@ -42,6 +43,7 @@ struct Shape {
     // Slope of the gently domed face at its edges (0 = flat). A flat mirror facing an orthographic viewer
     // reflects a single direction; the dome lets the face sweep across the environment as real buttons do.
     float curvature = 0.25f;
+    bool operator==(const Shape&) const = default;
 };
 
 // Custom: a type registered from C++ (include/glint/WidgetType.h); Widget::customType says which.

@@ -13,6 +13,7 @@ namespace glint {
 struct PixelSize {
     int width = 0;
     int height = 0;
+    bool operator==(const PixelSize&) const = default;
 };
 
 class RenderBackend {

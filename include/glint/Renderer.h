@@ -25,6 +25,11 @@ public:
     // the driver reports that context reset (GL_KHR_robustness). The Ui and Lighting hold no GL state: a new
     // Renderer over the new context draws the same frame.
     Result<bool> render(Ui& ui, const Lighting& lighting);
+    // The same, but only when the frame would differ from the last one this renderer drew: a change in what the
+    // widgets draw (a property, a state, a transition's step, the layout), the map set, the orientation, the
+    // framebuffer's size, the display settings or the overlay. Returns whether it drew. A loop that presents
+    // only drawn frames leaves an idle UI's last frame on screen and spends no GPU time on it.
+    Result<bool> renderIfChanged(Ui& ui, const Lighting& lighting);
 
     // Lines of text drawn over the UI at its top-left, behind a legibility backing (the viewer's diagnostics and
     // frame statistics); an empty list draws none.

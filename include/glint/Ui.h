@@ -34,6 +34,7 @@ struct LightingDeclaration {
     DiffuseMethod diffuseMethod = DiffuseMethod::Convolution;
     ToneMapOperator toneMap = ToneMapOperator::Highlight;
     float exposureEv = 0.0f;
+    bool operator==(const LightingDeclaration&) const = default;
 };
 
 enum class OutputFormat {
@@ -47,6 +48,7 @@ struct DisplayDeclaration {
     bool dither = true;           // triangular dither before quantising
     float bloom = 0.05f;          // strength of the glow around radiance above 1.0; 0 turns bloom off
     bool legibilityGuard = true;  // back labels whose contrast with what is behind them is under 4.5:1
+    bool operator==(const DisplayDeclaration&) const = default;
 };
 
 // A value of the UI's data model (<value name type default/> in <data>): a number, a boolean, text, or a colour

@@ -17,12 +17,15 @@ struct WindowInput {
     std::vector<WindowKey> keys;
     float orbitDx = 0.0f;  // pixels dragged with the right button held
     float orbitDy = 0.0f;
+    bool exposed = false;  // the window system lost the window's content (uncovered, restored): draw again
 };
 
 class WindowBackend : public RenderBackend {
 public:
-    // Processes pending window events; returns false once the user has asked to close the window.
-    virtual bool pollEvents() = 0;
+    // Processes pending window events, first waiting up to `waitSeconds` for one when none is pending (0: no
+    // wait; a loop with nothing to draw waits instead of spinning). Returns false once the user has asked to
+    // close the window.
+    virtual bool pollEvents(double waitSeconds) = 0;
     // The input gathered by the last pollEvents.
     virtual const WindowInput& input() const = 0;
     virtual void setTitle(const std::string& title) = 0;

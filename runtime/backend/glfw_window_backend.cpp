@@ -47,6 +47,7 @@ public:
         glfwSetCursorEnterCallback(window_, [](GLFWwindow* w, int entered) {
             if (!entered) self(w).input_.pointer.push_back({PointerEvent::Type::Leave, 0.0f, 0.0f});
         });
+        glfwSetWindowRefreshCallback(window_, [](GLFWwindow* w) { self(w).input_.exposed = true; });
         glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int mods) {
             if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
             if (std::optional<WindowKey> mapped = mapKey(key, mods)) self(w).input_.keys.push_back(*mapped);
@@ -68,9 +69,10 @@ public:
         return size;
     }
     void present() override { glfwSwapBuffers(window_); }
-    bool pollEvents() override {
+    bool pollEvents(double waitSeconds) override {
         input_ = WindowInput{};
-        glfwPollEvents();
+        if (waitSeconds > 0.0) glfwWaitEventsTimeout(waitSeconds);
+        else glfwPollEvents();
         return !glfwWindowShouldClose(window_);
     }
     const WindowInput& input() const override { return input_; }

@@ -155,6 +155,28 @@ struct Renderer::Impl {
     std::vector<std::string> overlayLines;
     GLuint overlayTexture = 0;
     PixelSize overlaySize;
+    std::uint64_t overlayImageRevision = 0;  // counts setOverlayImage calls
+
+    // Everything a frame's pixels depend on. Two frames with equal keys are the same picture, so renderIfChanged
+    // can skip the second. The draw list carries every widget's look; the rest is what the renderer adds.
+    struct FrameKey {
+        std::vector<DrawCommand> commands;
+        std::uint64_t mapGeneration = 0;
+        glm::mat3 lookupRotation{1.0f};
+        PixelSize size;
+        glm::vec3 background{0.0f};
+        float viewerDistance = 0.0f;
+        DisplayDeclaration display;
+        LightingDeclaration lighting;
+        std::string sourcePath;  // relative pictures and models are found beside it
+        std::vector<std::string> overlayLines;
+        std::uint64_t overlayImageRevision = 0;
+        bool operator==(const FrameKey&) const = default;
+    };
+    std::optional<FrameKey> lastFrame;  // the last frame drawn without error
+
+    // render() and renderIfChanged(): lays out, collects the draw list and draws it.
+    Result<bool> frame(Ui& ui, const Lighting& lighting, bool onlyIfChanged);
 
     // Per frame.
     PixelSize size;
@@ -689,11 +711,15 @@ Renderer::~Renderer() {
     impl_.reset();
 }
 
-Result<bool> Renderer::render(Ui& ui, const Lighting& lighting) {
-    Impl& r = *impl_;
+Result<bool> Renderer::render(Ui& ui, const Lighting& lighting) { return impl_->frame(ui, lighting, false); }
+
+Result<bool> Renderer::renderIfChanged(Ui& ui, const Lighting& lighting) { return impl_->frame(ui, lighting, true); }
+
+Result<bool> Renderer::Impl::frame(Ui& ui, const Lighting& lighting, bool onlyIfChanged) {
+    Impl& r = *this;
     if (Result<bool> current = r.useContext(); !current) return current;
     r.size = r.backend.framebufferSize();
-    if (r.size.width <= 0 || r.size.height <= 0) return true;  // a minimised window draws nothing
+    if (r.size.width <= 0 || r.size.height <= 0) return !onlyIfChanged;  // a minimised window draws nothing
     if (Result<bool> targets = r.ensureTargets(); !targets) return targets;
 
     // Hold one map set for the whole frame: a concurrent submit cannot mix two environment updates.
@@ -705,7 +731,11 @@ Result<bool> Renderer::render(Ui& ui, const Lighting& lighting) {
     UiTree& tree = ui.tree();
     const float width = static_cast<float>(r.size.width), height = static_cast<float>(r.size.height);
     layout(tree.root, {0.0f, 0.0f, width, height});
-    const std::vector<DrawCommand> commands = collectDrawList(tree);
+    FrameKey key{collectDrawList(tree), maps->generation, r.lookupRotation, r.size, tree.background, tree.viewerDistance,
+                 tree.display, tree.lighting, tree.sourcePath, r.overlayLines, r.overlayImageRevision};
+    if (onlyIfChanged && r.lastFrame == key) return false;
+    r.lastFrame.reset();  // until this frame is drawn without error
+    const std::vector<DrawCommand>& commands = key.commands;
     r.background = tree.background;
     r.viewerPosition = {0.5f * width, 0.5f * height,
                         tree.viewerDistance > 0.0f ? tree.viewerDistance : 2.5f * std::max(width, height)};
@@ -802,12 +832,16 @@ Result<bool> Renderer::render(Ui& ui, const Lighting& lighting) {
         std::snprintf(text, sizeof text, "GL error 0x%04x while drawing the frame", error);
         return Error{text};
     }
+    r.lastFrame = std::move(key);
     return true;
 }
 
 void Renderer::setOverlayText(std::vector<std::string> lines) { impl_->overlayLines = std::move(lines); }
 
-void Renderer::setOverlayImage(Rgba8Image image) { impl_->uploadOverlay(image); }
+void Renderer::setOverlayImage(Rgba8Image image) {
+    impl_->uploadOverlay(image);
+    ++impl_->overlayImageRevision;
+}
 
 Rgba8Image Renderer::readPixels() const {
     if (!impl_->useContext()) return {};

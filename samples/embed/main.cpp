@@ -172,6 +172,7 @@ int drawLoop(App& app, GLFWwindow* window) {
         previous = now;
         // The application's own drawing would go here. Glint draws the whole framebuffer and changes GL state
         // (program, blending, bound textures, vertex array, framebuffer), so set what you need again after render().
+        // An application that shows only Glint's frame calls renderIfChanged() instead and swaps when it drew.
         if (glint::Result<bool> drawn = renderer.value()->render(*app.ui, *app.lighting); !drawn) {
             return fail(drawn.error());
         }

@@ -23,6 +23,8 @@ for _ in $(seq 300); do
 done
 [ -s "$work/display" ] || { echo "FAIL: Xvfb did not start in 30 s"; cat "$work/xvfb.log"; exit 1; }
 export DISPLAY=":$(head -n 1 "$work/display")"
+# Whatever step fails, say which and show what the viewer printed.
+trap 'echo "FAIL at line $LINENO (viewer $(kill -0 $viewer 2>/dev/null && echo running || echo gone))"; cat "$work/viewer.log"' ERR
 
 "$glint" view "$ui" --screenshot-prefix "$work/shot" >"$work/viewer.log" 2>&1 &
 viewer=$!
@@ -35,11 +37,22 @@ done
 [ -n "$window" ] || { echo "FAIL: the viewer window never appeared"; cat "$work/viewer.log"; exit 1; }
 sleep 2
 
+# Sends input to the viewer's window (send mousemove X Y click 1, send key K...). Once, under load, the X server
+# answered BadWindow for the id found a moment before: then the window is looked up again and the input sent
+# once more, saying so; a viewer that is gone fails the step.
+send() {
+  xdotool "$1" --window "$window" "${@:2}" 2>"$work/xdotool.err" && return 0
+  cat "$work/xdotool.err"
+  window=$(xdotool search --name "Glint" 2>/dev/null | head -n 1 || true)
+  echo "note: input to the viewer failed; its window found again: ${window:-none}"
+  xdotool "$1" --window "$window" "${@:2}"
+}
+
 # The play button sits at (360, 177) in the 720x420 showcase.
-xdotool mousemove --window "$window" 360 177 click 1
-xdotool key --window "$window" s
+send mousemove 360 177 click 1
+send key s
 sleep 2
-xdotool key --window "$window" Tab Tab i s
+send key Tab Tab i s
 sleep 2
 
 # A bad edit: the viewer keeps the last good UI and reports the error with its position.
@@ -50,11 +63,11 @@ for _ in $(seq 150); do
   sleep 0.2
 done
 [ -n "$reported" ] || { echo "FAIL: the bad edit's diagnostic was not reported"; cat "$work/viewer.log"; exit 1; }
-xdotool key --window "$window" s
+send key s
 sleep 2
 sed -i 's|<labl id="title"|<label id="title"|' "$ui"
 sleep 3
-xdotool key --window "$window" Escape
+send key Escape
 for _ in $(seq 150); do kill -0 $viewer 2>/dev/null || break; sleep 0.2; done
 if kill -0 $viewer 2>/dev/null; then echo "FAIL: the viewer did not quit on Escape"; exit 1; fi
 wait $viewer || { echo "FAIL: the viewer exited with an error"; cat "$work/viewer.log"; exit 1; }

@@ -15,6 +15,9 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 constexpr float kDegreesPerDragPixel = 0.25f;
+// With nothing new to draw the loop waits up to a 60 Hz frame for input before it looks at the UI file, the clock
+// and the lighting again: input wakes it at once, and an edit or a live map set shows within a frame's time.
+constexpr double kIdleWaitSeconds = 1.0 / 60.0;
 constexpr float kDegreesPerArrowKey = 5.0f;
 
 std::filesystem::file_time_type modificationTime(const std::string& path) {
@@ -51,8 +54,11 @@ int runViewer(Ui& ui, Lighting& lighting, WindowBackend& window, const ViewerOpt
     Clock::time_point last = start, statsSince = start;
     int framesSinceStats = 0;
     double framesPerSecond = 0.0;
+    bool drewLast = true;
 
-    for (int frame = 0; window.pollEvents() && (options.maxFrames == 0 || frame < options.maxFrames); ++frame) {
+    // Frames are drawn only when they would change (Renderer::renderIfChanged): an idle UI costs no GPU time.
+    for (int frame = 0; window.pollEvents(drewLast ? 0.0 : kIdleWaitSeconds) && (options.maxFrames == 0 || frame < options.maxFrames);
+         ++frame) {
         const Clock::time_point now = Clock::now();
         const double seconds = std::chrono::duration<double>(now - start).count();
         ui.update(std::chrono::duration<double>(now - last).count());
@@ -67,6 +73,7 @@ int runViewer(Ui& ui, Lighting& lighting, WindowBackend& window, const ViewerOpt
         }
 
         const WindowInput& input = window.input();
+        bool screenshot = false;
         ui.layout(window.framebufferSize());
         for (const PointerEvent& event : input.pointer) ui.handlePointer(event);
         angles.yaw -= input.orbitDx * kDegreesPerDragPixel;
@@ -91,12 +98,7 @@ int runViewer(Ui& ui, Lighting& lighting, WindowBackend& window, const ViewerOpt
                     if (!inspector) renderer.setOverlayImage({});
                     previewedGeneration = 0;
                     break;
-                case WindowKey::Screenshot: {
-                    const std::string path = options.screenshotPrefix + "-" + std::to_string(++screenshots) + ".png";
-                    const Result<bool> written = writePng(path, renderer.readPixels());
-                    std::fprintf(stderr, "glint view: %s\n", written ? ("wrote " + path).c_str() : written.error().c_str());
-                    break;
-                }
+                case WindowKey::Screenshot: screenshot = true; break;
                 case WindowKey::Escape: return 0;
             }
         }
@@ -120,13 +122,24 @@ int runViewer(Ui& ui, Lighting& lighting, WindowBackend& window, const ViewerOpt
             }
         }
         renderer.setOverlayText(std::move(overlay));
-        if (Result<bool> drawn = renderer.render(ui, lighting); !drawn) {
+        // A screenshot reads the frame it draws, before it is presented (after a swap the back buffer's content
+        // is undefined); a window whose content was lost is drawn again even if nothing changed.
+        const Result<bool> drawn = screenshot || input.exposed ? renderer.render(ui, lighting) : renderer.renderIfChanged(ui, lighting);
+        if (!drawn) {
             std::fprintf(stderr, "glint view: %s\n", drawn.error().c_str());
             return 1;
         }
-        window.present();
+        if (screenshot) {
+            const std::string path = options.screenshotPrefix + "-" + std::to_string(++screenshots) + ".png";
+            const Result<bool> written = writePng(path, renderer.readPixels());
+            std::fprintf(stderr, "glint view: %s\n", written ? ("wrote " + path).c_str() : written.error().c_str());
+        }
+        drewLast = drawn.value();
+        if (drewLast) {
+            window.present();
+            ++framesSinceStats;
+        }
 
-        ++framesSinceStats;
         const double statsSeconds = std::chrono::duration<double>(now - statsSince).count();
         if (statsSeconds >= 1.0) {
             framesPerSecond = framesSinceStats / statsSeconds;
