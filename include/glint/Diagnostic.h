@@ -1,5 +1,7 @@
 #pragma once
 // What the markup compiler (and every loader) reports: values, never exceptions.
+#include <glint/Export.h>
+
 #include <string>
 #include <vector>
 
@@ -19,8 +21,8 @@ struct Diagnostic {
 
 // GCC style: "FILE:LINE:COL: error: MESSAGE", then the source line and a caret under the column,
 // then "FILE:LINE:COL: note: included from here" for each include, innermost first. Ends with a newline.
-std::string formatDiagnostic(const Diagnostic& diagnostic);
+GLINT_API std::string formatDiagnostic(const Diagnostic& diagnostic);
 
-bool hasErrors(const std::vector<Diagnostic>& diagnostics);
+GLINT_API bool hasErrors(const std::vector<Diagnostic>& diagnostics);
 
 }  // namespace glint

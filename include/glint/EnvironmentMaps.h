@@ -1,6 +1,7 @@
 #pragma once
 // One consistent set of lighting maps, baked from one environment capture. Every widget reads the same set;
 // a new capture produces a new set, never an edit of one in use (see Lighting.h).
+#include <glint/Export.h>
 #include <glint/Image.h>
 #include <glint/Orientation.h>
 
@@ -12,7 +13,7 @@ namespace glint {
 
 // Nine real SH coefficients per channel, Ramamoorthi & Hanrahan 2001 order and normalisation
 // (L00, L1-1, L10, L11, L2-2, L2-1, L20, L21, L22), in the world frame of CONVENTIONS.md.
-struct SphericalHarmonics9 {
+struct GLINT_API SphericalHarmonics9 {
     std::array<glm::vec3, 9> coefficients{};
 
     // Irradiance E(n) at a surface with unit normal n (Ramamoorthi & Hanrahan eq. 13). Divide by pi for the

@@ -2,6 +2,7 @@
 // Rendering into a GL context the application owns (its own window, toolkit or EGL setup). Glint neither creates
 // nor binds the context: the application makes its OpenGL ES 3 context current before Renderer::create and before
 // each Renderer::render, on the same thread, and tells the backend its framebuffer's size when it changes.
+#include <glint/Export.h>
 #include <glint/RenderBackend.h>
 
 #include <memory>
@@ -9,7 +10,7 @@
 
 namespace glint {
 
-class ExternalContextBackend : public RenderBackend {
+class GLINT_API ExternalContextBackend : public RenderBackend {
 public:
     // The framebuffer's new size in pixels, after the application's window or target changed size.
     // The error names a size outside 1..16384; the previous size stays.
@@ -22,6 +23,6 @@ public:
 // framebuffer of its window). makeCurrent() creates nothing: it reports whether some GL context is current on the
 // calling thread, so Renderer::create and Renderer::render fail with an error when none is. present() does nothing;
 // the application swaps its own buffers. The error names a size outside 1..16384.
-Result<std::unique_ptr<ExternalContextBackend>> createExternalContextBackend(PixelSize size, unsigned framebuffer = 0);
+GLINT_API Result<std::unique_ptr<ExternalContextBackend>> createExternalContextBackend(PixelSize size, unsigned framebuffer = 0);
 
 }  // namespace glint

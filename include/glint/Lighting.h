@@ -3,6 +3,7 @@
 // Built in the manner of Filament's IndirectLight::Builder.
 #include <glint/CameraFrames.h>
 #include <glint/EnvironmentMaps.h>
+#include <glint/Export.h>
 #include <glint/Orientation.h>
 #include <glint/Result.h>
 
@@ -11,7 +12,7 @@
 
 namespace glint {
 
-class Lighting {
+class GLINT_API Lighting {
 public:
     class Builder {
     public:

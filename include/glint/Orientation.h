@@ -1,5 +1,7 @@
 #pragma once
 // Device orientation: the rotation R from the device frame to the world frame (CONVENTIONS.md).
+#include <glint/Export.h>
+
 #include <glm/gtc/quaternion.hpp>
 #include <glm/mat3x3.hpp>
 
@@ -11,7 +13,7 @@ struct YawPitchRollDegrees {
     float roll = 0.0f;
 };
 
-class Orientation {
+class GLINT_API Orientation {
 public:
     Orientation() = default;
     explicit Orientation(glm::quat deviceToWorld) : deviceToWorld_(glm::normalize(deviceToWorld)) {}

@@ -3,6 +3,7 @@
 // receives the final 8-bit image. A new platform implements these five calls; the renderer includes no
 // platform header. Backends here: headless EGL (tests, `glint snap`), a GLFW window (`glint view`) and a context
 // the application owns (ExternalContextBackend.h).
+#include <glint/Export.h>
 #include <glint/Result.h>
 
 #include <memory>
@@ -16,7 +17,7 @@ struct PixelSize {
     bool operator==(const PixelSize&) const = default;
 };
 
-class RenderBackend {
+class GLINT_API RenderBackend {
 public:
     virtual ~RenderBackend() = default;
 
@@ -32,6 +33,6 @@ public:
 };
 
 // An offscreen RGBA8 framebuffer on Mesa's surfaceless EGL platform: no display, no GPU needed (llvmpipe).
-Result<std::unique_ptr<RenderBackend>> createHeadlessBackend(PixelSize size);
+GLINT_API Result<std::unique_ptr<RenderBackend>> createHeadlessBackend(PixelSize size);
 
 }  // namespace glint

@@ -1,6 +1,7 @@
 #pragma once
 // Draws a Ui lit by a Lighting into a backend's framebuffer: an HDR pass for the widgets, then tone mapping,
 // sRGB encoding and dithering into the 8-bit target.
+#include <glint/Export.h>
 #include <glint/Image.h>
 #include <glint/Lighting.h>
 #include <glint/RenderBackend.h>
@@ -13,7 +14,7 @@
 
 namespace glint {
 
-class Renderer {
+class GLINT_API Renderer {
 public:
     // Needs the backend's context current; compiles the embedded shaders (errors name the shader and line).
     static Result<std::unique_ptr<Renderer>> create(RenderBackend& backend);

@@ -2,9 +2,10 @@
 // A loaded UI: the widget tree built from a markup file, and what its <lighting> element asks for.
 #include <glint/Diagnostic.h>
 #include <glint/EnvironmentMaps.h>
+#include <glint/Export.h>
 #include <glint/Input.h>
-#include <glint/Result.h>
 #include <glint/RenderBackend.h>
+#include <glint/Result.h>
 #include <glint/WidgetType.h>
 
 #include <glm/vec4.hpp>
@@ -70,7 +71,7 @@ struct UiLoadResult {
     std::vector<Diagnostic> diagnostics;  // errors and warnings, in source order
 };
 
-class Ui {
+class GLINT_API Ui {
 public:
     // `widgetTypes` are the custom elements the markup may use (include/glint/WidgetType.h); reload() keeps them.
     static UiLoadResult loadFile(const std::string& path, const WidgetRegistry& widgetTypes = {});

@@ -7,11 +7,13 @@
 // MAJOR * 10000 + MINOR * 100 + PATCH, for comparisons: #if GLINT_VERSION_NUMBER >= 100 (0.1.0 or later).
 #define GLINT_VERSION_NUMBER (GLINT_VERSION_MAJOR * 10000 + GLINT_VERSION_MINOR * 100 + GLINT_VERSION_PATCH)
 
+#include <glint/Export.h>
+
 namespace glint {
 
 // The version of the Glint library the program runs with, as GLINT_VERSION_STRING spells it. With the shared
 // library it can differ from the headers the program was compiled against: releases 0.x change the ABI at each
 // minor version (the shared library's SONAME carries MAJOR.MINOR), so compare both before going on.
-const char* libraryVersion();
+GLINT_API const char* libraryVersion();
 
 }  // namespace glint

@@ -14,6 +14,7 @@
 // A registered element takes every attribute common to widgets (id, class, width, height, visible, enabled,
 // opacity, material, tint, the shape attributes, emission, lift, on-click) and the properties its type declares,
 // which styles that name the element, states, transitions, bindings and Ui::setProperty reach like any other.
+#include <glint/Export.h>
 #include <glint/Result.h>
 
 #include <glm/vec3.hpp>
@@ -63,7 +64,7 @@ struct TextDraw {
 };
 
 // What a custom widget draws into, back to front, in UI pixels. The widget's opacity applies to everything.
-class WidgetCanvas {
+class GLINT_API WidgetCanvas {
 public:
     virtual ~WidgetCanvas() = default;
     virtual void surface(const SurfaceDraw& surface) = 0;
@@ -75,7 +76,7 @@ public:
 // One widget of a custom type, as its draw function sees it: where layout put it, its interaction state and its
 // properties. A getter asked for a property the type does not declare with that type returns the zero value
 // (0, false, transparent, empty).
-class WidgetInstance {
+class GLINT_API WidgetInstance {
 public:
     virtual ~WidgetInstance() = default;
     virtual UiRect frame() const = 0;
@@ -89,7 +90,7 @@ public:
     virtual std::string text(std::string_view property) const = 0;
 };
 
-class WidgetType {
+class GLINT_API WidgetType {
 public:
     using DrawFunction = std::function<void(const WidgetInstance&, WidgetCanvas&)>;
 
@@ -140,7 +141,7 @@ private:
 };
 
 // The custom widget types a UI may use. Copies share the types; a loaded Ui keeps its own copy for reload().
-class WidgetRegistry {
+class GLINT_API WidgetRegistry {
 public:
     // Fails for an element name already registered or taken by a built-in element.
     Result<bool> add(WidgetType type);

@@ -1,5 +1,6 @@
 #pragma once
 // A desktop window (GLFW) with an OpenGL ES 3 context, for the viewer and for apps that let Glint own the window.
+#include <glint/Export.h>
 #include <glint/Input.h>
 #include <glint/RenderBackend.h>
 
@@ -20,7 +21,7 @@ struct WindowInput {
     bool exposed = false;  // the window system lost the window's content (uncovered, restored): draw again
 };
 
-class WindowBackend : public RenderBackend {
+class GLINT_API WindowBackend : public RenderBackend {
 public:
     // Processes pending window events, first waiting up to `waitSeconds` for one when none is pending (0: no
     // wait; a loop with nothing to draw waits instead of spinning). Returns false once the user has asked to
@@ -32,6 +33,6 @@ public:
 };
 
 // Fails with a message when no display is available (for example, no DISPLAY or WAYLAND_DISPLAY).
-Result<std::unique_ptr<WindowBackend>> createWindowBackend(PixelSize size, const std::string& title);
+GLINT_API Result<std::unique_ptr<WindowBackend>> createWindowBackend(PixelSize size, const std::string& title);
 
 }  // namespace glint

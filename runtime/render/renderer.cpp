@@ -828,9 +828,9 @@ Result<bool> Renderer::Impl::frame(Ui& ui, const Lighting& lighting, bool onlyIf
     glBindVertexArray(0);
 
     if (const GLenum error = glGetError(); error != GL_NO_ERROR) {
-        char text[64];
-        std::snprintf(text, sizeof text, "GL error 0x%04x while drawing the frame", error);
-        return Error{text};
+        char message[64];
+        std::snprintf(message, sizeof message, "GL error 0x%04x while drawing the frame", error);
+        return Error{message};
     }
     r.lastFrame = std::move(key);
     return true;

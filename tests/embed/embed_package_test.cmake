@@ -18,6 +18,25 @@ foreach(installed include/glint/Ui.h include/glint/ExternalContextBackend.h bin/
     message(FATAL_ERROR "the install put no ${installed} under ${prefix}")
   endif()
 endforeach()
+# libglint.so exports the public API (GLINT_API, include/glint/Export.h) and nothing of the modules' internals or
+# of the third-party code they use.
+execute_process(COMMAND nm -D --defined-only -C "${prefix}/lib/libglint.so" OUTPUT_VARIABLE exported RESULT_VARIABLE status)
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "nm cannot list the symbols of ${prefix}/lib/libglint.so")
+endif()
+# A line is "ADDRESS TYPE NAME"; the name's own namespace counts, not the types in its parameters.
+string(REGEX MATCHALL "\n[0-9a-f]+ [A-Za-z] (typeinfo for |typeinfo name for |vtable for )?(cv|YAML|glm|tinyxml2|glint::camera|glint::capture|glint::gl|glint::text|glint::ImageCache|glint::UiTree)::[^\n]*"
+       internal "\n${exported}")
+if(internal)
+  list(LENGTH internal count)
+  list(SUBLIST internal 0 5 first)
+  message(FATAL_ERROR "libglint.so exports ${count} internal or third-party symbols, for example:\n${first}")
+endif()
+string(REGEX MATCHALL "glint::Renderer::render\\(|glint::Ui::loadFile|glint::Lighting::Builder::build" api "${exported}")
+list(LENGTH api found)
+if(found LESS 3)
+  message(FATAL_ERROR "libglint.so does not export the public API (found ${api})")
+endif()
 file(GLOB_RECURSE private_headers "${prefix}/include/*")
 list(FILTER private_headers EXCLUDE REGEX "/include/glint/[A-Za-z]+\\.h$")
 if(private_headers)
