@@ -4,7 +4,9 @@
 //     flat, unlit fill: the ratio is what image-based lighting and the glass cost;
 //   - 1000 lit buttons against 100: the ratio shows how the frame scales with the widget count;
 //   - the showcase at 640x360, 1280x720 and 1920x1080: how it scales with resolution;
-//   - a first frame from a raw .hdr probe (read, bake, upload, draw) and the upload of a new map set.
+//   - a first frame from a raw .hdr probe (read, bake, upload, draw) and the upload of a new map set;
+//   - the dashboard with one toggle flipped every frame, drawn by renderIfChanged (only the toggle's part of the
+//     scene again) against render (all of it).
 // Run with LP_NUM_THREADS=2 to match a two-core device; bench/README.md has the numbers.
 #include <glint/Lighting.h>
 #include <glint/Renderer.h>
@@ -90,6 +92,27 @@ void BM_LitButtons(benchmark::State& state) {
     renderFrames(state, scene);
 }
 BENCHMARK(BM_LitButtons)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// state.range(0): 1 renderIfChanged, 0 render (the baseline).
+void BM_DashboardToggleFlipped(benchmark::State& state) {
+    Scene scene = makeScene(readFile(std::string(GLINT_SOURCE_DIR) + "/samples/dashboard/dashboard.xml"), {1280, 720});
+    if (!scene.ui) {
+        state.SkipWithError("the UI did not load");
+        return;
+    }
+    scene.renderer->render(*scene.ui, *scene.lighting);
+    scene.backend->present();
+    bool on = false;
+    for (auto _ : state) {
+        on = !on;
+        (void)scene.ui->setProperty("hall", "checked", on ? "true" : "false");
+        scene.ui->update(1.0);  // the knob's transition done: one change per frame
+        if (state.range(0)) scene.renderer->renderIfChanged(*scene.ui, *scene.lighting);
+        else scene.renderer->render(*scene.ui, *scene.lighting);
+        scene.backend->present();
+    }
+}
+BENCHMARK(BM_DashboardToggleFlipped)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_EmptyFrame(benchmark::State& state) {
     Scene scene = makeScene(state.range(0) ? "<ui width=\"1280\" height=\"720\"/>" : "<ui width=\"1280\" height=\"720\" bloom=\"0\"/>", {1280, 720});

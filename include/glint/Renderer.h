@@ -31,6 +31,10 @@ public:
     // framebuffer's size, the display settings or the overlay. Returns whether it drew. A loop that presents
     // only drawn frames leaves an idle UI's last frame on screen and spends no GPU time on it.
     Result<bool> renderIfChanged(Ui& ui, const Lighting& lighting);
+    // When only some widgets changed, renderIfChanged draws the scene again only where they were and are (and
+    // whatever reads those pixels: glass over them, guarded text); bloom and the post pass cover the whole frame.
+    // The share of the frame's pixels the last drawn frame's scene took: 1 for a whole frame.
+    float lastRedrawnShare() const;
 
     // Lines of text drawn over the UI at its top-left, behind a legibility backing (the viewer's diagnostics and
     // frame statistics); an empty list draws none.

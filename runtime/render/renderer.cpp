@@ -127,9 +127,69 @@ WindowRect toWindow(Rect r, float margin, PixelSize size) {
     return {x0, size.height - bottom, std::max(x1 - x0, 0), std::max(bottom - top, 0)};
 }
 
+WindowRect intersect(const WindowRect& a, const WindowRect& b) {
+    const int x0 = std::max(a.x, b.x), y0 = std::max(a.y, b.y);
+    const int x1 = std::min(a.x + a.width, b.x + b.width), y1 = std::min(a.y + a.height, b.y + b.height);
+    return {x0, y0, std::max(x1 - x0, 0), std::max(y1 - y0, 0)};
+}
+
+bool contains(Rect outer, Rect inner) {
+    return inner.x >= outer.x && inner.y >= outer.y && inner.x + inner.width <= outer.x + outer.width &&
+           inner.y + inner.height <= outer.y + outer.height;
+}
+
+// The pixels a command may write, with their antialiased edges: boundsOf, and for text its legibility backing
+// and the walls of relief letters.
+Rect redrawReach(const DrawCommand& command) {
+    const Rect bounds = boundsOf(command);
+    float grow = 2.0f;
+    if (const TextRun* text = std::get_if<TextRun>(&command)) {
+        grow += kBackingPadding;
+        if (text->relief) grow += 3.0f * std::max(kReliefMinimumWallSigma, kReliefWallPerFontPixel * text->fontSize) + 2.0f;
+    }
+    return {bounds.x - grow, bounds.y - grow, bounds.width + 2.0f * grow, bounds.height + 2.0f * grow};
+}
+
+// Commands whose pixels depend on what the frame holds beneath them when they are drawn: glass blurs and refracts
+// it, and guarded text measures its contrast against it.
+bool readsTheScene(const DrawCommand& command, bool legibilityGuard) {
+    if (const LitSurface* surface = std::get_if<LitSurface>(&command)) return surface->material.transmission > 0.0f;
+    if (const TextRun* text = std::get_if<TextRun>(&command)) return legibilityGuard && !text->relief;
+    return false;
+}
+
+// The part of the frame that differs when the draw list goes from `before` to `now` and nothing else changed:
+// where changed commands were and are, grown until it holds the whole of what each command inside it reads.
+// Inside it every command is drawn again in order; outside, the scene keeps the pixels of the frame before,
+// which are what a whole redraw would give. None when the lists differ in length (a widget came or went).
+std::optional<Rect> changedRegion(const std::vector<DrawCommand>& before, const std::vector<DrawCommand>& now,
+                                  bool legibilityGuard) {
+    if (before.size() != now.size()) return std::nullopt;
+    std::optional<Rect> region;
+    const auto add = [&region](Rect r) { region = region ? unite(*region, r) : r; };
+    for (std::size_t i = 0; i < now.size(); ++i) {
+        if (before[i] == now[i]) continue;
+        add(redrawReach(before[i]));
+        add(redrawReach(now[i]));
+    }
+    if (!region) return std::nullopt;
+    for (bool grew = true; grew;) {
+        grew = false;
+        for (const DrawCommand& command : now) {
+            const Rect reach = redrawReach(command);
+            if (readsTheScene(command, legibilityGuard) && overlaps(reach, *region) && !contains(*region, reach)) {
+                add(reach);
+                grew = true;
+            }
+        }
+    }
+    return region;
+}
+
 }  // namespace
 
-struct Renderer::Impl {
+// Hidden, although nested in an exported class: its members are the renderer's internals, not API.
+struct __attribute__((visibility("hidden"))) Renderer::Impl {
     RenderBackend& backend;
     gl::ContextMark context;
     std::optional<std::string> lostContext;  // set once the context was reset; the renderer never draws again
@@ -174,9 +234,38 @@ struct Renderer::Impl {
         bool operator==(const FrameKey&) const = default;
     };
     std::optional<FrameKey> lastFrame;  // the last frame drawn without error
+    // The part of the scene this frame draws again (renderIfChanged after a local change); none: all of it.
+    std::optional<WindowRect> redrawn;
+    float redrawnShare = 1.0f;  // of the last frame drawn, for Renderer::lastRedrawnShare
+
+    // Every draw into the scene goes through the scissor this sets: `within` (or everything) and the part of the
+    // frame drawn again. Passes that scissor their own targets call it again when they return to the scene.
+    void clipScene(std::optional<WindowRect> within = std::nullopt) {
+        std::optional<WindowRect> clip = within;
+        if (redrawn) clip = clip ? intersect(*clip, *redrawn) : *redrawn;
+        if (!clip) {
+            glDisable(GL_SCISSOR_TEST);
+            return;
+        }
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(clip->x, clip->y, clip->width, clip->height);
+    }
 
     // render() and renderIfChanged(): lays out, collects the draw list and draws it.
     Result<bool> frame(Ui& ui, const Lighting& lighting, bool onlyIfChanged);
+
+    // Where a frame that differs from `before` only in its draw list must be drawn again, when that is less than
+    // half the frame; none: all of it (something else changed, or the change is too large to be worth a clip).
+    std::optional<WindowRect> partOfTheFrameToRedraw(const FrameKey& before, const FrameKey& now) const {
+        FrameKey rest = now;
+        rest.commands = before.commands;
+        if (!(rest == before) || !now.overlayLines.empty() || overlaySize.width > 0) return std::nullopt;
+        const std::optional<Rect> region = changedRegion(before.commands, now.commands, now.display.legibilityGuard);
+        if (!region) return std::nullopt;
+        const WindowRect w = toWindow(*region, 0.0f, size);
+        if (2 * static_cast<long>(w.width) * w.height > static_cast<long>(size.width) * size.height) return std::nullopt;
+        return w;
+    }
 
     // Per frame.
     PixelSize size;
@@ -430,6 +519,7 @@ struct Renderer::Impl {
         Result<gl::BlurredBackdrop> behind =
             glassBlur.blur(clear ? backdrop : scene, w, sigma, boxDownsampleProgram, blurProgram);
         scene.bind();
+        clipScene();
         if (!behind) {
             reportOnce(behind.error() + " on " + backend.description());
             return;
@@ -530,10 +620,11 @@ struct Renderer::Impl {
         glEnable(GL_BLEND);
 
         scene.bind();
+        clipScene(field);
         const Material& material = relief.surface.material;
         const DetailMaps maps = loadDetailMaps(material);
         if (!useSurfaceProgram(shadingFeatures(material) | maps.features | kSurfaceTextRelief)) {
-            glDisable(GL_SCISSOR_TEST);
+            clipScene();
             return;
         }
         const gl::Program& p = *surfaceProgram;
@@ -546,7 +637,7 @@ struct Renderer::Impl {
         glBlendFunc(GL_ONE, GL_ONE);  // the variant writes the change the letters make to the surface
         drawQueuedInstances();
         glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-        glDisable(GL_SCISSOR_TEST);
+        clipScene();
     }
 
     static Rect backingRect(Rect bounds) {
@@ -631,8 +722,7 @@ struct Renderer::Impl {
         const glm::mat3 normalToWorld = glm::mat3(turn);
 
         glViewport(w.x, w.y, w.width, w.height);
-        glEnable(GL_SCISSOR_TEST);
-        glScissor(w.x, w.y, w.width, w.height);
+        clipScene(w);
         glClear(GL_DEPTH_BUFFER_BIT);
         glEnable(GL_DEPTH_TEST);
         const gl::Program& p = *program.value();
@@ -648,7 +738,7 @@ struct Renderer::Impl {
         glDrawElements(GL_TRIANGLES, m.indexCount, GL_UNSIGNED_INT, nullptr);
         glBindVertexArray(emptyVertexArray);
         glDisable(GL_DEPTH_TEST);
-        glDisable(GL_SCISSOR_TEST);
+        clipScene();
         glViewport(0, 0, size.width, size.height);
     }
 
@@ -734,6 +824,11 @@ Result<bool> Renderer::Impl::frame(Ui& ui, const Lighting& lighting, bool onlyIf
     FrameKey key{collectDrawList(tree), maps->generation, r.lookupRotation, r.size, tree.background, tree.viewerDistance,
                  tree.display, tree.lighting, tree.sourcePath, r.overlayLines, r.overlayImageRevision};
     if (onlyIfChanged && r.lastFrame == key) return false;
+    r.redrawn.reset();
+    if (onlyIfChanged && r.lastFrame) r.redrawn = partOfTheFrameToRedraw(*r.lastFrame, key);
+    r.redrawnShare = r.redrawn ? static_cast<float>(r.redrawn->width) * static_cast<float>(r.redrawn->height) /
+                                     (static_cast<float>(r.size.width) * static_cast<float>(r.size.height))
+                               : 1.0f;
     r.lastFrame.reset();  // until this frame is drawn without error
     const std::vector<DrawCommand>& commands = key.commands;
     r.background = tree.background;
@@ -745,6 +840,7 @@ Result<bool> Renderer::Impl::frame(Ui& ui, const Lighting& lighting, bool onlyIf
     // The scene: widgets over a transparent clear; the background is added in the post pass, so glass can tell
     // content behind it (alpha) from the environment behind the device (no alpha).
     r.scene.bind();
+    r.clipScene();
     glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_BLEND);
@@ -797,6 +893,9 @@ Result<bool> Renderer::Impl::frame(Ui& ui, const Lighting& lighting, bool onlyIf
     }
     r.drawOverlayImage();
     glDisable(GL_BLEND);
+    // Bloom and the post pass read the whole scene, which holds the whole frame again now.
+    r.redrawn.reset();
+    glDisable(GL_SCISSOR_TEST);
 
     const DisplayDeclaration& display = tree.display;
     // Without bloom, the post pass's variant reads no bloom texture.
@@ -835,6 +934,8 @@ Result<bool> Renderer::Impl::frame(Ui& ui, const Lighting& lighting, bool onlyIf
     r.lastFrame = std::move(key);
     return true;
 }
+
+float Renderer::lastRedrawnShare() const { return impl_->redrawnShare; }
 
 void Renderer::setOverlayText(std::vector<std::string> lines) { impl_->overlayLines = std::move(lines); }
 

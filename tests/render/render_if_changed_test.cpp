@@ -4,9 +4,15 @@
 #include <glint/Renderer.h>
 #include <glint/Ui.h>
 
+#include "test_paths.h"
+
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <functional>
 
 namespace glint {
 namespace {
@@ -92,6 +98,119 @@ TEST(RenderIfChanged, DrawsOnlyWhatWouldDifferFromTheLastFrame) {
 
     ASSERT_TRUE(f.renderer->render(*f.ui, *f.lighting)) << "render() always draws";
     EXPECT_FALSE(f.draws()) << "render() counts as the last frame drawn";
+}
+
+// The centre of the widget `id` on screen, found as a pointer would find it.
+std::pair<float, float> centreOf(const Ui& ui, const std::string& id) {
+    const PixelSize size = ui.declaredSize();
+    float sumX = 0.0f, sumY = 0.0f, hits = 0.0f;
+    for (int y = 0; y < size.height; y += 2) {
+        for (int x = 0; x < size.width; x += 2) {
+            if (ui.hitTest(static_cast<float>(x), static_cast<float>(y)) != id) continue;
+            sumX += static_cast<float>(x), sumY += static_cast<float>(y), hits += 1.0f;
+        }
+    }
+    return hits > 0.0f ? std::pair{sumX / hits, sumY / hits} : std::pair{-1.0f, -1.0f};
+}
+
+using Change = std::pair<std::string, std::function<void(Ui&)>>;
+
+// One copy of a sample redrawn after each change by renderIfChanged, which draws again only the part that
+// changed, and another drawn whole by render(): the frames must be the same. Returns the largest share of the
+// frame each change redrew (0 where the change left the frame as it was).
+std::vector<float> expectPartialRedrawsGiveTheWholeFrame(const std::string& sample, const std::vector<Change>& changes) {
+    const std::string path = test::sourcePath(sample);
+    UiLoadResult partialLoad = Ui::loadFile(path), wholeLoad = Ui::loadFile(path);
+    EXPECT_TRUE(partialLoad.ui && wholeLoad.ui) << sample;
+    if (!partialLoad.ui || !wholeLoad.ui) return {};
+    Ui& partialUi = *partialLoad.ui;
+    Ui& wholeUi = *wholeLoad.ui;
+    Result<std::unique_ptr<Lighting>> lighting = Lighting::Builder().source(partialUi.lighting().source).build();
+    const PixelSize size = partialUi.declaredSize();
+    Result<std::unique_ptr<RenderBackend>> partialBackend = createHeadlessBackend(size), wholeBackend = createHeadlessBackend(size);
+    EXPECT_TRUE(lighting && partialBackend && wholeBackend);
+    if (!lighting || !partialBackend || !wholeBackend) return {};
+    Result<std::unique_ptr<Renderer>> partial = Renderer::create(*partialBackend.value());
+    Result<std::unique_ptr<Renderer>> whole = Renderer::create(*wholeBackend.value());
+    EXPECT_TRUE(partial && whole);
+    if (!partial || !whole) return {};
+    // Pointer events land on the layout of the last frame drawn, so both draw one first.
+    EXPECT_TRUE(partial.value()->renderIfChanged(partialUi, *lighting.value()));
+    EXPECT_TRUE(whole.value()->render(wholeUi, *lighting.value()));
+    std::vector<float> shares;
+    for (const auto& [name, change] : changes) {
+        change(partialUi);
+        change(wholeUi);
+        partialUi.update(1.0);  // past every transition
+        wholeUi.update(1.0);
+        const Result<bool> drawn = partial.value()->renderIfChanged(partialUi, *lighting.value());
+        EXPECT_TRUE(drawn) << sample << ": " << name << ": " << drawn.error();
+        const float share = drawn && drawn.value() ? partial.value()->lastRedrawnShare() : 0.0f;
+        shares.push_back(share);
+        const Rgba8Image a = partial.value()->readPixels();
+        EXPECT_TRUE(whole.value()->render(wholeUi, *lighting.value()));
+        const Rgba8Image b = whole.value()->readPixels();
+        EXPECT_EQ(a.width(), b.width());
+        if (a.width() != b.width() || a.height() != b.height()) return shares;
+        int worst = 0;
+        long differing = 0;
+        for (int y = 0; y < a.height(); ++y) {
+            for (int x = 0; x < a.width(); ++x) {
+                const Rgba8 p = a.at(x, y), q = b.at(x, y);
+                const int d = std::max({std::abs(p.r - q.r), std::abs(p.g - q.g), std::abs(p.b - q.b)});
+                worst = std::max(worst, d);
+                differing += d > 0 ? 1 : 0;
+            }
+        }
+        std::printf("%s, %-22s scene redrawn over %5.1f%% of the frame; %ld pixels differ from the whole frame, largest %d/255\n",
+                    sample.c_str(), name.c_str(), 100.0f * share, differing, worst);
+        EXPECT_EQ(worst, 0) << sample << ": " << name;
+    }
+    return shares;
+}
+
+// Glass reads what is under it: the play button sits on the showcase's frosted panel, so its changes redraw the
+// panel and what is on it, and guarded text measures what is beneath it.
+TEST(RenderIfChanged, ChangesOverGlassGiveTheWholeFrame) {
+    const auto pointer = [](PointerEvent::Type type) {
+        return [type](Ui& ui) { ui.handlePointer({type, 360.0f, 177.0f}); };
+    };
+    expectPartialRedrawsGiveTheWholeFrame(
+        "samples/showcase/showcase.xml",
+        {{"hover play", pointer(PointerEvent::Type::Move)},
+         {"press play", pointer(PointerEvent::Type::Press)},
+         {"release play", pointer(PointerEvent::Type::Release)},
+         {"leave", [](Ui& ui) { ui.handlePointer({PointerEvent::Type::Leave, 0.0f, 0.0f}); }},
+         {"repeat on", [](Ui& ui) { (void)ui.setProperty("repeat", "checked", "true"); }},
+         {"volume 0.2", [](Ui& ui) { (void)ui.setProperty("volume", "value", "0.2"); }},
+         {"focus", [](Ui& ui) { ui.handleKey(NavigationKey::Tab); }}});
+}
+
+// Without glass a toggle or a slider redraws a small part of the frame; pressing a button moves the focus to it (a
+// focus ring comes: the list grows, the frame is drawn whole); the focus ring moving redraws where it was and is.
+TEST(RenderIfChanged, LocalChangesRedrawTheirPartAndGiveTheWholeFrame) {
+    const auto pressAway = [](PointerEvent::Type type) {
+        return [type](Ui& ui) {
+            const auto [x, y] = centreOf(ui, "scene-away");
+            ui.handlePointer({type, x, y});
+        };
+    };
+    const std::vector<float> shares = expectPartialRedrawsGiveTheWholeFrame(
+        "samples/dashboard/dashboard.xml",
+        {{"hall on", [](Ui& ui) { (void)ui.setProperty("hall", "checked", "true"); }},
+         {"kitchen off", [](Ui& ui) { (void)ui.setProperty("kitchen", "checked", "false"); }},
+         {"temperature 0.2", [](Ui& ui) { (void)ui.setProperty("target-temperature", "value", "0.2"); }},
+         {"hover away", pressAway(PointerEvent::Type::Move)},
+         {"press away", pressAway(PointerEvent::Type::Press)},
+         {"release away", pressAway(PointerEvent::Type::Release)},
+         {"focus", [](Ui& ui) { ui.handleKey(NavigationKey::Tab); }},
+         {"focus next", [](Ui& ui) { ui.handleKey(NavigationKey::Tab); }}});
+    ASSERT_EQ(shares.size(), 8u);
+    for (std::size_t i = 0; i < 3; ++i) {
+        EXPECT_GT(shares[i], 0.0f) << "a toggle or a slider changes the frame";
+        EXPECT_LT(shares[i], 0.05f) << "a toggle or a slider redraws its own part";
+    }
+    EXPECT_LT(shares[6], 0.5f) << "the focus ring moving to the next button";
 }
 
 }  // namespace
