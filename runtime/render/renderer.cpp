@@ -6,6 +6,7 @@
 
 #include "render/bloom.h"
 #include "render/blur.h"
+#include "render/command_bounds.h"
 #include "render/environment_textures.h"
 #include "render/gl.h"
 #include "render/gl_context.h"
@@ -57,67 +58,9 @@ int bevelIndex(BevelProfile profile) {
     return 0;
 }
 
-constexpr float kFrostBlurPixels = 24.0f;  // Gaussian sigma of the blur behind glass at frost 1
-constexpr float kGlassThicknessPixels = 10.0f;
 constexpr float kLegibilityContrast = 4.5f;  // WCAG 2 AA for body text
-constexpr float kBackingPadding = 6.0f;
-// Relief text: the Gaussian that rounds the letters' walls, as a fraction of the font size (a bold stem is about
-// 0.15 of it, so each wall, about 3 sigma across, takes half a stem), and never so narrow that it aliases.
-constexpr float kReliefWallPerFontPixel = 0.025f;
-constexpr float kReliefMinimumWallSigma = 0.6f;
 
 using gl::WindowRect;
-
-Rect unite(Rect a, Rect b) {
-    const float x0 = std::min(a.x, b.x), y0 = std::min(a.y, b.y);
-    const float x1 = std::max(a.x + a.width, b.x + b.width), y1 = std::max(a.y + a.height, b.y + b.height);
-    return {x0, y0, x1 - x0, y1 - y0};
-}
-
-bool overlaps(Rect a, Rect b) {
-    return a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height && b.y < a.y + a.height;
-}
-
-// What a command may touch, in UI pixels.
-Rect boundsOf(const DrawCommand& command) {
-    return std::visit(
-        [](const auto& c) -> Rect {
-            using T = std::decay_t<decltype(c)>;
-            if constexpr (std::is_same_v<T, TextRun>) return c.box;
-            else if constexpr (std::is_same_v<T, LiftShadow>) {
-                const float grow = 1.5f * c.lift + 1.0f;
-                return {c.rect.x - grow, c.rect.y - grow, c.rect.width + 2 * grow, c.rect.height + 2 * grow + c.lift};
-            } else if constexpr (std::is_same_v<T, FocusRing>) {
-                return {c.rect.x - 8, c.rect.y - 8, c.rect.width + 16, c.rect.height + 16};
-            } else if constexpr (std::is_same_v<T, LitSurface>) {
-                // Glass reads what is around it for its blur and refraction.
-                const float grow = c.material.transmission > 0.0f ? 3.0f * c.material.frost * kFrostBlurPixels +
-                                                                        kGlassThicknessPixels + 2.0f
-                                                                  : 0.0f;
-                return {c.rect.x - grow, c.rect.y - grow, c.rect.width + 2 * grow, c.rect.height + 2 * grow};
-            } else {
-                return c.rect;
-            }
-        },
-        command);
-}
-
-// Text that nothing drawn after it touches can wait until the end of the frame and share one backdrop capture
-// with the other such text. A capture reads the frame being drawn, which makes the driver finish everything
-// drawn so far; one per label costs a tile-based or software rasteriser a flush each.
-std::vector<bool> deferrableText(const std::vector<DrawCommand>& commands) {
-    std::vector<bool> deferred(commands.size(), false);
-    std::vector<Rect> drawnLater;  // bounds of the commands after i that are drawn in place
-    for (std::size_t i = commands.size(); i-- > 0;) {
-        const Rect bounds = boundsOf(commands[i]);
-        if (std::holds_alternative<TextRun>(commands[i])) {
-            deferred[i] = std::none_of(drawnLater.begin(), drawnLater.end(),
-                                       [&](const Rect& later) { return overlaps(bounds, later); });
-        }
-        if (!deferred[i]) drawnLater.push_back(bounds);
-    }
-    return deferred;
-}
 
 WindowRect toWindow(Rect r, float margin, PixelSize size) {
     const int x0 = std::max(0, static_cast<int>(std::floor(r.x - margin)));
@@ -131,59 +74,6 @@ WindowRect intersect(const WindowRect& a, const WindowRect& b) {
     const int x0 = std::max(a.x, b.x), y0 = std::max(a.y, b.y);
     const int x1 = std::min(a.x + a.width, b.x + b.width), y1 = std::min(a.y + a.height, b.y + b.height);
     return {x0, y0, std::max(x1 - x0, 0), std::max(y1 - y0, 0)};
-}
-
-bool contains(Rect outer, Rect inner) {
-    return inner.x >= outer.x && inner.y >= outer.y && inner.x + inner.width <= outer.x + outer.width &&
-           inner.y + inner.height <= outer.y + outer.height;
-}
-
-// The pixels a command may write, with their antialiased edges: boundsOf, and for text its legibility backing
-// and the walls of relief letters.
-Rect redrawReach(const DrawCommand& command) {
-    const Rect bounds = boundsOf(command);
-    float grow = 2.0f;
-    if (const TextRun* text = std::get_if<TextRun>(&command)) {
-        grow += kBackingPadding;
-        if (text->relief) grow += 3.0f * std::max(kReliefMinimumWallSigma, kReliefWallPerFontPixel * text->fontSize) + 2.0f;
-    }
-    return {bounds.x - grow, bounds.y - grow, bounds.width + 2.0f * grow, bounds.height + 2.0f * grow};
-}
-
-// Commands whose pixels depend on what the frame holds beneath them when they are drawn: glass blurs and refracts
-// it, and guarded text measures its contrast against it.
-bool readsTheScene(const DrawCommand& command, bool legibilityGuard) {
-    if (const LitSurface* surface = std::get_if<LitSurface>(&command)) return surface->material.transmission > 0.0f;
-    if (const TextRun* text = std::get_if<TextRun>(&command)) return legibilityGuard && !text->relief;
-    return false;
-}
-
-// The part of the frame that differs when the draw list goes from `before` to `now` and nothing else changed:
-// where changed commands were and are, grown until it holds the whole of what each command inside it reads.
-// Inside it every command is drawn again in order; outside, the scene keeps the pixels of the frame before,
-// which are what a whole redraw would give. None when the lists differ in length (a widget came or went).
-std::optional<Rect> changedRegion(const std::vector<DrawCommand>& before, const std::vector<DrawCommand>& now,
-                                  bool legibilityGuard) {
-    if (before.size() != now.size()) return std::nullopt;
-    std::optional<Rect> region;
-    const auto add = [&region](Rect r) { region = region ? unite(*region, r) : r; };
-    for (std::size_t i = 0; i < now.size(); ++i) {
-        if (before[i] == now[i]) continue;
-        add(redrawReach(before[i]));
-        add(redrawReach(now[i]));
-    }
-    if (!region) return std::nullopt;
-    for (bool grew = true; grew;) {
-        grew = false;
-        for (const DrawCommand& command : now) {
-            const Rect reach = redrawReach(command);
-            if (readsTheScene(command, legibilityGuard) && overlaps(reach, *region) && !contains(*region, reach)) {
-                add(reach);
-                grew = true;
-            }
-        }
-    }
-    return region;
 }
 
 }  // namespace
