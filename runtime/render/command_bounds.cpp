@@ -6,13 +6,14 @@
 namespace glint {
 namespace {
 
-// The pixels a command may write, with their antialiased edges: boundsOf, and for text its legibility backing
-// and the walls of relief letters.
+// The pixels a command may write, with their antialiased edges: boundsOf, and for text its legibility backing,
+// the walls of relief letters and glyphs taller than their box (text is centred in it: a line is about 1.2 font
+// sizes high, so it reaches at most 0.6 of one beyond a box of no height).
 Rect redrawReach(const DrawCommand& command) {
     const Rect bounds = boundsOf(command);
     float grow = 2.0f;
     if (const TextRun* text = std::get_if<TextRun>(&command)) {
-        grow += kBackingPadding;
+        grow += kBackingPadding + 0.6f * text->fontSize;
         if (text->relief) grow += 3.0f * std::max(kReliefMinimumWallSigma, kReliefWallPerFontPixel * text->fontSize) + 2.0f;
     }
     return {bounds.x - grow, bounds.y - grow, bounds.width + 2.0f * grow, bounds.height + 2.0f * grow};
