@@ -108,9 +108,9 @@ struct __attribute__((visibility("hidden"))) Renderer::Impl {
     std::uint64_t overlayImageRevision = 0;  // counts setOverlayImage calls
 
     // Everything a frame's pixels depend on. Two frames with equal keys are the same picture, so renderIfChanged
-    // can skip the second. The draw list carries every widget's look; the rest is what the renderer adds.
-    struct FrameKey {
-        std::vector<DrawCommand> commands;
+    // can skip the second. The draw list carries every widget's look; the settings are what the renderer adds,
+    // and a frame whose settings are unchanged can be drawn again only where its list changed.
+    struct FrameSettings {
         std::uint64_t mapGeneration = 0;
         glm::mat3 lookupRotation{1.0f};
         PixelSize size;
@@ -121,6 +121,11 @@ struct __attribute__((visibility("hidden"))) Renderer::Impl {
         std::string sourcePath;  // relative pictures and models are found beside it
         std::vector<std::string> overlayLines;
         std::uint64_t overlayImageRevision = 0;
+        bool operator==(const FrameSettings&) const = default;
+    };
+    struct FrameKey {
+        std::vector<DrawCommand> commands;
+        FrameSettings settings;
         bool operator==(const FrameKey&) const = default;
     };
     std::optional<FrameKey> lastFrame;  // the last frame drawn without error
@@ -147,10 +152,10 @@ struct __attribute__((visibility("hidden"))) Renderer::Impl {
     // Where a frame that differs from `before` only in its draw list must be drawn again, when that is less than
     // half the frame; none: all of it (something else changed, or the change is too large to be worth a clip).
     std::optional<WindowRect> partOfTheFrameToRedraw(const FrameKey& before, const FrameKey& now) const {
-        FrameKey rest = now;
-        rest.commands = before.commands;
-        if (!(rest == before) || !now.overlayLines.empty() || overlaySize.width > 0) return std::nullopt;
-        const std::optional<Rect> region = changedRegion(before.commands, now.commands, now.display.legibilityGuard);
+        if (!(before.settings == now.settings) || !now.settings.overlayLines.empty() || overlaySize.width > 0) {
+            return std::nullopt;
+        }
+        const std::optional<Rect> region = changedRegion(before.commands, now.commands, now.settings.display.legibilityGuard);
         if (!region) return std::nullopt;
         const WindowRect w = toWindow(*region, 0.0f, size);
         if (2 * static_cast<long>(w.width) * w.height > static_cast<long>(size.width) * size.height) return std::nullopt;
@@ -711,8 +716,8 @@ Result<bool> Renderer::Impl::frame(Ui& ui, const Lighting& lighting, bool onlyIf
     UiTree& tree = ui.tree();
     const float width = static_cast<float>(r.size.width), height = static_cast<float>(r.size.height);
     layout(tree.root, {0.0f, 0.0f, width, height});
-    FrameKey key{collectDrawList(tree), maps->generation, r.lookupRotation, r.size, tree.background, tree.viewerDistance,
-                 tree.display, tree.lighting, tree.sourcePath, r.overlayLines, r.overlayImageRevision};
+    FrameKey key{collectDrawList(tree), {maps->generation, r.lookupRotation, r.size, tree.background, tree.viewerDistance,
+                                         tree.display, tree.lighting, tree.sourcePath, r.overlayLines, r.overlayImageRevision}};
     if (onlyIfChanged && r.lastFrame == key) return false;
     r.redrawn.reset();
     if (onlyIfChanged && r.lastFrame) r.redrawn = partOfTheFrameToRedraw(*r.lastFrame, key);

@@ -4,6 +4,7 @@
 #include <glint/Renderer.h>
 #include <glint/Ui.h>
 
+#include "snapshot/snapshot.h"
 #include "test_paths.h"
 
 #include <gtest/gtest.h>
@@ -119,37 +120,32 @@ using Change = std::pair<std::string, std::function<void(Ui&)>>;
 // changed, and another drawn whole by render(): the frames must be the same. Returns the largest share of the
 // frame each change redrew (0 where the change left the frame as it was).
 std::vector<float> expectPartialRedrawsGiveTheWholeFrame(const std::string& sample, const std::vector<Change>& changes) {
-    const std::string path = test::sourcePath(sample);
-    UiLoadResult partialLoad = Ui::loadFile(path), wholeLoad = Ui::loadFile(path);
-    EXPECT_TRUE(partialLoad.ui && wholeLoad.ui) << sample;
-    if (!partialLoad.ui || !wholeLoad.ui) return {};
-    Ui& partialUi = *partialLoad.ui;
-    Ui& wholeUi = *wholeLoad.ui;
-    Result<std::unique_ptr<Lighting>> lighting = Lighting::Builder().source(partialUi.lighting().source).build();
-    const PixelSize size = partialUi.declaredSize();
-    Result<std::unique_ptr<RenderBackend>> partialBackend = createHeadlessBackend(size), wholeBackend = createHeadlessBackend(size);
-    EXPECT_TRUE(lighting && partialBackend && wholeBackend);
-    if (!lighting || !partialBackend || !wholeBackend) return {};
-    Result<std::unique_ptr<Renderer>> partial = Renderer::create(*partialBackend.value());
-    Result<std::unique_ptr<Renderer>> whole = Renderer::create(*wholeBackend.value());
-    EXPECT_TRUE(partial && whole);
-    if (!partial || !whole) return {};
-    // Pointer events land on the layout of the last frame drawn, so both draw one first.
-    EXPECT_TRUE(partial.value()->renderIfChanged(partialUi, *lighting.value()));
-    EXPECT_TRUE(whole.value()->render(wholeUi, *lighting.value()));
+    // Each as `glint snap` opens it: the UI laid out, its own lighting, a headless backend and a renderer.
+    SnapshotRequest request;
+    request.uiPath = test::sourcePath(sample);
+    HeadlessScene partialScene = openHeadlessScene(request);
+    HeadlessScene wholeScene = openHeadlessScene(request);
+    EXPECT_TRUE(partialScene.ready() && wholeScene.ready()) << sample << ": " << partialScene.error;
+    if (!partialScene.ready() || !wholeScene.ready()) return {};
+    Ui& partialUi = *partialScene.ui;
+    Ui& wholeUi = *wholeScene.ui;
+    Renderer* const partial = partialScene.renderer.get();
+    Renderer* const whole = wholeScene.renderer.get();
+    EXPECT_TRUE(partial->renderIfChanged(partialUi, *partialScene.lighting));
+    EXPECT_TRUE(whole->render(wholeUi, *wholeScene.lighting));
     std::vector<float> shares;
     for (const auto& [name, change] : changes) {
         change(partialUi);
         change(wholeUi);
         partialUi.update(1.0);  // past every transition
         wholeUi.update(1.0);
-        const Result<bool> drawn = partial.value()->renderIfChanged(partialUi, *lighting.value());
+        const Result<bool> drawn = partial->renderIfChanged(partialUi, *partialScene.lighting);
         EXPECT_TRUE(drawn) << sample << ": " << name << ": " << drawn.error();
-        const float share = drawn && drawn.value() ? partial.value()->lastRedrawnShare() : 0.0f;
+        const float share = drawn && drawn.value() ? partial->lastRedrawnShare() : 0.0f;
         shares.push_back(share);
-        const Rgba8Image a = partial.value()->readPixels();
-        EXPECT_TRUE(whole.value()->render(wholeUi, *lighting.value()));
-        const Rgba8Image b = whole.value()->readPixels();
+        const Rgba8Image a = partial->readPixels();
+        EXPECT_TRUE(whole->render(wholeUi, *wholeScene.lighting));
+        const Rgba8Image b = whole->readPixels();
         EXPECT_EQ(a.width(), b.width());
         if (a.width() != b.width() || a.height() != b.height()) return shares;
         int worst = 0;
