@@ -31,4 +31,10 @@ inline __attribute__((always_inline)) V loadFloats(const float* from) {
     return value;
 }
 
+// The matching store.
+template <class V>
+inline __attribute__((always_inline)) void storeFloats(float* to, V value) {
+    __builtin_memcpy(to, &value, sizeof(V));
+}
+
 }  // namespace glint

@@ -30,11 +30,6 @@ LaneFft::LaneFft(int size) : size_(size < 1 ? 1 : size) {
 
 namespace {
 
-template <class V>
-GLINT_ALWAYS_INLINE void storeFloats(float* to, V value) {
-    __builtin_memcpy(to, &value, sizeof(V));
-}
-
 // Two successive radix-2 stages, of lengths 2h and 4h, in one pass over the data: each group of four elements
 // h apart takes the first stage's two butterflies and then the second's, with the twiddles the separate stages
 // use. Every element sees the same operations in the same order as in two passes, so the bits are those of the
