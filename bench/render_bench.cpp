@@ -61,17 +61,23 @@ Scene makeScene(const std::string& markup, PixelSize size) {
     return scene;
 }
 
-void renderFrames(benchmark::State& state, Scene& scene) {
+// Times `drawFrame` (which draws one frame of `scene`) after one warm frame: shaders, atlas, targets.
+template <class DrawFrame>
+void timeFrames(benchmark::State& state, Scene& scene, DrawFrame drawFrame) {
     if (!scene.ui) {
         state.SkipWithError("the UI did not load");
         return;
     }
-    scene.renderer->render(*scene.ui, *scene.lighting);  // warm: shaders, atlas, targets
+    scene.renderer->render(*scene.ui, *scene.lighting);
     scene.backend->present();
     for (auto _ : state) {
-        scene.renderer->render(*scene.ui, *scene.lighting);
+        drawFrame();
         scene.backend->present();  // glFinish: the frame is done when the timer stops
     }
+}
+
+void renderFrames(benchmark::State& state, Scene& scene) {
+    timeFrames(state, scene, [&scene] { scene.renderer->render(*scene.ui, *scene.lighting); });
 }
 
 void BM_ShowcaseFrame(benchmark::State& state) {
@@ -96,21 +102,15 @@ BENCHMARK(BM_LitButtons)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond)->Us
 // state.range(0): 1 renderIfChanged, 0 render (the baseline).
 void BM_DashboardToggleFlipped(benchmark::State& state) {
     Scene scene = makeScene(readFile(std::string(GLINT_SOURCE_DIR) + "/samples/dashboard/dashboard.xml"), {1280, 720});
-    if (!scene.ui) {
-        state.SkipWithError("the UI did not load");
-        return;
-    }
-    scene.renderer->render(*scene.ui, *scene.lighting);
-    scene.backend->present();
+    const bool onlyWhatChanged = state.range(0) != 0;
     bool on = false;
-    for (auto _ : state) {
+    timeFrames(state, scene, [&] {
         on = !on;
         (void)scene.ui->setProperty("hall", "checked", on ? "true" : "false");
         scene.ui->update(1.0);  // the knob's transition done: one change per frame
-        if (state.range(0)) scene.renderer->renderIfChanged(*scene.ui, *scene.lighting);
+        if (onlyWhatChanged) scene.renderer->renderIfChanged(*scene.ui, *scene.lighting);
         else scene.renderer->render(*scene.ui, *scene.lighting);
-        scene.backend->present();
-    }
+    });
 }
 BENCHMARK(BM_DashboardToggleFlipped)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
