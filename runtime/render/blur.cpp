@@ -5,11 +5,37 @@
 
 namespace glint::gl {
 
+GaussianTaps gaussianTaps(float sigmaTexels) {
+    GaussianTaps taps;
+    if (sigmaTexels < 0.5f) return taps;
+    const int radius = static_cast<int>(std::min(std::ceil(3.0f * sigmaTexels), 2.0f * GaussianTaps::kMaxPairs));
+    const auto gaussian = [sigmaTexels](int i) {
+        return std::exp(-static_cast<float>(i * i) / (2.0f * sigmaTexels * sigmaTexels));
+    };
+    float total = 1.0f;
+    for (int i = 1; i <= radius; i += 2) {
+        const float w0 = gaussian(i), w1 = gaussian(i + 1);
+        taps.offsets[static_cast<std::size_t>(taps.pairs)] = (static_cast<float>(i) * w0 + static_cast<float>(i + 1) * w1) / (w0 + w1);
+        taps.weights[static_cast<std::size_t>(taps.pairs)] = w0 + w1;
+        total += 2.0f * (w0 + w1);
+        ++taps.pairs;
+    }
+    taps.centreWeight = 1.0f / total;
+    for (int k = 0; k < taps.pairs; ++k) taps.weights[static_cast<std::size_t>(k)] /= total;
+    return taps;
+}
+
 void blurPass(const Program& blur, const ColorTarget& source, const ColorTarget& target, glm::vec2 direction,
               float sigmaTexels) {
     target.bind();
     bindPassSource(blur, source);
-    glUniform1f(blur.uniform("uSigma"), sigmaTexels);
+    // The weights are the same for every pixel: computed here once, not per pixel and tap in the shader, where
+    // exp() is a polynomial of its own on a software rasteriser (it cost half of the blur behind glass).
+    const GaussianTaps taps = gaussianTaps(sigmaTexels);
+    glUniform1f(blur.uniform("uCentreWeight"), taps.centreWeight);
+    glUniform1i(blur.uniform("uPairs"), taps.pairs);
+    glUniform1fv(blur.uniform("uOffsets"), GaussianTaps::kMaxPairs, taps.offsets.data());
+    glUniform1fv(blur.uniform("uWeights"), GaussianTaps::kMaxPairs, taps.weights.data());
     glUniform2f(blur.uniform("uDirection"), direction.x, direction.y);
     glDrawArrays(GL_TRIANGLES, 0, 3);
 }

@@ -11,6 +11,17 @@
 
 namespace glint::gl {
 
+// One side of a separable Gaussian as blur.frag.glsl reads it: the centre texel's weight, and pairs of
+// neighbouring texels (i, i + 1) read by one bilinear tap at `offsets[k]` (between them, where their weights
+// balance) with their summed weight `weights[k]`, on each side. The weights sum to 1 over both sides.
+struct GaussianTaps {
+    static constexpr int kMaxPairs = 24;  // a radius of 48 texels, 3 sigma at sigma 16
+    float centreWeight = 1.0f;
+    int pairs = 0;
+    std::array<float, kMaxPairs> offsets{}, weights{};
+};
+GaussianTaps gaussianTaps(float sigmaTexels);
+
 // One direction of blur.frag.glsl from `source` into `target` of the same size, inside the scissor set, with a
 // Gaussian of `sigmaTexels`. `blur` must be the program in use, and blending off: the pass replaces the target.
 void blurPass(const Program& blur, const ColorTarget& source, const ColorTarget& target, glm::vec2 direction,

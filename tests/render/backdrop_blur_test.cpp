@@ -122,5 +122,39 @@ TEST(BackdropBlur, MatchesTheGaussianOfItsSigmaAtEveryReduction) {
     }
 }
 
+// The taps the shader reads: weights that sum to 1 and spread the light by sigma^2, read at offsets between
+// the two texels of each pair. A pair tap at offset o gives texel i the weight (i + 1 - o) and texel i + 1 the
+// weight (o - i) of the pair's sum, so the taps stand for the sampled Gaussian texel by texel.
+TEST(GaussianTaps, StandForTheSampledGaussianTexelByTexel) {
+    EXPECT_EQ(gl::gaussianTaps(0.3f).pairs, 0);  // below half a texel the source is read as it is
+    EXPECT_FLOAT_EQ(gl::gaussianTaps(0.3f).centreWeight, 1.0f);
+    for (const float sigma : {0.5f, 1.0f, 2.65f, 6.0f, 16.0f, 30.0f}) {
+        const gl::GaussianTaps taps = gl::gaussianTaps(sigma);
+        ASSERT_LE(taps.pairs, gl::GaussianTaps::kMaxPairs);
+        std::vector<double> texel(2 * gl::GaussianTaps::kMaxPairs + 2, 0.0);  // one side, from the centre
+        texel[0] = taps.centreWeight;
+        double total = taps.centreWeight;
+        for (int k = 0; k < taps.pairs; ++k) {
+            const int i = 2 * k + 1;
+            const double offset = taps.offsets[static_cast<std::size_t>(k)], weight = taps.weights[static_cast<std::size_t>(k)];
+            ASSERT_GE(offset, i);
+            ASSERT_LE(offset, i + 1);
+            texel[static_cast<std::size_t>(i)] += weight * (i + 1 - offset);
+            texel[static_cast<std::size_t>(i + 1)] += weight * (offset - i);
+            total += 2.0 * weight;
+        }
+        EXPECT_NEAR(total, 1.0, 1e-6) << "sigma " << sigma;
+        double largest = 0.0;
+        for (std::size_t i = 0; i < texel.size(); ++i) {
+            const double gaussian = std::exp(-double(i * i) / (2.0 * sigma * sigma)) * taps.centreWeight;
+            // Beyond 3 sigma (or the 48-texel cap) the Gaussian is cut off and the rest renormalised.
+            if (static_cast<int>(i) <= 2 * taps.pairs) largest = std::max(largest, std::abs(texel[i] - gaussian));
+        }
+        std::printf("sigma %5.2f texels: %2d pairs, largest weight difference from the sampled Gaussian %.2e\n", sigma,
+                    taps.pairs, largest);
+        EXPECT_LT(largest, 1e-6) << "sigma " << sigma;
+    }
+}
+
 }  // namespace
 }  // namespace glint
