@@ -1,8 +1,8 @@
 #pragma once
 // Bloom, the seed's future work: radiance above 1.0 glows. The bright part of the frame goes straight to quarter
 // resolution (bloom_prefilter.frag.glsl), is halved three more times with a 13-tap filter
-// (bloom_downsample.frag.glsl) and comes back up with a tent (bloom_upsample.frag.glsl), each level added onto
-// the next larger one. The post pass adds the quarter-resolution result, scaled by the UI's bloom strength.
+// (bloom_downsample.frag.glsl) and comes back up through a tent read as four bilinear taps
+// (bloom_upsample.frag.glsl), each level added onto the next larger one. The post pass adds the quarter-resolution result, scaled by the UI's bloom strength.
 #include <glint/Result.h>
 
 #include "render/gl_program.h"

@@ -4,6 +4,7 @@
 #include <glint/RenderBackend.h>
 
 #include "render/blur.h"
+#include "float_texture.h"
 
 #include <gtest/gtest.h>
 
@@ -18,19 +19,19 @@ namespace {
 constexpr int kWidth = 320, kHeight = 256;
 constexpr int kCornerX = 150, kCornerY = 120;  // pixels x >= kCornerX and y >= kCornerY are 1, the rest 0
 
-struct Texel {
-    float r, g, b, a;
-};
+using testing::FloatImage;
+using testing::Texel;
 
 // Bilinear read of an RGBA32F image at texture coordinate uv, clamped at the edges as GL reads it.
-float bilinearRed(const std::vector<Texel>& image, int width, int height, float u, float v) {
+float bilinearRed(const FloatImage& image, float u, float v) {
+    const int width = image.width, height = image.height;
     const float x = u * static_cast<float>(width) - 0.5f, y = v * static_cast<float>(height) - 0.5f;
     const int x0 = static_cast<int>(std::floor(x)), y0 = static_cast<int>(std::floor(y));
     const float fx = x - static_cast<float>(x0), fy = y - static_cast<float>(y0);
     const auto at = [&](int xi, int yi) {
         xi = std::clamp(xi, 0, width - 1);
         yi = std::clamp(yi, 0, height - 1);
-        return image[static_cast<std::size_t>(yi) * width + xi].r;
+        return image.at(xi, yi).r;
     };
     return (1 - fy) * ((1 - fx) * at(x0, y0) + fx * at(x0 + 1, y0)) +
            fy * ((1 - fx) * at(x0, y0 + 1) + fx * at(x0 + 1, y0 + 1));
@@ -49,12 +50,11 @@ struct BlurError {
 BlurError blurCorner(float sigma) {
     gl::ColorTarget backdrop;
     EXPECT_TRUE(backdrop.ensure({kWidth, kHeight}));
-    std::vector<Texel> corner(static_cast<std::size_t>(kWidth) * kHeight, Texel{0, 0, 0, 0});
+    FloatImage corner{kWidth, kHeight, std::vector<Texel>(static_cast<std::size_t>(kWidth) * kHeight, Texel{0, 0, 0, 0})};
     for (int y = kCornerY; y < kHeight; ++y) {
-        for (int x = kCornerX; x < kWidth; ++x) corner[static_cast<std::size_t>(y) * kWidth + x] = {1, 1, 1, 1};
+        for (int x = kCornerX; x < kWidth; ++x) corner.at(x, y) = {1, 1, 1, 1};
     }
-    glBindTexture(GL_TEXTURE_2D, backdrop.texture());
-    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, kWidth, kHeight, GL_RGBA, GL_FLOAT, corner.data());
+    testing::upload(backdrop.texture(), corner);
 
     Result<gl::Program> downsample = gl::buildProgram("fullscreen.vert.glsl", "box_downsample.frag.glsl");
     Result<gl::Program> blur = gl::buildProgram("fullscreen.vert.glsl", "blur.frag.glsl");
@@ -69,19 +69,9 @@ BlurError blurCorner(float sigma) {
     EXPECT_TRUE(blurred) << blurred.error();
     if (!blurred) return {1.0f, 1.0f};
 
-    // Read the result texture back through a framebuffer of its own.
-    GLint width = 0, height = 0;
-    glBindTexture(GL_TEXTURE_2D, blurred.value().texture);
-    GLuint framebuffer = 0;
-    glGenFramebuffers(1, &framebuffer);
-    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, blurred.value().texture, 0);
     const int reduction = gl::BackdropBlur::reductionFor(sigma);
-    width = (kWidth + reduction - 1) / reduction;
-    height = (kHeight + reduction - 1) / reduction;
-    std::vector<Texel> result(static_cast<std::size_t>(width) * height);
-    glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, result.data());
-    glDeleteFramebuffers(1, &framebuffer);
+    const FloatImage result = testing::readBack(blurred.value().texture, (kWidth + reduction - 1) / reduction,
+                                                (kHeight + reduction - 1) / reduction);
     glDeleteVertexArrays(1, &vertexArray);
     EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
 
@@ -96,8 +86,7 @@ BlurError blurCorner(float sigma) {
         for (int x = margin; x < kWidth - margin; ++x) {
             const float cx = static_cast<float>(x) + 0.5f, cy = static_cast<float>(y) + 0.5f;
             const float expected = edgeProfile(cx, kCornerX, expectedSigma) * edgeProfile(cy, kCornerY, expectedSigma);
-            const float got = bilinearRed(result, width, height, cx * blurred.value().uvPerPixel.x,
-                                          cy * blurred.value().uvPerPixel.y);
+            const float got = bilinearRed(result, cx * blurred.value().uvPerPixel.x, cy * blurred.value().uvPerPixel.y);
             const float difference = std::abs(got - expected);
             error.largest = std::max(error.largest, difference);
             sum += difference;
