@@ -1,7 +1,7 @@
 #pragma once
 // The contract between Glint's renderer and a platform: a current OpenGL ES 3 context and a framebuffer that
-// receives the final 8-bit image. A new platform implements these five calls; the renderer includes no
-// platform header. Backends here: headless EGL (tests, `glint snap`), a GLFW window (`glint view`) and a context
+// receives the final 8-bit image. A new platform implements these five calls (and a sixth, when its framebuffer
+// keeps its pixels between frames); the renderer includes no platform header. Backends here: headless EGL (tests, `glint snap`), a GLFW window (`glint view`) and a context
 // the application owns (ExternalContextBackend.h).
 #include <glint/Export.h>
 #include <glint/Result.h>
@@ -30,6 +30,10 @@ public:
     virtual PixelSize framebufferSize() const = 0;
     // Shows the finished frame: swaps a window's buffers; nothing for an offscreen target.
     virtual void present() = 0;
+    // True when the framebuffer still holds the last frame the renderer drew when the next one starts (an
+    // offscreen target nothing else draws into). Renderer::renderIfChanged then draws only the part of the
+    // final image that changed; otherwise (a window's buffers after a swap are undefined) the whole of it.
+    virtual bool keepsFramebuffer() const { return false; }
 };
 
 // An offscreen RGBA8 framebuffer on Mesa's surfaceless EGL platform: no display, no GPU needed (llvmpipe).

@@ -20,10 +20,18 @@ std::string lastGlfwError() {
     return description ? description : "unknown GLFW error";
 }
 
+// The renderer draws into an offscreen RGBA8 framebuffer that present() copies to the window and swaps: a
+// window's back buffer is undefined after a swap, and the copy lets the renderer draw only what changed into a
+// frame that kept the last one (RenderBackend::keepsFramebuffer).
 class GlfwWindowBackend final : public WindowBackend {
 public:
     ~GlfwWindowBackend() override {
-        if (window_ != nullptr) glfwDestroyWindow(window_);
+        if (window_ != nullptr) {
+            glfwMakeContextCurrent(window_);
+            glDeleteFramebuffers(1, &frameFramebuffer_);
+            glDeleteRenderbuffers(1, &frameColor_);
+            glfwDestroyWindow(window_);
+        }
         glfwTerminate();
     }
 
@@ -62,13 +70,38 @@ public:
         glfwMakeContextCurrent(window_);
         return true;
     }
-    unsigned framebuffer() const override { return 0; }
+    // The offscreen frame at the window's current size, allocated anew when the size changed (the renderer
+    // then draws the whole frame: its size is part of what it compares).
+    unsigned framebuffer() const override {
+        const PixelSize size = framebufferSize();
+        if (frameFramebuffer_ != 0 && size == frameSize_) return frameFramebuffer_;
+        if (frameFramebuffer_ == 0) {
+            glGenFramebuffers(1, &frameFramebuffer_);
+            glGenRenderbuffers(1, &frameColor_);
+        }
+        glBindRenderbuffer(GL_RENDERBUFFER, frameColor_);
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, std::max(size.width, 1), std::max(size.height, 1));
+        glBindFramebuffer(GL_FRAMEBUFFER, frameFramebuffer_);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, frameColor_);
+        frameSize_ = size;
+        return frameFramebuffer_;
+    }
     PixelSize framebufferSize() const override {
         PixelSize size;
         glfwGetFramebufferSize(window_, &size.width, &size.height);
         return size;
     }
-    void present() override { glfwSwapBuffers(window_); }
+    void present() override {
+        if (frameFramebuffer_ != 0) {
+            glBindFramebuffer(GL_READ_FRAMEBUFFER, frameFramebuffer_);
+            glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+            glBlitFramebuffer(0, 0, frameSize_.width, frameSize_.height, 0, 0, frameSize_.width, frameSize_.height,
+                              GL_COLOR_BUFFER_BIT, GL_NEAREST);
+            glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        }
+        glfwSwapBuffers(window_);
+    }
+    bool keepsFramebuffer() const override { return true; }
     bool pollEvents(double waitSeconds) override {
         input_ = WindowInput{};
         if (waitSeconds > 0.0) glfwWaitEventsTimeout(waitSeconds);
@@ -129,6 +162,8 @@ private:
     }
 
     GLFWwindow* window_ = nullptr;
+    mutable GLuint frameFramebuffer_ = 0, frameColor_ = 0;  // the offscreen frame, see framebuffer()
+    mutable PixelSize frameSize_;
     WindowInput input_;
     bool orbiting_ = false;
     float lastX_ = 0.0f, lastY_ = 0.0f;

@@ -119,6 +119,7 @@ public:
     unsigned framebuffer() const override { return framebuffer_; }
     PixelSize framebufferSize() const override { return size_; }
     void present() override { glFinish(); }
+    bool keepsFramebuffer() const override { return true; }
 
 private:
     EGLDisplay display_ = EGL_NO_DISPLAY;

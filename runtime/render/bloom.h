@@ -2,7 +2,8 @@
 // Bloom, the seed's future work: radiance above 1.0 glows. The bright part of the frame goes straight to quarter
 // resolution (bloom_prefilter.frag.glsl), is halved three more times with a 13-tap filter
 // (bloom_downsample.frag.glsl) and comes back up through a tent read as four bilinear taps
-// (bloom_upsample.frag.glsl), each level added onto the next larger one. The post pass adds the quarter-resolution result, scaled by the UI's bloom strength.
+// (bloom_upsample.frag.glsl): each level plus everything below it, brought up. The post pass adds the
+// quarter-resolution result, scaled by the UI's bloom strength.
 #include <glint/Result.h>
 
 #include "render/gl_program.h"
@@ -10,6 +11,7 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 
 namespace glint::gl {
 
@@ -18,17 +20,24 @@ public:
     // Compiles the chain's programs; an error names the shader that does not compile.
     static Result<std::unique_ptr<Bloom>> create();
 
-    // Draws the chain from `scene` (its levels follow the scene's size); leaves blending off. An error says when
-    // the driver could not complete a level.
-    Result<bool> draw(const ColorTarget& scene);
+    // Draws the chain from `scene` (its levels follow the scene's size); leaves blending and the scissor off.
+    // With `changed`, the part of the scene that differs from the scene of the last draw, only the texels each
+    // change can reach are drawn again (the levels keep what they held), and the result is the part of the
+    // frame (window pixels) whose glow may differ; none when everything was drawn. An error says when the
+    // driver could not complete a level.
+    Result<std::optional<WindowRect>> draw(const ColorTarget& scene, std::optional<WindowRect> changed);
 
     // The glow at quarter resolution, once drawn.
-    GLuint texture() const { return levels_[0].texture(); }
+    GLuint texture() const { return sums_[0].texture(); }
 
 private:
     static constexpr int kLevels = 4;
     Program prefilter_, down_, up_;
+    // Each level alone (the bright part at quarter resolution, then halved), and each level with the ones below
+    // it brought up (the smallest level is its own sum). Kept apart so that a level can be filtered down again
+    // where it changed while the sums beside it stay.
     std::array<ColorTarget, kLevels> levels_;
+    std::array<ColorTarget, kLevels - 1> sums_;
 };
 
 }  // namespace glint::gl

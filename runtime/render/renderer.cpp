@@ -76,6 +76,12 @@ WindowRect intersect(const WindowRect& a, const WindowRect& b) {
     return {x0, y0, std::max(x1 - x0, 0), std::max(y1 - y0, 0)};
 }
 
+WindowRect unite(const WindowRect& a, const WindowRect& b) {
+    const int x0 = std::min(a.x, b.x), y0 = std::min(a.y, b.y);
+    const int x1 = std::max(a.x + a.width, b.x + b.width), y1 = std::max(a.y + a.height, b.y + b.height);
+    return {x0, y0, x1 - x0, y1 - y0};
+}
+
 }  // namespace
 
 // Hidden, although nested in an exported class: its members are the renderer's internals, not API.
@@ -788,16 +794,20 @@ Result<bool> Renderer::Impl::frame(Ui& ui, const Lighting& lighting, bool onlyIf
     }
     r.drawOverlayImage();
     glDisable(GL_BLEND);
-    // Bloom and the post pass read the whole scene, which holds the whole frame again now.
+    // The scene holds the whole frame again. Bloom filters it again where the change reaches, and the post pass
+    // draws that much again into a framebuffer that kept the last frame; elsewhere both are as they were.
+    std::optional<WindowRect> changedOnScreen = r.redrawn;
     r.redrawn.reset();
     glDisable(GL_SCISSOR_TEST);
 
     const DisplayDeclaration& display = tree.display;
     // Without bloom, the post pass's variant reads no bloom texture.
     if (display.bloom > 0.0f) {
-        Result<bool> drawn = r.bloom->draw(r.scene);
-        if (!drawn) return Error{drawn.error() + " on " + r.backend.description()};
+        Result<std::optional<WindowRect>> glow = r.bloom->draw(r.scene, changedOnScreen);
+        if (!glow) return Error{glow.error() + " on " + r.backend.description()};
+        changedOnScreen = changedOnScreen && glow.value() ? std::optional(unite(*changedOnScreen, *glow.value())) : std::nullopt;
     }
+    if (!r.backend.keepsFramebuffer()) changedOnScreen.reset();
 
     glBindFramebuffer(GL_FRAMEBUFFER, r.backend.framebuffer());
     glViewport(0, 0, r.size.width, r.size.height);
@@ -818,7 +828,12 @@ Result<bool> Renderer::Impl::frame(Ui& ui, const Lighting& lighting, bool onlyIf
     const glm::vec3 steps = display.output == OutputFormat::Rgb565 ? glm::vec3(1.0f / 31.0f, 1.0f / 63.0f, 1.0f / 31.0f)
                                                                    : glm::vec3(1.0f / 255.0f);
     glUniform3fv(post.uniform("uQuantisationSteps"), 1, glm::value_ptr(steps));
+    if (changedOnScreen) {
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(changedOnScreen->x, changedOnScreen->y, changedOnScreen->width, changedOnScreen->height);
+    }
     glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDisable(GL_SCISSOR_TEST);
     glBindVertexArray(0);
 
     if (const GLenum error = glGetError(); error != GL_NO_ERROR) {

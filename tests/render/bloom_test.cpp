@@ -39,18 +39,30 @@ protected:
         if (vertexArray != 0) glDeleteVertexArrays(1, &vertexArray);
     }
 
-    // The glow of a scene of `background` with a square of `light` (side `side`, centred on the middle).
-    FloatImage glowOf(Texel background, Texel light, int side) {
+    // A scene of `background` with a square of `light`, side `side`, its lower left corner at `corner`.
+    static FloatImage sceneWith(Texel background, Texel light, int side, int cornerX, int cornerY) {
         FloatImage image{kSize, kSize, std::vector<Texel>(static_cast<std::size_t>(kSize) * kSize, background)};
-        for (int y = (kSize - side) / 2; y < (kSize + side) / 2; ++y) {
-            for (int x = (kSize - side) / 2; x < (kSize + side) / 2; ++x) image.at(x, y) = light;
+        for (int y = cornerY; y < cornerY + side; ++y) {
+            for (int x = cornerX; x < cornerX + side; ++x) image.at(x, y) = light;
         }
+        return image;
+    }
+
+    // The chain drawn from `image` (again only inside `changed`, when given), read back.
+    FloatImage glowOf(const FloatImage& image, std::optional<gl::WindowRect> changed = std::nullopt,
+                      std::optional<gl::WindowRect>* reached = nullptr) {
         testing::upload(scene.texture(), image);
-        Result<bool> drawn = bloom->draw(scene);
+        Result<std::optional<gl::WindowRect>> drawn = bloom->draw(scene, changed);
         EXPECT_TRUE(drawn) << drawn.error();
+        if (drawn && reached) *reached = drawn.value();
         FloatImage glow = testing::readBack(bloom->texture(), kQuarter, kQuarter);
         EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
         return glow;
+    }
+
+    // The glow of a square of `light` (side `side`) centred on the middle of a scene of `background`.
+    FloatImage glowOf(Texel background, Texel light, int side) {
+        return glowOf(sceneWith(background, light, side, (kSize - side) / 2, (kSize - side) / 2));
     }
 
     std::unique_ptr<RenderBackend> backend;
@@ -115,6 +127,45 @@ TEST_F(BloomTest, GlowKeepsTheHueSpreadsEvenlyFallsOffAndCarriesEveryLevelsLight
     std::printf("\n");
     // 12 quarter texels is 48 pixels, six times the light's side: the smaller levels carry the glow out there.
     EXPECT_GT(glow.at(kQuarter / 2 + 12, kQuarter / 2).r, 1e-3f * peak);
+}
+
+// renderIfChanged's case: the scene changed in one place (a light moved), the chain is drawn again only where
+// that reaches, and must give what drawing it whole gives, to the bit; the part it reports must hold every
+// pixel whose glow differs from the frame before.
+TEST_F(BloomTest, DrawnAgainWhereTheSceneChangedItIsTheWholeChain) {
+    const Texel dark{0.05f, 0.05f, 0.05f, 1.0f}, light{6.0f, 3.0f, 1.0f, 1.0f};
+    const FloatImage before = sceneWith(dark, light, 6, 100, 140), after = sceneWith(dark, light, 6, 124, 150);
+    const FloatImage whole = glowOf(after);
+    const FloatImage old = glowOf(before);
+    std::optional<gl::WindowRect> reached;
+    const gl::WindowRect moved{100, 140, 30, 16};  // both squares
+    const FloatImage redrawn = glowOf(after, moved, &reached);
+    ASSERT_TRUE(reached);
+
+    int differing = 0, outside = 0, changedTexels = 0;
+    for (int y = 0; y < kQuarter; ++y) {
+        for (int x = 0; x < kQuarter; ++x) {
+            const Texel a = redrawn.at(x, y), b = whole.at(x, y);
+            if (a.r != b.r || a.g != b.g || a.b != b.b) ++differing;
+            const Texel c = old.at(x, y);
+            if (c.r == b.r && c.g == b.g && c.b == b.b) continue;
+            ++changedTexels;
+            // A pixel reads the quarter texels within one of its own: texel (x, y) covers pixels 4x..4x+3.
+            const bool inside = 4 * x >= reached->x && 4 * x + 4 <= reached->x + reached->width && 4 * y >= reached->y &&
+                                4 * y + 4 <= reached->y + reached->height;
+            if (!inside) ++outside;
+        }
+    }
+    std::printf("moved light: %d quarter texels of the glow changed, %d of them outside the reported %dx%d pixels at "
+                "(%d, %d); %d differ from the whole chain\n", changedTexels, outside, reached->width, reached->height,
+                reached->x, reached->y, differing);
+    EXPECT_GT(changedTexels, 0);
+    EXPECT_EQ(outside, 0);
+    EXPECT_EQ(differing, 0);
+    // The reach stays local: the chain's filters reach about 180 pixels, the rounding at each of its eight
+    // passes a texel of that pass more; 256 pixels is eight texels of the smallest level.
+    EXPECT_LE(reached->x + reached->width, moved.x + moved.width + 256);
+    EXPECT_LE(reached->y + reached->height, moved.y + moved.height + 256);
 }
 
 }  // namespace

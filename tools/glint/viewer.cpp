@@ -122,9 +122,9 @@ int runViewer(Ui& ui, Lighting& lighting, WindowBackend& window, const ViewerOpt
             }
         }
         renderer.setOverlayText(std::move(overlay));
-        // A screenshot reads the frame it draws, before it is presented (after a swap the back buffer's content
-        // is undefined); a window whose content was lost is drawn again even if nothing changed.
-        const Result<bool> drawn = screenshot || input.exposed ? renderer.render(ui, lighting) : renderer.renderIfChanged(ui, lighting);
+        // The window backend keeps the last frame offscreen: a screenshot reads it, and a window whose content
+        // was lost is shown it again without drawing.
+        const Result<bool> drawn = renderer.renderIfChanged(ui, lighting);
         if (!drawn) {
             std::fprintf(stderr, "glint view: %s\n", drawn.error().c_str());
             return 1;
@@ -135,10 +135,8 @@ int runViewer(Ui& ui, Lighting& lighting, WindowBackend& window, const ViewerOpt
             std::fprintf(stderr, "glint view: %s\n", written ? ("wrote " + path).c_str() : written.error().c_str());
         }
         drewLast = drawn.value();
-        if (drewLast) {
-            window.present();
-            ++framesSinceStats;
-        }
+        if (drewLast || input.exposed) window.present();
+        if (drewLast) ++framesSinceStats;
 
         const double statsSeconds = std::chrono::duration<double>(now - statsSince).count();
         if (statsSeconds >= 1.0) {
