@@ -8,36 +8,37 @@ namespace {
 
 constexpr float kThreshold = 1.0f;  // radiance above which a pixel glows
 
-// A rectangle of texels as its two corners, the second exclusive, for the reach arithmetic below.
-struct Span {
-    int x0, y0, x1, y1;
-    static Span of(WindowRect r) { return {r.x, r.y, r.x + r.width, r.y + r.height}; }
-    WindowRect clampedTo(PixelSize size) const {
-        const int cx0 = std::clamp(x0, 0, size.width), cy0 = std::clamp(y0, 0, size.height);
-        const int cx1 = std::clamp(x1, 0, size.width), cy1 = std::clamp(y1, 0, size.height);
-        return {cx0, cy0, std::max(cx1 - cx0, 0), std::max(cy1 - cy0, 0)};
-    }
-};
+using Parts = std::optional<std::vector<WindowRect>>;  // of a level's texels; none: all of them
 
 // The texels of `target` that read any of `changed`'s texels of `source`, when each target texel reads taps
 // up to `radius` source texels from its centre, (t + 1/2) * source / target in source texels. A bilinear tap
 // at x touches the texels whose centres lie within one texel of it, so texel i is read by the targets whose
 // centre c has c - radius - 1.5 < i < c + radius + 0.5. Exact in the mapping, so sizes that do not divide (a
-// quarter of an odd width) are covered too; the rounding gives a texel of slack on each side.
-Span reached(Span changed, PixelSize source, PixelSize target, double radius) {
-    const auto first = [&](int a, int sourceSize, int targetSize) {
+// quarter of an odd width) are covered too; the rounding gives a texel of slack on each side. Clamped to the
+// target.
+WindowRect reached(WindowRect changed, PixelSize source, PixelSize target, double radius) {
+    const auto first = [radius](int a, int sourceSize, int targetSize) {
         const double scale = static_cast<double>(sourceSize) / targetSize;
-        return static_cast<int>(std::floor((a - radius - 0.5) / scale - 0.5));
+        return std::max(static_cast<int>(std::floor((a - radius - 0.5) / scale - 0.5)), 0);
     };
-    const auto end = [&](int b, int sourceSize, int targetSize) {
+    const auto end = [radius](int b, int sourceSize, int targetSize) {
         const double scale = static_cast<double>(sourceSize) / targetSize;
-        return static_cast<int>(std::ceil((b + radius + 0.5) / scale - 0.5)) + 1;
+        return std::min(static_cast<int>(std::ceil((b + radius + 0.5) / scale - 0.5)) + 1, targetSize);
     };
-    return {first(changed.x0, source.width, target.width), first(changed.y0, source.height, target.height),
-            end(changed.x1, source.width, target.width), end(changed.y1, source.height, target.height)};
+    const int x0 = first(changed.x, source.width, target.width), y0 = first(changed.y, source.height, target.height);
+    const int x1 = end(changed.x + changed.width, source.width, target.width);
+    const int y1 = end(changed.y + changed.height, source.height, target.height);
+    return {x0, y0, std::max(x1 - x0, 0), std::max(y1 - y0, 0)};
 }
 
-Span unite(Span a, Span b) { return {std::min(a.x0, b.x0), std::min(a.y0, b.y0), std::max(a.x1, b.x1), std::max(a.y1, b.y1)}; }
+// Each part's reach, merged where they overlap; none for none.
+Parts reachedAll(const Parts& parts, PixelSize source, PixelSize target, double radius) {
+    if (!parts) return std::nullopt;
+    std::vector<WindowRect> out;
+    for (const WindowRect& part : *parts) out.push_back(reached(part, source, target, radius));
+    mergeOverlapping(out);
+    return out;
+}
 
 void setSourceAndTarget(const Program& p, const ColorTarget& source, const ColorTarget& target) {
     target.bind();
@@ -46,11 +47,18 @@ void setSourceAndTarget(const Program& p, const ColorTarget& source, const Color
                 static_cast<float>(target.size().height));
 }
 
-// Limits the pass into `target` to `region` of its texels, or lets it cover the target (no region).
-WindowRect scissor(const std::optional<Span>& region, const ColorTarget& target) {
-    const WindowRect r = region ? region->clampedTo(target.size()) : WindowRect{0, 0, target.size().width, target.size().height};
-    glScissor(r.x, r.y, r.width, r.height);
-    return r;
+// Draws the pass into `target` inside each of `parts`, or over the whole target.
+void drawInside(const Parts& parts, const ColorTarget& target) {
+    if (!parts) {
+        glScissor(0, 0, target.size().width, target.size().height);
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+        return;
+    }
+    for (const WindowRect& part : *parts) {
+        if (part.width <= 0 || part.height <= 0) continue;
+        glScissor(part.x, part.y, part.width, part.height);
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+    }
 }
 
 }  // namespace
@@ -68,12 +76,13 @@ Result<std::unique_ptr<Bloom>> Bloom::create() {
     return bloom;
 }
 
-Result<std::optional<WindowRect>> Bloom::draw(const ColorTarget& scene, std::optional<WindowRect> changed) {
+Result<std::optional<std::vector<WindowRect>>> Bloom::draw(const ColorTarget& scene, const Parts& changed) {
     const PixelSize frame = scene.size();
+    Parts sceneChanged = changed;
     PixelSize level{(frame.width + 3) / 4, (frame.height + 3) / 4};  // quarter resolution
     for (int i = 0; i < kLevels; ++i) {
         // A level allocated anew holds nothing of the last draw: draw everything.
-        if (!(levels_[i].size() == level)) changed.reset();
+        if (!(levels_[i].size() == level)) sceneChanged.reset();
         if (!levels_[i].ensure(level) || (i < kLevels - 1 && !sums_[i].ensure(level))) {
             return Error{"the RGBA16F bloom targets are incomplete"};
         }
@@ -81,23 +90,21 @@ Result<std::optional<WindowRect>> Bloom::draw(const ColorTarget& scene, std::opt
     }
     glDisable(GL_BLEND);
     glEnable(GL_SCISSOR_TEST);
-    // Where each level, and each sum, may differ from the last draw (none: everywhere).
-    std::array<std::optional<Span>, kLevels> levelChanged, sumChanged;
+    // Where each level, and each sum, may differ from the last draw.
+    std::array<Parts, kLevels> levelChanged, sumChanged;
 
     // Down: threshold straight into quarter resolution (four taps a texel either side of each texel's centre),
     // then halve three more times (the 13-tap filter reads two texels either side).
     glUseProgram(prefilter_.name());
     setSourceAndTarget(prefilter_, scene, levels_[0]);
     glUniform1f(prefilter_.uniform("uThreshold"), kThreshold);
-    if (changed) levelChanged[0] = reached(Span::of(*changed), frame, levels_[0].size(), 1.0);
-    scissor(levelChanged[0], levels_[0]);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
+    levelChanged[0] = reachedAll(sceneChanged, frame, levels_[0].size(), 1.0);
+    drawInside(levelChanged[0], levels_[0]);
     glUseProgram(down_.name());
     for (int i = 1; i < kLevels; ++i) {
         setSourceAndTarget(down_, levels_[i - 1], levels_[i]);
-        if (levelChanged[i - 1]) levelChanged[i] = reached(*levelChanged[i - 1], levels_[i - 1].size(), levels_[i].size(), 2.0);
-        scissor(levelChanged[i], levels_[i]);
-        glDrawArrays(GL_TRIANGLES, 0, 3);
+        levelChanged[i] = reachedAll(levelChanged[i - 1], levels_[i - 1].size(), levels_[i].size(), 2.0);
+        drawInside(levelChanged[i], levels_[i]);
     }
     // Up: each sum is its level plus the tent of the sum below it (the smallest level is its own sum).
     glUseProgram(up_.name());
@@ -109,16 +116,16 @@ Result<std::optional<WindowRect>> Bloom::draw(const ColorTarget& scene, std::opt
         glBindTexture(GL_TEXTURE_2D, levels_[i].texture());
         glUniform1i(up_.uniform("uLevel"), 1);
         glActiveTexture(GL_TEXTURE0);
-        if (levelChanged[i] && sumChanged[i + 1]) {
-            sumChanged[i] = unite(*levelChanged[i], reached(*sumChanged[i + 1], below.size(), sums_[i].size(), 0.5));
+        sumChanged[i] = reachedAll(sumChanged[i + 1], below.size(), sums_[i].size(), 0.5);
+        if (sumChanged[i]) {
+            sumChanged[i]->insert(sumChanged[i]->end(), levelChanged[i]->begin(), levelChanged[i]->end());
+            mergeOverlapping(*sumChanged[i]);
         }
-        scissor(sumChanged[i], sums_[i]);
-        glDrawArrays(GL_TRIANGLES, 0, 3);
+        drawInside(sumChanged[i], sums_[i]);
     }
     glDisable(GL_SCISSOR_TEST);
-    if (!sumChanged[0]) return std::optional<WindowRect>{};
     // The post pass reads the quarter-resolution sum with one bilinear tap per pixel.
-    return std::optional<WindowRect>{reached(*sumChanged[0], sums_[0].size(), frame, 0.0).clampedTo(frame)};
+    return reachedAll(sumChanged[0], sums_[0].size(), frame, 0.0);
 }
 
 }  // namespace glint::gl

@@ -12,6 +12,7 @@
 #include <array>
 #include <memory>
 #include <optional>
+#include <vector>
 
 namespace glint::gl {
 
@@ -21,11 +22,12 @@ public:
     static Result<std::unique_ptr<Bloom>> create();
 
     // Draws the chain from `scene` (its levels follow the scene's size); leaves blending and the scissor off.
-    // With `changed`, the part of the scene that differs from the scene of the last draw, only the texels each
-    // change can reach are drawn again (the levels keep what they held), and the result is the part of the
+    // With `changed`, the parts of the scene that differ from the scene of the last draw, only the texels the
+    // changes can reach are drawn again (the levels keep what they held), and the result is the parts of the
     // frame (window pixels) whose glow may differ; none when everything was drawn. An error says when the
     // driver could not complete a level.
-    Result<std::optional<WindowRect>> draw(const ColorTarget& scene, std::optional<WindowRect> changed);
+    Result<std::optional<std::vector<WindowRect>>> draw(const ColorTarget& scene,
+                                                        const std::optional<std::vector<WindowRect>>& changed);
 
     // The glow at quarter resolution, once drawn.
     GLuint texture() const { return sums_[0].texture(); }

@@ -6,9 +6,10 @@
 namespace glint {
 namespace {
 
-// The pixels a command may write, with their antialiased edges: boundsOf, and for text its legibility backing,
-// the walls of relief letters and glyphs taller than their box (text is centred in it: a line is about 1.2 font
-// sizes high, so it reaches at most 0.6 of one beyond a box of no height).
+}  // namespace
+
+// Text is centred in its box: a line is about 1.2 font sizes high, so it reaches at most 0.6 of one beyond a
+// box of no height.
 Rect redrawReach(const DrawCommand& command) {
     const Rect bounds = boundsOf(command);
     float grow = 2.0f;
@@ -18,6 +19,8 @@ Rect redrawReach(const DrawCommand& command) {
     }
     return {bounds.x - grow, bounds.y - grow, bounds.width + 2.0f * grow, bounds.height + 2.0f * grow};
 }
+
+namespace {
 
 // Commands whose pixels depend on what the frame holds beneath them when they are drawn: glass blurs and refracts
 // it, and guarded text measures its contrast against it.
@@ -81,28 +84,44 @@ std::vector<bool> deferrableText(const std::vector<DrawCommand>& commands) {
     return deferred;
 }
 
-std::optional<Rect> changedRegion(const std::vector<DrawCommand>& before, const std::vector<DrawCommand>& now,
-                                  bool legibilityGuard) {
+std::optional<std::vector<Rect>> changedRegions(const std::vector<DrawCommand>& before,
+                                                const std::vector<DrawCommand>& now, bool legibilityGuard) {
     if (before.size() != now.size()) return std::nullopt;
-    std::optional<Rect> region;
-    const auto add = [&region](Rect r) { region = region ? unite(*region, r) : r; };
+    std::vector<Rect> parts;
     for (std::size_t i = 0; i < now.size(); ++i) {
         if (before[i] == now[i]) continue;
-        add(redrawReach(before[i]));
-        add(redrawReach(now[i]));
+        parts.push_back(redrawReach(before[i]));
+        parts.push_back(redrawReach(now[i]));
     }
-    if (!region) return std::nullopt;
+    if (parts.empty()) return std::nullopt;
+    // Until nothing moves: a part takes in the whole reach of each command that reads the scene and touches it,
+    // and parts within a pixel of each other become one (their window rectangles are rounded outward).
     for (bool grew = true; grew;) {
         grew = false;
         for (const DrawCommand& command : now) {
+            if (!readsTheScene(command, legibilityGuard)) continue;
             const Rect reach = redrawReach(command);
-            if (readsTheScene(command, legibilityGuard) && overlaps(reach, *region) && !contains(*region, reach)) {
-                add(reach);
+            for (Rect& part : parts) {
+                if (overlaps(reach, part) && !contains(part, reach)) {
+                    part = unite(part, reach);
+                    grew = true;
+                }
+            }
+        }
+        for (std::size_t a = 0; a < parts.size(); ++a) {
+            for (std::size_t b = a + 1; b < parts.size();) {
+                const Rect near{parts[a].x - 1.0f, parts[a].y - 1.0f, parts[a].width + 2.0f, parts[a].height + 2.0f};
+                if (!overlaps(near, parts[b])) {
+                    ++b;
+                    continue;
+                }
+                parts[a] = unite(parts[a], parts[b]);
+                parts.erase(parts.begin() + static_cast<std::ptrdiff_t>(b));
                 grew = true;
             }
         }
     }
-    return region;
+    return parts;
 }
 
 }  // namespace glint

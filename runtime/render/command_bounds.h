@@ -24,17 +24,22 @@ bool contains(Rect outer, Rect inner);
 // What a command may touch when drawn, in UI pixels; glass includes what its blur and refraction read.
 Rect boundsOf(const DrawCommand& command);
 
+// The pixels a command may write, with their antialiased edges: boundsOf, and for text its legibility
+// backing, the walls of relief letters and glyphs taller than their box.
+Rect redrawReach(const DrawCommand& command);
+
 // Text that nothing drawn after it touches can wait until the end of the frame and share one backdrop capture
 // with the other such text. A capture reads the frame being drawn, which makes the driver finish everything
 // drawn so far; one per label costs a tile-based or software rasteriser a flush each.
 std::vector<bool> deferrableText(const std::vector<DrawCommand>& commands);
 
-// The part of the frame that differs when the draw list goes from `before` to `now` and nothing else changed:
-// where changed commands were and are, grown until it holds the whole of what each command inside it reads
-// (glass, and text measured for legibility when `legibilityGuard`). Drawn again in order inside it, over the
-// scene of the frame before, the frame is what a whole redraw gives. None when the lists differ in length (a
-// widget came or went).
-std::optional<Rect> changedRegion(const std::vector<DrawCommand>& before, const std::vector<DrawCommand>& now,
-                                  bool legibilityGuard);
+// The parts of the frame that differ when the draw list goes from `before` to `now` and nothing else changed:
+// where changed commands were and are, each grown until it holds the whole of what each command inside it reads
+// (glass, and text measured for legibility when `legibilityGuard`), and parts that meet merged, so that they are
+// apart by more than a pixel. Drawn again in order inside each part, over the scene of the frame before, the
+// frame is what a whole redraw gives. None when nothing in the list changed, or when the lists differ in length
+// (a widget came or went).
+std::optional<std::vector<Rect>> changedRegions(const std::vector<DrawCommand>& before,
+                                                const std::vector<DrawCommand>& now, bool legibilityGuard);
 
 }  // namespace glint

@@ -6,12 +6,18 @@
 #include "render/gl.h"
 #include "render/gl_program.h"
 
+#include <vector>
+
 namespace glint::gl {
 
 // A rectangle of a target's pixels in window coordinates (y up), for blits and scissors.
 struct WindowRect {
     int x = 0, y = 0, width = 0, height = 0;
 };
+
+// Replaces rectangles that overlap by the one around them, until none overlap: a pass drawn inside each then
+// draws no pixel twice.
+void mergeOverlapping(std::vector<WindowRect>& rects);
 
 class ColorTarget {
 public:

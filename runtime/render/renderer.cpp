@@ -76,11 +76,6 @@ WindowRect intersect(const WindowRect& a, const WindowRect& b) {
     return {x0, y0, std::max(x1 - x0, 0), std::max(y1 - y0, 0)};
 }
 
-WindowRect unite(const WindowRect& a, const WindowRect& b) {
-    const int x0 = std::min(a.x, b.x), y0 = std::min(a.y, b.y);
-    const int x1 = std::max(a.x + a.width, b.x + b.width), y1 = std::max(a.y + a.height, b.y + b.height);
-    return {x0, y0, x1 - x0, y1 - y0};
-}
 
 }  // namespace
 
@@ -155,18 +150,30 @@ struct __attribute__((visibility("hidden"))) Renderer::Impl {
     // render() and renderIfChanged(): lays out, collects the draw list and draws it.
     Result<bool> frame(Ui& ui, const Lighting& lighting, bool onlyIfChanged);
 
-    // Where a frame that differs from `before` only in its draw list must be drawn again, when that is less than
-    // half the frame; none: all of it (something else changed, or the change is too large to be worth a clip).
-    std::optional<WindowRect> partOfTheFrameToRedraw(const FrameKey& before, const FrameKey& now) const {
+    // The parts of a frame that differs from `before` only in its draw list that must be drawn again, when
+    // together they are less than half the frame; none: all of it (something else changed, or the change is too
+    // large to be worth clipping).
+    std::optional<std::vector<WindowRect>> partsOfTheFrameToRedraw(const FrameKey& before, const FrameKey& now) const {
         if (!(before.settings == now.settings) || !now.settings.overlayLines.empty() || overlaySize.width > 0) {
             return std::nullopt;
         }
-        const std::optional<Rect> region = changedRegion(before.commands, now.commands, now.settings.display.legibilityGuard);
-        if (!region) return std::nullopt;
-        const WindowRect w = toWindow(*region, 0.0f, size);
-        if (2 * static_cast<long>(w.width) * w.height > static_cast<long>(size.width) * size.height) return std::nullopt;
-        return w;
+        const std::optional<std::vector<Rect>> regions =
+            changedRegions(before.commands, now.commands, now.settings.display.legibilityGuard);
+        if (!regions) return std::nullopt;
+        std::vector<WindowRect> parts;
+        long area = 0;
+        for (const Rect& region : *regions) {
+            const WindowRect w = toWindow(region, 0.0f, size);
+            if (w.width <= 0 || w.height <= 0) continue;  // off the frame
+            parts.push_back(w);
+            area += static_cast<long>(w.width) * w.height;
+        }
+        if (2 * area > static_cast<long>(size.width) * size.height) return std::nullopt;
+        return parts;
     }
+
+    // Draws the draw list into the scene, inside `redrawn` when set (the scene keeps the rest).
+    void drawScene(const std::vector<DrawCommand>& commands, const std::vector<bool>& deferred);
 
     // Per frame.
     PixelSize size;
@@ -706,38 +713,9 @@ Result<bool> Renderer::render(Ui& ui, const Lighting& lighting) { return impl_->
 
 Result<bool> Renderer::renderIfChanged(Ui& ui, const Lighting& lighting) { return impl_->frame(ui, lighting, true); }
 
-Result<bool> Renderer::Impl::frame(Ui& ui, const Lighting& lighting, bool onlyIfChanged) {
+void Renderer::Impl::drawScene(const std::vector<DrawCommand>& commands, const std::vector<bool>& deferred) {
     Impl& r = *this;
-    if (Result<bool> current = r.useContext(); !current) return current;
-    r.size = r.backend.framebufferSize();
-    if (r.size.width <= 0 || r.size.height <= 0) return !onlyIfChanged;  // a minimised window draws nothing
-    if (Result<bool> targets = r.ensureTargets(); !targets) return targets;
-
-    // Hold one map set for the whole frame: a concurrent submit cannot mix two environment updates.
-    const std::shared_ptr<const EnvironmentMaps> maps = lighting.maps();
-    if (!maps) return Error{"the lighting has no environment maps yet"};
-    r.environment.update(*maps);
-    r.lookupRotation = lighting.orientation().lookupRotation(maps->capturedAt);
-
-    UiTree& tree = ui.tree();
-    const float width = static_cast<float>(r.size.width), height = static_cast<float>(r.size.height);
-    layout(tree.root, {0.0f, 0.0f, width, height});
-    FrameKey key{collectDrawList(tree), {maps->generation, r.lookupRotation, r.size, tree.background, tree.viewerDistance,
-                                         tree.display, tree.lighting, tree.sourcePath, r.overlayLines, r.overlayImageRevision}};
-    if (onlyIfChanged && r.lastFrame == key) return false;
-    r.redrawn.reset();
-    if (onlyIfChanged && r.lastFrame) r.redrawn = partOfTheFrameToRedraw(*r.lastFrame, key);
-    r.redrawnShare = r.redrawn ? static_cast<float>(r.redrawn->width) * static_cast<float>(r.redrawn->height) /
-                                     (static_cast<float>(r.size.width) * static_cast<float>(r.size.height))
-                               : 1.0f;
-    r.lastFrame.reset();  // until this frame is drawn without error
-    const std::vector<DrawCommand>& commands = key.commands;
-    r.background = tree.background;
-    r.viewerPosition = {0.5f * width, 0.5f * height,
-                        tree.viewerDistance > 0.0f ? tree.viewerDistance : 2.5f * std::max(width, height)};
-    r.legibilityGuard = tree.display.legibilityGuard;
-    r.uiDirectory = std::filesystem::path(tree.sourcePath).parent_path();
-
+    const float width = static_cast<float>(r.size.width);
     // The scene: widgets over a transparent clear; the background is added in the post pass, so glass can tell
     // content behind it (alpha) from the environment behind the device (no alpha).
     r.scene.bind();
@@ -747,9 +725,13 @@ Result<bool> Renderer::Impl::frame(Ui& ui, const Lighting& lighting, bool onlyIf
     glEnable(GL_BLEND);
     glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     glBindVertexArray(r.emptyVertexArray);
-    const std::vector<bool> deferred = deferrableText(commands);
     std::vector<const TextRun*> lastTexts;
     for (std::size_t i = 0; i < commands.size(); ++i) {
+        // A command that writes nothing inside the part drawn again is left out (its glass blur with it).
+        if (r.redrawn) {
+            const WindowRect touched = intersect(toWindow(redrawReach(commands[i]), 0.0f, r.size), *r.redrawn);
+            if (touched.width <= 0 || touched.height <= 0) continue;
+        }
         if (deferred[i]) {
             lastTexts.push_back(&std::get<TextRun>(commands[i]));
             continue;
@@ -794,20 +776,70 @@ Result<bool> Renderer::Impl::frame(Ui& ui, const Lighting& lighting, bool onlyIf
     }
     r.drawOverlayImage();
     glDisable(GL_BLEND);
-    // The scene holds the whole frame again. Bloom filters it again where the change reaches, and the post pass
-    // draws that much again into a framebuffer that kept the last frame; elsewhere both are as they were.
-    std::optional<WindowRect> changedOnScreen = r.redrawn;
-    r.redrawn.reset();
     glDisable(GL_SCISSOR_TEST);
+}
+
+Result<bool> Renderer::Impl::frame(Ui& ui, const Lighting& lighting, bool onlyIfChanged) {
+    Impl& r = *this;
+    if (Result<bool> current = r.useContext(); !current) return current;
+    r.size = r.backend.framebufferSize();
+    if (r.size.width <= 0 || r.size.height <= 0) return !onlyIfChanged;  // a minimised window draws nothing
+    if (Result<bool> targets = r.ensureTargets(); !targets) return targets;
+
+    // Hold one map set for the whole frame: a concurrent submit cannot mix two environment updates.
+    const std::shared_ptr<const EnvironmentMaps> maps = lighting.maps();
+    if (!maps) return Error{"the lighting has no environment maps yet"};
+    r.environment.update(*maps);
+    r.lookupRotation = lighting.orientation().lookupRotation(maps->capturedAt);
+
+    UiTree& tree = ui.tree();
+    const float width = static_cast<float>(r.size.width), height = static_cast<float>(r.size.height);
+    layout(tree.root, {0.0f, 0.0f, width, height});
+    FrameKey key{collectDrawList(tree), {maps->generation, r.lookupRotation, r.size, tree.background, tree.viewerDistance,
+                                         tree.display, tree.lighting, tree.sourcePath, r.overlayLines, r.overlayImageRevision}};
+    if (onlyIfChanged && r.lastFrame == key) return false;
+    // The parts drawn again (none: the whole frame).
+    std::optional<std::vector<WindowRect>> parts;
+    if (onlyIfChanged && r.lastFrame) parts = r.partsOfTheFrameToRedraw(*r.lastFrame, key);
+    r.redrawnShare = 1.0f;
+    if (parts) {
+        long area = 0;
+        for (const WindowRect& part : *parts) area += static_cast<long>(part.width) * part.height;
+        r.redrawnShare = static_cast<float>(area) / (static_cast<float>(r.size.width) * static_cast<float>(r.size.height));
+    }
+    r.lastFrame.reset();  // until this frame is drawn without error
+    const std::vector<DrawCommand>& commands = key.commands;
+    r.background = tree.background;
+    r.viewerPosition = {0.5f * width, 0.5f * height,
+                        tree.viewerDistance > 0.0f ? tree.viewerDistance : 2.5f * std::max(width, height)};
+    r.legibilityGuard = tree.display.legibilityGuard;
+    r.uiDirectory = std::filesystem::path(tree.sourcePath).parent_path();
+
+    const std::vector<bool> deferred = deferrableText(commands);
+    if (parts) {
+        for (const WindowRect& part : *parts) {
+            r.redrawn = part;
+            r.drawScene(commands, deferred);
+        }
+        r.redrawn.reset();
+    } else {
+        r.drawScene(commands, deferred);
+    }
 
     const DisplayDeclaration& display = tree.display;
     // Without bloom, the post pass's variant reads no bloom texture.
     if (display.bloom > 0.0f) {
-        Result<std::optional<WindowRect>> glow = r.bloom->draw(r.scene, changedOnScreen);
+        Result<std::optional<std::vector<WindowRect>>> glow = r.bloom->draw(r.scene, parts);
         if (!glow) return Error{glow.error() + " on " + r.backend.description()};
-        changedOnScreen = changedOnScreen && glow.value() ? std::optional(unite(*changedOnScreen, *glow.value())) : std::nullopt;
+        // The final image changes where the scene did and where the glow did.
+        if (parts && glow.value()) {
+            parts->insert(parts->end(), glow.value()->begin(), glow.value()->end());
+            gl::mergeOverlapping(*parts);
+        } else {
+            parts.reset();
+        }
     }
-    if (!r.backend.keepsFramebuffer()) changedOnScreen.reset();
+    if (!r.backend.keepsFramebuffer()) parts.reset();
 
     glBindFramebuffer(GL_FRAMEBUFFER, r.backend.framebuffer());
     glViewport(0, 0, r.size.width, r.size.height);
@@ -828,12 +860,16 @@ Result<bool> Renderer::Impl::frame(Ui& ui, const Lighting& lighting, bool onlyIf
     const glm::vec3 steps = display.output == OutputFormat::Rgb565 ? glm::vec3(1.0f / 31.0f, 1.0f / 63.0f, 1.0f / 31.0f)
                                                                    : glm::vec3(1.0f / 255.0f);
     glUniform3fv(post.uniform("uQuantisationSteps"), 1, glm::value_ptr(steps));
-    if (changedOnScreen) {
+    if (parts) {
         glEnable(GL_SCISSOR_TEST);
-        glScissor(changedOnScreen->x, changedOnScreen->y, changedOnScreen->width, changedOnScreen->height);
+        for (const WindowRect& part : *parts) {
+            glScissor(part.x, part.y, part.width, part.height);
+            glDrawArrays(GL_TRIANGLES, 0, 3);
+        }
+        glDisable(GL_SCISSOR_TEST);
+    } else {
+        glDrawArrays(GL_TRIANGLES, 0, 3);
     }
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    glDisable(GL_SCISSOR_TEST);
     glBindVertexArray(0);
 
     if (const GLenum error = glGetError(); error != GL_NO_ERROR) {

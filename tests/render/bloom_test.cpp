@@ -39,9 +39,10 @@ protected:
         if (vertexArray != 0) glDeleteVertexArrays(1, &vertexArray);
     }
 
-    // A scene of `background` with a square of `light`, side `side`, its lower left corner at `corner`.
-    static FloatImage sceneWith(Texel background, Texel light, int side, int cornerX, int cornerY) {
-        FloatImage image{kSize, kSize, std::vector<Texel>(static_cast<std::size_t>(kSize) * kSize, background)};
+    // A scene of `background` (kSize high, `width` wide) with a square of `light`, side `side`, its lower left
+    // corner at `corner`.
+    static FloatImage sceneWith(Texel background, Texel light, int side, int cornerX, int cornerY, int width = kSize) {
+        FloatImage image{width, kSize, std::vector<Texel>(static_cast<std::size_t>(width) * kSize, background)};
         for (int y = cornerY; y < cornerY + side; ++y) {
             for (int x = cornerX; x < cornerX + side; ++x) image.at(x, y) = light;
         }
@@ -49,13 +50,14 @@ protected:
     }
 
     // The chain drawn from `image` (again only inside `changed`, when given), read back.
-    FloatImage glowOf(const FloatImage& image, std::optional<gl::WindowRect> changed = std::nullopt,
-                      std::optional<gl::WindowRect>* reached = nullptr) {
+    FloatImage glowOf(const FloatImage& image, const std::optional<std::vector<gl::WindowRect>>& changed = std::nullopt,
+                      std::optional<std::vector<gl::WindowRect>>* reached = nullptr) {
+        EXPECT_TRUE(scene.ensure({image.width, image.height}));
         testing::upload(scene.texture(), image);
-        Result<std::optional<gl::WindowRect>> drawn = bloom->draw(scene, changed);
+        Result<std::optional<std::vector<gl::WindowRect>>> drawn = bloom->draw(scene, changed);
         EXPECT_TRUE(drawn) << drawn.error();
         if (drawn && reached) *reached = drawn.value();
-        FloatImage glow = testing::readBack(bloom->texture(), kQuarter, kQuarter);
+        FloatImage glow = testing::readBack(bloom->texture(), (image.width + 3) / 4, (image.height + 3) / 4);
         EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
         return glow;
     }
@@ -129,43 +131,58 @@ TEST_F(BloomTest, GlowKeepsTheHueSpreadsEvenlyFallsOffAndCarriesEveryLevelsLight
     EXPECT_GT(glow.at(kQuarter / 2 + 12, kQuarter / 2).r, 1e-3f * peak);
 }
 
-// renderIfChanged's case: the scene changed in one place (a light moved), the chain is drawn again only where
-// that reaches, and must give what drawing it whole gives, to the bit; the part it reports must hold every
-// pixel whose glow differs from the frame before.
+// renderIfChanged's case: the scene changed in two places far apart (a light moved, another dimmed), the chain
+// is drawn again only where those reach, and must give what drawing it whole gives, to the bit; the parts it
+// reports must hold every pixel whose glow differs from the frame before.
 TEST_F(BloomTest, DrawnAgainWhereTheSceneChangedItIsTheWholeChain) {
-    const Texel dark{0.05f, 0.05f, 0.05f, 1.0f}, light{6.0f, 3.0f, 1.0f, 1.0f};
-    const FloatImage before = sceneWith(dark, light, 6, 100, 140), after = sceneWith(dark, light, 6, 124, 150);
+    constexpr int kWide = 2 * kSize;
+    const Texel dark{0.05f, 0.05f, 0.05f, 1.0f}, light{6.0f, 3.0f, 1.0f, 1.0f}, dim{2.0f, 2.0f, 2.0f, 1.0f};
+    FloatImage before = sceneWith(dark, light, 6, 100, 140, kWide), after = sceneWith(dark, light, 6, 124, 150, kWide);
+    for (int y = 400; y < 404; ++y) {
+        for (int x = 920; x < 924; ++x) before.at(x, y) = light, after.at(x, y) = dim;
+    }
     const FloatImage whole = glowOf(after);
     const FloatImage old = glowOf(before);
-    std::optional<gl::WindowRect> reached;
-    const gl::WindowRect moved{100, 140, 30, 16};  // both squares
-    const FloatImage redrawn = glowOf(after, moved, &reached);
+    std::optional<std::vector<gl::WindowRect>> reached;
+    const std::vector<gl::WindowRect> changes = {{100, 140, 30, 16}, {920, 400, 4, 4}};
+    const FloatImage redrawn = glowOf(after, changes, &reached);
     ASSERT_TRUE(reached);
 
     int differing = 0, outside = 0, changedTexels = 0;
-    for (int y = 0; y < kQuarter; ++y) {
-        for (int x = 0; x < kQuarter; ++x) {
+    for (int y = 0; y < redrawn.height; ++y) {
+        for (int x = 0; x < redrawn.width; ++x) {
             const Texel a = redrawn.at(x, y), b = whole.at(x, y);
             if (a.r != b.r || a.g != b.g || a.b != b.b) ++differing;
             const Texel c = old.at(x, y);
             if (c.r == b.r && c.g == b.g && c.b == b.b) continue;
             ++changedTexels;
-            // A pixel reads the quarter texels within one of its own: texel (x, y) covers pixels 4x..4x+3.
-            const bool inside = 4 * x >= reached->x && 4 * x + 4 <= reached->x + reached->width && 4 * y >= reached->y &&
-                                4 * y + 4 <= reached->y + reached->height;
+            // Texel (x, y) covers pixels 4x..4x+3 each way.
+            const bool inside = std::any_of(reached->begin(), reached->end(), [&](const gl::WindowRect& r) {
+                return 4 * x >= r.x && 4 * x + 4 <= r.x + r.width && 4 * y >= r.y && 4 * y + 4 <= r.y + r.height;
+            });
             if (!inside) ++outside;
         }
     }
-    std::printf("moved light: %d quarter texels of the glow changed, %d of them outside the reported %dx%d pixels at "
-                "(%d, %d); %d differ from the whole chain\n", changedTexels, outside, reached->width, reached->height,
-                reached->x, reached->y, differing);
+    long reachedArea = 0;
+    for (const gl::WindowRect& r : *reached) reachedArea += static_cast<long>(r.width) * r.height;
+    std::printf("a light moved and one dimmed: %d quarter texels of the glow changed, %d of them outside the %zu "
+                "reported parts (%.1f%% of the frame); %d differ from the whole chain\n",
+                changedTexels, outside, reached->size(), 100.0 * static_cast<double>(reachedArea) / (kWide * kSize), differing);
     EXPECT_GT(changedTexels, 0);
     EXPECT_EQ(outside, 0);
     EXPECT_EQ(differing, 0);
     // The reach stays local: the chain's filters reach about 180 pixels, the rounding at each of its eight
     // passes a texel of that pass more; 256 pixels is eight texels of the smallest level.
-    EXPECT_LE(reached->x + reached->width, moved.x + moved.width + 256);
-    EXPECT_LE(reached->y + reached->height, moved.y + moved.height + 256);
+    for (std::size_t i = 0; i < changes.size(); ++i) {
+        bool near = false;
+        for (const gl::WindowRect& r : *reached) {
+            near = near || (r.x >= changes[i].x - 256 && r.x + r.width <= changes[i].x + changes[i].width + 256 &&
+                            r.y >= changes[i].y - 256 && r.y + r.height <= changes[i].y + changes[i].height + 256);
+        }
+        EXPECT_TRUE(near) << "change " << i;
+    }
+    EXPECT_EQ(reached->size(), 2u) << "two changes this far apart glow apart";
+    EXPECT_LT(reachedArea, static_cast<long>(kWide) * kSize / 2);
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
-// The part of the scene a change of the draw list reaches (render/command_bounds.h), without GL: it covers where
-// the changed command was and is, grows over whatever reads the scene inside it, and gives up on a list whose
-// length changed.
+// The parts of the scene a change of the draw list reaches (render/command_bounds.h), without GL: they cover where
+// each changed command was and is, grow over whatever reads the scene inside them, merge where they meet, and
+// give up on a list whose length changed.
 #include "render/command_bounds.h"
 
 #include <gtest/gtest.h>
@@ -18,14 +18,42 @@ LitSurface surface(Rect rect, float transmission = 0.0f) {
 
 TEST(CommandBounds, AMovedSurfaceReachesWhereItWasAndIs) {
     const std::vector<DrawCommand> before = {surface({0, 0, 400, 300}), surface({10, 10, 20, 20})};
-    const std::vector<DrawCommand> now = {surface({0, 0, 400, 300}), surface({50, 10, 20, 20})};
-    const std::optional<Rect> region = changedRegion(before, now, true);
-    ASSERT_TRUE(region);
-    EXPECT_FLOAT_EQ(region->x, 8.0f);  // its antialiased edge, 2 pixels
-    EXPECT_FLOAT_EQ(region->y, 8.0f);
-    EXPECT_FLOAT_EQ(region->width, 64.0f);
-    EXPECT_FLOAT_EQ(region->height, 24.0f);
-    EXPECT_FALSE(changedRegion(now, now, true)) << "nothing changed";
+    const std::vector<DrawCommand> near = {surface({0, 0, 400, 300}), surface({20, 10, 20, 20})};
+    const std::optional<std::vector<Rect>> parts = changedRegions(before, near, true);
+    ASSERT_TRUE(parts);
+    ASSERT_EQ(parts->size(), 1u) << "where it was and is overlap: one part";
+    EXPECT_FLOAT_EQ((*parts)[0].x, 8.0f);  // its antialiased edge, 2 pixels
+    EXPECT_FLOAT_EQ((*parts)[0].y, 8.0f);
+    EXPECT_FLOAT_EQ((*parts)[0].width, 34.0f);
+    EXPECT_FLOAT_EQ((*parts)[0].height, 24.0f);
+    EXPECT_FALSE(changedRegions(near, near, true)) << "nothing changed";
+}
+
+TEST(CommandBounds, ChangesApartArePartsApart) {
+    // A focus ring that jumps across the frame: where it was and where it is, not the box around both.
+    FocusRing ring;
+    ring.rect = {10, 10, 40, 20};
+    FocusRing moved = ring;
+    moved.rect = {300, 200, 40, 20};
+    const std::vector<DrawCommand> before = {surface({0, 0, 400, 300}), ring};
+    const std::vector<DrawCommand> now = {surface({0, 0, 400, 300}), moved};
+    const std::optional<std::vector<Rect>> parts = changedRegions(before, now, true);
+    ASSERT_TRUE(parts);
+    ASSERT_EQ(parts->size(), 2u);
+    EXPECT_TRUE(contains((*parts)[0], boundsOf(ring)));
+    EXPECT_TRUE(contains((*parts)[1], boundsOf(moved)));
+    EXPECT_FALSE(overlaps((*parts)[0], (*parts)[1]));
+}
+
+TEST(CommandBounds, GlassThatReadsTwoPartsJoinsThem) {
+    // Two toggles under one glass panel: the glass reads both, so the parts become one holding it.
+    const LitSurface glass = surface({100, 100, 200, 60}, 1.0f);
+    const std::vector<DrawCommand> before = {surface({110, 110, 10, 10}), surface({280, 110, 10, 10}), glass};
+    const std::vector<DrawCommand> now = {surface({110, 112, 10, 10}), surface({280, 112, 10, 10}), glass};
+    const std::optional<std::vector<Rect>> parts = changedRegions(before, now, false);
+    ASSERT_TRUE(parts);
+    ASSERT_EQ(parts->size(), 1u);
+    EXPECT_TRUE(contains((*parts)[0], boundsOf(glass)));
 }
 
 TEST(CommandBounds, GlassOverAChangeIsDrawnWholeAndSoIsWhatItReads) {
@@ -33,10 +61,11 @@ TEST(CommandBounds, GlassOverAChangeIsDrawnWholeAndSoIsWhatItReads) {
     const LitSurface glass = surface({100, 100, 100, 50}, 1.0f);
     const std::vector<DrawCommand> before = {surface({120, 120, 10, 10}), glass};
     const std::vector<DrawCommand> now = {surface({122, 120, 10, 10}), glass};
-    const std::optional<Rect> region = changedRegion(before, now, false);
-    ASSERT_TRUE(region);
-    EXPECT_TRUE(contains(*region, boundsOf(glass)));
-    EXPECT_LT(region->x, boundsOf(glass).x);
+    const std::optional<std::vector<Rect>> parts = changedRegions(before, now, false);
+    ASSERT_TRUE(parts);
+    ASSERT_EQ(parts->size(), 1u);
+    EXPECT_TRUE(contains((*parts)[0], boundsOf(glass)));
+    EXPECT_LT((*parts)[0].x, boundsOf(glass).x);
 }
 
 TEST(CommandBounds, GuardedTextNearAChangeIsIncludedOnlyWhenGuarded) {
@@ -46,17 +75,19 @@ TEST(CommandBounds, GuardedTextNearAChangeIsIncludedOnlyWhenGuarded) {
     const std::vector<DrawCommand> before = {surface({0, 0, 28, 20}), label};
     const std::vector<DrawCommand> now = {surface({0, 2, 28, 20}), label};
     // The surface's reach (to x = 30) touches the label's reach, which includes its 6 px backing.
-    const std::optional<Rect> guarded = changedRegion(before, now, true);
-    const std::optional<Rect> unguarded = changedRegion(before, now, false);
+    const std::optional<std::vector<Rect>> guarded = changedRegions(before, now, true);
+    const std::optional<std::vector<Rect>> unguarded = changedRegions(before, now, false);
     ASSERT_TRUE(guarded && unguarded);
-    EXPECT_GT(guarded->width, 90.0f) << "the guarded label measures what is beneath it";
-    EXPECT_LT(unguarded->width, 40.0f);
+    ASSERT_EQ(guarded->size(), 1u);
+    ASSERT_EQ(unguarded->size(), 1u);
+    EXPECT_GT((*guarded)[0].width, 90.0f) << "the guarded label measures what is beneath it";
+    EXPECT_LT((*unguarded)[0].width, 40.0f);
 }
 
 TEST(CommandBounds, AWidgetThatComesOrGoesRedrawsEverything) {
     const std::vector<DrawCommand> before = {surface({0, 0, 10, 10})};
     const std::vector<DrawCommand> now = {surface({0, 0, 10, 10}), surface({20, 0, 10, 10})};
-    EXPECT_FALSE(changedRegion(before, now, true));
+    EXPECT_FALSE(changedRegions(before, now, true));
 }
 
 }  // namespace

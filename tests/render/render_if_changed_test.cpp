@@ -184,7 +184,8 @@ TEST(RenderIfChanged, ChangesOverGlassGiveTheWholeFrame) {
 
 // Without glass a toggle or a slider redraws a small part of the frame (with the labels beside it, which measure
 // what is beneath them); pressing a button moves the focus to it (a
-// focus ring comes: the list grows, the frame is drawn whole); the focus ring moving redraws where it was and is.
+// focus ring comes: the list grows, the frame is drawn whole); the focus ring moving redraws where it was and is;
+// two changes in different panels redraw each its own part.
 TEST(RenderIfChanged, LocalChangesRedrawTheirPartAndGiveTheWholeFrame) {
     const auto pressAway = [](PointerEvent::Type type) {
         return [type](Ui& ui) {
@@ -201,13 +202,19 @@ TEST(RenderIfChanged, LocalChangesRedrawTheirPartAndGiveTheWholeFrame) {
          {"press away", pressAway(PointerEvent::Type::Press)},
          {"release away", pressAway(PointerEvent::Type::Release)},
          {"focus", [](Ui& ui) { ui.handleKey(NavigationKey::Tab); }},
-         {"focus next", [](Ui& ui) { ui.handleKey(NavigationKey::Tab); }}});
-    ASSERT_EQ(shares.size(), 8u);
+         {"focus next", [](Ui& ui) { ui.handleKey(NavigationKey::Tab); }},
+         {"hall off, budget 0.3", [](Ui& ui) {
+              (void)ui.setProperty("hall", "checked", "false");
+              (void)ui.setProperty("budget", "value", "0.3");
+          }}});
+    ASSERT_EQ(shares.size(), 9u);
     for (std::size_t i = 0; i < 3; ++i) {
         EXPECT_GT(shares[i], 0.0f) << "a toggle or a slider changes the frame";
         EXPECT_LT(shares[i], 0.1f) << "a toggle or a slider redraws its own part and the guarded labels beside it";
     }
     EXPECT_LT(shares[6], 0.5f) << "the focus ring moving to the next button";
+    EXPECT_GT(shares[8], 0.0f);
+    EXPECT_LT(shares[8], shares[0] + shares[2] + 0.01f) << "two changes apart redraw their own parts, not the box around both";
 }
 
 }  // namespace
