@@ -14,6 +14,7 @@
 #include "render/gl_target.h"
 #include "render/image_cache.h"
 #include "render/mesh_cache.h"
+#include "render/post_pass.h"
 #include "render/program_variants.h"
 #include "render/text_renderer.h"
 #include "widgets/draw_list.h"
@@ -34,20 +35,6 @@
 
 namespace glint {
 namespace {
-
-// The post pass's variant for the UI's tone map, dither and bloom.
-unsigned postFeatures(const UiTree& tree) {
-    unsigned features = 0;
-    switch (tree.lighting.toneMap) {
-        case ToneMapOperator::Highlight: break;
-        case ToneMapOperator::Aces: features |= kPostAces; break;
-        case ToneMapOperator::Reinhard: features |= kPostReinhard; break;
-        case ToneMapOperator::Clamp: features |= kPostClamp; break;
-    }
-    if (tree.display.dither) features |= kPostDither;
-    if (tree.display.bloom > 0.0f) features |= kPostBloom;
-    return features;
-}
 
 int bevelIndex(BevelProfile profile) {
     switch (profile) {
@@ -86,7 +73,7 @@ struct __attribute__((visibility("hidden"))) Renderer::Impl {
     std::optional<std::string> lostContext;  // set once the context was reset; the renderer never draws again
     ProgramVariants surfacePrograms = surfaceVariants();
     ProgramVariants modelPrograms = modelVariants();
-    ProgramVariants postPrograms = postVariants();
+    PostPass post;
     gl::Program shadowProgram, focusRingProgram, legibilityProgram, imageProgram, blurProgram, boxDownsampleProgram;
     std::unique_ptr<gl::Bloom> bloom;
     std::unique_ptr<TextRenderer> text;
@@ -686,10 +673,11 @@ Result<std::unique_ptr<Renderer>> Renderer::create(RenderBackend& backend) {
     };
     // The variants every UI draws with are compiled now, so that a shader that does not compile is an error here.
     const std::pair<ProgramVariants*, unsigned> firstVariants[] = {
-        {&impl->surfacePrograms, 0u}, {&impl->surfacePrograms, kSurfaceGlass}, {&impl->postPrograms, kPostDither}};
+        {&impl->surfacePrograms, 0u}, {&impl->surfacePrograms, kSurfaceGlass}};
     for (auto [variants, features] : firstVariants) {
         if (Result<const gl::Program*> built = variants->get(features); !built) return Error{built.error()};
     }
+    if (Result<bool> prepared = impl->post.prepare(); !prepared) return Error{prepared.error()};
     for (const ProgramSource& source : sources) {
         Result<gl::Program> built = gl::buildProgram(source.vertex, source.fragment);
         if (!built) return Error{built.error()};
@@ -827,7 +815,6 @@ Result<bool> Renderer::Impl::frame(Ui& ui, const Lighting& lighting, bool onlyIf
     }
 
     const DisplayDeclaration& display = tree.display;
-    // Without bloom, the post pass's variant reads no bloom texture.
     if (display.bloom > 0.0f) {
         Result<std::optional<std::vector<WindowRect>>> glow = r.bloom->draw(r.scene, parts);
         if (!glow) return Error{glow.error() + " on " + r.backend.description()};
@@ -841,35 +828,8 @@ Result<bool> Renderer::Impl::frame(Ui& ui, const Lighting& lighting, bool onlyIf
     }
     if (!r.backend.keepsFramebuffer()) parts.reset();
 
-    glBindFramebuffer(GL_FRAMEBUFFER, r.backend.framebuffer());
-    glViewport(0, 0, r.size.width, r.size.height);
-    Result<const gl::Program*> postProgram = r.postPrograms.get(postFeatures(tree));
-    if (!postProgram) return Error{postProgram.error()};
-    const gl::Program& post = *postProgram.value();
-    glUseProgram(post.name());
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, r.scene.texture());
-    glUniform1i(post.uniform("uHdrFrame"), 0);
-    glActiveTexture(GL_TEXTURE1);
-    glBindTexture(GL_TEXTURE_2D, display.bloom > 0.0f ? r.bloom->texture() : 0);
-    glUniform1i(post.uniform("uBloom"), 1);
-    glUniform2f(post.uniform("uViewportSize"), width, height);
-    glUniform3fv(post.uniform("uBackground"), 1, glm::value_ptr(tree.background));
-    glUniform1f(post.uniform("uBloomStrength"), display.bloom);
-    glUniform1f(post.uniform("uExposureScale"), std::exp2(tree.lighting.exposureEv));
-    const glm::vec3 steps = display.output == OutputFormat::Rgb565 ? glm::vec3(1.0f / 31.0f, 1.0f / 63.0f, 1.0f / 31.0f)
-                                                                   : glm::vec3(1.0f / 255.0f);
-    glUniform3fv(post.uniform("uQuantisationSteps"), 1, glm::value_ptr(steps));
-    if (parts) {
-        glEnable(GL_SCISSOR_TEST);
-        for (const WindowRect& part : *parts) {
-            glScissor(part.x, part.y, part.width, part.height);
-            glDrawArrays(GL_TRIANGLES, 0, 3);
-        }
-        glDisable(GL_SCISSOR_TEST);
-    } else {
-        glDrawArrays(GL_TRIANGLES, 0, 3);
-    }
+    const PostPass::Inputs inputs{r.scene.texture(), r.bloom->texture(), r.size, tree.background, &display, &tree.lighting};
+    if (Result<bool> drawn = r.post.draw(r.backend.framebuffer(), inputs, parts); !drawn) return drawn;
     glBindVertexArray(0);
 
     if (const GLenum error = glGetError(); error != GL_NO_ERROR) {
