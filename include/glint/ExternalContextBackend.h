@@ -17,6 +17,11 @@ public:
     virtual Result<bool> resize(PixelSize size) = 0;
     // Another framebuffer object of the application's to draw into from the next frame (0: the default one).
     virtual void setFramebuffer(unsigned framebuffer) = 0;
+    // Whether the framebuffer still holds Glint's last frame when the next one starts: true for an object the
+    // application only reads or copies from between frames. Renderer::renderIfChanged then writes only what
+    // changed (RenderBackend::keepsFramebuffer). False at first, which is right for a window's default
+    // framebuffer and for one the application draws into too.
+    virtual void setKeepsFramebuffer(bool keeps) = 0;
 };
 
 // `framebuffer` is the application's GL framebuffer object that receives the final image (0 for the default

@@ -43,10 +43,13 @@ public:
         return true;
     }
     void setFramebuffer(unsigned framebuffer) override { framebuffer_ = framebuffer; }
+    void setKeepsFramebuffer(bool keeps) override { keeps_ = keeps; }
+    bool keepsFramebuffer() const override { return keeps_; }
 
 private:
     PixelSize size_;
     unsigned framebuffer_ = 0;
+    bool keeps_ = false;
     std::string renderer_;
 };
 

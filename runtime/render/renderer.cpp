@@ -109,6 +109,7 @@ struct __attribute__((visibility("hidden"))) Renderer::Impl {
         std::string sourcePath;  // relative pictures and models are found beside it
         std::vector<std::string> overlayLines;
         std::uint64_t overlayImageRevision = 0;
+        unsigned framebuffer = 0;  // another one holds another frame
         bool operator==(const FrameSettings&) const = default;
     };
     struct FrameKey {
@@ -784,7 +785,8 @@ Result<bool> Renderer::Impl::frame(Ui& ui, const Lighting& lighting, bool onlyIf
     const float width = static_cast<float>(r.size.width), height = static_cast<float>(r.size.height);
     layout(tree.root, {0.0f, 0.0f, width, height});
     FrameKey key{collectDrawList(tree), {maps->generation, r.lookupRotation, r.size, tree.background, tree.viewerDistance,
-                                         tree.display, tree.lighting, tree.sourcePath, r.overlayLines, r.overlayImageRevision}};
+                                         tree.display, tree.lighting, tree.sourcePath, r.overlayLines, r.overlayImageRevision,
+                                         r.backend.framebuffer()}};
     if (onlyIfChanged && r.lastFrame == key) return false;
     // The parts drawn again (none: the whole frame).
     std::optional<std::vector<WindowRect>> parts;

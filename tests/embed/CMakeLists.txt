@@ -2,7 +2,7 @@
 # The API tests use the public headers only and link libglint.so, so each declaration they reach must be
 # exported (GLINT_API).
 glint_add_test(embed_api_tests SOURCES api_test.cpp custom_widget_test.cpp context_loss_test.cpp
-  LIBS glint_shared PkgConfig::EGL LABELS embed)
+  LIBS glint_shared PkgConfig::EGL PkgConfig::GLESV2 LABELS embed)
 
 add_executable(embed_image_check embed_image_check.cpp)
 target_link_libraries(embed_image_check PRIVATE glint_io glint_warnings)

@@ -10,6 +10,7 @@
 #include "test_paths.h"
 
 #include <EGL/egl.h>
+#include <GLES3/gl3.h>
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -284,6 +285,39 @@ EmbeddedScene makeEmbeddedScene() {
     }
     scene.renderer = std::move(renderer).value();
     return scene;
+}
+
+// An application framebuffer that keeps Glint's frame: a slider moved redraws only its part, and the frame is
+// the one a whole render gives; another framebuffer holds another frame, so the first frame into it is whole.
+TEST(EmbedBackend, AKeptFramebufferGetsOnlyWhatChangedAndStaysTheWholeFrame) {
+    EmbeddedScene scene = makeEmbeddedScene();
+    ASSERT_TRUE(scene.renderer);
+    scene.app.external->setKeepsFramebuffer(true);
+    Renderer& renderer = *scene.renderer;
+    ASSERT_TRUE(renderer.renderIfChanged(*scene.ui, *scene.lighting));
+    ASSERT_TRUE(scene.ui->setProperty("volume", "value", "0.8"));
+    const Result<bool> drawn = renderer.renderIfChanged(*scene.ui, *scene.lighting);
+    ASSERT_TRUE(drawn && drawn.value());
+    EXPECT_GT(renderer.lastRedrawnShare(), 0.0f);
+    EXPECT_LT(renderer.lastRedrawnShare(), 0.6f) << "the slider's part";
+    const Rgba8Image partial = renderer.readPixels();
+    ASSERT_TRUE(renderer.render(*scene.ui, *scene.lighting));
+    const int difference = test::maxChannelDifference(partial, renderer.readPixels());
+    EXPECT_EQ(difference, 0) << "max channel difference " << difference << " (bound 0)";
+
+    GLuint other = 0, color = 0;
+    glGenFramebuffers(1, &other);
+    glGenRenderbuffers(1, &color);
+    glBindRenderbuffer(GL_RENDERBUFFER, color);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, 200, 100);
+    glBindFramebuffer(GL_FRAMEBUFFER, other);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
+    scene.app.external->setFramebuffer(other);
+    ASSERT_TRUE(scene.ui->setProperty("volume", "value", "0.3"));
+    ASSERT_TRUE(renderer.renderIfChanged(*scene.ui, *scene.lighting));
+    EXPECT_EQ(renderer.lastRedrawnShare(), 1.0f) << "a framebuffer Glint has not drawn into is drawn whole";
+    glDeleteFramebuffers(1, &other);
+    glDeleteRenderbuffers(1, &color);
 }
 
 TEST(EmbedMisuse, RenderFromAThreadWithoutTheContextIsAnError) {
