@@ -63,7 +63,6 @@ WindowRect intersect(const WindowRect& a, const WindowRect& b) {
     return {x0, y0, std::max(x1 - x0, 0), std::max(y1 - y0, 0)};
 }
 
-
 }  // namespace
 
 // Hidden, although nested in an exported class: its members are the renderer's internals, not API.
