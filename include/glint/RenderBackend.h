@@ -36,7 +36,8 @@ public:
     virtual bool keepsFramebuffer() const { return false; }
 };
 
-// An offscreen RGBA8 framebuffer on Mesa's surfaceless EGL platform: no display, no GPU needed (llvmpipe).
+// An offscreen RGBA8 framebuffer on Mesa's surfaceless EGL platform: no display, no GPU needed (llvmpipe). It
+// keeps the renderer's last frame (keepsFramebuffer), so draw into it only through the renderer.
 GLINT_API Result<std::unique_ptr<RenderBackend>> createHeadlessBackend(PixelSize size);
 
 }  // namespace glint
