@@ -8,6 +8,7 @@ glint_embed_shaders(glint_shaders
   ${CMAKE_CURRENT_SOURCE_DIR}/shading.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/height_field.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/legibility.frag.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/legibility.vert.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shadow.frag.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/focus_ring.frag.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/text.vert.glsl

@@ -1,5 +1,5 @@
 // One quad over a rectangle given as uniforms, grown by a pixel on each side so the fragment shader can antialias
-// the edge: shadows, focus rings, legibility backings, images.
+// the edge: shadows, focus rings, images.
 #include "rect_quad.glsl"
 
 uniform vec4 uRect;          // x, y, width, height in UI pixels, y down

@@ -665,7 +665,7 @@ Result<std::unique_ptr<Renderer>> Renderer::create(RenderBackend& backend) {
     const ProgramSource sources[] = {
         {&impl->shadowProgram, "quad.vert.glsl", "shadow.frag.glsl"},
         {&impl->focusRingProgram, "quad.vert.glsl", "focus_ring.frag.glsl"},
-        {&impl->legibilityProgram, "quad.vert.glsl", "legibility.frag.glsl"},
+        {&impl->legibilityProgram, "legibility.vert.glsl", "legibility.frag.glsl"},
         {&impl->imageProgram, "quad.vert.glsl", "image.frag.glsl"},
         {&impl->blurProgram, "fullscreen.vert.glsl", "blur.frag.glsl"},
         {&impl->boxDownsampleProgram, "fullscreen.vert.glsl", "box_downsample.frag.glsl"},
