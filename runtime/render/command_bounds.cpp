@@ -70,12 +70,14 @@ bool contains(Rect outer, Rect inner) {
            inner.y + inner.height <= outer.y + outer.height;
 }
 
-std::vector<bool> deferrableText(const std::vector<DrawCommand>& commands) {
+std::vector<bool> deferrableText(const std::vector<DrawCommand>& commands,
+                                 const std::function<Rect(const TextRun&)>& textReach) {
     std::vector<bool> deferred(commands.size(), false);
-    std::vector<Rect> drawnLater;  // bounds of the commands after i that are drawn in place
+    std::vector<Rect> drawnLater;  // what the commands after i that are drawn in place may write
     for (std::size_t i = commands.size(); i-- > 0;) {
-        const Rect bounds = boundsOf(commands[i]);
-        if (std::holds_alternative<TextRun>(commands[i])) {
+        const TextRun* text = std::get_if<TextRun>(&commands[i]);
+        const Rect bounds = text ? textReach(*text) : redrawReach(commands[i]);
+        if (text) {
             deferred[i] = std::none_of(drawnLater.begin(), drawnLater.end(),
                                        [&](const Rect& later) { return overlaps(bounds, later); });
         }

@@ -4,6 +4,7 @@
 // reaches (Renderer::renderIfChanged draws only that part again).
 #include "widgets/draw_list.h"
 
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -30,8 +31,11 @@ Rect redrawReach(const DrawCommand& command);
 
 // Text that nothing drawn after it touches can wait until the end of the frame and share one backdrop capture
 // with the other such text. A capture reads the frame being drawn, which makes the driver finish everything
-// drawn so far; one per label costs a tile-based or software rasteriser a flush each.
-std::vector<bool> deferrableText(const std::vector<DrawCommand>& commands);
+// drawn so far; one per label costs a tile-based or software rasteriser a flush each. `textReach` says where a
+// run writes (its shaped glyphs and backing, which the renderer measures: a run's box does not hold glyphs
+// taller than it); every other command reaches as redrawReach says.
+std::vector<bool> deferrableText(const std::vector<DrawCommand>& commands,
+                                 const std::function<Rect(const TextRun&)>& textReach);
 
 // The parts of the frame that differ when the draw list goes from `before` to `now` and nothing else changed:
 // where changed commands were and are, each grown until it holds the whole of what each command inside it reads

@@ -804,7 +804,16 @@ Result<bool> Renderer::Impl::frame(Ui& ui, const Lighting& lighting, bool onlyIf
     r.legibilityGuard = tree.display.legibilityGuard;
     r.uiDirectory = std::filesystem::path(tree.sourcePath).parent_path();
 
-    const std::vector<bool> deferred = deferrableText(commands);
+    // Where each run writes: its shaped glyphs, with the backing the guard may add or the walls of relief letters,
+    // and their antialiased edges.
+    const auto textReach = [&r](const TextRun& run) {
+        Rect reach = r.text->textBounds(run);
+        float grow = 2.0f;
+        if (run.relief) grow += 3.0f * std::max(kReliefMinimumWallSigma, kReliefWallPerFontPixel * run.fontSize) + 2.0f;
+        else if (r.legibilityGuard) reach = backingRect(reach);
+        return Rect{reach.x - grow, reach.y - grow, reach.width + 2.0f * grow, reach.height + 2.0f * grow};
+    };
+    const std::vector<bool> deferred = deferrableText(commands, textReach);
     if (parts) {
         for (const WindowRect& part : *parts) {
             r.redrawn = part;

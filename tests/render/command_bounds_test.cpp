@@ -84,6 +84,22 @@ TEST(CommandBounds, GuardedTextNearAChangeIsIncludedOnlyWhenGuarded) {
     EXPECT_LT((*unguarded)[0].width, 40.0f);
 }
 
+// A label waits for the end of the frame only when nothing drawn after it touches where it writes, which the
+// renderer measures from the shaped text: here 10 px taller than the label's box.
+TEST(CommandBounds, TextWaitsOnlyWhenNothingLaterTouchesWhereItWrites) {
+    TextRun label;
+    label.box = {20, 20, 60, 10};
+    label.text = "Tall";
+    const auto shaped = [](const TextRun& run) {
+        return Rect{run.box.x, run.box.y - 10.0f, run.box.width, run.box.height + 20.0f};
+    };
+    const std::vector<DrawCommand> apart = {surface({0, 0, 400, 300}), label, surface({200, 20, 20, 20})};
+    EXPECT_EQ(deferrableText(apart, shaped), (std::vector<bool>{false, true, false}));
+    // The surface below misses the box but not the glyphs that reach 10 px beneath it.
+    const std::vector<DrawCommand> under = {surface({0, 0, 400, 300}), label, surface({20, 36, 20, 20})};
+    EXPECT_EQ(deferrableText(under, shaped), (std::vector<bool>{false, false, false}));
+}
+
 TEST(CommandBounds, AWidgetThatComesOrGoesRedrawsEverything) {
     const std::vector<DrawCommand> before = {surface({0, 0, 10, 10})};
     const std::vector<DrawCommand> now = {surface({0, 0, 10, 10}), surface({20, 0, 10, 10})};
