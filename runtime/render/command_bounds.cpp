@@ -8,16 +8,11 @@ namespace {
 
 }  // namespace
 
-// Text is centred in its box: a line is about 1.2 font sizes high, so it reaches at most 0.6 of one beyond a
-// box of no height.
-Rect redrawReach(const DrawCommand& command) {
+Rect redrawReach(const DrawCommand& command, const TextReach& textReach) {
+    if (const TextRun* text = std::get_if<TextRun>(&command)) return textReach(*text);
     const Rect bounds = boundsOf(command);
-    float grow = 2.0f;
-    if (const TextRun* text = std::get_if<TextRun>(&command)) {
-        grow += kBackingPadding + 0.6f * text->fontSize;
-        if (text->relief) grow += 3.0f * std::max(kReliefMinimumWallSigma, kReliefWallPerFontPixel * text->fontSize) + 2.0f;
-    }
-    return {bounds.x - grow, bounds.y - grow, bounds.width + 2.0f * grow, bounds.height + 2.0f * grow};
+    constexpr float kEdge = 2.0f;  // antialiased edges
+    return {bounds.x - kEdge, bounds.y - kEdge, bounds.width + 2.0f * kEdge, bounds.height + 2.0f * kEdge};
 }
 
 namespace {
@@ -70,14 +65,12 @@ bool contains(Rect outer, Rect inner) {
            inner.y + inner.height <= outer.y + outer.height;
 }
 
-std::vector<bool> deferrableText(const std::vector<DrawCommand>& commands,
-                                 const std::function<Rect(const TextRun&)>& textReach) {
+std::vector<bool> deferrableText(const std::vector<DrawCommand>& commands, const TextReach& textReach) {
     std::vector<bool> deferred(commands.size(), false);
     std::vector<Rect> drawnLater;  // what the commands after i that are drawn in place may write
     for (std::size_t i = commands.size(); i-- > 0;) {
-        const TextRun* text = std::get_if<TextRun>(&commands[i]);
-        const Rect bounds = text ? textReach(*text) : redrawReach(commands[i]);
-        if (text) {
+        const Rect bounds = redrawReach(commands[i], textReach);
+        if (std::holds_alternative<TextRun>(commands[i])) {
             deferred[i] = std::none_of(drawnLater.begin(), drawnLater.end(),
                                        [&](const Rect& later) { return overlaps(bounds, later); });
         }
@@ -87,13 +80,14 @@ std::vector<bool> deferrableText(const std::vector<DrawCommand>& commands,
 }
 
 std::optional<std::vector<Rect>> changedRegions(const std::vector<DrawCommand>& before,
-                                                const std::vector<DrawCommand>& now, bool legibilityGuard) {
+                                                const std::vector<DrawCommand>& now, bool legibilityGuard,
+                                                const TextReach& textReach) {
     if (before.size() != now.size()) return std::nullopt;
     std::vector<Rect> parts;
     for (std::size_t i = 0; i < now.size(); ++i) {
         if (before[i] == now[i]) continue;
-        parts.push_back(redrawReach(before[i]));
-        parts.push_back(redrawReach(now[i]));
+        parts.push_back(redrawReach(before[i], textReach));
+        parts.push_back(redrawReach(now[i], textReach));
     }
     if (parts.empty()) return std::nullopt;
     // Until nothing moves: a part takes in the whole reach of each command that reads the scene and touches it,
@@ -102,7 +96,7 @@ std::optional<std::vector<Rect>> changedRegions(const std::vector<DrawCommand>& 
         grew = false;
         for (const DrawCommand& command : now) {
             if (!readsTheScene(command, legibilityGuard)) continue;
-            const Rect reach = redrawReach(command);
+            const Rect reach = redrawReach(command, textReach);
             for (Rect& part : parts) {
                 if (overlaps(reach, part) && !contains(part, reach)) {
                     part = unite(part, reach);

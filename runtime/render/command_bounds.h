@@ -25,17 +25,18 @@ bool contains(Rect outer, Rect inner);
 // What a command may touch when drawn, in UI pixels; glass includes what its blur and refraction read.
 Rect boundsOf(const DrawCommand& command);
 
-// The pixels a command may write, with their antialiased edges: boundsOf, and for text its legibility
-// backing, the walls of relief letters and glyphs taller than their box.
-Rect redrawReach(const DrawCommand& command);
+// Where a text run writes, with its antialiased edges: the renderer measures it from the shaped text (its
+// glyphs as drawn, which can pass the run's box, and the backing the legibility guard may add, or the walls of
+// relief letters).
+using TextReach = std::function<Rect(const TextRun&)>;
+
+// The pixels a command may write, with their antialiased edges: boundsOf, and for text what `textReach` says.
+Rect redrawReach(const DrawCommand& command, const TextReach& textReach);
 
 // Text that nothing drawn after it touches can wait until the end of the frame and share one backdrop capture
 // with the other such text. A capture reads the frame being drawn, which makes the driver finish everything
-// drawn so far; one per label costs a tile-based or software rasteriser a flush each. `textReach` says where a
-// run writes (its shaped glyphs and backing, which the renderer measures: a run's box does not hold glyphs
-// taller than it); every other command reaches as redrawReach says.
-std::vector<bool> deferrableText(const std::vector<DrawCommand>& commands,
-                                 const std::function<Rect(const TextRun&)>& textReach);
+// drawn so far; one per label costs a tile-based or software rasteriser a flush each.
+std::vector<bool> deferrableText(const std::vector<DrawCommand>& commands, const TextReach& textReach);
 
 // The parts of the frame that differ when the draw list goes from `before` to `now` and nothing else changed:
 // where changed commands were and are, each grown until it holds the whole of what each command inside it reads
@@ -44,6 +45,7 @@ std::vector<bool> deferrableText(const std::vector<DrawCommand>& commands,
 // frame is what a whole redraw gives. None when nothing in the list changed, or when the lists differ in length
 // (a widget came or went).
 std::optional<std::vector<Rect>> changedRegions(const std::vector<DrawCommand>& before,
-                                                const std::vector<DrawCommand>& now, bool legibilityGuard);
+                                                const std::vector<DrawCommand>& now, bool legibilityGuard,
+                                                const TextReach& textReach);
 
 }  // namespace glint

@@ -144,8 +144,8 @@ struct __attribute__((visibility("hidden"))) Renderer::Impl {
         if (!(before.settings == now.settings) || !now.settings.overlayLines.empty() || overlaySize.width > 0) {
             return std::nullopt;
         }
-        const std::optional<std::vector<Rect>> regions =
-            changedRegions(before.commands, now.commands, now.settings.display.legibilityGuard);
+        const bool guard = now.settings.display.legibilityGuard;
+        const std::optional<std::vector<Rect>> regions = changedRegions(before.commands, now.commands, guard, textReach(guard));
         if (!regions) return std::nullopt;
         std::vector<WindowRect> parts;
         long area = 0;
@@ -157,6 +157,18 @@ struct __attribute__((visibility("hidden"))) Renderer::Impl {
         }
         if (2 * area > static_cast<long>(size.width) * size.height) return std::nullopt;
         return parts;
+    }
+
+    // Where a text run writes (command_bounds.h): its glyphs as drawn, with the backing the guard may add or the
+    // walls of relief letters, and their antialiased edges.
+    TextReach textReach(bool guard) const {
+        return [this, guard](const TextRun& run) {
+            Rect reach = text->inkBounds(run);
+            float grow = 2.0f;
+            if (run.relief) grow += 3.0f * std::max(kReliefMinimumWallSigma, kReliefWallPerFontPixel * run.fontSize) + 2.0f;
+            else if (guard) reach = unite(reach, backingRect(text->textBounds(run)));
+            return Rect{reach.x - grow, reach.y - grow, reach.width + 2.0f * grow, reach.height + 2.0f * grow};
+        };
     }
 
     // Draws the draw list into the scene, inside `redrawn` when set (the scene keeps the rest).
@@ -714,10 +726,11 @@ void Renderer::Impl::drawScene(const std::vector<DrawCommand>& commands, const s
     glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     glBindVertexArray(r.emptyVertexArray);
     std::vector<const TextRun*> lastTexts;
+    const TextReach reach = r.textReach(r.legibilityGuard);
     for (std::size_t i = 0; i < commands.size(); ++i) {
         // A command that writes nothing inside the part drawn again is left out (its glass blur with it).
         if (r.redrawn) {
-            const WindowRect touched = intersect(toWindow(redrawReach(commands[i]), 0.0f, r.size), *r.redrawn);
+            const WindowRect touched = intersect(toWindow(redrawReach(commands[i], reach), 0.0f, r.size), *r.redrawn);
             if (touched.width <= 0 || touched.height <= 0) continue;
         }
         if (deferred[i]) {
@@ -804,16 +817,7 @@ Result<bool> Renderer::Impl::frame(Ui& ui, const Lighting& lighting, bool onlyIf
     r.legibilityGuard = tree.display.legibilityGuard;
     r.uiDirectory = std::filesystem::path(tree.sourcePath).parent_path();
 
-    // Where each run writes: its shaped glyphs, with the backing the guard may add or the walls of relief letters,
-    // and their antialiased edges.
-    const auto textReach = [&r](const TextRun& run) {
-        Rect reach = r.text->textBounds(run);
-        float grow = 2.0f;
-        if (run.relief) grow += 3.0f * std::max(kReliefMinimumWallSigma, kReliefWallPerFontPixel * run.fontSize) + 2.0f;
-        else if (r.legibilityGuard) reach = backingRect(reach);
-        return Rect{reach.x - grow, reach.y - grow, reach.width + 2.0f * grow, reach.height + 2.0f * grow};
-    };
-    const std::vector<bool> deferred = deferrableText(commands, textReach);
+    const std::vector<bool> deferred = deferrableText(commands, r.textReach(tree.display.legibilityGuard));
     if (parts) {
         for (const WindowRect& part : *parts) {
             r.redrawn = part;

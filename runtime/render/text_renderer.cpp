@@ -4,6 +4,7 @@
 
 #include <glint/Color.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -48,6 +49,21 @@ Rect TextRenderer::textBounds(const TextRun& run) {
     const Placed placed = place(run);
     return {placed.originX, placed.baselineY - placed.shaped.ascent, placed.shaped.width,
             placed.shaped.ascent + placed.shaped.descent};
+}
+
+Rect TextRenderer::inkBounds(const TextRun& run) {
+    const Placed placed = place(run);
+    float x0 = placed.originX, y0 = placed.baselineY - placed.shaped.ascent;
+    float x1 = x0 + placed.shaped.width, y1 = placed.baselineY + placed.shaped.descent;
+    for (const ShapedGlyph& g : placed.shaped.glyphs) {
+        const AtlasGlyph a = fonts_->glyph(g.glyphIndex, placed.shaped.pixelSize);
+        if (a.width == 0 || a.height == 0) continue;
+        const float gx = placed.originX + std::round(g.x) + static_cast<float>(a.bearingX);
+        const float gy = placed.baselineY + std::round(g.y) - static_cast<float>(a.bearingY);
+        x0 = std::min(x0, gx), y0 = std::min(y0, gy);
+        x1 = std::max(x1, gx + static_cast<float>(a.width)), y1 = std::max(y1, gy + static_cast<float>(a.height));
+    }
+    return {x0, y0, x1 - x0, y1 - y0};
 }
 
 void TextRenderer::uploadAtlas() {

@@ -17,8 +17,12 @@ public:
     TextRenderer(const TextRenderer&) = delete;
     TextRenderer& operator=(const TextRenderer&) = delete;
 
-    // Where the run's glyphs will go: the box of the shaped, ellipsised text in UI pixels.
+    // Where the run's glyphs will go: the box of the shaped, ellipsised text in UI pixels (the font's ascent and
+    // descent by the advance).
     Rect textBounds(const TextRun& run);
+    // Every pixel drawGlyphs may write: the box and each glyph's quad as drawn, which a bearing, an overhang or a
+    // stacked accent can take past the box.
+    Rect inkBounds(const TextRun& run);
     // Draws the glyphs of `run` into the bound framebuffer (premultiplied blending must be on).
     void drawGlyphs(const TextRun& run, glm::vec2 viewportSize);
 

@@ -8,6 +8,15 @@
 namespace glint {
 namespace {
 
+// Text as the renderer measures it, here without fonts: the box, with the guard's backing when `guarded`, and the
+// antialiased edge.
+TextReach boxReach(bool guarded) {
+    return [guarded](const TextRun& run) {
+        const float grow = 2.0f + (guarded ? kBackingPadding : 0.0f);
+        return Rect{run.box.x - grow, run.box.y - grow, run.box.width + 2.0f * grow, run.box.height + 2.0f * grow};
+    };
+}
+
 LitSurface surface(Rect rect, float transmission = 0.0f) {
     LitSurface s;
     s.rect = rect;
@@ -19,14 +28,14 @@ LitSurface surface(Rect rect, float transmission = 0.0f) {
 TEST(CommandBounds, AMovedSurfaceReachesWhereItWasAndIs) {
     const std::vector<DrawCommand> before = {surface({0, 0, 400, 300}), surface({10, 10, 20, 20})};
     const std::vector<DrawCommand> near = {surface({0, 0, 400, 300}), surface({20, 10, 20, 20})};
-    const std::optional<std::vector<Rect>> parts = changedRegions(before, near, true);
+    const std::optional<std::vector<Rect>> parts = changedRegions(before, near, true, boxReach(true));
     ASSERT_TRUE(parts);
     ASSERT_EQ(parts->size(), 1u) << "where it was and is overlap: one part";
     EXPECT_FLOAT_EQ((*parts)[0].x, 8.0f);  // its antialiased edge, 2 pixels
     EXPECT_FLOAT_EQ((*parts)[0].y, 8.0f);
     EXPECT_FLOAT_EQ((*parts)[0].width, 34.0f);
     EXPECT_FLOAT_EQ((*parts)[0].height, 24.0f);
-    EXPECT_FALSE(changedRegions(near, near, true)) << "nothing changed";
+    EXPECT_FALSE(changedRegions(near, near, true, boxReach(true))) << "nothing changed";
 }
 
 TEST(CommandBounds, ChangesApartArePartsApart) {
@@ -37,7 +46,7 @@ TEST(CommandBounds, ChangesApartArePartsApart) {
     moved.rect = {300, 200, 40, 20};
     const std::vector<DrawCommand> before = {surface({0, 0, 400, 300}), ring};
     const std::vector<DrawCommand> now = {surface({0, 0, 400, 300}), moved};
-    const std::optional<std::vector<Rect>> parts = changedRegions(before, now, true);
+    const std::optional<std::vector<Rect>> parts = changedRegions(before, now, true, boxReach(true));
     ASSERT_TRUE(parts);
     ASSERT_EQ(parts->size(), 2u);
     EXPECT_TRUE(contains((*parts)[0], boundsOf(ring)));
@@ -50,7 +59,7 @@ TEST(CommandBounds, GlassThatReadsTwoPartsJoinsThem) {
     const LitSurface glass = surface({100, 100, 200, 60}, 1.0f);
     const std::vector<DrawCommand> before = {surface({110, 110, 10, 10}), surface({280, 110, 10, 10}), glass};
     const std::vector<DrawCommand> now = {surface({110, 112, 10, 10}), surface({280, 112, 10, 10}), glass};
-    const std::optional<std::vector<Rect>> parts = changedRegions(before, now, false);
+    const std::optional<std::vector<Rect>> parts = changedRegions(before, now, false, boxReach(false));
     ASSERT_TRUE(parts);
     ASSERT_EQ(parts->size(), 1u);
     EXPECT_TRUE(contains((*parts)[0], boundsOf(glass)));
@@ -61,7 +70,7 @@ TEST(CommandBounds, GlassOverAChangeIsDrawnWholeAndSoIsWhatItReads) {
     const LitSurface glass = surface({100, 100, 100, 50}, 1.0f);
     const std::vector<DrawCommand> before = {surface({120, 120, 10, 10}), glass};
     const std::vector<DrawCommand> now = {surface({122, 120, 10, 10}), glass};
-    const std::optional<std::vector<Rect>> parts = changedRegions(before, now, false);
+    const std::optional<std::vector<Rect>> parts = changedRegions(before, now, false, boxReach(false));
     ASSERT_TRUE(parts);
     ASSERT_EQ(parts->size(), 1u);
     EXPECT_TRUE(contains((*parts)[0], boundsOf(glass)));
@@ -75,8 +84,8 @@ TEST(CommandBounds, GuardedTextNearAChangeIsIncludedOnlyWhenGuarded) {
     const std::vector<DrawCommand> before = {surface({0, 0, 28, 20}), label};
     const std::vector<DrawCommand> now = {surface({0, 2, 28, 20}), label};
     // The surface's reach (to x = 30) touches the label's reach, which includes its 6 px backing.
-    const std::optional<std::vector<Rect>> guarded = changedRegions(before, now, true);
-    const std::optional<std::vector<Rect>> unguarded = changedRegions(before, now, false);
+    const std::optional<std::vector<Rect>> guarded = changedRegions(before, now, true, boxReach(true));
+    const std::optional<std::vector<Rect>> unguarded = changedRegions(before, now, false, boxReach(false));
     ASSERT_TRUE(guarded && unguarded);
     ASSERT_EQ(guarded->size(), 1u);
     ASSERT_EQ(unguarded->size(), 1u);
@@ -103,7 +112,7 @@ TEST(CommandBounds, TextWaitsOnlyWhenNothingLaterTouchesWhereItWrites) {
 TEST(CommandBounds, AWidgetThatComesOrGoesRedrawsEverything) {
     const std::vector<DrawCommand> before = {surface({0, 0, 10, 10})};
     const std::vector<DrawCommand> now = {surface({0, 0, 10, 10}), surface({20, 0, 10, 10})};
-    EXPECT_FALSE(changedRegions(before, now, true));
+    EXPECT_FALSE(changedRegions(before, now, true, boxReach(true)));
 }
 
 }  // namespace

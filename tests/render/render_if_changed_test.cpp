@@ -182,8 +182,8 @@ TEST(RenderIfChanged, ChangesOverGlassGiveTheWholeFrame) {
          {"focus", [](Ui& ui) { ui.handleKey(NavigationKey::Tab); }}});
 }
 
-// Without glass a toggle or a slider redraws a small part of the frame (with the labels beside it, which measure
-// what is beneath them); pressing a button moves the focus to it (a
+// Without glass a toggle or a slider redraws a small part of the frame (with any guarded label its part reaches,
+// which measures what is beneath it); pressing a button moves the focus to it (a
 // focus ring comes: the list grows, the frame is drawn whole); the focus ring moving redraws where it was and is;
 // two changes in different panels redraw each its own part.
 TEST(RenderIfChanged, LocalChangesRedrawTheirPartAndGiveTheWholeFrame) {
@@ -210,7 +210,7 @@ TEST(RenderIfChanged, LocalChangesRedrawTheirPartAndGiveTheWholeFrame) {
     ASSERT_EQ(shares.size(), 9u);
     for (std::size_t i = 0; i < 3; ++i) {
         EXPECT_GT(shares[i], 0.0f) << "a toggle or a slider changes the frame";
-        EXPECT_LT(shares[i], 0.1f) << "a toggle or a slider redraws its own part and the guarded labels beside it";
+        EXPECT_LT(shares[i], 0.1f) << "a toggle or a slider redraws its own part";
     }
     EXPECT_LT(shares[6], 0.5f) << "the focus ring moving to the next button";
     EXPECT_GT(shares[8], 0.0f);
