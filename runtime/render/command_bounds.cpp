@@ -82,12 +82,33 @@ std::vector<bool> deferrableText(const std::vector<DrawCommand>& commands, const
 std::optional<std::vector<Rect>> changedRegions(const std::vector<DrawCommand>& before,
                                                 const std::vector<DrawCommand>& now, bool legibilityGuard,
                                                 const TextReach& textReach) {
-    if (before.size() != now.size()) return std::nullopt;
+    // Focus rings pair up apart from the rest: pressing a widget gives it the focus, and a ring that comes or goes
+    // is a change where it is, not a list of another length. Where the rings differ at all (in number, look or
+    // place in the order), every ring of both lists is a part.
+    const auto split = [](const std::vector<DrawCommand>& list, std::vector<std::pair<std::size_t, const DrawCommand*>>& rings) {
+        std::vector<const DrawCommand*> rest;
+        for (std::size_t i = 0; i < list.size(); ++i) {
+            if (std::holds_alternative<FocusRing>(list[i])) rings.emplace_back(i, &list[i]);
+            else rest.push_back(&list[i]);
+        }
+        return rest;
+    };
+    std::vector<std::pair<std::size_t, const DrawCommand*>> ringsBefore, ringsNow;
+    const std::vector<const DrawCommand*> restBefore = split(before, ringsBefore), restNow = split(now, ringsNow);
+    if (restBefore.size() != restNow.size()) return std::nullopt;
     std::vector<Rect> parts;
-    for (std::size_t i = 0; i < now.size(); ++i) {
-        if (before[i] == now[i]) continue;
-        parts.push_back(redrawReach(before[i], textReach));
-        parts.push_back(redrawReach(now[i], textReach));
+    for (std::size_t i = 0; i < restNow.size(); ++i) {
+        if (*restBefore[i] == *restNow[i]) continue;
+        parts.push_back(redrawReach(*restBefore[i], textReach));
+        parts.push_back(redrawReach(*restNow[i], textReach));
+    }
+    const bool ringsChanged = ringsBefore.size() != ringsNow.size() ||
+                              !std::equal(ringsBefore.begin(), ringsBefore.end(), ringsNow.begin(), [](const auto& a, const auto& b) {
+                                  return a.first == b.first && *a.second == *b.second;
+                              });
+    if (ringsChanged) {
+        for (const auto& ring : ringsBefore) parts.push_back(redrawReach(*ring.second, textReach));
+        for (const auto& ring : ringsNow) parts.push_back(redrawReach(*ring.second, textReach));
     }
     if (parts.empty()) return std::nullopt;
     // Until nothing moves: a part takes in the whole reach of each command that reads the scene and touches it,

@@ -1,6 +1,6 @@
 // The parts of the scene a change of the draw list reaches (render/command_bounds.h), without GL: they cover where
-// each changed command was and is, grow over whatever reads the scene inside them, merge where they meet, and
-// give up on a list whose length changed.
+// each changed command was and is, grow over whatever reads the scene inside them, merge where they meet, take a
+// focus ring that comes or goes where it is, and give up on a list whose widgets changed in number.
 #include "render/command_bounds.h"
 
 #include <gtest/gtest.h>
@@ -107,6 +107,22 @@ TEST(CommandBounds, TextWaitsOnlyWhenNothingLaterTouchesWhereItWrites) {
     // The surface below misses the box but not the glyphs that reach 10 px beneath it.
     const std::vector<DrawCommand> under = {surface({0, 0, 400, 300}), label, surface({20, 36, 20, 20})};
     EXPECT_EQ(deferrableText(under, shaped), (std::vector<bool>{false, false, false}));
+}
+
+// Pressing a widget gives it the focus: its ring comes, and that is a change where the ring is.
+TEST(CommandBounds, AFocusRingThatComesIsAPartWhereItIs) {
+    FocusRing ring;
+    ring.rect = {300, 200, 40, 20};
+    const std::vector<DrawCommand> before = {surface({0, 0, 400, 300}), surface({300, 200, 40, 20})};
+    const std::vector<DrawCommand> now = {surface({0, 0, 400, 300}), surface({300, 200, 40, 20}), ring};
+    const std::optional<std::vector<Rect>> parts = changedRegions(before, now, true, boxReach(true));
+    ASSERT_TRUE(parts);
+    ASSERT_EQ(parts->size(), 1u);
+    EXPECT_TRUE(contains((*parts)[0], boundsOf(ring)));
+    EXPECT_LT((*parts)[0].width, 70.0f);
+    const std::optional<std::vector<Rect>> gone = changedRegions(now, before, true, boxReach(true));
+    ASSERT_TRUE(gone);
+    EXPECT_TRUE(contains((*gone)[0], boundsOf(ring))) << "and where it went from, when it goes";
 }
 
 TEST(CommandBounds, AWidgetThatComesOrGoesRedrawsEverything) {

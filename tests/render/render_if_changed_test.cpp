@@ -183,9 +183,9 @@ TEST(RenderIfChanged, ChangesOverGlassGiveTheWholeFrame) {
 }
 
 // Without glass a toggle or a slider redraws a small part of the frame (with any guarded label its part reaches,
-// which measures what is beneath it); pressing a button moves the focus to it (a
-// focus ring comes: the list grows, the frame is drawn whole); the focus ring moving redraws where it was and is;
-// two changes in different panels redraw each its own part.
+// which measures what is beneath it); pressing a button moves the focus to it (its focus ring comes, a part where
+// it is); the focus ring moving redraws where it was and is; two changes in different panels redraw each its own
+// part.
 TEST(RenderIfChanged, LocalChangesRedrawTheirPartAndGiveTheWholeFrame) {
     const auto pressAway = [](PointerEvent::Type type) {
         return [type](Ui& ui) {
@@ -212,6 +212,7 @@ TEST(RenderIfChanged, LocalChangesRedrawTheirPartAndGiveTheWholeFrame) {
         EXPECT_GT(shares[i], 0.0f) << "a toggle or a slider changes the frame";
         EXPECT_LT(shares[i], 0.1f) << "a toggle or a slider redraws its own part";
     }
+    EXPECT_LT(shares[4], 0.5f) << "the focus ring that comes with the press";
     EXPECT_LT(shares[6], 0.5f) << "the focus ring moving to the next button";
     EXPECT_GT(shares[8], 0.0f);
     EXPECT_LT(shares[8], shares[0] + shares[2] + 0.01f) << "two changes apart redraw their own parts, not the box around both";
