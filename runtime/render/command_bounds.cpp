@@ -6,16 +6,12 @@
 namespace glint {
 namespace {
 
-}  // namespace
-
 Rect redrawReach(const DrawCommand& command, const TextReach& textReach) {
     if (const TextRun* text = std::get_if<TextRun>(&command)) return textReach(*text);
     const Rect bounds = boundsOf(command);
     constexpr float kEdge = 2.0f;  // antialiased edges
     return {bounds.x - kEdge, bounds.y - kEdge, bounds.width + 2.0f * kEdge, bounds.height + 2.0f * kEdge};
 }
-
-namespace {
 
 // Commands whose pixels depend on what the frame holds beneath them when they are drawn: glass blurs and refracts
 // it, and guarded text measures its contrast against it.
@@ -65,11 +61,18 @@ bool contains(Rect outer, Rect inner) {
            inner.y + inner.height <= outer.y + outer.height;
 }
 
-std::vector<bool> deferrableText(const std::vector<DrawCommand>& commands, const TextReach& textReach) {
+std::vector<Rect> redrawReaches(const std::vector<DrawCommand>& commands, const TextReach& textReach) {
+    std::vector<Rect> reaches;
+    reaches.reserve(commands.size());
+    for (const DrawCommand& command : commands) reaches.push_back(redrawReach(command, textReach));
+    return reaches;
+}
+
+std::vector<bool> deferrableText(const std::vector<DrawCommand>& commands, const std::vector<Rect>& reaches) {
     std::vector<bool> deferred(commands.size(), false);
     std::vector<Rect> drawnLater;  // what the commands after i that are drawn in place may write
     for (std::size_t i = commands.size(); i-- > 0;) {
-        const Rect bounds = redrawReach(commands[i], textReach);
+        const Rect bounds = reaches[i];
         if (std::holds_alternative<TextRun>(commands[i])) {
             deferred[i] = std::none_of(drawnLater.begin(), drawnLater.end(),
                                        [&](const Rect& later) { return overlaps(bounds, later); });
@@ -80,44 +83,41 @@ std::vector<bool> deferrableText(const std::vector<DrawCommand>& commands, const
 }
 
 std::optional<std::vector<Rect>> changedRegions(const std::vector<DrawCommand>& before,
-                                                const std::vector<DrawCommand>& now, bool legibilityGuard,
-                                                const TextReach& textReach) {
+                                                const std::vector<Rect>& beforeReaches,
+                                                const std::vector<DrawCommand>& now,
+                                                const std::vector<Rect>& nowReaches, bool legibilityGuard) {
     // Focus rings pair up apart from the rest: pressing a widget gives it the focus, and a ring that comes or goes
     // is a change where it is, not a list of another length. Where the rings differ at all (in number, look or
     // place in the order), every ring of both lists is a part.
-    const auto split = [](const std::vector<DrawCommand>& list, std::vector<std::pair<std::size_t, const DrawCommand*>>& rings) {
-        std::vector<const DrawCommand*> rest;
-        for (std::size_t i = 0; i < list.size(); ++i) {
-            if (std::holds_alternative<FocusRing>(list[i])) rings.emplace_back(i, &list[i]);
-            else rest.push_back(&list[i]);
-        }
+    // Indices of the focus rings of a list, and of the rest.
+    const auto split = [](const std::vector<DrawCommand>& list, std::vector<std::size_t>& rings) {
+        std::vector<std::size_t> rest;
+        for (std::size_t i = 0; i < list.size(); ++i) (std::holds_alternative<FocusRing>(list[i]) ? rings : rest).push_back(i);
         return rest;
     };
-    std::vector<std::pair<std::size_t, const DrawCommand*>> ringsBefore, ringsNow;
-    const std::vector<const DrawCommand*> restBefore = split(before, ringsBefore), restNow = split(now, ringsNow);
+    std::vector<std::size_t> ringsBefore, ringsNow;
+    const std::vector<std::size_t> restBefore = split(before, ringsBefore), restNow = split(now, ringsNow);
     if (restBefore.size() != restNow.size()) return std::nullopt;
     std::vector<Rect> parts;
     for (std::size_t i = 0; i < restNow.size(); ++i) {
-        if (*restBefore[i] == *restNow[i]) continue;
-        parts.push_back(redrawReach(*restBefore[i], textReach));
-        parts.push_back(redrawReach(*restNow[i], textReach));
+        if (before[restBefore[i]] == now[restNow[i]]) continue;
+        parts.push_back(beforeReaches[restBefore[i]]);
+        parts.push_back(nowReaches[restNow[i]]);
     }
-    const bool ringsChanged = ringsBefore.size() != ringsNow.size() ||
-                              !std::equal(ringsBefore.begin(), ringsBefore.end(), ringsNow.begin(), [](const auto& a, const auto& b) {
-                                  return a.first == b.first && *a.second == *b.second;
-                              });
+    const bool ringsChanged = ringsBefore != ringsNow ||
+                              !std::all_of(ringsNow.begin(), ringsNow.end(), [&](std::size_t i) { return before[i] == now[i]; });
     if (ringsChanged) {
-        for (const auto& ring : ringsBefore) parts.push_back(redrawReach(*ring.second, textReach));
-        for (const auto& ring : ringsNow) parts.push_back(redrawReach(*ring.second, textReach));
+        for (const std::size_t i : ringsBefore) parts.push_back(beforeReaches[i]);
+        for (const std::size_t i : ringsNow) parts.push_back(nowReaches[i]);
     }
     if (parts.empty()) return std::nullopt;
     // Until nothing moves: a part takes in the whole reach of each command that reads the scene and touches it,
     // and parts within a pixel of each other become one (their window rectangles are rounded outward).
     for (bool grew = true; grew;) {
         grew = false;
-        for (const DrawCommand& command : now) {
-            if (!readsTheScene(command, legibilityGuard)) continue;
-            const Rect reach = redrawReach(command, textReach);
+        for (std::size_t i = 0; i < now.size(); ++i) {
+            if (!readsTheScene(now[i], legibilityGuard)) continue;
+            const Rect reach = nowReaches[i];
             for (Rect& part : parts) {
                 if (overlaps(reach, part) && !contains(part, reach)) {
                     part = unite(part, reach);

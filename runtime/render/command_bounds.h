@@ -30,13 +30,15 @@ Rect boundsOf(const DrawCommand& command);
 // relief letters).
 using TextReach = std::function<Rect(const TextRun&)>;
 
-// The pixels a command may write, with their antialiased edges: boundsOf, and for text what `textReach` says.
-Rect redrawReach(const DrawCommand& command, const TextReach& textReach);
+// The pixels each command of a list may write, in order, with their antialiased edges: boundsOf, and for text
+// what `textReach` says. Measured once per frame (text is shaped to measure it) and read by everything below.
+std::vector<Rect> redrawReaches(const std::vector<DrawCommand>& commands, const TextReach& textReach);
 
 // Text that nothing drawn after it touches can wait until the end of the frame and share one backdrop capture
 // with the other such text. A capture reads the frame being drawn, which makes the driver finish everything
-// drawn so far; one per label costs a tile-based or software rasteriser a flush each.
-std::vector<bool> deferrableText(const std::vector<DrawCommand>& commands, const TextReach& textReach);
+// drawn so far; one per label costs a tile-based or software rasteriser a flush each. `reaches` are the
+// commands' redrawReaches.
+std::vector<bool> deferrableText(const std::vector<DrawCommand>& commands, const std::vector<Rect>& reaches);
 
 // The parts of the frame that differ when the draw list goes from `before` to `now` and nothing else changed:
 // where changed commands were and are, each grown until it holds the whole of what each command inside it reads
@@ -44,9 +46,10 @@ std::vector<bool> deferrableText(const std::vector<DrawCommand>& commands, const
 // apart by more than a pixel. Drawn again in order inside each part, over the scene of the frame before, the
 // frame is what a whole redraw gives. A focus ring that comes or goes is a change where it is. None when
 // nothing in the list changed, or when the lists differ in anything else than focus rings (a widget came or
-// went).
+// went). Each list comes with its redrawReaches.
 std::optional<std::vector<Rect>> changedRegions(const std::vector<DrawCommand>& before,
-                                                const std::vector<DrawCommand>& now, bool legibilityGuard,
-                                                const TextReach& textReach);
+                                                const std::vector<Rect>& beforeReaches,
+                                                const std::vector<DrawCommand>& now,
+                                                const std::vector<Rect>& nowReaches, bool legibilityGuard);
 
 }  // namespace glint

@@ -117,6 +117,7 @@ struct __attribute__((visibility("hidden"))) Renderer::Impl {
         bool operator==(const FrameKey&) const = default;
     };
     std::optional<FrameKey> lastFrame;  // the last frame drawn without error
+    std::vector<Rect> lastReaches;      // its commands' redrawReaches
     // The part of the scene this frame draws again (renderIfChanged after a local change); none: all of it.
     std::optional<WindowRect> redrawn;
     float redrawnShare = 1.0f;  // of the last frame drawn, for Renderer::lastRedrawnShare
@@ -140,22 +141,20 @@ struct __attribute__((visibility("hidden"))) Renderer::Impl {
     // The parts of a frame that differs from `before` only in its draw list that must be drawn again, when
     // together they are less than half the frame; none: all of it (something else changed, or the change is too
     // large to be worth clipping).
-    std::optional<std::vector<WindowRect>> partsOfTheFrameToRedraw(const FrameKey& before, const FrameKey& now) const {
+    std::optional<std::vector<WindowRect>> partsOfTheFrameToRedraw(const FrameKey& before, const std::vector<Rect>& beforeReaches,
+                                                                   const FrameKey& now, const std::vector<Rect>& nowReaches) const {
         if (!(before.settings == now.settings) || !now.settings.overlayLines.empty() || overlaySize.width > 0) {
             return std::nullopt;
         }
-        const bool guard = now.settings.display.legibilityGuard;
-        const std::optional<std::vector<Rect>> regions = changedRegions(before.commands, now.commands, guard, textReach(guard));
+        const std::optional<std::vector<Rect>> regions = changedRegions(before.commands, beforeReaches, now.commands,
+                                                                        nowReaches, now.settings.display.legibilityGuard);
         if (!regions) return std::nullopt;
         std::vector<WindowRect> parts;
-        long area = 0;
         for (const Rect& region : *regions) {
             const WindowRect w = toWindow(region, 0.0f, size);
-            if (w.width <= 0 || w.height <= 0) continue;  // off the frame
-            parts.push_back(w);
-            area += static_cast<long>(w.width) * w.height;
+            if (w.width > 0 && w.height > 0) parts.push_back(w);  // else off the frame
         }
-        if (2 * area > static_cast<long>(size.width) * size.height) return std::nullopt;
+        if (2 * areaOf(parts) > static_cast<long>(size.width) * size.height) return std::nullopt;
         return parts;
     }
 
@@ -171,8 +170,16 @@ struct __attribute__((visibility("hidden"))) Renderer::Impl {
         };
     }
 
-    // Draws the draw list into the scene, inside `redrawn` when set (the scene keeps the rest).
-    void drawScene(const std::vector<DrawCommand>& commands, const std::vector<bool>& deferred);
+    static long areaOf(const std::vector<WindowRect>& parts) {
+        long area = 0;
+        for (const WindowRect& part : parts) area += static_cast<long>(part.width) * part.height;
+        return area;
+    }
+
+    // Draws the draw list into the scene, inside `redrawn` when set (the scene keeps the rest); `reaches` are the
+    // commands' redrawReaches.
+    void drawScene(const std::vector<DrawCommand>& commands, const std::vector<Rect>& reaches,
+                   const std::vector<bool>& deferred);
 
     // Per frame.
     PixelSize size;
@@ -713,7 +720,8 @@ Result<bool> Renderer::render(Ui& ui, const Lighting& lighting) { return impl_->
 
 Result<bool> Renderer::renderIfChanged(Ui& ui, const Lighting& lighting) { return impl_->frame(ui, lighting, true); }
 
-void Renderer::Impl::drawScene(const std::vector<DrawCommand>& commands, const std::vector<bool>& deferred) {
+void Renderer::Impl::drawScene(const std::vector<DrawCommand>& commands, const std::vector<Rect>& reaches,
+                               const std::vector<bool>& deferred) {
     Impl& r = *this;
     const float width = static_cast<float>(r.size.width);
     // The scene: widgets over a transparent clear; the background is added in the post pass, so glass can tell
@@ -726,11 +734,10 @@ void Renderer::Impl::drawScene(const std::vector<DrawCommand>& commands, const s
     glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     glBindVertexArray(r.emptyVertexArray);
     std::vector<const TextRun*> lastTexts;
-    const TextReach reach = r.textReach(r.legibilityGuard);
     for (std::size_t i = 0; i < commands.size(); ++i) {
         // A command that writes nothing inside the part drawn again is left out (its glass blur with it).
         if (r.redrawn) {
-            const WindowRect touched = intersect(toWindow(redrawReach(commands[i], reach), 0.0f, r.size), *r.redrawn);
+            const WindowRect touched = intersect(toWindow(reaches[i], 0.0f, r.size), *r.redrawn);
             if (touched.width <= 0 || touched.height <= 0) continue;
         }
         if (deferred[i]) {
@@ -800,15 +807,13 @@ Result<bool> Renderer::Impl::frame(Ui& ui, const Lighting& lighting, bool onlyIf
                                          tree.display, tree.lighting, tree.sourcePath, r.overlayLines, r.overlayImageRevision,
                                          r.backend.framebuffer()}};
     if (onlyIfChanged && r.lastFrame == key) return false;
+    std::vector<Rect> reaches = redrawReaches(key.commands, r.textReach(tree.display.legibilityGuard));
     // The parts drawn again (none: the whole frame).
     std::optional<std::vector<WindowRect>> parts;
-    if (onlyIfChanged && r.lastFrame) parts = r.partsOfTheFrameToRedraw(*r.lastFrame, key);
-    r.redrawnShare = 1.0f;
-    if (parts) {
-        long area = 0;
-        for (const WindowRect& part : *parts) area += static_cast<long>(part.width) * part.height;
-        r.redrawnShare = static_cast<float>(area) / (static_cast<float>(r.size.width) * static_cast<float>(r.size.height));
-    }
+    if (onlyIfChanged && r.lastFrame) parts = r.partsOfTheFrameToRedraw(*r.lastFrame, r.lastReaches, key, reaches);
+    r.redrawnShare = parts ? static_cast<float>(areaOf(*parts)) /
+                                 (static_cast<float>(r.size.width) * static_cast<float>(r.size.height))
+                           : 1.0f;
     r.lastFrame.reset();  // until this frame is drawn without error
     const std::vector<DrawCommand>& commands = key.commands;
     r.background = tree.background;
@@ -817,15 +822,15 @@ Result<bool> Renderer::Impl::frame(Ui& ui, const Lighting& lighting, bool onlyIf
     r.legibilityGuard = tree.display.legibilityGuard;
     r.uiDirectory = std::filesystem::path(tree.sourcePath).parent_path();
 
-    const std::vector<bool> deferred = deferrableText(commands, r.textReach(tree.display.legibilityGuard));
+    const std::vector<bool> deferred = deferrableText(commands, reaches);
     if (parts) {
         for (const WindowRect& part : *parts) {
             r.redrawn = part;
-            r.drawScene(commands, deferred);
+            r.drawScene(commands, reaches, deferred);
         }
         r.redrawn.reset();
     } else {
-        r.drawScene(commands, deferred);
+        r.drawScene(commands, reaches, deferred);
     }
 
     const DisplayDeclaration& display = tree.display;
@@ -852,6 +857,7 @@ Result<bool> Renderer::Impl::frame(Ui& ui, const Lighting& lighting, bool onlyIf
         return Error{message};
     }
     r.lastFrame = std::move(key);
+    r.lastReaches = std::move(reaches);
     return true;
 }
 

@@ -17,6 +17,13 @@ TextReach boxReach(bool guarded) {
     };
 }
 
+// changedRegions with the lists' reaches measured as boxReach does.
+std::optional<std::vector<Rect>> regions(const std::vector<DrawCommand>& before, const std::vector<DrawCommand>& now,
+                                         bool guarded) {
+    return changedRegions(before, redrawReaches(before, boxReach(guarded)), now, redrawReaches(now, boxReach(guarded)),
+                          guarded);
+}
+
 LitSurface surface(Rect rect, float transmission = 0.0f) {
     LitSurface s;
     s.rect = rect;
@@ -28,14 +35,14 @@ LitSurface surface(Rect rect, float transmission = 0.0f) {
 TEST(CommandBounds, AMovedSurfaceReachesWhereItWasAndIs) {
     const std::vector<DrawCommand> before = {surface({0, 0, 400, 300}), surface({10, 10, 20, 20})};
     const std::vector<DrawCommand> near = {surface({0, 0, 400, 300}), surface({20, 10, 20, 20})};
-    const std::optional<std::vector<Rect>> parts = changedRegions(before, near, true, boxReach(true));
+    const std::optional<std::vector<Rect>> parts = regions(before, near, true);
     ASSERT_TRUE(parts);
     ASSERT_EQ(parts->size(), 1u) << "where it was and is overlap: one part";
     EXPECT_FLOAT_EQ((*parts)[0].x, 8.0f);  // its antialiased edge, 2 pixels
     EXPECT_FLOAT_EQ((*parts)[0].y, 8.0f);
     EXPECT_FLOAT_EQ((*parts)[0].width, 34.0f);
     EXPECT_FLOAT_EQ((*parts)[0].height, 24.0f);
-    EXPECT_FALSE(changedRegions(near, near, true, boxReach(true))) << "nothing changed";
+    EXPECT_FALSE(regions(near, near, true)) << "nothing changed";
 }
 
 TEST(CommandBounds, ChangesApartArePartsApart) {
@@ -46,7 +53,7 @@ TEST(CommandBounds, ChangesApartArePartsApart) {
     moved.rect = {300, 200, 40, 20};
     const std::vector<DrawCommand> before = {surface({0, 0, 400, 300}), ring};
     const std::vector<DrawCommand> now = {surface({0, 0, 400, 300}), moved};
-    const std::optional<std::vector<Rect>> parts = changedRegions(before, now, true, boxReach(true));
+    const std::optional<std::vector<Rect>> parts = regions(before, now, true);
     ASSERT_TRUE(parts);
     ASSERT_EQ(parts->size(), 2u);
     EXPECT_TRUE(contains((*parts)[0], boundsOf(ring)));
@@ -59,7 +66,7 @@ TEST(CommandBounds, GlassThatReadsTwoPartsJoinsThem) {
     const LitSurface glass = surface({100, 100, 200, 60}, 1.0f);
     const std::vector<DrawCommand> before = {surface({110, 110, 10, 10}), surface({280, 110, 10, 10}), glass};
     const std::vector<DrawCommand> now = {surface({110, 112, 10, 10}), surface({280, 112, 10, 10}), glass};
-    const std::optional<std::vector<Rect>> parts = changedRegions(before, now, false, boxReach(false));
+    const std::optional<std::vector<Rect>> parts = regions(before, now, false);
     ASSERT_TRUE(parts);
     ASSERT_EQ(parts->size(), 1u);
     EXPECT_TRUE(contains((*parts)[0], boundsOf(glass)));
@@ -70,7 +77,7 @@ TEST(CommandBounds, GlassOverAChangeIsDrawnWholeAndSoIsWhatItReads) {
     const LitSurface glass = surface({100, 100, 100, 50}, 1.0f);
     const std::vector<DrawCommand> before = {surface({120, 120, 10, 10}), glass};
     const std::vector<DrawCommand> now = {surface({122, 120, 10, 10}), glass};
-    const std::optional<std::vector<Rect>> parts = changedRegions(before, now, false, boxReach(false));
+    const std::optional<std::vector<Rect>> parts = regions(before, now, false);
     ASSERT_TRUE(parts);
     ASSERT_EQ(parts->size(), 1u);
     EXPECT_TRUE(contains((*parts)[0], boundsOf(glass)));
@@ -84,8 +91,8 @@ TEST(CommandBounds, GuardedTextNearAChangeIsIncludedOnlyWhenGuarded) {
     const std::vector<DrawCommand> before = {surface({0, 0, 28, 20}), label};
     const std::vector<DrawCommand> now = {surface({0, 2, 28, 20}), label};
     // The surface's reach (to x = 30) touches the label's reach, which includes its 6 px backing.
-    const std::optional<std::vector<Rect>> guarded = changedRegions(before, now, true, boxReach(true));
-    const std::optional<std::vector<Rect>> unguarded = changedRegions(before, now, false, boxReach(false));
+    const std::optional<std::vector<Rect>> guarded = regions(before, now, true);
+    const std::optional<std::vector<Rect>> unguarded = regions(before, now, false);
     ASSERT_TRUE(guarded && unguarded);
     ASSERT_EQ(guarded->size(), 1u);
     ASSERT_EQ(unguarded->size(), 1u);
@@ -103,10 +110,10 @@ TEST(CommandBounds, TextWaitsOnlyWhenNothingLaterTouchesWhereItWrites) {
         return Rect{run.box.x, run.box.y - 10.0f, run.box.width, run.box.height + 20.0f};
     };
     const std::vector<DrawCommand> apart = {surface({0, 0, 400, 300}), label, surface({200, 20, 20, 20})};
-    EXPECT_EQ(deferrableText(apart, shaped), (std::vector<bool>{false, true, false}));
+    EXPECT_EQ(deferrableText(apart, redrawReaches(apart, shaped)), (std::vector<bool>{false, true, false}));
     // The surface below misses the box but not the glyphs that reach 10 px beneath it.
     const std::vector<DrawCommand> under = {surface({0, 0, 400, 300}), label, surface({20, 36, 20, 20})};
-    EXPECT_EQ(deferrableText(under, shaped), (std::vector<bool>{false, false, false}));
+    EXPECT_EQ(deferrableText(under, redrawReaches(under, shaped)), (std::vector<bool>{false, false, false}));
 }
 
 // Pressing a widget gives it the focus: its ring comes, and that is a change where the ring is.
@@ -115,12 +122,12 @@ TEST(CommandBounds, AFocusRingThatComesIsAPartWhereItIs) {
     ring.rect = {300, 200, 40, 20};
     const std::vector<DrawCommand> before = {surface({0, 0, 400, 300}), surface({300, 200, 40, 20})};
     const std::vector<DrawCommand> now = {surface({0, 0, 400, 300}), surface({300, 200, 40, 20}), ring};
-    const std::optional<std::vector<Rect>> parts = changedRegions(before, now, true, boxReach(true));
+    const std::optional<std::vector<Rect>> parts = regions(before, now, true);
     ASSERT_TRUE(parts);
     ASSERT_EQ(parts->size(), 1u);
     EXPECT_TRUE(contains((*parts)[0], boundsOf(ring)));
     EXPECT_LT((*parts)[0].width, 70.0f);
-    const std::optional<std::vector<Rect>> gone = changedRegions(now, before, true, boxReach(true));
+    const std::optional<std::vector<Rect>> gone = regions(now, before, true);
     ASSERT_TRUE(gone);
     EXPECT_TRUE(contains((*gone)[0], boundsOf(ring))) << "and where it went from, when it goes";
 }
@@ -128,7 +135,7 @@ TEST(CommandBounds, AFocusRingThatComesIsAPartWhereItIs) {
 TEST(CommandBounds, AWidgetThatComesOrGoesRedrawsEverything) {
     const std::vector<DrawCommand> before = {surface({0, 0, 10, 10})};
     const std::vector<DrawCommand> now = {surface({0, 0, 10, 10}), surface({20, 0, 10, 10})};
-    EXPECT_FALSE(changedRegions(before, now, true, boxReach(true)));
+    EXPECT_FALSE(regions(before, now, true));
 }
 
 }  // namespace
