@@ -1,5 +1,7 @@
 #include "render/bloom.h"
 
+#include "render/rect_merge.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -36,7 +38,7 @@ Parts reachedAll(const Parts& parts, PixelSize source, PixelSize target, double 
     if (!parts) return std::nullopt;
     std::vector<WindowRect> out;
     for (const WindowRect& part : *parts) out.push_back(reached(part, source, target, radius));
-    mergeOverlapping(out);
+    mergeNearRects(out, 0);
     return out;
 }
 
@@ -119,7 +121,7 @@ Result<std::optional<std::vector<WindowRect>>> Bloom::draw(const ColorTarget& sc
         sumChanged[i] = reachedAll(sumChanged[i + 1], below.size(), sums_[i].size(), 0.5);
         if (sumChanged[i]) {
             sumChanged[i]->insert(sumChanged[i]->end(), levelChanged[i]->begin(), levelChanged[i]->end());
-            mergeOverlapping(*sumChanged[i]);
+            mergeNearRects(*sumChanged[i], 0);
         }
         drawInside(sumChanged[i], sums_[i]);
     }

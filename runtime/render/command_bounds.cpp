@@ -1,5 +1,7 @@
 #include "render/command_bounds.h"
 
+#include "render/rect_merge.h"
+
 #include <algorithm>
 #include <variant>
 
@@ -125,18 +127,7 @@ std::optional<std::vector<Rect>> changedRegions(const std::vector<DrawCommand>& 
                 }
             }
         }
-        for (std::size_t a = 0; a < parts.size(); ++a) {
-            for (std::size_t b = a + 1; b < parts.size();) {
-                const Rect near{parts[a].x - 1.0f, parts[a].y - 1.0f, parts[a].width + 2.0f, parts[a].height + 2.0f};
-                if (!overlaps(near, parts[b])) {
-                    ++b;
-                    continue;
-                }
-                parts[a] = unite(parts[a], parts[b]);
-                parts.erase(parts.begin() + static_cast<std::ptrdiff_t>(b));
-                grew = true;
-            }
-        }
+        if (mergeNearRects(parts, 1.0f)) grew = true;
     }
     return parts;
 }

@@ -6,29 +6,6 @@
 
 namespace glint::gl {
 
-void mergeOverlapping(std::vector<WindowRect>& rects) {
-    const auto overlap = [](const WindowRect& a, const WindowRect& b) {
-        return a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height && b.y < a.y + a.height;
-    };
-    for (bool merged = true; merged;) {
-        merged = false;
-        for (std::size_t a = 0; a < rects.size(); ++a) {
-            for (std::size_t b = a + 1; b < rects.size();) {
-                if (!overlap(rects[a], rects[b])) {
-                    ++b;
-                    continue;
-                }
-                const int x0 = std::min(rects[a].x, rects[b].x), y0 = std::min(rects[a].y, rects[b].y);
-                const int x1 = std::max(rects[a].x + rects[a].width, rects[b].x + rects[b].width);
-                const int y1 = std::max(rects[a].y + rects[a].height, rects[b].y + rects[b].height);
-                rects[a] = {x0, y0, x1 - x0, y1 - y0};
-                rects.erase(rects.begin() + static_cast<std::ptrdiff_t>(b));
-                merged = true;
-            }
-        }
-    }
-}
-
 ColorTarget::~ColorTarget() {
     if (objectsAbandoned()) return;
     glDeleteFramebuffers(1, &framebuffer_);

@@ -6,7 +6,6 @@
 #include "render/gl.h"
 #include "render/gl_program.h"
 
-#include <vector>
 
 namespace glint::gl {
 
@@ -14,10 +13,6 @@ namespace glint::gl {
 struct WindowRect {
     int x = 0, y = 0, width = 0, height = 0;
 };
-
-// Replaces rectangles that overlap by the one around them, until none overlap: a pass drawn inside each then
-// draws no pixel twice.
-void mergeOverlapping(std::vector<WindowRect>& rects);
 
 class ColorTarget {
 public:

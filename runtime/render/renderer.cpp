@@ -8,6 +8,7 @@
 #include "render/blur.h"
 #include "render/command_bounds.h"
 #include "render/environment_textures.h"
+#include "render/frame_key.h"
 #include "render/gl.h"
 #include "render/gl_context.h"
 #include "render/gl_program.h"
@@ -16,6 +17,8 @@
 #include "render/mesh_cache.h"
 #include "render/post_pass.h"
 #include "render/program_variants.h"
+#include "render/rect_merge.h"
+#include "render/surface_batch.h"
 #include "render/text_renderer.h"
 #include "widgets/draw_list.h"
 #include "widgets/layout.h"
@@ -36,32 +39,9 @@
 namespace glint {
 namespace {
 
-int bevelIndex(BevelProfile profile) {
-    switch (profile) {
-        case BevelProfile::Flat: return 0;
-        case BevelProfile::Round: return 1;
-        case BevelProfile::Chamfer: return 2;
-    }
-    return 0;
-}
-
 constexpr float kLegibilityContrast = 4.5f;  // WCAG 2 AA for body text
 
 using gl::WindowRect;
-
-WindowRect toWindow(Rect r, float margin, PixelSize size) {
-    const int x0 = std::max(0, static_cast<int>(std::floor(r.x - margin)));
-    const int x1 = std::min(size.width, static_cast<int>(std::ceil(r.x + r.width + margin)));
-    const int top = std::max(0, static_cast<int>(std::floor(r.y - margin)));
-    const int bottom = std::min(size.height, static_cast<int>(std::ceil(r.y + r.height + margin)));
-    return {x0, size.height - bottom, std::max(x1 - x0, 0), std::max(bottom - top, 0)};
-}
-
-WindowRect intersect(const WindowRect& a, const WindowRect& b) {
-    const int x0 = std::max(a.x, b.x), y0 = std::max(a.y, b.y);
-    const int x1 = std::min(a.x + a.width, b.x + b.width), y1 = std::min(a.y + a.height, b.y + b.height);
-    return {x0, y0, std::max(x1 - x0, 0), std::max(y1 - y0, 0)};
-}
 
 }  // namespace
 
@@ -83,10 +63,8 @@ struct __attribute__((visibility("hidden"))) Renderer::Impl {
     gl::BackdropBlur glassBlur;
     gl::ColorTarget reliefHeight, reliefScratch;  // allocated by the first relief text
     GLuint emptyVertexArray = 0;
-    GLuint surfaceVertexArray = 0;
-    GLuint surfaceInstanceBuffer = 0;
-    std::vector<float> surfaceInstances;  // the batch of opaque surfaces not yet drawn
-    unsigned batchFeatures = 0;           // the surface variant the batch is drawn with
+    SurfaceBatch surfaces;       // the opaque surfaces not yet drawn
+    unsigned batchFeatures = 0;  // the surface variant they are drawn with
     const gl::Program* surfaceProgram = nullptr;  // the variant in use, set by useSurfaceProgram
     std::set<std::string> reportedProblems;  // each reported once, not once per frame
     std::vector<std::string> overlayLines;
@@ -94,28 +72,6 @@ struct __attribute__((visibility("hidden"))) Renderer::Impl {
     PixelSize overlaySize;
     std::uint64_t overlayImageRevision = 0;  // counts setOverlayImage calls
 
-    // Everything a frame's pixels depend on. Two frames with equal keys are the same picture, so renderIfChanged
-    // can skip the second. The draw list carries every widget's look; the settings are what the renderer adds,
-    // and a frame whose settings are unchanged can be drawn again only where its list changed.
-    struct FrameSettings {
-        std::uint64_t mapGeneration = 0;
-        glm::mat3 lookupRotation{1.0f};
-        PixelSize size;
-        glm::vec3 background{0.0f};
-        float viewerDistance = 0.0f;
-        DisplayDeclaration display;
-        LightingDeclaration lighting;
-        std::string sourcePath;  // relative pictures and models are found beside it
-        std::vector<std::string> overlayLines;
-        std::uint64_t overlayImageRevision = 0;
-        unsigned framebuffer = 0;  // another one holds another frame
-        bool operator==(const FrameSettings&) const = default;
-    };
-    struct FrameKey {
-        std::vector<DrawCommand> commands;
-        FrameSettings settings;
-        bool operator==(const FrameKey&) const = default;
-    };
     std::optional<FrameKey> lastFrame;  // the last frame drawn without error
     std::vector<Rect> lastReaches;      // its commands' redrawReaches
     // The part of the scene this frame draws again (renderIfChanged after a local change); none: all of it.
@@ -138,26 +94,6 @@ struct __attribute__((visibility("hidden"))) Renderer::Impl {
     // render() and renderIfChanged(): lays out, collects the draw list and draws it.
     Result<bool> frame(Ui& ui, const Lighting& lighting, bool onlyIfChanged);
 
-    // The parts of a frame that differs from `before` only in its draw list that must be drawn again, when
-    // together they are less than half the frame; none: all of it (something else changed, or the change is too
-    // large to be worth clipping).
-    std::optional<std::vector<WindowRect>> partsOfTheFrameToRedraw(const FrameKey& before, const std::vector<Rect>& beforeReaches,
-                                                                   const FrameKey& now, const std::vector<Rect>& nowReaches) const {
-        if (!(before.settings == now.settings) || !now.settings.overlayLines.empty() || overlaySize.width > 0) {
-            return std::nullopt;
-        }
-        const std::optional<std::vector<Rect>> regions = changedRegions(before.commands, beforeReaches, now.commands,
-                                                                        nowReaches, now.settings.display.legibilityGuard);
-        if (!regions) return std::nullopt;
-        std::vector<WindowRect> parts;
-        for (const Rect& region : *regions) {
-            const WindowRect w = toWindow(region, 0.0f, size);
-            if (w.width > 0 && w.height > 0) parts.push_back(w);  // else off the frame
-        }
-        if (2 * areaOf(parts) > static_cast<long>(size.width) * size.height) return std::nullopt;
-        return parts;
-    }
-
     // Where a text run writes (command_bounds.h): its glyphs as drawn, with the backing the guard may add or the
     // walls of relief letters, and their antialiased edges.
     TextReach textReach(bool guard) const {
@@ -168,12 +104,6 @@ struct __attribute__((visibility("hidden"))) Renderer::Impl {
             else if (guard) reach = unite(reach, backingRect(text->textBounds(run)));
             return Rect{reach.x - grow, reach.y - grow, reach.width + 2.0f * grow, reach.height + 2.0f * grow};
         };
-    }
-
-    static long areaOf(const std::vector<WindowRect>& parts) {
-        long area = 0;
-        for (const WindowRect& part : parts) area += static_cast<long>(part.width) * part.height;
-        return area;
     }
 
     // Draws the draw list into the scene, inside `redrawn` when set (the scene keeps the rest); `reaches` are the
@@ -191,13 +121,10 @@ struct __attribute__((visibility("hidden"))) Renderer::Impl {
 
     explicit Impl(RenderBackend& b) : backend(b) {
         glGenVertexArrays(1, &emptyVertexArray);
-        createSurfaceBatch();
     }
     ~Impl() {
         if (gl::objectsAbandoned()) return;
         glDeleteVertexArrays(1, &emptyVertexArray);
-        glDeleteVertexArrays(1, &surfaceVertexArray);
-        glDeleteBuffers(1, &surfaceInstanceBuffer);
         glDeleteTextures(1, &overlayTexture);
     }
 
@@ -284,46 +211,26 @@ struct __attribute__((visibility("hidden"))) Renderer::Impl {
         return w;
     }
 
-    // Six vec4 per instance, in the attribute order of surface.vert.glsl.
-    static constexpr int kFloatsPerSurface = 24;
-
-    void appendSurface(const LitSurface& s) {
-        const Material& m = s.material;
-        const float instance[kFloatsPerSurface] = {
-            s.rect.x, s.rect.y, s.rect.width, s.rect.height,
-            s.shape.cornerRadius, static_cast<float>(bevelIndex(s.shape.bevel)), s.shape.bevelWidth, s.shape.curvature,
-            m.albedo.r, m.albedo.g, m.albedo.b, m.roughness,
-            m.specularColor.r, m.specularColor.g, m.specularColor.b, s.opacity,
-            m.attDiffuse, m.attReflection, m.anisotropy, glm::radians(m.brushAngleDegrees),
-            s.emission.r, s.emission.g, s.emission.b, 0.0f};
-        surfaceInstances.insert(surfaceInstances.end(), std::begin(instance), std::end(instance));
-    }
-
     // Queues an opaque surface without detail maps. Surfaces of another variant than the queue's are drawn in a
     // batch of their own, after the queue, so the order of the draw list stays.
     void queueSurface(const LitSurface& s) {
         const unsigned features = shadingFeatures(s.material);
         if (features != batchFeatures) flushSurfaces();
         batchFeatures = features;
-        appendSurface(s);
+        surfaces.append(s);
     }
 
     // Draws the queued opaque surfaces as one instanced draw, in the order they were queued.
     void flushSurfaces() {
-        if (surfaceInstances.empty()) return;
+        if (surfaces.empty()) return;
         if (useSurfaceProgram(batchFeatures)) drawQueuedInstances();
-        surfaceInstances.clear();
+        surfaces.clear();
     }
 
     // With the surface program set up: one instanced draw of the queue, then an empty queue.
     void drawQueuedInstances() {
-        glBindVertexArray(surfaceVertexArray);
-        glBindBuffer(GL_ARRAY_BUFFER, surfaceInstanceBuffer);
-        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(surfaceInstances.size() * sizeof(float)),
-                     surfaceInstances.data(), GL_STREAM_DRAW);
-        glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(surfaceInstances.size() / kFloatsPerSurface));
+        surfaces.draw();
         glBindVertexArray(emptyVertexArray);
-        surfaceInstances.clear();
     }
 
     // Makes the surface variant with `features` current (surfaceProgram) with the frame's uniforms; a variant
@@ -402,22 +309,8 @@ struct __attribute__((visibility("hidden"))) Renderer::Impl {
         const DetailMaps maps = loadDetailMaps(s.material);
         if (!useSurfaceProgram(shadingFeatures(s.material) | maps.features)) return;
         bindDetailMaps(maps, s.material);
-        appendSurface(s);
+        surfaces.append(s);
         drawQueuedInstances();
-    }
-
-    void createSurfaceBatch() {
-        glGenVertexArrays(1, &surfaceVertexArray);
-        glGenBuffers(1, &surfaceInstanceBuffer);
-        glBindVertexArray(surfaceVertexArray);
-        glBindBuffer(GL_ARRAY_BUFFER, surfaceInstanceBuffer);
-        for (GLuint attribute = 0; attribute < 6; ++attribute) {
-            glEnableVertexAttribArray(attribute);
-            glVertexAttribPointer(attribute, 4, GL_FLOAT, GL_FALSE, kFloatsPerSurface * sizeof(float),
-                                  reinterpret_cast<void*>(attribute * 4 * sizeof(float)));
-            glVertexAttribDivisor(attribute, 1);
-        }
-        glBindVertexArray(0);
     }
 
     // Glass needs what is behind it in the backdrop, so it is drawn on its own once everything before it is.
@@ -449,7 +342,7 @@ struct __attribute__((visibility("hidden"))) Renderer::Impl {
         glBindTexture(GL_TEXTURE_2D, behind.value().texture);
         glUniform1i(p.uniform("uBackdrop"), 2);
         glUniform2fv(p.uniform("uBackdropUvPerPixel"), 1, glm::value_ptr(behind.value().uvPerPixel));
-        appendSurface(s);
+        surfaces.append(s);
         drawQueuedInstances();
     }
 
@@ -547,7 +440,7 @@ struct __attribute__((visibility("hidden"))) Renderer::Impl {
         glBindTexture(GL_TEXTURE_2D, reliefHeight.texture());
         glUniform1i(p.uniform("uTextRelief"), 6);
         glUniform1f(p.uniform("uTextReliefDepth"), relief.relief == TextRelief::Engraved ? -relief.depth : relief.depth);
-        appendSurface(relief.surface);
+        surfaces.append(relief.surface);
         glBlendFunc(GL_ONE, GL_ONE);  // the variant writes the change the letters make to the surface
         drawQueuedInstances();
         glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
@@ -810,7 +703,7 @@ Result<bool> Renderer::Impl::frame(Ui& ui, const Lighting& lighting, bool onlyIf
     std::vector<Rect> reaches = redrawReaches(key.commands, r.textReach(tree.display.legibilityGuard));
     // The parts drawn again (none: the whole frame).
     std::optional<std::vector<WindowRect>> parts;
-    if (onlyIfChanged && r.lastFrame) parts = r.partsOfTheFrameToRedraw(*r.lastFrame, r.lastReaches, key, reaches);
+    if (onlyIfChanged && r.lastFrame) parts = partsToRedraw(*r.lastFrame, r.lastReaches, key, reaches, r.overlaySize.width > 0);
     r.redrawnShare = parts ? static_cast<float>(areaOf(*parts)) /
                                  (static_cast<float>(r.size.width) * static_cast<float>(r.size.height))
                            : 1.0f;
@@ -840,7 +733,7 @@ Result<bool> Renderer::Impl::frame(Ui& ui, const Lighting& lighting, bool onlyIf
         // The final image changes where the scene did and where the glow did.
         if (parts && glow.value()) {
             parts->insert(parts->end(), glow.value()->begin(), glow.value()->end());
-            gl::mergeOverlapping(*parts);
+            mergeNearRects(*parts, 0);
         } else {
             parts.reset();
         }
