@@ -5,6 +5,7 @@
 #include <glint/Renderer.h>
 #include <glint/Ui.h>
 
+#include "headless_scene.h"
 #include "io/png_image.h"
 #include "pixel_stats.h"
 
@@ -28,18 +29,7 @@ std::string writePicture(const std::string& name, int size, Rgba8 (*texel)(int x
 }
 
 Rgba8Image draw(const std::string& markup, int width, int height) {
-    UiLoadResult loaded = Ui::loadString(markup, "image_widget.xml");
-    EXPECT_TRUE(loaded.ui);
-    Result<std::unique_ptr<Lighting>> lighting = Lighting::Builder().reflectionWidth(64).build();
-    EXPECT_TRUE(lighting) << lighting.error();
-    Result<std::unique_ptr<RenderBackend>> backend = createHeadlessBackend({width, height});
-    EXPECT_TRUE(backend) << backend.error();
-    Result<std::unique_ptr<Renderer>> renderer = Renderer::create(*backend.value());
-    EXPECT_TRUE(renderer) << renderer.error();
-    if (!loaded.ui || !lighting || !renderer) return {};
-    const Result<bool> rendered = renderer.value()->render(*loaded.ui, *lighting.value());
-    EXPECT_TRUE(rendered) << rendered.error();
-    return renderer.value()->readPixels();
+    return test::openHeadlessScene(markup, "image_widget.xml", PixelSize{width, height}).draw();
 }
 
 TEST(ImageWidget, APictureDrawnAtHalfSizeAveragesLightNotCodes) {

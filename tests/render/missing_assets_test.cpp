@@ -5,6 +5,7 @@
 #include <glint/Renderer.h>
 #include <glint/Ui.h>
 
+#include "headless_scene.h"
 #include "pixel_stats.h"
 
 #include <gtest/gtest.h>
@@ -27,25 +28,20 @@ std::size_t occurrences(const std::string& text, const std::string& word) {
 }
 
 TEST(MissingAssets, UnreadableImageAndModelAreNamedOnceAndTheRestIsDrawn) {
-    UiLoadResult loaded = Ui::loadString(kMissingImageAndModel, "missing_assets.xml");
-    ASSERT_TRUE(loaded.ui) << "a missing picture or model is found when drawing, not when loading";
-    Result<std::unique_ptr<Lighting>> lighting = Lighting::Builder().reflectionWidth(64).build();
-    ASSERT_TRUE(lighting) << lighting.error();
-    Result<std::unique_ptr<RenderBackend>> backend = createHeadlessBackend({120, 40});
-    ASSERT_TRUE(backend) << backend.error();
-    Result<std::unique_ptr<Renderer>> renderer = Renderer::create(*backend.value());
-    ASSERT_TRUE(renderer) << renderer.error();
+    // A missing picture or model is found when drawing, not when loading.
+    test::HeadlessScene scene = test::openHeadlessScene(kMissingImageAndModel, "missing_assets.xml", PixelSize{120, 40});
+    ASSERT_TRUE(scene.ready());
 
     testing::internal::CaptureStderr();
-    const Result<bool> first = renderer.value()->render(*loaded.ui, *lighting.value());
-    const Result<bool> second = renderer.value()->render(*loaded.ui, *lighting.value());
+    const Result<bool> first = scene.renderer->render(*scene.ui, *scene.lighting);
+    const Result<bool> second = scene.renderer->render(*scene.ui, *scene.lighting);
     const std::string printed = testing::internal::GetCapturedStderr();
     ASSERT_TRUE(first) << first.error();
     ASSERT_TRUE(second) << second.error();
     EXPECT_EQ(occurrences(printed, "glint: cannot read image 'no-such-cover.png'"), 1u) << printed;
     EXPECT_EQ(occurrences(printed, "glint: cannot read model 'no-such-knob.obj'"), 1u) << printed;
 
-    const Rgba8Image frame = renderer.value()->readPixels();
+    const Rgba8Image frame = scene.renderer->readPixels();
     const test::RegionStats gold = test::regionStats(frame, 84, 4, 116, 36);
     EXPECT_GT(gold.meanRed, gold.meanBlue + 30.0) << "the gold button beside the missing files is not drawn";
 }

@@ -5,6 +5,7 @@
 #include <glint/Renderer.h>
 #include <glint/Ui.h>
 
+#include "headless_scene.h"
 #include "io/png_image.h"
 #include "pixel_stats.h"
 #include "render/height_field_reference.h"
@@ -46,15 +47,10 @@ struct Patch {
 };
 
 Patch renderPatch(bool parallax) {
-    UiLoadResult loaded = Ui::loadString(patchMarkup(parallax), "patch.xml");
-    EXPECT_TRUE(loaded.ui) << (loaded.diagnostics.empty() ? "" : formatDiagnostic(loaded.diagnostics[0]));
-    if (!loaded.ui) return {};
-    Result<std::unique_ptr<Lighting>> lighting = Lighting::Builder().build();
-    Result<std::unique_ptr<RenderBackend>> backend = createHeadlessBackend(loaded.ui->declaredSize());
-    Result<std::unique_ptr<Renderer>> renderer = Renderer::create(*backend.value());
-    EXPECT_TRUE(renderer.value()->render(*loaded.ui, *lighting.value()));
-    return {renderer.value()->readPixels(), lighting.value()->maps(),
-            loaded.ui->tree().root.children.at(0)->children.at(0)->material};
+    test::HeadlessScene scene = test::openHeadlessScene(patchMarkup(parallax), "patch.xml", std::nullopt, Lighting::Builder());
+    if (!scene.ready()) return {};
+    Rgba8Image image = scene.draw();
+    return {std::move(image), scene.lighting->maps(), scene.ui->tree().root.children.at(0)->children.at(0)->material};
 }
 
 glm::vec3 toViewerAt(int x, int y) {

@@ -4,6 +4,7 @@
 #include <glint/Renderer.h>
 #include <glint/Ui.h>
 
+#include "headless_scene.h"
 #include "snapshot/snapshot.h"
 #include "test_paths.h"
 
@@ -28,26 +29,8 @@ constexpr const char* kPanel = R"(<ui width="160" height="80" legibility-guard="
   </row>
 </ui>)";
 
-struct Fixture {
-    std::unique_ptr<Ui> ui;
-    std::unique_ptr<Lighting> lighting;
-    std::unique_ptr<RenderBackend> backend;
-    std::unique_ptr<Renderer> renderer;
-
-    Fixture() {
-        UiLoadResult loaded = Ui::loadString(kPanel, "render_if_changed.xml");
-        EXPECT_TRUE(loaded.ui);
-        ui = std::move(loaded.ui);
-        Result<std::unique_ptr<Lighting>> built = Lighting::Builder().reflectionWidth(64).build();
-        EXPECT_TRUE(built) << built.error();
-        lighting = std::move(built.value());
-        Result<std::unique_ptr<RenderBackend>> headless = createHeadlessBackend({160, 80});
-        EXPECT_TRUE(headless) << headless.error();
-        backend = std::move(headless.value());
-        Result<std::unique_ptr<Renderer>> created = Renderer::create(*backend);
-        EXPECT_TRUE(created) << created.error();
-        renderer = std::move(created.value());
-    }
+struct Fixture : test::HeadlessScene {
+    Fixture() : HeadlessScene(test::openHeadlessScene(kPanel, "render_if_changed.xml", PixelSize{160, 80})) {}
     // True when it drew, false when it skipped; an error fails the test.
     bool draws() {
         Result<bool> drawn = renderer->renderIfChanged(*ui, *lighting);
@@ -58,7 +41,7 @@ struct Fixture {
 
 TEST(RenderIfChanged, DrawsOnlyWhatWouldDifferFromTheLastFrame) {
     Fixture f;
-    ASSERT_TRUE(f.ui && f.lighting && f.renderer);
+    ASSERT_TRUE(f.ready());
     EXPECT_TRUE(f.draws()) << "the first frame";
     const Rgba8Image first = f.renderer->readPixels();
     EXPECT_FALSE(f.draws()) << "nothing changed";

@@ -3,6 +3,7 @@
 #include <glint/Renderer.h>
 #include <glint/Ui.h>
 
+#include "headless_scene.h"
 #include "io/png_image.h"
 #include "pixel_stats.h"
 #include "test_paths.h"
@@ -99,14 +100,9 @@ RadianceImage frontBackEnvironment(glm::vec3 back) {
 }
 
 Rgba8Image renderWith(const std::string& markup, const RadianceImage& environment) {
-    UiLoadResult loaded = Ui::loadString(markup, "case.xml");
-    EXPECT_TRUE(loaded.ui);
-    Result<std::unique_ptr<Lighting>> lighting = Lighting::Builder().build();
-    lighting.value()->submit(environment.view(), Orientation{});
-    Result<std::unique_ptr<RenderBackend>> backend = createHeadlessBackend(loaded.ui->declaredSize());
-    Result<std::unique_ptr<Renderer>> renderer = Renderer::create(*backend.value());
-    EXPECT_TRUE(renderer.value()->render(*loaded.ui, *lighting.value()));
-    return renderer.value()->readPixels();
+    test::HeadlessScene scene = test::openHeadlessScene(markup, "case.xml", std::nullopt, Lighting::Builder());
+    if (scene.ready()) scene.lighting->submit(environment.view(), Orientation{});
+    return scene.draw();
 }
 
 TEST(Render, BackHemisphereChangesGlassButNotAMirrorFacingTheUser) {

@@ -5,6 +5,7 @@
 #include <glint/Renderer.h>
 #include <glint/Ui.h>
 
+#include "headless_scene.h"
 #include "io/png_image.h"
 #include "pixel_stats.h"
 #include "test_paths.h"
@@ -44,16 +45,12 @@ std::string plateMarkup(const std::string& relief, const std::string& depth = "3
 }
 
 Rgba8Image render(const std::string& relief, const std::string& depth = "3", float opacity = 1.0f) {
-    UiLoadResult loaded = Ui::loadString(plateMarkup(relief, depth, opacity), "plate.xml");
-    EXPECT_TRUE(loaded.ui) << (loaded.diagnostics.empty() ? "" : formatDiagnostic(loaded.diagnostics[0]));
-    if (!loaded.ui) return {};
-    Result<std::unique_ptr<Lighting>> lighting = Lighting::Builder().build();
+    test::HeadlessScene scene =
+        test::openHeadlessScene(plateMarkup(relief, depth, opacity), "plate.xml", std::nullopt, Lighting::Builder());
+    if (!scene.ready()) return {};
     const RadianceImage sky = lightFromAbove();
-    lighting.value()->submit(sky.view(), Orientation{});
-    Result<std::unique_ptr<RenderBackend>> backend = createHeadlessBackend(loaded.ui->declaredSize());
-    Result<std::unique_ptr<Renderer>> renderer = Renderer::create(*backend.value());
-    EXPECT_TRUE(renderer.value()->render(*loaded.ui, *lighting.value()));
-    Rgba8Image image = renderer.value()->readPixels();
+    scene.lighting->submit(sky.view(), Orientation{});
+    Rgba8Image image = scene.draw();
     writePng(test::outputPath("render/text-relief-" + relief + (opacity < 1.0f ? "-translucent" : "") + ".png"),
              image);
     return image;
