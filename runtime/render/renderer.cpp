@@ -15,6 +15,7 @@
 #include "render/gl_target.h"
 #include "render/image_cache.h"
 #include "render/mesh_cache.h"
+#include "render/model_view.h"
 #include "render/post_pass.h"
 #include "render/program_variants.h"
 #include "render/rect_merge.h"
@@ -24,7 +25,6 @@
 #include "widgets/layout.h"
 #include "widgets/ui_tree.h"
 
-#include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
@@ -514,19 +514,8 @@ struct __attribute__((visibility("hidden"))) Renderer::Impl {
             return;
         }
         const GpuMesh& m = mesh.value();
-        constexpr float kFieldOfView = glm::radians(30.0f);
-        const float aspect = static_cast<float>(w.width) / static_cast<float>(w.height);
-        const float fitFov = aspect < 1.0f ? 2.0f * std::atan(std::tan(0.5f * kFieldOfView) * aspect) : kFieldOfView;
-        const float distance = 1.05f / std::sin(0.5f * fitFov);
-        const glm::vec3 camera(0.0f, 0.0f, distance);
-        const glm::mat4 projection = glm::perspective(kFieldOfView, aspect, 0.1f, distance + 2.0f);
-        const glm::mat4 view = glm::translate(glm::mat4(1.0f), -camera);
-        const glm::mat4 turn = glm::rotate(glm::mat4(1.0f), glm::radians(model.pitchDegrees), glm::vec3(1, 0, 0)) *
-                               glm::rotate(glm::mat4(1.0f), glm::radians(model.yawDegrees), glm::vec3(0, 1, 0));
-        const glm::mat4 objectToWorld = turn * glm::scale(glm::mat4(1.0f), glm::vec3(1.0f / m.radius)) *
-                                        glm::translate(glm::mat4(1.0f), -m.centre);
-        const glm::mat4 worldToClip = projection * view;
-        const glm::mat3 normalToWorld = glm::mat3(turn);
+        const ModelView view = modelView(m.centre, m.radius, static_cast<float>(w.width) / static_cast<float>(w.height),
+                                         model.yawDegrees, model.pitchDegrees);
 
         glViewport(w.x, w.y, w.width, w.height);
         clipScene(w);
@@ -536,10 +525,10 @@ struct __attribute__((visibility("hidden"))) Renderer::Impl {
         glUseProgram(p.name());
         bindEnvironment(p);
         setMaterial(p, model.material);
-        glUniformMatrix4fv(p.uniform("uObjectToWorld"), 1, GL_FALSE, glm::value_ptr(objectToWorld));
-        glUniformMatrix3fv(p.uniform("uNormalToWorld"), 1, GL_FALSE, glm::value_ptr(normalToWorld));
-        glUniformMatrix4fv(p.uniform("uWorldToClip"), 1, GL_FALSE, glm::value_ptr(worldToClip));
-        glUniform3fv(p.uniform("uCameraPosition"), 1, glm::value_ptr(camera));
+        glUniformMatrix4fv(p.uniform("uObjectToWorld"), 1, GL_FALSE, glm::value_ptr(view.objectToWorld));
+        glUniformMatrix3fv(p.uniform("uNormalToWorld"), 1, GL_FALSE, glm::value_ptr(view.normalToWorld));
+        glUniformMatrix4fv(p.uniform("uWorldToClip"), 1, GL_FALSE, glm::value_ptr(view.worldToClip));
+        glUniform3fv(p.uniform("uCameraPosition"), 1, glm::value_ptr(view.cameraPosition));
         glUniform1f(p.uniform("uOpacity"), model.opacity);
         glBindVertexArray(m.vertexArray);
         glDrawElements(GL_TRIANGLES, m.indexCount, GL_UNSIGNED_INT, nullptr);
