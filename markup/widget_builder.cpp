@@ -225,7 +225,7 @@ void WidgetBuilder::bind(Widget& widget, const BindingRequest& request) {
         return;
     }
     tree_.behaviour.bindings.push_back(
-        {&widget, request.property, request.path, isTwoWay(widget.kind, *request.property)});
+        {&widget, request.property, request.path, isTwoWay(widget, *request.property)});
 }
 
 void WidgetBuilder::claimId(const MarkupNode& element, const MarkupAttribute& attribute) {

@@ -1,5 +1,6 @@
 #include "bindings.h"
 
+#include "custom_widget_type.h"
 #include "events.h"
 #include "ui_tree.h"
 #include "widget_states.h"
@@ -40,9 +41,12 @@ std::string bindableDescription(const PropertyDescriptor& property) {
     return "a property that cannot be bound";
 }
 
-bool isTwoWay(WidgetKind kind, const PropertyDescriptor& property) {
-    return (kind == WidgetKind::Slider && property.name == "value") ||
-           (kind == WidgetKind::Toggle && property.name == "checked");
+bool isTwoWay(const Widget& widget, const PropertyDescriptor& property) {
+    if (widget.customType) {
+        return property.owner == widget.customType.get() && widget.customType->dragSlot == property.slot;
+    }
+    return (widget.kind == WidgetKind::Slider && property.name == "value") ||
+           (widget.kind == WidgetKind::Toggle && property.name == "checked");
 }
 
 std::optional<PropertyValue> toPropertyValue(const PropertyDescriptor& property, const DataValue& value) {
@@ -79,9 +83,12 @@ bool applyUserInput(UiTree& tree, Widget& widget, std::string_view propertyName,
     const PropertyDescriptor* property = findProperty(classOf(widget), propertyName);
     if (!property || !widget.enabled || value.index() != property->get(widget).index()) return false;
     PropertyValue entered = value;
-    // A slider's value stays within its own range, whatever the pointer did.
+    // A slider's value stays within its own range, and a custom type's number within the range it declares,
+    // whatever the pointer did.
     if (float* number = std::get_if<float>(&entered); number && widget.kind == WidgetKind::Slider) {
         *number = std::clamp(*number, std::min(widget.minimum, widget.maximum), std::max(widget.minimum, widget.maximum));
+    } else if (number && property->owner) {
+        *number = std::clamp(*number, property->minimum, property->maximum);
     }
     setBaseProperty(tree, widget, *property, entered);
     for (const Binding& binding : tree.behaviour.bindings) {

@@ -1,7 +1,7 @@
 #pragma once
 // Bindings connect widget properties to the data model: value="{player.volume}" makes the slider follow the
-// model, and, because a slider's value and a toggle's checked are what the user edits, the user's edits flow
-// back into the model (two-way). Everything else follows the model one way.
+// model, and, because a slider's value, a toggle's checked and a custom type's dragged number are what the user
+// edits, the user's edits flow back into the model (two-way). Everything else follows the model one way.
 #include "data_model.h"
 #include "properties.h"
 
@@ -25,7 +25,7 @@ struct Binding {
 bool canBind(const PropertyDescriptor& property, DataType type);
 // The property types a data type can feed, for messages ("a number property").
 std::string bindableDescription(const PropertyDescriptor& property);
-bool isTwoWay(WidgetKind kind, const PropertyDescriptor& property);
+bool isTwoWay(const Widget& widget, const PropertyDescriptor& property);
 
 // A data value as the property's value, clamped to the property's range.
 std::optional<PropertyValue> toPropertyValue(const PropertyDescriptor& property, const DataValue& value);

@@ -60,6 +60,13 @@ WidgetType::Builder& WidgetType::Builder::interactive(bool interactive) {
     return *this;
 }
 
+WidgetType::Builder& WidgetType::Builder::drag(std::string property, DragAxis axis) {
+    dragProperty_ = std::move(property);
+    dragAxis_ = axis;
+    interactive_ = true;
+    return *this;
+}
+
 WidgetType::Builder& WidgetType::Builder::size(float width, float height) {
     width_ = width;
     height_ = height;
@@ -122,6 +129,14 @@ Result<WidgetType> WidgetType::Builder::build() {
                 break;
         }
         definition->properties.push_back(descriptor);
+    }
+    if (!dragProperty_.empty()) {
+        const PropertyDescriptor* dragged = definition->findProperty(dragProperty_);
+        if (!dragged || dragged->type != PropertyType::Number) {
+            return Error{where + ": drag of '" + dragProperty_ + "', which is not a number property the type declares"};
+        }
+        definition->dragSlot = dragged->slot;
+        definition->dragAxis = dragAxis_;
     }
     return WidgetType(std::move(definition));
 }

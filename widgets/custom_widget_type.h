@@ -6,6 +6,7 @@
 #include <glint/WidgetType.h>
 
 #include <deque>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,8 @@ struct WidgetType::Definition {
     std::vector<PropertyDescriptor> properties;  // properties[i] lives in Widget::customValues[i]
     std::vector<PropertyValue> initialValues;
     bool interactive = false;
+    std::optional<std::size_t> dragSlot;  // the number property the user drags (WidgetType::Builder::drag)
+    DragAxis dragAxis = DragAxis::Horizontal;
     float width = 100.0f;
     float height = 100.0f;
     DrawFunction draw;

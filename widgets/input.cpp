@@ -2,11 +2,14 @@
 
 #include "bindings.h"
 #include "custom_widget_type.h"
+#include "properties.h"
 #include "events.h"
 #include "ui_tree.h"
 #include "widget_states.h"
 
 #include <algorithm>
+#include <cmath>
+#include <optional>
 #include <vector>
 
 namespace glint {
@@ -38,6 +41,54 @@ float sliderValueAt(const Widget& slider, float x) {
     const float track = std::max(slider.frame.width - thumb, 1.0f);
     const float fraction = std::clamp((x - slider.frame.x - 0.5f * thumb) / track, 0.0f, 1.0f);
     return slider.minimum + fraction * (slider.maximum - slider.minimum);
+}
+
+// Where a custom type's drag puts the pointer (x, y) on its range, as a fraction from minimum to maximum
+// (DragAxis in WidgetType.h); none at the very centre of a knob, where no angle is defined.
+std::optional<float> dragFractionAt(const Rect& frame, DragAxis axis, float x, float y) {
+    switch (axis) {
+        case DragAxis::Horizontal: return std::clamp((x - frame.x) / std::max(frame.width, 1.0f), 0.0f, 1.0f);
+        case DragAxis::Vertical:
+            return std::clamp((frame.y + frame.height - y) / std::max(frame.height, 1.0f), 0.0f, 1.0f);
+        case DragAxis::Rotary: {
+            const float dx = x - (frame.x + 0.5f * frame.width), up = frame.y + 0.5f * frame.height - y;
+            if (dx * dx + up * up < 1.0f) return std::nullopt;
+            constexpr float kSweep = 270.0f, kPi = 3.14159265f;
+            const float clockwiseFromTop = std::atan2(dx, up) * 180.0f / kPi;  // -180..180, 0 straight up
+            return std::clamp((clockwiseFromTop + 0.5f * kSweep) / kSweep, 0.0f, 1.0f);
+        }
+    }
+    return std::nullopt;
+}
+
+// The property a widget's pointer drag and Increase/Decrease keys set: a slider's value, a custom type's dragged
+// number; none for other widgets.
+const PropertyDescriptor* draggedProperty(const Widget& widget) {
+    if (widget.kind == WidgetKind::Slider) return findProperty(classOf(widget), "value");
+    if (widget.customType && widget.customType->dragSlot) return &widget.customType->properties[*widget.customType->dragSlot];
+    return nullptr;
+}
+
+// Sets the dragged property to what the pointer at (x, y) says; false when it did not change.
+bool dragTo(UiTree& tree, Widget& widget, float x, float y) {
+    if (widget.kind == WidgetKind::Slider) return applyUserInput(tree, widget, "value", sliderValueAt(widget, x));
+    const PropertyDescriptor* property = draggedProperty(widget);
+    if (!property) return false;
+    const std::optional<float> fraction = dragFractionAt(widget.frame, widget.customType->dragAxis, x, y);
+    if (!fraction) return false;
+    const float value = property->minimum + *fraction * (property->maximum - property->minimum);
+    if (std::get<float>(property->get(widget)) == value) return false;
+    return applyUserInput(tree, widget, property->name, value);
+}
+
+// Increase/Decrease on the focused widget: a twentieth of its dragged property's range.
+bool stepDragged(UiTree& tree, Widget& widget, float direction) {
+    const PropertyDescriptor* property = draggedProperty(widget);
+    if (!property) return false;
+    const bool slider = widget.kind == WidgetKind::Slider;
+    const float minimum = slider ? widget.minimum : property->minimum, maximum = slider ? widget.maximum : property->maximum;
+    const float value = std::get<float>(property->get(widget)) + 0.05f * (maximum - minimum) * direction;
+    return applyUserInput(tree, widget, property->name, std::clamp(value, std::min(minimum, maximum), std::max(minimum, maximum)));
 }
 
 bool setHovered(UiTree& tree, Widget* widget) {
@@ -75,9 +126,7 @@ bool handlePointer(UiTree& tree, const PointerEvent& event) {
     switch (event.type) {
         case PointerEvent::Type::Move: {
             bool changed = setHovered(tree, hitTest(tree.root, event.x, event.y));
-            if (input.dragging && input.pressed) {
-                changed = applyUserInput(tree, *input.pressed, "value", sliderValueAt(*input.pressed, event.x)) || changed;
-            }
+            if (input.dragging && input.pressed) changed = dragTo(tree, *input.pressed, event.x, event.y) || changed;
             return changed;
         }
         case PointerEvent::Type::Press: {
@@ -87,9 +136,9 @@ bool handlePointer(UiTree& tree, const PointerEvent& event) {
             if (!target) return false;
             input.pressed = target;
             setInteractionState(tree, *target, InteractionState::Pressed, true);
-            if (target->kind == WidgetKind::Slider) {
+            if (draggedProperty(*target)) {
                 input.dragging = true;
-                applyUserInput(tree, *target, "value", sliderValueAt(*target, event.x));
+                dragTo(tree, *target, event.x, event.y);
             }
             return true;
         }
@@ -132,12 +181,8 @@ bool handleKey(UiTree& tree, NavigationKey key) {
         case NavigationKey::Activate:
             return input.focused && activate(tree, *input.focused);
         case NavigationKey::Increase:
-        case NavigationKey::Decrease: {
-            if (!input.focused || input.focused->kind != WidgetKind::Slider) return false;
-            Widget& slider = *input.focused;
-            const float step = 0.05f * (slider.maximum - slider.minimum) * (key == NavigationKey::Increase ? 1.0f : -1.0f);
-            return applyUserInput(tree, slider, "value", std::clamp(slider.value + step, slider.minimum, slider.maximum));
-        }
+        case NavigationKey::Decrease:
+            return input.focused && stepDragged(tree, *input.focused, key == NavigationKey::Increase ? 1.0f : -1.0f);
     }
     return false;
 }

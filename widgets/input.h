@@ -13,7 +13,7 @@ struct InputState {
     Widget* hovered = nullptr;
     Widget* pressed = nullptr;  // the widget the pointer went down on; a release over it clicks
     Widget* focused = nullptr;
-    bool dragging = false;      // `pressed` is a slider following the pointer
+    bool dragging = false;      // `pressed` follows the pointer: a slider, or a custom type with a drag
 };
 
 // The topmost visible, enabled control (button, toggle, slider, interactive custom widget) whose frame contains

@@ -12,8 +12,11 @@
 //     auto loaded = glint::Ui::loadFile("panel.xml", widgets);  // <gauge id="speed" value="{car.speed}"/>
 //
 // A registered element takes every attribute common to widgets (id, class, width, height, visible, enabled,
-// opacity, material, tint, the shape attributes, emission, lift, on-click) and the properties its type declares,
-// which styles that name the element, states, transitions, bindings and Ui::setProperty reach like any other.
+// opacity, material, tint, the shape attributes, emission, lift, on-click, on-change) and the properties its type
+// declares, which styles that name the element, states, transitions, bindings and Ui::setProperty reach like any
+// other. A type with a drag is a control whose number property the user sets, as a slider's value:
+//
+//     glint::WidgetType::Builder("knob").number("level", 0.5, 0.0, 1.0).drag("level", glint::DragAxis::Rotary)...
 #include <glint/Export.h>
 #include <glint/Result.h>
 
@@ -38,6 +41,12 @@ struct UiRect {
 };
 
 enum class SurfaceBevel { Flat, Round, Chamfer };
+
+// How the pointer sets a dragged property over its range, minimum to maximum: along the widget's frame from left
+// to right (Horizontal) or from bottom to top (Vertical), or as a knob turned through 270 degrees about the
+// frame's centre, from lower left through the top to lower right (Rotary; the 90 degrees below the centre hold
+// the nearer end). The value follows the pointer from the press on, where it is.
+enum class DragAxis { Horizontal, Vertical, Rotary };
 enum class TextAlignment { Start, Center, End };
 
 // A lit shape: a rounded rectangle whose normals come from its bevel, shaded with a material of the UI.
@@ -105,11 +114,16 @@ public:
         Builder& text(std::string name, std::string initial);
         // A focusable control: hit-tested, hovered and pressed states, keyboard focus, and on-click on activation.
         Builder& interactive(bool interactive = true);
+        // Makes the type interactive and its declared number property `property` the value the user sets: the
+        // pointer drags it along `axis`, the Increase and Decrease keys step it by a twentieth of its range while
+        // the widget has the focus. Each change goes to two-way bindings and calls on-change.
+        Builder& drag(std::string property, DragAxis axis);
         // The size layout gives it when width or height is auto. Default 100 x 100.
         Builder& size(float width, float height);
         Builder& draw(DrawFunction draw);
         // Fails, naming the problem, for an invalid element or property name, a property declared twice or named
-        // like a common attribute, an initial value outside its range, or no draw function.
+        // like a common attribute, an initial value outside its range, a drag of anything but a declared number,
+        // or no draw function.
         Result<WidgetType> build();
 
     private:
@@ -126,6 +140,8 @@ public:
         std::string element_;
         std::vector<Declaration> declarations_;
         bool interactive_ = false;
+        std::string dragProperty_;
+        DragAxis dragAxis_ = DragAxis::Horizontal;
         float width_ = 100.0f, height_ = 100.0f;
         DrawFunction draw_;
     };

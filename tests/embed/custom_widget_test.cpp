@@ -92,6 +92,12 @@ TEST(CustomWidgetType, BuilderRefusesWhatMarkupCouldNotUse) {
     EXPECT_NE(buildError(WidgetType::Builder("gauge").number("v", 2, 0, 1).draw(kDrawNothing)).find("initial value"),
               std::string::npos);
     EXPECT_NE(buildError(WidgetType::Builder("gauge").size(0, 10).draw(kDrawNothing)).find("size"), std::string::npos);
+    EXPECT_NE(buildError(WidgetType::Builder("knob").drag("level", DragAxis::Rotary).draw(kDrawNothing))
+                  .find("drag of 'level', which is not a number property the type declares"),
+              std::string::npos);
+    EXPECT_NE(buildError(WidgetType::Builder("knob").text("level", "").drag("level", DragAxis::Rotary).draw(kDrawNothing))
+                  .find("not a number property"),
+              std::string::npos);
     // A type may reuse the name of a property that only some built-in kinds have.
     EXPECT_EQ(buildError(WidgetType::Builder("gauge").number("value", 0, 0, 1).text("text", "").draw(kDrawNothing)),
               "(built)");
@@ -202,6 +208,80 @@ TEST(CustomWidgetApi, InteractiveTypeIsHitTestedAndClicksCallItsHandler) {
     ASSERT_TRUE(badge);
     badge->layout({200, 200});
     EXPECT_EQ(badge->hitTest(50.0f, 50.0f), "") << "a type that is not interactive is not a control";
+}
+
+// Knobs and faders: a type whose declared number the user drags, as a slider's value.
+WidgetRegistry dialRegistry() {
+    WidgetRegistry registry;
+    for (const auto& [element, axis] : {std::pair{"knob", DragAxis::Rotary}, std::pair{"fader", DragAxis::Vertical},
+                                        std::pair{"crossfader", DragAxis::Horizontal}}) {
+        Result<WidgetType> type =
+            WidgetType::Builder(element).number("level", 0.0, -10.0, 10.0).drag("level", axis).draw(kDrawNothing).build();
+        EXPECT_TRUE(type) << (type ? "" : type.error());
+        if (type) EXPECT_TRUE(registry.add(type.value()));
+    }
+    return registry;
+}
+
+float level(const Ui& ui, const std::string& id) { return std::stof(ui.property(id, "level").value()); }
+
+TEST(CustomWidgetApi, ADraggedNumberFollowsThePointerAlongItsAxis) {
+    std::unique_ptr<Ui> ui = load(R"(<ui width="300" height="100">
+  <data><value name="mixer.gain" type="number" default="0"/></data>
+  <row>
+    <knob id="gain" width="100" height="100" level="{mixer.gain}" on-change="changed"/>
+    <fader id="fader" width="100" height="100"/>
+    <crossfader id="cross" width="100" height="100"/>
+  </row>
+</ui>)",
+                                  dialRegistry());
+    ASSERT_TRUE(ui);
+    int changes = 0;
+    ui->registerHandler("changed", [&](const UiEvent& event) {
+        EXPECT_EQ(event.name, "change");
+        EXPECT_EQ(event.widgetId, "gain");
+        ++changes;
+    });
+    ui->layout({300, 100});
+    // The knob's centre is (50, 50); its 270 degrees run from lower left (-10) through the top (0) to lower right.
+    ui->handlePointer({PointerEvent::Type::Press, 50.0f, 10.0f});
+    EXPECT_NEAR(level(*ui, "gain"), 0.0f, 1e-4f) << "straight up is the middle of the range";
+    ui->handlePointer({PointerEvent::Type::Move, 90.0f, 50.0f});
+    EXPECT_NEAR(level(*ui, "gain"), 10.0f * 90.0f / 135.0f, 1e-3f) << "a quarter turn clockwise";
+    ui->handlePointer({PointerEvent::Type::Move, 55.0f, 95.0f});
+    EXPECT_NEAR(level(*ui, "gain"), 10.0f, 1e-4f) << "below the centre, the nearer end";
+    ui->handlePointer({PointerEvent::Type::Move, 250.0f, 50.0f});
+    EXPECT_NEAR(level(*ui, "gain"), 10.0f * 90.0f / 135.0f, 1e-3f) << "the drag follows the pointer off the widget";
+    ui->handlePointer({PointerEvent::Type::Release, 250.0f, 50.0f});
+    EXPECT_NEAR(std::get<double>(ui->data("mixer.gain").value()), 10.0 * 90.0 / 135.0, 1e-3) << "two-way binding";
+    EXPECT_EQ(changes, 3) << "one change per move that changed it (the press left it at 0)";
+    ui->handlePointer({PointerEvent::Type::Move, 50.0f, 10.0f});
+    EXPECT_NEAR(level(*ui, "gain"), 10.0f * 90.0f / 135.0f, 1e-3f) << "released, the pointer no longer drags";
+
+    // A fader runs from the bottom (-10) to the top; a crossfader from left to right.
+    ui->handlePointer({PointerEvent::Type::Press, 150.0f, 75.0f});
+    EXPECT_NEAR(level(*ui, "fader"), -5.0f, 1e-4f);
+    ui->handlePointer({PointerEvent::Type::Move, 150.0f, -40.0f});
+    EXPECT_NEAR(level(*ui, "fader"), 10.0f, 1e-4f) << "held within its declared range";
+    ui->handlePointer({PointerEvent::Type::Release, 150.0f, -40.0f});
+    ui->handlePointer({PointerEvent::Type::Press, 210.0f, 50.0f});
+    EXPECT_NEAR(level(*ui, "cross"), -8.0f, 1e-4f);
+    ui->handlePointer({PointerEvent::Type::Release, 210.0f, 50.0f});
+}
+
+TEST(CustomWidgetApi, ADraggedNumberStepsWithTheKeysAndStaysInItsRange) {
+    std::unique_ptr<Ui> ui = load(R"(<ui width="100" height="100"><knob id="gain" level="9"/></ui>)", dialRegistry());
+    ASSERT_TRUE(ui);
+    ui->layout({100, 100});
+    ui->handleKey(NavigationKey::Tab);
+    ASSERT_EQ(ui->focusedId(), "gain") << "a type with a drag is a control";
+    EXPECT_TRUE(ui->handleKey(NavigationKey::Increase));
+    EXPECT_NEAR(level(*ui, "gain"), 10.0f, 1e-4f) << "a twentieth of 20 is 1";
+    ui->handleKey(NavigationKey::Increase);
+    EXPECT_NEAR(level(*ui, "gain"), 10.0f, 1e-4f) << "not past the maximum";
+    ui->handleKey(NavigationKey::Decrease);
+    ui->handleKey(NavigationKey::Decrease);
+    EXPECT_NEAR(level(*ui, "gain"), 8.0f, 1e-4f);
 }
 
 TEST(CustomWidgetApi, ReloadKeepsTheRegisteredTypes) {
