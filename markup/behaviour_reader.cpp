@@ -26,7 +26,13 @@ std::optional<StateOverrides> readState(const MarkupNode& element, std::optional
     }
     for (const MarkupAttribute& a : element.attributes) {
         if (a.name == "name") continue;
-        const auto read = reader.read(a, kind, "state", PropertyPlace::State);
+        if (!kind) {
+            const std::vector<PropertySetting> settings = reader.readForAnyClass(a, "state", PropertyPlace::State);
+            ok = ok && !settings.empty();
+            for (const PropertySetting& setting : settings) state.overrides.push_back({setting.property, setting.value});
+            continue;
+        }
+        const auto read = reader.read(a, *kind, "state", PropertyPlace::State);
         if (!read) {
             ok = false;
             continue;
@@ -38,27 +44,37 @@ std::optional<StateOverrides> readState(const MarkupNode& element, std::optional
     return state;
 }
 
-std::optional<Transition> readTransition(const MarkupNode& element, std::optional<WidgetClass> kind,
-                                         DiagnosticSink& sink) {
+std::vector<Transition> readTransition(const MarkupNode& element, std::optional<WidgetClass> kind,
+                                       const WidgetRegistry& types, DiagnosticSink& sink) {
     checkAttributes(element, findElement("transition")->attributes, sink);
     checkNoText(element, sink);
     checkNoChildren(element, sink);
     const MarkupAttribute* property = requireAttribute(element, "property", sink);
     const MarkupAttribute* duration = requireAttribute(element, "duration", sink);
-    if (!property || !duration) return std::nullopt;
+    if (!property || !duration) return {};
     Transition transition;
     bool ok = true;
-    transition.property = kind ? findProperty(*kind, property->value) : findPropertyByName(property->value);
-    if (!transition.property) {
-        const std::vector<std::string_view> names = kind ? propertyNames(*kind) : allPropertyNames();
-        reportInvalidValue(*property,
-                           "expected a property of " + (kind ? "<" + std::string(elementName(*kind)) + ">" : "a widget") +
-                               didYouMean(property->value, names),
-                           sink);
-        ok = false;
-    } else if (!isAnimatable(transition.property->type)) {
-        sink.error(property->valueSite, "'" + property->value + "' cannot be animated: it has no values in between; "
-                                                                 "numbers, angles, colours and lengths can");
+    // Inside a class or id style: the property of that name of whichever class a widget it reaches is.
+    std::vector<const PropertyDescriptor*> properties;
+    if (kind) {
+        if (const PropertyDescriptor* own = findProperty(*kind, property->value)) properties.push_back(own);
+    } else {
+        properties = propertiesNamed(property->value, types);
+    }
+    std::erase_if(properties, [](const PropertyDescriptor* p) { return !isAnimatable(p->type); });
+    if (properties.empty()) {
+        const bool named = kind ? findProperty(*kind, property->value) != nullptr
+                                : !propertiesNamed(property->value, types).empty();
+        if (named) {
+            sink.error(property->valueSite, "'" + property->value + "' cannot be animated: it has no values in between; "
+                                                                     "numbers, angles, colours and lengths can");
+        } else {
+            const std::vector<std::string_view> names = kind ? propertyNames(*kind) : allPropertyNames(types);
+            reportInvalidValue(*property,
+                               "expected a property of " + (kind ? "<" + std::string(elementName(*kind)) + ">" : "a widget") +
+                                   didYouMean(property->value, names),
+                               sink);
+        }
         ok = false;
     }
     if (auto seconds = readDuration(*duration, sink)) {
@@ -86,8 +102,13 @@ std::optional<Transition> readTransition(const MarkupNode& element, std::optiona
             ok = false;
         }
     }
-    if (!ok) return std::nullopt;
-    return transition;
+    if (!ok) return {};
+    std::vector<Transition> transitions;
+    for (const PropertyDescriptor* animated : properties) {
+        transition.property = animated;
+        transitions.push_back(transition);
+    }
+    return transitions;
 }
 
 void mergeStates(std::vector<StateOverrides>& into, const std::vector<StateOverrides>& later) {

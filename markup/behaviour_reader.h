@@ -10,11 +10,13 @@
 
 namespace glint::markup {
 
-// `kind` is known inside a widget or a style that names an element; a class or id style takes any property.
+// `kind` is known inside a widget or a style that names an element; a class or id style takes the property of
+// that name of any class, built in or among `types` (PropertyReader::readForAnyClass): one transition each.
+// Nothing, or no transition, after reporting the problem.
 std::optional<StateOverrides> readState(const MarkupNode& element, std::optional<WidgetClass> kind,
                                         const PropertyReader& reader);
-std::optional<Transition> readTransition(const MarkupNode& element, std::optional<WidgetClass> kind,
-                                         DiagnosticSink& sink);
+std::vector<Transition> readTransition(const MarkupNode& element, std::optional<WidgetClass> kind,
+                                       const WidgetRegistry& types, DiagnosticSink& sink);
 
 // Later lists win: a state's overrides merge into the same state's earlier ones property by property, and a
 // transition replaces an earlier one of the same property.

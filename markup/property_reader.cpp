@@ -1,6 +1,7 @@
 #include "property_reader.h"
 
 #include "data_declarations.h"
+#include "widgets/custom_widget_type.h"
 #include "widgets/property_values.h"
 
 namespace glint::markup {
@@ -29,27 +30,47 @@ std::optional<std::string> bindingPath(std::string_view value) {
     return std::string(path);
 }
 
+std::optional<PropertyValue> PropertyReader::valueFor(const PropertyDescriptor& property, const MarkupAttribute& a,
+                                                     std::string_view where, PropertyPlace place,
+                                                     std::string& expected) const {
+    expected.clear();
+    if (const char* why = forbidden(property.name, place)) {
+        sink.error(a.nameSite, "'" + a.name + "' cannot be set in <" + std::string(where) + ">: " + why);
+        return std::nullopt;
+    }
+    std::optional<PropertyValue> value = parsePropertyValue(property, a.value, expected);
+    if (!value) return std::nullopt;
+    if (property.name == "material" && !behaviour.material(a.value)) {
+        std::vector<std::string_view> names = builtinMaterialNames();
+        for (const auto& entry : behaviour.materials) names.push_back(entry.first);
+        expected.clear();
+        sink.error(a.valueSite, "unknown material '" + a.value + "'" + didYouMean(a.value, names));
+        return std::nullopt;
+    }
+    return value;
+}
+
 std::optional<std::variant<PropertySetting, BindingRequest>> PropertyReader::read(const MarkupAttribute& a,
-                                                                                  std::optional<WidgetClass> kind,
+                                                                                  const WidgetClass& kind,
                                                                                   std::string_view where,
                                                                                   PropertyPlace place) const {
-    const PropertyDescriptor* property = kind ? findProperty(*kind, a.name) : findPropertyByName(a.name);
+    const PropertyDescriptor* property = findProperty(kind, a.name);
     if (!property) {
-        std::vector<std::string_view> names = kind ? propertyNames(*kind) : allPropertyNames();
+        std::vector<std::string_view> names = propertyNames(kind);
         if (place == PropertyPlace::Style) names.push_back("selector");
         if (place == PropertyPlace::State) names.push_back("name");
         std::string message = "unknown attribute '" + a.name + "' on <" + std::string(where) + ">";
-        if (kind && place != PropertyPlace::Widget && findPropertyByName(a.name)) {
-            message = "<" + std::string(elementName(*kind)) + "> has no property '" + a.name + "'";
+        if (place != PropertyPlace::Widget && !propertiesNamed(a.name, behaviour.widgetTypes).empty()) {
+            message = "<" + std::string(elementName(kind)) + "> has no property '" + a.name + "'";
         }
         sink.error(a.nameSite, message + didYouMean(a.name, names));
         return std::nullopt;
     }
-    if (const char* why = forbidden(property->name, place)) {
-        sink.error(a.nameSite, "'" + a.name + "' cannot be set in <" + std::string(where) + ">: " + why);
-        return std::nullopt;
-    }
     if (std::optional<std::string> path = bindingPath(a.value)) {
+        if (const char* why = forbidden(property->name, place)) {
+            sink.error(a.nameSite, "'" + a.name + "' cannot be set in <" + std::string(where) + ">: " + why);
+            return std::nullopt;
+        }
         if (place != PropertyPlace::Widget) {
             sink.error(a.valueSite, "bindings are not allowed in <" + std::string(where) +
                                         ">; bind the widget's own attribute");
@@ -58,18 +79,51 @@ std::optional<std::variant<PropertySetting, BindingRequest>> PropertyReader::rea
         return BindingRequest{property, std::move(*path), &a};
     }
     std::string expected;
-    std::optional<PropertyValue> value = parsePropertyValue(*property, a.value, expected);
+    std::optional<PropertyValue> value = valueFor(*property, a, where, place, expected);
     if (!value) {
-        sink.error(a.valueSite, "invalid value '" + a.value + "' for '" + a.name + "': " + expected);
-        return std::nullopt;
-    }
-    if (property->name == "material" && !behaviour.material(a.value)) {
-        std::vector<std::string_view> names = builtinMaterialNames();
-        for (const auto& entry : behaviour.materials) names.push_back(entry.first);
-        sink.error(a.valueSite, "unknown material '" + a.value + "'" + didYouMean(a.value, names));
+        if (!expected.empty()) sink.error(a.valueSite, "invalid value '" + a.value + "' for '" + a.name + "': " + expected);
         return std::nullopt;
     }
     return PropertySetting{property, std::move(*value), &a};
+}
+
+std::vector<PropertySetting> PropertyReader::readForAnyClass(const MarkupAttribute& a, std::string_view where,
+                                                             PropertyPlace place) const {
+    const std::vector<const PropertyDescriptor*> candidates = propertiesNamed(a.name, behaviour.widgetTypes);
+    if (candidates.empty()) {
+        std::vector<std::string_view> names = allPropertyNames(behaviour.widgetTypes);
+        names.push_back(place == PropertyPlace::Style ? "selector" : "name");
+        sink.error(a.nameSite, "unknown attribute '" + a.name + "' on <" + std::string(where) + ">" + didYouMean(a.name, names));
+        return {};
+    }
+    if (bindingPath(a.value)) {
+        sink.error(a.valueSite, "bindings are not allowed in <" + std::string(where) + ">; bind the widget's own attribute");
+        return {};
+    }
+    std::vector<PropertySetting> settings;
+    std::vector<std::pair<const PropertyDescriptor*, std::string>> refused;  // by a property, and why
+    for (const PropertyDescriptor* property : candidates) {
+        std::string expected;
+        std::optional<PropertyValue> value = valueFor(*property, a, where, place, expected);
+        if (value) {
+            settings.push_back({property, std::move(*value), &a});
+        } else if (expected.empty()) {
+            return {};  // it cannot be set here, or names no material: reported
+        } else {
+            refused.emplace_back(property, expected);
+        }
+    }
+    if (settings.empty()) {
+        sink.error(a.valueSite, "invalid value '" + a.value + "' for '" + a.name + "': " + refused.front().second);
+        return {};
+    }
+    for (const auto& [property, expected] : refused) {
+        if (!property->owner) continue;  // a built-in name, which the author may not have meant
+        sink.warning(a.valueSite, "'" + a.value + "' is not a value of <" + property->owner->element + ">'s '" +
+                                      a.name + "' (" + expected + "): this style leaves it alone on <" +
+                                      property->owner->element + ">");
+    }
+    return settings;
 }
 
 }  // namespace glint::markup

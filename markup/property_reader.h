@@ -33,13 +33,23 @@ struct PropertyReader {
     const UiBehaviour& behaviour;  // its materials resolve material names
     DiagnosticSink& sink;
 
-    // `kind` is the widget's class when it is known (a widget, its state, a style that names an element); a style
-    // selecting by class or id takes any property of the table. Returns a setting or a binding; nothing after
-    // reporting the problem.
-    std::optional<std::variant<PropertySetting, BindingRequest>> read(const MarkupAttribute& attribute,
-                                                                     std::optional<WidgetClass> kind,
-                                                                     std::string_view where,
-                                                                     PropertyPlace place) const;
+    // For a widget, its state or a style that names an element: the property of `kind`. Returns a setting or a
+    // binding; nothing after reporting the problem.
+    std::optional<std::variant<PropertySetting, BindingRequest>> read(const MarkupAttribute& attribute, const WidgetClass& kind,
+                                                                     std::string_view where, PropertyPlace place) const;
+
+    // For a style that selects by class or id, or a state inside one: a setting for each property of that name a
+    // widget may have (the built-in one and each registered type's, widgets/properties.h propertiesNamed), each
+    // applied to the widgets it appliesTo. A value that none of them takes is an error; one that a registered
+    // type's property does not take while others do is a warning naming the type. Empty after an error.
+    std::vector<PropertySetting> readForAnyClass(const MarkupAttribute& attribute, std::string_view where,
+                                                 PropertyPlace place) const;
+
+private:
+    // The value of `attribute` for `property`, or why it cannot be one (`expected` empty when the attribute
+    // cannot be set here at all, with the error already reported).
+    std::optional<PropertyValue> valueFor(const PropertyDescriptor& property, const MarkupAttribute& attribute,
+                                          std::string_view where, PropertyPlace place, std::string& expected) const;
 };
 
 }  // namespace glint::markup

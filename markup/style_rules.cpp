@@ -111,7 +111,11 @@ void StyleSheet::add(const MarkupNode& style, const PropertyReader& reader) {
         rule.order = rules_.size();
         for (const MarkupAttribute& a : style.attributes) {
             if (a.name == "selector") continue;
-            if (auto read = reader.read(a, selector.element, "style", PropertyPlace::Style)) {
+            if (!selector.element) {
+                for (PropertySetting& setting : reader.readForAnyClass(a, "style", PropertyPlace::Style)) {
+                    rule.settings.push_back(std::move(setting));
+                }
+            } else if (auto read = reader.read(a, *selector.element, "style", PropertyPlace::Style)) {
                 rule.settings.push_back(std::get<PropertySetting>(*read));
             }
         }
@@ -120,9 +124,7 @@ void StyleSheet::add(const MarkupNode& style, const PropertyReader& reader) {
             if (child.name == "state") {
                 if (auto state = readState(child, selector.element, reader)) mergeStates(rule.states, {*state});
             } else if (child.name == "transition") {
-                if (auto transition = readTransition(child, selector.element, sink)) {
-                    mergeTransitions(rule.transitions, {*transition});
-                }
+                mergeTransitions(rule.transitions, readTransition(child, selector.element, reader.behaviour.widgetTypes, sink));
             } else {
                 sink.error(child.site, "<" + child.name + "> is not allowed in <style>; it holds <state> and "
                                                           "<transition> elements");

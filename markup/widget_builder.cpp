@@ -150,8 +150,9 @@ std::unique_ptr<Widget> WidgetBuilder::buildWidget(const MarkupNode& element, co
     mergeStates(states, ownStates);
     std::vector<Transition> ownTransitions;
     for (const MarkupNode* t : transitionElements) {
-        std::optional<Transition> transition = readTransition(*t, kind, sink_);
-        if (!transition) continue;
+        const std::vector<Transition> read = readTransition(*t, kind, tree_.behaviour.widgetTypes, sink_);
+        if (read.empty()) continue;
+        const Transition* transition = &read.front();  // the widget's class is known: one property
         ownTransitions.push_back(*transition);
         // A transition nothing can trigger is a mistake the author cannot see on screen.
         const bool changedByState = std::any_of(states.begin(), states.end(), [&](const StateOverrides& s) {

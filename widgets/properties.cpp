@@ -190,9 +190,21 @@ const PropertyDescriptor* findPropertyByName(std::string_view name) {
     return nullptr;
 }
 
-std::vector<std::string_view> allPropertyNames() {
+std::vector<const PropertyDescriptor*> propertiesNamed(std::string_view name, const WidgetRegistry& types) {
+    std::vector<const PropertyDescriptor*> found;
+    if (const PropertyDescriptor* builtIn = findPropertyByName(name)) found.push_back(builtIn);
+    for (const WidgetType& type : types.types()) {
+        if (const PropertyDescriptor* declared = type.definition()->findProperty(name)) found.push_back(declared);
+    }
+    return found;
+}
+
+std::vector<std::string_view> allPropertyNames(const WidgetRegistry& types) {
     std::vector<std::string_view> names;
     for (const PropertyDescriptor& property : kProperties) names.push_back(property.name);
+    for (const WidgetType& type : types.types()) {
+        for (const PropertyDescriptor& property : type.definition()->properties) names.push_back(property.name);
+    }
     return names;
 }
 

@@ -51,7 +51,11 @@ const PropertyDescriptor* findProperty(const WidgetClass& widgetClass, std::stri
 // The built-in property of that name whatever the widget kind (names are unique in the table), for styles that
 // select by class or id.
 const PropertyDescriptor* findPropertyByName(std::string_view name);
-std::vector<std::string_view> allPropertyNames();
+// Every property of that name a widget of some class may have, for styles that select by class or id: the
+// built-in one and each type's of `types` that declares it.
+std::vector<const PropertyDescriptor*> propertiesNamed(std::string_view name, const WidgetRegistry& types);
+// Every property name of the table and of `types`, for "did you mean".
+std::vector<std::string_view> allPropertyNames(const WidgetRegistry& types);
 // Every property name the class accepts, for "did you mean" and documentation.
 std::vector<std::string_view> propertyNames(const WidgetClass& widgetClass);
 // The names every widget takes, which a custom type's own properties may not reuse.

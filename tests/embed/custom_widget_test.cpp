@@ -169,6 +169,52 @@ TEST(CustomWidgetMarkup, StylesStatesAndBindingsReachDeclaredProperties) {
     EXPECT_EQ(ui->property("fuel", "accent").value(), "#ff8000") << "leaving restored it";
 }
 
+TEST(CustomWidgetMarkup, ClassAndIdStylesReachDeclaredPropertiesAsBuiltInOnes) {
+    std::unique_ptr<Ui> ui = load(R"(<ui width="400" height="60">
+  <style selector=".big" segments="10" width="150"/>
+  <style selector="#fuel" accent="#00ff00">
+    <state name="hovered" accent="#ff0000"/>
+    <transition property="accent" duration="100ms"/>
+  </style>
+  <row>
+    <gauge id="fuel" class="big"/>
+    <button id="go" class="big"/>
+  </row>
+</ui>)",
+                                  gaugeRegistry());
+    ASSERT_TRUE(ui);
+    EXPECT_EQ(ui->property("fuel", "segments").value(), "10") << "a class style set a declared number";
+    EXPECT_EQ(ui->property("fuel", "width").value(), "150");
+    EXPECT_EQ(ui->property("go", "width").value(), "150") << "and a built-in property on both";
+    EXPECT_EQ(ui->property("fuel", "accent").value(), "#00ff00") << "an id style set a declared colour";
+    ui->layout({400, 60});
+    ui->handlePointer({PointerEvent::Type::Move, 60.0f, 20.0f});
+    ui->update(1.0);  // past the transition
+    EXPECT_EQ(ui->property("fuel", "accent").value(), "#ff0000") << "the id style's state reached the declared colour";
+}
+
+TEST(CustomWidgetMarkup, AClassStyleValueThatSuitsOnlySomeClassesIsAWarningNamingTheType) {
+    const std::string markup = R"(<ui>
+  <style selector=".loud" value="5"/>
+  <gauge id="meter" class="loud"/><slider id="knob" class="loud" maximum="10"/>
+</ui>)";
+    UiLoadResult loaded = Ui::loadString(markup, "gauges.xml", gaugeRegistry());
+    ASSERT_TRUE(loaded.ui) << "a slider takes 5: not an error";
+    ASSERT_EQ(loaded.diagnostics.size(), 1u);
+    const std::string warning = formatDiagnostic(loaded.diagnostics[0]);
+    EXPECT_NE(warning.find("gauges.xml:2:34: warning: '5' is not a value of <gauge>'s 'value' (expected a number from "
+                           "0 to 1): this style leaves it alone on <gauge>"),
+              std::string::npos)
+        << warning;
+    EXPECT_EQ(loaded.ui->property("meter", "value").value(), "0.5") << "the gauge keeps its initial value";
+    EXPECT_EQ(loaded.ui->property("knob", "value").value(), "5");
+
+    const std::string none = errorsOf(R"(<ui><style selector=".x" segments="many"/><gauge class="x"/></ui>)", gaugeRegistry());
+    EXPECT_NE(none.find("invalid value 'many' for 'segments': expected a number from 1 to 32"), std::string::npos) << none;
+    const std::string misspelt = errorsOf(R"(<ui><style selector=".x" segmnts="3"/><gauge class="x"/></ui>)", gaugeRegistry());
+    EXPECT_NE(misspelt.find("did you mean 'segments'?"), std::string::npos) << misspelt;
+}
+
 TEST(CustomWidgetApi, SetPropertyByNameValidatesLikeMarkup) {
     std::unique_ptr<Ui> ui = load(R"(<ui><gauge id="fuel"/><button id="go"/></ui>)", gaugeRegistry());
     ASSERT_TRUE(ui);
