@@ -8,6 +8,7 @@
 #include "markup/include_expander.h"
 #include "markup/markup_formatter.h"
 #include "markup/ui_compiler.h"
+#include "widgets/custom_widget_type.h"
 #include "widgets/bindings.h"
 #include "widgets/events.h"
 #include "widgets/transitions.h"
@@ -31,12 +32,32 @@ inline std::optional<std::string> readFuzzFile(const std::string& path) {
     return found->second;
 }
 
+// A widget type as an application registers one, so that the fuzzer reaches custom elements, their declared
+// properties in styles, states and bindings, and a drag: <dial value label accent lit>.
+inline const glint::WidgetRegistry& fuzzWidgetTypes() {
+    static const glint::WidgetRegistry types = [] {
+        glint::WidgetRegistry registry;
+        (void)registry.add(glint::WidgetType::Builder("dial")
+                               .number("value", 0.5, 0.0, 1.0)
+                               .text("label", "")
+                               .color("accent", {1.0f, 0.5f, 0.0f, 1.0f})
+                               .boolean("lit", false)
+                               .drag("value", glint::DragAxis::Rotary)
+                               .draw([](const glint::WidgetInstance&, glint::WidgetCanvas&) {})
+                               .build()
+                               .value());
+        return registry;
+    }();
+    return types;
+}
+
 inline void exercise(glint::UiTree& tree, glint::Widget& widget) {
     for (const std::string_view state : glint::interactionStateNames()) glint::setInteractionState(tree, widget, state, true);
     glint::advanceTime(tree, 0.05);
     glint::dispatch(tree, widget, "click");
     if (widget.kind == glint::WidgetKind::Slider) glint::applyUserInput(tree, widget, "value", 0.25f);
     if (widget.kind == glint::WidgetKind::Toggle) glint::applyUserInput(tree, widget, "checked", true);
+    if (widget.customType) glint::applyUserInput(tree, widget, "value", 2.0f);  // past its range: held in it
     for (const std::string_view state : glint::interactionStateNames()) glint::setInteractionState(tree, widget, state, false);
     for (auto& child : widget.children) exercise(tree, *child);
 }
@@ -46,7 +67,7 @@ inline void fuzzMarkupOnce(const std::string& text) {
     for (const char c : text) lines += c == '\n' ? 1 : 0;
 
     std::vector<glint::Diagnostic> diagnostics;
-    std::unique_ptr<glint::UiTree> tree = glint::markup::compileUi("fuzz.xml", text, readFuzzFile, {}, diagnostics);
+    std::unique_ptr<glint::UiTree> tree = glint::markup::compileUi("fuzz.xml", text, readFuzzFile, fuzzWidgetTypes(), diagnostics);
     check(!tree == glint::hasErrors(diagnostics), "a tree exactly when there is no error");
     for (const glint::Diagnostic& d : diagnostics) {
         if (d.file == "fuzz.xml") check(d.line >= 1 && static_cast<std::size_t>(d.line) <= lines, "line inside the file");
