@@ -99,12 +99,26 @@ std::optional<std::vector<Rect>> changedRegions(const std::vector<DrawCommand>& 
     };
     std::vector<std::size_t> ringsBefore, ringsNow;
     const std::vector<std::size_t> restBefore = split(before, ringsBefore), restNow = split(now, ringsNow);
-    if (restBefore.size() != restNow.size()) return std::nullopt;
     std::vector<Rect> parts;
-    for (std::size_t i = 0; i < restNow.size(); ++i) {
-        if (before[restBefore[i]] == now[restNow[i]]) continue;
-        parts.push_back(beforeReaches[restBefore[i]]);
-        parts.push_back(nowReaches[restNow[i]]);
+    if (restBefore.size() == restNow.size()) {
+        // Command by command: a change is where the command was and is.
+        for (std::size_t i = 0; i < restNow.size(); ++i) {
+            if (before[restBefore[i]] == now[restNow[i]]) continue;
+            parts.push_back(beforeReaches[restBefore[i]]);
+            parts.push_back(nowReaches[restNow[i]]);
+        }
+    } else {
+        // A widget came or went: past the commands both lists begin with and end with, every command of either
+        // list is a part. A pixel outside them is drawn by the same commands in the same order in both frames.
+        const auto same = [&](std::size_t b, std::size_t n) { return before[restBefore[b]] == now[restNow[n]]; };
+        std::size_t head = 0, tail = 0;
+        while (head < restBefore.size() && head < restNow.size() && same(head, head)) ++head;
+        while (tail < restBefore.size() - head && tail < restNow.size() - head &&
+               same(restBefore.size() - 1 - tail, restNow.size() - 1 - tail)) {
+            ++tail;
+        }
+        for (std::size_t i = head; i + tail < restBefore.size(); ++i) parts.push_back(beforeReaches[restBefore[i]]);
+        for (std::size_t i = head; i + tail < restNow.size(); ++i) parts.push_back(nowReaches[restNow[i]]);
     }
     const bool ringsChanged = ringsBefore != ringsNow ||
                               !std::all_of(ringsNow.begin(), ringsNow.end(), [&](std::size_t i) { return before[i] == now[i]; });

@@ -44,9 +44,9 @@ std::vector<bool> deferrableText(const std::vector<DrawCommand>& commands, const
 // where changed commands were and are, each grown until it holds the whole of what each command inside it reads
 // (glass, and text measured for legibility when `legibilityGuard`), and parts that meet merged, so that they are
 // apart by more than a pixel. Drawn again in order inside each part, over the scene of the frame before, the
-// frame is what a whole redraw gives. A focus ring that comes or goes is a change where it is. None when
-// nothing in the list changed, or when the lists differ in anything else than focus rings (a widget came or
-// went). Each list comes with its redrawReaches.
+// frame is what a whole redraw gives. A focus ring that comes or goes is a change where it is; when a widget
+// comes or goes, every command between the ones both lists begin and end with is. None when nothing in the list
+// changed. Each list comes with its redrawReaches.
 std::optional<std::vector<Rect>> changedRegions(const std::vector<DrawCommand>& before,
                                                 const std::vector<Rect>& beforeReaches,
                                                 const std::vector<DrawCommand>& now,

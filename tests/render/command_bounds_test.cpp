@@ -132,10 +132,30 @@ TEST(CommandBounds, AFocusRingThatComesIsAPartWhereItIs) {
     EXPECT_TRUE(contains((*gone)[0], boundsOf(ring))) << "and where it went from, when it goes";
 }
 
-TEST(CommandBounds, AWidgetThatComesOrGoesRedrawsEverything) {
-    const std::vector<DrawCommand> before = {surface({0, 0, 10, 10})};
-    const std::vector<DrawCommand> now = {surface({0, 0, 10, 10}), surface({20, 0, 10, 10})};
-    EXPECT_FALSE(regions(before, now, true));
+// A widget that comes (visible turned on) is a part where it is; one that goes, where it was. Commands before
+// and after it in the list that stayed as they were are not parts, even where the lists' indices shift.
+TEST(CommandBounds, AWidgetThatComesOrGoesIsAPartWhereItIsOrWas) {
+    const std::vector<DrawCommand> before = {surface({0, 0, 400, 300}), surface({10, 10, 20, 20}),
+                                             surface({300, 200, 40, 20})};
+    const std::vector<DrawCommand> now = {surface({0, 0, 400, 300}), surface({10, 10, 20, 20}),
+                                          surface({150, 100, 30, 30}), surface({300, 200, 40, 20})};
+    const std::optional<std::vector<Rect>> came = regions(before, now, true);
+    ASSERT_TRUE(came);
+    ASSERT_EQ(came->size(), 1u);
+    EXPECT_TRUE(contains((*came)[0], boundsOf(now[2])));
+    EXPECT_LT((*came)[0].width, 40.0f) << "only the new widget, not those after it in the list";
+    const std::optional<std::vector<Rect>> went = regions(now, before, true);
+    ASSERT_TRUE(went);
+    ASSERT_EQ(went->size(), 1u);
+    EXPECT_TRUE(contains((*went)[0], boundsOf(now[2])));
+
+    // Between the common head and tail everything is a part: here a change beside the new widget.
+    std::vector<DrawCommand> changedToo = now;
+    changedToo[1] = surface({10, 10, 20, 20}, 0.0f);
+    std::get<LitSurface>(changedToo[1]).material.albedo = glm::vec3(0.9f);
+    const std::optional<std::vector<Rect>> both = regions(before, changedToo, true);
+    ASSERT_TRUE(both);
+    EXPECT_EQ(both->size(), 2u) << "the changed widget and the new one, apart";
 }
 
 }  // namespace

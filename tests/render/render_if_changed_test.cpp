@@ -168,7 +168,7 @@ TEST(RenderIfChanged, ChangesOverGlassGiveTheWholeFrame) {
 // Without glass a toggle or a slider redraws a small part of the frame (with any guarded label its part reaches,
 // which measures what is beneath it); pressing a button moves the focus to it (its focus ring comes, a part where
 // it is); the focus ring moving redraws where it was and is; two changes in different panels redraw each its own
-// part.
+// part; a button hidden and shown again redraws where it was and is (the row's other buttons stay put).
 TEST(RenderIfChanged, LocalChangesRedrawTheirPartAndGiveTheWholeFrame) {
     const auto pressAway = [](PointerEvent::Type type) {
         return [type](Ui& ui) {
@@ -189,8 +189,10 @@ TEST(RenderIfChanged, LocalChangesRedrawTheirPartAndGiveTheWholeFrame) {
          {"hall off, budget 0.3", [](Ui& ui) {
               (void)ui.setProperty("hall", "checked", "false");
               (void)ui.setProperty("budget", "value", "0.3");
-          }}});
-    ASSERT_EQ(shares.size(), 9u);
+          }},
+         {"night hidden", [](Ui& ui) { (void)ui.setProperty("scene-night", "visible", "false"); }},
+         {"night shown", [](Ui& ui) { (void)ui.setProperty("scene-night", "visible", "true"); }}});
+    ASSERT_EQ(shares.size(), 11u);
     for (std::size_t i = 0; i < 3; ++i) {
         EXPECT_GT(shares[i], 0.0f) << "a toggle or a slider changes the frame";
         EXPECT_LT(shares[i], 0.1f) << "a toggle or a slider redraws its own part";
@@ -199,6 +201,10 @@ TEST(RenderIfChanged, LocalChangesRedrawTheirPartAndGiveTheWholeFrame) {
     EXPECT_LT(shares[6], 0.5f) << "the focus ring moving to the next button";
     EXPECT_GT(shares[8], 0.0f);
     EXPECT_LT(shares[8], shares[0] + shares[2] + 0.01f) << "two changes apart redraw their own parts, not the box around both";
+    for (std::size_t i = 9; i < 11; ++i) {
+        EXPECT_GT(shares[i], 0.0f);
+        EXPECT_LT(shares[i], 0.2f) << "a widget that goes or comes redraws where it was or is, not the frame";
+    }
 }
 
 }  // namespace
