@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- The embedding sample's UI: a play button and a volume slider bound to player.volume, and <level-meter>, a
-     widget type the application registers from C++ (samples/embed/main.cpp), bound to the same value. -->
+     widget type the application registers from C++ (samples/embed/main.cpp), bound to the same value: dragging
+     along the meter sets the volume as the slider does. -->
 <ui width="480" height="200" background="#101318">
   <lighting source="default"/>
   <data><value name="player.volume" type="number" default="0.5"/></data>
