@@ -29,7 +29,8 @@ namespace {
 
 // sum over the columns j of row s of L_j exp(i m phi_j), phi_j = 2 pi ((j + 0.5) / W - 0.5), from the row's DFT
 // Lhat_m = sum L_j exp(-2 pi i m j / W): conj(Lhat_m) exp(i pi m (1 / W - 1)).
-glm::dvec2 rowHarmonic(const EquirectSpectrum& spectrum, int m, int channel, int row) {
+// `phase` is exp(i pi m (1 / W - 1)), the same for every row.
+glm::dvec2 rowHarmonic(const EquirectSpectrum& spectrum, int m, int channel, int row, glm::dvec2 phase) {
     const int width = spectrum.width;
     int index = m % width;
     double sign = -1.0;  // conj
@@ -40,8 +41,7 @@ glm::dvec2 rowHarmonic(const EquirectSpectrum& spectrum, int m, int channel, int
     const glm::vec2 harmonic = spectrum.harmonic(index, channel, row);
     const double re = harmonic.x;
     const double im = sign * harmonic.y;
-    const double angle = std::numbers::pi * m * (1.0 / width - 1.0);
-    return {re * std::cos(angle) - im * std::sin(angle), re * std::sin(angle) + im * std::cos(angle)};
+    return {re * phase.x - im * phase.y, re * phase.y + im * phase.x};
 }
 
 }  // namespace
@@ -52,15 +52,20 @@ SphericalHarmonics9 projectSh9(const EquirectSpectrum& equirect) {
     // With x = sin t sin p, y = cos t, z = -sin t cos p, each Y_lm is a function of the row times 1, cos p, sin p,
     // cos 2p or sin 2p; double accumulators, the terms span 1e-3 .. 1e4 over a map.
     std::array<glm::dvec3, 9> sums{};
+    std::array<glm::dvec2, 3> phases;
+    for (int m = 0; m < 3; ++m) {
+        const double angle = std::numbers::pi * m * (1.0 / equirect.width - 1.0);
+        phases[static_cast<std::size_t>(m)] = {std::cos(angle), std::sin(angle)};
+    }
     for (int s = 0; s < equirect.height; ++s) {
         const double theta = std::numbers::pi * (s + 0.5) / equirect.height;
         const double st = std::sin(theta), ct = std::cos(theta);
         const double solidAngle = equirect::texelSolidAngle(s, equirect.width, equirect.height);
         glm::dvec3 s0(0.0), c1(0.0), s1(0.0), c2(0.0), s2(0.0);
         for (int c = 0; c < 3; ++c) {
-            s0[c] = rowHarmonic(equirect, 0, c, s).x;
-            const glm::dvec2 first = rowHarmonic(equirect, 1, c, s);
-            const glm::dvec2 second = rowHarmonic(equirect, 2, c, s);
+            s0[c] = rowHarmonic(equirect, 0, c, s, phases[0]).x;
+            const glm::dvec2 first = rowHarmonic(equirect, 1, c, s, phases[1]);
+            const glm::dvec2 second = rowHarmonic(equirect, 2, c, s, phases[2]);
             c1[c] = first.x;
             s1[c] = first.y;
             c2[c] = second.x;
