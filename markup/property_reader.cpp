@@ -81,7 +81,9 @@ std::optional<std::variant<PropertySetting, BindingRequest>> PropertyReader::rea
     std::string expected;
     std::optional<PropertyValue> value = valueFor(*property, a, where, place, expected);
     if (!value) {
-        if (!expected.empty()) sink.error(a.valueSite, "invalid value '" + a.value + "' for '" + a.name + "': " + expected);
+        if (!expected.empty()) {
+            sink.error(a.valueSite, "invalid value '" + a.value + "' for '" + a.name + "': " + expected);
+        }
         return std::nullopt;
     }
     return PropertySetting{property, std::move(*value), &a};

@@ -25,7 +25,7 @@ glint_add_test(markup_tests
   LIBS glint_markup LABELS markup)
 glint_add_test(widgets_tests SOURCES widgets/layout_test.cpp widgets/property_values_test.cpp
   LIBS glint_widgets LABELS widgets)
-glint_add_test(input_tests SOURCES widgets/input_test.cpp LIBS glint_markup glint_widgets LABELS widgets)
+glint_add_test(input_tests SOURCES widgets/input_test.cpp widgets/custom_container_test.cpp LIBS glint_markup glint_widgets LABELS widgets)
 glint_add_test(render_tests
   SOURCES render/render_test.cpp render/shader_program_test.cpp render/shading_reference_test.cpp
     render/missing_assets_test.cpp render/headless_backend_test.cpp render/parallax_test.cpp render/text_relief_test.cpp

@@ -60,6 +60,11 @@ WidgetType::Builder& WidgetType::Builder::interactive(bool interactive) {
     return *this;
 }
 
+WidgetType::Builder& WidgetType::Builder::children(bool holdsChildren) {
+    container_ = holdsChildren;
+    return *this;
+}
+
 WidgetType::Builder& WidgetType::Builder::drag(std::string property, DragAxis axis) {
     dragProperty_ = std::move(property);
     dragAxis_ = axis;
@@ -95,6 +100,7 @@ Result<WidgetType> WidgetType::Builder::build() {
     auto definition = std::make_shared<Definition>();
     definition->element = element_;
     definition->interactive = interactive_;
+    definition->container = container_;
     definition->width = width_;
     definition->height = height_;
     definition->draw = draw_;

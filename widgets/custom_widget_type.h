@@ -18,6 +18,7 @@ struct WidgetType::Definition {
     std::vector<PropertyDescriptor> properties;  // properties[i] lives in Widget::customValues[i]
     std::vector<PropertyValue> initialValues;
     bool interactive = false;
+    bool container = false;  // holds children, laid out as a stack (WidgetType::Builder::children)
     std::optional<std::size_t> dragSlot;  // the number property the user drags (WidgetType::Builder::drag)
     DragAxis dragAxis = DragAxis::Horizontal;
     float width = 100.0f;

@@ -65,7 +65,8 @@ std::optional<float> dragFractionAt(const Rect& frame, DragAxis axis, float x, f
 // number; none for other widgets.
 const PropertyDescriptor* draggedProperty(const Widget& widget) {
     if (widget.kind == WidgetKind::Slider) return findProperty(classOf(widget), "value");
-    if (widget.customType && widget.customType->dragSlot) return &widget.customType->properties[*widget.customType->dragSlot];
+    const WidgetType::Definition* type = widget.customType.get();
+    if (type && type->dragSlot) return &type->properties[*type->dragSlot];
     return nullptr;
 }
 
@@ -86,9 +87,11 @@ bool stepDragged(UiTree& tree, Widget& widget, float direction) {
     const PropertyDescriptor* property = draggedProperty(widget);
     if (!property) return false;
     const bool slider = widget.kind == WidgetKind::Slider;
-    const float minimum = slider ? widget.minimum : property->minimum, maximum = slider ? widget.maximum : property->maximum;
+    const float minimum = slider ? widget.minimum : property->minimum;
+    const float maximum = slider ? widget.maximum : property->maximum;
     const float value = std::get<float>(property->get(widget)) + 0.05f * (maximum - minimum) * direction;
-    return applyUserInput(tree, widget, property->name, std::clamp(value, std::min(minimum, maximum), std::max(minimum, maximum)));
+    const float held = std::clamp(value, std::min(minimum, maximum), std::max(minimum, maximum));
+    return applyUserInput(tree, widget, property->name, held);
 }
 
 bool setHovered(UiTree& tree, Widget* widget) {

@@ -96,6 +96,10 @@ MeasuredSize measure(const Widget& widget) {
     }
     content.width += 2.0f * widget.padding;
     content.height += 2.0f * widget.padding;
+    if (widget.customType) {  // a custom type that holds children is at least its declared size
+        content.width = std::max(content.width, widget.customType->width);
+        content.height = std::max(content.height, widget.customType->height);
+    }
     return {fixedOrMeasured(widget.width, content.width), fixedOrMeasured(widget.height, content.height)};
 }
 
@@ -181,7 +185,9 @@ void place(Widget& widget, Rect frame) {
     for (auto& child : widget.children) {
         if (child->visible) visible.push_back(child.get());
     }
-    if (widget.kind == WidgetKind::Stack || widget.kind == WidgetKind::GlassPanel) {
+    const bool stacked =
+        widget.kind == WidgetKind::Stack || widget.kind == WidgetKind::GlassPanel || widget.kind == WidgetKind::Custom;
+    if (stacked) {
         arrangeStack(widget, visible, inner);
     } else if (widget.kind == WidgetKind::Grid) {
         arrangeGrid(widget, visible, inner);

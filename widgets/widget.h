@@ -108,10 +108,8 @@ struct Widget {
 
     Rect frame;  // set by layout
 
-    bool isContainer() const {
-        return kind == WidgetKind::Column || kind == WidgetKind::Row || kind == WidgetKind::Stack ||
-               kind == WidgetKind::Grid || kind == WidgetKind::GlassPanel;
-    }
+    // Lays out children: the built-in containers, and a custom type that holds them.
+    bool isContainer() const;
 };
 
 }  // namespace glint

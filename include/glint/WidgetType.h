@@ -12,7 +12,8 @@
 //     auto loaded = glint::Ui::loadFile("panel.xml", widgets);  // <gauge id="speed" value="{car.speed}"/>
 //
 // A registered element takes every attribute common to widgets (id, class, width, height, visible, enabled,
-// opacity, material, tint, the shape attributes, emission, lift, on-click, on-change) and the properties its type
+// opacity, material, tint, the shape attributes, emission, lift, on-click, on-change, and padding and align for
+// the children of a type that holds them) and the properties its type
 // declares, which styles that name the element, states, transitions, bindings and Ui::setProperty reach like any
 // other. A type with a drag is a control whose number property the user sets, as a slider's value:
 //
@@ -118,6 +119,10 @@ public:
         // pointer drags it along `axis`, the Increase and Decrease keys step it by a twentieth of its range while
         // the widget has the focus. Each change goes to two-way bindings and calls on-change.
         Builder& drag(std::string property, DragAxis axis);
+        // Holds child widgets, as <stack> does: each is placed inside the frame less `padding`, aligned by
+        // `align`, drawn over what the draw function draws and hit-tested before the widget itself. Auto width
+        // and height fit the children, and at least the size below.
+        Builder& children(bool holdsChildren = true);
         // The size layout gives it when width or height is auto. Default 100 x 100.
         Builder& size(float width, float height);
         Builder& draw(DrawFunction draw);
@@ -140,6 +145,7 @@ public:
         std::string element_;
         std::vector<Declaration> declarations_;
         bool interactive_ = false;
+        bool container_ = false;
         std::string dragProperty_;
         DragAxis dragAxis_ = DragAxis::Horizontal;
         float width_ = 100.0f, height_ = 100.0f;

@@ -264,7 +264,9 @@ WidgetRegistry dialRegistry() {
         Result<WidgetType> type =
             WidgetType::Builder(element).number("level", 0.0, -10.0, 10.0).drag("level", axis).draw(kDrawNothing).build();
         EXPECT_TRUE(type) << (type ? "" : type.error());
-        if (type) EXPECT_TRUE(registry.add(type.value()));
+        if (type) {
+            EXPECT_TRUE(registry.add(type.value()));
+        }
     }
     return registry;
 }

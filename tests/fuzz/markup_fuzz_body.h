@@ -32,8 +32,8 @@ inline std::optional<std::string> readFuzzFile(const std::string& path) {
     return found->second;
 }
 
-// A widget type as an application registers one, so that the fuzzer reaches custom elements, their declared
-// properties in styles, states and bindings, and a drag: <dial value label accent lit>.
+// Widget types as an application registers them, so that the fuzzer reaches custom elements, their declared
+// properties in styles, states and bindings, a drag (<dial value label accent lit>) and children (<card>).
 inline const glint::WidgetRegistry& fuzzWidgetTypes() {
     static const glint::WidgetRegistry types = [] {
         glint::WidgetRegistry registry;
@@ -43,6 +43,11 @@ inline const glint::WidgetRegistry& fuzzWidgetTypes() {
                                .color("accent", {1.0f, 0.5f, 0.0f, 1.0f})
                                .boolean("lit", false)
                                .drag("value", glint::DragAxis::Rotary)
+                               .draw([](const glint::WidgetInstance&, glint::WidgetCanvas&) {})
+                               .build()
+                               .value());
+        (void)registry.add(glint::WidgetType::Builder("card")
+                               .children()
                                .draw([](const glint::WidgetInstance&, glint::WidgetCanvas&) {})
                                .build()
                                .value());

@@ -8,5 +8,6 @@
   <row>
     <dial id="gain" class="big" value="{mix.gain}" on-change="h"/>
     <slider class="big"/>
+    <card padding="6" align="center"><dial id="inner" class="big"/><label text="in a card"/></card>
   </row>
 </ui>
