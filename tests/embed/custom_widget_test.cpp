@@ -377,5 +377,40 @@ TEST(CustomWidgetRender, DrawFunctionLightsWhatItDrawsWithTheSharedEnvironment) 
     EXPECT_GT(unlitPad.lumaStdDev, 3.0) << "the chrome pad is flat: no environment in it";
 }
 
+// A type that holds children: its plate first, then a gold button on it, each lit by the shared environment.
+TEST(CustomWidgetRender, ChildrenAreDrawnOverTheirWidgetsSurface) {
+    WidgetRegistry registry;
+    ASSERT_TRUE(registry.add(WidgetType::Builder("card")
+                                 .children()
+                                 .draw([](const WidgetInstance& card, WidgetCanvas& canvas) {
+                                     SurfaceDraw plate;
+                                     plate.rect = card.frame();
+                                     plate.material = "ceramic";
+                                     canvas.surface(plate);
+                                 })
+                                 .build()
+                                 .value()));
+    std::unique_ptr<Ui> ui = load(R"(<ui width="200" height="100" background="#000000" bloom="0">
+  <card width="200" height="100" align="center"><button material="gold" width="80" height="40"/></card>
+</ui>)",
+                                  registry);
+    ASSERT_TRUE(ui);
+    Result<std::unique_ptr<RenderBackend>> backend = createHeadlessBackend({200, 100});
+    ASSERT_TRUE(backend) << backend.error();
+    Result<std::unique_ptr<Renderer>> renderer = Renderer::create(*backend.value());
+    ASSERT_TRUE(renderer) << renderer.error();
+    Result<std::unique_ptr<Lighting>> lighting = Lighting::Builder().reflectionWidth(64).build();
+    ASSERT_TRUE(lighting) << lighting.error();
+    ASSERT_TRUE(renderer.value()->render(*ui, *lighting.value()));
+    const Rgba8Image frame = renderer.value()->readPixels();
+    const test::RegionStats plate = test::regionStats(frame, 20, 20, 50, 80);    // beside the button
+    const test::RegionStats button = test::regionStats(frame, 75, 40, 125, 60);  // its face
+    std::printf("ceramic plate RGB %.0f %.0f %.0f, gold button on it RGB %.0f %.0f %.0f\n", plate.meanRed,
+                plate.meanGreen, plate.meanBlue, button.meanRed, button.meanGreen, button.meanBlue);
+    EXPECT_GT(plate.meanLuma, 60.0) << "the card's plate is not drawn";
+    EXPECT_LT(std::abs(plate.meanRed - plate.meanBlue), 25.0) << "the plate is ceramic, near white";
+    EXPECT_GT(button.meanRed, button.meanBlue + 30.0) << "the gold button is not drawn over the plate";
+}
+
 }  // namespace
 }  // namespace glint
