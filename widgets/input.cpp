@@ -70,7 +70,8 @@ const PropertyDescriptor* draggedProperty(const Widget& widget) {
     return nullptr;
 }
 
-// Sets the dragged property to what the pointer at (x, y) says; false when it did not change.
+// Sets the dragged property to what the pointer at (x, y) says; false when nothing was set (a custom type's
+// number that the pointer leaves where it was sets nothing, so a still pointer calls no on-change).
 bool dragTo(UiTree& tree, Widget& widget, float x, float y) {
     if (widget.kind == WidgetKind::Slider) return applyUserInput(tree, widget, "value", sliderValueAt(widget, x));
     const PropertyDescriptor* property = draggedProperty(widget);
