@@ -5,6 +5,7 @@
 #include <glint/Ui.h>
 #include <glint/WidgetType.h>
 
+#include "markup_loading.h"
 #include "pixel_stats.h"
 
 #include <gtest/gtest.h>
@@ -58,17 +59,11 @@ WidgetRegistry gaugeRegistry() {
 }
 
 std::unique_ptr<Ui> load(const std::string& markup, const WidgetRegistry& registry) {
-    UiLoadResult loaded = Ui::loadString(markup, "gauges.xml", registry);
-    for (const Diagnostic& d : loaded.diagnostics) ADD_FAILURE() << formatDiagnostic(d);
-    return std::move(loaded.ui);
+    return test::loadClean(markup, "gauges.xml", registry);
 }
 
 std::string errorsOf(const std::string& markup, const WidgetRegistry& registry) {
-    UiLoadResult loaded = Ui::loadString(markup, "gauges.xml", registry);
-    EXPECT_FALSE(loaded.ui);
-    std::string text;
-    for (const Diagnostic& d : loaded.diagnostics) text += formatDiagnostic(d) + "\n";
-    return text;
+    return test::loadErrors(markup, "gauges.xml", registry);
 }
 
 std::string buildError(WidgetType::Builder builder) {

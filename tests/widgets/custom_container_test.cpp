@@ -3,6 +3,7 @@
 #include <glint/Ui.h>
 #include <glint/WidgetType.h>
 
+#include "markup_loading.h"
 #include "widgets/draw_list.h"
 #include "widgets/ui_tree.h"
 
@@ -16,17 +17,11 @@ namespace {
 const WidgetType::DrawFunction kDrawNothing = [](const WidgetInstance&, WidgetCanvas&) {};
 
 std::unique_ptr<Ui> load(const std::string& markup, const WidgetRegistry& registry) {
-    UiLoadResult loaded = Ui::loadString(markup, "cards.xml", registry);
-    for (const Diagnostic& d : loaded.diagnostics) ADD_FAILURE() << formatDiagnostic(d);
-    return std::move(loaded.ui);
+    return test::loadClean(markup, "cards.xml", registry);
 }
 
 std::string errorsOf(const std::string& markup, const WidgetRegistry& registry) {
-    UiLoadResult loaded = Ui::loadString(markup, "cards.xml", registry);
-    EXPECT_FALSE(loaded.ui);
-    std::string text;
-    for (const Diagnostic& d : loaded.diagnostics) text += formatDiagnostic(d) + "\n";
-    return text;
+    return test::loadErrors(markup, "cards.xml", registry);
 }
 
 // A card: a lit plate that holds other widgets, as a <stack> does.
