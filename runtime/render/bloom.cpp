@@ -49,20 +49,6 @@ void setSourceAndTarget(const Program& p, const ColorTarget& source, const Color
                 static_cast<float>(target.size().height));
 }
 
-// Draws the pass into `target` inside each of `parts`, or over the whole target.
-void drawInside(const Parts& parts, const ColorTarget& target) {
-    if (!parts) {
-        glScissor(0, 0, target.size().width, target.size().height);
-        glDrawArrays(GL_TRIANGLES, 0, 3);
-        return;
-    }
-    for (const WindowRect& part : *parts) {
-        if (part.width <= 0 || part.height <= 0) continue;
-        glScissor(part.x, part.y, part.width, part.height);
-        glDrawArrays(GL_TRIANGLES, 0, 3);
-    }
-}
-
 }  // namespace
 
 Result<std::unique_ptr<Bloom>> Bloom::create() {
@@ -91,7 +77,6 @@ Result<std::optional<std::vector<WindowRect>>> Bloom::draw(const ColorTarget& sc
         level = {std::max(level.width / 2, 1), std::max(level.height / 2, 1)};
     }
     glDisable(GL_BLEND);
-    glEnable(GL_SCISSOR_TEST);
     // Where each level, and each sum, may differ from the last draw.
     std::array<Parts, kLevels> levelChanged, sumChanged;
 
@@ -101,12 +86,12 @@ Result<std::optional<std::vector<WindowRect>>> Bloom::draw(const ColorTarget& sc
     setSourceAndTarget(prefilter_, scene, levels_[0]);
     glUniform1f(prefilter_.uniform("uThreshold"), kThreshold);
     levelChanged[0] = reachedAll(sceneChanged, frame, levels_[0].size(), 1.0);
-    drawInside(levelChanged[0], levels_[0]);
+    drawFullscreenInside(levelChanged[0]);
     glUseProgram(down_.name());
     for (int i = 1; i < kLevels; ++i) {
         setSourceAndTarget(down_, levels_[i - 1], levels_[i]);
         levelChanged[i] = reachedAll(levelChanged[i - 1], levels_[i - 1].size(), levels_[i].size(), 2.0);
-        drawInside(levelChanged[i], levels_[i]);
+        drawFullscreenInside(levelChanged[i]);
     }
     // Up: each sum is its level plus the tent of the sum below it (the smallest level is its own sum).
     glUseProgram(up_.name());
@@ -123,9 +108,8 @@ Result<std::optional<std::vector<WindowRect>>> Bloom::draw(const ColorTarget& sc
             sumChanged[i]->insert(sumChanged[i]->end(), levelChanged[i]->begin(), levelChanged[i]->end());
             mergeNearRects(*sumChanged[i], 0);
         }
-        drawInside(sumChanged[i], sums_[i]);
+        drawFullscreenInside(sumChanged[i]);
     }
-    glDisable(GL_SCISSOR_TEST);
     // The post pass reads the quarter-resolution sum with one bilinear tap per pixel.
     return reachedAll(sumChanged[0], sums_[0].size(), frame, 0.0);
 }

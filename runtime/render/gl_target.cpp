@@ -2,9 +2,22 @@
 
 #include "render/gl_context.h"
 
-#include <algorithm>
-
 namespace glint::gl {
+
+void drawFullscreenInside(const std::optional<std::vector<WindowRect>>& parts) {
+    if (!parts) {
+        glDisable(GL_SCISSOR_TEST);
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+        return;
+    }
+    glEnable(GL_SCISSOR_TEST);
+    for (const WindowRect& part : *parts) {
+        if (part.width <= 0 || part.height <= 0) continue;
+        glScissor(part.x, part.y, part.width, part.height);
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+    }
+    glDisable(GL_SCISSOR_TEST);
+}
 
 ColorTarget::~ColorTarget() {
     if (objectsAbandoned()) return;

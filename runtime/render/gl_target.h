@@ -6,6 +6,9 @@
 #include "render/gl.h"
 #include "render/gl_program.h"
 
+#include <optional>
+#include <vector>
+
 
 namespace glint::gl {
 
@@ -38,6 +41,10 @@ private:
     PixelSize size_;
     bool hasDepth_ = false;
 };
+
+// Draws the full-screen triangle (fullscreen.vert.glsl) with the program in use into the bound target: inside
+// each of `parts` (window pixels), or over all of it when there are none. Leaves the scissor test off.
+void drawFullscreenInside(const std::optional<std::vector<WindowRect>>& parts);
 
 // How every full-screen pass reads its input: `source`'s texture on unit 0 as `uSource` of `program`, which must
 // be in use, and its size in texels as `uSourceSize`.

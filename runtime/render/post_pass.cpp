@@ -51,16 +51,7 @@ Result<bool> PostPass::draw(GLuint framebuffer, const Inputs& in, const std::opt
     const glm::vec3 steps = display.output == OutputFormat::Rgb565 ? glm::vec3(1.0f / 31.0f, 1.0f / 63.0f, 1.0f / 31.0f)
                                                                    : glm::vec3(1.0f / 255.0f);
     glUniform3fv(post.uniform("uQuantisationSteps"), 1, glm::value_ptr(steps));
-    if (!parts) {
-        glDrawArrays(GL_TRIANGLES, 0, 3);
-        return true;
-    }
-    glEnable(GL_SCISSOR_TEST);
-    for (const gl::WindowRect& part : *parts) {
-        glScissor(part.x, part.y, part.width, part.height);
-        glDrawArrays(GL_TRIANGLES, 0, 3);
-    }
-    glDisable(GL_SCISSOR_TEST);
+    gl::drawFullscreenInside(parts);
     return true;
 }
 
