@@ -2,8 +2,8 @@
 
 #include "bindings.h"
 #include "custom_widget_type.h"
-#include "properties.h"
 #include "events.h"
+#include "properties.h"
 #include "ui_tree.h"
 #include "widget_states.h"
 
@@ -83,16 +83,15 @@ bool dragTo(UiTree& tree, Widget& widget, float x, float y) {
     return applyUserInput(tree, widget, property->name, value);
 }
 
-// Increase/Decrease on the focused widget: a twentieth of its dragged property's range.
+// Increase/Decrease on the focused widget: a twentieth of its dragged property's range (a slider's own
+// minimum and maximum, or the range a custom type declares); applyUserInput keeps the value within it.
 bool stepDragged(UiTree& tree, Widget& widget, float direction) {
     const PropertyDescriptor* property = draggedProperty(widget);
     if (!property) return false;
     const bool slider = widget.kind == WidgetKind::Slider;
-    const float minimum = slider ? widget.minimum : property->minimum;
-    const float maximum = slider ? widget.maximum : property->maximum;
-    const float value = std::get<float>(property->get(widget)) + 0.05f * (maximum - minimum) * direction;
-    const float held = std::clamp(value, std::min(minimum, maximum), std::max(minimum, maximum));
-    return applyUserInput(tree, widget, property->name, held);
+    const float range = slider ? widget.maximum - widget.minimum : property->maximum - property->minimum;
+    const float value = std::get<float>(property->get(widget)) + 0.05f * range * direction;
+    return applyUserInput(tree, widget, property->name, value);
 }
 
 bool setHovered(UiTree& tree, Widget* widget) {
