@@ -61,10 +61,9 @@ std::vector<Transition> readTransition(const MarkupNode& element, std::optional<
     } else {
         properties = propertiesNamed(property->value, types);
     }
+    const bool named = !properties.empty();
     std::erase_if(properties, [](const PropertyDescriptor* p) { return !isAnimatable(p->type); });
     if (properties.empty()) {
-        const bool named = kind ? findProperty(*kind, property->value) != nullptr
-                                : !propertiesNamed(property->value, types).empty();
         if (named) {
             sink.error(property->valueSite, "'" + property->value + "' cannot be animated: it has no values in between; "
                                                                      "numbers, angles, colours and lengths can");

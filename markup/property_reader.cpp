@@ -30,14 +30,19 @@ std::optional<std::string> bindingPath(std::string_view value) {
     return std::string(path);
 }
 
+bool PropertyReader::settableHere(const MarkupAttribute& a, std::string_view where, PropertyPlace place) const {
+    const char* why = forbidden(a.name, place);
+    if (why) sink.error(a.nameSite, "'" + a.name + "' cannot be set in <" + std::string(where) + ">: " + why);
+    return why == nullptr;
+}
+
+void PropertyReader::refuseBinding(const MarkupAttribute& a, std::string_view where) const {
+    sink.error(a.valueSite, "bindings are not allowed in <" + std::string(where) + ">; bind the widget's own attribute");
+}
+
 std::optional<PropertyValue> PropertyReader::valueFor(const PropertyDescriptor& property, const MarkupAttribute& a,
-                                                     std::string_view where, PropertyPlace place,
                                                      std::string& expected) const {
     expected.clear();
-    if (const char* why = forbidden(property.name, place)) {
-        sink.error(a.nameSite, "'" + a.name + "' cannot be set in <" + std::string(where) + ">: " + why);
-        return std::nullopt;
-    }
     std::optional<PropertyValue> value = parsePropertyValue(property, a.value, expected);
     if (!value) return std::nullopt;
     if (property.name == "material" && !behaviour.material(a.value)) {
@@ -66,20 +71,16 @@ std::optional<std::variant<PropertySetting, BindingRequest>> PropertyReader::rea
         sink.error(a.nameSite, message + didYouMean(a.name, names));
         return std::nullopt;
     }
+    if (!settableHere(a, where, place)) return std::nullopt;
     if (std::optional<std::string> path = bindingPath(a.value)) {
-        if (const char* why = forbidden(property->name, place)) {
-            sink.error(a.nameSite, "'" + a.name + "' cannot be set in <" + std::string(where) + ">: " + why);
-            return std::nullopt;
-        }
         if (place != PropertyPlace::Widget) {
-            sink.error(a.valueSite, "bindings are not allowed in <" + std::string(where) +
-                                        ">; bind the widget's own attribute");
+            refuseBinding(a, where);
             return std::nullopt;
         }
         return BindingRequest{property, std::move(*path), &a};
     }
     std::string expected;
-    std::optional<PropertyValue> value = valueFor(*property, a, where, place, expected);
+    std::optional<PropertyValue> value = valueFor(*property, a, expected);
     if (!value) {
         if (!expected.empty()) {
             sink.error(a.valueSite, "invalid value '" + a.value + "' for '" + a.name + "': " + expected);
@@ -98,19 +99,20 @@ std::vector<PropertySetting> PropertyReader::readForAnyClass(const MarkupAttribu
         sink.error(a.nameSite, "unknown attribute '" + a.name + "' on <" + std::string(where) + ">" + didYouMean(a.name, names));
         return {};
     }
+    if (!settableHere(a, where, place)) return {};
     if (bindingPath(a.value)) {
-        sink.error(a.valueSite, "bindings are not allowed in <" + std::string(where) + ">; bind the widget's own attribute");
+        refuseBinding(a, where);
         return {};
     }
     std::vector<PropertySetting> settings;
     std::vector<std::pair<const PropertyDescriptor*, std::string>> refused;  // by a property, and why
     for (const PropertyDescriptor* property : candidates) {
         std::string expected;
-        std::optional<PropertyValue> value = valueFor(*property, a, where, place, expected);
+        std::optional<PropertyValue> value = valueFor(*property, a, expected);
         if (value) {
             settings.push_back({property, std::move(*value), &a});
         } else if (expected.empty()) {
-            return {};  // it cannot be set here, or names no material: reported
+            return {};  // names no material: reported
         } else {
             refused.emplace_back(property, expected);
         }

@@ -46,10 +46,13 @@ struct PropertyReader {
                                                  PropertyPlace place) const;
 
 private:
-    // The value of `attribute` for `property`, or why it cannot be one (`expected` empty when the attribute
-    // cannot be set here at all, with the error already reported).
+    // False, after reporting why, for what a style or state may not set (an id, classes, a handler in a state).
+    bool settableHere(const MarkupAttribute& attribute, std::string_view where, PropertyPlace place) const;
+    void refuseBinding(const MarkupAttribute& attribute, std::string_view where) const;
+    // The value of `attribute` for `property`, or why it cannot be one (`expected` empty when it names no
+    // material, the error already reported).
     std::optional<PropertyValue> valueFor(const PropertyDescriptor& property, const MarkupAttribute& attribute,
-                                          std::string_view where, PropertyPlace place, std::string& expected) const;
+                                          std::string& expected) const;
 };
 
 }  // namespace glint::markup
