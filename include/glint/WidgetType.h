@@ -13,9 +13,9 @@
 //
 // A registered element takes every attribute common to widgets (id, class, width, height, visible, enabled,
 // opacity, material, tint, the shape attributes, emission, lift, on-click, on-change, and padding and align for
-// the children of a type that holds them) and the properties its type
-// declares, which styles that name the element, states, transitions, bindings and Ui::setProperty reach like any
-// other. A type with a drag is a control whose number property the user sets, as a slider's value:
+// the children of a type that holds them) and the properties its type declares, which styles, states,
+// transitions, bindings and Ui::setProperty reach like any other. A type with a drag is a control whose number
+// property the user sets, as a slider's value:
 //
 //     glint::WidgetType::Builder("knob").number("level", 0.5, 0.0, 1.0).drag("level", glint::DragAxis::Rotary)...
 #include <glint/Export.h>
