@@ -29,7 +29,8 @@ std::string writePicture(const std::string& name, int size, Rgba8 (*texel)(int x
 }
 
 Rgba8Image draw(const std::string& markup, int width, int height) {
-    return test::openHeadlessScene(markup, "image_widget.xml", PixelSize{width, height}).draw();
+    HeadlessScene scene = test::openHeadlessScene(markup, "image_widget.xml", PixelSize{width, height});
+    return test::drawOnce(scene);
 }
 
 TEST(ImageWidget, APictureDrawnAtHalfSizeAveragesLightNotCodes) {

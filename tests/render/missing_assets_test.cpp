@@ -29,7 +29,7 @@ std::size_t occurrences(const std::string& text, const std::string& word) {
 
 TEST(MissingAssets, UnreadableImageAndModelAreNamedOnceAndTheRestIsDrawn) {
     // A missing picture or model is found when drawing, not when loading.
-    test::HeadlessScene scene = test::openHeadlessScene(kMissingImageAndModel, "missing_assets.xml", PixelSize{120, 40});
+    HeadlessScene scene = test::openHeadlessScene(kMissingImageAndModel, "missing_assets.xml", PixelSize{120, 40});
     ASSERT_TRUE(scene.ready());
 
     testing::internal::CaptureStderr();

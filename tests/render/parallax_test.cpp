@@ -47,9 +47,9 @@ struct Patch {
 };
 
 Patch renderPatch(bool parallax) {
-    test::HeadlessScene scene = test::openHeadlessScene(patchMarkup(parallax), "patch.xml", std::nullopt, Lighting::Builder());
+    HeadlessScene scene = test::openHeadlessScene(patchMarkup(parallax), "patch.xml", std::nullopt, Lighting::Builder());
     if (!scene.ready()) return {};
-    Rgba8Image image = scene.draw();
+    Rgba8Image image = test::drawOnce(scene);
     return {std::move(image), scene.lighting->maps(), scene.ui->tree().root.children.at(0)->children.at(0)->material};
 }
 

@@ -29,7 +29,7 @@ constexpr const char* kPanel = R"(<ui width="160" height="80" legibility-guard="
   </row>
 </ui>)";
 
-struct Fixture : test::HeadlessScene {
+struct Fixture : HeadlessScene {
     Fixture() : HeadlessScene(test::openHeadlessScene(kPanel, "render_if_changed.xml", PixelSize{160, 80})) {}
     // True when it drew, false when it skipped; an error fails the test.
     bool draws() {

@@ -100,9 +100,9 @@ RadianceImage frontBackEnvironment(glm::vec3 back) {
 }
 
 Rgba8Image renderWith(const std::string& markup, const RadianceImage& environment) {
-    test::HeadlessScene scene = test::openHeadlessScene(markup, "case.xml", std::nullopt, Lighting::Builder());
+    HeadlessScene scene = test::openHeadlessScene(markup, "case.xml", std::nullopt, Lighting::Builder());
     if (scene.ready()) scene.lighting->submit(environment.view(), Orientation{});
-    return scene.draw();
+    return test::drawOnce(scene);
 }
 
 TEST(Render, BackHemisphereChangesGlassButNotAMirrorFacingTheUser) {

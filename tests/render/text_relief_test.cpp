@@ -45,12 +45,12 @@ std::string plateMarkup(const std::string& relief, const std::string& depth = "3
 }
 
 Rgba8Image render(const std::string& relief, const std::string& depth = "3", float opacity = 1.0f) {
-    test::HeadlessScene scene =
+    HeadlessScene scene =
         test::openHeadlessScene(plateMarkup(relief, depth, opacity), "plate.xml", std::nullopt, Lighting::Builder());
     if (!scene.ready()) return {};
     const RadianceImage sky = lightFromAbove();
     scene.lighting->submit(sky.view(), Orientation{});
-    Rgba8Image image = scene.draw();
+    Rgba8Image image = test::drawOnce(scene);
     writePng(test::outputPath("render/text-relief-" + relief + (opacity < 1.0f ? "-translucent" : "") + ".png"),
              image);
     return image;

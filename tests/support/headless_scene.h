@@ -1,35 +1,15 @@
 #pragma once
-// What most render tests set up: a UI from markup, lit, drawn through the headless backend. A step that fails
+// What most render tests set up: a UI from markup, lit, drawn through the headless backend, in the snapshot
+// module's HeadlessScene (snapshot/snapshot.h opens one from a file, as `glint snap` does). A step that fails
 // fails the test with its error and leaves the scene not ready; nothing is dereferenced after it.
-#include <glint/Lighting.h>
-#include <glint/RenderBackend.h>
-#include <glint/Renderer.h>
-#include <glint/Ui.h>
+#include "snapshot/snapshot.h"
 
 #include <gtest/gtest.h>
 
-#include <memory>
 #include <optional>
 #include <string>
 
 namespace glint::test {
-
-struct HeadlessScene {
-    std::unique_ptr<Ui> ui;
-    std::unique_ptr<Lighting> lighting;
-    std::unique_ptr<RenderBackend> backend;
-    std::unique_ptr<Renderer> renderer;
-
-    bool ready() const { return ui && lighting && backend && renderer; }
-
-    // One whole frame, read back; empty when the scene is not ready or the frame fails (the test fails too).
-    Rgba8Image draw() {
-        if (!ready()) return {};
-        const Result<bool> drawn = renderer->render(*ui, *lighting);
-        EXPECT_TRUE(drawn) << drawn.error();
-        return drawn ? renderer->readPixels() : Rgba8Image{};
-    }
-};
 
 // `name` is the markup's file name in diagnostics; `size` the frame's, the UI's declared size when none.
 // `lighting` defaults to the built-in studio with a 64-texel reflection map, which is enough for most tests.
@@ -39,6 +19,7 @@ inline HeadlessScene openHeadlessScene(const std::string& markup, const std::str
     HeadlessScene scene;
     UiLoadResult loaded = Ui::loadString(markup, name);
     EXPECT_TRUE(loaded.ui) << (loaded.diagnostics.empty() ? "" : formatDiagnostic(loaded.diagnostics[0]));
+    scene.diagnostics = std::move(loaded.diagnostics);
     if (!loaded.ui) return scene;
     Result<std::unique_ptr<Lighting>> lit = lighting.build();
     EXPECT_TRUE(lit) << lit.error();
@@ -54,6 +35,14 @@ inline HeadlessScene openHeadlessScene(const std::string& markup, const std::str
     scene.backend = std::move(backend.value());
     scene.renderer = std::move(renderer.value());
     return scene;
+}
+
+// One whole frame, read back; empty when the scene is not ready or the frame fails (the test fails too).
+inline Rgba8Image drawOnce(HeadlessScene& scene) {
+    if (!scene.ready()) return {};
+    const Result<bool> drawn = scene.renderer->render(*scene.ui, *scene.lighting);
+    EXPECT_TRUE(drawn) << drawn.error();
+    return drawn ? scene.renderer->readPixels() : Rgba8Image{};
 }
 
 }  // namespace glint::test
