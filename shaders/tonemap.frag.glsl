@@ -1,5 +1,6 @@
 // HDR frame -> display: the background under everything, bloom, exposure, tone mapping, sRGB encoding, and a
-// triangular dither before quantising to the output format (8-bit, or the seed's RGB565 with its banding).
+// triangular dither before quantising to the output format's levels (8-bit, or the seed's RGB565 with its
+// banding; the target is 8-bit either way).
 // The tone map (GLINT_TONE_ACES, GLINT_TONE_REINHARD, GLINT_TONE_CLAMP; none: the highlight shoulder), GLINT_DITHER
 // and GLINT_BLOOM select the variant (runtime/render/program_variants.h): branches would run every operator.
 uniform sampler2D uHdrFrame;   // premultiplied, alpha = coverage of the widgets

@@ -40,7 +40,7 @@ struct LightingDeclaration {
 
 enum class OutputFormat {
     Rgb888,  // 8 bits per channel
-    Rgb565,  // the seed's 16-bit mobile format: 5 bits red and blue, 6 green
+    Rgb565,  // the levels of the seed's 16-bit mobile format (5 bits red and blue, 6 green), in an 8-bit target
 };
 
 // How the HDR frame reaches the display: attributes of <ui>.
