@@ -7,6 +7,7 @@ add_library(glint_capture STATIC
   frame_set.cpp
   opencv_capture.cpp
   libcamera_rig.cpp
+  bracket_slots.cpp
   fault_injection.cpp
   camera_environment.cpp)
 target_include_directories(glint_capture PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/runtime)

@@ -2,6 +2,8 @@
 
 #if GLINT_WITH_LIBCAMERA
 
+#include "capture/bracket_slots.h"
+
 #include <libcamera/libcamera.h>
 #include <sys/mman.h>
 
@@ -9,7 +11,6 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
-#include <deque>
 #include <mutex>
 #include <sstream>
 
@@ -45,9 +46,7 @@ public:
     int width = 0, height = 0, stride = 0;
     bool fullRange = false;
     bool acquired = false, started = false;
-    std::vector<double> bracketSeconds;
-    std::size_t nextSlot = 0;
-    std::vector<std::optional<camera::RawFrame>> slots;  // newest frame per bracket slot
+    std::optional<BracketSlots> bracket;  // guarded by the rig's mutex: libcamera's thread and grab() share it
     std::string lastError;
 
     ~LibcameraCamera() {
@@ -146,10 +145,7 @@ public:
         std::unique_lock lock(mutex_);
         // Wait until every slot of every camera holds a frame newer than the last grab.
         const auto ready = [&] {
-            for (const auto& cam : cameras_)
-                for (const auto& slot : cam->slots)
-                    if (!slot) return false;
-            return true;
+            return std::all_of(cameras_.begin(), cameras_.end(), [](const auto& cam) { return cam->bracket->full(); });
         };
         if (!wake_.wait_for(lock, timeout_, ready)) {
             std::string missing;
@@ -161,10 +157,9 @@ public:
         camera::RigFrames frames;
         frames.sequence = sequence_++;
         for (std::size_t i = 0; i < cameras_.size(); ++i) {
-            for (auto& slot : cameras_[i]->slots) {
-                frames.timestampSeconds = std::max(frames.timestampSeconds, slot->timestampSeconds);
-                (i == 0 ? frames.front : frames.back).push_back(std::move(*slot));
-                slot.reset();
+            for (camera::RawFrame& frame : cameras_[i]->bracket->take()) {
+                frames.timestampSeconds = std::max(frames.timestampSeconds, frame.timestampSeconds);
+                (i == 0 ? frames.front : frames.back).push_back(std::move(frame));
             }
         }
         return frames;
@@ -214,8 +209,7 @@ private:
         cam.stride = static_cast<int>(config.stride);
         cam.fullRange = config.colorSpace && config.colorSpace->range == libcamera::ColorSpace::Range::Full;
         cam.stream = config.stream();
-        cam.bracketSeconds = std::move(seconds);
-        cam.slots.assign(cam.bracketSeconds.size(), std::nullopt);
+        cam.bracket.emplace(std::move(seconds));
 
         cam.allocator = std::make_unique<libcamera::FrameBufferAllocator>(handle);
         if (cam.allocator->allocate(cam.stream) < 0) return Error{"libcamera camera '" + id + "': cannot allocate buffers"};
@@ -241,9 +235,14 @@ private:
         return true;
     }
 
-    // Manual exposure per request: the runtime, not the camera's AE, chooses each frame's exposure.
+    // Manual exposure per request: the runtime, not the camera's AE, chooses each frame's exposure. The request
+    // remembers what it asked for, for when the camera reports no exposure with the frame.
     void queue(LibcameraCamera& cam, libcamera::Request* request) {
-        const double seconds = cam.bracketSeconds[cam.nextSlot++ % cam.bracketSeconds.size()];
+        double seconds = 0.0;
+        {
+            std::lock_guard lock(mutex_);
+            seconds = cam.bracket->queue(requestKey(request));
+        }
         request->controls().set(libcamera::controls::AeEnable, false);
         request->controls().set(libcamera::controls::ExposureTime, static_cast<std::int32_t>(std::lround(seconds * 1e6)));
         request->controls().set(libcamera::controls::AnalogueGain, static_cast<float>(gain_));
@@ -280,25 +279,17 @@ private:
         frame.timestampSeconds = timestamp ? static_cast<double>(*timestamp) * 1e-9 : 0.0;
         {
             std::lock_guard lock(mutex_);
-            // The slot is the bracket exposure nearest to what the sensor reports (controls take a few frames to
-            // apply); a camera that reports nothing (vimc) is taken at the requested value.
-            std::size_t slot = 0;
-            double reported = exposure ? *exposure * 1e-6 : cam.bracketSeconds[(cam.nextSlot - 1) % cam.bracketSeconds.size()];
-            double best = 1e300;
-            for (std::size_t s = 0; s < cam.bracketSeconds.size(); ++s) {
-                const double distance = std::abs(std::log(std::max(reported, 1e-9) / cam.bracketSeconds[s]));
-                if (distance < best) best = distance, slot = s;
-            }
-            if (best < std::log(1.25)) {
-                frame.exposureSeconds = reported;
-                cam.slots[slot] = std::move(frame);  // newest wins
-            }
+            cam.bracket->complete(requestKey(request), std::move(frame),
+                                  exposure ? std::optional<double>(*exposure * 1e-6) : std::nullopt);
             if (request->status() != libcamera::Request::RequestComplete) cam.lastError = "request failed";
         }
         wake_.notify_all();
         request->reuse(libcamera::Request::ReuseBuffers);
         queue(cam, request);
     }
+
+    // A request is reused for the camera's life, so its address names it among those in flight.
+    static std::uint64_t requestKey(const libcamera::Request* request) { return reinterpret_cast<std::uintptr_t>(request); }
 
     std::string description_;
     std::unique_ptr<libcamera::CameraManager> manager_;

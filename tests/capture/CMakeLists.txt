@@ -1,6 +1,7 @@
 glint_add_test(capture_tests
   SOURCES
     virtual_rig_test.cpp
+    bracket_slots_test.cpp
     live_environment_test.cpp
     frame_set_test.cpp
     device_sources_test.cpp
