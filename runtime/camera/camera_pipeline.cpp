@@ -6,6 +6,14 @@
 
 namespace glint::camera {
 
+PipelineSettings environmentPipelineSettings(const RigDescription& rig, int equirectWidth) {
+    PipelineSettings settings;
+    settings.rig = rig;
+    settings.equirectWidth = equirectWidth;
+    settings.dualHeight = 0;
+    return settings;
+}
+
 Result<CameraPipeline> CameraPipeline::build(const PipelineSettings& settings) {
     StitchSettings stitch;
     stitch.front = settings.rig.front;

@@ -47,6 +47,11 @@ struct PipelineSettings {
     int dualHeight = 128;  // 0: no dual map; the cameras' grids then only have to resolve the equirect map
 };
 
+// The settings of a pipeline that makes the environment the lighting filters: the equirect map only, no dual map
+// (nothing reads one, and resolving it too would read every camera on a finer grid). Camera sources
+// (capture/camera_environment.h) and Lighting::submitCameraFrames both start from these.
+PipelineSettings environmentPipelineSettings(const RigDescription& rig, int equirectWidth);
+
 struct PipelineStats {
     MergeStats front;
     MergeStats back;

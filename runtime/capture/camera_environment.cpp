@@ -48,16 +48,13 @@ Result<std::unique_ptr<RigSource>> openRigSource(const std::string& sourceSpec) 
 }
 
 Result<camera::PipelineSettings> pipelineSettingsFor(const SourceSpec& spec, const RigSource& rig) {
-    camera::PipelineSettings settings;
-    settings.rig = rig.rig();
-    Result<camera::FillMethod> fill = camera::parseFillMethod(spec.option("fill").value_or("mirror"));
-    if (!fill) return Error{"source '" + spec.text + "': " + fill.error()};
-    settings.fill = fill.value();
     Result<int> map = spec.intOption("map", 256, 16, 4096);
     if (!map) return Error{map.error()};
     if (map.value() % 2 != 0) return Error{"source '" + spec.text + "': map width must be even"};
-    settings.equirectWidth = map.value();
-    settings.dualHeight = 0;  // the lighting filters the equirect map; nothing reads a dual one
+    camera::PipelineSettings settings = camera::environmentPipelineSettings(rig.rig(), map.value());
+    Result<camera::FillMethod> fill = camera::parseFillMethod(spec.option("fill").value_or("mirror"));
+    if (!fill) return Error{"source '" + spec.text + "': " + fill.error()};
+    settings.fill = fill.value();
     const std::optional<std::string> profile = spec.option("profile") ? spec.option("profile") : rig.responseProfile();
     if (profile) {
         Result<camera::InverseResponse> response = camera::responseFromSpec(*profile);

@@ -144,18 +144,19 @@ Result<bool> Lighting::submitCameraFrames(const CameraFrames& frames) {
     for (const CameraExposure& exposure : frames.back) rigFrames.back.push_back(toRawFrame(exposure));
     rigFrames.capturedAt = frames.capturedAt;
 
-    camera::PipelineSettings settings;
-    settings.equirectWidth = state_->bakeSettings.reflectionWidth;
+    camera::RigDescription rig;
     Result<camera::CameraModel> front = camera::CameraModel::fromHorizontalFov(
         camera::CameraFacing::Front, frames.front[0].width, frames.front[0].height, frames.frontFovDegrees);
     if (!front) return Error{"camera frames: front camera: " + front.error()};
-    settings.rig.front = front.value();
+    rig.front = front.value();
     if (!frames.back.empty()) {
         Result<camera::CameraModel> back = camera::CameraModel::fromHorizontalFov(
             camera::CameraFacing::Back, frames.back[0].width, frames.back[0].height, frames.backFovDegrees);
         if (!back) return Error{"camera frames: back camera: " + back.error()};
-        settings.rig.back = back.value();
+        rig.back = back.value();
     }
+    const camera::PipelineSettings settings =
+        camera::environmentPipelineSettings(rig, state_->bakeSettings.reflectionWidth);
 
     std::lock_guard lock(state_->cameraMutex);
     if (!state_->cameraPipeline || !sameRig(state_->cameraPipeline->settings(), settings)) {

@@ -4,7 +4,6 @@
 
 #include "camera/camera_pipeline.h"
 #include "capture/virtual_rig.h"
-#include "lighting/environment_baker.h"
 #include "test_paths.h"
 
 #include <gtest/gtest.h>
@@ -62,7 +61,7 @@ std::unique_ptr<Lighting> smallLighting() {
     return lighting ? std::move(lighting).value() : nullptr;
 }
 
-TEST(CameraFrames, SubmittedExposuresBecomeTheMapsTheCameraPipelineMakes) {
+TEST(CameraFrames, SubmittedExposuresBecomeTheMapsACameraSourceMakes) {
     Rig rig = openRig(160, 120);
     ASSERT_TRUE(rig.source);
     std::unique_ptr<Lighting> lighting = smallLighting();
@@ -72,29 +71,28 @@ TEST(CameraFrames, SubmittedExposuresBecomeTheMapsTheCameraPipelineMakes) {
     const Result<bool> submitted = lighting->submitCameraFrames(borrow(rig.frames, frontFov, backFov));
     ASSERT_TRUE(submitted) << submitted.error();
 
-    // The reference: the internal pipeline run directly on the same frames, then baked with the same settings.
-    camera::PipelineSettings settings;
-    settings.rig = rig.source->rig();
-    settings.equirectWidth = 64;
-    Result<camera::CameraPipeline> pipeline = camera::CameraPipeline::build(settings);
-    ASSERT_TRUE(pipeline) << pipeline.error();
-    RadianceImage equirect(64, 32);
-    ASSERT_TRUE(pipeline.value().process(rig.frames, equirect.view()));
-    BakeSettings bake;
-    bake.reflectionWidth = 64;
-    const EnvironmentMaps expected = bakeEnvironment(equirect.view(), bake, rig.frames.capturedAt);
+    // The reference: the same rig opened as a camera source, whose first capture takes the same frames, through
+    // the pipeline and bake a live environment uses, at the same map size.
+    Result<std::unique_ptr<Lighting>> source =
+        Lighting::Builder()
+            .source("virtual:" + test::sourcePath("assets/probes/studio_small_03_256.hdr") + "?size=160x120&supersample=1&map=64")
+            .reflectionWidth(64)
+            .live(false)
+            .build();
+    ASSERT_TRUE(source) << source.error();
+    const std::shared_ptr<const EnvironmentMaps> expected = source.value()->maps();
 
     const std::shared_ptr<const EnvironmentMaps> maps = lighting->maps();
     ASSERT_EQ(maps->reflection().width(), 64);
     double largest = 0.0, sum = 0.0;
     for (int y = 0; y < 32; ++y) {
         for (int x = 0; x < 64; ++x) {
-            const glm::vec3 a = maps->reflection().at(x, y), b = expected.reflection().at(x, y);
+            const glm::vec3 a = maps->reflection().at(x, y), b = expected->reflection().at(x, y);
             largest = std::max(largest, static_cast<double>(glm::length(a - b)));
             sum += a.r + a.g + a.b;
         }
     }
-    std::printf("reflection map: mean radiance %.3f, largest difference from the pipeline run directly %.2g\n",
+    std::printf("reflection map: mean radiance %.3f, largest difference from the camera source's %.2g\n",
                 sum / (3.0 * 64 * 32), largest);
     EXPECT_EQ(largest, 0.0);
     EXPECT_GT(sum, 0.0) << "the environment is black";
