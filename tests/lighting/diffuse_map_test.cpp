@@ -5,6 +5,7 @@
 #include "lighting/sh9.h"
 #include "lighting/studio_environment.h"
 #include "lighting_reference.h"
+#include "reached_error.h"
 #include "test_probes.h"
 
 #include <gtest/gtest.h>
@@ -21,22 +22,62 @@ constexpr int kDiffuseHeight = 32;
 
 struct Environment {
     std::string name;
-    RadianceImage radiance;  // 256x128: the full resolution a clean clone has
+    RadianceImage radiance;
 };
 
-std::vector<Environment> environments() {
+// The shipped 256x128 probes and the procedural studio at that size.
+std::vector<Environment> shippedEnvironments() {
     std::vector<Environment> list;
     for (const testing::Probe& probe : testing::kProbes) list.push_back({probe.name, testing::loadProbe(probe)});
     list.push_back({"studio (procedural)", makeStudioEnvironment(256, 128)});
     return list;
 }
 
+// Sources four times as wide as the baker's 256x128 copy, so that the baked map is compared with an integral
+// over texels it never saw: the 1024x512 originals of the shipped probes where they are (beside the
+// repository, in ../shared/data/probes/), and in every checkout the procedural studio evaluated at 1024x512.
+std::vector<Environment> fullResolutionEnvironments() {
+    std::vector<Environment> list;
+    const std::string directory = GLINT_SOURCE_DIR "/../shared/data/probes/";
+    for (const char* file : {"studio_small_03_1k.hdr", "st_fagans_interior_1k.hdr", "venice_sunset_1k.exr"}) {
+        if (!std::filesystem::exists(directory + file)) continue;
+        Result<RadianceImage> probe = loadEnvironmentImage(directory + file);
+        EXPECT_TRUE(probe.ok()) << probe.error();
+        if (probe.ok()) list.push_back({file, std::move(probe).value()});
+    }
+    list.push_back({"studio (procedural)", makeStudioEnvironment(1024, 512)});
+    return list;
+}
+
+// What the test reached, looked up by environment name.
+struct ReachedError {
+    const char* environment;
+    double mean, max;
+};
+
+template <std::size_t N>
+const ReachedError& reachedFor(const ReachedError (&table)[N], const std::string& environment) {
+    for (const ReachedError& reached : table) {
+        if (environment == reached.environment) return reached;
+    }
+    ADD_FAILURE() << "no reached error recorded for " << environment;
+    static const ReachedError none{"", 0.0, 0.0};
+    return none;
+}
+
 TEST(DiffuseMap, ConvolutionEqualsBruteForceSumOverTheSameTexels) {
     // The zonal filter sums the same texels with the same solid angles and clamp; what it leaves out are the
     // longitude harmonics of a row pair's kernel below 1e-7 of the output row's weight (zonal_filter.cpp) and
-    // float rounding, 3.5e-5 at most on the studio probe's lamps. 192 wide takes the path for widths that are
-    // not powers of two.
-    for (const Environment& environment : environments()) {
+    // float rounding. 192 wide takes the path for widths that are not powers of two. Reached: the largest max
+    // relative error over the three source widths (the mean is not bounded here).
+    constexpr ReachedError kReached[] = {
+        {"studio_small_03", 0.0, 2.0e-5},
+        {"st_fagans_interior", 0.0, 1.7e-6},
+        {"venice_sunset", 0.0, 1.6e-6},
+        {"studio (procedural)", 0.0, 2.8e-6},
+    };
+    for (const Environment& environment : shippedEnvironments()) {
+        const double bound = test::boundForReached(reachedFor(kReached, environment.name).max);
         for (int width : {256, 128, 192}) {
             RadianceImage source(width, width / 2);
             equirect::resample(environment.radiance.view(), source.view());
@@ -45,65 +86,60 @@ TEST(DiffuseMap, ConvolutionEqualsBruteForceSumOverTheSameTexels) {
             RadianceImage actual(kDiffuseWidth, kDiffuseHeight);
             convolveDiffuse(source.view(), actual.view());
             const reference::RelativeError error = reference::relativeError(actual.view(), expected.view());
-            std::printf("%s: convolveDiffuse vs brute force over the same %dx%d texels: mean %.2g, max %.2g (bound 1e-4)\n",
-                        environment.name.c_str(), width, width / 2, error.mean, error.max);
-            EXPECT_LT(error.max, 1e-4) << environment.name << " from " << width << " wide";
+            std::printf("%s: convolveDiffuse vs brute force over the same %dx%d texels: mean %.2g, max %.2g (bound %.2g)\n",
+                        environment.name.c_str(), width, width / 2, error.mean, error.max, bound);
+            EXPECT_LT(error.max, bound) << environment.name << " from " << width << " wide";
         }
     }
 }
 
-// The bound of the lighting issue: 1% mean, 3% max relative error per texel of the 64x32 map against the
-// cosine integral over the full-resolution environment. The baker convolves a 256x128 copy; in a clean clone
-// the shipped probes are 256x128, so that is exact here and the 1024x512 test below measures the copy's cost.
-// A 128x64 source, SH9 and the seed's approximation are printed beside it as findings.
-TEST(DiffuseMap, ConvolutionMatchesFullResolutionIntegral) {
-    for (const Environment& environment : environments()) {
+// The baked 64x32 map (the convolution of the baker's 256x128 copy) against the cosine integral over every texel
+// of a 1024x512 source, mean and max relative error per texel. The design's ceiling (the lighting issue's bound)
+// is 1% mean and 3% max; the test bounds what the baker reaches. Copies of 512x256 and 128x64, SH9 and the seed's
+// approximation are printed beside it as findings.
+TEST(DiffuseMap, BakedMapMatchesTheIntegralOverA1024x512Source) {
+    constexpr ReachedError kReached[] = {
+        {"studio_small_03_1k.hdr", 2.4e-4, 1.44e-2},
+        {"st_fagans_interior_1k.hdr", 2.5e-4, 2.9e-3},
+        {"venice_sunset_1k.exr", 3.1e-4, 2.5e-3},
+        {"studio (procedural)", 8.8e-5, 9.7e-4},
+    };
+    for (const Environment& environment : fullResolutionEnvironments()) {
+        const RadianceView full = environment.radiance.view();
         RadianceImage expected(kDiffuseWidth, kDiffuseHeight);
-        reference::diffuse(environment.radiance.view(), expected.view());
-
-        RadianceImage convolved(kDiffuseWidth, kDiffuseHeight);
-        convolveDiffuse(environment.radiance.view(), convolved.view());
-        RadianceImage coarse(128, 64);
-        equirect::resample(environment.radiance.view(), coarse.view());
-        RadianceImage fromCoarse(kDiffuseWidth, kDiffuseHeight);
-        convolveDiffuse(coarse.view(), fromCoarse.view());
+        reference::diffuse(full, expected.view());
+        const EnvironmentMaps maps = bakeEnvironment(full, BakeSettings{}, Orientation());
+        auto convolutionOfACopy = [&](int width) {
+            RadianceImage copy(width, width / 2);
+            equirect::resample(full, copy.view());
+            RadianceImage diffuse(kDiffuseWidth, kDiffuseHeight);
+            convolveDiffuse(copy.view(), diffuse.view());
+            return reference::relativeError(diffuse.view(), expected.view());
+        };
         RadianceImage fromSh9(kDiffuseWidth, kDiffuseHeight);
-        diffuseFromSh9(projectSh9(environment.radiance.view()), fromSh9.view());
+        diffuseFromSh9(projectSh9(full), fromSh9.view());
         RadianceImage seed(kDiffuseWidth, kDiffuseHeight);
-        seedApproxDiffuse(environment.radiance.view(), seed.view());
+        seedApproxDiffuse(full, seed.view());
 
-        const reference::RelativeError convolution = reference::relativeError(convolved.view(), expected.view());
-        const reference::RelativeError coarseError = reference::relativeError(fromCoarse.view(), expected.view());
+        const reference::RelativeError baked = reference::relativeError(maps.diffuse.view(), expected.view());
+        const reference::RelativeError finer = convolutionOfACopy(512);
+        const reference::RelativeError coarser = convolutionOfACopy(128);
         const reference::RelativeError sh9 = reference::relativeError(fromSh9.view(), expected.view());
         const reference::RelativeError seedError = reference::relativeError(seed.view(), expected.view());
-        std::printf("%s: 64x32 diffuse vs brute force over 256x128, relative error per texel (mean / max):\n"
-                    "  convolution of 256x128   %7.4f%% / %7.4f%%  (bound 1%% / 3%%)\n"
-                    "  convolution of 128x64    %7.3f%% / %7.3f%%  (finding)\n"
-                    "  SH9                      %7.1f%% / %7.1f%%  (finding)\n"
-                    "  seed 8x8 + 2x2 box       %7.1f%% / %7.1f%%  (finding)\n",
-                    environment.name.c_str(), 100 * convolution.mean, 100 * convolution.max, 100 * coarseError.mean,
-                    100 * coarseError.max, 100 * sh9.mean, 100 * sh9.max, 100 * seedError.mean, 100 * seedError.max);
-        EXPECT_LT(convolution.mean, 0.01) << environment.name;
-        EXPECT_LT(convolution.max, 0.03) << environment.name << " worst texel (" << convolution.worstX << ", "
-                                         << convolution.worstY << ")";
-    }
-}
-
-TEST(DiffuseMap, BakedDiffuseMatchesIntegralOver1024x512Probes) {
-    // The original probes live beside the repository (../shared), not in a user's clone.
-    const std::string directory = GLINT_SOURCE_DIR "/../shared/data/probes/";
-    if (!std::filesystem::exists(directory + "studio_small_03_1k.hdr")) GTEST_SKIP() << "no " << directory;
-    for (const char* file : {"studio_small_03_1k.hdr", "st_fagans_interior_1k.hdr", "venice_sunset_1k.exr"}) {
-        Result<RadianceImage> probe = loadEnvironmentImage(directory + file);
-        ASSERT_TRUE(probe.ok()) << probe.error();
-        RadianceImage expected(kDiffuseWidth, kDiffuseHeight);
-        reference::diffuse(probe.value().view(), expected.view());
-        const EnvironmentMaps maps = bakeEnvironment(probe.value().view(), BakeSettings{}, Orientation());
-        const reference::RelativeError error = reference::relativeError(maps.diffuse.view(), expected.view());
-        std::printf("%s: baked 64x32 diffuse (convolution of a 256x128 copy) vs brute force over 1024x512: "
-                    "mean %.3f%% (bound 1%%), max %.3f%% (bound 3%%)\n", file, 100 * error.mean, 100 * error.max);
-        EXPECT_LT(error.mean, 0.01) << file;
-        EXPECT_LT(error.max, 0.03) << file;
+        const ReachedError& reached = reachedFor(kReached, environment.name);
+        const double meanBound = test::boundForReached(reached.mean), maxBound = test::boundForReached(reached.max);
+        std::printf("%s: 64x32 diffuse vs brute force over 1024x512, relative error per texel (mean / max):\n"
+                    "  baked (convolution of 256x128)  %7.4f%% / %7.4f%%  (bound %.4f%% / %.4f%%)\n"
+                    "  convolution of 512x256          %7.4f%% / %7.4f%%  (finding)\n"
+                    "  convolution of 128x64           %7.3f%% / %7.3f%%  (finding)\n"
+                    "  SH9                             %7.1f%% / %7.1f%%  (finding)\n"
+                    "  seed 8x8 + 2x2 box              %7.1f%% / %7.1f%%  (finding)\n",
+                    environment.name.c_str(), 100 * baked.mean, 100 * baked.max, 100 * meanBound, 100 * maxBound,
+                    100 * finer.mean, 100 * finer.max, 100 * coarser.mean, 100 * coarser.max, 100 * sh9.mean,
+                    100 * sh9.max, 100 * seedError.mean, 100 * seedError.max);
+        EXPECT_LT(baked.mean, meanBound) << environment.name;
+        EXPECT_LT(baked.max, maxBound) << environment.name << " worst texel (" << baked.worstX << ", " << baked.worstY
+                                       << ")";
     }
 }
 
@@ -116,9 +152,12 @@ TEST(DiffuseMap, ConstantEnvironmentGivesItsRadiance) {
     diffuseFromSh9(projectSh9(constant.view()), sh9.view());
     const reference::RelativeError error = reference::relativeError(diffuse.view(), RadianceImage(kDiffuseWidth, kDiffuseHeight, glm::vec3(0.25f, 1.0f, 4.0f)).view());
     const reference::RelativeError sh9Error = reference::relativeError(sh9.view(), RadianceImage(kDiffuseWidth, kDiffuseHeight, glm::vec3(0.25f, 1.0f, 4.0f)).view());
-    std::printf("constant environment: convolution max relative error %.3g, SH9 %.3g (bound 0.005)\n", error.max, sh9Error.max);
-    EXPECT_LT(error.max, 0.005);
-    EXPECT_LT(sh9Error.max, 0.005);
+    // Reached: 1.5e-4 and 1.3e-4 (the cosine lobe sampled at 128x64 texel centres).
+    const double convolutionBound = test::boundForReached(1.5e-4), sh9Bound = test::boundForReached(1.3e-4);
+    std::printf("constant environment: convolution max relative error %.2g (bound %.2g), SH9 %.2g (bound %.2g)\n",
+                error.max, convolutionBound, sh9Error.max, sh9Bound);
+    EXPECT_LT(error.max, convolutionBound);
+    EXPECT_LT(sh9Error.max, sh9Bound);
 }
 
 TEST(DiffuseMap, Sh9DiffuseIsClampedAtZero) {

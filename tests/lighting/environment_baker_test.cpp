@@ -2,10 +2,12 @@
 
 #include "lighting/studio_environment.h"
 #include "lighting_reference.h"
+#include "reached_error.h"
 
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <utility>
 
 namespace glint {
 namespace {
@@ -44,7 +46,12 @@ TEST(EnvironmentBaker, GenerationIncreasesAndOrientationIsKept) {
 TEST(EnvironmentBaker, ConstantEnvironmentBakesToItsRadianceEverywhere) {
     const glm::vec3 radiance(0.2f, 1.0f, 5.0f);
     const RadianceImage constant(512, 256, radiance);
-    for (DiffuseMethod method : {DiffuseMethod::Convolution, DiffuseMethod::Sh9, DiffuseMethod::SeedApprox}) {
+    // Reached diffuse error per method: convolution 3.3e-5 and SH9 3.2e-5 (the cosine lobe sampled at 256x128
+    // texel centres), the seed's approximation 3.7e-7 (box averages); specular 3.8e-7 for every method.
+    const std::pair<DiffuseMethod, double> methods[] = {
+        {DiffuseMethod::Convolution, 3.3e-5}, {DiffuseMethod::Sh9, 3.2e-5}, {DiffuseMethod::SeedApprox, 3.7e-7}};
+    const double specularBound = test::boundForReached(3.8e-7);
+    for (const auto& [method, reachedDiffuseError] : methods) {
         BakeSettings settings;
         settings.diffuseMethod = method;
         const EnvironmentMaps maps = bakeEnvironment(constant.view(), settings, Orientation());
@@ -54,10 +61,11 @@ TEST(EnvironmentBaker, ConstantEnvironmentBakesToItsRadianceEverywhere) {
         for (const RadianceImage& level : maps.specular) {
             specularError = std::max(specularError, reference::relativeError(level.view(), RadianceImage(level.width(), level.height(), radiance).view()).max);
         }
-        std::printf("constant L, method %d: diffuse max relative error %.2g (bound 0.005), specular %.2g (bound 1e-5)\n",
-                    static_cast<int>(method), diffuseError, specularError);
-        EXPECT_LT(diffuseError, 0.005);
-        EXPECT_LT(specularError, 1e-5);
+        const double diffuseBound = test::boundForReached(reachedDiffuseError, 1e-6);
+        std::printf("constant L, method %d: diffuse max relative error %.2g (bound %.2g), specular %.2g (bound %.2g)\n",
+                    static_cast<int>(method), diffuseError, diffuseBound, specularError, specularBound);
+        EXPECT_LT(diffuseError, diffuseBound);
+        EXPECT_LT(specularError, specularBound);
     }
 }
 

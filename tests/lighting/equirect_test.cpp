@@ -23,8 +23,9 @@ TEST(Equirect, TexelDirectionRoundTrips) {
             EXPECT_NEAR(glm::length(d), 1.0f, 1e-6f);
         }
     }
-    std::printf("texel -> direction -> uv: max |uv error| = %.3g (bound 1e-5)\n", worstUv);
-    EXPECT_LT(worstUv, 1e-5);
+    // Reached: 6.0e-8, one float step of u in [0.5, 1).
+    std::printf("texel -> direction -> uv: max |uv error| = %.2g (bound 2e-7)\n", worstUv);
+    EXPECT_LT(worstUv, 2e-7);
 }
 
 TEST(Equirect, SolidAnglesSumToFourPi) {
@@ -32,8 +33,9 @@ TEST(Equirect, SolidAnglesSumToFourPi) {
         double total = 0.0;
         for (int y = 0; y < height; ++y) total += equirect::texelSolidAngle(y, width, height) * width;
         const double relative = std::abs(total - 4.0 * reference::kPi) / (4.0 * reference::kPi);
-        std::printf("%dx%d: sum of texel solid angles vs 4 pi: relative error %.3g (bound 1e-6)\n", width, height, relative);
-        EXPECT_LT(relative, 1e-6);
+        // Reached: 2.8e-16 (double rounding).
+        std::printf("%dx%d: sum of texel solid angles vs 4 pi: relative error %.2g (bound 1e-15)\n", width, height, relative);
+        EXPECT_LT(relative, 1e-15);
 
         const equirect::Tables tables = equirect::Tables::build(width, height);
         double tableTotal = 0.0;
@@ -96,8 +98,9 @@ TEST(Equirect, ShrinkingKeepsTheSphereIntegral) {
         const glm::dvec3 actual = sphereIntegral(shrunk.view());
         double worst = 0.0;
         for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(actual[c] - expected[c]) / expected[c]);
-        std::printf("96x48 -> %dx%d: sphere integral relative error %.3g (bound 1e-5)\n", width, height, worst);
-        EXPECT_LT(worst, 1e-5);
+        // Reached: 1.1e-8 to 5.2e-8 (7x5).
+        std::printf("96x48 -> %dx%d: sphere integral relative error %.2g (bound 1.6e-7)\n", width, height, worst);
+        EXPECT_LT(worst, 1.6e-7);
     }
 }
 
@@ -110,8 +113,9 @@ TEST(Equirect, ResampleKeepsAConstantMapConstant) {
         for (int y = 0; y < height; ++y) {
             for (int x = 0; x < width; ++x) worst = std::max(worst, static_cast<double>(glm::length(out.at(x, y) - source.at(0, 0))) / 3000.0);
         }
-        std::printf("constant 40x20 -> %dx%d: max relative deviation %.3g (bound 1e-5)\n", width, height, worst);
-        EXPECT_LT(worst, 1e-5);
+        // Reached: 0, except 8.1e-8 for 33x17, whose overlaps are not whole texels.
+        std::printf("constant 40x20 -> %dx%d: max relative deviation %.2g (bound 2.5e-7)\n", width, height, worst);
+        EXPECT_LT(worst, 2.5e-7);
     }
 }
 

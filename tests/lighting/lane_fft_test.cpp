@@ -2,8 +2,11 @@
 // stages fused in pairs (when the lanes fill whole vectors) must give the bits of one stage at a time.
 #include "lighting/lane_fft.h"
 
+#include "reached_error.h"
+
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -48,9 +51,14 @@ TEST(LaneFft, MatchesADirectTransformInDouble) {
                     worst = std::max({worst, std::abs(s.re[at] - re), std::abs(s.im[at] - im)});
                 }
             }
-            // Float rounding grows with log2(size); the values are up to about size in magnitude.
-            EXPECT_LT(worst, 4e-6 * size + 1e-6) << size << " points, " << lanes << " lanes";
-            if (lanes == 48) std::printf("%3d points: largest difference from the double DFT %.2e\n", size, worst);
+            // Float rounding grows with log2(size) stages over values of about sqrt(size) in magnitude: reached
+            // 3.8e-8 to 5.3e-8 times log2(size) sqrt(size) for powers of two (5.3e-6 at 256 points), 7.4e-8
+            // for the direct DFT of 12 points.
+            const double bound = test::boundForReached(5e-8 * std::max(1.0, std::log2(size)) * std::sqrt(size));
+            EXPECT_LT(worst, bound) << size << " points, " << lanes << " lanes";
+            if (lanes == 48) {
+                std::printf("%3d points: largest difference from the double DFT %.2e (bound %.2e)\n", size, worst, bound);
+            }
         }
     }
 }

@@ -2,12 +2,14 @@
 
 #include "lighting/equirect.h"
 #include "lighting_reference.h"
+#include "reached_error.h"
 #include "test_probes.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 
 namespace glint {
 namespace {
@@ -40,7 +42,13 @@ TEST(Sh9, BasisFollowsRamamoorthiHanrahanOrder) {
 }
 
 TEST(Sh9, ProjectionMatchesDoublePrecisionReferenceOnProbes) {
-    for (const testing::Probe& probe : testing::kProbes) {
+    // Reached max |dL| / L00 per probe, in the order of testing::kProbes: a row's harmonics are read from its
+    // mirrored pair's float sum and difference, the rows summed in double (docs/lighting.md). The design's ceiling
+    // is 0.5%.
+    constexpr double kReached[] = {1.6e-7, 3.8e-8, 4.7e-8};
+    static_assert(std::size(kReached) == testing::kProbes.size());
+    for (std::size_t p = 0; p < testing::kProbes.size(); ++p) {
+        const testing::Probe& probe = testing::kProbes[p];
         const RadianceImage map = testing::loadProbe(probe);
         const SphericalHarmonics9 sh = projectSh9(map.view());
         const std::array<glm::dvec3, 9> expected = referenceProjection(map.view());
@@ -50,8 +58,9 @@ TEST(Sh9, ProjectionMatchesDoublePrecisionReferenceOnProbes) {
                 worst = std::max(worst, std::abs(sh.coefficients[k][c] - expected[k][c]) / std::abs(expected[0][c]));
             }
         }
-        std::printf("%s: projectSh9 vs float64 reference, max |dL| / L00 = %.3g (bound 0.005)\n", probe.name, worst);
-        EXPECT_LT(worst, 0.005) << probe.name;
+        const double bound = test::boundForReached(kReached[p]);
+        std::printf("%s: projectSh9 vs float64 reference, max |dL| / L00 = %.2g (bound %.2g)\n", probe.name, worst, bound);
+        EXPECT_LT(worst, bound) << probe.name;
     }
 }
 

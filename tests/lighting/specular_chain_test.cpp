@@ -3,6 +3,7 @@
 #include "lighting/equirect.h"
 #include "lighting/studio_environment.h"
 #include "lighting_reference.h"
+#include "reached_error.h"
 #include "test_probes.h"
 
 #include <gtest/gtest.h>
@@ -14,10 +15,38 @@ namespace glint {
 namespace {
 
 constexpr int kLevels = 5;
-// The bounds of the lighting issue. Every level sums the whole 256x128 mirror; the only error is the harmonics the
-// zonal filter drops (below 1e-7 of a row's weight), largest at level 1 on the studio probe's lamps (1.7%).
-constexpr double kMeanRelativeErrorBound = 0.01;
-constexpr double kMaxRelativeErrorBound = 0.05;
+
+// What each level reaches against brute-force GGX over the whole 256x128 mirror, mean and max relative error per
+// texel (docs/lighting.md); the test fails past test::kReachedMargin times these. Every level sums every texel,
+// so the only error is the harmonics the zonal filter drops (below 1e-7 of a row's weight), largest at level 1
+// on the studio probe's dark wall beside its lamps. The design's ceiling, which no level comes near, is 1% mean
+// and 5% max.
+struct ReachedLevelError {
+    const char* environment;
+    int level;
+    double mean, max;
+};
+constexpr ReachedLevelError kReached[] = {
+    {"studio_small_03", 1, 1.9e-4, 1.53e-2},    {"studio_small_03", 2, 1.2e-5, 9.1e-4},
+    {"studio_small_03", 3, 1.6e-6, 2.5e-5},     {"studio_small_03", 4, 9.3e-7, 5.4e-6},
+    {"st_fagans_interior", 1, 1.3e-6, 4.2e-5},  {"st_fagans_interior", 2, 8.7e-7, 2.8e-5},
+    {"st_fagans_interior", 3, 3.8e-7, 3.5e-6},  {"st_fagans_interior", 4, 3.2e-7, 6.8e-7},
+    {"venice_sunset", 1, 1.9e-6, 4.6e-5},       {"venice_sunset", 2, 1.9e-6, 7.7e-5},
+    {"venice_sunset", 3, 7.9e-7, 5.8e-5},       {"venice_sunset", 4, 3.6e-7, 9.9e-7},
+    {"studio (procedural)", 1, 1.8e-6, 1.1e-5}, {"studio (procedural)", 2, 8.4e-7, 4.9e-6},
+    {"studio (procedural)", 3, 4.7e-7, 2.3e-6}, {"studio (procedural)", 4, 6.0e-7, 2.4e-6},
+};
+// Float rounding of sums over 32768 texels, below which a reached error is noise.
+constexpr double kRoundingFloor = 1e-6;
+
+const ReachedLevelError& reachedError(const std::string& environment, int level) {
+    for (const ReachedLevelError& reached : kReached) {
+        if (environment == reached.environment && level == reached.level) return reached;
+    }
+    ADD_FAILURE() << "no reached error recorded for " << environment << " level " << level;
+    static const ReachedLevelError none{"", 0, 0.0, 0.0};
+    return none;
+}
 
 TEST(SpecularChain, LevelSizesHalveAndLevelZeroIsTheMirror) {
     const RadianceImage mirror = makeStudioEnvironment(256, 128);
@@ -69,8 +98,9 @@ TEST(SpecularChain, ConstantEnvironmentStaysConstant) {
     for (const RadianceImage& level : chain) {
         worst = std::max(worst, reference::relativeError(level.view(), RadianceImage(level.width(), level.height(), glm::vec3(0.5f, 1.0f, 7.0f)).view()).max);
     }
-    std::printf("constant environment: specular chain max relative deviation %.3g (bound 1e-5)\n", worst);
-    EXPECT_LT(worst, 1e-5);
+    // Reached: 3.0e-7.
+    std::printf("constant environment: specular chain max relative deviation %.2g (bound 1e-6)\n", worst);
+    EXPECT_LT(worst, 1e-6);
 }
 
 TEST(SpecularChain, EachLevelMatchesBruteForceGgxOverTheFullSource) {
@@ -85,12 +115,15 @@ TEST(SpecularChain, EachLevelMatchesBruteForceGgxOverTheFullSource) {
             RadianceImage expected(level.width(), level.height());
             reference::ggx(mirror.view(), roughness, expected.view());
             const reference::RelativeError error = reference::relativeError(level.view(), expected.view());
-            std::printf("%s level %d (%dx%d, roughness %.2f): vs brute force over 256x128, mean %.3f%% (bound %.0f%%), "
-                        "max %.3f%% (bound %.0f%%) at (%d, %d)\n",
-                        name.c_str(), k, level.width(), level.height(), roughness, 100 * error.mean,
-                        100 * kMeanRelativeErrorBound, 100 * error.max, 100 * kMaxRelativeErrorBound, error.worstX, error.worstY);
-            EXPECT_LT(error.mean, kMeanRelativeErrorBound) << name << " level " << k;
-            EXPECT_LT(error.max, kMaxRelativeErrorBound) << name << " level " << k;
+            const ReachedLevelError& reached = reachedError(name, k);
+            const double meanBound = test::boundForReached(reached.mean, kRoundingFloor);
+            const double maxBound = test::boundForReached(reached.max, kRoundingFloor);
+            std::printf("%s level %d (%dx%d, roughness %.2f): vs brute force over 256x128, mean %.2g (bound %.2g), "
+                        "max %.2g (bound %.2g) at (%d, %d)\n",
+                        name.c_str(), k, level.width(), level.height(), roughness, error.mean, meanBound, error.max,
+                        maxBound, error.worstX, error.worstY);
+            EXPECT_LT(error.mean, meanBound) << name << " level " << k;
+            EXPECT_LT(error.max, maxBound) << name << " level " << k;
         }
     }
 }
