@@ -95,13 +95,11 @@ std::optional<MarkupDocument> parseMarkup(const SourceFile& file, DiagnosticSink
         return std::nullopt;
     }
     const ScanResult scan = scanXml(text);
-    if (scan.error) {
-        sink.error({&file, scan.error->offset}, scan.error->message);
-        return std::nullopt;
-    }
+    for (const SyntaxError& error : scan.errors) sink.error({&file, error.offset}, error.message);
+    if (!scan.errors.empty()) return std::nullopt;
     tinyxml2::XMLDocument document;
     if (document.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS || !document.RootElement()) {
-        // The scanner accepted what tinyxml2 rejects (an unknown entity, say): tinyxml2 knows only the line.
+        // The scanner accepted what tinyxml2 rejects: tinyxml2 knows only the line.
         const int line = std::max(document.ErrorLineNum(), 1);
         sink.error({&file, file.text.offsetOfLine(line)}, document.ErrorStr() ? document.ErrorStr() : "malformed XML");
         return std::nullopt;

@@ -1,6 +1,6 @@
 #pragma once
 // One file's text to markup nodes: tinyxml2 builds the document, xml_scanner supplies the byte offset of every
-// start tag and attribute, and a syntax error becomes one diagnostic at its exact place.
+// start tag and attribute, and each syntax error becomes a diagnostic at its exact place.
 #include "diagnostic_sink.h"
 #include "markup_node.h"
 
@@ -17,7 +17,7 @@ struct MarkupDocument {
     MarkupNode& root();
 };
 
-// Nothing (and one error in `sink`) when the text is not well-formed XML.
+// Nothing (and every error the scanner found, in `sink`) when the text is not well-formed XML.
 std::optional<MarkupDocument> parseMarkup(const SourceFile& file, DiagnosticSink& sink);
 
 }  // namespace glint::markup

@@ -1,9 +1,73 @@
 #include "xml_scanner.h"
 
+#include <algorithm>
+#include <array>
 #include <cctype>
+#include <cstdint>
+#include <cstdio>
 
 namespace glint::markup {
 namespace {
+
+// A Latin-1 file has an invalid byte in every other word: the first few say what is wrong, the rest are counted.
+constexpr std::size_t kMaxCharacterErrors = 10;
+
+constexpr std::array<std::string_view, 5> kPredefinedEntities = {"amp", "lt", "gt", "quot", "apos"};
+
+// XML 1.0's Char production: tab, newline, carriage return and everything from U+0020 except surrogates and
+// U+FFFE/U+FFFF.
+bool isXmlChar(std::uint32_t c) {
+    return c == 0x9 || c == 0xA || c == 0xD || (c >= 0x20 && c <= 0xD7FF) || (c >= 0xE000 && c <= 0xFFFD) ||
+           (c >= 0x10000 && c <= 0x10FFFF);
+}
+
+std::string hexByte(unsigned char byte) {
+    char text[8];
+    std::snprintf(text, sizeof text, "0x%02X", byte);
+    return text;
+}
+
+std::string codePointName(std::uint32_t c) {
+    char text[16];
+    std::snprintf(text, sizeof text, "U+%04X", static_cast<unsigned>(c));
+    return text;
+}
+
+struct Decoded {
+    std::uint32_t codePoint = 0;
+    std::size_t length = 1;
+    const char* error = nullptr;  // why the bytes at this place are not UTF-8
+};
+
+// One character of UTF-8 (RFC 3629: no overlong forms, no surrogates, nothing above U+10FFFF).
+Decoded decodeUtf8(std::string_view text, std::size_t at) {
+    const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(text[i]); };
+    const unsigned char lead = byte(at);
+    if (lead < 0x80) return {lead, 1, nullptr};
+    std::size_t length = 0;
+    unsigned char low = 0x80, high = 0xBF;  // the range the second byte may take
+    if (lead >= 0xC2 && lead <= 0xDF) {
+        length = 2;
+    } else if (lead >= 0xE0 && lead <= 0xEF) {
+        length = 3;
+        if (lead == 0xE0) low = 0xA0;   // shorter forms are overlong
+        if (lead == 0xED) high = 0x9F;  // U+D800-U+DFFF are surrogates
+    } else if (lead >= 0xF0 && lead <= 0xF4) {
+        length = 4;
+        if (lead == 0xF0) low = 0x90;
+        if (lead == 0xF4) high = 0x8F;  // above U+10FFFF
+    } else {
+        return {0, 1, "does not begin a character"};
+    }
+    std::uint32_t codePoint = lead & (0xFF >> (length + 1));
+    for (std::size_t i = 1; i < length; ++i) {
+        const bool inRange = at + i < text.size() && byte(at + i) >= (i == 1 ? low : 0x80) &&
+                             byte(at + i) <= (i == 1 ? high : 0xBF);
+        if (!inRange) return {0, 1, "begins a character that the bytes after it do not complete"};
+        codePoint = (codePoint << 6) | (byte(at + i) & 0x3F);
+    }
+    return {codePoint, length, nullptr};
+}
 
 bool isNameStart(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_' || c == ':'; }
 bool isNameChar(char c) {
@@ -21,13 +85,15 @@ public:
     explicit Scanner(std::string_view text) : text_(text) {}
 
     ScanResult run() {
-        while (!result_.error && at_ < text_.size()) {
+        checkCharacters();
+        while (!stopped_ && at_ < text_.size()) {
             if (text_[at_] != '<') {
+                if (text_[at_] == '&') checkReference(at_);
                 ++at_;
                 continue;
             }
             if (startsWith("<!--")) {
-                skipPast("-->", "comment is not closed with '-->'");
+                comment();
             } else if (startsWith("<![CDATA[")) {
                 skipPast("]]>", "CDATA section is not closed with ']]>'");
             } else if (startsWith("<?")) {
@@ -40,18 +106,103 @@ public:
                 startTag();
             }
         }
-        if (!result_.error && !open_.empty()) {
+        if (!stopped_ && !open_.empty()) {
             fail(open_.back().offset, "element <" + open_.back().name + "> is never closed");
         }
-        if (!result_.error && result_.startTags.empty()) fail(0, "the file has no root element");
+        if (!stopped_ && result_.startTags.empty()) fail(0, "the file has no root element");
+        std::stable_sort(result_.errors.begin(), result_.errors.end(),
+                         [](const SyntaxError& a, const SyntaxError& b) { return a.offset < b.offset; });
         return std::move(result_);
     }
 
 private:
     bool startsWith(std::string_view prefix) const { return text_.substr(at_, prefix.size()) == prefix; }
 
+    // A broken structure: nothing after it can be paired with the right element, so the scan ends here.
     void fail(std::size_t offset, std::string message) {
-        if (!result_.error) result_.error = SyntaxError{offset, std::move(message)};
+        if (stopped_) return;
+        stopped_ = true;
+        result_.errors.push_back({offset, std::move(message)});
+    }
+
+    // A bad character or reference: the structure around it is intact, so the scan goes on.
+    void report(std::size_t offset, std::string message) { result_.errors.push_back({offset, std::move(message)}); }
+
+    void checkCharacters() {
+        std::size_t found = 0;
+        for (std::size_t at = 0; at < text_.size();) {
+            const Decoded decoded = decodeUtf8(text_, at);
+            std::string problem;
+            if (decoded.error) {
+                problem = "invalid UTF-8: byte " + hexByte(static_cast<unsigned char>(text_[at])) + " " +
+                          decoded.error + " (markup files are UTF-8)";
+            } else if (!isXmlChar(decoded.codePoint)) {
+                problem = "character " + codePointName(decoded.codePoint) + " is not allowed in XML";
+            }
+            if (!problem.empty() && ++found <= kMaxCharacterErrors) report(at, std::move(problem));
+            if (!problem.empty() && found == kMaxCharacterErrors + 1) {
+                report(at, "more invalid characters follow; is the file saved as UTF-8?");
+            }
+            at += decoded.length;
+        }
+    }
+
+    // `at` is a '&' in text or an attribute value: it must begin &name; of a predefined entity or a character
+    // reference &#N; / &#xH; naming a character XML allows.
+    void checkReference(std::size_t at) {
+        std::size_t end = at + 1;
+        if (end < text_.size() && text_[end] == '#') {
+            ++end;
+            const bool hex = end < text_.size() && text_[end] == 'x';
+            if (hex) ++end;
+            const std::size_t digits = end;
+            std::uint32_t codePoint = 0;
+            while (end < text_.size() && (hex ? std::isxdigit(static_cast<unsigned char>(text_[end]))
+                                              : std::isdigit(static_cast<unsigned char>(text_[end])))) {
+                const char c = static_cast<char>(std::tolower(static_cast<unsigned char>(text_[end])));
+                codePoint = std::min<std::uint32_t>(codePoint * (hex ? 16 : 10) + (c <= '9' ? c - '0' : c - 'a' + 10),
+                                                    0x110000);
+                ++end;
+            }
+            if (end == digits || end >= text_.size() || text_[end] != ';') {
+                report(at, std::string("a character reference is written &#") + (hex ? "x" : "") +
+                               (hex ? "HEX" : "DIGITS") + "; (write &amp; for the character '&')");
+            } else if (!isXmlChar(codePoint)) {
+                report(at, "'" + std::string(text_.substr(at, end + 1 - at)) + "' names no character XML allows");
+            }
+            return;
+        }
+        while (end < text_.size() && isNameChar(text_[end])) ++end;
+        const std::string_view name = text_.substr(at + 1, end - at - 1);
+        if (name.empty() || !isNameStart(name.front()) || end >= text_.size() || text_[end] != ';') {
+            report(at, "'&' begins no reference; write &amp; for the character '&'");
+        } else if (std::find(kPredefinedEntities.begin(), kPredefinedEntities.end(), name) == kPredefinedEntities.end()) {
+            report(at, "unknown entity '&" + std::string(name) +
+                           ";': XML knows &amp; &lt; &gt; &quot; &apos; and character references such as &#160;");
+        }
+    }
+
+    // XML forbids '--' inside a comment, so that '-->' is the only way one ends (and '--->' does not end one).
+    void comment() {
+        const std::size_t start = at_;
+        const std::size_t dashes = text_.find("--", at_ + 4);
+        if (dashes == std::string_view::npos) {
+            fail(start, "comment is not closed with '-->'");
+            at_ = text_.size();
+            return;
+        }
+        if (dashes + 2 < text_.size() && text_[dashes + 2] == '>') {
+            at_ = dashes + 3;
+            return;
+        }
+        report(dashes, "'--' is not allowed inside a comment; a comment ends at the first '--', which must be '-->'");
+        const std::size_t end = text_.find("-->", dashes + 1);
+        if (end == std::string_view::npos) {
+            fail(start, "comment is not closed with '-->'");
+            at_ = text_.size();
+            return;
+        }
+        at_ = end + 3;
     }
 
     void skipPast(std::string_view terminator, const char* message) {
@@ -167,6 +318,9 @@ private:
             fail(attribute.valueOffset - 1, "the value of attribute '" + attribute.name + "' is not closed");
             return false;
         }
+        for (std::size_t i = attribute.valueOffset; i < end; ++i) {
+            if (text_[i] == '&') checkReference(i);
+        }
         at_ = end + 1;
         tag.attributes.push_back(std::move(attribute));
         return true;
@@ -176,6 +330,7 @@ private:
     std::size_t at_ = 0;
     std::vector<OpenElement> open_;
     ScanResult result_;
+    bool stopped_ = false;
 };
 
 }  // namespace

@@ -1,8 +1,9 @@
 #pragma once
 // A small XML tokenizer that tinyxml2 lacks: it records where each start tag and attribute sits, and finds the
-// exact position of a syntax error. tinyxml2 still builds the document; this only supplies positions.
+// exact position of every well-formedness error, including those tinyxml2 lets through (invalid UTF-8, control
+// characters, '--' inside a comment, a '&' that begins no reference). tinyxml2 still builds the document; this
+// only supplies positions and the verdict.
 #include <cstddef>
-#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -30,7 +31,9 @@ struct SyntaxError {
 
 struct ScanResult {
     std::vector<ScannedTag> startTags;  // in document order, as tinyxml2 visits elements depth-first
-    std::optional<SyntaxError> error;   // the first problem, if any
+    // Errors in document order. A broken structure (a tag left open, a mismatched end tag) ends the scan at its
+    // first error; a bad character or reference does not, so every one of those before it is reported.
+    std::vector<SyntaxError> errors;
 };
 
 ScanResult scanXml(std::string_view text);
