@@ -49,21 +49,21 @@ std::vector<Transition> readTransition(const MarkupNode& element, std::optional<
     checkAttributes(element, findElement("transition")->attributes, sink);
     checkNoText(element, sink);
     checkNoChildren(element, sink);
+    // Every attribute is checked even when a required one is missing, so that one error does not hide the next.
     const MarkupAttribute* property = requireAttribute(element, "property", sink);
     const MarkupAttribute* duration = requireAttribute(element, "duration", sink);
-    if (!property || !duration) return {};
     Transition transition;
-    bool ok = true;
+    bool ok = property && duration;
     // Inside a class or id style: the property of that name of whichever class a widget it reaches is.
     std::vector<const PropertyDescriptor*> properties;
-    if (kind) {
+    if (property && kind) {
         if (const PropertyDescriptor* own = findProperty(*kind, property->value)) properties.push_back(own);
-    } else {
+    } else if (property) {
         properties = propertiesNamed(property->value, types);
     }
     const bool named = !properties.empty();
     std::erase_if(properties, [](const PropertyDescriptor* p) { return !isAnimatable(p->type); });
-    if (properties.empty()) {
+    if (property && properties.empty()) {
         if (named) {
             sink.error(property->valueSite, "'" + property->value + "' cannot be animated: it has no values in between; "
                                                                      "numbers, angles, colours and lengths can");
@@ -76,10 +76,12 @@ std::vector<Transition> readTransition(const MarkupNode& element, std::optional<
         }
         ok = false;
     }
-    if (auto seconds = readDuration(*duration, sink)) {
-        transition.durationSeconds = *seconds;
-    } else {
-        ok = false;
+    if (duration) {
+        if (auto seconds = readDuration(*duration, sink)) {
+            transition.durationSeconds = *seconds;
+        } else {
+            ok = false;
+        }
     }
     if (const MarkupAttribute* delay = element.attribute("delay")) {
         if (auto seconds = readDuration(*delay, sink)) {

@@ -97,16 +97,18 @@ bool isComponentName(std::string_view name) {
 void ComponentLibrary::define(const MarkupNode& element, DiagnosticSink& sink) {
     checkAttributes(element, findElement("component")->attributes, sink);
     checkNoText(element, sink);
+    // A component with a missing or invalid name is not defined, but its parameters and the shape of its body
+    // are still checked, so that one error does not hide the next.
     const MarkupAttribute* name = requireAttribute(element, "name", sink);
-    if (!name) return;
-    if (!isComponentName(name->value)) {
+    const bool validName = name && isComponentName(name->value);
+    if (name && !validName) {
         reportInvalidValue(*name, "expected a name that starts with a capital letter (Card, SettingRow), so that "
                                   "it cannot be mistaken for a built-in element",
                            sink);
-        return;
     }
+    const std::string described = validName ? "component <" + name->value + ">" : "a component";
     ComponentDefinition definition;
-    definition.name = name->value;
+    if (validName) definition.name = name->value;
     definition.element = &element;
     for (const MarkupNode& child : element.children) {
         if (!child.isElement()) continue;
@@ -136,7 +138,7 @@ void ComponentLibrary::define(const MarkupNode& element, DiagnosticSink& sink) {
         }
     }
     if (!definition.body) {
-        sink.error(element.site, "component <" + definition.name + "> has no body; it needs one root element");
+        sink.error(element.site, described + " has no body; it needs one root element");
         return;
     }
     int slots = 0;
@@ -145,9 +147,10 @@ void ComponentLibrary::define(const MarkupNode& element, DiagnosticSink& sink) {
         return;
     }
     if (containsSlot(*definition.body, slots) && slots > 1) {
-        sink.error(element.site, "component <" + definition.name + "> has more than one <slot/>");
+        sink.error(element.site, described + " has more than one <slot/>");
         return;
     }
+    if (!validName) return;
     if (!components_.emplace(definition.name, definition).second) {
         sink.error(name->valueSite, "component <" + definition.name + "> is defined twice");
     }

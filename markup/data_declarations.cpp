@@ -58,14 +58,15 @@ std::vector<DataDeclaration> readData(std::span<const MarkupNode* const> dataEle
             checkAttributes(value, findElement("value")->attributes, sink);
             checkNoText(value, sink);
             checkNoChildren(value, sink);
+            // Each attribute is checked even when another is missing or wrong, so that one error does not hide
+            // the next; a default is checked against a type only when the type is known.
             const MarkupAttribute* name = requireAttribute(value, "name", sink);
             const MarkupAttribute* type = requireAttribute(value, "type", sink);
-            if (!name || !type) continue;
-            if (!isDataPath(name->value)) {
+            const bool validName = name && isDataPath(name->value);
+            if (name && !validName) {
                 reportInvalidValue(*name, "expected a data path (names joined by dots, such as player.volume)", sink);
-                continue;
             }
-            const std::optional<std::size_t> typeIndex = readEnum(*type, dataTypeNames(), sink);
+            const std::optional<std::size_t> typeIndex = type ? readEnum(*type, dataTypeNames(), sink) : std::nullopt;
             if (!typeIndex) continue;
             const auto dataType = static_cast<DataType>(*typeIndex);
             DataValue initial = zeroOf(dataType);
@@ -77,6 +78,7 @@ std::vector<DataDeclaration> readData(std::span<const MarkupNode* const> dataEle
                 }
                 initial = std::move(*parsed);
             }
+            if (!validName) continue;
             if (!declared.insert(name->value).second) {
                 sink.error(name->valueSite, "data value '" + name->value + "' is declared twice");
                 continue;

@@ -26,25 +26,43 @@ public:
         checkNoText(element, sink_);
         checkNoChildren(element, sink_);
         const MarkupAttribute* name = requireAttribute(element, "name", sink_);
-        if (!name) return;
-        if (!isName(name->value)) {
-            reportInvalidValue(*name, "expected a name (a letter or '_', then letters, digits, '_', '-' or '.')", sink_);
-        } else if (builtinMaterial(name->value)) {
-            sink_.error(name->valueSite, "material '" + name->value + "' is built in; give yours another name and "
-                                                                      "extend it");
-        } else if (!definitions_.emplace(name->value, Definition{&element}).second) {
-            sink_.error(name->valueSite, "material '" + name->value + "' is defined twice");
-        } else {
+        if (name && claim(*name, element)) {
             order_.push_back(name->value);
+            return;
         }
+        // Not defined under its name, but its other attributes are still checked, so that one error does not
+        // hide the next.
+        unnamed_.push_back(&element);
     }
 
     MaterialTable resolveAll() {
         for (const std::string& name : order_) resolve(name);
+        for (const MarkupNode* element : unnamed_) {
+            Material scratch;
+            if (const MarkupAttribute* extends = element->attribute("extends")) scratch = base(*extends);
+            apply(*element, scratch);
+        }
         return std::move(resolved_);
     }
 
 private:
+    bool claim(const MarkupAttribute& name, const MarkupNode& element) {
+        if (!isName(name.value)) {
+            reportInvalidValue(name, "expected a name (a letter or '_', then letters, digits, '_', '-' or '.')", sink_);
+            return false;
+        }
+        if (builtinMaterial(name.value)) {
+            sink_.error(name.valueSite, "material '" + name.value + "' is built in; give yours another name and "
+                                                                    "extend it");
+            return false;
+        }
+        if (!definitions_.emplace(name.value, Definition{&element}).second) {
+            sink_.error(name.valueSite, "material '" + name.value + "' is defined twice");
+            return false;
+        }
+        return true;
+    }
+
     Material resolve(const std::string& name) {
         Definition& definition = definitions_.at(name);
         if (definition.state == Definition::State::Resolved) return resolved_.at(name);
@@ -65,7 +83,9 @@ private:
         if (found == definitions_.end()) {
             std::vector<std::string_view> names = builtinMaterialNames();
             for (const std::string& defined : order_) names.push_back(defined);
-            sink_.error(extends.valueSite, "unknown material '" + extends.value + "'" + didYouMean(extends.value, names));
+            sink_.unresolved(Severity::Error, extends.valueSite,
+                             "unknown material '" + extends.value + "'" + didYouMean(extends.value, names),
+                             "material '" + extends.value + "'");
             return {};
         }
         if (found->second.state == Definition::State::Resolving) {
@@ -149,6 +169,7 @@ private:
     DiagnosticSink& sink_;
     std::unordered_map<std::string, Definition> definitions_;
     std::vector<std::string> order_;
+    std::vector<const MarkupNode*> unnamed_;  // definitions with a missing, invalid or taken name
     std::vector<std::string> chain_;
     MaterialTable resolved_;
 };
