@@ -1,6 +1,7 @@
 #include "diagnostic_sink.h"
 
 #include <algorithm>
+#include <limits>
 
 namespace glint::markup {
 
@@ -33,10 +34,30 @@ void DiagnosticSink::fileError(const std::string& file, std::string message) {
     entries_.push_back({{}, entries_.size(), std::move(d)});
 }
 
+void DiagnosticSink::unresolved(Severity severity, Site site, std::string message, std::string reference) {
+    if (!fragmentRoot_) {
+        report(severity, site, std::move(message));
+        return;
+    }
+    if (std::find(leftToIncluder_.begin(), leftToIncluder_.end(), reference) == leftToIncluder_.end()) {
+        leftToIncluder_.push_back(std::move(reference));
+    }
+}
+
+void DiagnosticSink::noteWhatIsLeft() {
+    if (!fragmentRoot_ || leftToIncluder_.empty()) return;
+    std::string list;
+    for (const std::string& reference : leftToIncluder_) list += (list.empty() ? "" : ", ") + reference;
+    report(Severity::Note, *fragmentRoot_, "checked alone; left to the file that includes it: " + list);
+    entries_.back().order = {std::numeric_limits<std::size_t>::max()};  // read after the whole document
+}
+
 std::vector<Diagnostic> DiagnosticSink::take() {
     std::stable_sort(entries_.begin(), entries_.end(), [](const Entry& a, const Entry& b) {
         return std::tie(a.order, a.sequence) < std::tie(b.order, b.sequence);
     });
+    fragmentRoot_.reset();
+    leftToIncluder_.clear();
     std::vector<Diagnostic> out;
     out.reserve(entries_.size());
     for (Entry& entry : entries_) out.push_back(std::move(entry.diagnostic));

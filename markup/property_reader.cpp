@@ -49,7 +49,8 @@ std::optional<PropertyValue> PropertyReader::valueFor(const PropertyDescriptor& 
         std::vector<std::string_view> names = builtinMaterialNames();
         for (const auto& entry : behaviour.materials) names.push_back(entry.first);
         expected.clear();
-        sink.error(a.valueSite, "unknown material '" + a.value + "'" + didYouMean(a.value, names));
+        sink.unresolved(Severity::Error, a.valueSite, "unknown material '" + a.value + "'" + didYouMean(a.value, names),
+                        "material '" + a.value + "'");
         return std::nullopt;
     }
     return value;

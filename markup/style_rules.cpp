@@ -96,42 +96,51 @@ void StyleSheet::add(const MarkupNode& style, const PropertyReader& reader) {
     DiagnosticSink& sink = reader.sink;
     checkNoText(style, sink);
     const MarkupAttribute* selectorAttribute = requireAttribute(style, "selector", sink);
-    if (!selectorAttribute) return;
     std::string error;
-    const std::optional<std::vector<Selector>> selectors = parseSelectors(selectorAttribute->value, reader.behaviour.widgetTypes, error);
+    std::optional<std::vector<Selector>> selectors;
+    if (selectorAttribute) selectors = parseSelectors(selectorAttribute->value, reader.behaviour.widgetTypes, error);
+    if (selectorAttribute && !selectors) reportInvalidValue(*selectorAttribute, error, sink);
     if (!selectors) {
-        reportInvalidValue(*selectorAttribute, error, sink);
+        // The style applies to nothing, but what it sets is still read, as a class style's would be, so that one
+        // error does not hide the next.
+        readRule(style, Selector{}, reader);
         return;
     }
     for (const Selector& selector : *selectors) {
-        StyleRule rule;
-        rule.selector = selector;
+        StyleRule rule = readRule(style, selector, reader);
         rule.selectorText = selectorAttribute->value;
         rule.site = selectorAttribute->valueSite;
         rule.order = rules_.size();
-        for (const MarkupAttribute& a : style.attributes) {
-            if (a.name == "selector") continue;
-            if (!selector.element) {
-                for (PropertySetting& setting : reader.readForAnyClass(a, "style", PropertyPlace::Style)) {
-                    rule.settings.push_back(std::move(setting));
-                }
-            } else if (auto read = reader.read(a, *selector.element, "style", PropertyPlace::Style)) {
-                rule.settings.push_back(std::get<PropertySetting>(*read));
-            }
-        }
-        for (const MarkupNode& child : style.children) {
-            if (!child.isElement()) continue;
-            if (child.name == "state") {
-                if (auto state = readState(child, selector.element, reader)) mergeStates(rule.states, {*state});
-            } else if (child.name == "transition") {
-                mergeTransitions(rule.transitions, readTransition(child, selector.element, reader.behaviour.widgetTypes, sink));
-            } else {
-                sink.error(child.site, "<" + child.name + "> is not allowed in <style>; it holds <state> and "
-                                                          "<transition> elements");
-            }
-        }
         rules_.push_back(std::move(rule));
     }
+}
+
+StyleRule StyleSheet::readRule(const MarkupNode& style, const Selector& selector, const PropertyReader& reader) {
+    DiagnosticSink& sink = reader.sink;
+    StyleRule rule;
+    rule.selector = selector;
+    for (const MarkupAttribute& a : style.attributes) {
+        if (a.name == "selector") continue;
+        if (!selector.element) {
+            for (PropertySetting& setting : reader.readForAnyClass(a, "style", PropertyPlace::Style)) {
+                rule.settings.push_back(std::move(setting));
+            }
+        } else if (auto read = reader.read(a, *selector.element, "style", PropertyPlace::Style)) {
+            rule.settings.push_back(std::get<PropertySetting>(*read));
+        }
+    }
+    for (const MarkupNode& child : style.children) {
+        if (!child.isElement()) continue;
+        if (child.name == "state") {
+            if (auto state = readState(child, selector.element, reader)) mergeStates(rule.states, {*state});
+        } else if (child.name == "transition") {
+            mergeTransitions(rule.transitions, readTransition(child, selector.element, reader.behaviour.widgetTypes, sink));
+        } else {
+            sink.error(child.site, "<" + child.name + "> is not allowed in <style>; it holds <state> and "
+                                                      "<transition> elements");
+        }
+    }
+    return rule;
 }
 
 std::vector<const StyleRule*> StyleSheet::matching(const WidgetClass& widgetClass, std::string_view id,
@@ -154,7 +163,10 @@ void StyleSheet::warnUnmatched(DiagnosticSink& sink) const {
         const bool listMatched = std::any_of(rules_.begin(), rules_.end(), [&](const StyleRule& other) {
             return other.matched && other.site.file == rule.site.file && other.site.offset == rule.site.offset;
         });
-        if (!listMatched) sink.warning(rule.site, "style '" + rule.selectorText + "' matches no widget");
+        if (!listMatched) {
+            sink.unresolved(Severity::Warning, rule.site, "style '" + rule.selectorText + "' matches no widget",
+                            "what style '" + rule.selectorText + "' matches");
+        }
     }
 }
 

@@ -49,6 +49,9 @@ public:
     void warnUnmatched(DiagnosticSink& sink) const;
 
 private:
+    // The rule `style` makes for one selector of its list (one with no element reads as a class style).
+    static StyleRule readRule(const MarkupNode& style, const Selector& selector, const PropertyReader& reader);
+
     std::vector<StyleRule> rules_;
 };
 

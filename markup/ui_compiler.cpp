@@ -29,15 +29,18 @@ class UiCompiler {
 public:
     UiCompiler(const FileReader& reader, DiagnosticSink& sink) : sources_(reader), sink_(sink) {}
 
-    std::unique_ptr<UiTree> compile(const std::string& fileName, std::string text, const WidgetRegistry& widgetTypes) {
+    // `fragments` says what a <ui-fragment> root is: refused (a UI to load), or checked alone (`glint lint`).
+    std::unique_ptr<UiTree> compile(const std::string& fileName, std::string text, const WidgetRegistry& widgetTypes,
+                                    Fragments fragments) {
         const SourceFile& file = sources_.add(fileName, std::move(text));
         std::optional<MarkupDocument> document = parseMarkup(file, sink_);
         if (!document) return nullptr;
         MarkupNode& root = document->root();
-        if (root.name != "ui") {
+        const bool fragmentAlone = root.name == "ui-fragment" && fragments == Fragments::CheckAlone;
+        if (root.name != "ui" && !fragmentAlone) {
             sink_.error(root.site, "the root element must be <ui>, not <" + root.name + ">" +
-                                       (root.name == "ui-fragment" ? " (a fragment is checked through the <ui> that "
-                                                                     "includes it)"
+                                       (root.name == "ui-fragment" ? " (a fragment is loaded through the <ui> that "
+                                                                     "includes it; glint lint checks it alone)"
                                                                    : ""));
             return nullptr;
         }
@@ -49,18 +52,54 @@ public:
         tree->root.kind = WidgetKind::Stack;
         tree->root.width = {Length::Unit::Fill, 0.0f};
         tree->root.height = {Length::Unit::Fill, 0.0f};
-        readUi(root, *tree);
+        if (fragmentAlone) {
+            // The fragment's children read as a <ui>'s would, where a fragment may hold the most.
+            sink_.checkFragmentAlone(root.site);
+            for (const MarkupAttribute& a : root.attributes) {
+                sink_.error(a.nameSite, "unknown attribute '" + a.name + "' on <ui-fragment>");
+            }
+            checkNoText(root, sink_);
+            readChildren(groupDefinitions(root), *tree);
+            sink_.noteWhatIsLeft();
+        } else {
+            checkAttributes(root, findElement("ui")->attributes, sink_);
+            checkNoText(root, sink_);
+            readUiAttributes(root, *tree);
+            readChildren(root, *tree);
+        }
         if (sink_.hasErrors()) return nullptr;
         visitWidgets(tree->root, [&](Widget& widget) { settleBehaviour(*tree, widget); });
         return tree;
     }
 
 private:
-    void readUi(const MarkupNode& element, UiTree& tree) {
-        checkAttributes(element, findElement("ui")->attributes, sink_);
-        checkNoText(element, sink_);
-        readUiAttributes(element, tree);
+    // A fragment included in <materials> holds <material> elements, one included in <data> <value> elements:
+    // alone, they are read as if their group element held them.
+    static MarkupNode groupDefinitions(const MarkupNode& fragment) {
+        MarkupNode grouped = fragment;
+        grouped.children.clear();
+        MarkupNode materials;
+        materials.name = "materials";
+        materials.site = fragment.site;
+        MarkupNode data;
+        data.name = "data";
+        data.site = fragment.site;
+        for (const MarkupNode& child : fragment.children) {
+            if (child.isElement() && child.name == "material") {
+                materials.children.push_back(child);
+            } else if (child.isElement() && child.name == "value") {
+                data.children.push_back(child);
+            } else {
+                grouped.children.push_back(child);
+            }
+        }
+        if (!materials.children.empty()) grouped.children.push_back(std::move(materials));
+        if (!data.children.empty()) grouped.children.push_back(std::move(data));
+        return grouped;
+    }
 
+    // The children of <ui>: definitions first (lighting, materials, data, styles, components), then the widgets.
+    void readChildren(const MarkupNode& element, UiTree& tree) {
         std::vector<const MarkupNode*> materials, data, styles, widgets;
         ComponentLibrary components;
         const MarkupNode* lighting = nullptr;
@@ -190,9 +229,10 @@ private:
 }  // namespace
 
 std::unique_ptr<UiTree> compileUi(const std::string& fileName, std::string text, const FileReader& reader,
-                                  const WidgetRegistry& widgetTypes, std::vector<Diagnostic>& diagnostics) {
+                                  const WidgetRegistry& widgetTypes, std::vector<Diagnostic>& diagnostics,
+                                  Fragments fragments) {
     DiagnosticSink sink;
-    std::unique_ptr<UiTree> tree = UiCompiler(reader, sink).compile(fileName, std::move(text), widgetTypes);
+    std::unique_ptr<UiTree> tree = UiCompiler(reader, sink).compile(fileName, std::move(text), widgetTypes, fragments);
     std::vector<Diagnostic> reported = sink.take();
     diagnostics.insert(diagnostics.end(), reported.begin(), reported.end());
     return tree;

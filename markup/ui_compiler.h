@@ -14,9 +14,16 @@
 
 namespace glint::markup {
 
+// What a file whose root is <ui-fragment> (an included file) gives. Refuse: an error, as a UI cannot be one.
+// CheckAlone (`glint lint`): its children are checked as a <ui>'s would be, every element, attribute and value,
+// and what only the including file can settle (data it binds, materials and components it uses, what its styles
+// match, where its <slot/> is) is left out and named in one note; a clean fragment gives a tree.
+enum class Fragments { Refuse, CheckAlone };
+
 // `fileName` names the text in diagnostics and anchors relative paths; `reader` reads included files;
 // `widgetTypes` are the custom elements the markup may use.
 std::unique_ptr<UiTree> compileUi(const std::string& fileName, std::string text, const FileReader& reader,
-                                  const WidgetRegistry& widgetTypes, std::vector<Diagnostic>& diagnostics);
+                                  const WidgetRegistry& widgetTypes, std::vector<Diagnostic>& diagnostics,
+                                  Fragments fragments = Fragments::Refuse);
 
 }  // namespace glint::markup

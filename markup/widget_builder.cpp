@@ -75,6 +75,11 @@ std::unique_ptr<Widget> WidgetBuilder::build(const MarkupNode& element) {
 }
 
 void WidgetBuilder::reportMisplaced(const MarkupNode& element) {
+    if (element.name == "slot") {
+        // A fragment may be included in a component's body.
+        sink_.unresolved(Severity::Error, element.site, placeOf(element.name), "where its <slot/> is");
+        return;
+    }
     if (findElement(element.name)) {
         sink_.error(element.site, placeOf(element.name));
         return;
@@ -82,7 +87,12 @@ void WidgetBuilder::reportMisplaced(const MarkupNode& element) {
     std::vector<std::string_view> names(elementNames().begin(), elementNames().end());
     for (std::string_view component : components_.names()) names.push_back(component);
     for (const WidgetType& custom : tree_.behaviour.widgetTypes.types()) names.push_back(custom.element());
-    sink_.error(element.site, "unknown element <" + element.name + ">" + didYouMean(element.name, names, "<", ">"));
+    std::string message = "unknown element <" + element.name + ">" + didYouMean(element.name, names, "<", ">");
+    if (isComponentName(element.name)) {
+        sink_.unresolved(Severity::Error, element.site, std::move(message), "component <" + element.name + ">");
+    } else {
+        sink_.error(element.site, std::move(message));
+    }
 }
 
 std::unique_ptr<Widget> WidgetBuilder::buildInstance(const MarkupNode& instance) {
@@ -163,8 +173,11 @@ std::unique_ptr<Widget> WidgetBuilder::buildWidget(const MarkupNode& element, co
             return b.property == transition->property;
         });
         if (!changedByState && !changedByBinding) {
-            sink_.warning(t->site, "transition of '" + std::string(transition->property->name) +
-                                       "' has no effect: no state or binding of this <" + element.name + "> changes it");
+            // The including file's styles may give it states.
+            sink_.unresolved(Severity::Warning, t->site,
+                             "transition of '" + std::string(transition->property->name) +
+                                 "' has no effect: no state or binding of this <" + element.name + "> changes it",
+                             "what triggers the transition of '" + std::string(transition->property->name) + "'");
         }
     }
     mergeTransitions(transitions, ownTransitions);
@@ -214,10 +227,12 @@ void WidgetBuilder::bind(Widget& widget, const BindingRequest& request) {
         std::vector<std::string_view> paths;
         for (const auto& entry : dataTypes_) paths.push_back(entry.first);
         const std::string hint = didYouMean(request.path, paths);
-        sink_.error(a.valueSite, "binding to undeclared data '" + request.path + "'" +
-                                     (hint.empty() ? "; declare it in <data> with <value name=\"" + request.path +
-                                                         "\" type=\"...\"/>"
-                                                   : hint));
+        sink_.unresolved(Severity::Error, a.valueSite,
+                         "binding to undeclared data '" + request.path + "'" +
+                             (hint.empty() ? "; declare it in <data> with <value name=\"" + request.path +
+                                                 "\" type=\"...\"/>"
+                                           : hint),
+                         "data '" + request.path + "'");
         return;
     }
     if (!canBind(*request.property, declared->second)) {

@@ -42,6 +42,37 @@ TEST(Cli, MalformedUiGivesOneErrorLineAndExitOne) {
     EXPECT_NE(run.output.find(ui + ":4:3: error: closing tag </row> does not match <button>"), std::string::npos);
 }
 
+// An include fragment is linted for everything it can be checked for alone; what needs the including file is
+// named in one note instead of reported.
+TEST(Cli, LintChecksAFragmentAlone) {
+    const std::string fragment = test::outputPath("cli/fragment.xml");
+    std::ofstream(fragment) << "<ui-fragment>\n"
+                               "  <material name=\"brass\" extends=\"gold\"/>\n"
+                               "  <style selector=\".primary\" opacity=\"0.5\"/>\n"
+                               "  <slider value=\"{player.volume}\" material=\"rubber\"/>\n"
+                               "  <Card/>\n"
+                               "  <buton/>\n"
+                               "  <label font-size=\"huge\"/>\n"
+                               "</ui-fragment>\n";
+    const ProgramRun run = runGlint("lint " + fragment);
+    std::printf("%s", run.output.c_str());
+    EXPECT_EQ(run.exitCode, 1);
+    EXPECT_EQ(countLinesContaining(run.output, ": error: "), 2);
+    EXPECT_NE(run.output.find(fragment + ":6:3: error: unknown element <buton>"), std::string::npos);
+    EXPECT_NE(run.output.find(fragment + ":7:21: error: invalid value 'huge' for 'font-size'"), std::string::npos);
+    EXPECT_NE(run.output.find(fragment + ":1:1: note: checked alone; left to the file that includes it: material "
+                                         "'rubber', data 'player.volume', component <Card>, what style '.primary' "
+                                         "matches"),
+              std::string::npos);
+
+    // The shipped fragment is clean alone, and a <ui> is still checked as the runtime loads it.
+    const ProgramRun rows = runGlint("lint " + test::sourcePath("samples/settings/parts/setting-rows.xml"));
+    EXPECT_EQ(rows.exitCode, 0) << rows.output;
+    const ProgramRun settings = runGlint("lint " + test::sourcePath("samples/settings/settings.xml"));
+    EXPECT_EQ(settings.exitCode, 0) << settings.output;
+    EXPECT_EQ(settings.output, "");
+}
+
 TEST(Cli, UnusableEnvironmentIsNamedAndExitsOne) {
     const std::string corrupt = test::outputPath("cli/corrupt.hdr");
     std::ofstream(corrupt) << "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 4 +X 8\ngarbage";

@@ -71,14 +71,24 @@ inline void fuzzMarkupOnce(const std::string& text) {
     std::size_t lines = 1;
     for (const char c : text) lines += c == '\n' ? 1 : 0;
 
+    const auto checkDiagnostics = [&](const std::vector<glint::Diagnostic>& diagnostics) {
+        for (const glint::Diagnostic& d : diagnostics) {
+            if (d.file == "fuzz.xml") check(d.line >= 1 && static_cast<std::size_t>(d.line) <= lines, "line inside the file");
+            check(d.column >= 1, "a column");
+            (void)glint::formatDiagnostic(d);
+        }
+    };
+    // As `glint lint` reads it: a <ui-fragment> checked alone.
+    std::vector<glint::Diagnostic> linted;
+    const bool lintedTree = glint::markup::compileUi("fuzz.xml", text, readFuzzFile, fuzzWidgetTypes(), linted,
+                                                     glint::markup::Fragments::CheckAlone) != nullptr;
+    check(lintedTree != glint::hasErrors(linted), "a linted tree exactly when there is no error");
+    checkDiagnostics(linted);
+
     std::vector<glint::Diagnostic> diagnostics;
     std::unique_ptr<glint::UiTree> tree = glint::markup::compileUi("fuzz.xml", text, readFuzzFile, fuzzWidgetTypes(), diagnostics);
     check(!tree == glint::hasErrors(diagnostics), "a tree exactly when there is no error");
-    for (const glint::Diagnostic& d : diagnostics) {
-        if (d.file == "fuzz.xml") check(d.line >= 1 && static_cast<std::size_t>(d.line) <= lines, "line inside the file");
-        check(d.column >= 1, "a column");
-        (void)glint::formatDiagnostic(d);
-    }
+    checkDiagnostics(diagnostics);
     if (tree) {
         glint::connectBindings(*tree);
         tree->behaviour.handlers->registerHandler("h", [](const glint::Event&) {});

@@ -375,6 +375,71 @@ const DiagnosticCase kCases[] = {
      "case.xml:4:3: error: closing tag </column> does not match <row>\n"
      "   </column>\n"
      "   ^\n"},
+    {"InvalidUtf8InAnAttributeValue",
+     "<ui>\n  <label text=\"caf\xE9\"/>\n</ui>",
+     "case.xml:2:19: error: invalid UTF-8: byte 0xE9 begins a character that the bytes after it do not complete "
+     "(markup files are UTF-8)\n"
+     "   <label text=\"caf\xE9\"/>\n"
+     "                   ^\n"},
+    {"DoubleHyphenInAComment",
+     "<ui>\n  <!-- snap it with --env studio -->\n</ui>",
+     "case.xml:2:21: error: '--' is not allowed inside a comment; a comment ends at the first '--', which must be "
+     "'-->'\n"
+     "   <!-- snap it with --env studio -->\n"
+     "                     ^\n"},
+    {"AmpersandsThatBeginNoReference",
+     "<ui>\n  <label id=\"a\" text=\"Salt & pepper\"/>\n  <label text=\"&copy; 2026\"/>\n</ui>",
+     "case.xml:2:28: error: '&' begins no reference; write &amp; for the character '&'\n"
+     "   <label id=\"a\" text=\"Salt & pepper\"/>\n"
+     "                            ^\n"
+     "case.xml:3:16: error: unknown entity '&copy;': XML knows &amp; &lt; &gt; &quot; &apos; and character "
+     "references such as &#160;\n"
+     "   <label text=\"&copy; 2026\"/>\n"
+     "                ^\n"},
+    {"MaterialReportsEveryError",
+     "<ui>\n  <materials>\n    <material tint=\"#12\"/>\n  </materials>\n</ui>",
+     "case.xml:3:5: error: missing required attribute 'name' on <material>\n"
+     "     <material tint=\"#12\"/>\n"
+     "     ^\n"
+     "case.xml:3:21: error: invalid value '#12' for 'tint': expected a colour (#rgb, #rrggbb, #rrggbbaa or a name)\n"
+     "     <material tint=\"#12\"/>\n"
+     "                     ^\n"},
+    {"TransitionReportsEveryError",
+     "<ui>\n  <button>\n    <transition duration=\"fast\"/>\n  </button>\n</ui>",
+     "case.xml:3:5: error: missing required attribute 'property' on <transition>\n"
+     "     <transition duration=\"fast\"/>\n"
+     "     ^\n"
+     "case.xml:3:27: error: invalid value 'fast' for 'duration': expected a duration from 0 to 60 seconds with its "
+     "unit (150ms or 0.2s)\n"
+     "     <transition duration=\"fast\"/>\n"
+     "                           ^\n"},
+    {"ValueReportsEveryError",
+     "<ui>\n  <data>\n    <value name=\"9lives\" type=\"nmber\"/>\n  </data>\n</ui>",
+     "case.xml:3:18: error: invalid value '9lives' for 'name': expected a data path (names joined by dots, such as "
+     "player.volume)\n"
+     "     <value name=\"9lives\" type=\"nmber\"/>\n"
+     "                  ^\n"
+     "case.xml:3:32: error: invalid value 'nmber' for 'type': expected one of number, boolean, text, color; did you "
+     "mean 'number'?\n"
+     "     <value name=\"9lives\" type=\"nmber\"/>\n"
+     "                                ^\n"},
+    {"StyleWithoutSelectorStillChecksWhatItSets",
+     "<ui>\n  <style opacity=\"lots\"/>\n</ui>",
+     "case.xml:2:3: error: missing required attribute 'selector' on <style>\n"
+     "   <style opacity=\"lots\"/>\n"
+     "   ^\n"
+     "case.xml:2:19: error: invalid value 'lots' for 'opacity': expected a number from 0 to 1\n"
+     "   <style opacity=\"lots\"/>\n"
+     "                   ^\n"},
+    {"ComponentWithoutNameStillChecksItsParameters",
+     "<ui>\n  <component>\n    <param name=\"1st\"/>\n    <label/>\n  </component>\n</ui>",
+     "case.xml:2:3: error: missing required attribute 'name' on <component>\n"
+     "   <component>\n"
+     "   ^\n"
+     "case.xml:3:18: error: invalid value '1st' for 'name': expected a name (a letter or '_', then letters, digits, "
+     "'_' or '-')\n"
+     "     <param name=\"1st\"/>\n"
+     "                  ^\n"},
 };
 
 class ExactDiagnostic : public testing::TestWithParam<DiagnosticCase> {};

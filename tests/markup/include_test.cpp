@@ -1,5 +1,7 @@
 // <include>: fragments splice into the including file; their diagnostics name the included file and the chain
 // of includes that led there; missing files and cycles are errors at the src attribute.
+#include "markup/include_expander.h"
+#include "markup/ui_compiler.h"
 #include "markup_test_support.h"
 
 #include <gtest/gtest.h>
@@ -93,6 +95,35 @@ TEST(Include, IncludedRootMustBeAFragment) {
               folder.string() + "/part.xml:1:1: error: the root element of an included file must be <ui-fragment>, "
                                 "not <ui>\n <ui>\n ^\n" +
                   main + ":2:3: note: included from here\n");
+}
+
+// `glint lint` of a fragment: what a fragment included in <materials> or <data> holds is checked as there, and
+// a reference to the including file's definitions is named in the closing note, not reported.
+TEST(Include, FragmentCheckedAloneReadsDefinitionsAsTheirGroupWould) {
+    const std::string fragment = "<ui-fragment>\n"
+                                 "  <material name=\"brass\" extends=\"bronze\" roughness=\"2\"/>\n"
+                                 "  <value name=\"a.b\" type=\"number\" default=\"x\"/>\n"
+                                 "</ui-fragment>\n";
+    std::vector<Diagnostic> alone;
+    EXPECT_FALSE(markup::compileUi("part.xml", fragment, markup::readFileFromDisk, {}, alone,
+                                   markup::Fragments::CheckAlone));
+    EXPECT_EQ(test::printed(alone),
+              "part.xml:2:54: error: invalid value '2' for 'roughness': expected a number from 0 to 1\n"
+              "   <material name=\"brass\" extends=\"bronze\" roughness=\"2\"/>\n"
+              "                                                      ^\n"
+              "part.xml:3:44: error: invalid value 'x' for 'default': expected a number\n"
+              "   <value name=\"a.b\" type=\"number\" default=\"x\"/>\n"
+              "                                            ^\n"
+              "part.xml:1:1: note: checked alone; left to the file that includes it: material 'bronze'\n"
+              " <ui-fragment>\n"
+              " ^\n");
+
+    // Loaded as a UI, a fragment is refused.
+    std::vector<Diagnostic> loaded;
+    EXPECT_FALSE(markup::compileUi("part.xml", fragment, markup::readFileFromDisk, {}, loaded));
+    ASSERT_EQ(loaded.size(), 1u);
+    EXPECT_EQ(loaded[0].message, "the root element must be <ui>, not <ui-fragment> (a fragment is loaded through the "
+                                 "<ui> that includes it; glint lint checks it alone)");
 }
 
 TEST(Include, SyntaxErrorInAnIncludedFileIsReportedThereAndTheIncluderStillChecked) {

@@ -1,11 +1,15 @@
-// glint lint [--werror] UI.xml...: checks UI files as the runtime loads them and prints every diagnostic.
+// glint lint [--werror] UI.xml...: checks UI files as the runtime loads them and prints every diagnostic; an
+// include fragment is checked for what it can be alone (markup/ui_compiler.h, Fragments::CheckAlone).
 // Exit 0 when clean, 1 when any file has errors (or warnings, with --werror), 2 for a usage mistake.
-#include <glint/Ui.h>
+#include <glint/Diagnostic.h>
 
 #include "commands.h"
+#include "markup/include_expander.h"
+#include "markup/ui_compiler.h"
 
 #include <algorithm>
 #include <cstdio>
+#include <optional>
 
 namespace glint::cli {
 
@@ -28,11 +32,17 @@ int lintCommand(const std::vector<std::string>& arguments) {
     }
     int failures = 0;
     for (const std::string& path : paths) {
-        const UiLoadResult result = Ui::loadFile(path);
-        for (const Diagnostic& diagnostic : result.diagnostics) std::fputs(formatDiagnostic(diagnostic).c_str(), stderr);
-        const bool warned = std::any_of(result.diagnostics.begin(), result.diagnostics.end(),
+        std::vector<Diagnostic> diagnostics;
+        if (std::optional<std::string> text = markup::readFileFromDisk(path)) {
+            markup::compileUi(path, std::move(*text), markup::readFileFromDisk, {}, diagnostics,
+                              markup::Fragments::CheckAlone);
+        } else {
+            diagnostics.push_back({Severity::Error, path, 0, 0, "cannot open UI file", {}, {}});
+        }
+        for (const Diagnostic& diagnostic : diagnostics) std::fputs(formatDiagnostic(diagnostic).c_str(), stderr);
+        const bool warned = std::any_of(diagnostics.begin(), diagnostics.end(),
                                         [](const Diagnostic& d) { return d.severity == Severity::Warning; });
-        if (!result.ui || (warningsAreErrors && warned)) ++failures;
+        if (hasErrors(diagnostics) || (warningsAreErrors && warned)) ++failures;
     }
     return failures == 0 ? 0 : 1;
 }
