@@ -74,15 +74,16 @@ Result<MergeStats> CameraPipeline::mergeCamera(const std::vector<RawFrame>& fram
     std::array<Exposure, kMaxExposures> exposures{};
     for (std::size_t i = 0; i < frames.size(); ++i) {
         const RawFrame& frame = frames[i];
-        const std::string exposure = std::string(name) + " exposure " + std::to_string(i) + ": ";
+        // Named only for an error, so that an update allocates nothing.
+        const auto exposure = [&] { return std::string(name) + " exposure " + std::to_string(i) + ": "; };
         if (frame.width != camera.width() || frame.height != camera.height()) {
-            return Error{exposure + "frame is " + std::to_string(frame.width) + "x" + std::to_string(frame.height) +
+            return Error{exposure() + "frame is " + std::to_string(frame.width) + "x" + std::to_string(frame.height) +
                          ", the camera is configured for " + std::to_string(camera.width()) + "x" + std::to_string(camera.height())};
         }
         Rgba8Image& codes = buffers.codes[i];
         if (codes.width() != grid.width || codes.height() != grid.height) codes = Rgba8Image(grid.width, grid.height);  // first update
         if (Result<bool> decoded = decodeFrame(frame, codes.view(), grid.stride); !decoded) {
-            return Error{exposure + decoded.error()};
+            return Error{exposure() + decoded.error()};
         }
         exposures[i] = {codes.view(), frame.exposureSeconds * frame.analogueGain};
     }
