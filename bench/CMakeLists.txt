@@ -3,7 +3,7 @@ add_executable(lighting_bench lighting_bench.cpp)
 # The brute-force baselines are the tests' references (tests/lighting/lighting_reference.h).
 target_include_directories(lighting_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(lighting_bench PRIVATE glint_lighting benchmark::benchmark glint_warnings)
-add_executable(update_bench update_bench.cpp)
+add_executable(update_bench update_bench.cpp allocation_count.cpp)
 target_link_libraries(update_bench PRIVATE glint_capture glint_camera glint_lighting benchmark::benchmark glint_warnings ${OpenCV_LIBS})
 target_include_directories(update_bench SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_compile_definitions(update_bench PRIVATE GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
