@@ -1,5 +1,5 @@
-// Glint's lighting stages beside slow baselines in the same run. Ratios: divide the baseline's time by
-// Glint's (docs/lighting.md lists the measured numbers).
+// Glint's lighting stages beside slow baselines in the same run, each pair from the same source texels. Ratios:
+// divide the baseline's time by Glint's (docs/lighting.md lists the measured numbers).
 #include "lighting/diffuse_map.h"
 #include "lighting/environment_baker.h"
 #include "lighting/equirect.h"
@@ -39,7 +39,8 @@ void DiffuseConvolution64x32From256x128(benchmark::State& state) {
 }
 BENCHMARK(DiffuseConvolution64x32From256x128)->Unit(benchmark::kMillisecond);
 
-// The baseline: every output texel sums every source texel, double precision (tests/lighting/lighting_reference.h).
+// The baseline for the 128x64 source: every output texel sums every source texel, double precision
+// (tests/lighting/lighting_reference.h).
 void DiffuseBruteForce64x32From128x64(benchmark::State& state) {
     glint::RadianceImage diffuse(64, 32);
     for (auto _ : state) {
@@ -57,7 +58,18 @@ void SpecularChain5LevelsFrom256x128(benchmark::State& state) {
 }
 BENCHMARK(SpecularChain5LevelsFrom256x128)->Unit(benchmark::kMillisecond);
 
-// The baseline for one level: brute-force GGX over the whole 256x128 source, no cone, for level 2 (64x32).
+// One level, roughness 0.5 (64x32), from the same 256x128 source on both sides: Glint's prefilterGgx (the
+// source's spectrum included) and the baseline, brute-force GGX summing every source texel for every output
+// texel in double precision (tests/lighting/lighting_reference.h).
+void SpecularLevel2From256x128(benchmark::State& state) {
+    glint::RadianceImage level(64, 32);
+    for (auto _ : state) {
+        glint::prefilterGgx(studio(256, 128).view(), 0.5f, level.view());
+        benchmark::DoNotOptimize(level.data());
+    }
+}
+BENCHMARK(SpecularLevel2From256x128)->Unit(benchmark::kMillisecond);
+
 void SpecularBruteForceLevel2From256x128(benchmark::State& state) {
     glint::RadianceImage level(64, 32);
     for (auto _ : state) {
@@ -66,15 +78,6 @@ void SpecularBruteForceLevel2From256x128(benchmark::State& state) {
     }
 }
 BENCHMARK(SpecularBruteForceLevel2From256x128)->Unit(benchmark::kMillisecond);
-
-void SpecularLevel2From128x64(benchmark::State& state) {
-    glint::RadianceImage level(64, 32);
-    for (auto _ : state) {
-        glint::prefilterGgx(studio(128, 64).view(), 0.5f, level.view());
-        benchmark::DoNotOptimize(level.data());
-    }
-}
-BENCHMARK(SpecularLevel2From128x64)->Unit(benchmark::kMillisecond);
 
 void BakeEnvironment1024x512(benchmark::State& state) {
     for (auto _ : state) {
