@@ -19,6 +19,7 @@ Ui::~Ui() = default;
 PixelSize Ui::declaredSize() const { return tree_->declaredSize; }
 const LightingDeclaration& Ui::lighting() const { return tree_->lighting; }
 const DisplayDeclaration& Ui::display() const { return tree_->display; }
+const std::vector<std::string>& Ui::sourceFiles() const { return tree_->sourceFiles; }
 
 namespace {
 

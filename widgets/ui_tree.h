@@ -9,11 +9,13 @@
 #include <glm/vec3.hpp>
 
 #include <string>
+#include <vector>
 
 namespace glint {
 
 struct UiTree {
     std::string sourcePath;
+    std::vector<std::string> sourceFiles;  // what Ui::sourceFiles reports
     PixelSize declaredSize{640, 360};
     glm::vec3 background{0.0f};  // linear radiance behind every widget
     LightingDeclaration lighting;

@@ -43,6 +43,11 @@ public:
     // inspector); an empty image draws none. Uploaded once per call, not per frame.
     void setOverlayImage(Rgba8Image image);
 
+    // Forgets the pictures, material maps and meshes read so far, so that the next frame reads them from disk
+    // again and is drawn whole; a file that still cannot be read is reported again. A live editor calls it when
+    // one of Ui::sourceFiles changed. Needs the renderer's context, as render does; without it, does nothing.
+    void reloadFiles();
+
     // The backend's framebuffer as 8-bit sRGB, top row first; empty when render would fail for its context.
     Rgba8Image readPixels() const;
 

@@ -83,6 +83,11 @@ public:
     // over the data model (values and observers) and the registered handlers; when it does not, the current tree
     // keeps running. Returns the new file's diagnostics either way. Invalidates references into tree().
     std::vector<Diagnostic> reload();
+    // Every file the UI was built from, each once: the markup file, the files it includes, the pictures and
+    // models its widgets show, its materials' maps and the lighting's image. A reload that failed adds the files
+    // it looked for (an include that was missing, say), so that watching these for changes and calling reload()
+    // on one follows every edit a user makes.
+    const std::vector<std::string>& sourceFiles() const;
 
     // Advances transitions by `seconds` of the frame clock.
     void update(double seconds);

@@ -6,11 +6,15 @@
 
 namespace glint {
 
-ImageCache::~ImageCache() {
-    if (gl::objectsAbandoned()) return;
-    for (auto& [path, entry] : entries_) {
-        if (entry) glDeleteTextures(1, &entry.value().texture);
+ImageCache::~ImageCache() { clear(); }
+
+void ImageCache::clear() {
+    if (!gl::objectsAbandoned()) {
+        for (auto& [path, entry] : entries_) {
+            if (entry) glDeleteTextures(1, &entry.value().texture);
+        }
     }
+    entries_.clear();
 }
 
 Result<ImageCache::Entry> ImageCache::load(const std::string& path, ImageEncoding encoding) {

@@ -28,6 +28,8 @@ public:
     Result<GLuint> texture(const std::string& path, ImageEncoding encoding);
     // The size of the image at `path` as loaded with `encoding`, loading it when needed.
     Result<PixelSize> size(const std::string& path, ImageEncoding encoding);
+    // Deletes every texture and forgets every error, so that each path is read from disk again when next asked.
+    void clear();
 
 private:
     struct Entry {

@@ -9,14 +9,18 @@
 
 namespace glint {
 
-MeshCache::~MeshCache() {
-    if (gl::objectsAbandoned()) return;
-    for (auto& [path, entry] : entries_) {
-        if (!entry) continue;
-        glDeleteVertexArrays(1, &entry.value().vertexArray);
-        glDeleteBuffers(1, &entry.value().vertexBuffer);
-        glDeleteBuffers(1, &entry.value().indexBuffer);
+MeshCache::~MeshCache() { clear(); }
+
+void MeshCache::clear() {
+    if (!gl::objectsAbandoned()) {
+        for (auto& [path, entry] : entries_) {
+            if (!entry) continue;
+            glDeleteVertexArrays(1, &entry.value().vertexArray);
+            glDeleteBuffers(1, &entry.value().vertexBuffer);
+            glDeleteBuffers(1, &entry.value().indexBuffer);
+        }
     }
+    entries_.clear();
 }
 
 Result<GpuMesh> MeshCache::mesh(const std::string& path) {

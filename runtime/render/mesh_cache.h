@@ -28,6 +28,8 @@ public:
     MeshCache& operator=(const MeshCache&) = delete;
 
     Result<GpuMesh> mesh(const std::string& path);
+    // Deletes every mesh's buffers and forgets every error, so that each path is read again when next asked.
+    void clear();
 
 private:
     std::map<std::string, Result<GpuMesh>> entries_;

@@ -220,6 +220,14 @@ void Renderer::setOverlayImage(Rgba8Image image) {
     ++impl_->overlayImageRevision;
 }
 
+void Renderer::reloadFiles() {
+    if (!impl_->useContext()) return;
+    impl_->images.clear();
+    impl_->meshes.clear();
+    impl_->reportedProblems.clear();
+    impl_->lastFrame.reset();
+}
+
 Rgba8Image Renderer::readPixels() const {
     if (!impl_->useContext()) return {};
     const PixelSize size = impl_->backend.framebufferSize();

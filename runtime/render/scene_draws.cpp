@@ -5,6 +5,7 @@
 #include <glint/Color.h>
 
 #include "render/model_view.h"
+#include "widgets/ui_files.h"
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -193,9 +194,7 @@ void Renderer::Impl::drawFocusRing(const FocusRing& ring) {
 }
 
 void Renderer::Impl::drawImage(const ImageQuad& image) {
-    std::filesystem::path path(image.source);
-    if (path.is_relative()) path = uiDirectory / path;
-    Result<GLuint> texture = images.texture(path.string(), ImageEncoding::Srgb);
+    Result<GLuint> texture = images.texture(widgetFilePath(uiDirectory, image.source).string(), ImageEncoding::Srgb);
     if (!texture) {
         reportOnce(texture.error());
         return;
@@ -211,9 +210,7 @@ void Renderer::Impl::drawImage(const ImageQuad& image) {
 }
 
 void Renderer::Impl::drawModel(const ModelDraw& model) {
-    std::filesystem::path path(model.source);
-    if (path.is_relative()) path = uiDirectory / path;
-    Result<GpuMesh> mesh = meshes.mesh(path.string());
+    Result<GpuMesh> mesh = meshes.mesh(widgetFilePath(uiDirectory, model.source).string());
     if (!mesh) {
         reportOnce(mesh.error());
         return;

@@ -1,8 +1,10 @@
 // Live editing: Ui::reload() swaps in the edited file when it compiles, keeps the data model and the handlers,
-// and keeps the running tree when it does not.
+// and keeps the running tree when it does not; Ui::sourceFiles() names what to watch for edits.
 #include "markup_test_support.h"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 namespace glint {
 namespace {
@@ -69,6 +71,44 @@ TEST(Reload, BadEditKeepsThePreviousTreeRunningAndReturnsEveryError) {
     const std::vector<Diagnostic> missing = loaded.ui->reload();
     EXPECT_EQ(test::printed(missing), path + ": error: cannot open UI file\n");
     EXPECT_EQ(&test::widgetById(loaded.ui->tree().root, "volume"), before);
+}
+
+// What a live editor watches: every file the UI was built from, wherever in the tree it is named.
+TEST(Reload, SourceFilesAreTheMarkupItsIncludesPicturesModelsMaterialMapsAndProbe) {
+    const auto folder = test::scratchFolder("reload-source-files");
+    // The compiler checks only that named files exist; what is in them is the renderer's and the lighting's.
+    for (const char* name : {"probe.hdr", "parts/bumps.png", "cover.png", "teapot.obj"}) test::writeText(folder / name, "");
+    test::writeText(folder / "parts/panel.xml", R"(<ui-fragment>
+  <materials><material name="bumpy" extends="plastic" bump-map="bumps.png"/></materials>
+</ui-fragment>)");
+    const std::string path = test::writeText(folder / "ui.xml", R"(<ui>
+  <lighting source="probe.hdr"/>
+  <include src="parts/panel.xml"/>
+  <column>
+    <image src="cover.png" width="64" height="64"/>
+    <model src="teapot.obj" material="bumpy" width="64" height="64"/>
+    <image src="cover.png" width="32" height="32"/>
+  </column>
+</ui>)");
+    UiLoadResult loaded = Ui::loadFile(path);
+    ASSERT_TRUE(loaded.ui) << test::printed(loaded.diagnostics);
+    const auto in = [&folder](const char* name) { return (folder / name).string(); };
+    EXPECT_EQ(loaded.ui->sourceFiles(), (std::vector<std::string>{path, in("parts/panel.xml"), in("cover.png"),
+                                                                   in("teapot.obj"), in("parts/bumps.png"),
+                                                                   in("probe.hdr")}));
+
+    // A reload that fails keeps the running tree's files and adds what it looked for, so that creating the
+    // missing include is an edit the editor sees.
+    test::writeText(folder / "ui.xml", "<ui>\n  <include src=\"parts/new.xml\"/>\n</ui>\n");
+    EXPECT_TRUE(hasErrors(loaded.ui->reload()));
+    const std::vector<std::string>& files = loaded.ui->sourceFiles();
+    EXPECT_NE(std::find(files.begin(), files.end(), in("parts/new.xml")), files.end());
+    EXPECT_NE(std::find(files.begin(), files.end(), in("cover.png")), files.end());
+
+    // A good reload gives the new tree's files only.
+    test::writeText(folder / "parts/new.xml", "<ui-fragment><label text=\"new\"/></ui-fragment>");
+    EXPECT_FALSE(hasErrors(loaded.ui->reload()));
+    EXPECT_EQ(loaded.ui->sourceFiles(), (std::vector<std::string>{path, in("parts/new.xml")}));
 }
 
 }  // namespace

@@ -67,5 +67,31 @@ TEST(ImageWidget, AFlatPictureKeepsItsCodes) {
     EXPECT_LE(worst, 1);
 }
 
+// The renderer reads a picture once; a live editor that saw the file change calls reloadFiles, and the next
+// frame shows the new picture.
+TEST(ImageWidget, AnEditedPictureShowsAfterReloadFiles) {
+    const auto red = [](int, int) { return Rgba8{220, 30, 30, 255}; };
+    const auto blue = [](int, int) { return Rgba8{30, 30, 220, 255}; };
+    const std::string path = writePicture("glint-image-edited.png", 16, red);
+    HeadlessScene scene = test::openHeadlessScene(R"(<ui width="16" height="16" bloom="0" dither="false" legibility-guard="false">
+  <image src=")" + path + R"(" width="16" height="16"/>
+</ui>)", "image_widget.xml");
+    ASSERT_TRUE(scene.ready());
+    EXPECT_NEAR(test::drawOnce(scene).at(8, 8).r, 220, 1);
+
+    writePicture("glint-image-edited.png", 16, blue);
+    Result<bool> drawn = scene.renderer->renderIfChanged(*scene.ui, *scene.lighting);
+    ASSERT_TRUE(drawn) << drawn.error();
+    EXPECT_FALSE(drawn.value()) << "nothing the renderer can see changed";
+    scene.renderer->reloadFiles();
+    drawn = scene.renderer->renderIfChanged(*scene.ui, *scene.lighting);
+    ASSERT_TRUE(drawn) << drawn.error();
+    EXPECT_TRUE(drawn.value());
+    const Rgba8 centre = scene.renderer->readPixels().at(8, 8);
+    std::printf("after the edit and reloadFiles: (%d, %d, %d), the new picture is (30, 30, 220)\n", centre.r, centre.g, centre.b);
+    EXPECT_NEAR(centre.b, 220, 1);  // a flat picture keeps its codes within 1 (above)
+    EXPECT_NEAR(centre.r, 30, 1);
+}
+
 }  // namespace
 }  // namespace glint

@@ -1,14 +1,19 @@
 #!/usr/bin/env bash
 # The viewer for real: a window under Xvfb, driven with xdotool as a person would drive it. It clicks the play
 # button, tabs the focus, takes screenshots, breaks and mends the UI file while it runs (the last good UI keeps
-# running, the diagnostics show), and quits with Escape.
+# running, the diagnostics show, the mended UI replaces them), edits a file the UI includes (the edit shows, as
+# `glint snap` draws it), and quits with Escape.
 # Usage: viewer_test.sh GLINT_BINARY SOURCE_DIR WORK_DIR
 set -euo pipefail
 glint="$1"; source_dir="$2"; work="$3"
 rm -rf "$work" && mkdir -p "$work"
 ui="$work/showcase.xml"
 cp "$source_dir/samples/showcase/showcase.xml" "$ui"
-# The UI names its assets relative to its own folder; the showcase has none, so a copy renders the same.
+# The UI names its assets relative to its own folder; the showcase has none, so a copy renders the same. Its title
+# moves into an included file, which the viewer must watch as it watches the UI file.
+mkdir -p "$work/parts"
+printf '<ui-fragment>\n%s\n</ui-fragment>\n' "$(grep '<label id="title"' "$ui")" >"$work/parts/title.xml"
+sed -i 's|<label id="title".*|<include src="parts/title.xml"/>|' "$ui"
 
 # Xvfb picks a free display itself and writes its number once it accepts connections, so neither a display
 # another program holds nor a slow start under a loaded machine can make the viewer connect to nothing.
@@ -48,31 +53,55 @@ send() {
   xdotool "$1" --window "$window" "${@:2}"
 }
 
+# Waits up to 30 s until the viewer has printed TEXT (a fixed string).
+wait_for() {
+  for _ in $(seq 150); do
+    grep -qF -- "$1" "$work/viewer.log" && return 0
+    sleep 0.2
+  done
+  echo "FAIL: the viewer did not print '$1'"; cat "$work/viewer.log"; exit 1
+}
+# Takes screenshot N and waits until it is written.
+shoot() { send key s; wait_for "wrote $work/shot-$1.png"; }
+# Draws the UI's files as they are now with `glint snap`, to snap-N.png.
+snap() {
+  "$glint" snap "$ui" -o "$work/snap-$1.png" >"$work/snap.log" 2>&1 || { echo "FAIL: glint snap"; cat "$work/snap.log"; exit 1; }
+}
+
 # The play button sits at (360, 177) in the 720x420 showcase.
 send mousemove 360 177 click 1
-send key s
-sleep 2
-send key Tab Tab i s
-sleep 2
+sleep 1
+shoot 1
+send key Tab Tab i
+sleep 1
+shoot 2
 
 # A bad edit: the viewer keeps the last good UI and reports the error with its position.
-sed -i 's|<label id="title"|<labl id="title"|' "$ui"
-reported=""
-for _ in $(seq 150); do
-  grep -q "error: unknown element <labl>; did you mean <label>?" "$work/viewer.log" && { reported=yes; break; }
-  sleep 0.2
-done
-[ -n "$reported" ] || { echo "FAIL: the bad edit's diagnostic was not reported"; cat "$work/viewer.log"; exit 1; }
-send key s
-sleep 2
-sed -i 's|<labl id="title"|<label id="title"|' "$ui"
-sleep 3
+sed -i 's|<label text="Shuffle"|<labl text="Shuffle"|' "$ui"
+wait_for "error: unknown element <labl>; did you mean <label>?"
+wait_for "showcase.xml changed: kept the last good UI"
+shoot 3
+# Mended, it reloads and the diagnostics go. The inspector goes off and the pointer to a bare corner, so that the
+# window shows what the files say and nothing else: what `glint snap` draws from them, byte for byte.
+sed -i 's|<labl text="Shuffle"|<label text="Shuffle"|' "$ui"
+wait_for "showcase.xml changed: reloaded"
+send key i
+send mousemove 4 4
+sleep 1
+shoot 4
+snap 4
+# An edit of the included file alone reloads too, and the new title shows.
+sed -i 's|Night Drive|Daybreak Drive|' "$work/parts/title.xml"
+wait_for "parts/title.xml changed: reloaded"
+sleep 1
+shoot 5
+snap 5
 send key Escape
 for _ in $(seq 150); do kill -0 $viewer 2>/dev/null || break; sleep 0.2; done
 if kill -0 $viewer 2>/dev/null; then echo "FAIL: the viewer did not quit on Escape"; exit 1; fi
 wait $viewer || { echo "FAIL: the viewer exited with an error"; cat "$work/viewer.log"; exit 1; }
 
-for n in 1 2 3; do
+for n in 1 2 3 4 5; do
   shot="$work/shot-$n.png"
   [ -s "$shot" ] || { echo "FAIL: screenshot $shot missing"; cat "$work/viewer.log"; exit 1; }
   # A real frame compresses to tens of kilobytes; a black or flat one to a few hundred bytes.
@@ -80,5 +109,8 @@ for n in 1 2 3; do
   [ "$size" -gt 20000 ] || { echo "FAIL: screenshot $shot is only $size bytes (flat?)"; exit 1; }
 done
 cmp -s "$work/shot-1.png" "$work/shot-2.png" && { echo "FAIL: focus and the inspector changed nothing on screen"; exit 1; }
-echo "viewer: window, click, focus, inspector, screenshots, live reload with diagnostics and Escape all work"
+cmp -s "$work/shot-4.png" "$work/snap-4.png" || { echo "FAIL: the window after the mended edit is not the mended UI"; exit 1; }
+cmp -s "$work/shot-4.png" "$work/shot-5.png" && { echo "FAIL: the edit of the included file did not show"; exit 1; }
+cmp -s "$work/shot-5.png" "$work/snap-5.png" || { echo "FAIL: the window after the included file's edit is not the edited UI"; exit 1; }
+echo "viewer: window, click, focus, inspector, screenshots, live reload of the UI and its include with diagnostics and Escape all work"
 cat "$work/viewer.log"

@@ -38,13 +38,16 @@ int viewCommand(const std::vector<std::string>& arguments) {
         }
         size = parsedSize.value();
     }
-    const LightingDeclaration& declared = ui.lighting();
-    Result<std::unique_ptr<Lighting>> lighting = Lighting::Builder()
-                                                     .source(args.option("--env").value_or(declared.source))
-                                                     .reflectionWidth(declared.reflectionWidth)
-                                                     .specularLevels(declared.specularLevels)
-                                                     .diffuseMethod(declared.diffuseMethod)
-                                                     .build();
+    const std::optional<std::string> environment = args.option("--env");
+    const auto buildLighting = [environment](const LightingDeclaration& declared) {
+        return Lighting::Builder()
+            .source(environment.value_or(declared.source))
+            .reflectionWidth(declared.reflectionWidth)
+            .specularLevels(declared.specularLevels)
+            .diffuseMethod(declared.diffuseMethod)
+            .build();
+    };
+    Result<std::unique_ptr<Lighting>> lighting = buildLighting(ui.lighting());
     if (!lighting) {
         std::fprintf(stderr, "glint view: %s\n", lighting.error().c_str());
         return 1;
@@ -66,6 +69,7 @@ int viewCommand(const std::vector<std::string>& arguments) {
     }
     ViewerOptions options;
     options.uiPath = args.positionals.front();
+    options.buildLighting = buildLighting;
     if (const auto prefix = args.option("--screenshot-prefix")) options.screenshotPrefix = *prefix;
     if (const auto frames = args.option("--frames")) options.maxFrames = std::max(std::atoi(frames->c_str()), 0);
     bool orientationFailing = false;
@@ -82,7 +86,7 @@ int viewCommand(const std::vector<std::string>& arguments) {
             return sampled.value();
         };
     }
-    return runViewer(ui, *lighting.value(), *window.value(), options);
+    return runViewer(ui, std::move(lighting.value()), *window.value(), options);
 }
 
 }  // namespace glint::cli

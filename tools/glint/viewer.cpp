@@ -2,12 +2,13 @@
 
 #include <glint/Renderer.h>
 
+#include "file_watch.h"
 #include "io/png_image.h"
 #include "lighting/map_preview.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
 
 namespace glint::cli {
 namespace {
@@ -15,15 +16,15 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 constexpr float kDegreesPerDragPixel = 0.25f;
-// With nothing new to draw the loop waits up to a 60 Hz frame for input before it looks at the UI file, the clock
-// and the lighting again: input wakes it at once, and an edit or a live map set shows within a frame's time.
+// With nothing new to draw the loop waits up to a 60 Hz frame for input before it looks at the UI's files, the
+// clock and the lighting again: input wakes it at once, and an edit or a live map set shows within a frame's time.
 constexpr double kIdleWaitSeconds = 1.0 / 60.0;
 constexpr float kDegreesPerArrowKey = 5.0f;
 
-std::filesystem::file_time_type modificationTime(const std::string& path) {
-    std::error_code error;
-    const auto time = std::filesystem::last_write_time(path, error);
-    return error ? std::filesystem::file_time_type{} : time;
+// What a Lighting is built from; the exposure and the tone map are read every frame and need no new one.
+bool sameLightingBuild(const LightingDeclaration& a, const LightingDeclaration& b) {
+    return a.source == b.source && a.reflectionWidth == b.reflectionWidth && a.specularLevels == b.specularLevels &&
+           a.diffuseMethod == b.diffuseMethod;
 }
 
 std::vector<std::string> diagnosticLines(const std::vector<Diagnostic>& diagnostics) {
@@ -37,7 +38,7 @@ std::vector<std::string> diagnosticLines(const std::vector<Diagnostic>& diagnost
 
 }  // namespace
 
-int runViewer(Ui& ui, Lighting& lighting, WindowBackend& window, const ViewerOptions& options) {
+int runViewer(Ui& ui, std::unique_ptr<Lighting> lighting, WindowBackend& window, const ViewerOptions& options) {
     Result<std::unique_ptr<Renderer>> created = Renderer::create(window);
     if (!created) {
         std::fprintf(stderr, "glint view: %s\n", created.error().c_str());
@@ -49,7 +50,9 @@ int runViewer(Ui& ui, Lighting& lighting, WindowBackend& window, const ViewerOpt
     bool inspector = false;
     std::uint64_t previewedGeneration = 0;  // the map set the inspector's picture shows; 0: none shown
     int screenshots = 0;
-    auto lastModified = modificationTime(options.uiPath);
+    FileWatch watch;
+    watch.watch(ui.sourceFiles());
+    bool lightingStale = false;  // the image the lighting was built from changed, and no rebuild has worked yet
     const Clock::time_point start = Clock::now();
     Clock::time_point last = start, statsSince = start;
     int framesSinceStats = 0;
@@ -64,12 +67,30 @@ int runViewer(Ui& ui, Lighting& lighting, WindowBackend& window, const ViewerOpt
         ui.update(std::chrono::duration<double>(now - last).count());
         last = now;
 
-        // Live editing: a good edit replaces the UI, a bad one keeps the last good UI and shows why.
-        if (const auto modified = modificationTime(options.uiPath); modified != lastModified) {
-            lastModified = modified;
+        // Live editing: an edit of any file the UI was built from reloads it. A good edit replaces the UI, a bad
+        // one keeps the last good UI and shows why; pictures, maps and models are read again either way.
+        if (const std::vector<std::string> edited = watch.changed(); !edited.empty()) {
+            const LightingDeclaration before = ui.lighting();
+            lightingStale |= std::find(edited.begin(), edited.end(), before.source) != edited.end();
             const std::vector<Diagnostic> reloaded = ui.reload();
             for (const Diagnostic& d : reloaded) std::fputs(formatDiagnostic(d).c_str(), stderr);
-            diagnostics = hasErrors(reloaded) ? diagnosticLines(reloaded) : std::vector<std::string>{};
+            const bool good = !hasErrors(reloaded);
+            std::fprintf(stderr, "glint view: %s changed: %s\n", edited.front().c_str(),
+                         good ? "reloaded" : "kept the last good UI");
+            diagnostics = good ? std::vector<std::string>{} : diagnosticLines(reloaded);
+            renderer.reloadFiles();
+            watch.watch(ui.sourceFiles());
+            if (good && (lightingStale || !sameLightingBuild(before, ui.lighting()))) {
+                Result<std::unique_ptr<Lighting>> rebuilt = options.buildLighting(ui.lighting());
+                if (rebuilt) {
+                    lighting = std::move(rebuilt.value());
+                    lightingStale = false;
+                    previewedGeneration = 0;
+                } else {
+                    std::fprintf(stderr, "glint view: %s (kept the last lighting)\n", rebuilt.error().c_str());
+                    diagnostics.push_back(rebuilt.error());
+                }
+            }
         }
 
         const WindowInput& input = window.input();
@@ -104,16 +125,16 @@ int runViewer(Ui& ui, Lighting& lighting, WindowBackend& window, const ViewerOpt
         }
         const std::optional<Orientation> sensed = options.orientationSource ? options.orientationSource(seconds)
                                                                             : std::nullopt;
-        lighting.setOrientation(sensed ? *sensed : Orientation::fromYawPitchRoll(angles));
+        lighting->setOrientation(sensed ? *sensed : Orientation::fromYawPitchRoll(angles));
 
         std::vector<std::string> overlay = diagnostics;
         if (inspector) {
             // The line names the maps; the picture at the bottom-left shows them, redrawn when a new set lands.
-            const std::shared_ptr<const EnvironmentMaps> maps = lighting.maps();
+            const std::shared_ptr<const EnvironmentMaps> maps = lighting->maps();
             char line[200];
             std::snprintf(line, sizeof line, "%.1f fps | yaw %.0f pitch %.0f | %s%s | set #%llu",
-                          framesPerSecond, angles.yaw, angles.pitch, lighting.sourceSpec().c_str(),
-                          lighting.updating() ? " (live)" : "", static_cast<unsigned long long>(maps->generation));
+                          framesPerSecond, angles.yaw, angles.pitch, lighting->sourceSpec().c_str(),
+                          lighting->updating() ? " (live)" : "", static_cast<unsigned long long>(maps->generation));
             overlay.emplace_back(line);
             overlay.push_back(previewCaption(*maps));
             if (maps->generation != previewedGeneration) {
@@ -124,7 +145,7 @@ int runViewer(Ui& ui, Lighting& lighting, WindowBackend& window, const ViewerOpt
         renderer.setOverlayText(std::move(overlay));
         // The window backend keeps the last frame offscreen: a screenshot reads it, and a window whose content
         // was lost is shown it again without drawing.
-        const Result<bool> drawn = renderer.renderIfChanged(ui, lighting);
+        const Result<bool> drawn = renderer.renderIfChanged(ui, *lighting);
         if (!drawn) {
             std::fprintf(stderr, "glint view: %s\n", drawn.error().c_str());
             return 1;
