@@ -1,10 +1,16 @@
 // Frame cost of the renderer on the headless backend (llvmpipe without a GPU), each case beside a baseline in
-// the same run:
-//   - the showcase (glass blurring what is behind it, text, bloom) against the same layout with every surface a
-//     flat, unlit fill: the ratio is what image-based lighting and the glass cost;
+// the same run. A frame is timed from the draw call to glFinish (present); what else each case includes:
+//   - the showcase (glass blurring what is behind it, text, bloom) against the same layout with every material
+//     and the glass panel made plastic (BM_ShowcaseFramePlasticBaseline): still lit by the environment, only
+//     without metals, glass and its blur, so the ratio is what the showcase's materials and glass cost over the
+//     simplest lit surface, not what lighting costs;
 //   - 1000 lit buttons against 100: the ratio shows how the frame scales with the widget count;
 //   - the showcase at 640x360, 1280x720 and 1920x1080: how it scales with resolution;
-//   - a first frame from a raw .hdr probe (read, bake, upload, draw) and the upload of a new map set;
+//   - a cold start (BM_ColdStartFirstFrame): a new headless context and renderer (so every program is compiled
+//     again), the markup read and built, the raw .hdr probe read and baked, the maps uploaded, one frame drawn.
+//     Mesa's on-disk shader cache still serves the compiles unless MESA_SHADER_CACHE_DISABLE=true;
+//   - a new probe's first frame on a warm renderer (BM_NewProbeFirstFrame: read, bake, upload, draw, with the
+//     programs already compiled), its lighting part alone, and the upload of a new map set;
 //   - the dashboard with one toggle flipped every frame, drawn by renderIfChanged (only the toggle's part of the
 //     scene again) against render (all of it).
 // Run with LP_NUM_THREADS=2 to match a two-core device; bench/README.md has the numbers.
@@ -30,9 +36,9 @@ std::string readFile(const std::string& path) {
 
 std::string showcasePath() { return std::string(GLINT_SOURCE_DIR) + "/samples/showcase/showcase.xml"; }
 
-// The showcase with every material made a flat plastic and the glass made opaque: the same geometry and text,
-// without reflections, glass or blur.
-std::string unlitShowcase() {
+// The showcase with every material made plastic and the glass panel a plastic one: the same geometry and text,
+// lit by the same environment, without metals, glass or blur.
+std::string plasticShowcase() {
     std::string markup = readFile(showcasePath());
     markup = std::regex_replace(markup, std::regex("material=\"[a-z-]+\""), "material=\"plastic\"");
     markup = std::regex_replace(markup, std::regex("<glass-panel "), "<glass-panel material=\"plastic\" ");
@@ -87,11 +93,11 @@ void BM_ShowcaseFrame(benchmark::State& state) {
 }
 BENCHMARK(BM_ShowcaseFrame)->Args({640, 360})->Args({1280, 720})->Args({1920, 1080})->Unit(benchmark::kMillisecond)->UseRealTime();
 
-void BM_ShowcaseFrameUnlitBaseline(benchmark::State& state) {
-    Scene scene = makeScene(unlitShowcase(), {1280, 720});
+void BM_ShowcaseFramePlasticBaseline(benchmark::State& state) {
+    Scene scene = makeScene(plasticShowcase(), {1280, 720});
     renderFrames(state, scene);
 }
-BENCHMARK(BM_ShowcaseFrameUnlitBaseline)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_ShowcaseFramePlasticBaseline)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_LitButtons(benchmark::State& state) {
     Scene scene = makeScene(buttonGrid(static_cast<int>(state.range(0))), {1280, 720});
@@ -120,24 +126,41 @@ void BM_EmptyFrame(benchmark::State& state) {
 }
 BENCHMARK(BM_EmptyFrame)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// Everything between a raw probe on disk and the first finished frame.
-void BM_FirstFrameFromRawHdr(benchmark::State& state) {
-    const std::string probe = std::string(GLINT_SOURCE_DIR) + "/assets/probes/studio_small_03_256.hdr";
-    std::unique_ptr<RenderBackend> backend = createHeadlessBackend({1280, 720}).value();
-    std::unique_ptr<Renderer> renderer = Renderer::create(*backend).value();
-    std::unique_ptr<Ui> ui = Ui::loadFile(showcasePath()).ui;
+std::string probePath() { return std::string(GLINT_SOURCE_DIR) + "/assets/probes/studio_small_03_256.hdr"; }
+
+// Everything between an application's start (no context, no programs) and its first finished frame: a new
+// context and renderer, the markup, the raw probe read and baked, the upload and the draw.
+void BM_ColdStartFirstFrame(benchmark::State& state) {
     for (auto _ : state) {
-        std::unique_ptr<Lighting> lighting = Lighting::Builder().source(probe).build().value();
+        std::unique_ptr<RenderBackend> backend = createHeadlessBackend({1280, 720}).value();
+        std::unique_ptr<Renderer> renderer = Renderer::create(*backend).value();
+        std::unique_ptr<Ui> ui = Ui::loadFile(showcasePath()).ui;
+        std::unique_ptr<Lighting> lighting = Lighting::Builder().source(probePath()).build().value();
         renderer->render(*ui, *lighting);
         backend->present();
     }
 }
-BENCHMARK(BM_FirstFrameFromRawHdr)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_ColdStartFirstFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// A new probe's first frame on a renderer that has drawn the showcase once (its programs compiled): read the
+// raw probe, bake, upload, draw.
+void BM_NewProbeFirstFrame(benchmark::State& state) {
+    std::unique_ptr<RenderBackend> backend = createHeadlessBackend({1280, 720}).value();
+    std::unique_ptr<Renderer> renderer = Renderer::create(*backend).value();
+    std::unique_ptr<Ui> ui = Ui::loadFile(showcasePath()).ui;
+    renderer->render(*ui, *Lighting::Builder().source(probePath()).build().value());
+    backend->present();
+    for (auto _ : state) {
+        std::unique_ptr<Lighting> lighting = Lighting::Builder().source(probePath()).build().value();
+        renderer->render(*ui, *lighting);
+        backend->present();
+    }
+}
+BENCHMARK(BM_NewProbeFirstFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The lighting part of the first frame alone: read the probe, bake its maps.
 void BM_LightingFromRawHdr(benchmark::State& state) {
-    const std::string probe = std::string(GLINT_SOURCE_DIR) + "/assets/probes/studio_small_03_256.hdr";
-    for (auto _ : state) benchmark::DoNotOptimize(Lighting::Builder().source(probe).build().value());
+    for (auto _ : state) benchmark::DoNotOptimize(Lighting::Builder().source(probePath()).build().value());
 }
 BENCHMARK(BM_LightingFromRawHdr)->Unit(benchmark::kMillisecond)->UseRealTime();
 
