@@ -5,16 +5,29 @@
 
 namespace glint {
 
+double ImageComparison::largestMeanDifference() const {
+    return *std::max_element(meanDifference.begin(), meanDifference.end());
+}
+
+bool ImageComparison::passed(const ImageTolerance& tolerance) const {
+    return sameSize && failingFraction <= tolerance.maxFailingFraction &&
+           largestMeanDifference() <= tolerance.maxMeanDifference;
+}
+
 ImageComparison compareImages(const Rgba8Image& actual, const Rgba8Image& expected, const ImageTolerance& tolerance) {
     ImageComparison comparison;
     comparison.sameSize = actual.width() == expected.width() && actual.height() == expected.height();
     if (!comparison.sameSize) return comparison;
     comparison.diff = Rgba8Image(actual.width(), actual.height());
     long failing = 0;
+    std::array<long, 3> differenceSums{};
     for (int y = 0; y < actual.height(); ++y) {
         for (int x = 0; x < actual.width(); ++x) {
             const Rgba8 &a = actual.at(x, y), &e = expected.at(x, y);
             const int dr = std::abs(a.r - e.r), dg = std::abs(a.g - e.g), db = std::abs(a.b - e.b);
+            differenceSums[0] += dr;
+            differenceSums[1] += dg;
+            differenceSums[2] += db;
             const int largest = std::max({dr, dg, db});
             comparison.largestDifference = std::max(comparison.largestDifference, largest);
             auto amplify = [](int d) { return static_cast<unsigned char>(std::min(d * 8, 255)); };
@@ -26,8 +39,9 @@ ImageComparison compareImages(const Rgba8Image& actual, const Rgba8Image& expect
             }
         }
     }
-    comparison.failingFraction =
-        static_cast<double>(failing) / (static_cast<double>(actual.width()) * static_cast<double>(actual.height()));
+    const double pixels = static_cast<double>(actual.width()) * static_cast<double>(actual.height());
+    comparison.failingFraction = static_cast<double>(failing) / pixels;
+    for (int c = 0; c < 3; ++c) comparison.meanDifference[c] = static_cast<double>(differenceSums[c]) / pixels;
     return comparison;
 }
 

@@ -8,9 +8,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 namespace glint {
@@ -24,6 +26,7 @@ struct SnapshotCase {
     std::vector<std::string> actions;
     ImageTolerance tolerance;
     std::string toleranceReason;
+    std::string formatError;  // what is wrong with the case's line, or empty
 };
 
 std::string trim(const std::string& text) {
@@ -36,7 +39,7 @@ std::vector<SnapshotCase> readCases() {
     std::vector<SnapshotCase> cases;
     std::ifstream file(test::sourcePath("tests/snapshots/cases.txt"));
     std::string line;
-    while (std::getline(file, line)) {
+    for (int lineNumber = 1; std::getline(file, line); ++lineNumber) {
         if (trim(line).empty() || trim(line)[0] == '#') continue;
         std::vector<std::string> fields;
         std::istringstream columns(line);
@@ -50,10 +53,15 @@ std::vector<SnapshotCase> readCases() {
             std::istringstream actions(fields[4]);
             for (std::string action; actions >> action;) c.actions.push_back(action);
         }
-        if (fields.size() >= 8) {
+        if (fields.size() == 9) {
             c.tolerance.maxChannelDifference = std::stoi(fields[5]);
             c.tolerance.maxFailingFraction = std::stod(fields[6]);
-            c.toleranceReason = fields[7];
+            c.tolerance.maxMeanDifference = std::stod(fields[7]);
+            c.toleranceReason = fields[8];
+        } else if (fields.size() != 5) {
+            c.formatError = "tests/snapshots/cases.txt:" + std::to_string(lineNumber) + ": " +
+                            std::to_string(fields.size()) +
+                            " columns; a case has 5, or 9 with MAX-DIFF | MAX-FRACTION | MAX-MEAN | REASON";
         }
         cases.push_back(std::move(c));
     }
@@ -106,6 +114,26 @@ std::string resolveEnvironment(const std::string& spec) {
     return test::sourcePath(spec);
 }
 
+SnapshotRequest requestFor(const SnapshotCase& c) {
+    SnapshotRequest request;
+    request.uiPath = test::sourcePath(c.uiPath);
+    request.environment = resolveEnvironment(c.environment);
+    request.orientation = c.orientation;
+    request.actions = c.actions;
+    return request;
+}
+
+std::string describe(const ImageComparison& comparison, const ImageTolerance& tolerance) {
+    char text[320];
+    std::snprintf(text, sizeof text,
+                  "largest difference %d/255, %.4f%% of pixels over %d/255 (allowed %.4f%%), mean difference "
+                  "%.3f %.3f %.3f /255 (allowed %.3f)",
+                  comparison.largestDifference, 100.0 * comparison.failingFraction, tolerance.maxChannelDifference,
+                  100.0 * tolerance.maxFailingFraction, comparison.meanDifference[0], comparison.meanDifference[1],
+                  comparison.meanDifference[2], tolerance.maxMeanDifference);
+    return text;
+}
+
 // Names the case in gtest's messages instead of dumping its bytes.
 void PrintTo(const SnapshotCase& c, std::ostream* out) { *out << c.name; }
 
@@ -113,12 +141,8 @@ class Snapshot : public ::testing::TestWithParam<SnapshotCase> {};
 
 TEST_P(Snapshot, MatchesGolden) {
     const SnapshotCase& c = GetParam();
-    SnapshotRequest request;
-    request.uiPath = test::sourcePath(c.uiPath);
-    request.environment = resolveEnvironment(c.environment);
-    request.orientation = c.orientation;
-    request.actions = c.actions;
-    const SnapshotResult result = renderSnapshot(request);
+    ASSERT_TRUE(c.formatError.empty()) << c.formatError;
+    const SnapshotResult result = renderSnapshot(requestFor(c));
     for (const Diagnostic& d : result.diagnostics) ADD_FAILURE() << formatDiagnostic(d);
     ASSERT_TRUE(result.ok()) << result.error;
 
@@ -135,23 +159,56 @@ TEST_P(Snapshot, MatchesGolden) {
     const ImageComparison comparison = compareImages(result.image, golden.value(), c.tolerance);
     const std::string diffPath = test::outputPath("snapshots/" + c.name + ".diff.png");
     if (comparison.sameSize) writePng(diffPath, comparison.diff);
-    char summary[256];
-    std::snprintf(summary, sizeof summary, "largest difference %d/255, %.4f%% of pixels over %d/255 (allowed %.4f%%)",
-                  comparison.largestDifference, 100.0 * comparison.failingFraction, c.tolerance.maxChannelDifference,
-                  100.0 * c.tolerance.maxFailingFraction);
+    const std::string summary = describe(comparison, c.tolerance);
     reportRows().push_back({c.name, actualPath, goldenPath, comparison.sameSize ? diffPath : std::string(), summary,
                             comparison.passed(c.tolerance)});
-    std::printf("%s on %s: largest difference %d/255, %.4f%% of pixels over %d/255 (allowed %.4f%%)%s%s\n",
-                c.name.c_str(), result.backend.c_str(), comparison.largestDifference,
-                100.0 * comparison.failingFraction, c.tolerance.maxChannelDifference,
-                100.0 * c.tolerance.maxFailingFraction, c.toleranceReason.empty() ? "" : "; tolerance: ",
-                c.toleranceReason.c_str());
+    std::printf("%s on %s: %s%s%s\n", c.name.c_str(), result.backend.c_str(), summary.c_str(),
+                c.toleranceReason.empty() ? "" : "; tolerance: ", c.toleranceReason.c_str());
     if (!comparison.passed(c.tolerance)) {
         const std::string expectedPath = test::outputPath("snapshots/" + c.name + ".expected.png");
         writePng(expectedPath, golden.value());
         FAIL() << c.name << " differs from its golden" << (comparison.sameSize ? "" : " (different size)")
                << ": look at " << actualPath << ", " << expectedPath << " and " << diffPath;
     }
+}
+
+// The comparison must catch a change too small for any one pixel to show: the showcase with its exposure raised by
+// 0.05 EV (3.5% more radiance everywhere) fails against its golden under the default tolerance, while the same
+// case unmodified passes.
+TEST(SnapshotComparison, CatchesAUniformSmallChangeOfExposure) {
+    std::vector<SnapshotCase> cases = readCases();
+    const auto showcase =
+        std::find_if(cases.begin(), cases.end(), [](const SnapshotCase& c) { return c.name == "showcase.default"; });
+    ASSERT_NE(showcase, cases.end());
+    Result<Rgba8Image> golden = readImage8(test::sourcePath("tests/snapshots/goldens/showcase.default.png"));
+    ASSERT_TRUE(golden) << golden.error();
+
+    const SnapshotResult unmodified = renderSnapshot(requestFor(*showcase));
+    ASSERT_TRUE(unmodified.ok()) << unmodified.error;
+    const ImageComparison same = compareImages(unmodified.image, golden.value(), showcase->tolerance);
+    std::printf("showcase.default as it is: %s\n", describe(same, showcase->tolerance).c_str());
+    EXPECT_TRUE(same.passed(showcase->tolerance));
+
+    // The same markup with exposure="0.05" on its <lighting>, written beside the test's outputs (the showcase
+    // names no file relative to itself).
+    std::ifstream original(test::sourcePath(showcase->uiPath));
+    std::string markup((std::istreambuf_iterator<char>(original)), std::istreambuf_iterator<char>());
+    const std::string lighting = "<lighting source=\"default\"/>";
+    const std::size_t at = markup.find(lighting);
+    ASSERT_NE(at, std::string::npos) << showcase->uiPath << " no longer has " << lighting;
+    markup.replace(at, lighting.size(), "<lighting source=\"default\" exposure=\"0.05\"/>");
+    const std::string brighterPath = test::outputPath("snapshots/showcase.plus-0.05ev.xml");
+    std::ofstream(brighterPath) << markup;
+    SnapshotRequest request = requestFor(*showcase);
+    request.uiPath = brighterPath;
+    const SnapshotResult brighter = renderSnapshot(request);
+    for (const Diagnostic& d : brighter.diagnostics) ADD_FAILURE() << formatDiagnostic(d);
+    ASSERT_TRUE(brighter.ok()) << brighter.error;
+    const ImageComparison changed = compareImages(brighter.image, golden.value(), showcase->tolerance);
+    std::printf("showcase.default at +0.05 EV: %s\n", describe(changed, showcase->tolerance).c_str());
+    EXPECT_FALSE(changed.passed(showcase->tolerance)) << "a uniform 0.05 EV change passed the snapshot comparison";
+    EXPECT_LE(changed.failingFraction, showcase->tolerance.maxFailingFraction)
+        << "the change is meant to be one that no single pixel shows, caught by the mean alone";
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, Snapshot, ::testing::ValuesIn(readCases()),
