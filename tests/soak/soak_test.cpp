@@ -1,6 +1,7 @@
 // The showcase drawn frame after frame while the simulated rig re-lights it as fast as it can bake and the device
-// turns: resident memory and live GL objects must stay flat after a warm-up. GLINT_SOAK_FRAMES sets the run length
-// (default: a short run for CI; docs/reliability.md records the full 100k-frame run).
+// turns: resident memory and live GL objects must stay flat after a warm-up, and the frames must keep drawing new
+// map sets all along. GLINT_SOAK_FRAMES sets the run length (default: a short run for CI; docs/reliability.md
+// records the full 100k-frame run).
 #include <glint/Lighting.h>
 #include <glint/Renderer.h>
 #include <glint/Ui.h>
@@ -15,8 +16,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <string>
 
 namespace glint {
@@ -30,11 +33,19 @@ constexpr PixelSize kFrameSize{160, 90};
 // resident memory may wander by a few MiB. A leak of one map set per update would pass this within a few hundred
 // updates.
 constexpr double kResidentGrowthBoundMiB = 24.0;
+// New map sets the frames must have drawn in every window of 100 frames after the warm-up. The rig's 64x48 capture
+// and bake take about as long as a 160x90 frame, so the frames drew 53 to 92 new sets per window on a loaded
+// 2-core machine (docs/reliability.md); 20 leaves room for the machine's load and fails an environment that
+// stalls, stops, or updates at a quarter of that rate. A sanitizer slows Glint's bake but not the uninstrumented
+// GL driver, so there the environment must only never stop.
+constexpr int kWindowFrames = 100;
 
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
 constexpr bool kResidentMemoryIsMeaningful = false;  // quarantine and shadow memory grow by design
+constexpr int kLeastMapSetsPerWindow = 1;
 #else
 constexpr bool kResidentMemoryIsMeaningful = true;
+constexpr int kLeastMapSetsPerWindow = 20;
 #endif
 
 int soakFrames() {
@@ -67,14 +78,27 @@ TEST(Soak, ShowcaseUnderALiveRigKeepsMemoryAndGlObjectsFlat) {
     test::GlObjectCount objectsAtWarmup;
     GLuint nameHighWater = 0;
     int liveHigh = 0;
+    std::uint64_t drawnGeneration = lighting.value()->maps()->generation;
+    int newSetsInWindow = 0, windows = 0, leastNewSets = std::numeric_limits<int>::max(), mostNewSets = 0;
     const auto started = std::chrono::steady_clock::now();
     for (int frame = 0; frame < frames; ++frame) {
         const float t = static_cast<float>(frame);
         lighting.value()->setOrientation(
             Orientation::fromYawPitchRoll({0.7f * t, 12.0f * std::sin(0.01f * t), 5.0f * std::cos(0.013f * t)}));
+        // The set this frame draws (the renderer takes the same newest set a moment later); a change from the
+        // last frame's is a new set drawn.
+        const std::uint64_t generation = lighting.value()->maps()->generation;
+        if (frame >= kWarmupFrames && generation != drawnGeneration) ++newSetsInWindow;
         const Result<bool> drawn = renderer.value()->render(*loaded.ui, *lighting.value());
         ASSERT_TRUE(drawn) << "frame " << frame << ": " << drawn.error();
         backend.value()->present();
+        drawnGeneration = generation;
+        if (frame >= kWarmupFrames && (frame + 1 - kWarmupFrames) % kWindowFrames == 0) {
+            leastNewSets = std::min(leastNewSets, newSetsInWindow);
+            mostNewSets = std::max(mostNewSets, newSetsInWindow);
+            ++windows;
+            newSetsInWindow = 0;
+        }
 
         const int sinceWarmup = frame + 1 - kWarmupFrames;
         if (sinceWarmup < 0 || sinceWarmup % checkpointEvery != 0) continue;
@@ -103,7 +127,10 @@ TEST(Soak, ShowcaseUnderALiveRigKeepsMemoryAndGlObjectsFlat) {
                 mebibytes(residentAtEnd), mebibytes(residentHigh), objectsAtWarmup.live, liveHigh, nameHighWater);
 
     EXPECT_EQ(liveHigh, objectsAtWarmup.live) << "GL objects grew after the warm-up";
-    EXPECT_GT(stats.submitted, 1u) << "the rig never re-lit the showcase";
+    std::printf("new map sets drawn per %d frames after the warm-up: least %d, most %d over %d windows (bound: at "
+                "least %d)\n", kWindowFrames, leastNewSets, mostNewSets, windows, kLeastMapSetsPerWindow);
+    ASSERT_GT(windows, 0);
+    EXPECT_GE(leastNewSets, kLeastMapSetsPerWindow) << "the environment stopped updating, or slowed, during the run";
     EXPECT_EQ(stats.failedCaptures, 0u) << stats.lastError;
     if (kResidentMemoryIsMeaningful) {
         EXPECT_LE(mebibytes(residentHigh) - mebibytes(residentAtWarmup), kResidentGrowthBoundMiB)
