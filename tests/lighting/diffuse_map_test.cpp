@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -95,9 +96,11 @@ TEST(DiffuseMap, ConvolutionEqualsBruteForceSumOverTheSameTexels) {
 
 // The baked 64x32 map (the convolution of the baker's 256x128 copy) against the cosine integral over every texel
 // of a 1024x512 source, mean and max relative error per texel. The design's ceiling (the lighting issue's bound)
-// is 1% mean and 3% max; the test bounds what the baker reaches. Copies of 512x256 and 128x64, SH9 and the seed's
-// approximation are printed beside it as findings.
+// is 1% mean and 3% max; the test bounds what the baker reaches, never above the ceiling (on the studio probe three
+// times the max would be). Copies of 512x256 and 128x64, SH9 and the seed's approximation are printed beside it
+// as findings.
 TEST(DiffuseMap, BakedMapMatchesTheIntegralOverA1024x512Source) {
+    constexpr double kMeanCeiling = 0.01, kMaxCeiling = 0.03;
     constexpr ReachedError kReached[] = {
         {"studio_small_03_1k.hdr", 2.4e-4, 1.44e-2},
         {"st_fagans_interior_1k.hdr", 2.5e-4, 2.9e-3},
@@ -127,7 +130,8 @@ TEST(DiffuseMap, BakedMapMatchesTheIntegralOverA1024x512Source) {
         const reference::RelativeError sh9 = reference::relativeError(fromSh9.view(), expected.view());
         const reference::RelativeError seedError = reference::relativeError(seed.view(), expected.view());
         const ReachedError& reached = reachedFor(kReached, environment.name);
-        const double meanBound = test::boundForReached(reached.mean), maxBound = test::boundForReached(reached.max);
+        const double meanBound = std::min(test::boundForReached(reached.mean), kMeanCeiling);
+        const double maxBound = std::min(test::boundForReached(reached.max), kMaxCeiling);
         std::printf("%s: 64x32 diffuse vs brute force over 1024x512, relative error per texel (mean / max):\n"
                     "  baked (convolution of 256x128)  %7.4f%% / %7.4f%%  (bound %.4f%% / %.4f%%)\n"
                     "  convolution of 512x256          %7.4f%% / %7.4f%%  (finding)\n"
