@@ -24,8 +24,9 @@ TEST(Response, SrgbTableIsTheIecCurve) {
     for (int code = 0; code < 256; ++code) {
         worst = std::max(worst, std::abs(srgb.linear(1, code) - testing::srgbDecode(code / 255.0)));
     }
-    std::printf("sRGB inverse table vs formula: max |error| %.2g (bound 1e-6)\n", worst);
-    EXPECT_LT(worst, 1e-6);
+    // Reached: 2.9e-8, the table's float rounding.
+    std::printf("sRGB inverse table vs formula: max |error| %.2g (bound 1e-7)\n", worst);
+    EXPECT_LT(worst, 1e-7);
     EXPECT_FLOAT_EQ(srgb.linear(0, 255), 1.0f);
 }
 

@@ -3,6 +3,7 @@
 #include "camera/dual_hemisphere.h"
 #include "lighting/equirect.h"
 #include "lighting/simd.h"
+#include "reached_error.h"
 #include "stitch_reference.h"
 
 #include <gtest/gtest.h>
@@ -145,10 +146,11 @@ TEST(Stitch, BlendsFrontAndBackInsideBand) {
             worst = std::max({worst, std::abs(map.at(x, y).x - w), std::abs(map.at(x, y).z - (1.0 - w))});
         }
     }
-    std::printf("band blend: %d texels inside -0.1 < z < 0.1, largest difference from (z + 0.1) / 0.2 = %.2g (bound 1e-5)\n",
+    // Reached: 7.9e-7.
+    std::printf("band blend: %d texels inside -0.1 < z < 0.1, largest difference from (z + 0.1) / 0.2 = %.2g (bound 2.4e-6)\n",
                 inBand, worst);
     EXPECT_GT(inBand, 0);
-    EXPECT_LT(worst, 1e-5);
+    EXPECT_LT(worst, 2.4e-6);
     // Just above and below the band: one camera alone.
     RadianceImage dualMap(256, 128);
     ASSERT_TRUE(stitcher.value().stitchDual(red.view(), blue.view(), dualMap.view()).ok());
@@ -197,10 +199,15 @@ TEST(Stitch, MatchesBruteForceReferenceForEveryFill) {
                 worstDual = std::max(worstDual, glm::length(glm::dvec3(dualMap.at(x, y)) - expected));
             }
         }
-        std::printf("%s fill vs brute force: equirect 128x64 max |error| %.2g, dual 96x48 max |error| %.2g (values ~1, bound 2e-4)\n",
-                    std::string(camera::fillMethodName(fill)).c_str(), worstEquirect, worstDual);
-        EXPECT_LT(worstEquirect, 2e-4);
-        EXPECT_LT(worstDual, 2e-4);
+        // Reached (equirect / dual): stretch 5.4e-7 / 2.8e-7, mirror and blur 2.3e-6 / 1.5e-6.
+        const bool stretch = fill == FillMethod::Stretch;
+        const double equirectBound = test::boundForReached(stretch ? 5.4e-7 : 2.3e-6);
+        const double dualBound = test::boundForReached(stretch ? 2.8e-7 : 1.5e-6);
+        std::printf("%s fill vs brute force: equirect 128x64 max |error| %.2g (bound %.2g), dual 96x48 max |error| %.2g "
+                    "(bound %.2g; values ~1)\n", std::string(camera::fillMethodName(fill)).c_str(), worstEquirect,
+                    equirectBound, worstDual, dualBound);
+        EXPECT_LT(worstEquirect, equirectBound);
+        EXPECT_LT(worstDual, dualBound);
     }
 }
 
@@ -283,11 +290,12 @@ TEST(DualHemisphere, TexelsRoundTripAndShareOneSolidAngle) {
     }
     // Equal area: the texels of a half inside its disc (z > 0) cover the hemisphere, 2 pi.
     const double hemisphere = hemisphereTexels * dual::texelSolidAngle(kWidth, kHeight);
-    std::printf("dual texel -> direction -> uv: max error %.2g (bound 1e-5); vs bisection reference %.2g (bound 1e-5); "
+    // Reached: 1.2e-7, 3.7e-7 and 0.34%.
+    std::printf("dual texel -> direction -> uv: max error %.2g (bound 4e-7); vs bisection reference %.2g (bound 1.1e-6); "
                 "front texels with z > 0 cover %.4f sr (2 pi = %.4f, bound 1%%)\n", worstUv, worstReference, hemisphere,
                 2.0 * std::numbers::pi);
-    EXPECT_LT(worstUv, 1e-5);
-    EXPECT_LT(worstReference, 1e-5);
+    EXPECT_LT(worstUv, 4e-7);
+    EXPECT_LT(worstReference, 1.1e-6);
     EXPECT_NEAR(hemisphere, 2.0 * std::numbers::pi, 0.01 * 2.0 * std::numbers::pi);
     // Eq. 4.5 (m = 2 sqrt(...)) is this mapping with offsets from the centre shrunk by sqrt(2).
     const glm::vec3 c = glm::normalize(glm::vec3(0.3f, -0.2f, 0.5f));
@@ -316,9 +324,10 @@ TEST(DualHemisphere, ResamplingToEquirectAgreesWithDirectStitch) {
             sum += e;
             worst = std::max(worst, e);
         }
-    std::printf("equirect direct vs through a 512x256 dual map: mean |diff| %.3g (bound 0.01), max %.3g (bound 0.1)\n",
+    // Reached: mean 0.0017, max 0.040.
+    std::printf("equirect direct vs through a 512x256 dual map: mean |diff| %.3g (bound 0.005), max %.3g (bound 0.1)\n",
                 sum / (256.0 * 128.0), worst);
-    EXPECT_LT(sum / (256.0 * 128.0), 0.01);
+    EXPECT_LT(sum / (256.0 * 128.0), 0.005);
     EXPECT_LT(worst, 0.1);
 }
 

@@ -59,6 +59,10 @@ std::string writeFile(const std::string& relative, const std::string& text) {
     return path;
 }
 
+// Float quaternions are exact to about 1e-5 degrees; what the slerp and round-trip tests reach is at that level (at
+// most 6.5e-6 degrees), and they bound it at 3e-5.
+constexpr double kFloatRotationBoundDegrees = 3e-5;
+
 TEST(OrientationScript, SlerpsBetweenKeysAndClampsAtTheEnds) {
     const std::string path = writeFile("scene/turn.txt",
                                        "# time yaw pitch roll\n"
@@ -72,20 +76,21 @@ TEST(OrientationScript, SlerpsBetweenKeysAndClampsAtTheEnds) {
 
     const Orientation midpoint = script.value().sample(2.0).value();
     const double midError = angleBetweenDegrees(midpoint, Orientation::fromYawPitchRoll({45, 0, 0}));
-    std::printf("slerp midpoint of yaw 0..90 vs yaw 45: %.6f deg (bound 1e-3)\n", midError);
-    EXPECT_LT(midError, 1e-3);
+    std::printf("slerp midpoint of yaw 0..90 vs yaw 45: %.2g deg (bound %.2g)\n", midError, kFloatRotationBoundDegrees);
+    EXPECT_LT(midError, kFloatRotationBoundDegrees);
     // A quarter of the way is a quarter of the angle, not a quarter of the chord (what lerp would give).
     const double quarterError =
         angleBetweenDegrees(script.value().sample(1.5).value(), Orientation::fromYawPitchRoll({22.5f, 0, 0}));
-    std::printf("slerp at 1/4 vs yaw 22.5: %.6f deg (bound 1e-3)\n", quarterError);
-    EXPECT_LT(quarterError, 1e-3);
+    std::printf("slerp at 1/4 vs yaw 22.5: %.2g deg (bound %.2g)\n", quarterError, kFloatRotationBoundDegrees);
+    EXPECT_LT(quarterError, kFloatRotationBoundDegrees);
 
     const double beforeError = angleBetweenDegrees(script.value().sample(-5.0).value(), Orientation{});
     const double afterError =
         angleBetweenDegrees(script.value().sample(100.0).value(), Orientation::fromYawPitchRoll({90, 30, 0}));
-    std::printf("clamped before first key: %.6f deg, after last key: %.6f deg (bound 1e-3)\n", beforeError, afterError);
-    EXPECT_LT(beforeError, 1e-3);
-    EXPECT_LT(afterError, 1e-3);
+    std::printf("clamped before first key: %.2g deg, after last key: %.2g deg (bound %.2g)\n", beforeError, afterError,
+                kFloatRotationBoundDegrees);
+    EXPECT_LT(beforeError, kFloatRotationBoundDegrees);
+    EXPECT_LT(afterError, kFloatRotationBoundDegrees);
 }
 
 TEST(OrientationScript, SlerpTakesTheShorterArc) {
@@ -94,8 +99,8 @@ TEST(OrientationScript, SlerpTakesTheShorterArc) {
     ASSERT_TRUE(script) << script.error();
     const double error =
         angleBetweenDegrees(script.value().sample(0.5).value(), Orientation::fromYawPitchRoll({180, 0, 0}));
-    std::printf("midpoint of yaw 170..-170 vs yaw 180: %.6f deg (bound 1e-3)\n", error);
-    EXPECT_LT(error, 1e-3);
+    std::printf("midpoint of yaw 170..-170 vs yaw 180: %.2g deg (bound %.2g)\n", error, kFloatRotationBoundDegrees);
+    EXPECT_LT(error, kFloatRotationBoundDegrees);
 }
 
 TEST(OrientationScript, ParseErrorsNameFileAndLine) {
@@ -142,8 +147,8 @@ TEST(OrientationSource, YawPitchRollRoundTrips) {
         const Orientation back = Orientation::fromYawPitchRoll(yawPitchRollFromOrientation(original));
         worst = std::max(worst, angleBetweenDegrees(original, back));
     }
-    std::printf("yaw/pitch/roll round trip: worst %.5f deg (bound 0.05)\n", worst);
-    EXPECT_LT(worst, 0.05);
+    std::printf("yaw/pitch/roll round trip: worst %.2g deg (bound %.2g)\n", worst, kFloatRotationBoundDegrees);
+    EXPECT_LT(worst, kFloatRotationBoundDegrees);
 }
 
 TEST(ComplementaryFilter, ConvergesToGravityTiltFromBiasedStart) {
@@ -168,12 +173,13 @@ TEST(ComplementaryFilter, ConvergesToGravityTiltFromBiasedStart) {
     const double alpha = settings.tiltTimeConstantSeconds / (settings.tiltTimeConstantSeconds + dt);
     const double expectedAfterTau = start * std::pow(alpha, 50);
     std::printf(
-        "tilt error: start %.4f deg, after 0.5 s %.4f deg (expected %.4f, bound +-0.01), after 10 s %.2e deg "
-        "(expected %.2e, bound 1e-5)\n",
+        "tilt error: start %.4f deg, after 0.5 s %.6f deg (expected %.6f, bound +-1e-4), after 10 s %.2e deg "
+        "(expected %.2e, bound 2e-7)\n",
         start, afterOneTau, expectedAfterTau, end, start * std::pow(alpha, 1000));
     EXPECT_GT(start, 25.0);
-    EXPECT_NEAR(afterOneTau, expectedAfterTau, 0.01);
-    EXPECT_LT(end, 1e-5);
+    // Reached: both as expected to the digits printed.
+    EXPECT_NEAR(afterOneTau, expectedAfterTau, 1e-4);
+    EXPECT_LT(end, 2e-7);
 }
 
 TEST(ComplementaryFilter, TiltCorrectionLeavesYawAlone) {
@@ -199,8 +205,8 @@ TEST(ComplementaryFilter, IntegratesConstantGyroRate) {
             filter.update(glm::dvec3(0.0, rate, 0.0), restingAccel(truth), dt);
         }
         const double error = angleBetweenDegrees(filter.deviceToWorld(), fromYawPitchRoll(180, 0, 0));
-        std::printf("45 deg/s yaw for 4 s vs yaw 180: %.2e deg (bound 1e-6)\n", error);
-        EXPECT_LT(error, 1e-6);
+        std::printf("45 deg/s yaw for 4 s vs yaw 180: %.2e deg (bound 1e-12, double rounding)\n", error);
+        EXPECT_LT(error, 1e-12);
     }
     // 2. Body rates turn about device axes: pitched 30 degrees, a roll rate of 30 deg/s for 3 s rolls the device
     //    90 degrees about its own z, R = R0 * Rz(90). No accelerometer reading, so no correction.
@@ -211,8 +217,9 @@ TEST(ComplementaryFilter, IntegratesConstantGyroRate) {
         for (int i = 0; i < 300; ++i) filter.update(glm::dvec3(0.0, 0.0, glm::radians(30.0)), glm::dvec3(0.0), dt);
         const glm::dquat expected = start * glm::angleAxis(glm::radians(90.0), glm::dvec3(0, 0, 1));
         const double error = angleBetweenDegrees(filter.deviceToWorld(), expected);
-        std::printf("30 deg/s body roll for 3 s from pitch 30 vs R0 * Rz(90): %.2e deg (bound 1e-6)\n", error);
-        EXPECT_LT(error, 1e-6);
+        std::printf("30 deg/s body roll for 3 s from pitch 30 vs R0 * Rz(90): %.2e deg (bound 1e-12, double rounding)\n",
+                    error);
+        EXPECT_LT(error, 1e-12);
     }
 }
 
@@ -263,8 +270,9 @@ TEST(IioOrientation, ReadsAFakeSysfsTree) {
 
     // The first sample takes the accelerometer's tilt.
     const double tiltError = angleBetweenDegrees(source.value()->sample(0.0).value(), Orientation(glm::quat(tilted)));
-    std::printf("first sample vs pitch 20: %.4f deg (bound 0.05, raw counts quantise the reading)\n", tiltError);
-    EXPECT_LT(tiltError, 0.05);
+    // Reached: 0.001 degrees, what the raw counts' quantisation leaves.
+    std::printf("first sample vs pitch 20: %.2g deg (bound 0.003)\n", tiltError);
+    EXPECT_LT(tiltError, 0.003);
 
     // Then a yaw rate of 90 deg/s over 10 samples 0.1 s apart: 90 degrees of yaw on top of the tilt, about world y.
     fake.setGyro(glm::inverse(tilted) * glm::dvec3(0.0, glm::radians(90.0), 0.0));
