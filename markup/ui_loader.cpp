@@ -77,7 +77,9 @@ std::vector<Diagnostic> Ui::reload() {
     tree->behaviour.model = tree_->behaviour.model;
     tree->behaviour.handlers = tree_->behaviour.handlers;
     connectBindings(*tree);
+    const std::optional<PixelSize> laidOutSize = tree_->laidOutSize;
     tree_ = std::move(tree);
+    if (laidOutSize) layout(*laidOutSize);  // input finds the new widgets where the next frame will draw them
     return diagnostics;
 }
 

@@ -5,10 +5,12 @@
 #include "input.h"
 #include "layout.h"
 #include "properties.h"
+#include "property_values.h"
 #include "transitions.h"
 #include "widget_states.h"
 #include "ui_tree.h"
 
+#include <cstdio>
 #include <type_traits>
 
 namespace glint {
@@ -29,6 +31,18 @@ Widget* findById(Widget& widget, std::string_view id) {
         if (Widget* found = findById(*child, id)) return found;
     }
     return nullptr;
+}
+
+void collectIds(const Widget& widget, std::vector<std::string_view>& ids) {
+    if (!widget.id.empty()) ids.push_back(widget.id);
+    for (const auto& child : widget.children) collectIds(*child, ids);
+}
+
+// The error for an id no widget has, with the nearest id the UI does have.
+std::string unknownId(const Widget& root, const std::string& id) {
+    std::vector<std::string_view> ids;
+    collectIds(root, ids);
+    return "no widget with id '" + id + "'" + didYouMean(id, ids);
 }
 
 }  // namespace
@@ -111,16 +125,98 @@ void Ui::registerHandler(const std::string& name, std::function<void(const UiEve
 
 bool Ui::unregisterHandler(const std::string& name) { return tree_->behaviour.handlers->unregisterHandler(name); }
 
-void Ui::layout(PixelSize size) {
-    glint::layout(tree_->root, {0.0f, 0.0f, static_cast<float>(size.width), static_cast<float>(size.height)});
+namespace {
+
+void layOut(UiTree& tree, PixelSize size) {
+    glint::layout(tree.root, {0.0f, 0.0f, static_cast<float>(size.width), static_cast<float>(size.height)});
+    tree.laidOutSize = size;
 }
 
-bool Ui::handlePointer(const PointerEvent& event) { return glint::handlePointer(*tree_, event); }
+// Input before the first layout finds the widgets where a frame at the declared size would draw them, not nowhere.
+// Const callers (hitTest, frameOf) do this too: it sets only what any layout at that size would.
+void layOutIfNever(UiTree& tree) {
+    if (!tree.laidOutSize) layOut(tree, tree.declaredSize);
+}
+
+std::string formatPoint(float x, float y) {
+    char text[64];
+    std::snprintf(text, sizeof text, "(%g, %g)", static_cast<double>(x), static_cast<double>(y));
+    return text;
+}
+
+// How a widget is named in an error: by its id, or by its element when it has none.
+std::string nameOf(const Widget& widget) {
+    return widget.id.empty() ? "<" + std::string(elementName(classOf(widget))) + ">" : "'" + widget.id + "'";
+}
+
+struct PointerTarget {
+    float x = 0.0f;
+    float y = 0.0f;
+};
+
+PointerTarget pointIn(const Rect& frame, FramePoint at) {
+    return {frame.x + at.x * frame.width, frame.y + at.y * frame.height};
+}
+
+// The point `at` of widget `id`'s frame, where a pointer reaches that widget; or why it would not.
+Result<PointerTarget> pointerTarget(UiTree& tree, const std::string& id, FramePoint at) {
+    layOutIfNever(tree);
+    Widget* widget = id.empty() ? nullptr : findById(tree.root, id);
+    if (!widget) return Error{unknownId(tree.root, id)};
+    const PointerTarget point = pointIn(widget->frame, at);
+    const Widget* hit = glint::hitTest(tree.root, point.x, point.y);
+    if (hit == widget) return point;
+    const std::string where = "a pointer at " + formatPoint(point.x, point.y) + " in widget '" + id + "'";
+    if (!hit) return Error{where + " reaches no widget: '" + id + "' is hidden, disabled or takes no input"};
+    return Error{where + " reaches " + nameOf(*hit) + " instead"};
+}
+
+}  // namespace
+
+void Ui::layout(PixelSize size) { layOut(*tree_, size); }
+
+bool Ui::handlePointer(const PointerEvent& event) {
+    layOutIfNever(*tree_);
+    return glint::handlePointer(*tree_, event);
+}
 bool Ui::handleKey(NavigationKey key) { return glint::handleKey(*tree_, key); }
 
 std::string Ui::hitTest(float x, float y) const {
+    layOutIfNever(*tree_);
     const Widget* hit = glint::hitTest(tree_->root, x, y);
     return hit ? hit->id : std::string();
+}
+
+Result<UiRect> Ui::frameOf(const std::string& id) const {
+    layOutIfNever(*tree_);
+    const Widget* widget = id.empty() ? nullptr : findById(tree_->root, id);
+    if (!widget) return Error{unknownId(tree_->root, id)};
+    return UiRect{widget->frame.x, widget->frame.y, widget->frame.width, widget->frame.height};
+}
+
+Result<bool> Ui::hover(const std::string& id) {
+    const Result<PointerTarget> centre = pointerTarget(*tree_, id, {});
+    if (!centre) return Error{centre.error()};
+    return handlePointer({PointerEvent::Type::Move, centre.value().x, centre.value().y});
+}
+
+Result<bool> Ui::press(const std::string& id) {
+    const Result<PointerTarget> centre = pointerTarget(*tree_, id, {});
+    if (!centre) return Error{centre.error()};
+    const bool moved = handlePointer({PointerEvent::Type::Move, centre.value().x, centre.value().y});
+    return handlePointer({PointerEvent::Type::Press, centre.value().x, centre.value().y}) || moved;
+}
+
+Result<bool> Ui::click(const std::string& id) { return drag(id, {}, {}); }
+
+Result<bool> Ui::drag(const std::string& id, FramePoint from, FramePoint to) {
+    const Result<PointerTarget> start = pointerTarget(*tree_, id, from);
+    if (!start) return Error{start.error()};
+    const PointerTarget end = pointIn(findById(tree_->root, id)->frame, to);
+    bool changed = handlePointer({PointerEvent::Type::Move, start.value().x, start.value().y});
+    changed = handlePointer({PointerEvent::Type::Press, start.value().x, start.value().y}) || changed;
+    changed = handlePointer({PointerEvent::Type::Move, end.x, end.y}) || changed;
+    return handlePointer({PointerEvent::Type::Release, end.x, end.y}) || changed;
 }
 
 std::string Ui::focusedId() const { return tree_->input.focused ? tree_->input.focused->id : std::string(); }

@@ -8,6 +8,7 @@
 
 #include <glm/vec3.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,7 @@ struct UiTree {
     Widget root;  // a Stack covering the whole UI
     UiBehaviour behaviour;  // materials, data, bindings, handlers, states and transitions
     InputState input;       // hover, press, focus and drag (widgets/input.h)
+    std::optional<PixelSize> laidOutSize;  // what Ui::layout last placed the widgets in; none before the first
 };
 
 }  // namespace glint

@@ -63,6 +63,13 @@ struct UiEvent {
     std::string widgetId;
 };
 
+// A point in a widget's frame as fractions of its width and height from its top-left corner: {0.5, 0.5} is its
+// centre, {1.2, 0.5} lies beyond its right edge.
+struct FramePoint {
+    float x = 0.5f;
+    float y = 0.5f;
+};
+
 struct UiTree;  // the widget tree; defined in widgets/, used by the renderer
 
 class Ui;
@@ -118,12 +125,28 @@ public:
     bool unregisterHandler(const std::string& name);
 
     // Places the widgets in a framebuffer of `size`; the renderer does this every frame, input uses the result.
+    // Until the first layout, input, hitTest and frameOf lay the UI out at its declared size themselves; reload()
+    // lays the new tree out at the last size.
     void layout(PixelSize size);
     // Feeds input; true when it changed something (a state, a value, the focus) or called a handler.
     bool handlePointer(const PointerEvent& event);
     bool handleKey(NavigationKey key);
     // The id of the topmost interactive widget under (x, y), or empty.
     std::string hitTest(float x, float y) const;
+    // The rectangle widget `id` was last laid out in, in UI pixels; the error names an unknown id and the UI's
+    // nearest one.
+    Result<UiRect> frameOf(const std::string& id) const;
+
+    // Input for tests and automation, sent through handlePointer as a user's pointer would give it, at the last
+    // layout: hover moves the pointer to the centre of `id`; press moves it there and holds it down (a later
+    // Release event lets go); click presses and releases there; drag presses at `from` in the widget's frame,
+    // moves to `to` and releases there. Each sends nothing and fails, naming the widget, for an unknown id or when
+    // a pointer at that point would reach another widget or none (the widget is hidden, disabled, covered or takes
+    // no input); otherwise it returns what handlePointer did (true: something changed or a handler ran).
+    Result<bool> hover(const std::string& id);
+    Result<bool> press(const std::string& id);
+    Result<bool> click(const std::string& id);
+    Result<bool> drag(const std::string& id, FramePoint from, FramePoint to);
     // The id of the focused widget, or empty.
     std::string focusedId() const;
 

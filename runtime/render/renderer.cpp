@@ -3,7 +3,6 @@
 #include "render/renderer_impl.h"
 
 #include "render/rect_merge.h"
-#include "widgets/layout.h"
 #include "widgets/ui_tree.h"
 
 #include <algorithm>
@@ -150,9 +149,9 @@ Result<bool> Renderer::Impl::frame(Ui& ui, const Lighting& lighting, bool onlyIf
     r.environment.update(*maps);
     r.lookupRotation = lighting.orientation().lookupRotation(maps->capturedAt);
 
+    ui.layout(r.size);
     UiTree& tree = ui.tree();
     const float width = static_cast<float>(r.size.width), height = static_cast<float>(r.size.height);
-    layout(tree.root, {0.0f, 0.0f, width, height});
     FrameKey key{collectDrawList(tree), {maps->generation, r.lookupRotation, r.size, tree.background, tree.viewerDistance,
                                          tree.display, tree.lighting, tree.sourcePath, r.overlayLines, r.overlayImageRevision,
                                          r.backend.framebuffer()}};

@@ -6,24 +6,7 @@ namespace glint {
 
 namespace {
 
-// The centre of the widget `id` in the laid-out UI, found by hit testing a grid (public API only).
-std::optional<std::pair<float, float>> centreOf(const Ui& ui, const std::string& id, PixelSize size) {
-    float sumX = 0, sumY = 0;
-    int hits = 0;
-    for (int y = 0; y < size.height; y += 2) {
-        for (int x = 0; x < size.width; x += 2) {
-            if (ui.hitTest(static_cast<float>(x), static_cast<float>(y)) == id) {
-                sumX += static_cast<float>(x);
-                sumY += static_cast<float>(y);
-                ++hits;
-            }
-        }
-    }
-    if (hits == 0) return std::nullopt;
-    return std::make_pair(sumX / static_cast<float>(hits), sumY / static_cast<float>(hits));
-}
-
-Result<bool> applyAction(Ui& ui, const std::string& action, PixelSize size) {
+Result<bool> applyAction(Ui& ui, const std::string& action) {
     const std::size_t colon = action.find(':');
     if (colon == std::string::npos) return Error{"action '" + action + "' is not VERB:TARGET"};
     const std::string verb = action.substr(0, colon), target = action.substr(colon + 1);
@@ -39,12 +22,9 @@ Result<bool> applyAction(Ui& ui, const std::string& action, PixelSize size) {
         if (ui.focusedId() != target) return Error{"no focusable widget with id '" + target + "'"};
         return true;
     }
-    if (verb != "hover" && verb != "press") return Error{"unknown action '" + verb + "' (hover, press, focus, set)"};
-    const std::optional<std::pair<float, float>> centre = centreOf(ui, target, size);
-    if (!centre) return Error{"no interactive widget with id '" + target + "' on screen"};
-    ui.handlePointer({PointerEvent::Type::Move, centre->first, centre->second});
-    if (verb == "press") ui.handlePointer({PointerEvent::Type::Press, centre->first, centre->second});
-    return true;
+    if (verb == "hover") return ui.hover(target);
+    if (verb == "press") return ui.press(target);
+    return Error{"unknown action '" + verb + "' (hover, press, focus, set)"};
 }
 
 }  // namespace
@@ -58,7 +38,7 @@ HeadlessScene openHeadlessScene(const SnapshotRequest& request) {
     const PixelSize size = request.size.value_or(ui.declaredSize());
     ui.layout(size);
     for (const std::string& action : request.actions) {
-        if (Result<bool> applied = applyAction(ui, action, size); !applied) {
+        if (Result<bool> applied = applyAction(ui, action); !applied) {
             scene.error = applied.error();
             return scene;
         }

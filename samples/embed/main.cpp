@@ -15,12 +15,10 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <memory>
-#include <optional>
 #include <string>
 #include <variant>
 
@@ -102,26 +100,6 @@ int loadUi(App& app, const char* path) {
     return 0;
 }
 
-// Where a widget is on screen, found by hit testing every other pixel: its leftmost and rightmost columns and
-// its middle row.
-struct Span {
-    float left = 0.0f, right = 0.0f, centreY = 0.0f;
-};
-std::optional<Span> spanOf(glint::Ui& ui, const std::string& id, glint::PixelSize size) {
-    float left = static_cast<float>(size.width), right = -1.0f, sumY = 0.0f, hits = 0.0f;
-    for (int y = 0; y < size.height; y += 2) {
-        for (int x = 0; x < size.width; x += 2) {
-            if (ui.hitTest(static_cast<float>(x), static_cast<float>(y)) != id) continue;
-            left = std::min(left, static_cast<float>(x));
-            right = std::max(right, static_cast<float>(x));
-            sumY += static_cast<float>(y);
-            hits += 1.0f;
-        }
-    }
-    if (hits == 0.0f) return std::nullopt;
-    return Span{left, right, sumY / hits};
-}
-
 // --headless: Glint's headless backend stands in for the application's own EGL setup (it makes a surfaceless
 // context current and owns an RGBA8 framebuffer object); the frame is drawn through the external-context backend.
 int runHeadless(App& app, const char* outputPath) {
@@ -134,21 +112,13 @@ int runHeadless(App& app, const char* outputPath) {
     auto renderer = glint::Renderer::create(*backend.value());
     if (!renderer) return fail(renderer.error());
 
-    // A click at the centre of the play button and a drag along the level meter, as the window's mouse
-    // callbacks would forward them.
-    app.ui->layout(size);
-    const std::optional<Span> play = spanOf(*app.ui, "play", size), meter = spanOf(*app.ui, "level", size);
-    if (!play || !meter) return fail("the UI has no widget 'play' and 'level' on screen");
-    const float px = 0.5f * (play->left + play->right), py = play->centreY;
-    app.ui->handlePointer({glint::PointerEvent::Type::Move, px, py});
-    app.ui->handlePointer({glint::PointerEvent::Type::Press, px, py});
-    app.ui->handlePointer({glint::PointerEvent::Type::Release, px, py});
+    // A click on the play button and a drag along the level meter from a quarter to three quarters, sent as a
+    // user's pointer would send them (the window's mouse callbacks forward the same events).
+    if (glint::Result<bool> clicked = app.ui->click("play"); !clicked) return fail(clicked.error());
     if (app.playClicks != 1) return fail("the click on 'play' did not reach the registered handler");
-    const float quarter = meter->left + 0.25f * (meter->right - meter->left);
-    const float threeQuarters = meter->left + 0.75f * (meter->right - meter->left);
-    app.ui->handlePointer({glint::PointerEvent::Type::Press, quarter, meter->centreY});
-    app.ui->handlePointer({glint::PointerEvent::Type::Move, threeQuarters, meter->centreY});
-    app.ui->handlePointer({glint::PointerEvent::Type::Release, threeQuarters, meter->centreY});
+    if (glint::Result<bool> dragged = app.ui->drag("level", {0.25f, 0.5f}, {0.75f, 0.5f}); !dragged) {
+        return fail(dragged.error());
+    }
     const glint::Result<glint::UiDataValue> volume = app.ui->data("player.volume");
     if (!volume || std::abs(std::get<double>(volume.value()) - 0.75) > 0.02) {
         return fail("dragging the level meter to three quarters did not set player.volume to 0.75");

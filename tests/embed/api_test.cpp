@@ -41,20 +41,6 @@ std::unique_ptr<Ui> loadMarkup() {
     return std::move(loaded.ui);
 }
 
-// The centre of `id`, found by hit testing.
-std::pair<float, float> centreOf(const Ui& ui, const std::string& id) {
-    float sumX = 0, sumY = 0, hits = 0;
-    for (int y = 0; y < 100; ++y) {
-        for (int x = 0; x < 200; ++x) {
-            if (ui.hitTest(static_cast<float>(x), static_cast<float>(y)) != id) continue;
-            sumX += static_cast<float>(x);
-            sumY += static_cast<float>(y);
-            hits += 1;
-        }
-    }
-    return {hits > 0 ? sumX / hits : -1.0f, hits > 0 ? sumY / hits : -1.0f};
-}
-
 TEST(EmbedData, SetDataChangesTheValueAndTheBoundProperty) {
     std::unique_ptr<Ui> ui = loadMarkup();
     ASSERT_TRUE(ui);
@@ -117,8 +103,9 @@ TEST(EmbedHandlers, ClickCallsTheRegisteredHandlerWithTheEventAndWidgetId) {
     std::vector<UiEvent> events;
     ui->registerHandler("play", [&](const UiEvent& event) { events.push_back(event); });
     ui->layout({200, 100});
-    const auto [x, y] = centreOf(*ui, "play");
-    ASSERT_GE(x, 0.0f) << "no widget 'play' on screen";
+    const Result<UiRect> play = ui->frameOf("play");
+    ASSERT_TRUE(play) << play.error();
+    const float x = play.value().x + 0.5f * play.value().width, y = play.value().y + 0.5f * play.value().height;
     ui->handlePointer({PointerEvent::Type::Move, x, y});
     ui->handlePointer({PointerEvent::Type::Press, x, y});
     EXPECT_TRUE(ui->handlePointer({PointerEvent::Type::Release, x, y}));
@@ -144,10 +131,7 @@ TEST(EmbedHandlers, HandlersAndObserversSurviveAReload) {
     EXPECT_EQ(std::get<double>(ui.data("player.volume").value()), 0.5) << "the reload lost the application's value";
     ASSERT_TRUE(ui.setData("player.volume", 0.6));
     EXPECT_EQ(changes, 2);
-    ui.layout({200, 100});
-    const auto [x, y] = centreOf(ui, "play");
-    ui.handlePointer({PointerEvent::Type::Press, x, y});
-    ui.handlePointer({PointerEvent::Type::Release, x, y});
+    ASSERT_TRUE(ui.click("play"));
     EXPECT_EQ(clicks, 1);
 }
 
@@ -159,10 +143,7 @@ TEST(EmbedMisuse, EmptyHandlerOrObserverIsIgnoredNotCalled) {
     ui->registerHandler("play", [](const UiEvent&) {});
     ui->registerHandler("play", {});
     EXPECT_FALSE(ui->unregisterHandler("play")) << "an empty handler must unregister the name";
-    ui->layout({200, 100});
-    const auto [x, y] = centreOf(*ui, "play");
-    ui->handlePointer({PointerEvent::Type::Press, x, y});
-    ui->handlePointer({PointerEvent::Type::Release, x, y});
+    EXPECT_TRUE(ui->click("play"));
 }
 
 TEST(EmbedMisuse, PropertyOfAnUnknownIdIsAnErrorNamingTheId) {
