@@ -61,9 +61,12 @@ glm::vec3 toViewerAt(int x, int y) {
 
 // The parallax search is a step function of the heights: where the ray grazes a crest, GL's filter weights and the
 // reference's float maths may place the crossing a little apart, and the slope read there differs.
+// Reached: 0.57% of the pixels past it, 6/255 at most.
 constexpr int kPixelTolerance = 3;             // of 255: the shading reference's 2, plus one for the map's slope
 constexpr double kOutlierFractionBound = 0.01; // pixels allowed past it: the crests above
 constexpr int kLargestBound = 8;               // of 255, for any pixel
+// Without parallax there is no crest to misplace: every pixel within the shading reference's 2/255 (reached: 1).
+constexpr int kBumpOnlyLargestBound = 2;
 
 void compareWithReference(bool parallax) {
     const Patch patch = renderPatch(parallax);
@@ -97,11 +100,13 @@ void compareWithReference(bool parallax) {
         }
     }
     const double fraction = static_cast<double>(outliers) / count;
+    const double fractionBound = parallax ? kOutlierFractionBound : 0.0;
+    const int largestBound = parallax ? kLargestBound : kBumpOnlyLargestBound;
     std::printf("%s patch: %.3f%% of pixels past %d/255 (bound %.1f%%), largest difference %d/255 (bound %d)\n",
-                parallax ? "parallax" : "bump-only", 100.0 * fraction, kPixelTolerance, 100.0 * kOutlierFractionBound,
-                largest, kLargestBound);
-    EXPECT_LE(fraction, kOutlierFractionBound) << "see " << imagePath;
-    EXPECT_LE(largest, kLargestBound);
+                parallax ? "parallax" : "bump-only", 100.0 * fraction, kPixelTolerance, 100.0 * fractionBound, largest,
+                largestBound);
+    EXPECT_LE(fraction, fractionBound) << "see " << imagePath;
+    EXPECT_LE(largest, largestBound) << "see " << imagePath;
 }
 
 TEST(Parallax, GlMatchesTheReferenceOnAnObliquelySeenPatch) { compareWithReference(true); }
