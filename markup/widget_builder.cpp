@@ -7,9 +7,11 @@
 #include "widgets/bindings.h"
 #include "widgets/custom_widget_type.h"
 #include "widgets/property_values.h"
+#include "widgets/ui_files.h"
 #include "widgets/widget_defaults.h"
 
 #include <algorithm>
+#include <filesystem>
 
 namespace glint::markup {
 namespace {
@@ -153,6 +155,11 @@ std::unique_ptr<Widget> WidgetBuilder::buildWidget(const MarkupNode& element, co
     }
     for (const PropertySetting& setting : own) writeProperty(tree_, *widget, *setting.property, setting.value);
     for (const BindingRequest& request : bindings) bind(*widget, request);
+    if (kind == WidgetKind::Image) {
+        checkPicture(element, *widget, std::any_of(bindings.begin(), bindings.end(), [](const BindingRequest& b) {
+                         return b.property->name == "src";
+                     }));
+    }
 
     std::vector<StateOverrides> ownStates;
     std::vector<const MarkupNode*> transitionElements;
@@ -242,6 +249,27 @@ void WidgetBuilder::bind(Widget& widget, const BindingRequest& request) {
     }
     tree_.behaviour.bindings.push_back(
         {&widget, request.property, request.path, isTwoWay(widget, *request.property)});
+}
+
+// A picture is read when it is first drawn, and one that cannot be read is drawn as nothing; so that a typo shows
+// before that, the file must exist now (resolved as the renderer resolves it, against the UI file). A missing src
+// and a missing file are warnings: the UI still runs, with the backplate a material asks for. A bound src is the
+// data's to decide. The place goes with the widget, for the renderer's message if the file cannot be read.
+void WidgetBuilder::checkPicture(const MarkupNode& element, Widget& widget, bool bound) {
+    const MarkupAttribute* src = element.attribute("src");
+    const Site site = src ? src->valueSite : element.site;
+    widget.sourcePlace = describeSite(site);
+    if (bound) return;
+    if (widget.source.empty()) {
+        sink_.warning(site, src ? "empty 'src' on <image>: it draws no picture"
+                                : "missing attribute 'src' on <image>: it draws no picture");
+        return;
+    }
+    const std::filesystem::path path = widgetFilePath(std::filesystem::path(tree_.sourcePath).parent_path(), widget.source);
+    std::error_code error;
+    if (!std::filesystem::is_regular_file(path, error)) {
+        sink_.warning(site, "image '" + widget.source + "' not found (looked for '" + path.string() + "')");
+    }
 }
 
 void WidgetBuilder::claimId(const MarkupNode& element, const MarkupAttribute& attribute) {

@@ -30,6 +30,7 @@ private:
     void readChildren(const MarkupNode& element, Widget& widget, std::vector<StateOverrides>& states,
                       std::vector<const MarkupNode*>& transitions);
     void bind(Widget& widget, const BindingRequest& request);
+    void checkPicture(const MarkupNode& element, Widget& widget, bool bound);
     void claimId(const MarkupNode& element, const MarkupAttribute& attribute);
     void reportMisplaced(const MarkupNode& element);
 

@@ -68,7 +68,7 @@ public:
         out_.push_back(TextRun{toRect(t.box), t.text, t.fontSize, t.color, static_cast<Alignment>(t.alignment), opacity_});
     }
     void image(const UiRect& rect, const std::string& source) override {
-        out_.push_back(ImageQuad{toRect(rect), source, opacity_});
+        out_.push_back(ImageQuad{toRect(rect), source, opacity_, {}});  // named in C++, not in the markup
     }
 
 private:

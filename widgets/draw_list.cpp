@@ -80,6 +80,11 @@ void collect(const UiTree& tree, const Widget& w, float inheritedOpacity, const 
     const float opacity = inheritedOpacity * w.opacity;
     if (opacity <= 0.0f) return;
     std::optional<LitSurface> surface;  // what this widget draws that its text and children lie on
+    const auto addSurface = [&] {
+        surface = LitSurface{w.frame, w.shape, effectiveMaterial(w), opacity, emissionOf(w)};
+        out.push_back(*surface);
+        beneath = &*surface;
+    };
     if (w.lift > 0.0f && (w.drawsSurface || w.customType)) out.push_back(LiftShadow{w.frame, w.shape.cornerRadius, w.lift, opacity});
     switch (w.kind) {
         case WidgetKind::Toggle: addToggle(w, opacity, out); break;
@@ -87,23 +92,21 @@ void collect(const UiTree& tree, const Widget& w, float inheritedOpacity, const 
         case WidgetKind::Label:
             if (!w.text.empty()) out.push_back(textOf(w, Alignment::Start, opacity, beneath));
             break;
-        case WidgetKind::Image: out.push_back(ImageQuad{w.frame, w.source, opacity}); break;
+        case WidgetKind::Image:
+            // The backplate a material asks for lies behind the picture, and stays when there is none.
+            if (w.drawsSurface) addSurface();
+            if (!w.source.empty()) out.push_back(ImageQuad{w.frame, w.source, opacity, w.sourcePlace});
+            break;
         case WidgetKind::Model:
             out.push_back(ModelDraw{w.frame, w.source, effectiveMaterial(w), w.yawDegrees, w.pitchDegrees, opacity});
             break;
         case WidgetKind::Custom: addCustomWidget(tree, w, opacity, out); break;
         case WidgetKind::Button:
-            surface = LitSurface{w.frame, w.shape, effectiveMaterial(w), opacity, emissionOf(w)};
-            out.push_back(*surface);
-            beneath = &*surface;
+            addSurface();
             if (!w.text.empty()) out.push_back(textOf(w, Alignment::Center, opacity, beneath));
             break;
         default:
-            if (w.drawsSurface) {
-                surface = LitSurface{w.frame, w.shape, effectiveMaterial(w), opacity, emissionOf(w)};
-                out.push_back(*surface);
-                beneath = &*surface;
-            }
+            if (w.drawsSurface) addSurface();
             break;
     }
     if (&w == tree.input.focused) {

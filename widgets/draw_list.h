@@ -58,6 +58,7 @@ struct ImageQuad {
     Rect rect;
     std::string source;
     float opacity = 1.0f;
+    std::string sourcePlace;  // where the markup names the picture ("FILE:LINE:COL"), for the message when it cannot be read
     bool operator==(const ImageQuad&) const = default;
 };
 

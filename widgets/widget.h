@@ -92,6 +92,7 @@ struct Widget {
     float minimum = 0.0f;
     float maximum = 1.0f;
     std::string source;                  // an image or model file, resolved against the UI file
+    std::string sourcePlace;             // where the markup names an image's picture ("FILE:LINE:COL"), for messages
     // Lighting as a UI cue (the seed's future work): a state can make a widget glow or lift it off the surface.
     glm::vec4 emission{1.0f};            // sRGB colour of the light the surface gives off
     float emissionStrength = 0.0f;       // radiance of that light; above 1 it blooms

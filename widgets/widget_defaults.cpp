@@ -33,10 +33,10 @@ std::unique_ptr<Widget> makeWidget(WidgetKind kind) {
         case WidgetKind::Row:
         case WidgetKind::Stack:
         case WidgetKind::Grid:
+        case WidgetKind::Image:
             widget->shape.curvature = 0.0f;  // backplates are flat unless asked otherwise
             break;
         case WidgetKind::Label:
-        case WidgetKind::Image:
         case WidgetKind::Spacer:
         case WidgetKind::Custom:
             break;

@@ -196,7 +196,7 @@ void Renderer::Impl::drawFocusRing(const FocusRing& ring) {
 void Renderer::Impl::drawImage(const ImageQuad& image) {
     Result<GLuint> texture = images.texture(widgetFilePath(uiDirectory, image.source).string(), ImageEncoding::Srgb);
     if (!texture) {
-        reportOnce(texture.error());
+        reportOnce(image.sourcePlace.empty() ? texture.error() : image.sourcePlace + ": " + texture.error());
         return;
     }
     const gl::Program& p = imageProgram;

@@ -73,6 +73,29 @@ TEST(Cli, LintChecksAFragmentAlone) {
     EXPECT_EQ(settings.output, "");
 }
 
+TEST(Cli, AnImageWithoutItsPictureIsAWarningAtItsPlace) {
+    const std::string ui = test::outputPath("cli/pictures.xml");
+    std::ofstream(ui) << "<ui width=\"80\" height=\"40\">\n  <row>\n    <image material=\"gold\" width=\"40\"/>\n"
+                         "    <image src=\"nope.png\" width=\"40\"/>\n  </row>\n</ui>\n";
+    const std::string missingSrc = ui + ":3:5: warning: missing attribute 'src' on <image>: it draws no picture";
+    const std::string notFound = ui + ":4:17: warning: image 'nope.png' not found";
+
+    const ProgramRun lint = runGlint("lint " + ui);
+    std::printf("%s", lint.output.c_str());
+    EXPECT_EQ(lint.exitCode, 0) << "a warning failed the lint";
+    EXPECT_EQ(countLinesContaining(lint.output, missingSrc), 1);
+    EXPECT_EQ(countLinesContaining(lint.output, notFound), 1);
+    EXPECT_EQ(runGlint("lint --werror " + ui).exitCode, 1);
+
+    // The snapshot is still taken, and what is drawn without the picture says where the picture was named.
+    const ProgramRun snap = runGlint("snap " + ui + " -o " + test::outputPath("cli/pictures.png"));
+    std::printf("%s", snap.output.c_str());
+    EXPECT_EQ(snap.exitCode, 0);
+    EXPECT_EQ(countLinesContaining(snap.output, missingSrc), 1);
+    EXPECT_EQ(countLinesContaining(snap.output, "glint: " + ui + ":4:17: cannot read image"), 1);
+    EXPECT_EQ(countLinesContaining(snap.output, "cannot read image ''"), 0);
+}
+
 TEST(Cli, UnusableEnvironmentIsNamedAndExitsOne) {
     const std::string corrupt = test::outputPath("cli/corrupt.hdr");
     std::ofstream(corrupt) << "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 4 +X 8\ngarbage";

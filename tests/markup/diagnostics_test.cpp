@@ -105,9 +105,9 @@ const DiagnosticCase kCases[] = {
      "     <material name=\"deep\" extends=\"chrome\" parallax=\"true\"/>\n"
      "                                                      ^\n"},
     {"AngleNeedsUnit",
-     "<ui>\n  <image rotation=\"90\"/>\n</ui>",
+     "<ui>\n  <model rotation=\"90\"/>\n</ui>",
      "case.xml:2:20: error: invalid value '90' for 'rotation': expected an angle with its unit (90deg or 1.57rad)\n"
-     "   <image rotation=\"90\"/>\n"
+     "   <model rotation=\"90\"/>\n"
      "                    ^\n"},
     {"DurationNeedsUnit",
      "<ui>\n"
@@ -189,6 +189,21 @@ const DiagnosticCase kCases[] = {
      "case.xml:2:3: error: missing required attribute 'src' on <include>\n"
      "   <include/>\n"
      "   ^\n"},
+    {"ImageWithoutPicture",
+     "<ui>\n  <image material=\"gold\"/>\n</ui>",
+     "case.xml:2:3: warning: missing attribute 'src' on <image>: it draws no picture\n"
+     "   <image material=\"gold\"/>\n"
+     "   ^\n"},
+    {"ImageWithEmptySrc",
+     "<ui>\n  <image src=\"\"/>\n</ui>",
+     "case.xml:2:15: warning: empty 'src' on <image>: it draws no picture\n"
+     "   <image src=\"\"/>\n"
+     "               ^\n"},
+    {"ImagePictureNotFound",
+     "<ui>\n  <image src=\"no/such/cover.png\"/>\n</ui>",
+     "case.xml:2:15: warning: image 'no/such/cover.png' not found (looked for 'no/such/cover.png')\n"
+     "   <image src=\"no/such/cover.png\"/>\n"
+     "               ^\n"},
     {"MissingComponentName",
      "<ui>\n  <component><button/></component>\n</ui>",
      "case.xml:2:3: error: missing required attribute 'name' on <component>\n"

@@ -12,11 +12,15 @@ namespace {
 
 using test::loadClean;
 
+// A picture that is there: an <image> without one is a warning.
+const std::string kPicture = test::sourcePath("assets/frames/studio_sway/c0000_front_e0.png");
+
 TEST(Elements, EveryWidgetTakesIdMaterialVisibleEnabledOpacityClassAndOnClick) {
     for (std::string_view element : widgetElementNames()) {
         const std::string name(element);
-        auto ui = loadClean("<ui><" + name + " id=\"w\" class=\"a b\" material=\"gold\" visible=\"false\" enabled=\"false\""
-                            " opacity=\"0.5\" on-click=\"tapped\"/></ui>");
+        const std::string picture = name == "image" ? " src=\"" + kPicture + "\"" : "";
+        auto ui = loadClean("<ui><" + name + picture + " id=\"w\" class=\"a b\" material=\"gold\" visible=\"false\""
+                            " enabled=\"false\" opacity=\"0.5\" on-click=\"tapped\"/></ui>");
         ASSERT_TRUE(ui) << name;
         const Widget& w = *ui->tree().root.children.at(0);
         EXPECT_EQ(elementName(w.kind), element);
@@ -36,7 +40,7 @@ TEST(Elements, ControlsTakeTheirValuesAndChangeHandlers) {
   <slider minimum="-1" maximum="1" value="0.5" on-change="volumeChanged"/>
   <toggle checked="true" on-change="muteChanged"/>
   <label text="Hi" font-size="20" color="#ff8000"/>
-  <image src="cover.png" rotation="90deg"/>
+  <image src=")" + kPicture + R"(" rotation="90deg"/>
   <model src="teapot.glb" rotation="0.5rad"/>
   <grid columns="3" padding="4" spacing="2" align="center"/>
 </ui>)");
@@ -154,7 +158,7 @@ TEST(Elements, BindingsAcceptEveryBindablePropertyType) {
     <value name="c" type="color" default="#00ff00"/>
   </data>
   <label id="l" text="{t}" color="{c}" visible="{b}" width="{n}"/>
-  <image id="i" rotation="{n}"/>
+  <image id="i" src="{t}" rotation="{n}"/>
   <button id="m" material="{t}"/>
 </ui>)");
     ASSERT_TRUE(ui);
