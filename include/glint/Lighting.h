@@ -12,10 +12,17 @@
 
 namespace glint {
 
+struct LightingDeclaration;  // glint/Ui.h: what a UI's <lighting> element asks for
+
 class GLINT_API Lighting {
 public:
     class Builder {
     public:
+        // A builder set as a UI's <lighting> asks (Ui::lighting()): its source, reflection size, specular levels
+        // and diffuse method. Its exposure and tone mapping are not the lighting's: the renderer reads them from
+        // the Ui it draws. Set anything else (orientation, live) or override a field on the result.
+        static Builder from(const LightingDeclaration& declared);
+
         // "default" (the built-in studio) or the path of an equirect image (.hdr, .exr, .png, .jpg).
         Builder& source(std::string sourceSpec);
         // Width of the mirror reflection map in texels (height is half); 16..2048.

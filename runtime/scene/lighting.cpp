@@ -1,4 +1,5 @@
 #include <glint/Lighting.h>
+#include <glint/Ui.h>
 
 #include "camera/camera_pipeline.h"
 #include "camera/frame_preview.h"
@@ -54,6 +55,15 @@ bool sameRig(const camera::PipelineSettings& built, const camera::PipelineSettin
 }
 
 }  // namespace
+
+Lighting::Builder Lighting::Builder::from(const LightingDeclaration& declared) {
+    Builder builder;
+    builder.source(declared.source)
+        .reflectionWidth(declared.reflectionWidth)
+        .specularLevels(declared.specularLevels)
+        .diffuseMethod(declared.diffuseMethod);
+    return builder;
+}
 
 Lighting::Builder& Lighting::Builder::source(std::string sourceSpec) {
     sourceSpec_ = std::move(sourceSpec);

@@ -45,12 +45,8 @@ HeadlessScene openHeadlessScene(const SnapshotRequest& request) {
     }
     ui.update(60.0);  // every transition finished
 
-    const LightingDeclaration& declared = ui.lighting();
-    Result<std::unique_ptr<Lighting>> lighting = Lighting::Builder()
-                                                     .source(request.environment.value_or(declared.source))
-                                                     .reflectionWidth(declared.reflectionWidth)
-                                                     .specularLevels(declared.specularLevels)
-                                                     .diffuseMethod(declared.diffuseMethod)
+    Result<std::unique_ptr<Lighting>> lighting = Lighting::Builder::from(ui.lighting())
+                                                     .source(request.environment.value_or(ui.lighting().source))
                                                      .orientation(Orientation::fromYawPitchRoll(request.orientation))
                                                      .live(false)  // one capture: a snapshot is one moment
                                                      .build();

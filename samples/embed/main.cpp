@@ -88,13 +88,7 @@ int loadUi(App& app, const char* path) {
     });
     if (glint::Result<bool> set = app.ui->setData("player.volume", 0.35); !set) return fail(set.error());
 
-    const glint::LightingDeclaration& declared = app.ui->lighting();
-    glint::Result<std::unique_ptr<glint::Lighting>> lighting = glint::Lighting::Builder()
-                                                                   .source(declared.source)
-                                                                   .reflectionWidth(declared.reflectionWidth)
-                                                                   .specularLevels(declared.specularLevels)
-                                                                   .diffuseMethod(declared.diffuseMethod)
-                                                                   .build();
+    glint::Result<std::unique_ptr<glint::Lighting>> lighting = glint::Lighting::Builder::from(app.ui->lighting()).build();
     if (!lighting) return fail(lighting.error());
     app.lighting = std::move(lighting).value();
     return 0;

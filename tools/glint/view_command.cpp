@@ -40,12 +40,7 @@ int viewCommand(const std::vector<std::string>& arguments) {
     }
     const std::optional<std::string> environment = args.option("--env");
     const auto buildLighting = [environment](const LightingDeclaration& declared) {
-        return Lighting::Builder()
-            .source(environment.value_or(declared.source))
-            .reflectionWidth(declared.reflectionWidth)
-            .specularLevels(declared.specularLevels)
-            .diffuseMethod(declared.diffuseMethod)
-            .build();
+        return Lighting::Builder::from(declared).source(environment.value_or(declared.source)).build();
     };
     Result<std::unique_ptr<Lighting>> lighting = buildLighting(ui.lighting());
     if (!lighting) {
