@@ -45,22 +45,29 @@ std::string unknownId(const Widget& root, const std::string& id) {
     return "no widget with id '" + id + "'" + didYouMean(id, ids);
 }
 
+std::string unknownProperty(const Widget& widget, const std::string& id, const std::string& name) {
+    const WidgetClass widgetClass = classOf(widget);
+    const std::vector<std::string_view> names = propertyNames(widgetClass);
+    return "<" + std::string(elementName(widgetClass)) + " id=\"" + id + "\"> has no property '" + name + "'" +
+           didYouMean(name, names);
+}
+
 }  // namespace
 
 void Ui::update(double seconds) { advanceTime(*tree_, seconds); }
 
 Result<bool> Ui::setProperty(const std::string& id, const std::string& name, const std::string& value) {
     Widget* widget = findById(tree_->root, id);
-    if (!widget) return Error{"no widget with id '" + id + "'"};
+    if (!widget) return Error{unknownId(tree_->root, id)};
     const PropertyDescriptor* descriptor = findProperty(classOf(*widget), name);
-    if (!descriptor) {
-        return Error{"<" + std::string(elementName(classOf(*widget))) + " id=\"" + id + "\"> has no property '" + name + "'"};
-    }
+    if (!descriptor) return Error{unknownProperty(*widget, id, name)};
     std::string expected;
     const std::optional<PropertyValue> parsed = parsePropertyValue(*descriptor, value, expected);
     if (!parsed) return Error{"invalid value '" + value + "' for '" + name + "' of '" + id + "': " + expected};
     if (descriptor->name == "material" && !tree_->behaviour.materials.count(value) && !builtinMaterial(value)) {
-        return Error{"unknown material '" + value + "'"};
+        std::vector<std::string_view> names = builtinMaterialNames();
+        for (const auto& entry : tree_->behaviour.materials) names.push_back(entry.first);
+        return Error{"unknown material '" + value + "'" + didYouMean(value, names)};
     }
     setBaseProperty(*tree_, *widget, *descriptor, *parsed);
     return true;
@@ -68,11 +75,9 @@ Result<bool> Ui::setProperty(const std::string& id, const std::string& name, con
 
 Result<std::string> Ui::property(const std::string& id, const std::string& name) const {
     Widget* widget = findById(tree_->root, id);
-    if (!widget) return Error{"no widget with id '" + id + "'"};
+    if (!widget) return Error{unknownId(tree_->root, id)};
     const PropertyDescriptor* descriptor = findProperty(classOf(*widget), name);
-    if (!descriptor) {
-        return Error{"<" + std::string(elementName(classOf(*widget))) + " id=\"" + id + "\"> has no property '" + name + "'"};
-    }
+    if (!descriptor) return Error{unknownProperty(*widget, id, name)};
     return formatPropertyValue(*descriptor, descriptor->get(*widget));
 }
 
@@ -85,8 +90,12 @@ std::string typeMismatch(const std::string& path, const DataValue& held, const D
            std::string(dataTypeName(typeOf(given)));
 }
 
-std::string undeclared(const std::string& path) {
-    return "no data '" + path + "' is declared (a <data path=\"" + path + "\"> element declares it)";
+std::string undeclared(const DataModel& model, const std::string& path) {
+    const std::vector<std::string> paths = model.paths();
+    const std::vector<std::string_view> candidates(paths.begin(), paths.end());
+    const std::string hint = didYouMean(path, candidates);
+    return "no data '" + path + "' is declared" +
+           (hint.empty() ? "; markup declares it in <data> with <value name=\"" + path + "\" type=\"...\"/>" : hint);
 }
 
 }  // namespace
@@ -94,7 +103,7 @@ std::string undeclared(const std::string& path) {
 Result<bool> Ui::setData(const std::string& path, UiDataValue value) {
     DataModel& model = *tree_->behaviour.model;
     const DataValue* held = model.find(path);
-    if (!held) return Error{undeclared(path)};
+    if (!held) return Error{undeclared(model, path)};
     if (held->index() != value.index()) return Error{typeMismatch(path, *held, value)};
     model.set(path, std::move(value));
     return true;
@@ -102,7 +111,7 @@ Result<bool> Ui::setData(const std::string& path, UiDataValue value) {
 
 Result<UiDataValue> Ui::data(const std::string& path) const {
     const DataValue* held = tree_->behaviour.model->find(path);
-    if (!held) return Error{undeclared(path)};
+    if (!held) return Error{undeclared(*tree_->behaviour.model, path)};
     return *held;
 }
 

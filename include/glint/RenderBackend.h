@@ -25,6 +25,8 @@ public:
     virtual std::string description() const = 0;
     // Makes the backend's context current on the calling thread.
     virtual bool makeCurrent() = 0;
+    // What the renderer reports when makeCurrent() fails: a backend that knows why says so.
+    virtual std::string makeCurrentError() const { return "cannot make the " + description() + " context current"; }
     // The GL framebuffer object that receives the final image (0 for a window's default framebuffer).
     virtual unsigned framebuffer() const = 0;
     virtual PixelSize framebufferSize() const = 0;

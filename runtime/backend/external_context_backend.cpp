@@ -22,16 +22,16 @@ class ExternalContext final : public ExternalContextBackend {
 public:
     ExternalContext(PixelSize size, unsigned framebuffer) : size_(size), framebuffer_(framebuffer) {}
 
+    // Asked of GL each time: the application makes its context current when it likes, not only through us.
     std::string description() const override {
-        return "external GL context (" + (renderer_.empty() ? std::string("not yet current") : renderer_) + ")";
+        if (glGetString(GL_VERSION) == nullptr) return "external GL context (none is current on this thread)";
+        const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+        return "external GL context (" + std::string(renderer ? renderer : "unknown renderer") + ")";
     }
-    bool makeCurrent() override {
-        if (glGetString(GL_VERSION) == nullptr) return false;
-        if (renderer_.empty()) {
-            const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-            renderer_ = renderer ? renderer : "unknown renderer";
-        }
-        return true;
+    bool makeCurrent() override { return glGetString(GL_VERSION) != nullptr; }
+    std::string makeCurrentError() const override {
+        return "no GL context is current on this thread: the external context backend draws with the application's "
+               "context, so make it current before Renderer::create and every render";
     }
     unsigned framebuffer() const override { return framebuffer_; }
     PixelSize framebufferSize() const override { return size_; }
@@ -50,7 +50,6 @@ private:
     PixelSize size_;
     unsigned framebuffer_ = 0;
     bool keeps_ = false;
-    std::string renderer_;
 };
 
 }  // namespace

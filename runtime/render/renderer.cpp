@@ -13,7 +13,7 @@ namespace glint {
 using WindowRect = gl::WindowRect;
 
 Result<std::unique_ptr<Renderer>> Renderer::create(RenderBackend& backend) {
-    if (!backend.makeCurrent()) return Error{"cannot make the " + backend.description() + " context current"};
+    if (!backend.makeCurrent()) return Error{backend.makeCurrentError()};
     if (!gl::hasExtension("GL_EXT_color_buffer_float")) {
         return Error{"the GL driver (" + backend.description() +
                      ") cannot render to float targets (GL_EXT_color_buffer_float is missing)"};

@@ -136,7 +136,7 @@ struct __attribute__((visibility("hidden"))) Renderer::Impl {
     // Makes the backend's context current and checks that it is still the one this renderer's objects live in.
     Result<bool> useContext() {
         if (lostContext) return Error{*lostContext};
-        if (!backend.makeCurrent()) return Error{"cannot make the " + backend.description() + " context current"};
+        if (!backend.makeCurrent()) return Error{backend.makeCurrentError()};
         if (std::optional<gl::ContextMark::Problem> problem = context.problem()) {
             std::string message = "the renderer's GL context (" + backend.description() + ") " + problem->what +
                                   "; a context that went takes the renderer's GL objects with it: create a new "

@@ -74,6 +74,16 @@ TEST(EmbedData, SetDataOnAnUndeclaredPathIsAnErrorNamingThePath) {
     EXPECT_NE(read.error().find("player.speed"), std::string::npos) << read.error();
 }
 
+TEST(EmbedData, AMisspeltPathGetsTheNearestDeclaredOneAndAnUnknownOneSaysHowToDeclareIt) {
+    std::unique_ptr<Ui> ui = loadMarkup();
+    ASSERT_TRUE(ui);
+    EXPECT_EQ(ui->setData("player.volum", 1.0).error(), "no data 'player.volum' is declared; did you mean 'player.volume'?");
+    EXPECT_EQ(ui->data("player.titel").error(), "no data 'player.titel' is declared; did you mean 'player.title'?");
+    EXPECT_EQ(ui->setData("thermo.target", 19.0).error(),
+              "no data 'thermo.target' is declared; markup declares it in <data> with <value name=\"thermo.target\" "
+              "type=\"...\"/>");
+}
+
 TEST(EmbedData, SetDataOfTheWrongTypeIsAnErrorAndChangesNothing) {
     std::unique_ptr<Ui> ui = loadMarkup();
     ASSERT_TRUE(ui);
@@ -155,6 +165,16 @@ TEST(EmbedMisuse, PropertyOfAnUnknownIdIsAnErrorNamingTheId) {
     EXPECT_FALSE(ui->property("stop", "opacity"));
 }
 
+TEST(EmbedMisuse, MisspeltIdsPropertiesAndMaterialsGetTheNearestName) {
+    std::unique_ptr<Ui> ui = loadMarkup();
+    ASSERT_TRUE(ui);
+    EXPECT_EQ(ui->setProperty("paly", "opacity", "0.5").error(), "no widget with id 'paly'; did you mean 'play'?");
+    EXPECT_EQ(ui->property("volme", "value").error(), "no widget with id 'volme'; did you mean 'volume'?");
+    EXPECT_EQ(ui->setProperty("play", "opacty", "0.5").error(),
+              "<button id=\"play\"> has no property 'opacty'; did you mean 'opacity'?");
+    EXPECT_EQ(ui->setProperty("play", "material", "crome").error(), "unknown material 'crome'; did you mean 'chrome'?");
+}
+
 TEST(EmbedMisuse, PropertyValueOfTheWrongTypeIsAnError) {
     std::unique_ptr<Ui> ui = loadMarkup();
     ASSERT_TRUE(ui);
@@ -191,9 +211,34 @@ TEST(EmbedBackend, RendererWithNoCurrentContextIsAnError) {
     Result<std::unique_ptr<ExternalContextBackend>> backend = createExternalContextBackend({64, 32});
     ASSERT_TRUE(backend);
     EXPECT_FALSE(backend.value()->makeCurrent());
+    EXPECT_EQ(backend.value()->description(), "external GL context (none is current on this thread)");
     const Result<std::unique_ptr<Renderer>> renderer = Renderer::create(*backend.value());
     ASSERT_FALSE(renderer);
-    EXPECT_NE(renderer.error().find("context"), std::string::npos) << renderer.error();
+    EXPECT_EQ(renderer.error(), "no GL context is current on this thread: the external context backend draws with "
+                                "the application's context, so make it current before Renderer::create and every "
+                                "render");
+
+    // Once the application makes a context current, the description names its renderer, whoever made it current.
+    Result<std::unique_ptr<RenderBackend>> application = createHeadlessBackend({64, 32});
+    ASSERT_TRUE(application) << application.error();
+    ASSERT_TRUE(application.value()->makeCurrent());
+    const std::string described = backend.value()->description();
+    EXPECT_EQ(described.find("none is current"), std::string::npos) << described;
+    EXPECT_NE(described.find(reinterpret_cast<const char*>(glGetString(GL_RENDERER))), std::string::npos) << described;
+}
+
+// Builder::from carries what a UI's <lighting> asks for into the maps it bakes.
+TEST(EmbedLighting, BuilderFromTheUisDeclarationBakesWhatItAsks) {
+    UiLoadResult loaded = Ui::loadString(
+        R"(<ui><lighting source="default" reflection-size="64" specular-levels="3" diffuse="sh9"/></ui>)", "l.xml");
+    ASSERT_TRUE(loaded.ui);
+    Result<std::unique_ptr<Lighting>> lighting = Lighting::Builder::from(loaded.ui->lighting()).build();
+    ASSERT_TRUE(lighting) << lighting.error();
+    const std::shared_ptr<const EnvironmentMaps> maps = lighting.value()->maps();
+    EXPECT_EQ(maps->reflection().width(), 64);
+    EXPECT_EQ(maps->specular.size(), 3u);
+    EXPECT_EQ(maps->diffuseMethod, DiffuseMethod::Sh9);
+    EXPECT_EQ(lighting.value()->sourceSpec(), "default");
 }
 
 // The application's context and framebuffer: Glint's headless backend plays the application here.
