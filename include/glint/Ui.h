@@ -15,6 +15,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
@@ -53,7 +54,7 @@ struct DisplayDeclaration {
 };
 
 // A value of the UI's data model (<value name type default/> in <data>): a number, a boolean, text, or a colour
-// (sRGB with alpha, 0..1). Write numbers as doubles (1.0, not 1): the alternative is chosen by the argument's type.
+// (sRGB with alpha, 0..1). Ui::setData takes any integer or floating-point number for a number (19 or 19.5).
 using UiDataValue = std::variant<double, bool, std::string, glm::vec4>;
 
 // What a registered handler hears: the event ("click", "change") and the id of the widget whose on-click or
@@ -109,7 +110,16 @@ public:
     // reload(). setData fails, changing nothing, for an undeclared path or a value of another type than the
     // declaration's; setting the value a path already holds notifies nobody.
     using ObserverId = std::uint64_t;
+    // The model keeps a number as given; a widget bound to it shows it held in the widget's range (a slider
+    // from 5 to 30 set to 99 shows 30, and the model keeps 99 until the user moves the slider).
     Result<bool> setData(const std::string& path, UiDataValue value);
+    // Any integer or floating-point type sets a number: setData("thermo.target", 19). (Without this, an int
+    // would not choose between the variant's double and bool.)
+    template <typename Number>
+        requires(std::is_arithmetic_v<Number> && !std::is_same_v<Number, bool> && !std::is_same_v<Number, char>)
+    Result<bool> setData(const std::string& path, Number value) {
+        return setData(path, UiDataValue(static_cast<double>(value)));
+    }
     Result<UiDataValue> data(const std::string& path) const;
     // `observer` hears every later change of `path`, from setData, a binding or input. The path need not be
     // declared yet (a reload may declare it). Unobserve before anything the observer captures dies. An empty

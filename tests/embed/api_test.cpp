@@ -84,6 +84,31 @@ TEST(EmbedData, AMisspeltPathGetsTheNearestDeclaredOneAndAnUnknownOneSaysHowToDe
               "type=\"...\"/>");
 }
 
+// Any number type sets a number; the model keeps what it is given, and the user's input brings it back into the
+// bound slider's range.
+TEST(EmbedData, IntegersSetNumbersAndTheModelKeepsANumberOutsideTheSlidersRange) {
+    UiLoadResult loaded = Ui::loadString(R"(<ui width="200" height="60">
+  <data><value name="thermo.target" type="number" default="20"/></data>
+  <slider id="target" width="180" height="40" minimum="5" maximum="30" value="{thermo.target}"/>
+</ui>)", "thermo.xml");
+    ASSERT_TRUE(loaded.ui) << (loaded.diagnostics.empty() ? "" : formatDiagnostic(loaded.diagnostics.front()));
+    Ui& ui = *loaded.ui;
+    ASSERT_TRUE(ui.setData("thermo.target", 19));
+    EXPECT_EQ(std::get<double>(ui.data("thermo.target").value()), 19.0);
+    ASSERT_TRUE(ui.setData("thermo.target", 21.5f));
+    EXPECT_EQ(std::get<double>(ui.data("thermo.target").value()), 21.5);
+    ASSERT_TRUE(ui.setData("thermo.target", std::uint8_t{7}));
+    EXPECT_EQ(std::get<double>(ui.data("thermo.target").value()), 7.0);
+
+    ASSERT_TRUE(ui.setData("thermo.target", 99));
+    EXPECT_EQ(std::get<double>(ui.data("thermo.target").value()), 99.0);
+    EXPECT_EQ(ui.property("target", "value").value(), "99");
+    ASSERT_TRUE(ui.drag("target", {0.9f, 0.5f}, {0.95f, 0.5f}));
+    const double dragged = std::get<double>(ui.data("thermo.target").value());
+    EXPECT_GE(dragged, 5.0);
+    EXPECT_LE(dragged, 30.0);
+}
+
 TEST(EmbedData, SetDataOfTheWrongTypeIsAnErrorAndChangesNothing) {
     std::unique_ptr<Ui> ui = loadMarkup();
     ASSERT_TRUE(ui);
