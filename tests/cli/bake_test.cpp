@@ -214,12 +214,14 @@ TEST(CliBake, ConstantRadianceBakesToThatConstant) {
     for (std::size_t i = 1; i < 9; ++i) {
         largestHigher = std::max({largestHigher, std::abs(sh9[i].r), std::abs(sh9[i].g), std::abs(sh9[i].b)});
     }
+    // Reached: L00 2.9e-8 (float rounding), the others 4.9e-5 of L00 (the texel-centre rule's error for the
+    // quadratic band, Sh9.ConstantEnvironmentGivesPiTimesRadiance).
     std::printf(
-        "L00 = %.6f %.6f %.6f, expected %.6f %.6f %.6f: error %.4f%% (bound 0.5%%); largest other |L_lm| "
-        "%.2e (bound 1e-3 * L00)\n",
-        sh9[0].r, sh9[0].g, sh9[0].b, expectedL00.r, expectedL00.g, expectedL00.b, 100 * l00Error, largestHigher);
-    EXPECT_LT(l00Error, 0.005);
-    EXPECT_LT(largestHigher, 1e-3 * expectedL00.r);
+        "L00 = %.6f %.6f %.6f, expected %.6f %.6f %.6f: relative error %.2g (bound 1e-7); largest other |L_lm| "
+        "%.2e (bound 1.5e-4 * L00)\n",
+        sh9[0].r, sh9[0].g, sh9[0].b, expectedL00.r, expectedL00.g, expectedL00.b, l00Error, largestHigher);
+    EXPECT_LT(l00Error, 1e-7);
+    EXPECT_LT(largestHigher, 1.5e-4 * expectedL00.r);
 }
 
 TEST(CliBake, DualHemisphereInputPutsTheFrontHalfAtPlusZ) {
