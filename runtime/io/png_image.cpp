@@ -13,7 +13,7 @@
 
 namespace glint {
 
-Result<bool> writePng(const std::string& path, const Rgba8Image& image) {
+Result<bool> writePng(const Rgba8Image& image, const std::string& path) {
     try {
         const cv::Mat rgba(image.height(), image.width(), CV_8UC4, const_cast<Rgba8*>(image.data()));
         // Rendered frames are opaque: without the alpha channel and at the strongest compression they take about

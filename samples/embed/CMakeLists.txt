@@ -8,8 +8,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 option(GLINT_EMBED_SHARED "Link libglint.so (Glint::glint_shared) instead of the static modules (Glint::glint)" OFF)
 find_package(Glint CONFIG REQUIRED)
-# The sample's own needs: its window (GLFW) and a PNG writer for --headless (OpenCV, which Glint depends on too).
-find_package(OpenCV CONFIG REQUIRED COMPONENTS core imgcodecs)
+# The sample's own need: its window (GLFW).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SAMPLE_GLFW REQUIRED IMPORTED_TARGET glfw3)
 
@@ -19,5 +18,5 @@ if(GLINT_EMBED_SHARED)
 else()
   target_link_libraries(glint_embed PRIVATE Glint::glint)
 endif()
-target_link_libraries(glint_embed PRIVATE PkgConfig::SAMPLE_GLFW opencv_core opencv_imgcodecs)
+target_link_libraries(glint_embed PRIVATE PkgConfig::SAMPLE_GLFW)
 target_compile_options(glint_embed PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)

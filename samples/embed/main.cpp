@@ -4,6 +4,7 @@
 // The UI is expected to declare the number player.volume and name on-click="play" (samples/embed/player.xml and
 // samples/showcase do); it may use <level-meter>, a widget type this application registers.
 #include <glint/ExternalContextBackend.h>
+#include <glint/ImageFile.h>
 #include <glint/Lighting.h>
 #include <glint/Renderer.h>
 #include <glint/Ui.h>
@@ -12,8 +13,6 @@
 
 #define GLFW_INCLUDE_ES3
 #include <GLFW/glfw3.h>
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -123,14 +122,7 @@ int runHeadless(App& app, const char* outputPath) {
         return fail(drawn.error());
     }
     const glint::Rgba8Image image = renderer.value()->readPixels();
-    cv::Mat bgra(image.height(), image.width(), CV_8UC4);
-    for (int y = 0; y < image.height(); ++y) {
-        for (int x = 0; x < image.width(); ++x) {
-            const glint::Rgba8 p = image.at(x, y);
-            bgra.at<cv::Vec4b>(y, x) = cv::Vec4b(p.b, p.g, p.r, p.a);
-        }
-    }
-    if (!cv::imwrite(outputPath, bgra)) return fail(std::string("cannot write ") + outputPath);
+    if (glint::Result<bool> written = glint::writePng(image, outputPath); !written) return fail(written.error());
     std::printf("wrote %s (%dx%d) with %s\n", outputPath, image.width(), image.height(),
                 backend.value()->description().c_str());
     return 0;

@@ -23,7 +23,7 @@ std::string writePicture(const std::string& name, int size, Rgba8 (*texel)(int x
         for (int x = 0; x < size; ++x) picture.at(x, y) = texel(x, y);
     }
     const std::string path = (std::filesystem::temp_directory_path() / name).string();
-    const Result<bool> written = writePng(path, picture);
+    const Result<bool> written = writePng(picture, path);
     EXPECT_TRUE(written) << written.error();
     return path;
 }

@@ -72,7 +72,7 @@ void compareWithReference(bool parallax) {
     const Patch patch = renderPatch(parallax);
     ASSERT_FALSE(patch.image.empty());
     const std::string imagePath = test::outputPath(parallax ? "render/parallax-patch.png" : "render/bump-patch.png");
-    writePng(imagePath, patch.image);
+    writePng(patch.image, imagePath);
     Result<Rgba8Image> heightImage = readImage8(test::sourcePath(kHeightMap));
     ASSERT_TRUE(heightImage) << heightImage.error();
     const HeightMap heights(heightImage.value());
@@ -137,7 +137,7 @@ glm::ivec2 bestShift(const Rgba8Image& flat, const Rgba8Image& deep, int x0, int
 TEST(Parallax, ReliefSeenFromTheSideShiftsTowardThePointBeneathTheEye) {
     const Patch flat = renderPatch(false), deep = renderPatch(true);
     ASSERT_FALSE(flat.image.empty() || deep.image.empty());
-    writePng(test::outputPath("render/parallax-off.png"), flat.image);
+    writePng(flat.image, test::outputPath("render/parallax-off.png"));
     constexpr int kWindow = 28, kMargin = 12;
     constexpr float kHalfWindow = 0.5f * static_cast<float>(kWindow);
     struct Window {

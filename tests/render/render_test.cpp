@@ -40,7 +40,7 @@ constexpr int kFaceX0 = 80, kFaceY0 = 74, kFaceX1 = 240, kFaceY1 = 106;
 TEST(Render, ChromeButtonReflectsTheStudioWithHighlightsAndAGradient) {
     const Frame frame = render(kFirstButton);
     ASSERT_TRUE(frame.error.empty()) << frame.error;
-    writePng(test::outputPath("render/first-button.png"), frame.image);
+    writePng(frame.image, test::outputPath("render/first-button.png"));
     const test::RegionStats face = test::regionStats(frame.image, kFaceX0, kFaceY0, kFaceX1, kFaceY1);
     const test::RegionStats button = test::regionStats(frame.image, 60, 58, 260, 122);
     std::printf("face luma mean %.1f stddev %.1f range %.0f..%.0f; button max %.0f\n", face.meanLuma,
@@ -59,7 +59,7 @@ TEST(Render, TurningTheDeviceChangesTheReflection) {
     const Frame still = render(kFirstButton);
     const Frame turned = render(kFirstButton, Orientation::fromYawPitchRoll({40.0f, 20.0f, 0.0f}));
     ASSERT_TRUE(still.error.empty() && turned.error.empty()) << still.error << turned.error;
-    writePng(test::outputPath("render/first-button-turned.png"), turned.image);
+    writePng(turned.image, test::outputPath("render/first-button-turned.png"));
     double difference = 0;
     for (int y = kFaceY0; y < kFaceY1; ++y) {
         for (int x = kFaceX0; x < kFaceX1; ++x) difference += std::abs(test::luma(still.image.at(x, y)) - test::luma(turned.image.at(x, y)));

@@ -51,8 +51,7 @@ Rgba8Image render(const std::string& relief, const std::string& depth = "3", flo
     const RadianceImage sky = lightFromAbove();
     scene.lighting->submit(sky.view(), Orientation{});
     Rgba8Image image = test::drawOnce(scene);
-    writePng(test::outputPath("render/text-relief-" + relief + (opacity < 1.0f ? "-translucent" : "") + ".png"),
-             image);
+    writePng(image, test::outputPath("render/text-relief-" + relief + (opacity < 1.0f ? "-translucent" : "") + ".png"));
     return image;
 }
 

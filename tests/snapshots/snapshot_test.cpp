@@ -1,8 +1,9 @@
 // Renders every case of cases.txt headless and compares it with its golden PNG.
 // GLINT_UPDATE_GOLDENS=1 rewrites the goldens from the current code and still fails, so that a golden only
 // changes when someone looks at it and commits it on purpose (docs/testing.md).
-#include "io/png_image.h"
-#include "snapshot/image_compare.h"
+#include <glint/ImageComparison.h>
+#include <glint/ImageFile.h>
+
 #include "snapshot/snapshot.h"
 #include "test_paths.h"
 
@@ -123,17 +124,6 @@ SnapshotRequest requestFor(const SnapshotCase& c) {
     return request;
 }
 
-std::string describe(const ImageComparison& comparison, const ImageTolerance& tolerance) {
-    char text[320];
-    std::snprintf(text, sizeof text,
-                  "largest difference %d/255, %.4f%% of pixels over %d/255 (allowed %.4f%%), mean difference "
-                  "%.3f %.3f %.3f /255 (allowed %.3f)",
-                  comparison.largestDifference, 100.0 * comparison.failingFraction, tolerance.maxChannelDifference,
-                  100.0 * tolerance.maxFailingFraction, comparison.meanDifference[0], comparison.meanDifference[1],
-                  comparison.meanDifference[2], tolerance.maxMeanDifference);
-    return text;
-}
-
 // Names the case in gtest's messages instead of dumping its bytes.
 void PrintTo(const SnapshotCase& c, std::ostream* out) { *out << c.name; }
 
@@ -148,9 +138,9 @@ TEST_P(Snapshot, MatchesGolden) {
 
     const std::string goldenPath = test::sourcePath("tests/snapshots/goldens/" + c.name + ".png");
     const std::string actualPath = test::outputPath("snapshots/" + c.name + ".actual.png");
-    ASSERT_TRUE(writePng(actualPath, result.image));
+    ASSERT_TRUE(writePng(result.image, actualPath));
     if (const char* update = std::getenv("GLINT_UPDATE_GOLDENS"); update && std::string(update) == "1") {
-        ASSERT_TRUE(writePng(goldenPath, result.image));
+        ASSERT_TRUE(writePng(result.image, goldenPath));
         FAIL() << "golden updated: " << goldenPath << " (look at it, then commit it; this run fails on purpose)";
     }
     Result<Rgba8Image> golden = readImage8(goldenPath);
@@ -158,15 +148,15 @@ TEST_P(Snapshot, MatchesGolden) {
 
     const ImageComparison comparison = compareImages(result.image, golden.value(), c.tolerance);
     const std::string diffPath = test::outputPath("snapshots/" + c.name + ".diff.png");
-    if (comparison.sameSize) writePng(diffPath, comparison.diff);
-    const std::string summary = describe(comparison, c.tolerance);
+    if (comparison.sameSize) writePng(comparison.diff, diffPath);
+    const std::string summary = comparison.summary(c.tolerance);
     reportRows().push_back({c.name, actualPath, goldenPath, comparison.sameSize ? diffPath : std::string(), summary,
                             comparison.passed(c.tolerance)});
     std::printf("%s on %s: %s%s%s\n", c.name.c_str(), result.backend.c_str(), summary.c_str(),
                 c.toleranceReason.empty() ? "" : "; tolerance: ", c.toleranceReason.c_str());
     if (!comparison.passed(c.tolerance)) {
         const std::string expectedPath = test::outputPath("snapshots/" + c.name + ".expected.png");
-        writePng(expectedPath, golden.value());
+        writePng(golden.value(), expectedPath);
         FAIL() << c.name << " differs from its golden" << (comparison.sameSize ? "" : " (different size)")
                << ": look at " << actualPath << ", " << expectedPath << " and " << diffPath;
     }
@@ -186,7 +176,7 @@ TEST(SnapshotComparison, CatchesAUniformSmallChangeOfExposure) {
     const SnapshotResult unmodified = renderSnapshot(requestFor(*showcase));
     ASSERT_TRUE(unmodified.ok()) << unmodified.error;
     const ImageComparison same = compareImages(unmodified.image, golden.value(), showcase->tolerance);
-    std::printf("showcase.default as it is: %s\n", describe(same, showcase->tolerance).c_str());
+    std::printf("showcase.default as it is: %s\n", same.summary(showcase->tolerance).c_str());
     EXPECT_TRUE(same.passed(showcase->tolerance));
 
     // The same markup with exposure="0.05" on its <lighting>, written beside the test's outputs (the showcase
@@ -205,7 +195,7 @@ TEST(SnapshotComparison, CatchesAUniformSmallChangeOfExposure) {
     for (const Diagnostic& d : brighter.diagnostics) ADD_FAILURE() << formatDiagnostic(d);
     ASSERT_TRUE(brighter.ok()) << brighter.error;
     const ImageComparison changed = compareImages(brighter.image, golden.value(), showcase->tolerance);
-    std::printf("showcase.default at +0.05 EV: %s\n", describe(changed, showcase->tolerance).c_str());
+    std::printf("showcase.default at +0.05 EV: %s\n", changed.summary(showcase->tolerance).c_str());
     EXPECT_FALSE(changed.passed(showcase->tolerance)) << "a uniform 0.05 EV change passed the snapshot comparison";
     EXPECT_LE(changed.failingFraction, showcase->tolerance.maxFailingFraction)
         << "the change is meant to be one that no single pixel shows, caught by the mean alone";

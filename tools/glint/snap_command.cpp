@@ -76,7 +76,7 @@ int snapCommand(const std::vector<std::string>& arguments) {
         if (!result.error.empty()) std::fprintf(stderr, "glint snap: %s\n", result.error.c_str());
         return 1;
     }
-    if (Result<bool> written = writePng(*output, result.image); !written) {
+    if (Result<bool> written = writePng(result.image, *output); !written) {
         std::fprintf(stderr, "glint snap: %s\n", written.error().c_str());
         return 1;
     }

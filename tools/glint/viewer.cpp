@@ -152,7 +152,7 @@ int runViewer(Ui& ui, std::unique_ptr<Lighting> lighting, WindowBackend& window,
         }
         if (screenshot) {
             const std::string path = options.screenshotPrefix + "-" + std::to_string(++screenshots) + ".png";
-            const Result<bool> written = writePng(path, renderer.readPixels());
+            const Result<bool> written = writePng(renderer.readPixels(), path);
             std::fprintf(stderr, "glint view: %s\n", written ? ("wrote " + path).c_str() : written.error().c_str());
         }
         drewLast = drawn.value();

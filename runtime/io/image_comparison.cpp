@@ -1,6 +1,7 @@
-#include "snapshot/image_compare.h"
+#include <glint/ImageComparison.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 
 namespace glint {
@@ -14,8 +15,41 @@ bool ImageComparison::passed(const ImageTolerance& tolerance) const {
            largestMeanDifference() <= tolerance.maxMeanDifference;
 }
 
+std::string ImageComparison::summary(const ImageTolerance& tolerance) const {
+    char text[400];
+    if (!sameSize) {
+        std::snprintf(text, sizeof text, "the sizes differ: %dx%d, expected %dx%d", actualWidth, actualHeight,
+                      expectedWidth, expectedHeight);
+        return text;
+    }
+    std::string failed;
+    if (failingFraction > tolerance.maxFailingFraction) {
+        std::snprintf(text, sizeof text, "%.4f%% of pixels differ by more than %d/255; ", 100.0 * failingFraction,
+                      tolerance.maxChannelDifference);
+        failed += text;
+    }
+    constexpr const char* kChannels[] = {"red", "green", "blue"};
+    for (int c = 0; c < 3; ++c) {
+        if (meanDifference[c] <= tolerance.maxMeanDifference) continue;
+        std::snprintf(text, sizeof text, "the mean difference of %s exceeds %.3f/255; ", kChannels[c],
+                      tolerance.maxMeanDifference);
+        failed += text;
+    }
+    std::snprintf(text, sizeof text,
+                  "largest difference %d/255, %.4f%% of pixels over %d/255 (allowed %.4f%%), mean difference "
+                  "%.3f %.3f %.3f /255 (allowed %.3f)",
+                  largestDifference, 100.0 * failingFraction, tolerance.maxChannelDifference,
+                  100.0 * tolerance.maxFailingFraction, meanDifference[0], meanDifference[1], meanDifference[2],
+                  tolerance.maxMeanDifference);
+    return failed + text;
+}
+
 ImageComparison compareImages(const Rgba8Image& actual, const Rgba8Image& expected, const ImageTolerance& tolerance) {
     ImageComparison comparison;
+    comparison.actualWidth = actual.width();
+    comparison.actualHeight = actual.height();
+    comparison.expectedWidth = expected.width();
+    comparison.expectedHeight = expected.height();
     comparison.sameSize = actual.width() == expected.width() && actual.height() == expected.height();
     if (!comparison.sameSize) return comparison;
     comparison.diff = Rgba8Image(actual.width(), actual.height());
