@@ -109,7 +109,7 @@ void collect(const UiTree& tree, const Widget& w, float inheritedOpacity, const 
             if (w.drawsSurface) addSurface();
             break;
     }
-    if (&w == tree.input.focused) {
+    if (&w == tree.input.focused && tree.input.focusVisible) {
         const float radius = w.kind == WidgetKind::Toggle || w.kind == WidgetKind::Slider ? 0.5f * w.frame.height
                                                                                          : w.shape.cornerRadius;
         out.push_back(FocusRing{w.frame, radius, opacity});

@@ -103,12 +103,24 @@ bool setHovered(UiTree& tree, Widget* widget) {
     return true;
 }
 
-bool setFocused(UiTree& tree, Widget* widget) {
+enum class FocusOrigin { Pointer, Keyboard };
+
+bool setFocused(UiTree& tree, Widget* widget, FocusOrigin origin) {
     InputState& input = tree.input;
-    if (input.focused == widget) return false;
+    const bool visible = origin == FocusOrigin::Keyboard;
+    if (input.focused == widget && input.focusVisible == visible) return false;
+    input.focusVisible = visible;
+    if (input.focused == widget) return true;  // the same focus, its ring now shown or hidden
     if (input.focused) setInteractionState(tree, *input.focused, InteractionState::Focused, false);
     input.focused = widget;
     if (widget) setInteractionState(tree, *widget, InteractionState::Focused, true);
+    return true;
+}
+
+// A key that acts on the focused widget shows its ring, as Tab would have.
+bool showFocus(UiTree& tree) {
+    if (!tree.input.focused || tree.input.focusVisible) return false;
+    tree.input.focusVisible = true;
     return true;
 }
 
@@ -135,7 +147,7 @@ bool handlePointer(UiTree& tree, const PointerEvent& event) {
         case PointerEvent::Type::Press: {
             Widget* target = hitTest(tree.root, event.x, event.y);
             setHovered(tree, target);
-            setFocused(tree, target);
+            setFocused(tree, target, FocusOrigin::Pointer);
             if (!target) return false;
             input.pressed = target;
             setInteractionState(tree, *target, InteractionState::Pressed, true);
@@ -173,19 +185,24 @@ bool handleKey(UiTree& tree, NavigationKey key) {
     switch (key) {
         case NavigationKey::Tab:
         case NavigationKey::ShiftTab: {
-            if (controls.empty()) return setFocused(tree, nullptr);
+            if (controls.empty()) return setFocused(tree, nullptr, FocusOrigin::Keyboard);
             const auto current = std::find(controls.begin(), controls.end(), input.focused);
             const std::ptrdiff_t count = static_cast<std::ptrdiff_t>(controls.size());
             std::ptrdiff_t index = current == controls.end() ? (key == NavigationKey::Tab ? -1 : count)
                                                              : current - controls.begin();
             index = key == NavigationKey::Tab ? (index + 1) % count : (index - 1 + count) % count;
-            return setFocused(tree, controls[static_cast<std::size_t>(index)]);
+            return setFocused(tree, controls[static_cast<std::size_t>(index)], FocusOrigin::Keyboard);
         }
-        case NavigationKey::Activate:
-            return input.focused && activate(tree, *input.focused);
+        case NavigationKey::Activate: {
+            const bool shown = showFocus(tree);
+            return (input.focused && activate(tree, *input.focused)) || shown;
+        }
         case NavigationKey::Increase:
-        case NavigationKey::Decrease:
-            return input.focused && stepDragged(tree, *input.focused, key == NavigationKey::Increase ? 1.0f : -1.0f);
+        case NavigationKey::Decrease: {
+            const bool shown = showFocus(tree);
+            const float step = key == NavigationKey::Increase ? 1.0f : -1.0f;
+            return (input.focused && stepDragged(tree, *input.focused, step)) || shown;
+        }
     }
     return false;
 }

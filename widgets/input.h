@@ -13,6 +13,9 @@ struct InputState {
     Widget* hovered = nullptr;
     Widget* pressed = nullptr;  // the widget the pointer went down on; a release over it clicks
     Widget* focused = nullptr;
+    // The focus ring shows for focus the keyboard gave or used (Tab, Activate, Increase/Decrease), as CSS's
+    // :focus-visible does, and not for the focus a pointer press gives; the Focused state applies either way.
+    bool focusVisible = false;
     bool dragging = false;      // `pressed` follows the pointer: a slider, or a custom type with a drag
 };
 

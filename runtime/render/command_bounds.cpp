@@ -88,8 +88,8 @@ std::optional<std::vector<Rect>> changedRegions(const std::vector<DrawCommand>& 
                                                 const std::vector<Rect>& beforeReaches,
                                                 const std::vector<DrawCommand>& now,
                                                 const std::vector<Rect>& nowReaches, bool legibilityGuard) {
-    // Focus rings pair up apart from the rest: pressing a widget gives it the focus, and a ring that comes or goes
-    // is a change where it is, not a list of another length. Where the rings differ at all (in number, look or
+    // Focus rings pair up apart from the rest: Tab moves the focus, a pointer press hides the ring, and a ring that
+    // comes or goes is a change where it is, not a list of another length. Where the rings differ at all (in number, look or
     // place in the order), every ring of both lists is a part.
     // Indices of the focus rings of a list, and of the rest.
     const auto split = [](const std::vector<DrawCommand>& list, std::vector<std::size_t>& rings) {

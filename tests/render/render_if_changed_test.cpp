@@ -166,8 +166,9 @@ TEST(RenderIfChanged, ChangesOverGlassGiveTheWholeFrame) {
 }
 
 // Without glass a toggle or a slider redraws a small part of the frame (with any guarded label its part reaches,
-// which measures what is beneath it); pressing a button moves the focus to it (its focus ring comes, a part where
-// it is); the focus ring moving redraws where it was and is; two changes in different panels redraw each its own
+// which measures what is beneath it); pressing a button moves the focus to it (a pointer's focus shows no ring:
+// the button's press is the part); Tab brings the ring to the next control and moves it on, redrawing where it was
+// and is; two changes in different panels redraw each its own
 // part; a button hidden and shown again redraws where it was and is (the row's other buttons stay put).
 TEST(RenderIfChanged, LocalChangesRedrawTheirPartAndGiveTheWholeFrame) {
     const auto pressAway = [](PointerEvent::Type type) {
@@ -197,8 +198,9 @@ TEST(RenderIfChanged, LocalChangesRedrawTheirPartAndGiveTheWholeFrame) {
         EXPECT_GT(shares[i], 0.0f) << "a toggle or a slider changes the frame";
         EXPECT_LT(shares[i], 0.1f) << "a toggle or a slider redraws its own part";
     }
-    EXPECT_LT(shares[4], 0.5f) << "the focus ring that comes with the press";
-    EXPECT_LT(shares[6], 0.5f) << "the focus ring moving to the next button";
+    EXPECT_LT(shares[4], 0.5f) << "the press";
+    EXPECT_LT(shares[6], 0.5f) << "the focus ring that Tab brings";
+    EXPECT_LT(shares[7], 0.5f) << "the focus ring moving to the next control";
     EXPECT_GT(shares[8], 0.0f);
     EXPECT_LT(shares[8], shares[0] + shares[2] + 0.01f) << "two changes apart redraw their own parts, not the box around both";
     for (std::size_t i = 9; i < 11; ++i) {

@@ -2,9 +2,13 @@
 // keyboard focus, and pressed-state overrides.
 #include <glint/Ui.h>
 
+#include "widgets/draw_list.h"
+#include "widgets/widget_states.h"
 #include "widgets/ui_tree.h"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 namespace glint {
 namespace {
@@ -84,6 +88,29 @@ TEST_F(Input, DraggingTheSliderWritesTheBoundModelValue) {
     const DataValue* model = ui->tree().behaviour.model->find("player.volume");
     ASSERT_NE(model, nullptr);
     EXPECT_NEAR(std::get<double>(*model), 0.8, 1e-4);
+}
+
+// The focus ring shows for keyboard focus only (CSS's :focus-visible); a pointer press focuses without one.
+TEST_F(Input, OnlyTheKeyboardsFocusShowsTheRing) {
+    const auto rings = [this] {
+        const std::vector<DrawCommand> commands = collectDrawList(ui->tree());
+        return std::count_if(commands.begin(), commands.end(),
+                             [](const DrawCommand& c) { return std::holds_alternative<FocusRing>(c); });
+    };
+    press(50, 30);
+    release(50, 30);
+    EXPECT_EQ(ui->focusedId(), "play") << "a press focuses what it presses";
+    EXPECT_TRUE(isInteractionStateOn(ui->tree(), widget("play"), InteractionState::Focused));
+    EXPECT_EQ(rings(), 0) << "a pointer's focus shows no ring";
+    EXPECT_TRUE(ui->handleKey(NavigationKey::Activate)) << "a key on the focused widget acts and shows its ring";
+    EXPECT_EQ(rings(), 1);
+    EXPECT_EQ(clicks, 2);
+    press(150, 25);
+    EXPECT_EQ(ui->focusedId(), "shuffle");
+    EXPECT_EQ(rings(), 0) << "the next press hides it again";
+    EXPECT_TRUE(ui->handleKey(NavigationKey::Tab));
+    EXPECT_EQ(ui->focusedId(), "volume") << "Tab goes on from the pressed control";
+    EXPECT_EQ(rings(), 1);
 }
 
 TEST_F(Input, TabMovesFocusAndActivateUsesIt) {
