@@ -117,6 +117,15 @@ TEST(Cli, BadOptionsAreNamed) {
     EXPECT_EQ(runGlint("frobnicate").exitCode, 2);
 }
 
+// An action finds its widget by id as Ui::press and Ui::hover do, and says what it could not reach.
+TEST(Cli, AnActionNamesTheWidgetItCannotReach) {
+    const std::string ui = test::sourcePath("samples/first-button/first-button.xml");
+    const ProgramRun misspelt =
+        runGlint("snap " + ui + " -o " + test::outputPath("cli/never.png") + " --action press:plya");
+    EXPECT_EQ(misspelt.exitCode, 1);
+    EXPECT_EQ(misspelt.output, "glint snap: no widget with id 'plya'; did you mean 'play'?\n");
+}
+
 // glint bench draws the frames it is asked for and prints their times; what it cannot use is named.
 TEST(Cli, BenchTimesTheFramesItIsAskedFor) {
     const std::string ui = test::sourcePath("samples/first-button/first-button.xml");
