@@ -4,6 +4,8 @@
 
 #include <glint/Color.h>
 
+#include <algorithm>
+
 namespace glint {
 namespace {
 
@@ -87,6 +89,12 @@ void addCustomWidget(const UiTree& tree, const Widget& widget, float opacity, st
     const InstanceView instance(tree, widget);
     DrawListCanvas canvas(tree, widget, opacity, out);
     widget.customType->draw(instance, canvas);
+}
+
+std::optional<FocusRing> customFocusRing(const UiTree& tree, const Widget& widget, float opacity) {
+    if (!widget.customType || !widget.customType->focusOutline) return std::nullopt;
+    const FocusOutline outline = widget.customType->focusOutline(InstanceView(tree, widget));
+    return FocusRing{toRect(outline.rect), std::max(outline.cornerRadius, 0.0f), opacity};
 }
 
 }  // namespace glint

@@ -4,10 +4,14 @@
 #include "draw_list.h"
 #include "ui_tree.h"
 
+#include <optional>
 #include <vector>
 
 namespace glint {
 
 void addCustomWidget(const UiTree& tree, const Widget& widget, float opacity, std::vector<DrawCommand>& out);
+
+// The focus ring of a custom widget whose type declares its outline (WidgetType::Builder::focusOutline).
+std::optional<FocusRing> customFocusRing(const UiTree& tree, const Widget& widget, float opacity);
 
 }  // namespace glint

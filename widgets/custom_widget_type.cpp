@@ -83,6 +83,11 @@ WidgetType::Builder& WidgetType::Builder::draw(DrawFunction draw) {
     return *this;
 }
 
+WidgetType::Builder& WidgetType::Builder::focusOutline(std::function<FocusOutline(const WidgetInstance&)> outline) {
+    focusOutline_ = std::move(outline);
+    return *this;
+}
+
 Result<WidgetType> WidgetType::Builder::build() {
     const std::string where = "widget type '" + element_ + "'";
     if (!isElementName(element_)) {
@@ -104,6 +109,7 @@ Result<WidgetType> WidgetType::Builder::build() {
     definition->width = width_;
     definition->height = height_;
     definition->draw = draw_;
+    definition->focusOutline = focusOutline_;
     for (const Declaration& d : declarations_) {
         const std::string property = where + ": property '" + d.name + "'";
         if (!isName(d.name)) return Error{property + " is not a name (a letter or '_', then letters, digits, '_', '-' or '.')"};

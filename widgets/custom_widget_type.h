@@ -24,6 +24,7 @@ struct WidgetType::Definition {
     float width = 100.0f;
     float height = 100.0f;
     DrawFunction draw;
+    std::function<FocusOutline(const WidgetInstance&)> focusOutline;  // empty: the frame and corner-radius
 
     const PropertyDescriptor* findProperty(std::string_view name) const;
 };

@@ -112,7 +112,7 @@ void collect(const UiTree& tree, const Widget& w, float inheritedOpacity, const 
     if (&w == tree.input.focused && tree.input.focusVisible) {
         const float radius = w.kind == WidgetKind::Toggle || w.kind == WidgetKind::Slider ? 0.5f * w.frame.height
                                                                                          : w.shape.cornerRadius;
-        out.push_back(FocusRing{w.frame, radius, opacity});
+        out.push_back(customFocusRing(tree, w, opacity).value_or(FocusRing{w.frame, radius, opacity}));
     }
     for (const auto& child : w.children) collect(tree, *child, opacity, beneath, out);
 }

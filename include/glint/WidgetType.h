@@ -18,6 +18,11 @@
 // property the user sets, as a slider's value:
 //
 //     glint::WidgetType::Builder("knob").number("level", 0.5, 0.0, 1.0).drag("level", glint::DragAxis::Rotary)...
+//
+// Colours: colour properties, tints and text colours are sRGB with alpha, as markup writes them; emission is
+// linear radiance. Turn a colour property into emission with WidgetInstance::linearColor (glint/Color.h's
+// srgbToLinear does the same for any colour): an sRGB orange used as linear light comes out paler and blooms.
+#include <glint/Color.h>
 #include <glint/Export.h>
 #include <glint/Result.h>
 
@@ -64,6 +69,12 @@ struct SurfaceDraw {
     glm::vec3 emission{0.0f};  // linear radiance added to the shaded colour; above 1 it blooms
 };
 
+// What a keyboard focus ring follows: a rounded rectangle, a circle when it is square with half its side as radius.
+struct FocusOutline {
+    UiRect rect;
+    float cornerRadius = 0.0f;
+};
+
 // A line of text, centred vertically in `box`.
 struct TextDraw {
     UiRect box;
@@ -98,6 +109,8 @@ public:
     virtual bool boolean(std::string_view property) const = 0;
     virtual glm::vec4 color(std::string_view property) const = 0;  // sRGB with alpha
     virtual std::string text(std::string_view property) const = 0;
+    // A colour property in linear light, its alpha left out: what SurfaceDraw::emission takes.
+    glm::vec3 linearColor(std::string_view property) const { return srgbToLinear(glm::vec3(color(property))); }
 };
 
 class GLINT_API WidgetType {
@@ -126,6 +139,9 @@ public:
         // The size layout gives it when width or height is auto. Default 100 x 100.
         Builder& size(float width, float height);
         Builder& draw(DrawFunction draw);
+        // The outline the keyboard's focus ring follows, for a type that does not fill its frame (a round dial:
+        // its circle). Without one the ring follows the frame and the widget's corner-radius.
+        Builder& focusOutline(std::function<FocusOutline(const WidgetInstance&)> outline);
         // Fails, naming the problem, for an invalid element or property name, a property declared twice or named
         // like a common attribute, an initial value outside its range, a drag of anything but a declared number,
         // or no draw function.
@@ -150,6 +166,7 @@ public:
         DragAxis dragAxis_ = DragAxis::Horizontal;
         float width_ = 100.0f, height_ = 100.0f;
         DrawFunction draw_;
+        std::function<FocusOutline(const WidgetInstance&)> focusOutline_;
     };
 
     const std::string& element() const;

@@ -37,8 +37,7 @@ WidgetType::Builder gaugeBuilder() {
                 pad.bevelWidth = 3.0f;
                 if (i < lit) {
                     pad.material = "plastic";
-                    const glm::vec4 accent = gauge.color("accent");
-                    pad.emission = glm::vec3(accent) * (gauge.hovered() ? 2.0f : 1.0f);
+                    pad.emission = gauge.linearColor("accent") * (gauge.hovered() ? 2.0f : 1.0f);
                 }
                 canvas.surface(pad);
             }

@@ -1,5 +1,6 @@
 // A widget type from C++ that holds children (WidgetType::Builder::children): laid out as a <stack> inside its
-// frame, hit-tested and drawn over it, and a type that does not hold them refuses them.
+// frame, hit-tested and drawn over it, and a type that does not hold them refuses them; the outline a type gives
+// its focus ring; its colours in linear light.
 #include <glint/Ui.h>
 #include <glint/WidgetType.h>
 
@@ -76,6 +77,65 @@ TEST(CustomContainer, LaysOutItsChildrenAsAStackAndDrawsThemOverIt) {
 
     const std::string leaf = errorsOf(R"(<ui><badge><button/></badge></ui>)", cardRegistry());
     EXPECT_NE(leaf.find("<badge> cannot contain elements"), std::string::npos) << leaf;
+}
+
+// A round dial declares the circle it draws as its focus outline; a type that declares none gets the frame and its
+// corner-radius.
+TEST(CustomWidgetFocus, TheKeyboardsRingFollowsTheOutlineTheTypeDeclares) {
+    WidgetRegistry registry;
+    ASSERT_TRUE(registry.add(WidgetType::Builder("dial")
+                                 .interactive()
+                                 .size(80, 60)
+                                 .focusOutline([](const WidgetInstance& dial) {
+                                     const UiRect f = dial.frame();
+                                     const float side = std::min(f.width, f.height);
+                                     return FocusOutline{{f.x + 0.5f * (f.width - side), f.y + 0.5f * (f.height - side),
+                                                          side, side},
+                                                         0.5f * side};
+                                 })
+                                 .draw(kDrawNothing)
+                                 .build()
+                                 .value()));
+    ASSERT_TRUE(registry.add(WidgetType::Builder("pad").interactive().size(80, 60).draw(kDrawNothing).build().value()));
+    std::unique_ptr<Ui> ui = load(R"(<ui width="200" height="60">
+  <row><dial id="gain"/><pad id="level" corner-radius="6"/></row>
+</ui>)", registry);
+    ASSERT_TRUE(ui);
+    ui->layout({200, 60});
+    const auto ring = [&]() -> std::optional<FocusRing> {
+        for (const DrawCommand& command : collectDrawList(ui->tree())) {
+            if (const FocusRing* found = std::get_if<FocusRing>(&command)) return *found;
+        }
+        return std::nullopt;
+    };
+    ASSERT_TRUE(ui->handleKey(NavigationKey::Tab));
+    ASSERT_EQ(ui->focusedId(), "gain");
+    ASSERT_TRUE(ring());
+    EXPECT_EQ(ring()->rect, (Rect{10.0f, 0.0f, 60.0f, 60.0f})) << "the dial's circle, centred in its 80x60 frame";
+    EXPECT_FLOAT_EQ(ring()->cornerRadius, 30.0f);
+    ASSERT_TRUE(ui->handleKey(NavigationKey::Tab));
+    ASSERT_EQ(ui->focusedId(), "level");
+    ASSERT_TRUE(ring());
+    EXPECT_EQ(ring()->rect, (Rect{80.0f, 0.0f, 80.0f, 60.0f})) << "the frame";
+    EXPECT_FLOAT_EQ(ring()->cornerRadius, 6.0f);
+}
+
+// linearColor is the colour property decoded from sRGB: what emission takes.
+TEST(CustomWidgetColour, LinearColorDecodesTheSrgbProperty) {
+    WidgetRegistry registry;
+    glm::vec3 seen{-1.0f};
+    ASSERT_TRUE(registry.add(WidgetType::Builder("lamp")
+                                 .color("accent", {1.0f, 0.6f, 0.1f, 1.0f})
+                                 .draw([&seen](const WidgetInstance& lamp, WidgetCanvas&) { seen = lamp.linearColor("accent"); })
+                                 .build()
+                                 .value()));
+    std::unique_ptr<Ui> ui = load(R"(<ui width="100" height="100"><lamp/></ui>)", registry);
+    ASSERT_TRUE(ui);
+    ui->layout({100, 100});
+    (void)collectDrawList(ui->tree());
+    EXPECT_FLOAT_EQ(seen.r, 1.0f);
+    EXPECT_NEAR(seen.g, 0.318547f, 1e-5f);  // ((0.6 + 0.055) / 1.055)^2.4
+    EXPECT_NEAR(seen.b, 0.0100228f, 1e-6f);  // 0.1 is above the linear segment's 0.04045 too
 }
 
 }  // namespace
