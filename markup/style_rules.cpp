@@ -4,6 +4,7 @@
 #include "widgets/property_values.h"
 
 #include <algorithm>
+#include <set>
 
 namespace glint::markup {
 namespace {
@@ -157,14 +158,48 @@ std::vector<const StyleRule*> StyleSheet::matching(const WidgetClass& widgetClas
     return out;
 }
 
-void StyleSheet::warnUnmatched(DiagnosticSink& sink) const {
+namespace {
+
+void collectNames(const Widget& widget, std::set<std::string, std::less<>>& ids,
+                  std::set<std::string, std::less<>>& classes) {
+    if (!widget.id.empty()) ids.insert(widget.id);
+    std::string_view list = widget.styleClasses;
+    while (!list.empty()) {
+        const std::size_t space = std::min(list.find(' '), list.size());
+        if (space > 0) classes.emplace(list.substr(0, space));
+        list.remove_prefix(std::min(space + 1, list.size()));
+    }
+    for (const auto& child : widget.children) collectNames(*child, ids, classes);
+}
+
+// "; did you mean '.primary'?" for the first class or id of `selector` that no widget has and one nearly is.
+std::string nearestName(const Selector& selector, const std::set<std::string, std::less<>>& ids,
+                        const std::set<std::string, std::less<>>& classes) {
+    const std::vector<std::string_view> classNames(classes.begin(), classes.end());
+    for (const std::string& c : selector.classes) {
+        if (classes.count(c)) continue;
+        if (const std::string hint = didYouMean(c, classNames, "'.", "'"); !hint.empty()) return hint;
+    }
+    if (!selector.id.empty() && !ids.count(selector.id)) {
+        const std::vector<std::string_view> idNames(ids.begin(), ids.end());
+        return didYouMean(selector.id, idNames, "'#", "'");
+    }
+    return {};
+}
+
+}  // namespace
+
+void StyleSheet::warnUnmatched(const Widget& root, DiagnosticSink& sink) const {
+    std::set<std::string, std::less<>> ids, classes;
+    collectNames(root, ids, classes);
     // The selectors of one list share a site: the list is unused only when none of them matched.
     for (const StyleRule& rule : rules_) {
         const bool listMatched = std::any_of(rules_.begin(), rules_.end(), [&](const StyleRule& other) {
             return other.matched && other.site.file == rule.site.file && other.site.offset == rule.site.offset;
         });
         if (!listMatched) {
-            sink.unresolved(Severity::Warning, rule.site, "style '" + rule.selectorText + "' matches no widget",
+            sink.unresolved(Severity::Warning, rule.site,
+                            "style '" + rule.selectorText + "' matches no widget" + nearestName(rule.selector, ids, classes),
                             "what style '" + rule.selectorText + "' matches");
         }
     }

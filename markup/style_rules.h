@@ -45,8 +45,9 @@ public:
     void add(const MarkupNode& style, const PropertyReader& reader);
     // The rules that match, weakest first: applying them in this order leaves the strongest value.
     std::vector<const StyleRule*> matching(const WidgetClass& widgetClass, std::string_view id, std::string_view classes) const;
-    // A rule that matches nothing is probably a misspelt class or id.
-    void warnUnmatched(DiagnosticSink& sink) const;
+    // A rule that matches nothing is probably a misspelt class or id: the warning suggests the nearest class or
+    // id that `root`'s widgets have.
+    void warnUnmatched(const Widget& root, DiagnosticSink& sink) const;
 
 private:
     // The rule `style` makes for one selector of its list (one with no element reads as a class style).

@@ -132,16 +132,16 @@ private:
         for (const MarkupNode* child : widgets) {
             if (std::unique_ptr<Widget> widget = builder.build(*child)) tree.root.children.push_back(std::move(widget));
         }
-        styleSheet.warnUnmatched(sink_);
+        styleSheet.warnUnmatched(tree.root, sink_);
     }
 
     void readUiAttributes(const MarkupNode& element, UiTree& tree) {
         for (const MarkupAttribute& a : element.attributes) {
             const std::string_view name = a.name;
             if (name == "width" || name == "height") {
-                const std::optional<int> pixels = parseInteger(a.value);
+                const std::optional<int> pixels = parseWholePixels(a.value);
                 if (!pixels || *pixels < 1 || *pixels > 16384) {
-                    reportInvalidValue(a, "expected a whole number of pixels from 1 to 16384", sink_);
+                    reportInvalidValue(a, "expected a whole number of pixels from 1 to 16384 (such as 640 or 640px)", sink_);
                 } else {
                     (name == "width" ? tree.declaredSize.width : tree.declaredSize.height) = *pixels;
                 }

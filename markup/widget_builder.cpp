@@ -273,13 +273,16 @@ void WidgetBuilder::checkPicture(const MarkupNode& element, Widget& widget, bool
 }
 
 void WidgetBuilder::claimId(const MarkupNode& element, const MarkupAttribute& attribute) {
-    if (attribute.value.empty() || ids_.insert(attribute.value).second) return;
+    if (attribute.value.empty()) return;
+    const auto [first, claimed] = ids_.emplace(attribute.value, attribute.valueSite);
+    if (claimed) return;
     if (!element.fromComponent.empty() && !attribute.fromArgument) {
         sink_.error(element.instanceSite, "duplicate id '" + attribute.value + "': every <" + element.fromComponent +
                                               "> gets this id from its component; pass the id as a parameter");
         return;
     }
-    sink_.error(attribute.valueSite, "duplicate id '" + attribute.value + "'");
+    sink_.error(attribute.valueSite, "duplicate id '" + attribute.value + "'; the first is at " +
+                                         describeSite(first->second));
 }
 
 }  // namespace glint::markup

@@ -39,7 +39,7 @@ private:
     const ComponentLibrary& components_;
     const StyleSheet& styles_;
     std::map<std::string, DataType, std::less<>> dataTypes_;
-    std::set<std::string, std::less<>> ids_;
+    std::map<std::string, Site, std::less<>> ids_;  // each id where it was first given
     std::vector<std::string> instancing_;  // the components being expanded, outermost first
     std::size_t widgetCount_ = 0;
     bool tooMany_ = false;

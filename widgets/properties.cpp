@@ -225,6 +225,18 @@ bool isCommonProperty(std::string_view name) {
     return property && property->appliesTo(WidgetKind::Custom);
 }
 
+namespace {
+
+// The built-in number properties measured in pixels: they take "48px" as "48", as lengths take "120px".
+bool measuredInPixels(const PropertyDescriptor& property) {
+    constexpr std::string_view kPixelNumbers[] = {"padding",   "spacing",      "corner-radius", "bevel-width",
+                                                  "font-size", "relief-depth", "lift"};
+    return !property.owner && std::find(std::begin(kPixelNumbers), std::end(kPixelNumbers), property.name) !=
+                                  std::end(kPixelNumbers);
+}
+
+}  // namespace
+
 std::optional<PropertyValue> parsePropertyValue(const PropertyDescriptor& property, std::string_view text,
                                                 std::string& error) {
     switch (property.type) {
@@ -232,15 +244,16 @@ std::optional<PropertyValue> parsePropertyValue(const PropertyDescriptor& proper
             if (auto value = parseBoolean(text)) return *value;
             error = "expected true or false";
             return std::nullopt;
-        case PropertyType::Number:
-            if (auto value = parseNumber(text); value && *value >= property.minimum && *value <= property.maximum) {
-                return *value;
-            } else {
-                std::ostringstream expected;
-                expected << "expected a number from " << property.minimum << " to " << property.maximum;
-                error = expected.str();
-                return std::nullopt;
-            }
+        case PropertyType::Number: {
+            const bool pixels = measuredInPixels(property);
+            const std::optional<float> value = pixels ? parsePixels(text) : parseNumber(text);
+            if (value && *value >= property.minimum && *value <= property.maximum) return *value;
+            std::ostringstream expected;
+            expected << "expected a number " << (pixels ? "of pixels " : "") << "from " << property.minimum << " to "
+                     << property.maximum << (pixels ? " (such as 12 or 12px)" : "");
+            error = expected.str();
+            return std::nullopt;
+        }
         case PropertyType::Length:
             if (auto value = parseLength(text)) return *value;
             error = "expected a length (pixels such as 120 or 120px, a percentage, or fill)";

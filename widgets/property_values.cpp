@@ -60,6 +60,17 @@ std::optional<float> parseNumber(std::string_view text) {
     return value;
 }
 
+namespace {
+
+std::string_view withoutPixelUnit(std::string_view text) {
+    return text.ends_with("px") ? text.substr(0, text.size() - 2) : text;
+}
+
+}  // namespace
+
+std::optional<float> parsePixels(std::string_view text) { return parseNumber(withoutPixelUnit(text)); }
+std::optional<int> parseWholePixels(std::string_view text) { return parseInteger(withoutPixelUnit(text)); }
+
 std::optional<int> parseInteger(std::string_view text) {
     int value = 0;
     const char* end = text.data() + text.size();

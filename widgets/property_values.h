@@ -13,6 +13,9 @@ namespace glint {
 
 std::optional<float> parseNumber(std::string_view text);
 std::optional<int> parseInteger(std::string_view text);
+// A number of pixels, written bare or with the unit as lengths are ("48" or "48px").
+std::optional<float> parsePixels(std::string_view text);
+std::optional<int> parseWholePixels(std::string_view text);
 std::optional<bool> parseBoolean(std::string_view text);  // "true" or "false"
 // "120", "120px", "50%", "fill".
 std::optional<Length> parseLength(std::string_view text);

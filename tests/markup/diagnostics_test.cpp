@@ -92,7 +92,7 @@ const DiagnosticCase kCases[] = {
      "                               ^\n"},
     {"ReliefDepthOutOfRange",
      "<ui>\n  <button relief=\"embossed\" relief-depth=\"20\"/>\n</ui>",
-     "case.xml:2:43: error: invalid value '20' for 'relief-depth': expected a number from 0 to 16\n"
+     "case.xml:2:43: error: invalid value '20' for 'relief-depth': expected a number of pixels from 0 to 16 (such as 12 or 12px)\n"
      "   <button relief=\"embossed\" relief-depth=\"20\"/>\n"
      "                                           ^\n"},
     {"ParallaxWithoutBumpMap",
@@ -237,7 +237,7 @@ const DiagnosticCase kCases[] = {
      "  <button id=\"play\"/>\n"
      "  <button id=\"play\"/>\n"
      "</ui>",
-     "case.xml:3:15: error: duplicate id 'play'\n"
+     "case.xml:3:15: error: duplicate id 'play'; the first is at case.xml:2:15\n"
      "   <button id=\"play\"/>\n"
      "               ^\n"},
     {"DuplicateIdFromComponent",
@@ -255,7 +255,7 @@ const DiagnosticCase kCases[] = {
      "  <Card id=\"a\"/>\n"
      "  <Card id=\"a\"/>\n"
      "</ui>",
-     "case.xml:4:13: error: duplicate id 'a'\n"
+     "case.xml:4:13: error: duplicate id 'a'; the first is at case.xml:3:13\n"
      "   <Card id=\"a\"/>\n"
      "             ^\n"},
     {"UnknownMaterialOnWidget",
@@ -358,8 +358,16 @@ const DiagnosticCase kCases[] = {
      "  <style selector=\".primry\" opacity=\"0.5\"/>\n"
      "  <button class=\"primary\"/>\n"
      "</ui>",
-     "case.xml:2:20: warning: style '.primry' matches no widget\n"
+     "case.xml:2:20: warning: style '.primry' matches no widget; did you mean '.primary'?\n"
      "   <style selector=\".primry\" opacity=\"0.5\"/>\n"
+     "                    ^\n"},
+    {"UnmatchedIdStyleSuggestsTheNearestId",
+     "<ui>\n"
+     "  <style selector=\"#paly\" opacity=\"0.5\"/>\n"
+     "  <button id=\"play\"/>\n"
+     "</ui>",
+     "case.xml:2:20: warning: style '#paly' matches no widget; did you mean '#play'?\n"
+     "   <style selector=\"#paly\" opacity=\"0.5\"/>\n"
      "                    ^\n"},
     {"TransitionWithoutEffectWarns",
      "<ui>\n"

@@ -72,6 +72,30 @@ TEST(Elements, LabelsAndButtonsTakeTextRelief) {
     EXPECT_EQ(w[2]->relief, TextRelief::None);
 }
 
+// Every attribute measured in pixels takes the unit as lengths do; other numbers do not.
+TEST(Elements, PixelAttributesTakeThePxUnit) {
+    auto ui = loadClean(R"(<ui width="320px" height="180px">
+  <column padding="8px" spacing="4px">
+    <label text="Speed" font-size="48px" relief="engraved" relief-depth="2px"/>
+    <button corner-radius="12px" bevel-width="6px" lift="3px"/>
+  </column>
+</ui>)");
+    ASSERT_TRUE(ui);
+    EXPECT_EQ(ui->declaredSize().width, 320);
+    EXPECT_EQ(ui->declaredSize().height, 180);
+    const Widget& column = *ui->tree().root.children.at(0);
+    EXPECT_FLOAT_EQ(column.padding, 8.0f);
+    EXPECT_FLOAT_EQ(column.spacing, 4.0f);
+    EXPECT_FLOAT_EQ(column.children.at(0)->fontSize, 48.0f);
+    EXPECT_FLOAT_EQ(column.children.at(0)->reliefDepth, 2.0f);
+    EXPECT_FLOAT_EQ(column.children.at(1)->shape.cornerRadius, 12.0f);
+    EXPECT_FLOAT_EQ(column.children.at(1)->shape.bevelWidth, 6.0f);
+    EXPECT_FLOAT_EQ(column.children.at(1)->lift, 3.0f);
+    const UiLoadResult opacity = Ui::loadString(R"(<ui><button opacity="1px"/></ui>)", "case.xml");
+    ASSERT_EQ(opacity.diagnostics.size(), 1u);
+    EXPECT_EQ(opacity.diagnostics[0].message, "invalid value '1px' for 'opacity': expected a number from 0 to 1");
+}
+
 TEST(Elements, MaterialsExtendABaseAndSetEveryField) {
     const std::string probe = test::sourcePath("assets/probes/studio_small_03_256.hdr");
     auto ui = loadClean(R"(<ui>

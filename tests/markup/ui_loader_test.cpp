@@ -75,7 +75,7 @@ TEST(UiLoader, BadValuesPointAtTheValue) {
 
 TEST(UiLoader, DuplicateIdsAndMisplacedElementsAreErrors) {
     Diagnostic d = onlyError(load("<ui><button id=\"a\"/><button id=\"a\"/></ui>"));
-    EXPECT_EQ(d.message, "duplicate id 'a'");
+    EXPECT_EQ(d.message, "duplicate id 'a'; the first is at case.xml:1:17");
     EXPECT_EQ(d.column, 33);
     d = onlyError(load("<ui><button><button/></button></ui>"));
     EXPECT_EQ(d.message, "<button> cannot contain elements");
