@@ -72,6 +72,7 @@ install(FILES ${PROJECT_BINARY_DIR}/GlintConfig.cmake ${PROJECT_BINARY_DIR}/Glin
   DESTINATION ${GLINT_CMAKE_DIR})
 
 # glint.pc: the same libraries for builds that use pkg-config. Static libraries, so the dependencies are public.
+# glint-shared.pc requires GLM only (see libglint.so above).
 set(GLINT_PC_LIBS "")
 foreach(target IN LISTS GLINT_MODULE_LIBRARIES)
   string(APPEND GLINT_PC_LIBS " -l${target}")

@@ -3,6 +3,7 @@
 #include "render/renderer_impl.h"
 
 #include "render/rect_merge.h"
+#include "text/asset_directory.h"
 #include "widgets/ui_tree.h"
 
 #include <algorithm>
@@ -20,8 +21,16 @@ Result<std::unique_ptr<Renderer>> Renderer::create(RenderBackend& backend) {
     }
     std::shared_ptr<FontLibrary> fonts = FontLibrary::shared();
     if (!fonts) {
-        return Error{"cannot load the bundled font DejaVuSans-Bold.ttf: looked in $GLINT_ASSET_DIR/fonts, the installed "
-                     "share/glint/fonts and the source tree's assets/fonts"};
+        const AssetDirectory& assets = assetDirectory();
+        if (!assets.path.empty()) {
+            return Error{"cannot load the bundled font '" + assets.path + "/" + kDefaultFontFile + "'"};
+        }
+        std::string searched;
+        for (const std::string& directory : assets.searched) {
+            searched += (searched.empty() ? "'" : ", '") + directory + "'";
+        }
+        return Error{std::string("cannot load the bundled font: no asset folder holds ") + kDefaultFontFile +
+                     " (looked in " + searched + "); set GLINT_ASSET_DIR to the installed share/glint"};
     }
     auto impl = std::make_unique<Impl>(backend);
     struct ProgramSource {

@@ -1,5 +1,7 @@
 #include "text/font_library.h"
 
+#include "text/asset_directory.h"
+
 #include <ft2build.h>
 #include FT_FREETYPE_H
 #include <hb-ft.h>
@@ -7,7 +9,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <cstring>
 
 namespace glint {
@@ -55,16 +56,11 @@ Result<std::shared_ptr<FontLibrary>> FontLibrary::load(const std::string& fontPa
 }
 
 std::shared_ptr<FontLibrary> FontLibrary::shared() {
-    // The asset directory is looked up at run time, so an installed program finds its font wherever the package
-    // was installed to: $GLINT_ASSET_DIR first, then the configured prefix's share/glint, then the source tree.
     static const std::shared_ptr<FontLibrary> library = []() -> std::shared_ptr<FontLibrary> {
-        const char* fromEnvironment = std::getenv("GLINT_ASSET_DIR");
-        for (const char* directory : {fromEnvironment, GLINT_INSTALLED_ASSET_DIR, GLINT_SOURCE_ASSET_DIR}) {
-            if (directory == nullptr || *directory == '\0') continue;
-            Result<std::shared_ptr<FontLibrary>> loaded = load(std::string(directory) + "/" + GLINT_DEFAULT_FONT_FILE);
-            if (loaded) return loaded.value();
-        }
-        return nullptr;
+        const AssetDirectory& assets = assetDirectory();
+        if (assets.path.empty()) return nullptr;
+        Result<std::shared_ptr<FontLibrary>> loaded = load(assets.path + "/" + kDefaultFontFile);
+        return loaded ? loaded.value() : nullptr;
     }();
     return library;
 }

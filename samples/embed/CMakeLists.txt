@@ -20,3 +20,12 @@ else()
 endif()
 target_link_libraries(glint_embed PRIVATE PkgConfig::SAMPLE_GLFW)
 target_compile_options(glint_embed PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+
+# Installed into Glint's own prefix (cmake --install build-sample --prefix <Glint's prefix>), the shared build finds
+# libglint.so through an RPATH relative to itself, so the prefix can move and no LD_LIBRARY_PATH is needed.
+include(GNUInstallDirs)
+if(GLINT_EMBED_SHARED)
+  file(RELATIVE_PATH libdir_from_bindir "${CMAKE_INSTALL_FULL_BINDIR}" "${CMAKE_INSTALL_FULL_LIBDIR}")
+  set_target_properties(glint_embed PROPERTIES INSTALL_RPATH "$ORIGIN/${libdir_from_bindir}")
+endif()
+install(TARGETS glint_embed)

@@ -1,5 +1,8 @@
 # Installs the build into a fresh prefix, builds samples/embed against the installed package only, runs it
-# headless and checks the frame. Arguments: BINARY_DIR, SOURCE_DIR, WORK_DIR, IMAGE_CHECK.
+# headless and checks the frame; then moves the prefix out of the build tree and checks that the installed programs
+# find their library and assets there, never in the source tree. Arguments: BINARY_DIR, SOURCE_DIR, WORK_DIR,
+# IMAGE_CHECK.
+cmake_minimum_required(VERSION 3.25)  # the policies of today: if() takes a quoted "shared" as text, not a variable
 function(run_step description)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE output ERROR_VARIABLE errors)
   message(STATUS "${description}:\n${output}${errors}")
@@ -51,6 +54,19 @@ foreach(pc glint glint-shared)
     message(FATAL_ERROR "pkg-config ${pc} does not point into ${prefix}: ${flags}${errors}")
   endif()
 endforeach()
+# An application of libglint.so compiles against Glint's headers and GLM's only: the include paths are Glint's and
+# those GLM's own package gives.
+execute_process(COMMAND "${CMAKE_COMMAND}" -E env "PKG_CONFIG_PATH=${prefix}/lib/pkgconfig"
+                pkg-config --cflags glint-shared OUTPUT_VARIABLE shared_cflags)
+execute_process(COMMAND pkg-config --cflags glm OUTPUT_VARIABLE glm_cflags)
+string(REGEX MATCHALL "-I[^ \n]+" shared_includes "${shared_cflags}")
+string(REGEX MATCHALL "-I[^ \n]+" allowed_includes "-I${prefix}/lib/pkgconfig/../../include ${glm_cflags}")
+list(REMOVE_ITEM shared_includes ${allowed_includes})
+file(READ "${prefix}/lib/pkgconfig/glint-shared.pc" shared_pc)
+if(shared_includes OR shared_pc MATCHES "Requires.private")
+  message(FATAL_ERROR
+          "glint-shared.pc gives include paths beyond Glint's and GLM's (${shared_includes}):\n${shared_pc}")
+endif()
 
 # The sample twice, against the static modules and against libglint.so. Only the prefix is searched, so it
 # cannot reach the build tree.
@@ -65,6 +81,9 @@ foreach(link static shared)
   run_step("configure the sample (${link})" "${CMAKE_COMMAND}" -S "${SOURCE_DIR}/samples/embed" -B "${sample}"
            -DCMAKE_BUILD_TYPE=Release "-DCMAKE_PREFIX_PATH=${prefix}" -DGLINT_EMBED_SHARED=${shared})
   run_step("build the sample (${link})" "${CMAKE_COMMAND}" --build "${sample}" -j2)
+  if(shared)
+    run_step("install the sample into Glint's prefix" "${CMAKE_COMMAND}" --install "${sample}" --prefix "${prefix}")
+  endif()
   execute_process(COMMAND readelf -d "${sample}/glint_embed" OUTPUT_VARIABLE dynamic)
   string(FIND "${dynamic}" "libglint.so" needs_shared)
   if(shared AND needs_shared EQUAL -1)
@@ -79,3 +98,78 @@ foreach(link static shared)
            "${sample}/glint_embed" "${SOURCE_DIR}/samples/embed/player.xml" --headless "${image}")
   run_step("check the frame (${link})" "${IMAGE_CHECK}" "${image}" 480 200)
 endforeach()
+
+# The install moved away from where it was made: copied out of the build tree, the original removed. Neither the
+# installed glint nor libglint.so may reach the source tree: they find the assets beside themselves.
+string(MD5 work_hash "${WORK_DIR}")
+string(SUBSTRING "${work_hash}" 0 12 work_hash)
+set(temporary "$ENV{TMPDIR}")
+if(NOT temporary)
+  set(temporary "/tmp")
+endif()
+set(moved "${temporary}/glint-package-${work_hash}")
+file(REMOVE_RECURSE "${moved}")
+file(COPY "${prefix}/" DESTINATION "${moved}")
+file(REMOVE_RECURSE "${prefix}")
+file(REAL_PATH "${moved}" moved)
+file(COPY "${SOURCE_DIR}/samples/embed/player.xml" "${SOURCE_DIR}/samples/first-button/first-button.xml"
+     DESTINATION "${moved}")
+set(no_asset_dir "${CMAKE_COMMAND}" -E env --unset=GLINT_ASSET_DIR)
+
+# glint links Glint's static modules, so it needs no RPATH to libglint.so; the shared sample carries $ORIGIN/../lib.
+execute_process(COMMAND readelf -d "${moved}/bin/glint" OUTPUT_VARIABLE glint_dynamic)
+execute_process(COMMAND readelf -d "${moved}/bin/glint_embed" OUTPUT_VARIABLE sample_dynamic)
+string(FIND "${glint_dynamic}" "libglint.so" glint_loads)
+string(FIND "${sample_dynamic}" "[$ORIGIN/../lib]" sample_rpath)
+if(NOT glint_loads EQUAL -1 OR sample_rpath EQUAL -1)
+  message(FATAL_ERROR "expected glint to load no libglint.so and glint_embed to find it through $ORIGIN/../lib:\n"
+                      "${glint_dynamic}${sample_dynamic}")
+endif()
+
+function(expect_output description expected)
+  execute_process(COMMAND ${ARGN} OUTPUT_VARIABLE output ERROR_VARIABLE errors RESULT_VARIABLE status)
+  message(STATUS "${description}:\n${output}${errors}")
+  string(FIND "${output}${errors}" "${expected}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR
+            "${description}: expected '${expected}' in the output (status ${status}):\n${output}${errors}")
+  endif()
+endfunction()
+expect_output("the moved glint's asset folder" "assets: ${moved}/share/glint\n"
+              ${no_asset_dir} "${moved}/bin/glint" version)
+string(CONCAT missing_warning "glint: GLINT_ASSET_DIR is '${moved}/missing', which does not exist; "
+              "using '${moved}/share/glint' instead\n")
+expect_output("a GLINT_ASSET_DIR that does not exist" "${missing_warning}"
+              "${CMAKE_COMMAND}" -E env "GLINT_ASSET_DIR=${moved}/missing" "${moved}/bin/glint" version)
+string(CONCAT fontless_warning "glint: GLINT_ASSET_DIR is '${moved}/share', which has no fonts/DejaVuSans-Bold.ttf; "
+              "using '${moved}/share/glint' instead\n")
+expect_output("a GLINT_ASSET_DIR without the font" "${fontless_warning}"
+              "${CMAKE_COMMAND}" -E env "GLINT_ASSET_DIR=${moved}/share" "${moved}/bin/glint" version)
+
+run_step("snap with the moved glint" ${no_asset_dir} "${moved}/bin/glint" snap "${moved}/first-button.xml"
+         -o "${moved}/snap.png" --size 320x180)
+run_step("check the moved glint's frame" "${IMAGE_CHECK}" "${moved}/snap.png" 320 180)
+run_step("run the installed shared sample from the moved prefix" ${no_asset_dir} "${moved}/bin/glint_embed"
+         "${moved}/player.xml" --headless "${moved}/embed.png")
+run_step("check the installed shared sample's frame" "${IMAGE_CHECK}" "${moved}/embed.png" 480 200)
+
+# Without the installed font both fail and say where they looked; the source tree, which holds it, is not a place
+# an installed copy looks.
+file(REMOVE_RECURSE "${moved}/share/glint/fonts")
+foreach(program glint glint_embed)
+  if(program STREQUAL "glint")
+    set(command "${moved}/bin/glint" snap "${moved}/first-button.xml" -o "${moved}/none.png")
+  else()
+    set(command "${moved}/bin/glint_embed" "${moved}/player.xml" --headless "${moved}/none.png")
+  endif()
+  execute_process(COMMAND ${no_asset_dir} ${command}
+                  RESULT_VARIABLE status OUTPUT_VARIABLE output ERROR_VARIABLE errors)
+  string(FIND "${errors}" "no asset folder holds fonts/DejaVuSans-Bold.ttf (looked in '${moved}/share/glint'" looked)
+  string(FIND "${output}${errors}" "${SOURCE_DIR}" source_named)
+  if(status EQUAL 0 OR looked EQUAL -1 OR NOT source_named EQUAL -1)
+    message(FATAL_ERROR "${program} without its installed font should fail, naming where it looked and not the source "
+                        "tree (status ${status}):\n${output}${errors}")
+  endif()
+  message(STATUS "${program} without its installed font:\n${errors}")
+endforeach()
+file(REMOVE_RECURSE "${moved}")

@@ -3,6 +3,7 @@
 
 #include "capture_commands.h"
 #include "commands.h"
+#include "text/asset_directory.h"
 
 #include <cstdio>
 #include <string>
@@ -34,6 +35,7 @@ constexpr const char* kUsage =
     "  fmt UI.xml [--write | --check]\n"
     "        print a UI file in canonical form, rewrite it, or check that it already is\n"
     "  version\n"
+    "        print the version and the asset folder in use\n"
     "\n"
     "SOURCE is 'default' (the built-in studio) or an equirect image (.hdr, .exr, .png, .jpg).\n"
     "Orientation angles are degrees, R = Ry(yaw) Rx(pitch) Rz(roll).\n"
@@ -57,7 +59,8 @@ int main(int argc, char** argv) {
     if (command == "record") return glint::cli::recordCommand(arguments);
     if (command == "calibrate") return glint::cli::calibrateCommand(arguments);
     if (command == "version" || command == "--version") {
-        std::printf("glint %s\n", GLINT_VERSION_STRING);
+        const std::string& assets = glint::assetDirectory().path;
+        std::printf("glint %s\nassets: %s\n", GLINT_VERSION_STRING, assets.empty() ? "none found" : assets.c_str());
         return 0;
     }
     if (command == "help" || command == "--help" || command == "-h") {
