@@ -43,8 +43,9 @@ bool isDataPath(std::string_view path) {
     return true;
 }
 
-std::vector<DataDeclaration> readData(std::span<const MarkupNode* const> dataElements, DiagnosticSink& sink) {
-    std::vector<DataDeclaration> declarations;
+DataDeclarations readData(std::span<const MarkupNode* const> dataElements, DiagnosticSink& sink) {
+    DataDeclarations out;
+    std::vector<DataDeclaration>& declarations = out.declared;
     std::set<std::string, std::less<>> declared;
     for (const MarkupNode* data : dataElements) {
         checkAttributes(*data, {}, sink);
@@ -67,13 +68,17 @@ std::vector<DataDeclaration> readData(std::span<const MarkupNode* const> dataEle
                 reportInvalidValue(*name, "expected a data path (names joined by dots, such as player.volume)", sink);
             }
             const std::optional<std::size_t> typeIndex = type ? readEnum(*type, dataTypeNames(), sink) : std::nullopt;
-            if (!typeIndex) continue;
+            if (!typeIndex) {
+                if (validName) out.misdeclared.insert(name->value);
+                continue;
+            }
             const auto dataType = static_cast<DataType>(*typeIndex);
             DataValue initial = zeroOf(dataType);
             if (const MarkupAttribute* fallback = value.attribute("default")) {
                 std::optional<DataValue> parsed = parseDataValue(dataType, fallback->value);
                 if (!parsed) {
                     reportInvalidValue(*fallback, expectedOf(dataType), sink);
+                    if (validName) out.misdeclared.insert(name->value);
                     continue;
                 }
                 initial = std::move(*parsed);
@@ -86,7 +91,7 @@ std::vector<DataDeclaration> readData(std::span<const MarkupNode* const> dataEle
             declarations.push_back({name->value, std::move(initial)});
         }
     }
-    return declarations;
+    return out;
 }
 
 }  // namespace glint::markup

@@ -5,7 +5,9 @@
 #include "markup_node.h"
 #include "widgets/ui_behaviour.h"
 
+#include <set>
 #include <span>
+#include <string>
 #include <vector>
 
 namespace glint::markup {
@@ -13,6 +15,13 @@ namespace glint::markup {
 // A path is names joined by dots: "player.volume".
 bool isDataPath(std::string_view path);
 
-std::vector<DataDeclaration> readData(std::span<const MarkupNode* const> dataElements, DiagnosticSink& sink);
+struct DataDeclarations {
+    std::vector<DataDeclaration> declared;
+    // Paths a <value> names whose type or default is wrong: reported there, so a binding to one is not reported
+    // again as a binding to undeclared data.
+    std::set<std::string, std::less<>> misdeclared;
+};
+
+DataDeclarations readData(std::span<const MarkupNode* const> dataElements, DiagnosticSink& sink);
 
 }  // namespace glint::markup

@@ -123,12 +123,13 @@ private:
             }
         }
         tree.behaviour.materials = readMaterials(materials, sink_);
-        tree.behaviour.data = readData(data, sink_);
+        DataDeclarations declarations = readData(data, sink_);
+        tree.behaviour.data = std::move(declarations.declared);
         StyleSheet styleSheet;
         const PropertyReader reader{tree.behaviour, sink_};
         for (const MarkupNode* style : styles) styleSheet.add(*style, reader);
 
-        WidgetBuilder builder(tree, sink_, components, styleSheet);
+        WidgetBuilder builder(tree, sink_, components, styleSheet, declarations.misdeclared);
         for (const MarkupNode* child : widgets) {
             if (std::unique_ptr<Widget> widget = builder.build(*child)) tree.root.children.push_back(std::move(widget));
         }

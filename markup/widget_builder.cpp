@@ -48,8 +48,8 @@ std::string typeDescription(DataType type) {
 }  // namespace
 
 WidgetBuilder::WidgetBuilder(UiTree& tree, DiagnosticSink& sink, const ComponentLibrary& components,
-                             const StyleSheet& styles)
-    : tree_(tree), sink_(sink), components_(components), styles_(styles) {
+                             const StyleSheet& styles, const std::set<std::string, std::less<>>& misdeclaredData)
+    : tree_(tree), sink_(sink), components_(components), styles_(styles), misdeclaredData_(misdeclaredData) {
     for (const DataDeclaration& declaration : tree.behaviour.data) {
         dataTypes_.emplace(declaration.path, typeOf(declaration.initial));
     }
@@ -230,6 +230,7 @@ void WidgetBuilder::readChildren(const MarkupNode& element, Widget& widget, std:
 void WidgetBuilder::bind(Widget& widget, const BindingRequest& request) {
     const MarkupAttribute& a = *request.attribute;
     const auto declared = dataTypes_.find(request.path);
+    if (declared == dataTypes_.end() && misdeclaredData_.count(request.path)) return;
     if (declared == dataTypes_.end()) {
         std::vector<std::string_view> paths;
         for (const auto& entry : dataTypes_) paths.push_back(entry.first);

@@ -19,7 +19,9 @@ namespace glint::markup {
 
 class WidgetBuilder {
 public:
-    WidgetBuilder(UiTree& tree, DiagnosticSink& sink, const ComponentLibrary& components, const StyleSheet& styles);
+    // `misdeclaredData`: paths whose <value> was reported as wrong, which bindings may name without a second error.
+    WidgetBuilder(UiTree& tree, DiagnosticSink& sink, const ComponentLibrary& components, const StyleSheet& styles,
+                  const std::set<std::string, std::less<>>& misdeclaredData);
 
     // A widget for the element, or nothing after reporting why.
     std::unique_ptr<Widget> build(const MarkupNode& element);
@@ -39,6 +41,7 @@ private:
     const ComponentLibrary& components_;
     const StyleSheet& styles_;
     std::map<std::string, DataType, std::less<>> dataTypes_;
+    const std::set<std::string, std::less<>>& misdeclaredData_;  // reported at their <value>
     std::map<std::string, Site, std::less<>> ids_;  // each id where it was first given
     std::vector<std::string> instancing_;  // the components being expanded, outermost first
     std::size_t widgetCount_ = 0;

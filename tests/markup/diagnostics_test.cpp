@@ -446,6 +446,14 @@ const DiagnosticCase kCases[] = {
      "mean 'number'?\n"
      "     <value name=\"9lives\" type=\"nmber\"/>\n"
      "                                ^\n"},
+    {"BindingToAValueWithoutATypeIsNotReportedAgain",
+     "<ui>\n"
+     "  <data><value name=\"thermo.target\"/></data>\n"
+     "  <slider value=\"{thermo.target}\"/>\n"
+     "</ui>",
+     "case.xml:2:9: error: missing required attribute 'type' on <value>\n"
+     "   <data><value name=\"thermo.target\"/></data>\n"
+     "         ^\n"},
     {"StyleWithoutSelectorStillChecksWhatItSets",
      "<ui>\n  <style opacity=\"lots\"/>\n</ui>",
      "case.xml:2:3: error: missing required attribute 'selector' on <style>\n"
