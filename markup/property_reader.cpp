@@ -46,10 +46,9 @@ std::optional<PropertyValue> PropertyReader::valueFor(const PropertyDescriptor& 
     std::optional<PropertyValue> value = parsePropertyValue(property, a.value, expected);
     if (!value) return std::nullopt;
     if (property.name == "material" && !behaviour.material(a.value)) {
-        std::vector<std::string_view> names = builtinMaterialNames();
-        for (const auto& entry : behaviour.materials) names.push_back(entry.first);
         expected.clear();
-        sink.unresolved(Severity::Error, a.valueSite, "unknown material '" + a.value + "'" + didYouMean(a.value, names),
+        sink.unresolved(Severity::Error, a.valueSite,
+                        "unknown material '" + a.value + "'" + didYouMean(a.value, behaviour.materialNames()),
                         "material '" + a.value + "'");
         return std::nullopt;
     }

@@ -64,10 +64,8 @@ Result<bool> Ui::setProperty(const std::string& id, const std::string& name, con
     std::string expected;
     const std::optional<PropertyValue> parsed = parsePropertyValue(*descriptor, value, expected);
     if (!parsed) return Error{"invalid value '" + value + "' for '" + name + "' of '" + id + "': " + expected};
-    if (descriptor->name == "material" && !tree_->behaviour.materials.count(value) && !builtinMaterial(value)) {
-        std::vector<std::string_view> names = builtinMaterialNames();
-        for (const auto& entry : tree_->behaviour.materials) names.push_back(entry.first);
-        return Error{"unknown material '" + value + "'" + didYouMean(value, names)};
+    if (descriptor->name == "material" && !tree_->behaviour.material(value)) {
+        return Error{"unknown material '" + value + "'" + didYouMean(value, tree_->behaviour.materialNames())};
     }
     setBaseProperty(*tree_, *widget, *descriptor, *parsed);
     return true;

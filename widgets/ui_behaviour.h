@@ -12,6 +12,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <unordered_map>
 #include <vector>
 
@@ -44,6 +45,12 @@ struct UiBehaviour {
         const auto found = materials.find(name);
         if (found != materials.end()) return found->second;
         return builtinMaterial(name);
+    }
+    // Every name material() knows, for "did you mean".
+    std::vector<std::string_view> materialNames() const {
+        std::vector<std::string_view> names = builtinMaterialNames();
+        for (const auto& entry : materials) names.push_back(entry.first);
+        return names;
     }
 };
 
