@@ -12,11 +12,16 @@
 //   - a new probe's first frame on a warm renderer (BM_NewProbeFirstFrame: read, bake, upload, draw, with the
 //     programs already compiled), its lighting part alone, and the upload of a new map set;
 //   - the dashboard with one toggle flipped every frame, drawn by renderIfChanged (only the toggle's part of the
-//     scene again) against render (all of it).
+//     scene again) against render (all of it);
+//   - an idle frame (BM_IdleFrameSkipped): renderIfChanged over a showcase that did not change lays it out,
+//     describes the frame and finds it equal to the last one drawn, drawing nothing, against Ui::layout alone;
+//     its `allocations` counter is operator new calls per frame (allocation_count.h).
 // Run with LP_NUM_THREADS=2 to match a two-core device; bench/README.md has the numbers.
 #include <glint/Lighting.h>
 #include <glint/Renderer.h>
 #include <glint/Ui.h>
+
+#include "allocation_count.h"
 
 #include <benchmark/benchmark.h>
 
@@ -119,6 +124,21 @@ void BM_DashboardToggleFlipped(benchmark::State& state) {
     });
 }
 BENCHMARK(BM_DashboardToggleFlipped)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// state.range(0): 1 renderIfChanged with nothing changed, 0 Ui::layout alone (the baseline).
+void BM_IdleFrameSkipped(benchmark::State& state) {
+    Scene scene = makeScene(readFile(showcasePath()), {1280, 720});
+    const bool describeFrame = state.range(0) != 0;
+    scene.renderer->render(*scene.ui, *scene.lighting);
+    const bench::AllocationCount before = bench::allocationsSoFar();
+    for (auto _ : state) {
+        if (describeFrame) benchmark::DoNotOptimize(scene.renderer->renderIfChanged(*scene.ui, *scene.lighting));
+        else scene.ui->layout({1280, 720});
+    }
+    const bench::AllocationCount after = bench::allocationsSoFar();
+    state.counters["allocations"] = static_cast<double>(after.calls - before.calls) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_IdleFrameSkipped)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 void BM_EmptyFrame(benchmark::State& state) {
     Scene scene = makeScene(state.range(0) ? "<ui width=\"1280\" height=\"720\"/>" : "<ui width=\"1280\" height=\"720\" bloom=\"0\"/>", {1280, 720});
