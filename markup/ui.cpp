@@ -1,14 +1,15 @@
+// The running UI: Ui's members over its widget tree, but loading (ui_loader.cpp, beside it in this library).
 #include <glint/Ui.h>
 
-#include "data_model.h"
-#include "events.h"
-#include "input.h"
-#include "layout.h"
-#include "properties.h"
-#include "property_values.h"
-#include "transitions.h"
-#include "widget_states.h"
-#include "ui_tree.h"
+#include "widgets/data_model.h"
+#include "widgets/events.h"
+#include "widgets/input.h"
+#include "widgets/layout.h"
+#include "widgets/properties.h"
+#include "widgets/property_values.h"
+#include "widgets/transitions.h"
+#include "widgets/ui_tree.h"
+#include "widgets/widget_states.h"
 
 #include <cstdio>
 #include <type_traits>
