@@ -46,7 +46,7 @@ std::optional<StateOverrides> readState(const MarkupNode& element, std::optional
 
 std::vector<Transition> readTransition(const MarkupNode& element, std::optional<WidgetClass> kind,
                                        const WidgetRegistry& types, DiagnosticSink& sink) {
-    checkAttributes(element, findElement("transition")->attributes, sink);
+    checkAttributes(element, sink);
     checkNoText(element, sink);
     checkNoChildren(element, sink);
     // Every attribute is checked even when a required one is missing, so that one error does not hide the next.
@@ -76,20 +76,15 @@ std::vector<Transition> readTransition(const MarkupNode& element, std::optional<
         }
         ok = false;
     }
-    if (duration) {
-        if (auto seconds = readDuration(*duration, sink)) {
-            transition.durationSeconds = *seconds;
-        } else {
-            ok = false;
-        }
-    }
-    if (const MarkupAttribute* delay = element.attribute("delay")) {
-        if (auto seconds = readDuration(*delay, sink)) {
-            transition.delaySeconds = *seconds;
-        } else {
-            ok = false;
-        }
-    }
+    // The duration and delay read within their rows' range (schema.cpp).
+    const ElementSchema& schema = *findElement("transition");
+    const auto readSeconds = [&](const MarkupAttribute& attribute, double& seconds) {
+        const std::optional<AttributeValue> value = readAttribute(*findAttribute(schema, attribute.name), attribute, sink);
+        if (value) seconds = std::get<double>(*value);
+        ok = ok && value;
+    };
+    if (duration) readSeconds(*duration, transition.durationSeconds);
+    if (const MarkupAttribute* delay = element.attribute("delay")) readSeconds(*delay, transition.delaySeconds);
     transition.easing = *parseEasing("ease");
     if (const MarkupAttribute* easing = element.attribute("easing")) {
         if (auto curve = parseEasing(easing->value)) {

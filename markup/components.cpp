@@ -95,7 +95,7 @@ bool isComponentName(std::string_view name) {
 }
 
 void ComponentLibrary::define(const MarkupNode& element, DiagnosticSink& sink) {
-    checkAttributes(element, findElement("component")->attributes, sink);
+    checkAttributes(element, sink);
     checkNoText(element, sink);
     // A component with a missing or invalid name is not defined, but its parameters and the shape of its body
     // are still checked, so that one error does not hide the next.
@@ -113,7 +113,7 @@ void ComponentLibrary::define(const MarkupNode& element, DiagnosticSink& sink) {
     for (const MarkupNode& child : element.children) {
         if (!child.isElement()) continue;
         if (child.name == "param") {
-            checkAttributes(child, findElement("param")->attributes, sink);
+            checkAttributes(child, sink);
             checkNoText(child, sink);
             checkNoChildren(child, sink);
             const MarkupAttribute* parameter = requireAttribute(child, "name", sink);

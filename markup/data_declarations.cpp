@@ -48,7 +48,7 @@ DataDeclarations readData(std::span<const MarkupNode* const> dataElements, Diagn
     std::vector<DataDeclaration>& declarations = out.declared;
     std::set<std::string, std::less<>> declared;
     for (const MarkupNode* data : dataElements) {
-        checkAttributes(*data, {}, sink);
+        checkAttributes(*data, sink);
         checkNoText(*data, sink);
         for (const MarkupNode& value : data->children) {
             if (!value.isElement()) continue;
@@ -56,7 +56,7 @@ DataDeclarations readData(std::span<const MarkupNode* const> dataElements, Diagn
                 sink.error(value.site, "<" + value.name + "> is not allowed in <data>; it holds <value> elements");
                 continue;
             }
-            checkAttributes(value, findElement("value")->attributes, sink);
+            checkAttributes(value, sink);
             checkNoText(value, sink);
             checkNoChildren(value, sink);
             // Each attribute is checked even when another is missing or wrong, so that one error does not hide

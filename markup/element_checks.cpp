@@ -17,6 +17,10 @@ bool checkAttributes(const MarkupNode& element, std::span<const std::string_view
     return ok;
 }
 
+bool checkAttributes(const MarkupNode& element, DiagnosticSink& sink) {
+    return checkAttributes(element, attributeNames(*findElement(element.name)), sink);
+}
+
 const MarkupAttribute* requireAttribute(const MarkupNode& element, std::string_view name, DiagnosticSink& sink) {
     const MarkupAttribute* attribute = element.attribute(name);
     if (!attribute) sink.error(element.site, "missing required attribute '" + std::string(name) + "' on <" + element.name + ">");
@@ -69,10 +73,12 @@ std::optional<glm::vec4> readColor(const MarkupAttribute& attribute, DiagnosticS
     return value;
 }
 
-std::optional<double> readDuration(const MarkupAttribute& attribute, DiagnosticSink& sink) {
+std::optional<double> readDuration(const MarkupAttribute& attribute, float low, float high, DiagnosticSink& sink) {
     const std::optional<double> value = parseDuration(attribute.value);
-    if (!value || *value > 60.0) {
-        reportInvalidValue(attribute, "expected a duration from 0 to 60 seconds with its unit (150ms or 0.2s)", sink);
+    if (!value || *value < low || *value > high) {
+        std::ostringstream expected;
+        expected << "expected a duration from " << low << " to " << high << " seconds with its unit (150ms or 0.2s)";
+        reportInvalidValue(attribute, expected.str(), sink);
         return std::nullopt;
     }
     return value;
@@ -84,6 +90,48 @@ std::optional<std::size_t> readEnum(const MarkupAttribute& attribute, std::span<
         if (names[i] == attribute.value) return i;
     }
     reportInvalidValue(attribute, "expected one of " + listOfNames(names) + didYouMean(attribute.value, names), sink);
+    return std::nullopt;
+}
+
+std::optional<AttributeValue> readAttribute(const AttributeSchema& schema, const MarkupAttribute& attribute,
+                                            DiagnosticSink& sink) {
+    auto read = [](const auto& value) -> std::optional<AttributeValue> {
+        if (!value) return std::nullopt;
+        return *value;
+    };
+    switch (schema.kind) {
+        case AttributeKind::Boolean: return read(readBoolean(attribute, sink));
+        case AttributeKind::Number: return read(readNumber(attribute, schema.minimum, schema.maximum, sink));
+        case AttributeKind::WholePixels: {
+            const std::optional<int> pixels = parseWholePixels(attribute.value);
+            if (pixels && static_cast<float>(*pixels) >= schema.minimum && static_cast<float>(*pixels) <= schema.maximum) {
+                return *pixels;
+            }
+            std::ostringstream expected;
+            expected << "expected a whole number of pixels from " << schema.minimum << " to " << schema.maximum
+                     << " (such as 640 or 640px)";
+            reportInvalidValue(attribute, expected.str(), sink);
+            return std::nullopt;
+        }
+        case AttributeKind::Color: return read(readColor(attribute, sink));
+        case AttributeKind::Enum: return read(readEnum(attribute, schema.names, sink));
+        case AttributeKind::Angle: {
+            const std::optional<float> radians = parseAngle(attribute.value);
+            if (!radians) reportInvalidValue(attribute, "expected an angle with its unit (30deg or 0.5rad)", sink);
+            return read(radians);
+        }
+        case AttributeKind::Duration: return read(readDuration(attribute, schema.minimum, schema.maximum, sink));
+        case AttributeKind::Text:
+        case AttributeKind::Name:
+        case AttributeKind::ComponentName:
+        case AttributeKind::DataPath:
+        case AttributeKind::Path:
+        case AttributeKind::Source:
+        case AttributeKind::Selector:
+        case AttributeKind::Property:
+        case AttributeKind::Easing:
+        case AttributeKind::DataValue: return attribute.value;
+    }
     return std::nullopt;
 }
 

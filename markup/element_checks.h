@@ -3,6 +3,7 @@
 // attributes, values that do not parse, text and child elements where none belong.
 #include "diagnostic_sink.h"
 #include "markup_node.h"
+#include "schema.h"
 
 #include <glm/vec4.hpp>
 
@@ -15,6 +16,8 @@ namespace glint::markup {
 
 // Reports each attribute not in `allowed` (with a "did you mean"); false when there was one.
 bool checkAttributes(const MarkupNode& element, std::span<const std::string_view> allowed, DiagnosticSink& sink);
+// Reports each attribute the schema of `element` does not list.
+bool checkAttributes(const MarkupNode& element, DiagnosticSink& sink);
 // The attribute, or nothing after reporting "missing required attribute 'NAME' on <ELEMENT>".
 const MarkupAttribute* requireAttribute(const MarkupNode& element, std::string_view name, DiagnosticSink& sink);
 // Text between tags would be silently lost: labels take theirs in an attribute.
@@ -27,10 +30,15 @@ void reportInvalidValue(const MarkupAttribute& attribute, std::string_view expec
 std::optional<float> readNumber(const MarkupAttribute& attribute, float low, float high, DiagnosticSink& sink);
 std::optional<bool> readBoolean(const MarkupAttribute& attribute, DiagnosticSink& sink);
 std::optional<glm::vec4> readColor(const MarkupAttribute& attribute, DiagnosticSink& sink);
-std::optional<double> readDuration(const MarkupAttribute& attribute, DiagnosticSink& sink);
+std::optional<double> readDuration(const MarkupAttribute& attribute, float low, float high, DiagnosticSink& sink);
 // One of `names`, by index, with "did you mean" when misspelt.
 std::optional<std::size_t> readEnum(const MarkupAttribute& attribute, std::span<const std::string_view> names,
                                     DiagnosticSink& sink);
+
+// The value of `attribute` as `schema` reads it (schema.h AttributeValue), or nothing after reporting why. The
+// kinds an element's reader resolves (a file, a material, data) come back as their text.
+std::optional<AttributeValue> readAttribute(const AttributeSchema& schema, const MarkupAttribute& attribute,
+                                            DiagnosticSink& sink);
 
 std::string listOfNames(std::span<const std::string_view> names);
 

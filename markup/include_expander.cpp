@@ -1,5 +1,6 @@
 #include "include_expander.h"
 
+#include "element_checks.h"
 #include "markup_parser.h"
 #include "widgets/property_values.h"
 
@@ -52,15 +53,8 @@ private:
     }
 
     std::vector<MarkupNode> include(const MarkupNode& element) {
-        const MarkupAttribute* src = nullptr;
-        for (const MarkupAttribute& a : element.attributes) {
-            if (a.name == "src") {
-                src = &a;
-            } else {
-                constexpr std::string_view kNames[] = {"src"};
-                sink_.error(a.nameSite, "unknown attribute '" + a.name + "' on <include>" + didYouMean(a.name, kNames));
-            }
-        }
+        checkAttributes(element, sink_);
+        const MarkupAttribute* src = element.attribute("src");
         for (const MarkupNode& child : element.children) {
             if (child.kind != MarkupNode::Kind::Comment) {
                 sink_.error(child.site, "<include> has no content; the included file supplies it");
@@ -120,9 +114,7 @@ private:
             sink_.error(root.site, "the root element of an included file must be <ui-fragment>, not <" + root.name + ">");
             return {};
         }
-        for (const MarkupAttribute& a : root.attributes) {
-            sink_.error(a.nameSite, "unknown attribute '" + a.name + "' on <ui-fragment>");
-        }
+        checkAttributes(root, sink_);
         active_.push_back({identity, name});
         expandChildren(root);
         active_.pop_back();

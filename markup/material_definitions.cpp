@@ -7,10 +7,59 @@
 #include <glint/Color.h>
 
 #include <filesystem>
+#include <map>
 #include <unordered_map>
 
 namespace glint::markup {
 namespace {
+
+// A material as its attributes change it; the tint applies last, whatever order the attributes were written in.
+struct MaterialEdit {
+    Material& material;
+    std::optional<glm::vec3> tint;
+};
+
+glm::vec3 linear(const AttributeValue& color) { return srgbToLinear(glm::vec3(std::get<glm::vec4>(color))); }
+
+template <float Material::*Field>
+void setNumber(MaterialEdit& edit, const AttributeValue& value) {
+    edit.material.*Field = std::get<float>(value);
+}
+template <bool Material::*Field>
+void setBoolean(MaterialEdit& edit, const AttributeValue& value) {
+    edit.material.*Field = std::get<bool>(value);
+}
+template <std::string Material::*Field>
+void setPath(MaterialEdit& edit, const AttributeValue& value) {
+    edit.material.*Field = std::get<std::string>(value);
+}
+
+// What each attribute of <material> sets; its schema row (schema.cpp) says how the value reads. The name and the
+// base are read when the material is defined and resolved.
+const std::map<std::string_view, void (*)(MaterialEdit&, const AttributeValue&)> kMaterialSetters = {
+    {"name", [](MaterialEdit&, const AttributeValue&) {}},
+    {"extends", [](MaterialEdit&, const AttributeValue&) {}},
+    {"albedo", [](MaterialEdit& e, const AttributeValue& v) { e.material.albedo = linear(v); }},
+    {"specular", [](MaterialEdit& e, const AttributeValue& v) { e.material.specularColor = linear(v); }},
+    {"tint", [](MaterialEdit& e, const AttributeValue& v) { e.tint = linear(v); }},
+    {"roughness", setNumber<&Material::roughness>},
+    {"metallic", setBoolean<&Material::metallic>},
+    {"att-diffuse", setNumber<&Material::attDiffuse>},
+    {"att-reflection", setNumber<&Material::attReflection>},
+    {"bump-depth", setNumber<&Material::bumpDepth>},
+    {"parallax", setBoolean<&Material::parallax>},
+    {"ior", setNumber<&Material::indexOfRefraction>},
+    {"frost", setNumber<&Material::frost>},
+    {"transmission", setNumber<&Material::transmission>},
+    {"anisotropy", setNumber<&Material::anisotropy>},
+    {"brush-angle",
+     [](MaterialEdit& e, const AttributeValue& v) {
+         e.material.brushAngleDegrees = std::get<float>(v) * 180.0f / 3.14159265358979f;
+     }},
+    {"bump-map", setPath<&Material::bumpMapPath>},
+    {"normal-map", setPath<&Material::normalMapPath>},
+    {"gloss-map", setPath<&Material::glossMapPath>},
+};
 
 struct Definition {
     const MarkupNode* element = nullptr;
@@ -22,7 +71,7 @@ public:
     explicit MaterialResolver(DiagnosticSink& sink) : sink_(sink) {}
 
     void define(const MarkupNode& element) {
-        checkAttributes(element, findElement("material")->attributes, sink_);
+        checkAttributes(element, sink_);
         checkNoText(element, sink_);
         checkNoChildren(element, sink_);
         const MarkupAttribute* name = requireAttribute(element, "name", sink_);
@@ -102,51 +151,16 @@ private:
     }
 
     void apply(const MarkupNode& element, Material& material) {
-        std::optional<glm::vec3> tint;
+        MaterialEdit edit{material, std::nullopt};
+        const ElementSchema& schema = *findElement("material");
         for (const MarkupAttribute& a : element.attributes) {
-            const std::string_view name = a.name;
-            if (name == "albedo") {
-                if (auto color = readColor(a, sink_)) material.albedo = srgbToLinear(glm::vec3(*color));
-            } else if (name == "specular") {
-                if (auto color = readColor(a, sink_)) material.specularColor = srgbToLinear(glm::vec3(*color));
-            } else if (name == "tint") {
-                if (auto color = readColor(a, sink_)) tint = srgbToLinear(glm::vec3(*color));
-            } else if (name == "roughness") {
-                if (auto v = readNumber(a, 0.0f, 1.0f, sink_)) material.roughness = *v;
-            } else if (name == "metallic") {
-                if (auto v = readBoolean(a, sink_)) material.metallic = *v;
-            } else if (name == "att-diffuse") {
-                if (auto v = readNumber(a, 0.0f, 4.0f, sink_)) material.attDiffuse = *v;
-            } else if (name == "att-reflection") {
-                if (auto v = readNumber(a, 0.0f, 4.0f, sink_)) material.attReflection = *v;
-            } else if (name == "bump-depth") {
-                if (auto v = readNumber(a, 0.0f, 64.0f, sink_)) material.bumpDepth = *v;
-            } else if (name == "parallax") {
-                if (auto v = readBoolean(a, sink_)) material.parallax = *v;
-            } else if (name == "ior") {
-                if (auto v = readNumber(a, 1.0f, 3.0f, sink_)) material.indexOfRefraction = *v;
-            } else if (name == "frost") {
-                if (auto v = readNumber(a, 0.0f, 1.0f, sink_)) material.frost = *v;
-            } else if (name == "transmission") {
-                if (auto v = readNumber(a, 0.0f, 1.0f, sink_)) material.transmission = *v;
-            } else if (name == "anisotropy") {
-                if (auto v = readNumber(a, 0.0f, 1.0f, sink_)) material.anisotropy = *v;
-            } else if (name == "brush-angle") {
-                if (auto radians = parseAngle(a.value)) {
-                    material.brushAngleDegrees = *radians * 180.0f / 3.14159265358979f;
-                } else {
-                    reportInvalidValue(a, "expected an angle with its unit (30deg or 0.5rad)", sink_);
-                }
-            } else if (name == "bump-map") {
-                material.bumpMapPath = mapPath(element, a);
-            } else if (name == "normal-map") {
-                material.normalMapPath = mapPath(element, a);
-            } else if (name == "gloss-map") {
-                material.glossMapPath = mapPath(element, a);
-            }
+            const AttributeSchema* row = findAttribute(schema, a.name);
+            if (!row) continue;  // reported by checkAttributes
+            std::optional<AttributeValue> value =
+                row->kind == AttributeKind::Path ? AttributeValue(mapPath(element, a)) : readAttribute(*row, a, sink_);
+            if (value) kMaterialSetters.at(row->name)(edit, *value);
         }
-        // The tint colours the result, whatever order the attributes were written in.
-        if (tint) material = tinted(material, *tint);
+        if (edit.tint) material = tinted(material, *edit.tint);
         // Parallax displaces by the bump map's relief; a bump map that failed to resolve is reported already.
         const MarkupAttribute* parallax = element.attribute("parallax");
         if (parallax && material.parallax && material.bumpMapPath.empty() && !element.attribute("bump-map")) {
@@ -179,7 +193,7 @@ private:
 MaterialTable readMaterials(std::span<const MarkupNode* const> materialsElements, DiagnosticSink& sink) {
     MaterialResolver resolver(sink);
     for (const MarkupNode* materials : materialsElements) {
-        checkAttributes(*materials, {}, sink);
+        checkAttributes(*materials, sink);
         checkNoText(*materials, sink);
         for (const MarkupNode& child : materials->children) {
             if (!child.isElement()) continue;

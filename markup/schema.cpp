@@ -1,6 +1,10 @@
 #include "schema.h"
 
+#include "widgets/data_model.h"
 #include "widgets/properties.h"
+#include "widgets/widget_states.h"
+
+#include <glint/Ui.h>
 
 #include <array>
 #include <vector>
@@ -8,31 +12,147 @@
 namespace glint::markup {
 namespace {
 
-constexpr std::array<std::string_view, 8> kUi = {"width",  "height", "background", "viewer-distance",
-                                                 "output", "dither", "bloom",      "legibility-guard"};
-constexpr std::array<std::string_view, 6> kLighting = {"source",  "exposure",    "tone-mapping",
-                                                       "diffuse", "reflection-size", "specular-levels"};
-constexpr std::array<std::string_view, 19> kMaterial = {
-    "name",     "extends",    "albedo",    "specular",   "roughness", "metallic",   "att-diffuse", "att-reflection",
-    "bump-map", "normal-map", "gloss-map", "bump-depth", "parallax",  "tint",       "ior",         "frost",
-    "transmission", "anisotropy", "brush-angle"};
-constexpr std::array<std::string_view, 1> kName = {"name"};
-constexpr std::array<std::string_view, 1> kSrc = {"src"};
-constexpr std::array<std::string_view, 3> kValue = {"name", "type", "default"};
-constexpr std::array<std::string_view, 2> kParam = {"name", "default"};
-constexpr std::array<std::string_view, 4> kTransition = {"property", "duration", "easing", "delay"};
-// <style> and <state> take widget properties besides these (widgets/properties.h).
-constexpr std::array<std::string_view, 1> kStyle = {"selector"};
-constexpr std::span<const std::string_view> kNone{};
+using Kind = AttributeKind;
 
-// Widget elements take their attributes from the property table (widgets/properties.h).
-constexpr std::array kElements = {
-    ElementSchema{"ui", kUi},           ElementSchema{"ui-fragment", kNone}, ElementSchema{"lighting", kLighting},
-    ElementSchema{"materials", kNone},  ElementSchema{"material", kMaterial}, ElementSchema{"data", kNone},
-    ElementSchema{"value", kValue},     ElementSchema{"style", kStyle},      ElementSchema{"component", kName},
-    ElementSchema{"param", kParam},     ElementSchema{"slot", kNone},        ElementSchema{"include", kSrc},
-    ElementSchema{"state", kName},      ElementSchema{"transition", kTransition},
+constexpr std::string_view kOutputs[] = {"rgb888", "rgb565"};
+constexpr std::string_view kToneMaps[] = {"highlight", "aces", "reinhard", "clamp"};
+constexpr std::string_view kDiffuseMethods[] = {"convolution", "sh9", "approx"};
+
+// A <lighting> bound shared with Lighting::Builder (glint/Ui.h), as the float range a number reads within.
+constexpr float low(IntRange range) { return static_cast<float>(range.minimum); }
+constexpr float high(IntRange range) { return static_cast<float>(range.maximum); }
+
+const AttributeSchema kUi[] = {
+    {.name = "width", .kind = Kind::WholePixels, .minimum = 1, .maximum = 16384, .fallback = "640",
+     .doc = "the width the UI is designed for; glint snap --size overrides it"},
+    {.name = "height", .kind = Kind::WholePixels, .minimum = 1, .maximum = 16384, .fallback = "360",
+     .doc = "the height the UI is designed for; glint snap --size overrides it"},
+    {.name = "background", .kind = Kind::Color, .fallback = "#000", .doc = "what shows behind every widget"},
+    {.name = "viewer-distance", .kind = Kind::Number, .minimum = 1, .maximum = 1e6f,
+     .doc = "how far the eye is from the screen in pixels (2.5 x the larger side without it)"},
+    {.name = "output", .kind = Kind::Enum, .names = kOutputs, .fallback = "rgb888",
+     .doc = "the levels the post pass quantises to"},
+    {.name = "dither", .kind = Kind::Boolean, .fallback = "true", .doc = "triangular dither before quantising"},
+    {.name = "bloom", .kind = Kind::Number, .minimum = 0, .maximum = 1, .fallback = "0.05",
+     .doc = "strength of the glow around radiance above 1; 0 turns it off"},
+    {.name = "legibility-guard", .kind = Kind::Boolean, .fallback = "true",
+     .doc = "backs labels whose contrast with what is behind them is under 4.5:1"},
 };
+
+const AttributeSchema kLighting[] = {
+    {.name = "source", .kind = Kind::Source, .fallback = "default",
+     .doc = "the built-in studio, an equirect image or a camera source"},
+    {.name = "exposure", .kind = Kind::Number, .minimum = -16, .maximum = 16, .fallback = "0",
+     .doc = "EV: scales radiance by 2^EV before tone mapping"},
+    {.name = "tone-mapping", .kind = Kind::Enum, .names = kToneMaps, .fallback = "highlight", .doc = "HDR to display"},
+    {.name = "diffuse", .kind = Kind::Enum, .names = kDiffuseMethods, .fallback = "convolution",
+     .doc = "how the diffuse map is made"},
+    {.name = "reflection-size", .kind = Kind::Number, .minimum = low(LightingDeclaration::kReflectionWidths),
+     .maximum = high(LightingDeclaration::kReflectionWidths), .fallback = "256",
+     .doc = "texels across the mirror reflection map (height is half)"},
+    {.name = "specular-levels", .kind = Kind::Number, .minimum = low(LightingDeclaration::kSpecularLevels),
+     .maximum = high(LightingDeclaration::kSpecularLevels), .fallback = "5",
+     .doc = "roughness levels in the specular chain"},
+};
+
+const AttributeSchema kMaterial[] = {
+    {.name = "name", .kind = Kind::Name, .doc = "what material=\"...\" uses", .required = true},
+    {.name = "extends", .kind = Kind::Name, .doc = "the base: a built-in or defined material"},
+    {.name = "albedo", .kind = Kind::Color, .fallback = "#000", .doc = "diffuse reflectance (alpha ignored)"},
+    {.name = "specular", .kind = Kind::Color, .doc = "reflectance at normal incidence (Schlick's F0)"},
+    {.name = "roughness", .kind = Kind::Number, .minimum = 0, .maximum = 1, .fallback = "0.5",
+     .doc = "perceptual roughness, 0 a mirror"},
+    {.name = "metallic", .kind = Kind::Boolean, .fallback = "false",
+     .doc = "metals take their colour from specular and have no diffuse term"},
+    {.name = "att-diffuse", .kind = Kind::Number, .minimum = 0, .maximum = 4, .fallback = "1",
+     .doc = "the seed's attenuation of the diffuse term"},
+    {.name = "att-reflection", .kind = Kind::Number, .minimum = 0, .maximum = 4, .fallback = "1",
+     .doc = "the seed's attenuation of the reflection term"},
+    {.name = "bump-map", .kind = Kind::Path, .doc = "height map"},
+    {.name = "normal-map", .kind = Kind::Path, .doc = "tangent-space normal map"},
+    {.name = "gloss-map", .kind = Kind::Path, .doc = "roughness-scale map"},
+    {.name = "bump-depth", .kind = Kind::Number, .minimum = 0, .maximum = 64, .fallback = "1.5",
+     .doc = "pixels of relief at full height of the bump map"},
+    {.name = "parallax", .kind = Kind::Boolean, .fallback = "false",
+     .doc = "read the detail maps where the view ray meets the bump map's relief; needs a bump-map"},
+    {.name = "tint", .kind = Kind::Color, .doc = "multiplies the result, after every other attribute"},
+    {.name = "ior", .kind = Kind::Number, .minimum = 1, .maximum = 3, .fallback = "1.5",
+     .doc = "index of refraction of a transmissive material"},
+    {.name = "frost", .kind = Kind::Number, .minimum = 0, .maximum = 1, .fallback = "0",
+     .doc = "0 clear glass, 1 fully diffusing"},
+    {.name = "transmission", .kind = Kind::Number, .minimum = 0, .maximum = 1, .fallback = "0",
+     .doc = "0 opaque, 1 glass that shows what is behind it"},
+    {.name = "anisotropy", .kind = Kind::Number, .minimum = 0, .maximum = 1, .fallback = "0",
+     .doc = "stretches the highlight along the brush direction"},
+    {.name = "brush-angle", .kind = Kind::Angle, .fallback = "0deg",
+     .doc = "the brush direction in the screen plane, 0 along x"},
+};
+
+const AttributeSchema kValue[] = {
+    {.name = "name", .kind = Kind::DataPath, .doc = "the path bindings use", .required = true},
+    {.name = "type", .kind = Kind::Enum, .names = dataTypeNames(), .required = true},
+    {.name = "default", .kind = Kind::DataValue,
+     .doc = "the first value; 0, false, empty text or transparent without it"},
+};
+
+const AttributeSchema kStyle[] = {
+    {.name = "selector", .kind = Kind::Selector, .doc = "element names, .class and #id, comma-separated",
+     .required = true},
+};
+
+const AttributeSchema kComponent[] = {
+    {.name = "name", .kind = Kind::ComponentName, .doc = "the element name its instances use", .required = true},
+};
+
+const AttributeSchema kParam[] = {
+    {.name = "name", .kind = Kind::Name, .doc = "what {name} in the body is replaced by", .required = true},
+    {.name = "default", .kind = Kind::Text, .doc = "the argument when an instance gives none; required without it"},
+};
+
+const AttributeSchema kInclude[] = {
+    {.name = "src", .kind = Kind::Path, .doc = "the <ui-fragment> file whose children stand here", .required = true},
+};
+
+const AttributeSchema kState[] = {
+    {.name = "name", .kind = Kind::Enum, .names = interactionStateNames(), .required = true},
+};
+
+const AttributeSchema kTransition[] = {
+    {.name = "property", .kind = Kind::Property, .doc = "the property of the widget that glides", .required = true},
+    {.name = "duration", .kind = Kind::Duration, .minimum = 0, .maximum = 60, .required = true},
+    {.name = "easing", .kind = Kind::Easing, .fallback = "ease"},
+    {.name = "delay", .kind = Kind::Duration, .minimum = 0, .maximum = 60, .fallback = "0s"},
+};
+
+constexpr std::string_view kMaterialsHold[] = {"material", "include"};
+constexpr std::string_view kDataHolds[] = {"value", "include"};
+constexpr std::string_view kBehaviour[] = {"state", "transition"};
+
+const ElementSchema kElements[] = {
+    {.name = "ui", .attributes = kUi, .open = true},
+    {.name = "ui-fragment", .attributes = {}, .open = true},
+    {.name = "lighting", .attributes = kLighting},
+    {.name = "materials", .attributes = {}, .children = kMaterialsHold},
+    {.name = "material", .attributes = kMaterial},
+    {.name = "data", .attributes = {}, .children = kDataHolds},
+    {.name = "value", .attributes = kValue},
+    {.name = "style", .attributes = kStyle, .children = kBehaviour, .takesWidgetProperties = true},
+    {.name = "component", .attributes = kComponent, .open = true},
+    {.name = "param", .attributes = kParam},
+    {.name = "slot", .attributes = {}},
+    {.name = "include", .attributes = kInclude},
+    {.name = "state", .attributes = kState, .takesWidgetProperties = true},
+    {.name = "transition", .attributes = kTransition},
+};
+
+const std::vector<std::vector<std::string_view>> kAttributeNames = [] {
+    std::vector<std::vector<std::string_view>> names;
+    for (const ElementSchema& element : kElements) {
+        std::vector<std::string_view>& own = names.emplace_back();
+        for (const AttributeSchema& attribute : element.attributes) own.push_back(attribute.name);
+    }
+    return names;
+}();
 
 const std::vector<std::string_view> kElementNames = [] {
     std::vector<std::string_view> names;
@@ -43,6 +163,8 @@ const std::vector<std::string_view> kElementNames = [] {
 
 }  // namespace
 
+std::span<const ElementSchema> elementSchemas() { return kElements; }
+
 const ElementSchema* findElement(std::string_view name) {
     for (const ElementSchema& element : kElements) {
         if (element.name == name) return &element;
@@ -50,6 +172,19 @@ const ElementSchema* findElement(std::string_view name) {
     return nullptr;
 }
 
+const AttributeSchema* findAttribute(const ElementSchema& element, std::string_view name) {
+    for (const AttributeSchema& attribute : element.attributes) {
+        if (attribute.name == name) return &attribute;
+    }
+    return nullptr;
+}
+
+std::span<const std::string_view> attributeNames(const ElementSchema& element) {
+    return kAttributeNames[static_cast<std::size_t>(&element - std::begin(kElements))];
+}
+
 std::span<const std::string_view> elementNames() { return kElementNames; }
+
+std::span<const std::string_view> behaviourElements() { return kBehaviour; }
 
 }  // namespace glint::markup

@@ -13,12 +13,47 @@
 #include <glint/Color.h>
 
 #include <filesystem>
+#include <map>
 
 namespace glint::markup {
 namespace {
 
-constexpr std::string_view kToneMaps[] = {"highlight", "aces", "reinhard", "clamp"};
-constexpr std::string_view kDiffuseMethods[] = {"convolution", "sh9", "approx"};
+// What each attribute of <ui> and <lighting> sets; its schema row (schema.cpp) says how the value reads.
+template <typename Target>
+using Setters = std::map<std::string_view, void (*)(Target&, const AttributeValue&)>;
+
+const Setters<UiTree> kUiSetters = {
+    {"width", [](UiTree& t, const AttributeValue& v) { t.declaredSize.width = std::get<int>(v); }},
+    {"height", [](UiTree& t, const AttributeValue& v) { t.declaredSize.height = std::get<int>(v); }},
+    {"background",
+     [](UiTree& t, const AttributeValue& v) {
+         const glm::vec4 color = std::get<glm::vec4>(v);
+         t.background = srgbToLinear(glm::vec3(color)) * color.a;
+     }},
+    {"viewer-distance", [](UiTree& t, const AttributeValue& v) { t.viewerDistance = std::get<float>(v); }},
+    {"output",
+     [](UiTree& t, const AttributeValue& v) { t.display.output = static_cast<OutputFormat>(std::get<std::size_t>(v)); }},
+    {"dither", [](UiTree& t, const AttributeValue& v) { t.display.dither = std::get<bool>(v); }},
+    {"bloom", [](UiTree& t, const AttributeValue& v) { t.display.bloom = std::get<float>(v); }},
+    {"legibility-guard", [](UiTree& t, const AttributeValue& v) { t.display.legibilityGuard = std::get<bool>(v); }},
+};
+
+const Setters<LightingDeclaration> kLightingSetters = {
+    {"source", [](LightingDeclaration& l, const AttributeValue& v) { l.source = std::get<std::string>(v); }},
+    {"exposure", [](LightingDeclaration& l, const AttributeValue& v) { l.exposureEv = std::get<float>(v); }},
+    {"tone-mapping",
+     [](LightingDeclaration& l, const AttributeValue& v) {
+         l.toneMap = static_cast<ToneMapOperator>(std::get<std::size_t>(v));
+     }},
+    {"diffuse",
+     [](LightingDeclaration& l, const AttributeValue& v) {
+         l.diffuseMethod = static_cast<DiffuseMethod>(std::get<std::size_t>(v));
+     }},
+    {"reflection-size",
+     [](LightingDeclaration& l, const AttributeValue& v) { l.reflectionWidth = static_cast<int>(std::get<float>(v)); }},
+    {"specular-levels",
+     [](LightingDeclaration& l, const AttributeValue& v) { l.specularLevels = static_cast<int>(std::get<float>(v)); }},
+};
 
 void visitWidgets(Widget& widget, const auto& visit) {
     visit(widget);
@@ -55,14 +90,12 @@ public:
         if (fragmentAlone) {
             // The fragment's children read as a <ui>'s would, where a fragment may hold the most.
             sink_.checkFragmentAlone(root.site);
-            for (const MarkupAttribute& a : root.attributes) {
-                sink_.error(a.nameSite, "unknown attribute '" + a.name + "' on <ui-fragment>");
-            }
+            checkAttributes(root, sink_);
             checkNoText(root, sink_);
             readChildren(groupDefinitions(root), *tree);
             sink_.noteWhatIsLeft();
         } else {
-            checkAttributes(root, findElement("ui")->attributes, sink_);
+            checkAttributes(root, sink_);
             checkNoText(root, sink_);
             readUiAttributes(root, *tree);
             readChildren(root, *tree);
@@ -137,53 +170,25 @@ private:
     }
 
     void readUiAttributes(const MarkupNode& element, UiTree& tree) {
+        const ElementSchema& schema = *findElement("ui");
         for (const MarkupAttribute& a : element.attributes) {
-            const std::string_view name = a.name;
-            if (name == "width" || name == "height") {
-                const std::optional<int> pixels = parseWholePixels(a.value);
-                if (!pixels || *pixels < 1 || *pixels > 16384) {
-                    reportInvalidValue(a, "expected a whole number of pixels from 1 to 16384 (such as 640 or 640px)", sink_);
-                } else {
-                    (name == "width" ? tree.declaredSize.width : tree.declaredSize.height) = *pixels;
-                }
-            } else if (name == "output") {
-                constexpr std::string_view kOutputs[] = {"rgb888", "rgb565"};
-                if (auto index = readEnum(a, kOutputs, sink_)) tree.display.output = static_cast<OutputFormat>(*index);
-            } else if (name == "dither") {
-                if (auto value = readBoolean(a, sink_)) tree.display.dither = *value;
-            } else if (name == "bloom") {
-                if (auto strength = readNumber(a, 0.0f, 1.0f, sink_)) tree.display.bloom = *strength;
-            } else if (name == "legibility-guard") {
-                if (auto value = readBoolean(a, sink_)) tree.display.legibilityGuard = *value;
-            } else if (name == "viewer-distance") {
-                if (auto distance = readNumber(a, 1.0f, 1.0e6f, sink_)) tree.viewerDistance = *distance;
-            } else if (name == "background") {
-                if (auto color = readColor(a, sink_)) tree.background = srgbToLinear(glm::vec3(*color)) * color->a;
-            }
+            const AttributeSchema* row = findAttribute(schema, a.name);
+            if (!row) continue;  // reported by checkAttributes
+            if (auto value = readAttribute(*row, a, sink_)) kUiSetters.at(row->name)(tree, *value);
         }
     }
 
     void readLighting(const MarkupNode& element, LightingDeclaration& lighting) {
-        checkAttributes(element, findElement("lighting")->attributes, sink_);
+        checkAttributes(element, sink_);
         checkNoText(element, sink_);
         checkNoChildren(element, sink_);
+        const ElementSchema& schema = *findElement("lighting");
         for (const MarkupAttribute& a : element.attributes) {
-            const std::string_view name = a.name;
-            if (name == "source") {
-                lighting.source = resolveSource(a);
-            } else if (name == "exposure") {
-                if (auto ev = readNumber(a, -16.0f, 16.0f, sink_)) lighting.exposureEv = *ev;
-            } else if (name == "tone-mapping") {
-                if (auto index = readEnum(a, kToneMaps, sink_)) lighting.toneMap = static_cast<ToneMapOperator>(*index);
-            } else if (name == "diffuse") {
-                if (auto index = readEnum(a, kDiffuseMethods, sink_)) {
-                    lighting.diffuseMethod = static_cast<DiffuseMethod>(*index);
-                }
-            } else if (name == "reflection-size") {
-                if (auto width = readNumber(a, 16.0f, 2048.0f, sink_)) lighting.reflectionWidth = static_cast<int>(*width);
-            } else if (name == "specular-levels") {
-                if (auto levels = readNumber(a, 2.0f, 8.0f, sink_)) lighting.specularLevels = static_cast<int>(*levels);
-            }
+            const AttributeSchema* row = findAttribute(schema, a.name);
+            if (!row) continue;
+            std::optional<AttributeValue> value =
+                row->kind == AttributeKind::Source ? AttributeValue(resolveSource(a)) : readAttribute(*row, a, sink_);
+            if (value) kLightingSetters.at(row->name)(lighting, *value);
         }
     }
 

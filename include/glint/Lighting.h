@@ -25,9 +25,9 @@ public:
 
         // "default" (the built-in studio) or the path of an equirect image (.hdr, .exr, .png, .jpg).
         Builder& source(std::string sourceSpec);
-        // Width of the mirror reflection map in texels (height is half); 16..2048.
+        // Width of the mirror reflection map in texels (height is half); LightingDeclaration::kReflectionWidths.
         Builder& reflectionWidth(int texels);
-        // Number of roughness levels in the specular chain, mirror ... fully rough; 2..8.
+        // Number of roughness levels in the specular chain, mirror ... fully rough; LightingDeclaration::kSpecularLevels.
         Builder& specularLevels(int levels);
         Builder& diffuseMethod(DiffuseMethod method);
         Builder& orientation(Orientation deviceOrientation);

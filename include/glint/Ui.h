@@ -28,8 +28,19 @@ enum class ToneMapOperator {
     Clamp,      // no tone mapping
 };
 
+// Whole numbers from `minimum` to `maximum`, both included.
+struct IntRange {
+    int minimum = 0;
+    int maximum = 0;
+    constexpr bool contains(int value) const { return value >= minimum && value <= maximum; }
+};
+
 // The <lighting> element: the shared environment and how its HDR result reaches the display.
 struct LightingDeclaration {
+    // What reflection-size and specular-levels take: the markup and Lighting::Builder check these same bounds.
+    static constexpr IntRange kReflectionWidths{16, 2048};
+    static constexpr IntRange kSpecularLevels{2, 8};
+
     std::string source = "default";
     int reflectionWidth = 256;
     int specularLevels = 5;

@@ -91,11 +91,15 @@ Lighting::Builder& Lighting::Builder::live(bool updates) {
 }
 
 Result<std::unique_ptr<Lighting>> Lighting::Builder::build() const {
-    if (reflectionWidth_ < 16 || reflectionWidth_ > 2048) {
-        return Error{"reflection width " + std::to_string(reflectionWidth_) + " is outside 16..2048"};
+    const auto outside = [](const std::string& what, int value, IntRange range) {
+        return Error{what + " " + std::to_string(value) + " is outside " + std::to_string(range.minimum) + ".." +
+                     std::to_string(range.maximum)};
+    };
+    if (!LightingDeclaration::kReflectionWidths.contains(reflectionWidth_)) {
+        return outside("reflection width", reflectionWidth_, LightingDeclaration::kReflectionWidths);
     }
-    if (specularLevels_ < 2 || specularLevels_ > 8) {
-        return Error{"specular levels " + std::to_string(specularLevels_) + " is outside 2..8"};
+    if (!LightingDeclaration::kSpecularLevels.contains(specularLevels_)) {
+        return outside("specular levels", specularLevels_, LightingDeclaration::kSpecularLevels);
     }
     if ((reflectionWidth_ >> (specularLevels_ - 1)) < 4) {
         return Error{"reflection width " + std::to_string(reflectionWidth_) + " is too small for " +
