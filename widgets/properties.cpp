@@ -225,17 +225,12 @@ bool isCommonProperty(std::string_view name) {
     return property && property->appliesTo(WidgetKind::Custom);
 }
 
-namespace {
-
-// The built-in number properties measured in pixels: they take "48px" as "48", as lengths take "120px".
 bool measuredInPixels(const PropertyDescriptor& property) {
     constexpr std::string_view kPixelNumbers[] = {"padding",   "spacing",      "corner-radius", "bevel-width",
                                                   "font-size", "relief-depth", "lift"};
     return !property.owner && std::find(std::begin(kPixelNumbers), std::end(kPixelNumbers), property.name) !=
                                   std::end(kPixelNumbers);
 }
-
-}  // namespace
 
 std::optional<PropertyValue> parsePropertyValue(const PropertyDescriptor& property, std::string_view text,
                                                 std::string& error) {

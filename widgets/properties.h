@@ -61,6 +61,9 @@ std::vector<std::string_view> propertyNames(const WidgetClass& widgetClass);
 // The names every widget takes, which a custom type's own properties may not reuse.
 bool isCommonProperty(std::string_view name);
 
+// The built-in number properties measured in pixels: they take "48px" as "48", as lengths take "120px".
+bool measuredInPixels(const PropertyDescriptor& property);
+
 // Parses `text` strictly as a value of the property; on failure `error` says what was expected.
 std::optional<PropertyValue> parsePropertyValue(const PropertyDescriptor& property, std::string_view text,
                                                 std::string& error);

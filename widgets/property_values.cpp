@@ -99,6 +99,13 @@ std::optional<Length> parseLength(std::string_view text) {
     return Length{unit, *value};
 }
 
+std::vector<std::string_view> colorNames() {
+    std::vector<std::string_view> names;
+    for (const NamedColor& named : kNamedColors) names.push_back(named.name);
+    names.push_back("transparent");
+    return names;
+}
+
 std::optional<glm::vec4> parseColor(std::string_view text) {
     for (const NamedColor& named : kNamedColors) {
         if (named.name == text) {

@@ -8,6 +8,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace glint {
 
@@ -21,6 +22,8 @@ std::optional<bool> parseBoolean(std::string_view text);  // "true" or "false"
 std::optional<Length> parseLength(std::string_view text);
 // "#rgb", "#rrggbb", "#rrggbbaa" or a CSS basic colour name; returns sRGB components in [0, 1].
 std::optional<glm::vec4> parseColor(std::string_view text);
+// The colour names parseColor takes, `transparent` last.
+std::vector<std::string_view> colorNames();
 // "90deg" or "1.5rad", in radians; a unit is required so that a bare number is never guessed at.
 std::optional<float> parseAngle(std::string_view text);
 // "150ms" or "0.2s", in seconds, not negative; a unit is required.

@@ -8,6 +8,7 @@ namespace glint::cli {
 int snapCommand(const std::vector<std::string>& arguments);
 int lintCommand(const std::vector<std::string>& arguments);
 int fmtCommand(const std::vector<std::string>& arguments);
+int schemaCommand(const std::vector<std::string>& arguments);
 int viewCommand(const std::vector<std::string>& arguments);
 int bakeCommand(const std::vector<std::string>& arguments);
 int benchCommand(const std::vector<std::string>& arguments);

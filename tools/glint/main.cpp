@@ -34,6 +34,8 @@ constexpr const char* kUsage =
     "        check UI files and print their diagnostics; --werror fails on warnings too\n"
     "  fmt UI.xml [--write | --check]\n"
     "        print a UI file in canonical form, rewrite it, or check that it already is\n"
+    "  schema\n"
+    "        print the markup's XML Schema (markup/schema/glint.xsd is its output)\n"
     "  version\n"
     "        print the version and the asset folder in use\n"
     "\n"
@@ -53,6 +55,7 @@ int main(int argc, char** argv) {
     if (command == "snap") return glint::cli::snapCommand(arguments);
     if (command == "lint") return glint::cli::lintCommand(arguments);
     if (command == "fmt") return glint::cli::fmtCommand(arguments);
+    if (command == "schema") return glint::cli::schemaCommand(arguments);
     if (command == "view") return glint::cli::viewCommand(arguments);
     if (command == "bake") return glint::cli::bakeCommand(arguments);
     if (command == "bench") return glint::cli::benchCommand(arguments);

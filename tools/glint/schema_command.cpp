@@ -1,0 +1,21 @@
+// glint schema: prints the markup's XML Schema (markup/schema_xsd.h), written from the element schema and the
+// widget property table; `glint schema > markup/schema/glint.xsd` regenerates the checked-in file.
+#include "markup/schema_xsd.h"
+
+#include "commands.h"
+
+#include <cstdio>
+
+namespace glint::cli {
+
+int schemaCommand(const std::vector<std::string>& arguments) {
+    if (!arguments.empty()) {
+        std::fputs("usage: glint schema (takes no arguments; prints the XSD)\n", stderr);
+        return 2;
+    }
+    const std::string xsd = markup::schemaXsd();
+    std::fwrite(xsd.data(), 1, xsd.size(), stdout);
+    return 0;
+}
+
+}  // namespace glint::cli
