@@ -3,6 +3,12 @@ add_executable(lighting_bench lighting_bench.cpp)
 # The brute-force baselines are the tests' references (tests/lighting/lighting_reference.h).
 target_include_directories(lighting_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(lighting_bench PRIVATE glint_lighting benchmark::benchmark glint_warnings)
+# FFTW (libfftw3-dev), optional: the lane FFT's rows beside it (docs/architecture.md, "Parts of our own").
+pkg_check_modules(FFTW3F QUIET IMPORTED_TARGET fftw3f)
+if(FFTW3F_FOUND)
+  target_link_libraries(lighting_bench PRIVATE PkgConfig::FFTW3F)
+  target_compile_definitions(lighting_bench PRIVATE GLINT_HAVE_FFTW=1)
+endif()
 add_executable(update_bench update_bench.cpp allocation_count.cpp)
 target_link_libraries(update_bench PRIVATE glint_capture glint_camera glint_lighting benchmark::benchmark glint_warnings ${OpenCV_LIBS})
 target_include_directories(update_bench SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
