@@ -6,4 +6,4 @@ add_library(glint_markup STATIC
   property_reader.cpp behaviour_reader.cpp style_rules.cpp widget_builder.cpp ui_compiler.cpp
   markup_formatter.cpp ui_loader.cpp ui.cpp)
 target_include_directories(glint_markup PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR})
-target_link_libraries(glint_markup PUBLIC glint_widgets PRIVATE PkgConfig::TINYXML2 glint_warnings)
+target_link_libraries(glint_markup PUBLIC glint_widgets PRIVATE glint_source PkgConfig::TINYXML2 glint_warnings)

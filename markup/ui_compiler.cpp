@@ -8,6 +8,7 @@
 #include "schema.h"
 #include "style_rules.h"
 #include "widget_builder.h"
+#include "source/source_spec.h"
 #include "widgets/property_values.h"
 
 #include <glint/Color.h>
@@ -192,30 +193,33 @@ private:
         }
     }
 
-    // A source string (docs/capture.md): a built-in environment, a camera source KIND:TARGET?OPTIONS, or an image
-    // file. The file or folder a source names (an image, the probe of virtual:, the folder of frames:, the video
-    // files of video:) is resolved against the file that names it and must exist, so a typo is reported here, at
-    // the attribute, rather than later when the lighting is built. Devices (v4l2:, libcamera) are opened then.
+    // A source string (source/source_spec.h), parsed here so that a malformed one is reported at the attribute. The
+    // files a source names (an image, the probe of virtual:, the folder of frames:, the video files of video:) are
+    // resolved against the file that names it and must exist, so a typo is reported here too, rather than later
+    // when the lighting is built. Devices (v4l2:, libcamera) are opened then.
     std::string resolveSource(const MarkupAttribute& a) {
-        const std::string& value = a.value;
-        if (value == "default" || value == "area-light") return value;
-        const std::size_t colon = value.find(':');
-        const std::string kind = colon == std::string::npos ? std::string() : value.substr(0, colon);
-        if (kind == "v4l2" || kind == "libcamera" || value == "libcamera") return value;
-        if (kind != "virtual" && kind != "frames" && kind != "video") {
-            return resolvePath(a, value, "environment image", false);
+        Result<SourceSpec> parsed = parseSourceSpec(a.value);
+        if (!parsed) {
+            sink_.error(a.valueSite, parsed.error());
+            return a.value;
         }
-        const std::size_t query = std::min(value.find('?'), value.size());
-        std::string resolved = kind + ":";
-        // video:FRONT,BACK names two files; the others one.
-        std::size_t at = colon + 1;
-        while (at <= query) {
-            const std::size_t end = kind == "video" ? std::min(value.find(',', at), query) : query;
-            if (at > colon + 1) resolved += ",";
-            resolved += resolvePath(a, value.substr(at, end - at), kind == "frames" ? "frames folder" : "file", kind == "frames");
-            at = end + 1;
+        return resolveFiles(a, std::move(parsed.value())).format();
+    }
+
+    SourceSpec resolveFiles(const MarkupAttribute& a, SourceSpec spec) {
+        switch (spec.kind) {
+            case SourceKind::Image: spec.targets.front() = resolvePath(a, spec.targets.front(), "environment image", false); break;
+            case SourceKind::Frames: spec.targets.front() = resolvePath(a, spec.targets.front(), "frames folder", true); break;
+            case SourceKind::Virtual:
+            case SourceKind::Video:
+                for (std::string& file : spec.targets) file = resolvePath(a, file, "file", false);
+                break;
+            case SourceKind::Faults: spec.inner = std::make_shared<const SourceSpec>(resolveFiles(a, *spec.inner)); break;
+            case SourceKind::BuiltIn:
+            case SourceKind::V4l2:
+            case SourceKind::Libcamera: break;
         }
-        return resolved + value.substr(query);
+        return spec;
     }
 
     std::string resolvePath(const MarkupAttribute& a, const std::string& named, const std::string& what, bool folder) {

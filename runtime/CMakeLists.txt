@@ -1,5 +1,6 @@
 add_subdirectory(lighting)
 add_subdirectory(camera)
+add_subdirectory(source)
 add_subdirectory(capture)
 add_subdirectory(scene)
 add_subdirectory(text)

@@ -1,5 +1,7 @@
 #include "ui_files.h"
 
+#include "source/source_spec.h"
+
 #include <algorithm>
 
 namespace glint {
@@ -31,11 +33,13 @@ std::vector<std::string> filesNamedBy(const UiTree& tree) {
             addFileOnce(files, *map);
         }
     }
-    // Camera sources (virtual:, frames:, video:, devices) are not files: they update the maps themselves.
-    const std::string& source = tree.lighting.source;
+    // Of the sources only an image is a file: the built-ins are none, and camera sources (virtual:, frames:, video:,
+    // devices) update the maps themselves.
+    const Result<SourceSpec> source = parseSourceSpec(tree.lighting.source);
     std::error_code error;
-    if (source != "default" && source != "area-light" && std::filesystem::is_regular_file(source, error)) {
-        addFileOnce(files, source);
+    if (source && source.value().kind == SourceKind::Image &&
+        std::filesystem::is_regular_file(source.value().targets.front(), error)) {
+        addFileOnce(files, source.value().targets.front());
     }
     return files;
 }

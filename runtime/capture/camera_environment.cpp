@@ -12,53 +12,53 @@
 
 namespace glint::capture {
 
-bool isCameraSourceSpec(const std::string& sourceSpec) {
-    for (const char* kind : {"virtual:", "frames:", "video:", "v4l2:", "faults:"}) {
-        if (sourceSpec.rfind(kind, 0) == 0) return true;
+Result<std::unique_ptr<RigSource>> openRigSource(const SourceSpec& spec) {
+    switch (spec.kind) {
+        case SourceKind::Faults: {
+            Result<std::vector<FaultEvent>> plan = parseFaultPlan(spec.faultPlan);
+            if (!plan) return spec.error(plan.error());
+            Result<std::unique_ptr<RigSource>> inner = openRigSource(*spec.inner);
+            if (!inner) return inner;
+            return std::unique_ptr<RigSource>(std::make_unique<FaultInjectingRig>(std::move(inner.value()), std::move(plan.value())));
+        }
+        case SourceKind::Virtual: {
+            Result<std::unique_ptr<VirtualRig>> rig = VirtualRig::open(spec);
+            if (!rig) return Error{rig.error()};
+            return std::unique_ptr<RigSource>(std::move(rig.value()));
+        }
+        case SourceKind::Frames: {
+            Result<std::unique_ptr<FrameSetSource>> rig = FrameSetSource::open(spec);
+            if (!rig) return Error{rig.error()};
+            return std::unique_ptr<RigSource>(std::move(rig.value()));
+        }
+        case SourceKind::Video:
+        case SourceKind::V4l2: return openOpenCvRig(spec);
+        case SourceKind::Libcamera: return openLibcameraRig(spec);
+        case SourceKind::BuiltIn:
+        case SourceKind::Image: break;
     }
-    return sourceSpec == "libcamera" || sourceSpec.rfind("libcamera:", 0) == 0 || sourceSpec.rfind("libcamera?", 0) == 0;
+    return Error{"'" + spec.text + "' is not a camera source (virtual:, frames:, video:, v4l2:, libcamera, faults:)"};
 }
 
 Result<std::unique_ptr<RigSource>> openRigSource(const std::string& sourceSpec) {
-    if (sourceSpec.rfind("faults:", 0) == 0) {
-        const std::size_t bar = sourceSpec.find('|');
-        if (bar == std::string::npos) return Error{"source '" + sourceSpec + "': expected faults:PLAN|INNER"};
-        Result<std::vector<FaultEvent>> plan = parseFaultPlan(sourceSpec.substr(7, bar - 7));
-        if (!plan) return Error{"source '" + sourceSpec + "': " + plan.error()};
-        Result<std::unique_ptr<RigSource>> inner = openRigSource(sourceSpec.substr(bar + 1));
-        if (!inner) return inner;
-        return std::unique_ptr<RigSource>(std::make_unique<FaultInjectingRig>(std::move(inner.value()), std::move(plan.value())));
-    }
     Result<SourceSpec> spec = parseSourceSpec(sourceSpec);
     if (!spec) return Error{spec.error()};
-    const std::string& kind = spec.value().kind;
-    if (kind == "virtual") {
-        Result<std::unique_ptr<VirtualRig>> rig = VirtualRig::open(spec.value());
-        if (!rig) return Error{rig.error()};
-        return std::unique_ptr<RigSource>(std::move(rig.value()));
-    }
-    if (kind == "frames") {
-        Result<std::unique_ptr<FrameSetSource>> rig = FrameSetSource::open(spec.value());
-        if (!rig) return Error{rig.error()};
-        return std::unique_ptr<RigSource>(std::move(rig.value()));
-    }
-    if (kind == "video" || kind == "v4l2") return openOpenCvRig(spec.value());
-    if (kind == "libcamera") return openLibcameraRig(spec.value());
-    return Error{"'" + sourceSpec + "' is not a camera source (virtual:, frames:, video:, v4l2:, libcamera, faults:)"};
+    return openRigSource(spec.value());
 }
 
-Result<camera::PipelineSettings> pipelineSettingsFor(const SourceSpec& spec, const RigSource& rig) {
+Result<camera::PipelineSettings> pipelineSettingsFor(const SourceSpec& given, const RigSource& rig) {
+    const SourceSpec& spec = given.rig();
     Result<int> map = spec.intOption("map", 256, 16, 4096);
     if (!map) return Error{map.error()};
-    if (map.value() % 2 != 0) return Error{"source '" + spec.text + "': map width must be even"};
+    if (map.value() % 2 != 0) return spec.error("map width must be even");
     camera::PipelineSettings settings = camera::environmentPipelineSettings(rig.rig(), map.value());
     Result<camera::FillMethod> fill = camera::parseFillMethod(spec.option("fill").value_or("mirror"));
-    if (!fill) return Error{"source '" + spec.text + "': " + fill.error()};
+    if (!fill) return spec.error(fill.error());
     settings.fill = fill.value();
     const std::optional<std::string> profile = spec.option("profile") ? spec.option("profile") : rig.responseProfile();
     if (profile) {
         Result<camera::InverseResponse> response = camera::responseFromSpec(*profile);
-        if (!response) return Error{"source '" + spec.text + "': " + response.error()};
+        if (!response) return spec.error(response.error());
         settings.frontResponse = response.value();
         settings.backResponse = response.value();
     }
@@ -66,7 +66,7 @@ Result<camera::PipelineSettings> pipelineSettingsFor(const SourceSpec& spec, con
     if (highlights == "compress") settings.scale.highlights = camera::RadianceScale::Highlights::Compress;
     else if (highlights == "clip") settings.scale.highlights = camera::RadianceScale::Highlights::Clip;
     else if (highlights == "keep") settings.scale.highlights = camera::RadianceScale::Highlights::Keep;
-    else return Error{"source '" + spec.text + "': highlights=" + highlights + " is not compress, clip or keep"};
+    else return spec.error("highlights=" + highlights + " is not compress, clip or keep");
     return settings;
 }
 
@@ -96,24 +96,20 @@ Result<EnvironmentCapture> CameraEnvironmentSource::capture() {
     return captured;
 }
 
-Result<std::unique_ptr<CameraEnvironmentSource>> openCameraEnvironmentSource(const std::string& sourceSpec) {
-    Result<std::unique_ptr<RigSource>> rig = openRigSource(sourceSpec);
+Result<std::unique_ptr<CameraEnvironmentSource>> openCameraEnvironmentSource(const SourceSpec& spec) {
+    Result<std::unique_ptr<RigSource>> rig = openRigSource(spec);
     if (!rig) return Error{rig.error()};
-    // Pipeline options live on the innermost source string (after a fault plan's '|').
-    const std::size_t bar = sourceSpec.rfind('|');
-    Result<SourceSpec> spec = parseSourceSpec(bar == std::string::npos ? sourceSpec : sourceSpec.substr(bar + 1));
-    if (!spec) return Error{spec.error()};
-    Result<camera::PipelineSettings> settings = pipelineSettingsFor(spec.value(), *rig.value());
+    Result<camera::PipelineSettings> settings = pipelineSettingsFor(spec, *rig.value());
     if (!settings) return Error{settings.error()};
     Result<camera::CameraPipeline> pipeline = camera::CameraPipeline::build(settings.value());
-    if (!pipeline) return Error{"source '" + sourceSpec + "': " + pipeline.error()};
-    return std::make_unique<CameraEnvironmentSource>(std::move(rig.value()), std::move(pipeline.value()), sourceSpec);
+    if (!pipeline) return spec.error(pipeline.error());
+    return std::make_unique<CameraEnvironmentSource>(std::move(rig.value()), std::move(pipeline.value()), spec.text);
 }
 
-Result<std::unique_ptr<EnvironmentSource>> openCameraEnvironment(const std::string& sourceSpec) {
-    Result<std::unique_ptr<CameraEnvironmentSource>> source = openCameraEnvironmentSource(sourceSpec);
-    if (!source) return Error{source.error()};
-    return std::unique_ptr<EnvironmentSource>(std::move(source.value()));
+Result<std::unique_ptr<CameraEnvironmentSource>> openCameraEnvironmentSource(const std::string& sourceSpec) {
+    Result<SourceSpec> spec = parseSourceSpec(sourceSpec);
+    if (!spec) return Error{spec.error()};
+    return openCameraEnvironmentSource(spec.value());
 }
 
 }  // namespace glint::capture

@@ -3,19 +3,17 @@
 // merges, scales and stitches it into the equirect map the lighting filters. (The dual-hemisphere map is not
 // stitched: nothing downstream reads it, and it would cost every update a second stitch.)
 #include "capture/rig_source.h"
-#include "capture/source_spec.h"
-#include "scene/environment_source.h"
+#include "source/environment_source.h"
+#include "source/source_spec.h"
 
 #include <memory>
 #include <string>
 
 namespace glint::capture {
 
-bool isCameraSourceSpec(const std::string& sourceSpec);
-
-// Pipeline options every camera source takes: fill=stretch|mirror|blur (default mirror), map=W (equirect width,
-// default 256), profile=PATH|srgb|gamma:G (how frames are linearised; default the source's own profile or sRGB),
-// highlights=compress|clip|keep.
+// Pipeline options every camera source takes, read from the camera source under any fault plans:
+// fill=stretch|mirror|blur (default mirror), map=W (equirect width, default 256), profile=PATH|srgb|gamma:G (how
+// frames are linearised; default the source's own profile or sRGB), highlights=compress|clip|keep.
 Result<camera::PipelineSettings> pipelineSettingsFor(const SourceSpec& spec, const RigSource& rig);
 
 class CameraEnvironmentSource final : public EnvironmentSource {
@@ -37,8 +35,9 @@ private:
     camera::PipelineStats stats_;
 };
 
-// "virtual:...", "frames:...", "video:...", "v4l2:...", "libcamera[...]", or "faults:PLAN|INNER" around one.
-Result<std::unique_ptr<EnvironmentSource>> openCameraEnvironment(const std::string& sourceSpec);
+// A camera source (SourceSpec::camera()): "virtual:...", "frames:...", "video:...", "v4l2:...", "libcamera[...]",
+// or "faults:PLAN|SOURCE" around one. The string form parses it first (source/source_spec.h).
+Result<std::unique_ptr<CameraEnvironmentSource>> openCameraEnvironmentSource(const SourceSpec& spec);
 Result<std::unique_ptr<CameraEnvironmentSource>> openCameraEnvironmentSource(const std::string& sourceSpec);
 
 }  // namespace glint::capture

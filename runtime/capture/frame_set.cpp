@@ -14,12 +14,11 @@ namespace glint::capture {
 namespace fs = std::filesystem;
 
 Result<std::unique_ptr<FrameSetSource>> FrameSetSource::open(const SourceSpec& spec) {
-    if (Result<bool> known = spec.rejectUnknown({"loop", "fill", "map", "profile", "highlights"}); !known) return Error{known.error()};
-    if (spec.target.empty()) return Error{"source '" + spec.text + "': frames needs a directory, frames:DIR"};
-    const fs::path manifestPath = fs::path(spec.target) / "manifest.yml";
+    const std::string& directory = spec.targets.front();
+    const fs::path manifestPath = fs::path(directory) / "manifest.yml";
     std::error_code ignored;
-    if (!fs::is_directory(spec.target, ignored)) return Error{"recorded frames '" + spec.target + "': no such directory"};
-    if (!fs::is_regular_file(manifestPath, ignored)) return Error{"recorded frames '" + spec.target + "': no manifest.yml"};
+    if (!fs::is_directory(directory, ignored)) return Error{"recorded frames '" + directory + "': no such directory"};
+    if (!fs::is_regular_file(manifestPath, ignored)) return Error{"recorded frames '" + directory + "': no manifest.yml"};
     Result<int> loop = spec.intOption("loop", 1, 0, 1);
     if (!loop) return Error{loop.error()};
 
@@ -31,12 +30,12 @@ Result<std::unique_ptr<FrameSetSource>> FrameSetSource::open(const SourceSpec& s
     if (!manifest) return Error{manifest.error()};
 
     std::unique_ptr<FrameSetSource> source(new FrameSetSource);
-    source->directory_ = spec.target;
+    source->directory_ = directory;
     source->description_ = spec.text;
     source->loop_ = loop.value() == 1;
     source->manifest_ = std::move(manifest.value());
     if (!source->manifest_.responseProfile.empty()) {
-        source->responseProfile_ = (fs::path(spec.target) / source->manifest_.responseProfile).string();
+        source->responseProfile_ = (fs::path(directory) / source->manifest_.responseProfile).string();
     }
     return source;
 }

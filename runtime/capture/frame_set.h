@@ -9,7 +9,7 @@
 // docs/capture.md describes it with an example.
 #include "capture/frame_manifest.h"
 #include "capture/rig_source.h"
-#include "capture/source_spec.h"
+#include "source/source_spec.h"
 
 #include <string>
 #include <vector>

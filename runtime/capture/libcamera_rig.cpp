@@ -12,7 +12,6 @@
 #include <cmath>
 #include <condition_variable>
 #include <mutex>
-#include <sstream>
 
 namespace glint::capture {
 namespace {
@@ -96,10 +95,8 @@ public:
             return Error{"libcamera found no camera (none connected; for a virtual one load the vimc kernel module)"};
         }
         std::vector<std::shared_ptr<libcamera::Camera>> chosen;
-        if (!spec.target.empty()) {
-            std::stringstream ids(spec.target);
-            std::string id;
-            while (std::getline(ids, id, ',')) {
+        if (!spec.targets.empty()) {
+            for (const std::string& id : spec.targets) {
                 std::shared_ptr<libcamera::Camera> found = manager_->get(id);
                 if (!found) {
                     std::string list;
@@ -120,7 +117,6 @@ public:
             chosen.push_back(front);
             if (back && back != front) chosen.push_back(back);
         }
-        if (chosen.size() > 2) return Error{"libcamera: at most two cameras (front, back)"};
 
         for (std::size_t i = 0; i < chosen.size(); ++i) {
             const bool isFront = i == 0;
@@ -307,11 +303,6 @@ private:
 bool libcameraAvailable() { return true; }
 
 Result<std::unique_ptr<RigSource>> openLibcameraRig(const SourceSpec& spec) {
-    if (Result<bool> known = spec.rejectUnknown({"size", "bracket", "stops", "exposure", "gain", "timeout", "front-fov",
-                                                 "back-fov", "fill", "map", "profile", "highlights"});
-        !known) {
-        return Error{known.error()};
-    }
     auto rig = std::make_unique<LibcameraRig>();
     if (Result<bool> opened = rig->open(spec); !opened) return Error{opened.error()};
     return std::unique_ptr<RigSource>(std::move(rig));
@@ -326,7 +317,7 @@ namespace glint::capture {
 bool libcameraAvailable() { return false; }
 
 Result<std::unique_ptr<RigSource>> openLibcameraRig(const SourceSpec& spec) {
-    return Error{"source '" + spec.text + "': this Glint was built without libcamera (configure with -DGLINT_WITH_LIBCAMERA=ON)"};
+    return spec.error("this Glint was built without libcamera (configure with -DGLINT_WITH_LIBCAMERA=ON)");
 }
 
 }  // namespace glint::capture

@@ -6,7 +6,7 @@
 // slots by the ExposureTime the sensor reports, or by the one their own request asked for when it reports none
 // (capture/bracket_slots.h). Built without libcamera, the source is an error that says so.
 #include "capture/rig_source.h"
-#include "capture/source_spec.h"
+#include "source/source_spec.h"
 
 namespace glint::capture {
 

@@ -5,21 +5,10 @@
 
 #include <cmath>
 #include <filesystem>
-#include <sstream>
 #include <vector>
 
 namespace glint::capture {
 namespace {
-
-std::vector<std::string> splitCommas(const std::string& text) {
-    std::vector<std::string> parts;
-    std::stringstream stream(text);
-    std::string part;
-    while (std::getline(stream, part, ',')) {
-        if (!part.empty()) parts.push_back(part);
-    }
-    return parts;
-}
 
 struct Stream {
     std::string path;
@@ -157,16 +146,8 @@ private:
 }  // namespace
 
 Result<std::unique_ptr<RigSource>> openOpenCvRig(const SourceSpec& spec) {
-    const bool device = spec.kind == "v4l2";
-    if (Result<bool> known = spec.rejectUnknown({"front-fov", "back-fov", "bracket", "stops", "exposure", "settle", "fill",
-                                                 "map", "profile", "highlights"});
-        !known) {
-        return Error{known.error()};
-    }
-    const std::vector<std::string> paths = splitCommas(spec.target);
-    if (paths.empty() || paths.size() > 2) {
-        return Error{"source '" + spec.text + "': expected " + spec.kind + (device ? ":/dev/videoN[,/dev/videoM]" : ":FRONT[,BACK]")};
-    }
+    const bool device = spec.kind == SourceKind::V4l2;
+    const std::vector<std::string>& paths = spec.targets;
     Result<double> frontFov = spec.doubleOption("front-fov", camera::kDefaultFrontFovDegrees, 1.0, 179.0);
     Result<double> backFov = spec.doubleOption("back-fov", camera::kDefaultBackFovDegrees, 1.0, 179.0);
     Result<int> bracket = spec.intOption("bracket", device ? 2 : 1, 1, camera::kMaxExposures);

@@ -5,7 +5,7 @@
 // 100 us units), dropping `settle` frames after each change; where the driver refuses manual exposure the camera
 // delivers one auto-exposed frame per grab and describe() says so.
 #include "capture/rig_source.h"
-#include "capture/source_spec.h"
+#include "source/source_spec.h"
 
 #include <memory>
 #include <string>

@@ -2,6 +2,7 @@
 // A camera rig: something that delivers one exposure bracket per camera per grab (seed Figure 4.3: "take").
 // The camera pipeline (runtime/camera/) turns a grab into an environment; sources only deliver frames.
 #include "camera/camera_pipeline.h"
+#include "source/source_spec.h"
 
 #include <glint/Result.h>
 
@@ -24,7 +25,8 @@ public:
     virtual std::optional<std::string> responseProfile() const { return std::nullopt; }
 };
 
-// "virtual:...", "frames:...", "video:...", "v4l2:...", "libcamera[...]": the rig a camera source string names.
+// The rig a camera source names (SourceSpec::camera()), fault plans included; the string form parses it first.
+Result<std::unique_ptr<RigSource>> openRigSource(const SourceSpec& spec);
 Result<std::unique_ptr<RigSource>> openRigSource(const std::string& sourceSpec);
 
 }  // namespace glint::capture

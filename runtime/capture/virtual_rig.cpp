@@ -86,15 +86,8 @@ Result<std::unique_ptr<VirtualRig>> VirtualRig::open(const VirtualRigSettings& s
 }
 
 Result<std::unique_ptr<VirtualRig>> VirtualRig::open(const SourceSpec& spec) {
-    if (Result<bool> known = spec.rejectUnknown({"size", "front-fov", "back-fov", "bracket", "back-exposures", "stops",
-                                                 "exposure", "response", "noise", "well", "seed", "path", "time",
-                                                 "interval", "rate", "supersample", "fill", "map", "profile", "highlights"});
-        !known) {
-        return Error{known.error()};
-    }
-    if (spec.target.empty()) return Error{"source '" + spec.text + "': virtual needs a probe, virtual:PROBE.hdr"};
     VirtualRigSettings settings;
-    settings.probePath = spec.target;
+    settings.probePath = spec.targets.front();
 #define GLINT_READ(field, call)                         \
     {                                                   \
         auto parsed = call;                             \
@@ -126,7 +119,7 @@ Result<std::unique_ptr<VirtualRig>> VirtualRig::open(const SourceSpec& spec) {
     if (path == "still") settings.path = RigPath::Still;
     else if (path == "turn") settings.path = RigPath::Turn;
     else if (path == "sway") settings.path = RigPath::Sway;
-    else return Error{"source '" + spec.text + "': path=" + path + " is not still, turn or sway"};
+    else return spec.error("path=" + path + " is not still, turn or sway");
     return open(settings, spec.text);
 }
 

@@ -4,7 +4,7 @@
 // camera at the rig's orientation, times the exposure, plus shot and read noise (deterministic seed), clipped,
 // through a response curve and quantised to 8 bits.
 #include "capture/rig_source.h"
-#include "capture/source_spec.h"
+#include "source/source_spec.h"
 
 #include <functional>
 #include <string>

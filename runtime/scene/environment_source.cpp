@@ -3,6 +3,7 @@
 #include "capture/camera_environment.h"
 #include "lighting/environment_image.h"
 #include "lighting/studio_environment.h"
+#include "source/source_spec.h"
 
 namespace glint {
 namespace {
@@ -19,16 +20,27 @@ private:
     RadianceImage image_;
 };
 
+Result<std::unique_ptr<EnvironmentSource>> openParsed(const SourceSpec& spec) {
+    if (spec.camera()) {
+        Result<std::unique_ptr<capture::CameraEnvironmentSource>> camera = capture::openCameraEnvironmentSource(spec);
+        if (!camera) return Error{camera.error()};
+        return std::unique_ptr<EnvironmentSource>(std::move(camera.value()));
+    }
+    // The built-ins are generated at the probes' resolution so that they are filtered exactly as a real probe is.
+    std::optional<RadianceImage> builtIn;
+    if (spec.kind == SourceKind::BuiltIn) builtIn = makeBuiltInEnvironment(spec.targets.front(), 1024, 512);
+    if (spec.kind == SourceKind::BuiltIn && !builtIn) return spec.error("no such built-in environment");
+    Result<RadianceImage> image = builtIn ? Result<RadianceImage>(std::move(*builtIn)) : loadEnvironmentImage(spec.targets.front());
+    if (!image) return Error{image.error()};
+    return std::unique_ptr<EnvironmentSource>(std::make_unique<StaticEnvironmentSource>(spec.text, std::move(image.value())));
+}
+
 }  // namespace
 
 Result<std::unique_ptr<EnvironmentSource>> openEnvironmentSource(const std::string& sourceSpec) {
-    if (sourceSpec.empty()) return Error{"empty environment source (use 'default', an image path or a camera source)"};
-    if (capture::isCameraSourceSpec(sourceSpec)) return capture::openCameraEnvironment(sourceSpec);
-    // The built-ins are generated at the probes' resolution so that they are filtered exactly as a real probe is.
-    std::optional<RadianceImage> builtIn = makeBuiltInEnvironment(sourceSpec, 1024, 512);
-    Result<RadianceImage> image = builtIn ? Result<RadianceImage>(std::move(*builtIn)) : loadEnvironmentImage(sourceSpec);
-    if (!image) return Error{image.error()};
-    return std::unique_ptr<EnvironmentSource>(std::make_unique<StaticEnvironmentSource>(sourceSpec, std::move(image.value())));
+    Result<SourceSpec> spec = parseSourceSpec(sourceSpec);
+    if (!spec) return Error{spec.error()};
+    return openParsed(spec.value());
 }
 
 Result<RadianceImage> readEnvironment(const std::string& sourceSpec) {

@@ -65,7 +65,7 @@ std::unique_ptr<EnvironmentSource> faultySource(FaultEvent event) {
     Result<std::unique_ptr<capture::RigSource>> rig = capture::openRigSource(testing::smallVirtual());
     EXPECT_TRUE(rig.ok());
     auto faulty = std::make_unique<capture::FaultInjectingRig>(std::move(rig.value()), std::vector<FaultEvent>{event});
-    Result<capture::SourceSpec> spec = capture::parseSourceSpec(testing::smallVirtual());
+    Result<SourceSpec> spec = parseSourceSpec(testing::smallVirtual());
     Result<camera::PipelineSettings> settings = capture::pipelineSettingsFor(spec.value(), *faulty);
     Result<camera::CameraPipeline> pipeline = camera::CameraPipeline::build(settings.value());
     EXPECT_TRUE(pipeline.ok());

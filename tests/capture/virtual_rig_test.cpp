@@ -6,6 +6,7 @@
 #include "lighting/environment_image.h"
 #include "camera/stitch.h"
 #include "lighting/equirect.h"
+#include "scene/environment_source.h"
 
 #include "capture_test_support.h"
 

@@ -255,6 +255,13 @@ TEST(CliBake, DualHemisphereInputPutsTheFrontHalfAtPlusZ) {
     std::printf("%s", notDual.output.c_str());
     EXPECT_EQ(notDual.exitCode, 1);
     EXPECT_NE(notDual.output.find(square), std::string::npos);
+
+    // Only an image file holds a dual-hemisphere map; the others are named by their kind, not read as files.
+    const ProgramRun studio = runGlint("bake default -o " + out + " --from dual-hemisphere");
+    EXPECT_EQ(studio.exitCode, 1);
+    EXPECT_NE(studio.output.find("glint bake: --from dual-hemisphere reads an image file, not the built-in source 'default'"),
+              std::string::npos)
+        << studio.output;
 }
 
 TEST(CliBake, BakesACameraSource) {

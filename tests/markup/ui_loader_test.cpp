@@ -117,6 +117,22 @@ TEST(UiLoader, CameraSourcesResolveTheirFilesAgainstTheUiFile) {
     EXPECT_NE(d.message.find("frames folder 'no/such/folder' not found"), std::string::npos) << d.message;
 }
 
+// The source string is parsed where it is written (source/source_spec.h), so a malformed one is an error at the
+// attribute rather than when the lighting is built; the files under a fault plan are checked like any other.
+TEST(UiLoader, MalformedSourceStringsAreReportedAtTheSource) {
+    Diagnostic d = onlyError(load("<ui>\n  <lighting source=\"virtual:probe.hdr?sise=10x10\"/>\n</ui>"));
+    EXPECT_EQ(d.line, 2);
+    EXPECT_EQ(d.column, 21);
+    EXPECT_EQ(d.message, "source 'virtual:probe.hdr?sise=10x10': unknown option 'sise' (virtual takes back-exposures, "
+                         "back-fov, bracket, exposure, fill, front-fov, highlights, interval, map, noise, path, profile, "
+                         "rate, response, seed, size, stops, supersample, time, well)");
+    d = onlyError(load("<ui>\n  <lighting source=\"video:a.avi,b.avi,c.avi\"/>\n</ui>"));
+    EXPECT_EQ(d.message, "source 'video:a.avi,b.avi,c.avi': expected video:FRONT[,BACK]");
+    d = onlyError(load("<ui>\n  <lighting source=\"faults:disconnect@2|frames:no/such/folder\"/>\n</ui>"));
+    EXPECT_EQ(d.line, 2);
+    EXPECT_NE(d.message.find("frames folder 'no/such/folder' not found"), std::string::npos) << d.message;
+}
+
 TEST(UiLoader, SyntaxErrorsGiveOneErrorWithLineAndColumn) {
     const Diagnostic d = onlyError(load("<ui>\n  <row>\n    <button/>\n  </column>\n</ui>\n"));
     EXPECT_EQ(d.line, 4);

@@ -11,6 +11,7 @@
 #include "lighting/environment_image.h"
 #include "scene/environment_source.h"
 #include "scene/live_environment.h"
+#include "source/source_spec.h"
 
 #include <charconv>
 #include <cstdio>
@@ -40,6 +41,13 @@ std::string sizeText(const RadianceImage& image) {
 // (seed eq. 4.2 band blend) at the width of the dual map, which keeps its texel count.
 Result<RadianceImage> readInput(const std::string& sourceSpec, InputLayout layout) {
     if (layout == InputLayout::Equirect) return readEnvironment(sourceSpec);
+    // Only an image file holds a dual-hemisphere map: every other source delivers the equirect layout.
+    Result<SourceSpec> spec = parseSourceSpec(sourceSpec);
+    if (!spec) return Error{spec.error()};
+    if (spec.value().kind != SourceKind::Image) {
+        return Error{"--from dual-hemisphere reads an image file, not the " + std::string(sourceKindName(spec.value().kind)) +
+                     " source '" + sourceSpec + "'"};
+    }
     Result<RadianceImage> dualMap = loadEnvironmentImage(sourceSpec);
     if (!dualMap) return Error{dualMap.error()};
     const RadianceImage& dual = dualMap.value();
