@@ -187,7 +187,8 @@ private:
             out_ += "      <xs:group ref=\"behaviour\" minOccurs=\"0\" maxOccurs=\"unbounded\"/>\n";
         }
         for (std::string_view name : propertyNames(kind)) {
-            writeAttribute(name, typeOf(*findProperty(kind, name)), {}, false);
+            const PropertyDescriptor& property = *findProperty(kind, name);
+            writeAttribute(name, typeOf(property), {}, property.doc, false);
         }
         out_ += "    </xs:complexType>\n  </xs:element>\n";
     }
@@ -202,7 +203,7 @@ private:
             out_ += "</xs:choice>\n";
         }
         for (const AttributeSchema& attribute : element.attributes) {
-            writeAttribute(attribute.name, typeOf(attribute), attribute.doc, attribute.required);
+            writeAttribute(attribute.name, typeOf(attribute), attribute.fallback, attribute.doc, attribute.required);
         }
         if (element.takesWidgetProperties) {
             out_ += "      <xs:anyAttribute namespace=\"##local\" processContents=\"skip\"/>\n";
@@ -210,10 +211,14 @@ private:
         out_ += "    </xs:complexType>\n  </xs:element>\n";
     }
 
-    void writeAttribute(std::string_view name, const XsdType& type, std::string_view doc, bool required) {
+    // A widget property's default depends on the widget (a button's width is not a label's): only the other
+    // elements' attributes state theirs.
+    void writeAttribute(std::string_view name, const XsdType& type, std::string_view fallback, std::string_view doc,
+                        bool required) {
         out_ += "      <xs:attribute name=\"" + std::string(name) + "\"";
         if (!type.named.empty()) out_ += " type=\"" + type.named + "\"";
         if (required) out_ += " use=\"required\"";
+        if (!fallback.empty()) out_ += " default=\"" + escaped(fallback) + "\"";
         if (doc.empty() && type.anonymous.empty()) {
             out_ += "/>\n";
             return;

@@ -36,6 +36,7 @@ struct PropertyDescriptor {
     unsigned kinds;                             // bit mask of WidgetKind values that have this property
     float minimum = 0.0f, maximum = 0.0f;       // Number
     std::span<const std::string_view> names{};  // Enum
+    std::string_view doc{};                     // one line, for the XSD's annotation
     void (*setter)(Widget&, const PropertyValue&) = nullptr;
     PropertyValue (*getter)(const Widget&) = nullptr;
     // A property a custom type declares: it applies to that type only and lives in Widget::customValues[slot].
