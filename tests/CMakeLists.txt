@@ -41,7 +41,7 @@ glint_add_test(render_tests
   LIBS glint_render glint_backends glint_markup glint_io glint_snapshot LABELS render)
 glint_add_test(snapshot_tests SOURCES snapshots/snapshot_test.cpp LIBS glint_snapshot glint_io LABELS snapshot)
 glint_add_test(source_tests SOURCES source/source_spec_test.cpp LIBS glint_source LABELS source)
-glint_add_test(scene_tests SOURCES scene/orientation_test.cpp scene/camera_frames_test.cpp
+glint_add_test(scene_tests SOURCES scene/orientation_test.cpp scene/camera_frames_test.cpp scene/lighting_builder_test.cpp
   LIBS glint_scene glint_capture glint_camera LABELS scene)
 glint_add_test(cli_tests SOURCES cli/cli_test.cpp cli/bake_test.cpp cli/snap_orientation_test.cpp cli/snap_inspector_test.cpp
   LIBS glint_io glint_scene LABELS cli)
