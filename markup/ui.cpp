@@ -1,6 +1,8 @@
-// The running UI: Ui's members over its widget tree, but loading (ui_loader.cpp, beside it in this library).
+// Ui's members but loading (ui_loader.cpp): the running UI over its widget tree, and the frame it describes to
+// the renderer (ui_internals.h).
 #include <glint/Ui.h>
 
+#include "ui_internals.h"
 #include "widgets/data_model.h"
 #include "widgets/events.h"
 #include "widgets/input.h"
@@ -182,6 +184,19 @@ Result<PointerTarget> pointerTarget(UiTree& tree, const std::string& id, FramePo
 }  // namespace
 
 void Ui::layout(PixelSize size) { layOut(*tree_, size); }
+
+void UiInternals::prepareFrame(Ui& ui, PixelSize size, FrameDescription& frame) {
+    UiTree& tree = *ui.tree_;
+    layOut(tree, size);
+    collectDrawList(tree, frame.commands);
+    FrameSettings& settings = frame.settings;
+    settings.size = size;
+    settings.background = tree.background;
+    settings.viewerDistance = tree.viewerDistance;
+    settings.display = tree.display;
+    settings.lighting = tree.lighting;
+    settings.sourcePath = tree.sourcePath;
+}
 
 bool Ui::handlePointer(const PointerEvent& event) {
     layOutIfNever(*tree_);

@@ -42,7 +42,7 @@ UiLoadResult Ui::loadString(std::string_view markupText, const std::string& file
     Compiled compiled = compile(fileName, std::string(markupText), widgetTypes, result.diagnostics);
     if (!compiled.tree) return result;
     connectBindings(*compiled.tree);
-    result.ui = std::make_unique<Ui>(std::move(compiled.tree));
+    result.ui = std::unique_ptr<Ui>(new Ui(std::move(compiled.tree)));
     return result;
 }
 

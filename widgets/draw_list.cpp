@@ -119,10 +119,9 @@ void collect(const UiTree& tree, const Widget& w, float inheritedOpacity, const 
 
 }  // namespace
 
-std::vector<DrawCommand> collectDrawList(const UiTree& tree) {
-    std::vector<DrawCommand> commands;
+void collectDrawList(const UiTree& tree, std::vector<DrawCommand>& commands) {
+    commands.clear();
     collect(tree, tree.root, 1.0f, nullptr, commands);
-    return commands;
 }
 
 }  // namespace glint

@@ -1,7 +1,8 @@
 #pragma once
-// The renderer's input: what a laid-out widget tree draws, back to front. Widgets decide what they look like
-// here (a toggle is a track and a knob); the renderer only knows how to draw each command. Commands compare
-// equal when they draw the same pixels, so that a frame whose list is unchanged need not be drawn again.
+// What a laid-out widget tree draws, back to front: the list a frame description carries to the renderer
+// (frame_description.h). Widgets decide what they look like here (a toggle is a track and a knob); the renderer
+// only knows how to draw each command. Commands compare equal when they draw the same pixels, so that a frame
+// whose list is unchanged need not be drawn again.
 #include "widget.h"
 
 #include <glm/vec4.hpp>
@@ -83,7 +84,8 @@ struct FocusRing {
 using DrawCommand = std::variant<LitSurface, LiftShadow, TextRun, ImageQuad, ModelDraw, FocusRing>;
 
 struct UiTree;
-// The laid-out tree's commands; the focused widget gets a focus ring drawn over it.
-std::vector<DrawCommand> collectDrawList(const UiTree& tree);
+// Replaces `commands` with the laid-out tree's, keeping the storage it holds (a frame's list reuses the last
+// one's); the focused widget gets a focus ring drawn over it.
+void collectDrawList(const UiTree& tree, std::vector<DrawCommand>& commands);
 
 }  // namespace glint

@@ -82,7 +82,8 @@ struct FramePoint {
     float y = 0.5f;
 };
 
-struct UiTree;  // the widget tree; defined in widgets/, used by the renderer
+struct UiTree;       // the widget tree behind a Ui: the toolkit's own, not API
+struct UiInternals;  // the toolkit's reach into a Ui (the renderer, the tests): not API either
 
 class Ui;
 struct UiLoadResult {
@@ -100,7 +101,7 @@ public:
 
     // Reads the UI's file again, for live editing. When it compiles, the new tree replaces the old one and takes
     // over the data model (values and observers) and the registered handlers; when it does not, the current tree
-    // keeps running. Returns the new file's diagnostics either way. Invalidates references into tree().
+    // keeps running. Returns the new file's diagnostics either way.
     std::vector<Diagnostic> reload();
     // Every file the UI was built from, each once: the markup file, the files it includes, the pictures and
     // models its widgets show, its materials' maps and the lighting's image. A reload that failed adds the files
@@ -176,15 +177,13 @@ public:
     const LightingDeclaration& lighting() const;
     const DisplayDeclaration& display() const;
 
-    explicit Ui(std::unique_ptr<UiTree> tree);
     ~Ui();
     Ui(const Ui&) = delete;
     Ui& operator=(const Ui&) = delete;
 
-    UiTree& tree() { return *tree_; }
-    const UiTree& tree() const { return *tree_; }
-
 private:
+    friend struct UiInternals;
+    explicit Ui(std::unique_ptr<UiTree> tree);  // loadFile and loadString make a Ui
     std::unique_ptr<UiTree> tree_;
 };
 

@@ -31,11 +31,15 @@ std::optional<std::vector<gl::WindowRect>> partsToRedraw(const FrameKey& before,
                                                          const FrameKey& now, const std::vector<Rect>& nowReaches,
                                                          bool overlayImage) {
     // Overlays are not in the draw list: no part would account for what they cover and read.
-    if (!(before.settings == now.settings) || !now.settings.overlayLines.empty() || overlayImage) return std::nullopt;
-    const std::optional<std::vector<Rect>> regions = changedRegions(before.commands, beforeReaches, now.commands,
-                                                                    nowReaches, now.settings.display.legibilityGuard);
+    if (!(before.frame.settings == now.frame.settings) || !(before.renderer == now.renderer) ||
+        !now.renderer.overlayLines.empty() || overlayImage) {
+        return std::nullopt;
+    }
+    const std::optional<std::vector<Rect>> regions =
+        changedRegions(before.frame.commands, beforeReaches, now.frame.commands, nowReaches,
+                       now.frame.settings.display.legibilityGuard);
     if (!regions) return std::nullopt;
-    const PixelSize size = now.settings.size;
+    const PixelSize size = now.frame.settings.size;
     std::vector<gl::WindowRect> parts;
     for (const Rect& region : *regions) {
         const gl::WindowRect w = toWindow(region, 0.0f, size);

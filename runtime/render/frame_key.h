@@ -2,12 +2,9 @@
 // What a frame's pixels depend on, and the parts of a frame drawn again when only its draw list changed
 // (Renderer::renderIfChanged). Pure: no GL.
 #include <glint/RenderBackend.h>
-#include <glint/Ui.h>
 
 #include "render/gl_target.h"
-#include "widgets/draw_list.h"
-
-#include <glm/glm.hpp>
+#include "widgets/frame_description.h"
 
 #include <cstdint>
 #include <optional>
@@ -16,28 +13,19 @@
 
 namespace glint {
 
-// Everything the renderer adds to the draw list. A frame whose settings are unchanged can be drawn again only
-// where its list changed.
-struct FrameSettings {
-    std::uint64_t mapGeneration = 0;
-    glm::mat3 lookupRotation{1.0f};
-    PixelSize size;
-    glm::vec3 background{0.0f};
-    float viewerDistance = 0.0f;
-    DisplayDeclaration display;
-    LightingDeclaration lighting;
-    std::string sourcePath;  // relative pictures and models are found beside it
+// What the renderer draws over the UI's frame, and where.
+struct RendererSettings {
     std::vector<std::string> overlayLines;
     std::uint64_t overlayImageRevision = 0;
     unsigned framebuffer = 0;  // another one holds another frame
-    bool operator==(const FrameSettings&) const = default;
+    bool operator==(const RendererSettings&) const = default;
 };
 
-// Two frames with equal keys are the same picture, so renderIfChanged can skip the second. The draw list
-// carries every widget's look.
+// Two frames with equal keys are the same picture, so renderIfChanged can skip the second. A frame whose
+// settings are unchanged can be drawn again only where its list changed.
 struct FrameKey {
-    std::vector<DrawCommand> commands;
-    FrameSettings settings;
+    FrameDescription frame;
+    RendererSettings renderer;
     bool operator==(const FrameKey&) const = default;
 };
 

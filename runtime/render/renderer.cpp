@@ -2,9 +2,9 @@
 // pass into the backend's framebuffer. See docs/architecture.md.
 #include "render/renderer_impl.h"
 
+#include "markup/ui_internals.h"
 #include "render/rect_merge.h"
 #include "text/asset_directory.h"
-#include "widgets/ui_tree.h"
 
 #include <algorithm>
 #include <cstring>
@@ -155,30 +155,41 @@ Result<bool> Renderer::Impl::frame(Ui& ui, const Lighting& lighting, bool onlyIf
     // Hold one map set for the whole frame: a concurrent submit cannot mix two environment updates.
     const std::shared_ptr<const EnvironmentMaps> maps = lighting.maps();
     if (!maps) return Error{"the lighting has no environment maps yet"};
-    r.environment.update(*maps);
-    r.lookupRotation = lighting.orientation().lookupRotation(maps->capturedAt);
 
-    ui.layout(r.size);
-    UiTree& tree = ui.tree();
-    const float width = static_cast<float>(r.size.width), height = static_cast<float>(r.size.height);
-    FrameKey key{collectDrawList(tree), {maps->generation, r.lookupRotation, r.size, tree.background, tree.viewerDistance,
-                                         tree.display, tree.lighting, tree.sourcePath, r.overlayLines, r.overlayImageRevision,
-                                         r.backend.framebuffer()}};
-    if (onlyIfChanged && r.lastFrame == key) return false;
-    std::vector<Rect> reaches = redrawReaches(key.commands, r.textReach(tree.display.legibilityGuard));
+    FrameKey& key = r.nextFrame;
+    UiInternals::prepareFrame(ui, r.size, key.frame);
+    key.frame.settings.mapGeneration = maps->generation;
+    key.frame.settings.lookupRotation = lighting.orientation().lookupRotation(maps->capturedAt);
+    key.renderer.overlayLines = r.overlayLines;
+    key.renderer.overlayImageRevision = r.overlayImageRevision;
+    key.renderer.framebuffer = r.backend.framebuffer();
+    if (onlyIfChanged && r.lastFrameDrawn && r.lastFrame == key) return false;
+    return r.drawNextFrame(*maps, onlyIfChanged);
+}
+
+Result<bool> Renderer::Impl::drawNextFrame(const EnvironmentMaps& maps, bool inParts) {
+    Impl& r = *this;
+    const FrameKey& key = r.nextFrame;
+    const FrameSettings& settings = key.frame.settings;
+    const std::vector<DrawCommand>& commands = key.frame.commands;
+    r.environment.update(maps);
+    r.lookupRotation = settings.lookupRotation;
+    std::vector<Rect> reaches = redrawReaches(commands, r.textReach(settings.display.legibilityGuard));
     // The parts drawn again (none: the whole frame).
     std::optional<std::vector<WindowRect>> parts;
-    if (onlyIfChanged && r.lastFrame) parts = partsToRedraw(*r.lastFrame, r.lastReaches, key, reaches, r.overlaySize.width > 0);
+    if (inParts && r.lastFrameDrawn) {
+        parts = partsToRedraw(r.lastFrame, r.lastReaches, key, reaches, r.overlaySize.width > 0);
+    }
     r.redrawnShare = parts ? static_cast<float>(areaOf(*parts)) /
                                  (static_cast<float>(r.size.width) * static_cast<float>(r.size.height))
                            : 1.0f;
-    r.lastFrame.reset();  // until this frame is drawn without error
-    const std::vector<DrawCommand>& commands = key.commands;
-    r.background = tree.background;
+    r.lastFrameDrawn = false;  // until this frame is drawn without error
+    const float width = static_cast<float>(r.size.width), height = static_cast<float>(r.size.height);
+    r.background = settings.background;
     r.viewerPosition = {0.5f * width, 0.5f * height,
-                        tree.viewerDistance > 0.0f ? tree.viewerDistance : 2.5f * std::max(width, height)};
-    r.legibilityGuard = tree.display.legibilityGuard;
-    r.uiDirectory = std::filesystem::path(tree.sourcePath).parent_path();
+                        settings.viewerDistance > 0.0f ? settings.viewerDistance : 2.5f * std::max(width, height)};
+    r.legibilityGuard = settings.display.legibilityGuard;
+    r.uiDirectory = std::filesystem::path(settings.sourcePath).parent_path();
 
     const std::vector<bool> deferred = deferrableText(commands, reaches);
     if (parts) {
@@ -191,7 +202,7 @@ Result<bool> Renderer::Impl::frame(Ui& ui, const Lighting& lighting, bool onlyIf
         r.drawScene(commands, reaches, deferred);
     }
 
-    const DisplayDeclaration& display = tree.display;
+    const DisplayDeclaration& display = settings.display;
     if (display.bloom > 0.0f) {
         Result<std::optional<std::vector<WindowRect>>> glow = r.bloom->draw(r.scene, parts);
         if (!glow) return Error{glow.error() + " on " + r.backend.description()};
@@ -205,7 +216,8 @@ Result<bool> Renderer::Impl::frame(Ui& ui, const Lighting& lighting, bool onlyIf
     }
     if (!r.backend.keepsFramebuffer()) parts.reset();
 
-    const PostPass::Inputs inputs{r.scene.texture(), r.bloom->texture(), r.size, tree.background, &display, &tree.lighting};
+    const PostPass::Inputs inputs{r.scene.texture(), r.bloom->texture(), r.size, settings.background, &display,
+                                  &settings.lighting};
     if (Result<bool> drawn = r.post.draw(r.backend.framebuffer(), inputs, parts); !drawn) return drawn;
     glBindVertexArray(0);
 
@@ -214,7 +226,8 @@ Result<bool> Renderer::Impl::frame(Ui& ui, const Lighting& lighting, bool onlyIf
         std::snprintf(message, sizeof message, "GL error 0x%04x while drawing the frame", error);
         return Error{message};
     }
-    r.lastFrame = std::move(key);
+    std::swap(r.nextFrame, r.lastFrame);
+    r.lastFrameDrawn = true;
     r.lastReaches = std::move(reaches);
     return true;
 }
@@ -233,7 +246,7 @@ void Renderer::reloadFiles() {
     impl_->images.clear();
     impl_->meshes.clear();
     impl_->reportedProblems.clear();
-    impl_->lastFrame.reset();
+    impl_->lastFrameDrawn = false;
 }
 
 Rgba8Image Renderer::readPixels() const {

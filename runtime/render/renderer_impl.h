@@ -62,8 +62,11 @@ struct __attribute__((visibility("hidden"))) Renderer::Impl {
     PixelSize overlaySize;
     std::uint64_t overlayImageRevision = 0;  // counts setOverlayImage calls
 
-    std::optional<FrameKey> lastFrame;  // the last frame drawn without error
-    std::vector<Rect> lastReaches;      // its commands' redrawReaches
+    // The frame being drawn and the last one drawn without error. They trade places when a frame is drawn, so
+    // that each frame is described into the storage of the one before the last.
+    FrameKey nextFrame, lastFrame;
+    bool lastFrameDrawn = false;    // lastFrame holds a frame drawn without error
+    std::vector<Rect> lastReaches;  // its commands' redrawReaches
     // The part of the scene this frame draws again (renderIfChanged after a local change); none: all of it.
     std::optional<WindowRect> redrawn;
     float redrawnShare = 1.0f;  // of the last frame drawn, for Renderer::lastRedrawnShare
@@ -81,8 +84,14 @@ struct __attribute__((visibility("hidden"))) Renderer::Impl {
         glScissor(clip->x, clip->y, clip->width, clip->height);
     }
 
-    // render() and renderIfChanged(): lays out, collects the draw list and draws it.
+    // render() and renderIfChanged(): the UI describes the frame (UiInternals::prepareFrame) into nextFrame, the
+    // renderer adds the lighting's part and its own, and draws it unless only a changed frame is asked for and it
+    // is the last one drawn.
     Result<bool> frame(Ui& ui, const Lighting& lighting, bool onlyIfChanged);
+
+    // Draws nextFrame, lit by `maps` (the set its settings name), then keeps it as lastFrame; in parts over
+    // lastFrame when `inParts` and only their draw lists differ.
+    Result<bool> drawNextFrame(const EnvironmentMaps& maps, bool inParts);
 
     // Where a text run writes (command_bounds.h): its glyphs as drawn, with the backing the guard may add or the
     // walls of relief letters, and their antialiased edges.

@@ -17,7 +17,7 @@ TEST(States, OverridesApplyWhileOnAndTheBaseReturnsWhenOff) {
     auto ui = loadClean(R"(<ui><button id="b" opacity="0.9" curvature="0.3">
   <state name="pressed" opacity="0.5" curvature="0"/>
 </button></ui>)");
-    UiTree& tree = ui->tree();
+    UiTree& tree = UiInternals::tree(*ui);
     Widget& b = test::widgetById(tree.root, "b");
     EXPECT_TRUE(setInteractionState(tree, b, "pressed", true));
     EXPECT_FLOAT_EQ(b.opacity, 0.5f);
@@ -37,7 +37,7 @@ TEST(States, DisabledWinsOverPressedAndFollowsEnabled) {
     <state name="disabled" opacity="0.2"/>
   </button>
 </ui>)");
-    UiTree& tree = ui->tree();
+    UiTree& tree = UiInternals::tree(*ui);
     Widget& b = test::widgetById(tree.root, "b");
     EXPECT_FLOAT_EQ(b.opacity, 0.2f);  // disabled from the start: the bound value is false
     setInteractionState(tree, b, "pressed", true);
@@ -53,7 +53,7 @@ TEST(Transitions, LinearTransitionIsHalfwayAtHalfTheDurationAndExactAtTheEnd) {
   <state name="hovered" opacity="0"/>
   <transition property="opacity" duration="100ms" easing="linear"/>
 </button></ui>)");
-    UiTree& tree = ui->tree();
+    UiTree& tree = UiInternals::tree(*ui);
     Widget& b = test::widgetById(tree.root, "b");
     setInteractionState(tree, b, "hovered", true);
     EXPECT_FLOAT_EQ(b.opacity, 1.0f);  // nothing moves until time passes
@@ -71,7 +71,7 @@ TEST(Transitions, ReversingMidwayStartsFromWhatIsShownAndDelayHolds) {
   <state name="pressed" opacity="0"/>
   <transition property="opacity" duration="1s" easing="linear" delay="500ms"/>
 </button></ui>)");
-    UiTree& tree = ui->tree();
+    UiTree& tree = UiInternals::tree(*ui);
     Widget& b = test::widgetById(tree.root, "b");
     setInteractionState(tree, b, "pressed", true);
     advanceTime(tree, 0.4);
@@ -88,7 +88,7 @@ TEST(Transitions, ColoursBlendPerChannel) {
   <state name="hovered" color="#ffffff"/>
   <transition property="color" duration="1s" easing="linear"/>
 </label></ui>)");
-    UiTree& tree = ui->tree();
+    UiTree& tree = UiInternals::tree(*ui);
     Widget& l = test::widgetById(tree.root, "l");
     setInteractionState(tree, l, "hovered", true);
     advanceTime(tree, 0.25);
@@ -135,7 +135,7 @@ TEST(Bindings, PropertiesFollowTheModelAndUserInputFlowsBack) {
   <toggle id="mute" checked="{player.muted}"/>
   <label id="title" text="{player.title}" opacity="{player.volume}"/>
 </ui>)");
-    UiTree& tree = ui->tree();
+    UiTree& tree = UiInternals::tree(*ui);
     DataModel& model = *tree.behaviour.model;
     Widget& volume = test::widgetById(tree.root, "volume");
     Widget& title = test::widgetById(tree.root, "title");
@@ -167,7 +167,7 @@ TEST(Bindings, BoundValueBeneathAnActiveStateLandsWhenTheStateEnds) {
   <data><value name="o" type="number" default="0.9"/></data>
   <button id="b" opacity="{o}"><state name="pressed" opacity="0.1"/></button>
 </ui>)");
-    UiTree& tree = ui->tree();
+    UiTree& tree = UiInternals::tree(*ui);
     Widget& b = test::widgetById(tree.root, "b");
     setInteractionState(tree, b, "pressed", true);
     tree.behaviour.model->set("o", 0.6);
@@ -178,13 +178,13 @@ TEST(Bindings, BoundValueBeneathAnActiveStateLandsWhenTheStateEnds) {
 
 TEST(Bindings, ModelValuesAreClampedToThePropertyRange) {
     auto ui = loadClean(R"(<ui><data><value name="o" type="number" default="7"/></data><button id="b" opacity="{o}"/></ui>)");
-    EXPECT_FLOAT_EQ(test::widgetById(ui->tree().root, "b").opacity, 1.0f);
+    EXPECT_FLOAT_EQ(test::widgetById(UiInternals::tree(*ui).root, "b").opacity, 1.0f);
 }
 
 TEST(Events, DispatchCallsTheHandlerNamedInMarkupOnlyWhenRegisteredAndEnabled) {
     auto ui = loadClean(R"(<ui><button id="play" on-click="play"/><button id="off" enabled="false" on-click="play"/>
 <button id="none"/></ui>)");
-    UiTree& tree = ui->tree();
+    UiTree& tree = UiInternals::tree(*ui);
     Widget& play = test::widgetById(tree.root, "play");
     EXPECT_FALSE(dispatch(tree, play, "click"));  // nothing registered yet
     std::vector<std::string> calls;

@@ -19,8 +19,8 @@ TEST(Components, ArgumentsReplaceParametersAndDefaultsFillTheRest) {
   <Card title="video" accent="#0000ff"/>
 </ui>)");
     ASSERT_TRUE(ui);
-    const Widget& audio = *ui->tree().root.children.at(0);
-    const Widget& video = *ui->tree().root.children.at(1);
+    const Widget& audio = *UiInternals::tree(*ui).root.children.at(0);
+    const Widget& video = *UiInternals::tree(*ui).root.children.at(1);
     EXPECT_EQ(audio.id, "card-audio");
     EXPECT_EQ(audio.children.at(0)->text, "Title: audio");
     ASSERT_TRUE(audio.tint && video.tint);
@@ -39,13 +39,13 @@ TEST(Components, AnArgumentCanBeABindingAndSlotsTakeTheInstanceChildren) {
   <Outer/>
 </ui>)");
     ASSERT_TRUE(ui);
-    const Widget& column = *ui->tree().root.children.at(0);
+    const Widget& column = *UiInternals::tree(*ui).root.children.at(0);
     ASSERT_EQ(column.children.size(), 2u);
     EXPECT_FLOAT_EQ(column.children[0]->value, 0.25f);  // the model's value, shown at load
     EXPECT_EQ(column.children[1]->id, "inner");
-    ASSERT_EQ(ui->tree().behaviour.bindings.size(), 1u);
-    EXPECT_EQ(ui->tree().behaviour.bindings[0].path, "player.volume");
-    EXPECT_TRUE(ui->tree().behaviour.bindings[0].twoWay);
+    ASSERT_EQ(UiInternals::tree(*ui).behaviour.bindings.size(), 1u);
+    EXPECT_EQ(UiInternals::tree(*ui).behaviour.bindings[0].path, "player.volume");
+    EXPECT_TRUE(UiInternals::tree(*ui).behaviour.bindings[0].twoWay);
 }
 
 TEST(Components, ChildrenWithoutASlotAreAnError) {
@@ -74,7 +74,7 @@ TEST(Styles, IdBeatsClassBeatsElementAndTheElementsOwnAttributeBeatsAll) {
   <button id="plain"/>
 </ui>)");
     ASSERT_TRUE(ui);
-    const auto& buttons = ui->tree().root.children;
+    const auto& buttons = UiInternals::tree(*ui).root.children;
     EXPECT_FLOAT_EQ(buttons[0]->shape.cornerRadius, 30.0f);  // id
     EXPECT_FLOAT_EQ(buttons[0]->shape.bevelWidth, 4.0f);     // class over element
     EXPECT_FLOAT_EQ(buttons[0]->shape.curvature, 0.2f);      // the later of two equal rules
@@ -93,7 +93,7 @@ TEST(Styles, CompoundSelectorsNeedEveryPartAndListsApplyToEach) {
   <toggle/>
 </ui>)");
     ASSERT_TRUE(ui);
-    const auto& w = ui->tree().root.children;
+    const auto& w = UiInternals::tree(*ui).root.children;
     EXPECT_FLOAT_EQ(w[0]->opacity, 0.5f);
     EXPECT_FLOAT_EQ(w[1]->opacity, 1.0f);
     EXPECT_FALSE(w[2]->visible);
@@ -112,7 +112,7 @@ TEST(Styles, StatesAndTransitionsFromAStyleMergeWithTheWidgetsOwn) {
   </button>
 </ui>)");
     ASSERT_TRUE(ui);
-    UiTree& tree = ui->tree();
+    UiTree& tree = UiInternals::tree(*ui);
     Widget& button = *tree.root.children.at(0);
     const WidgetBehaviour& behaviour = tree.behaviour.widgets.at(&button);
     ASSERT_EQ(behaviour.states.size(), 1u);

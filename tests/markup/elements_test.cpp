@@ -22,7 +22,7 @@ TEST(Elements, EveryWidgetTakesIdMaterialVisibleEnabledOpacityClassAndOnClick) {
         auto ui = loadClean("<ui><" + name + picture + " id=\"w\" class=\"a b\" material=\"gold\" visible=\"false\""
                             " enabled=\"false\" opacity=\"0.5\" on-click=\"tapped\"/></ui>");
         ASSERT_TRUE(ui) << name;
-        const Widget& w = *ui->tree().root.children.at(0);
+        const Widget& w = *UiInternals::tree(*ui).root.children.at(0);
         EXPECT_EQ(elementName(w.kind), element);
         EXPECT_EQ(w.id, "w");
         EXPECT_EQ(w.styleClasses, "a b");
@@ -45,7 +45,7 @@ TEST(Elements, ControlsTakeTheirValuesAndChangeHandlers) {
   <grid columns="3" padding="4" spacing="2" align="center"/>
 </ui>)");
     ASSERT_TRUE(ui);
-    const auto& w = ui->tree().root.children;
+    const auto& w = UiInternals::tree(*ui).root.children;
     EXPECT_FLOAT_EQ(w[0]->value, 0.5f);
     EXPECT_FLOAT_EQ(w[0]->minimum, -1.0f);
     EXPECT_EQ(w[0]->changeHandler, "volumeChanged");
@@ -64,7 +64,7 @@ TEST(Elements, LabelsAndButtonsTakeTextRelief) {
   <label text="Flat"/>
 </ui>)");
     ASSERT_TRUE(ui);
-    const auto& w = ui->tree().root.children;
+    const auto& w = UiInternals::tree(*ui).root.children;
     EXPECT_EQ(w[0]->relief, TextRelief::Engraved);
     EXPECT_FLOAT_EQ(w[0]->reliefDepth, 3.5f);
     EXPECT_EQ(w[1]->relief, TextRelief::Embossed);
@@ -83,7 +83,7 @@ TEST(Elements, PixelAttributesTakeThePxUnit) {
     ASSERT_TRUE(ui);
     EXPECT_EQ(ui->declaredSize().width, 320);
     EXPECT_EQ(ui->declaredSize().height, 180);
-    const Widget& column = *ui->tree().root.children.at(0);
+    const Widget& column = *UiInternals::tree(*ui).root.children.at(0);
     EXPECT_FLOAT_EQ(column.padding, 8.0f);
     EXPECT_FLOAT_EQ(column.spacing, 4.0f);
     EXPECT_FLOAT_EQ(column.children.at(0)->fontSize, 48.0f);
@@ -110,7 +110,7 @@ TEST(Elements, MaterialsExtendABaseAndSetEveryField) {
   <button material="tinted-gold"/>
 </ui>)");
     ASSERT_TRUE(ui);
-    const Material& m = ui->tree().root.children.at(0)->material;
+    const Material& m = UiInternals::tree(*ui).root.children.at(0)->material;
     EXPECT_NEAR(m.albedo.r, srgbToLinear(128.0f / 255.0f), 1e-6f);
     EXPECT_NEAR(m.specularColor.g, srgbToLinear(10.0f / 255.0f), 1e-6f);
     EXPECT_FLOAT_EQ(m.roughness, 0.7f);
@@ -127,7 +127,7 @@ TEST(Elements, MaterialsExtendABaseAndSetEveryField) {
     EXPECT_FLOAT_EQ(m.transmission, 0.5f);
     EXPECT_FLOAT_EQ(m.anisotropy, 0.4f);
     EXPECT_NEAR(m.brushAngleDegrees, 45.0f, 1e-4f);
-    const Material& gold = ui->tree().root.children.at(1)->material;
+    const Material& gold = UiInternals::tree(*ui).root.children.at(1)->material;
     EXPECT_FLOAT_EQ(gold.specularColor.r, 1.0f);  // gold's red reflectance, tinted by pure red
     EXPECT_FLOAT_EQ(gold.specularColor.g, 0.0f);
     EXPECT_FLOAT_EQ(gold.roughness, builtinMaterial("gold")->roughness);
@@ -144,11 +144,11 @@ TEST(Elements, MaterialsResolveInAnyOrderAndDefaultsAreDocumented) {
   <button material="plain"/>
 </ui>)");
     ASSERT_TRUE(ui);
-    const Material& top = ui->tree().root.children.at(0)->material;
+    const Material& top = UiInternals::tree(*ui).root.children.at(0)->material;
     EXPECT_TRUE(top.metallic);
     EXPECT_FLOAT_EQ(top.attReflection, 0.5f);
     EXPECT_FLOAT_EQ(top.roughness, 0.9f);
-    const Material& plain = ui->tree().root.children.at(1)->material;
+    const Material& plain = UiInternals::tree(*ui).root.children.at(1)->material;
     EXPECT_FLOAT_EQ(plain.bumpDepth, 1.5f);
     EXPECT_FALSE(plain.parallax);
     EXPECT_FLOAT_EQ(plain.roughness, Material{}.roughness);
@@ -165,7 +165,7 @@ TEST(Elements, DataDeclaresTypedValuesWithDefaults) {
   </data>
 </ui>)");
     ASSERT_TRUE(ui);
-    const DataModel& model = *ui->tree().behaviour.model;
+    const DataModel& model = *UiInternals::tree(*ui).behaviour.model;
     EXPECT_EQ(*model.find("a.number"), DataValue(0.5));
     EXPECT_EQ(*model.find("a.flag"), DataValue(true));
     EXPECT_EQ(*model.find("a.text"), DataValue(std::string("Hello")));
@@ -186,7 +186,7 @@ TEST(Elements, BindingsAcceptEveryBindablePropertyType) {
   <button id="m" material="{t}"/>
 </ui>)");
     ASSERT_TRUE(ui);
-    const auto& w = ui->tree().root.children;
+    const auto& w = UiInternals::tree(*ui).root.children;
     EXPECT_EQ(w[0]->text, "gold");
     EXPECT_FLOAT_EQ(w[0]->textColor.g, 1.0f);
     EXPECT_FALSE(w[0]->visible);
@@ -210,7 +210,7 @@ TEST(Elements, StatesAndTransitionsAreRecordedPerWidget) {
   <toggle id="t"><state name="checked" tint="#00ff00"/></toggle>
 </ui>)ui");
     ASSERT_TRUE(ui);
-    UiTree& tree = ui->tree();
+    UiTree& tree = UiInternals::tree(*ui);
     const WidgetBehaviour& b = tree.behaviour.widgets.at(tree.root.children.at(0).get());
     EXPECT_EQ(b.states.size(), 4u);
     ASSERT_EQ(b.transitions.size(), 2u);
@@ -225,7 +225,7 @@ TEST(Elements, UiAndLightingAttributesStillApply) {
 </ui>)");
     ASSERT_TRUE(ui);
     EXPECT_EQ(ui->declaredSize().width, 320);
-    EXPECT_FLOAT_EQ(ui->tree().viewerDistance, 900.0f);
+    EXPECT_FLOAT_EQ(UiInternals::tree(*ui).viewerDistance, 900.0f);
     EXPECT_EQ(ui->lighting().toneMap, ToneMapOperator::Reinhard);
     EXPECT_EQ(ui->lighting().reflectionWidth, 128);
     EXPECT_EQ(ui->lighting().specularLevels, 4);

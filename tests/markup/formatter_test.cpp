@@ -73,7 +73,7 @@ TEST(Formatter, FormattedMarkupBuildsTheSameTree) {
         EXPECT_EQ(before.diagnostics.size(), after.diagnostics.size()) << path;
         ASSERT_EQ(bool(before.ui), bool(after.ui)) << path;
         if (!before.ui) continue;
-        EXPECT_EQ(test::dumpTree(after.ui->tree()), test::dumpTree(before.ui->tree())) << path;
+        EXPECT_EQ(test::dumpTree(UiInternals::tree(*after.ui)), test::dumpTree(UiInternals::tree(*before.ui))) << path;
         ++compared;
     }
     std::printf("trees compared: %d\n", compared);

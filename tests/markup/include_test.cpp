@@ -23,7 +23,7 @@ TEST(Include, FragmentSplicesWidgetsAndDefinitionsResolvedFromTheIncludingFolder
 </ui>)");
     const UiLoadResult result = Ui::loadFile(main);
     ASSERT_TRUE(result.ui) << test::printed(result.diagnostics);
-    const Widget& root = result.ui->tree().root;
+    const Widget& root = UiInternals::tree(*result.ui).root;
     ASSERT_EQ(root.children.size(), 2u);
     EXPECT_EQ(root.children[0]->id, "extra");
     EXPECT_EQ(root.children[0]->materialName, "brass");

@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 #include "widgets/properties.h"
-#include "widgets/ui_tree.h"
+#include "markup/ui_internals.h"
 
 #include <cstdio>
 #include <filesystem>

@@ -21,9 +21,9 @@ TEST(Reload, GoodEditReplacesTheTreeAndKeepsModelValuesObserversAndHandlers) {
     ASSERT_TRUE(loaded.ui) << test::printed(loaded.diagnostics);
     Ui& ui = *loaded.ui;
     int handled = 0, observed = 0;
-    ui.tree().behaviour.handlers->registerHandler("changed", [&](const Event&) { ++handled; });
-    ui.tree().behaviour.model->observe("player.volume", [&](const DataValue&) { ++observed; });
-    applyUserInput(ui.tree(), test::widgetById(ui.tree().root, "volume"), "value", 0.9f);
+    UiInternals::tree(ui).behaviour.handlers->registerHandler("changed", [&](const Event&) { ++handled; });
+    UiInternals::tree(ui).behaviour.model->observe("player.volume", [&](const DataValue&) { ++observed; });
+    applyUserInput(UiInternals::tree(ui), test::widgetById(UiInternals::tree(ui).root, "volume"), "value", 0.9f);
 
     test::writeText(folder / "ui.xml", R"(<ui>
   <data>
@@ -37,15 +37,16 @@ TEST(Reload, GoodEditReplacesTheTreeAndKeepsModelValuesObserversAndHandlers) {
 </ui>)");
     const std::vector<Diagnostic> diagnostics = ui.reload();
     EXPECT_TRUE(diagnostics.empty()) << test::printed(diagnostics);
-    Widget& volume = test::widgetById(ui.tree().root, "volume");
+    Widget& volume = test::widgetById(UiInternals::tree(ui).root, "volume");
     EXPECT_FLOAT_EQ(volume.width.value, 300.0f);                  // the edit took effect
     EXPECT_NEAR(volume.value, 0.9f, 1e-6f);                       // the user's value survived it
-    EXPECT_FLOAT_EQ(test::widgetById(ui.tree().root, "balance").value, 0.5f);  // a new value starts at its default
-    applyUserInput(ui.tree(), volume, "value", 0.2f);
+    // A new value starts at its default.
+    EXPECT_FLOAT_EQ(test::widgetById(UiInternals::tree(ui).root, "balance").value, 0.5f);
+    applyUserInput(UiInternals::tree(ui), volume, "value", 0.2f);
     EXPECT_EQ(handled, 2);
     EXPECT_EQ(observed, 2);
     // The old tree's bindings let go of the model: only the new slider follows it.
-    ui.tree().behaviour.model->set("player.volume", 0.4);
+    UiInternals::tree(ui).behaviour.model->set("player.volume", 0.4);
     EXPECT_FLOAT_EQ(volume.value, 0.4f);
 }
 
@@ -54,7 +55,7 @@ TEST(Reload, BadEditKeepsThePreviousTreeRunningAndReturnsEveryError) {
     const std::string path = test::writeText(folder / "ui.xml", kFirst);
     UiLoadResult loaded = Ui::loadFile(path);
     ASSERT_TRUE(loaded.ui);
-    const Widget* before = &test::widgetById(loaded.ui->tree().root, "volume");
+    const Widget* before = &test::widgetById(UiInternals::tree(*loaded.ui).root, "volume");
     test::writeText(folder / "ui.xml", "<ui>\n  <slider value=\"{player.volum}\"/>\n  <buton/>\n</ui>\n");
     const std::vector<Diagnostic> diagnostics = loaded.ui->reload();
     EXPECT_EQ(test::printed(diagnostics),
@@ -63,14 +64,14 @@ TEST(Reload, BadEditKeepsThePreviousTreeRunningAndReturnsEveryError) {
                      "   <slider value=\"{player.volum}\"/>\n"
                      "                  ^\n" +
                   path + ":3:3: error: unknown element <buton>; did you mean <button>?\n   <buton/>\n   ^\n");
-    EXPECT_EQ(&test::widgetById(loaded.ui->tree().root, "volume"), before);
-    loaded.ui->tree().behaviour.model->set("player.volume", 0.7);
+    EXPECT_EQ(&test::widgetById(UiInternals::tree(*loaded.ui).root, "volume"), before);
+    UiInternals::tree(*loaded.ui).behaviour.model->set("player.volume", 0.7);
     EXPECT_FLOAT_EQ(before->value, 0.7f);  // still bound and running
 
     std::filesystem::remove(path);
     const std::vector<Diagnostic> missing = loaded.ui->reload();
     EXPECT_EQ(test::printed(missing), path + ": error: cannot open UI file\n");
-    EXPECT_EQ(&test::widgetById(loaded.ui->tree().root, "volume"), before);
+    EXPECT_EQ(&test::widgetById(UiInternals::tree(*loaded.ui).root, "volume"), before);
 }
 
 // What a live editor watches: every file the UI was built from, wherever in the tree it is named.

@@ -1,7 +1,7 @@
 #include <glint/Ui.h>
 
 #include "test_paths.h"
-#include "widgets/ui_tree.h"
+#include "markup/ui_internals.h"
 
 #include <gtest/gtest.h>
 
@@ -29,7 +29,7 @@ TEST(UiLoader, BuildsTheTreeWithLightingAndMaterials) {
     EXPECT_EQ(result.ui->lighting().toneMap, ToneMapOperator::Aces);
     EXPECT_EQ(result.ui->lighting().diffuseMethod, DiffuseMethod::Sh9);
     EXPECT_EQ(result.ui->lighting().exposureEv, -1.0f);
-    const Widget& row = *result.ui->tree().root.children.at(0);
+    const Widget& row = *UiInternals::tree(*result.ui).root.children.at(0);
     ASSERT_EQ(row.children.size(), 2u);
     const Widget& button = *row.children[0];
     EXPECT_EQ(button.id, "a");

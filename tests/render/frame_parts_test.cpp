@@ -54,13 +54,13 @@ LitSurface surface(Rect rect, glm::vec3 albedo = glm::vec3(0.5f)) {
 
 FrameKey frame(std::vector<DrawCommand> commands) {
     FrameKey key;
-    key.commands = std::move(commands);
-    key.settings.size = {400, 300};
+    key.frame.commands = std::move(commands);
+    key.frame.settings.size = {400, 300};
     return key;
 }
 
 std::vector<Rect> reachesOf(const FrameKey& key) {
-    return redrawReaches(key.commands, [](const TextRun& run) { return run.box; });
+    return redrawReaches(key.frame.commands, [](const TextRun& run) { return run.box; });
 }
 
 std::optional<std::vector<WindowRect>> parts(const FrameKey& before, const FrameKey& now, bool overlayImage = false) {
@@ -84,12 +84,12 @@ TEST(FrameParts, AnythingButTheListChangedDrawsTheWholeFrame) {
     ASSERT_TRUE(parts(before, now));
 
     FrameKey otherLight = now;
-    otherLight.settings.mapGeneration = 2;
+    otherLight.frame.settings.mapGeneration = 2;
     EXPECT_FALSE(parts(before, otherLight)) << "another environment changes every lit pixel";
     FrameKey diagnostics = before;
-    diagnostics.settings.overlayLines = {"a diagnostic"};
+    diagnostics.renderer.overlayLines = {"a diagnostic"};
     FrameKey diagnosticsNow = now;
-    diagnosticsNow.settings.overlayLines = diagnostics.settings.overlayLines;
+    diagnosticsNow.renderer.overlayLines = diagnostics.renderer.overlayLines;
     EXPECT_FALSE(parts(diagnostics, diagnosticsNow)) << "overlay text is not in the draw list";
     EXPECT_FALSE(parts(before, now, true)) << "nor is an overlay picture";
     EXPECT_FALSE(parts(before, before)) << "nothing changed: nothing to draw in parts";

@@ -11,7 +11,7 @@
 #include "render/height_field_reference.h"
 #include "render/shading_reference.h"
 #include "test_paths.h"
-#include "widgets/ui_tree.h"
+#include "markup/ui_internals.h"
 
 #include <gtest/gtest.h>
 
@@ -50,7 +50,8 @@ Patch renderPatch(bool parallax) {
     HeadlessScene scene = test::openHeadlessScene(patchMarkup(parallax), "patch.xml", std::nullopt, Lighting::Builder());
     if (!scene.ready()) return {};
     Rgba8Image image = test::drawOnce(scene);
-    return {std::move(image), scene.lighting->maps(), scene.ui->tree().root.children.at(0)->children.at(0)->material};
+    const Widget& patch = *UiInternals::tree(*scene.ui).root.children.at(0)->children.at(0);
+    return {std::move(image), scene.lighting->maps(), patch.material};
 }
 
 glm::vec3 toViewerAt(int x, int y) {

@@ -6,7 +6,7 @@
 
 #include "markup_loading.h"
 #include "widgets/draw_list.h"
-#include "widgets/ui_tree.h"
+#include "markup/ui_internals.h"
 
 #include <gtest/gtest.h>
 
@@ -54,7 +54,7 @@ TEST(CustomContainer, LaysOutItsChildrenAsAStackAndDrawsThemOverIt) {
                                   cardRegistry());
     ASSERT_TRUE(ui);
     ui->layout({400, 200});
-    const UiTree& tree = ui->tree();
+    const UiTree& tree = UiInternals::tree(*ui);
     const Widget& column = *tree.root.children.at(0);
     const Widget& card = *column.children.at(0);
     const Widget& inside = *card.children.at(0);
@@ -64,7 +64,8 @@ TEST(CustomContainer, LaysOutItsChildrenAsAStackAndDrawsThemOverIt) {
     EXPECT_EQ(column.children.at(1)->frame.height, 100.0f);
     EXPECT_EQ(ui->hitTest(80.0f, 40.0f), "inside") << "a child is hit before its card";
 
-    const std::vector<DrawCommand> commands = collectDrawList(tree);
+    std::vector<DrawCommand> commands;
+    collectDrawList(tree, commands);
     const auto plate = std::find_if(commands.begin(), commands.end(), [](const DrawCommand& c) {
         return std::holds_alternative<LitSurface>(c) && std::get<LitSurface>(c).rect == Rect{0, 0, 120, 60};
     });
@@ -103,7 +104,9 @@ TEST(CustomWidgetFocus, TheKeyboardsRingFollowsTheOutlineTheTypeDeclares) {
     ASSERT_TRUE(ui);
     ui->layout({200, 60});
     const auto ring = [&]() -> std::optional<FocusRing> {
-        for (const DrawCommand& command : collectDrawList(ui->tree())) {
+        std::vector<DrawCommand> commands;
+        collectDrawList(UiInternals::tree(*ui), commands);
+        for (const DrawCommand& command : commands) {
             if (const FocusRing* found = std::get_if<FocusRing>(&command)) return *found;
         }
         return std::nullopt;
@@ -132,7 +135,8 @@ TEST(CustomWidgetColour, LinearColorDecodesTheSrgbProperty) {
     std::unique_ptr<Ui> ui = load(R"(<ui width="100" height="100"><lamp/></ui>)", registry);
     ASSERT_TRUE(ui);
     ui->layout({100, 100});
-    (void)collectDrawList(ui->tree());
+    std::vector<DrawCommand> commands;
+    collectDrawList(UiInternals::tree(*ui), commands);
     EXPECT_FLOAT_EQ(seen.r, 1.0f);
     EXPECT_NEAR(seen.g, 0.318547f, 1e-5f);  // ((0.6 + 0.055) / 1.055)^2.4
     EXPECT_NEAR(seen.b, 0.0100228f, 1e-6f);  // 0.1 is above the linear segment's 0.04045 too

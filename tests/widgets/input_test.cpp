@@ -4,7 +4,7 @@
 
 #include "widgets/draw_list.h"
 #include "widgets/widget_states.h"
-#include "widgets/ui_tree.h"
+#include "markup/ui_internals.h"
 
 #include <gtest/gtest.h>
 
@@ -32,7 +32,7 @@ protected:
         ASSERT_TRUE(loaded.ui);
         ui = std::move(loaded.ui);
         ui->layout({400, 100});
-        ui->tree().behaviour.handlers->registerHandler("play", [this](const Event&) { ++clicks; });
+        UiInternals::tree(*ui).behaviour.handlers->registerHandler("play", [this](const Event&) { ++clicks; });
     }
     Widget& widget(const std::string& id) {
         Widget* found = nullptr;
@@ -40,7 +40,7 @@ protected:
             if (w.id == id) found = &w;
             for (auto& child : w.children) self(self, *child);
         };
-        visit(visit, ui->tree().root);
+        visit(visit, UiInternals::tree(*ui).root);
         return *found;
     }
     void press(float x, float y) { ui->handlePointer({PointerEvent::Type::Press, x, y}); }
@@ -85,7 +85,7 @@ TEST_F(Input, DraggingTheSliderWritesTheBoundModelValue) {
     ui->handlePointer({PointerEvent::Type::Move, trackStart + 0.8f * trackLength, slider.frame.y + 5});
     release(trackStart + 0.8f * trackLength, slider.frame.y + 5);
     EXPECT_NEAR(slider.value, 0.8f, 1e-4f);
-    const DataValue* model = ui->tree().behaviour.model->find("player.volume");
+    const DataValue* model = UiInternals::tree(*ui).behaviour.model->find("player.volume");
     ASSERT_NE(model, nullptr);
     EXPECT_NEAR(std::get<double>(*model), 0.8, 1e-4);
 }
@@ -93,14 +93,15 @@ TEST_F(Input, DraggingTheSliderWritesTheBoundModelValue) {
 // The focus ring shows for keyboard focus only (CSS's :focus-visible); a pointer press focuses without one.
 TEST_F(Input, OnlyTheKeyboardsFocusShowsTheRing) {
     const auto rings = [this] {
-        const std::vector<DrawCommand> commands = collectDrawList(ui->tree());
+        std::vector<DrawCommand> commands;
+        collectDrawList(UiInternals::tree(*ui), commands);
         return std::count_if(commands.begin(), commands.end(),
                              [](const DrawCommand& c) { return std::holds_alternative<FocusRing>(c); });
     };
     press(50, 30);
     release(50, 30);
     EXPECT_EQ(ui->focusedId(), "play") << "a press focuses what it presses";
-    EXPECT_TRUE(isInteractionStateOn(ui->tree(), widget("play"), InteractionState::Focused));
+    EXPECT_TRUE(isInteractionStateOn(UiInternals::tree(*ui), widget("play"), InteractionState::Focused));
     EXPECT_EQ(rings(), 0) << "a pointer's focus shows no ring";
     EXPECT_TRUE(ui->handleKey(NavigationKey::Activate)) << "a key on the focused widget acts and shows its ring";
     EXPECT_EQ(rings(), 1);
