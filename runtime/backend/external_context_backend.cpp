@@ -10,12 +10,12 @@
 namespace glint {
 namespace {
 
-Result<bool> checkSize(PixelSize size) {
+Result<void> checkSize(PixelSize size) {
     if (size.width <= 0 || size.height <= 0 || size.width > 16384 || size.height > 16384) {
         return Error{"external framebuffer size " + std::to_string(size.width) + "x" + std::to_string(size.height) +
                      " is outside 1..16384"};
     }
-    return true;
+    return {};
 }
 
 class ExternalContext final : public ExternalContextBackend {
@@ -38,7 +38,7 @@ public:
     void present() override {}
 
     Result<bool> resize(PixelSize size) override {
-        if (Result<bool> valid = checkSize(size); !valid) return valid;
+        if (Result<void> valid = checkSize(size); !valid) return valid.failure();
         size_ = size;
         return true;
     }
@@ -55,7 +55,7 @@ private:
 }  // namespace
 
 Result<std::unique_ptr<ExternalContextBackend>> createExternalContextBackend(PixelSize size, unsigned framebuffer) {
-    if (Result<bool> valid = checkSize(size); !valid) return Error{valid.error()};
+    if (Result<void> valid = checkSize(size); !valid) return valid.failure();
     return std::unique_ptr<ExternalContextBackend>(std::make_unique<ExternalContext>(size, framebuffer));
 }
 

@@ -35,7 +35,7 @@ public:
         glfwTerminate();
     }
 
-    Result<bool> initialise(PixelSize size, const std::string& title) {
+    Result<void> initialise(PixelSize size, const std::string& title) {
         if (std::getenv("DISPLAY") == nullptr && std::getenv("WAYLAND_DISPLAY") == nullptr) {
             return Error{"no display (neither DISPLAY nor WAYLAND_DISPLAY is set)"};
         }
@@ -62,7 +62,7 @@ public:
         });
         const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
         description_ = std::string("GLFW window (") + (renderer ? renderer : "unknown renderer") + ")";
-        return true;
+        return {};
     }
 
     std::string description() const override { return description_; }
@@ -174,8 +174,8 @@ private:
 
 Result<std::unique_ptr<WindowBackend>> createWindowBackend(PixelSize size, const std::string& title) {
     auto backend = std::make_unique<GlfwWindowBackend>();
-    if (Result<bool> opened = backend->initialise(size, title); !opened) {
-        return Error{"cannot open a window: " + opened.error()};
+    if (Result<void> opened = backend->initialise(size, title); !opened) {
+        return Error{"cannot open a window", opened.failure()};
     }
     return std::unique_ptr<WindowBackend>(std::move(backend));
 }

@@ -61,7 +61,7 @@ public:
         releaseDisplay(display_);
     }
 
-    Result<bool> initialise(PixelSize size) {
+    Result<void> initialise(PixelSize size) {
         if (size.width <= 0 || size.height <= 0 || size.width > 16384 || size.height > 16384) {
             return Error{"headless framebuffer size " + std::to_string(size.width) + "x" +
                          std::to_string(size.height) + " is outside 1..16384"};
@@ -109,7 +109,7 @@ public:
         }
         const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
         description_ = std::string("headless EGL (") + (renderer ? renderer : "unknown renderer") + ")";
-        return true;
+        return {};
     }
 
     std::string description() const override { return description_; }
@@ -134,8 +134,8 @@ private:
 
 Result<std::unique_ptr<RenderBackend>> createHeadlessBackend(PixelSize size) {
     auto backend = std::make_unique<HeadlessEglBackend>();
-    if (Result<bool> started = backend->initialise(size); !started) {
-        return Error{"cannot start headless rendering: " + started.error()};
+    if (Result<void> started = backend->initialise(size); !started) {
+        return Error{"cannot start headless rendering", started.failure()};
     }
     return std::unique_ptr<RenderBackend>(std::move(backend));
 }

@@ -26,7 +26,7 @@ Result<CameraPipeline> CameraPipeline::build(const PipelineSettings& settings) {
     stitch.frontStride = samplingStride(settings.rig.front, settings.equirectWidth, settings.dualHeight);
     if (settings.rig.back) stitch.backStride = samplingStride(*settings.rig.back, settings.equirectWidth, settings.dualHeight);
     Result<Stitcher> stitcher = Stitcher::build(stitch);
-    if (!stitcher) return Error{stitcher.error()};
+    if (!stitcher) return stitcher.failure();
     if (!(settings.scale.wellExposedWhite > 0.0f) || !(settings.scale.ceiling >= settings.scale.wellExposedWhite)) {
         return Error{"radiance scale needs 0 < wellExposedWhite <= ceiling"};
     }
@@ -75,21 +75,23 @@ Result<MergeStats> CameraPipeline::mergeCamera(const std::vector<RawFrame>& fram
     for (std::size_t i = 0; i < frames.size(); ++i) {
         const RawFrame& frame = frames[i];
         // Named only for an error, so that an update allocates nothing.
-        const auto exposure = [&] { return std::string(name) + " exposure " + std::to_string(i) + ": "; };
+        const auto exposure = [&] { return std::string(name) + " exposure " + std::to_string(i); };
         if (frame.width != camera.width() || frame.height != camera.height()) {
-            return Error{exposure() + "frame is " + std::to_string(frame.width) + "x" + std::to_string(frame.height) +
-                         ", the camera is configured for " + std::to_string(camera.width()) + "x" + std::to_string(camera.height())};
+            return Error{"frame is " + std::to_string(frame.width) + "x" + std::to_string(frame.height) +
+                         ", the camera is configured for " + std::to_string(camera.width()) + "x" +
+                         std::to_string(camera.height())}
+                .in(exposure());
         }
         Rgba8Image& codes = buffers.codes[i];
         if (codes.width() != grid.width || codes.height() != grid.height) codes = Rgba8Image(grid.width, grid.height);  // first update
-        if (Result<bool> decoded = decodeFrame(frame, codes.view(), grid.stride); !decoded) {
-            return Error{exposure() + decoded.error()};
+        if (Result<void> decoded = decodeFrame(frame, codes.view(), grid.stride); !decoded) {
+            return decoded.failure().in(exposure());
         }
         exposures[i] = {codes.view(), frame.exposureSeconds * frame.analogueGain};
     }
     Result<MergeStats> merged = mergeExposures(std::span<const Exposure>(exposures.data(), frames.size()), response,
                                                settings_.merge, buffers.radiance.view());
-    if (!merged) return Error{std::string(name) + " camera: " + merged.error()};
+    if (!merged) return merged.failure().in(std::string(name) + " camera");
     const auto samples = static_cast<std::size_t>(grid.width) * static_cast<std::size_t>(grid.height);
     scaleRadiance(std::span(buffers.radiance.data(), samples), brightest, settings_.scale);
     return merged.value();
@@ -108,11 +110,11 @@ Result<PipelineStats> CameraPipeline::process(const RigFrames& frames, MutableRa
                                                       std::to_string(settings_.dualHeight))};
     }
     Result<double> frontLongest = longestExposure(frames.front, "front");
-    if (!frontLongest) return Error{frontLongest.error()};
+    if (!frontLongest) return frontLongest.failure();
     double longestSeconds = frontLongest.value();
     if (settings_.rig.back) {
         Result<double> backLongest = longestExposure(frames.back, "back");
-        if (!backLongest) return Error{backLongest.error()};
+        if (!backLongest) return backLongest.failure();
         longestSeconds = std::max(longestSeconds, backLongest.value());
     }
     // One scale for the rig: both cameras' radiance is per second of exposure, so the longest exposure of either
@@ -123,12 +125,12 @@ Result<PipelineStats> CameraPipeline::process(const RigFrames& frames, MutableRa
                                           settings_.rig.back ? brightestWellExposed(longestSeconds, settings_.backResponse, settings_.merge) : 0.0f);
     Result<MergeStats> front = mergeCamera(frames.front, "front", settings_.rig.front, settings_.frontResponse,
                                            stats.brightestWellExposed, front_);
-    if (!front) return Error{front.error()};
+    if (!front) return front.failure();
     stats.front = front.value();
     if (settings_.rig.back) {
         Result<MergeStats> back = mergeCamera(frames.back, "back", *settings_.rig.back, settings_.backResponse,
                                               stats.brightestWellExposed, back_);
-        if (!back) return Error{back.error()};
+        if (!back) return back.failure();
         stats.back = back.value();
     }
 

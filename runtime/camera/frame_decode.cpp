@@ -72,7 +72,7 @@ std::size_t requiredFrameBytes(const RawFrame& frame) {
 
 namespace {
 
-Result<bool> checkFrame(const RawFrame& frame) {
+Result<void> checkFrame(const RawFrame& frame) {
     if (frame.width <= 0 || frame.height <= 0) return Error{"frame has no pixels (" + describe(frame) + ")"};
     if (frame.format == PixelFormat::Yuyv && frame.width % 2 != 0) {
         return Error{"YUYV frame width " + std::to_string(frame.width) + " is odd"};
@@ -92,14 +92,14 @@ Result<bool> checkFrame(const RawFrame& frame) {
         }
     }
 
-    return true;
+    return {};
 }
 
 }  // namespace
 
-Result<bool> decodeFrame(const RawFrame& frame, ImageView<Rgba8> out, int stride) {
+Result<void> decodeFrame(const RawFrame& frame, ImageView<Rgba8> out, int stride) {
     if (stride < 1) return Error{"decode stride " + std::to_string(stride) + " is below 1"};
-    if (Result<bool> valid = checkFrame(frame); !valid) return valid;
+    if (Result<void> valid = checkFrame(frame); !valid) return valid;
     if (out.width() != frame.width / stride || out.height() != frame.height / stride) {
         return Error{"frame is " + std::to_string(frame.width) + "x" + std::to_string(frame.height) + ", every " +
                      std::to_string(stride) + ". pixel of it is " + std::to_string(frame.width / stride) + "x" +
@@ -125,7 +125,7 @@ Result<bool> decodeFrame(const RawFrame& frame, ImageView<Rgba8> out, int stride
                     row[x] = rgb ? Rgba8{pixel[0], pixel[1], pixel[2], 255} : Rgba8{pixel[2], pixel[1], pixel[0], 255};
                 }
             }
-            return true;
+            return {};
         }
         case PixelFormat::Yuyv: {
             for (int y = 0; y < out.height(); ++y) {
@@ -137,7 +137,7 @@ Result<bool> decodeFrame(const RawFrame& frame, ImageView<Rgba8> out, int stride
                     row[x] = yuvToRgb(pair[2 * (px % 2)], pair[1], pair[3], fullRange);
                 }
             }
-            return true;
+            return {};
         }
         case PixelFormat::Nv12: {
             const std::uint8_t* chroma = bytes + rowStride * static_cast<std::size_t>(frame.height);
@@ -150,12 +150,12 @@ Result<bool> decodeFrame(const RawFrame& frame, ImageView<Rgba8> out, int stride
                     row[x] = yuvToRgb(luma[px], cbcr[2 * (px / 2)], cbcr[2 * (px / 2) + 1], fullRange);
                 }
             }
-            return true;
+            return {};
         }
         case PixelFormat::Mjpeg: {
             if (frame.bytes.empty()) return Error{"empty MJPEG frame"};
             Result<cv::Mat> decoded = decodeImageBytes(frame.bytes, cv::IMREAD_COLOR);
-            if (!decoded) return Error{"corrupt MJPEG frame (" + std::to_string(frame.bytes.size()) + " bytes): " + decoded.error()};
+            if (!decoded) return Error{"corrupt MJPEG frame (" + std::to_string(frame.bytes.size()) + " bytes)", decoded.failure()};
             const cv::Mat& bgr = decoded.value();
             if (bgr.cols != frame.width || bgr.rows != frame.height || bgr.type() != CV_8UC3) {
                 return Error{"MJPEG frame decodes to " + std::to_string(bgr.cols) + "x" + std::to_string(bgr.rows) +
@@ -169,7 +169,7 @@ Result<bool> decodeFrame(const RawFrame& frame, ImageView<Rgba8> out, int stride
                     row[x] = {pixel[2], pixel[1], pixel[0], 255};
                 }
             }
-            return true;
+            return {};
         }
     }
     return Error{"unknown pixel format"};

@@ -39,6 +39,6 @@ std::size_t requiredFrameBytes(const RawFrame& frame);
 // resolve (camera/stitch.h). A frame shorter than its format and size need, a stride smaller than a row, a size
 // that does not match `out`, or an MJPEG stream OpenCV cannot decode is an error that says which; nothing is
 // written past the frame's bytes. Only MJPEG allocates (in OpenCV; it decodes the whole frame).
-Result<bool> decodeFrame(const RawFrame& frame, ImageView<Rgba8> out, int stride = 1);
+Result<void> decodeFrame(const RawFrame& frame, ImageView<Rgba8> out, int stride = 1);
 
 }  // namespace glint::camera

@@ -15,7 +15,7 @@ int maxCode(const Rgba8& pixel) { return std::max({pixel.r, pixel.g, pixel.b}); 
 
 
 
-Result<bool> checkTimes(std::size_t count, const auto& exposureSeconds) {
+Result<void> checkTimes(std::size_t count, const auto& exposureSeconds) {
     if (count == 0) return Error{"HDR merge needs at least one exposure"};
     if (count > kMaxExposures) {
         return Error{"HDR merge takes at most " + std::to_string(kMaxExposures) + " exposures, got " + std::to_string(count)};
@@ -26,7 +26,7 @@ Result<bool> checkTimes(std::size_t count, const auto& exposureSeconds) {
             return Error{"exposure " + std::to_string(i) + " has exposure time " + std::to_string(seconds) + " s"};
         }
     }
-    return true;
+    return {};
 }
 
 // Per exposure, shortest first: the hat weight times the exposure time, and that times f^-1(Z) / t, per code. The
@@ -113,7 +113,7 @@ struct MergeTables {
 Result<MergeStats> mergeExposures(std::span<const Exposure> exposures, const InverseResponse& response,
                                   const MergeSettings& settings, MutableRadianceView out) {
     const auto seconds = [&](std::size_t i) { return exposures[i].exposureSeconds; };
-    if (Result<bool> valid = checkTimes(exposures.size(), seconds); !valid) return Error{valid.error()};
+    if (Result<void> valid = checkTimes(exposures.size(), seconds); !valid) return valid.failure();
     for (std::size_t i = 0; i < exposures.size(); ++i) {
         const Exposure& exposure = exposures[i];
         if (exposure.frame.width() != out.width() || exposure.frame.height() != out.height()) {

@@ -79,7 +79,7 @@ Result<InverseResponse> responseFromSpec(const std::string& spec) {
         return InverseResponse::gamma(exponent);
     }
     Result<ResponseProfile> profile = loadResponseProfile(spec);
-    if (!profile) return Error{profile.error()};
+    if (!profile) return profile.failure();
     return std::move(profile.value().response);
 }
 
@@ -98,12 +98,12 @@ Result<ResponseProfile> loadResponseProfile(const std::string& path) {
 Result<ResponseProfile> parseResponseProfile(const std::string& text, const std::string& name) {
     const std::string where = "camera profile '" + name + "'";
     Result<YAML::Node> root = parseYamlMap(text);
-    if (!root) return Error{"cannot read " + where + ": " + root.error()};
+    if (!root) return Error{"cannot read " + where, root.failure()};
     try {
         const YAML::Node& storage = root.value();
         if (!isPresent(storage["inverse_response"])) return Error{where + " has no 'inverse_response' matrix"};
         Result<YamlMatrix> matrix = readYamlMatrix(storage["inverse_response"], where + ": 'inverse_response'");
-        if (!matrix) return Error{matrix.error()};
+        if (!matrix) return matrix.failure();
         const YamlMatrix& table = matrix.value();
         if (table.rows != kCodes || (table.cols != 3 && table.cols != 1)) {
             return Error{where + ": 'inverse_response' is " + std::to_string(table.rows) + "x" + std::to_string(table.cols) +
@@ -119,17 +119,17 @@ Result<ResponseProfile> parseResponseProfile(const std::string& text, const std:
             }
         }
         Result<InverseResponse> response = InverseResponse::fromTable(values, "profile '" + name + "'");
-        if (!response) return Error{response.error()};
+        if (!response) return response.failure();
         ResponseProfile profile{std::move(response.value()), {}, {}};
         for (auto [key, field] : {std::pair{"camera", &profile.camera}, std::pair{"method", &profile.method}}) {
             if (!isPresent(storage[key])) continue;
             Result<std::string> value = readYamlString(storage[key], where + ": '" + key + "'");
-            if (!value) return Error{value.error()};
+            if (!value) return value.failure();
             *field = value.value();
         }
         return profile;
     } catch (const YAML::Exception& exception) {
-        return Error{"cannot read " + where + ": " + describeYamlException(exception)};
+        return Error{"cannot read " + where, Error{describeYamlException(exception)}};
     }
 }
 
@@ -156,7 +156,7 @@ Result<bool> saveResponseProfile(const std::string& path, const ResponseProfile&
         storage.release();
         return true;
     } catch (const cv::Exception& exception) {
-        return Error{"cannot write camera profile '" + path + "': " + exception.what()};
+        return Error{"cannot write camera profile '" + path + "'", Error{exception.what()}};
     }
 }
 

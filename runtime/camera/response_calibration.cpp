@@ -102,7 +102,7 @@ Result<InverseResponse> calibrateResponse(std::span<const CalibrationExposure> b
             }
         }
     } catch (const cv::Exception& exception) {
-        return Error{std::string("response calibration failed: ") + exception.what()};
+        return Error{"response calibration failed", Error{exception.what()}};
     }
     return InverseResponse::fromTable(curve, "debevec-malik");
 }

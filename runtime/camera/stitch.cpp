@@ -225,7 +225,7 @@ Stitcher::Footprint Stitcher::footprint(const CameraGrid& grid, const CameraTap&
 
 const CameraGrid& Stitcher::grid(CameraFacing facing) const { return facing == CameraFacing::Front ? front_.grid : back_.grid; }
 
-Result<bool> Stitcher::gather(RadianceView front, RadianceView back) {
+Result<void> Stitcher::gather(RadianceView front, RadianceView back) {
     const CameraModel& f = settings_.front;
     if (front.width() != f.width() || front.height() != f.height()) {
         return Error{"front image is " + sizeText(front.width(), front.height()) + ", the front camera is " +
@@ -251,7 +251,7 @@ Result<bool> Stitcher::gather(RadianceView front, RadianceView back) {
     };
     pick(front, front_);
     if (settings_.back) pick(back, back_);
-    return true;
+    return {};
 }
 
 void Stitcher::prepare(CameraSamples front, CameraSamples back) {
@@ -417,27 +417,27 @@ void Stitcher::stitch(CameraSamples front, CameraSamples back, MutableRadianceVi
     Loops::baseline(*this, front, back, equirectMap, dual);
 }
 
-Result<bool> Stitcher::stitchDual(RadianceView front, RadianceView back, MutableRadianceView dual) {
+Result<void> Stitcher::stitchDual(RadianceView front, RadianceView back, MutableRadianceView dual) {
     const int height = settings_.dualHeight;
     if (height == 0) return Error{"the stitcher is built without a dual map"};
     if (dual.width() != 2 * height || dual.height() != height) {
         return Error{"dual map is " + sizeText(dual.width(), dual.height()) + ", the stitcher is built for " +
                      sizeText(2 * height, height)};
     }
-    if (Result<bool> gathered = gather(front, back); !gathered) return gathered;
+    if (Result<void> gathered = gather(front, back); !gathered) return gathered;
     stitchDual(front_.gathered.data(), settings_.back ? back_.gathered.data() : nullptr, dual);
-    return true;
+    return {};
 }
 
-Result<bool> Stitcher::stitchEquirect(RadianceView front, RadianceView back, MutableRadianceView equirectMap) {
+Result<void> Stitcher::stitchEquirect(RadianceView front, RadianceView back, MutableRadianceView equirectMap) {
     const int width = settings_.equirectWidth;
     if (equirectMap.width() != width || equirectMap.height() != width / 2) {
         return Error{"equirect map is " + sizeText(equirectMap.width(), equirectMap.height()) +
                      ", the stitcher is built for " + sizeText(width, width / 2)};
     }
-    if (Result<bool> gathered = gather(front, back); !gathered) return gathered;
+    if (Result<void> gathered = gather(front, back); !gathered) return gathered;
     stitchEquirect(front_.gathered.data(), settings_.back ? back_.gathered.data() : nullptr, equirectMap);
-    return true;
+    return {};
 }
 
 }  // namespace glint::camera

@@ -91,8 +91,8 @@ public:
     void stitch(CameraSamples front, CameraSamples back, MutableRadianceView equirect, MutableRadianceView dual);
     // From whole radiance images at the cameras' sizes (`back` empty when the rig has none). The views must match
     // the configured sizes; otherwise nothing is written and the error says which.
-    Result<bool> stitchDual(RadianceView front, RadianceView back, MutableRadianceView dual);
-    Result<bool> stitchEquirect(RadianceView front, RadianceView back, MutableRadianceView equirect);
+    Result<void> stitchDual(RadianceView front, RadianceView back, MutableRadianceView dual);
+    Result<void> stitchEquirect(RadianceView front, RadianceView back, MutableRadianceView equirect);
 
     const StitchSettings& settings() const { return settings_; }
 
@@ -112,7 +112,7 @@ private:
     };
     static Footprint footprint(const CameraGrid& grid, const CameraTap& tap);
     void prepare(CameraSamples front, CameraSamples back);
-    Result<bool> gather(RadianceView front, RadianceView back);
+    Result<void> gather(RadianceView front, RadianceView back);
     // The blur fill's share of a tap whose bilinear read is `value`.
     glm::vec3 blurFill(const CameraState& state, const CameraTap& tap, glm::vec3 value) const;
     struct Loops;

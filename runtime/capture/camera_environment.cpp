@@ -16,19 +16,19 @@ Result<std::unique_ptr<RigSource>> openRigSource(const SourceSpec& spec) {
     switch (spec.kind) {
         case SourceKind::Faults: {
             Result<std::vector<FaultEvent>> plan = parseFaultPlan(spec.faultPlan);
-            if (!plan) return spec.error(plan.error());
+            if (!plan) return spec.error(plan.failure());
             Result<std::unique_ptr<RigSource>> inner = openRigSource(*spec.inner);
             if (!inner) return inner;
             return std::unique_ptr<RigSource>(std::make_unique<FaultInjectingRig>(std::move(inner.value()), std::move(plan.value())));
         }
         case SourceKind::Virtual: {
             Result<std::unique_ptr<VirtualRig>> rig = VirtualRig::open(spec);
-            if (!rig) return Error{rig.error()};
+            if (!rig) return rig.failure();
             return std::unique_ptr<RigSource>(std::move(rig.value()));
         }
         case SourceKind::Frames: {
             Result<std::unique_ptr<FrameSetSource>> rig = FrameSetSource::open(spec);
-            if (!rig) return Error{rig.error()};
+            if (!rig) return rig.failure();
             return std::unique_ptr<RigSource>(std::move(rig.value()));
         }
         case SourceKind::Video:
@@ -42,23 +42,23 @@ Result<std::unique_ptr<RigSource>> openRigSource(const SourceSpec& spec) {
 
 Result<std::unique_ptr<RigSource>> openRigSource(const std::string& sourceSpec) {
     Result<SourceSpec> spec = parseSourceSpec(sourceSpec);
-    if (!spec) return Error{spec.error()};
+    if (!spec) return spec.failure();
     return openRigSource(spec.value());
 }
 
 Result<camera::PipelineSettings> pipelineSettingsFor(const SourceSpec& given, const RigSource& rig) {
     const SourceSpec& spec = given.rig();
     Result<int> map = spec.intOption("map", 256, 16, 4096);
-    if (!map) return Error{map.error()};
+    if (!map) return map.failure();
     if (map.value() % 2 != 0) return spec.error("map width must be even");
     camera::PipelineSettings settings = camera::environmentPipelineSettings(rig.rig(), map.value());
     Result<camera::FillMethod> fill = camera::parseFillMethod(spec.option("fill").value_or("mirror"));
-    if (!fill) return spec.error(fill.error());
+    if (!fill) return spec.error(fill.failure());
     settings.fill = fill.value();
     const std::optional<std::string> profile = spec.option("profile") ? spec.option("profile") : rig.responseProfile();
     if (profile) {
         Result<camera::InverseResponse> response = camera::responseFromSpec(*profile);
-        if (!response) return spec.error(response.error());
+        if (!response) return spec.error(response.failure());
         settings.frontResponse = response.value();
         settings.backResponse = response.value();
     }
@@ -75,11 +75,11 @@ CameraEnvironmentSource::CameraEnvironmentSource(std::unique_ptr<RigSource> rig,
 
 Result<EnvironmentCapture> CameraEnvironmentSource::capture() {
     Result<camera::RigFrames> frames = rig_->grab();
-    if (!frames) return Error{frames.error()};
+    if (!frames) return frames.failure();
     EnvironmentCapture captured;
     captured.equirect = RadianceImage(pipeline_.settings().equirectWidth, pipeline_.settings().equirectWidth / 2);
     Result<camera::PipelineStats> stats = pipeline_.process(frames.value(), captured.equirect.view(), MutableRadianceView());
-    if (!stats) return Error{stats.error()};
+    if (!stats) return stats.failure();
     stats_ = stats.value();
     for (int y = 0; y < captured.equirect.height(); ++y) {
         for (int x = 0; x < captured.equirect.width(); ++x) {
@@ -98,17 +98,17 @@ Result<EnvironmentCapture> CameraEnvironmentSource::capture() {
 
 Result<std::unique_ptr<CameraEnvironmentSource>> openCameraEnvironmentSource(const SourceSpec& spec) {
     Result<std::unique_ptr<RigSource>> rig = openRigSource(spec);
-    if (!rig) return Error{rig.error()};
+    if (!rig) return rig.failure();
     Result<camera::PipelineSettings> settings = pipelineSettingsFor(spec, *rig.value());
-    if (!settings) return Error{settings.error()};
+    if (!settings) return settings.failure();
     Result<camera::CameraPipeline> pipeline = camera::CameraPipeline::build(settings.value());
-    if (!pipeline) return spec.error(pipeline.error());
+    if (!pipeline) return spec.error(pipeline.failure());
     return std::make_unique<CameraEnvironmentSource>(std::move(rig.value()), std::move(pipeline.value()), spec.text);
 }
 
 Result<std::unique_ptr<CameraEnvironmentSource>> openCameraEnvironmentSource(const std::string& sourceSpec) {
     Result<SourceSpec> spec = parseSourceSpec(sourceSpec);
-    if (!spec) return Error{spec.error()};
+    if (!spec) return spec.failure();
     return openCameraEnvironmentSource(spec.value());
 }
 

@@ -20,14 +20,14 @@ Result<std::unique_ptr<FrameSetSource>> FrameSetSource::open(const SourceSpec& s
     if (!fs::is_directory(directory, ignored)) return Error{"recorded frames '" + directory + "': no such directory"};
     if (!fs::is_regular_file(manifestPath, ignored)) return Error{"recorded frames '" + directory + "': no manifest.yml"};
     Result<int> loop = spec.intOption("loop", 1, 0, 1);
-    if (!loop) return Error{loop.error()};
+    if (!loop) return loop.failure();
 
     std::ifstream file(manifestPath, std::ios::binary);
     std::ostringstream text;
     text << file.rdbuf();
     if (file.bad()) return Error{"manifest '" + manifestPath.string() + "': the file could not be read"};
     Result<FrameManifest> manifest = parseFrameManifest(text.str(), manifestPath.string());
-    if (!manifest) return Error{manifest.error()};
+    if (!manifest) return manifest.failure();
 
     std::unique_ptr<FrameSetSource> source(new FrameSetSource);
     source->directory_ = directory;
@@ -54,7 +54,7 @@ Result<camera::RigFrames> FrameSetSource::grab() {
     for (const ManifestFrame& frameEntry : entry.frames) {
         const std::string path = (fs::path(directory_) / frameEntry.file).string();
         Result<Rgba8Image> image = readImage8(path);
-        if (!image) return Error{"recorded frame: " + image.error()};
+        if (!image) return image.failure().in("recorded frame");
         const Rgba8Image& pixels = image.value();
         camera::RawFrame frame;
         frame.format = camera::PixelFormat::Rgb24;
@@ -106,7 +106,7 @@ Result<int> recordFrameSet(RigSource& source, const std::string& directory, int 
             if (!grabbed) {
                 storage << "]";
                 storage.release();
-                return Error{"record: grab " + std::to_string(i) + " failed: " + grabbed.error()};
+                return Error{"grab " + std::to_string(i) + " failed", grabbed.failure()}.in("record");
             }
             const camera::RigFrames& frames = grabbed.value();
             const glm::quat q = frames.capturedAt.deviceToWorld();
@@ -117,10 +117,10 @@ Result<int> recordFrameSet(RigSource& source, const std::string& directory, int 
                 for (std::size_t e = 0; e < list->size(); ++e) {
                     const camera::RawFrame& frame = (*list)[e];
                     decoded = Rgba8Image(frame.width, frame.height);
-                    if (Result<bool> ok = camera::decodeFrame(frame, decoded.view()); !ok) {
+                    if (Result<void> ok = camera::decodeFrame(frame, decoded.view()); !ok) {
                         storage << "]" << "}" << "]";
                         storage.release();
-                        return Error{"record: grab " + std::to_string(i) + ": " + ok.error()};
+                        return ok.failure().in("grab " + std::to_string(i)).in("record");
                     }
                     cv::Mat bgr(frame.height, frame.width, CV_8UC3);
                     for (int y = 0; y < frame.height; ++y)

@@ -67,7 +67,7 @@ public:
         if (manager_) manager_->stop();
     }
 
-    Result<bool> open(const SourceSpec& spec) {
+    Result<void> open(const SourceSpec& spec) {
         description_ = spec.text;
         Result<std::pair<int, int>> size = spec.sizeOption("size", {640, 480});
         Result<int> bracket = spec.intOption("bracket", 2, 1, camera::kMaxExposures);
@@ -77,14 +77,14 @@ public:
         Result<int> timeout = spec.intOption("timeout", 2000, 10, 60000);
         Result<double> frontFov = spec.doubleOption("front-fov", camera::kDefaultFrontFovDegrees, 1.0, 179.0);
         Result<double> backFov = spec.doubleOption("back-fov", camera::kDefaultBackFovDegrees, 1.0, 179.0);
-        if (!size) return Error{size.error()};
-        if (!bracket) return Error{bracket.error()};
-        if (!stops) return Error{stops.error()};
-        if (!exposure) return Error{exposure.error()};
-        if (!gain) return Error{gain.error()};
-        if (!timeout) return Error{timeout.error()};
-        if (!frontFov) return Error{frontFov.error()};
-        if (!backFov) return Error{backFov.error()};
+        if (!size) return size.failure();
+        if (!bracket) return bracket.failure();
+        if (!stops) return stops.failure();
+        if (!exposure) return exposure.failure();
+        if (!gain) return gain.failure();
+        if (!timeout) return timeout.failure();
+        if (!frontFov) return frontFov.failure();
+        if (!backFov) return backFov.failure();
         gain_ = gain.value();
         timeout_ = std::chrono::milliseconds(timeout.value());
 
@@ -125,16 +125,16 @@ public:
             for (int e = 0; e < exposures; ++e) {
                 seconds.push_back(exposure.value() * std::pow(2.0, exposures == 1 ? 0.0 : -stops.value() * (1.0 - double(e) / (exposures - 1))));
             }
-            Result<bool> opened = openCamera(chosen[i], size.value(), seconds);
+            Result<void> opened = openCamera(chosen[i], size.value(), seconds);
             if (!opened) return opened;
             LibcameraCamera& cam = *cameras_.back();
             Result<camera::CameraModel> model = camera::CameraModel::fromHorizontalFov(
                 isFront ? camera::CameraFacing::Front : camera::CameraFacing::Back, cam.width, cam.height,
                 isFront ? frontFov.value() : backFov.value());
-            if (!model) return Error{model.error()};
+            if (!model) return model.failure();
             (isFront ? rig_.front : rig_.back.emplace()) = model.value();
         }
-        return true;
+        return {};
     }
 
     Result<camera::RigFrames> grab() override {
@@ -173,7 +173,7 @@ public:
     const camera::RigDescription& rig() const override { return rig_; }
 
 private:
-    Result<bool> openCamera(const std::shared_ptr<libcamera::Camera>& handle, std::pair<int, int> size, std::vector<double> seconds) {
+    Result<void> openCamera(const std::shared_ptr<libcamera::Camera>& handle, std::pair<int, int> size, std::vector<double> seconds) {
         cameras_.push_back(std::make_unique<LibcameraCamera>());
         LibcameraCamera& cam = *cameras_.back();
         cam.camera = handle;
@@ -197,7 +197,7 @@ private:
             return Error{"libcamera camera '" + id + "': no usable stream configuration"};
         }
         Result<camera::PixelFormat> format = formatFor(config.pixelFormat);
-        if (!format) return Error{"libcamera camera '" + id + "': " + format.error()};
+        if (!format) return format.failure().in("libcamera camera '" + id + "'");
         if (handle->configure(cam.configuration.get()) != 0) return Error{"libcamera camera '" + id + "': configure failed"};
         cam.format = format.value();
         cam.width = static_cast<int>(config.size.width);
@@ -228,7 +228,7 @@ private:
         if (handle->start() != 0) return Error{"libcamera camera '" + id + "': start failed"};
         cam.started = true;
         for (std::unique_ptr<libcamera::Request>& request : cam.requests) queue(cam, request.get());
-        return true;
+        return {};
     }
 
     // Manual exposure per request: the runtime, not the camera's AE, chooses each frame's exposure. The request
@@ -304,7 +304,7 @@ bool libcameraAvailable() { return true; }
 
 Result<std::unique_ptr<RigSource>> openLibcameraRig(const SourceSpec& spec) {
     auto rig = std::make_unique<LibcameraRig>();
-    if (Result<bool> opened = rig->open(spec); !opened) return Error{opened.error()};
+    if (Result<void> opened = rig->open(spec); !opened) return opened.failure();
     return std::unique_ptr<RigSource>(std::move(rig));
 }
 

@@ -23,18 +23,18 @@ public:
         : description_(std::move(description)), device_(device), bracket_(bracket), stops_(stops),
           exposureSeconds_(exposureSeconds), settle_(settle) {}
 
-    Result<bool> addStream(const std::string& path, camera::CameraFacing facing, double fovDegrees) {
+    Result<void> addStream(const std::string& path, camera::CameraFacing facing, double fovDegrees) {
         streams_.push_back(std::make_unique<Stream>());
         Stream& stream = *streams_.back();
         stream.path = path;
         stream.facing = facing;
-        if (Result<bool> opened = openStream(stream); !opened) return opened;
+        if (Result<void> opened = openStream(stream); !opened) return opened;
         cv::Mat first;
-        if (Result<bool> read = readFrame(stream, first); !read) return read;
+        if (Result<void> read = readFrame(stream, first); !read) return read;
         Result<camera::CameraModel> model = camera::CameraModel::fromHorizontalFov(facing, first.cols, first.rows, fovDegrees);
-        if (!model) return Error{model.error()};
+        if (!model) return model.failure();
         (facing == camera::CameraFacing::Front ? rig_.front : rig_.back.emplace()) = model.value();
-        return true;
+        return {};
     }
 
     Result<camera::RigFrames> grab() override {
@@ -42,7 +42,7 @@ public:
         frames.sequence = sequence_++;
         for (const auto& stream : streams_) {
             if (!stream->capture.isOpened()) {
-                if (Result<bool> reopened = openStream(*stream); !reopened) return Error{reopened.error()};
+                if (Result<void> reopened = openStream(*stream); !reopened) return reopened.failure();
             }
             std::vector<camera::RawFrame>& list = stream->facing == camera::CameraFacing::Front ? frames.front : frames.back;
             const int exposures = stream->manualExposure && stream->facing == camera::CameraFacing::Front ? bracket_ : 1;
@@ -57,11 +57,11 @@ public:
                     }
                     cv::Mat discard;
                     for (int s = 0; s < settle_; ++s) {
-                        if (Result<bool> read = readFrame(*stream, discard); !read) return Error{read.error()};
+                        if (Result<void> read = readFrame(*stream, discard); !read) return read.failure();
                     }
                 }
                 cv::Mat image;
-                if (Result<bool> read = readFrame(*stream, image); !read) return Error{read.error()};
+                if (Result<void> read = readFrame(*stream, image); !read) return read.failure();
                 camera::RawFrame frame;
                 frame.format = camera::PixelFormat::Bgr24;
                 frame.width = image.cols;
@@ -85,7 +85,7 @@ public:
     const camera::RigDescription& rig() const override { return rig_; }
 
 private:
-    Result<bool> openStream(Stream& stream) {
+    Result<void> openStream(Stream& stream) {
         std::error_code ignored;
         if (!std::filesystem::exists(stream.path, ignored)) {
             return Error{device_ ? "V4L2 device '" + stream.path + "' does not exist (no camera connected?)"
@@ -104,10 +104,10 @@ private:
         } catch (const cv::Exception& exception) {
             return Error{"cannot open '" + stream.path + "': " + exception.what()};
         }
-        return true;
+        return {};
     }
 
-    Result<bool> readFrame(Stream& stream, cv::Mat& image) {
+    Result<void> readFrame(Stream& stream, cv::Mat& image) {
         try {
             if (!stream.capture.read(image) || image.empty()) {
                 if (!device_) {
@@ -126,10 +126,10 @@ private:
         return checkDepth(stream, image);
     }
 
-    static Result<bool> checkDepth(const Stream& stream, cv::Mat& image) {
+    static Result<void> checkDepth(const Stream& stream, cv::Mat& image) {
         if (image.type() == CV_8UC1) cv::merge(std::vector<cv::Mat>{image, image, image}, image);
         if (image.type() != CV_8UC3) return Error{"'" + stream.path + "' delivers frames that are not 8-bit colour"};
-        return true;
+        return {};
     }
 
     std::string description_;
@@ -160,9 +160,9 @@ Result<std::unique_ptr<RigSource>> openOpenCvRig(const SourceSpec& spec) {
         if (error) return Error{*error};
     }
     auto rig = std::make_unique<OpenCvRig>(spec.text, device, bracket.value(), stops.value(), exposure.value(), settle.value());
-    if (Result<bool> front = rig->addStream(paths[0], camera::CameraFacing::Front, frontFov.value()); !front) return Error{front.error()};
+    if (Result<void> front = rig->addStream(paths[0], camera::CameraFacing::Front, frontFov.value()); !front) return front.failure();
     if (paths.size() == 2) {
-        if (Result<bool> back = rig->addStream(paths[1], camera::CameraFacing::Back, backFov.value()); !back) return Error{back.error()};
+        if (Result<void> back = rig->addStream(paths[1], camera::CameraFacing::Back, backFov.value()); !back) return back.failure();
     }
     return std::unique_ptr<RigSource>(std::move(rig));
 }

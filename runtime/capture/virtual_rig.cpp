@@ -45,20 +45,20 @@ Result<std::unique_ptr<VirtualRig>> VirtualRig::open(const VirtualRigSettings& s
     if (settings.supersample < 1 || settings.supersample > 4) return Error{"virtual rig: supersample must be 1..4"};
     Result<camera::CameraModel> front = camera::CameraModel::fromHorizontalFov(camera::CameraFacing::Front, settings.width,
                                                                                settings.height, settings.frontFovDegrees);
-    if (!front) return Error{"virtual rig: " + front.error()};
+    if (!front) return front.failure().in("virtual rig");
     std::unique_ptr<VirtualRig> rig(new VirtualRig);
     rig->rig_.front = front.value();
     if (settings.backExposures > 0) {
         Result<camera::CameraModel> back = camera::CameraModel::fromHorizontalFov(camera::CameraFacing::Back, settings.width,
                                                                                   settings.height, settings.backFovDegrees);
-        if (!back) return Error{"virtual rig: " + back.error()};
+        if (!back) return back.failure().in("virtual rig");
         rig->rig_.back = back.value();
     }
     Result<std::function<double(double)>> encode = simulatedResponse(settings.response);
-    if (!encode) return Error{"virtual rig: " + encode.error()};
+    if (!encode) return encode.failure().in("virtual rig");
     rig->encode_ = std::move(encode.value());
     Result<RadianceImage> probe = loadEnvironmentImage(settings.probePath);
-    if (!probe) return Error{"virtual rig: " + probe.error()};
+    if (!probe) return probe.failure().in("virtual rig");
     rig->probe_ = std::move(probe.value());
     rig->settings_ = settings;
     rig->description_ = description.empty() ? "virtual:" + settings.probePath : std::move(description);
@@ -91,7 +91,7 @@ Result<std::unique_ptr<VirtualRig>> VirtualRig::open(const SourceSpec& spec) {
 #define GLINT_READ(field, call)                         \
     {                                                   \
         auto parsed = call;                             \
-        if (!parsed) return Error{parsed.error()};      \
+        if (!parsed) return parsed.failure();      \
         field = parsed.value();                         \
     }
     std::pair<int, int> size{settings.width, settings.height};

@@ -57,7 +57,7 @@ std::int32_t signed32(const std::uint8_t* bytes) { return static_cast<std::int32
 // those are bounded too: 65536 pixels a side, a tile of at most 2^24 pixels.
 constexpr std::int64_t kLongestSide = 65536;
 
-Result<bool> checkSizes(std::span<const std::uint8_t> bytes, const std::string& name, std::size_t at) {
+Result<void> checkSizes(std::span<const std::uint8_t> bytes, const std::string& name, std::size_t at) {
     if (name == "dataWindow") {
         const std::int64_t width = std::int64_t{signed32(bytes.data() + at + 8)} - signed32(bytes.data() + at) + 1;
         const std::int64_t height = std::int64_t{signed32(bytes.data() + at + 12)} - signed32(bytes.data() + at + 4) + 1;
@@ -73,12 +73,12 @@ Result<bool> checkSizes(std::span<const std::uint8_t> bytes, const std::string& 
                          ", more than 2^24 pixels or none"};
         }
     }
-    return true;
+    return {};
 }
 
 }  // namespace
 
-Result<bool> checkExrHeaders(std::span<const std::uint8_t> bytes) {
+Result<void> checkExrHeaders(std::span<const std::uint8_t> bytes) {
     if (bytes.size() < 8) return Error{"the OpenEXR header is truncated"};
     const std::uint32_t version = littleEndian32(bytes.data() + 4);
     const bool multipart = (version & 0x1000u) != 0;
@@ -113,12 +113,12 @@ Result<bool> checkExrHeaders(std::span<const std::uint8_t> bytes) {
                              std::to_string(size) + " bytes"};
             }
             if ((name == "dataWindow" && type == "box2i") || (name == "tiles" && type == "tiledesc")) {
-                if (Result<bool> sized = checkSizes(bytes, name, at); !sized) return sized;
+                if (Result<void> sized = checkSizes(bytes, name, at); !sized) return sized;
             }
             at += size;
         }
         // A single-part file has one header; a multi-part file ends its list of headers with an empty one.
-        if (!multipart || headerEmpty) return true;
+        if (!multipart || headerEmpty) return {};
     }
 }
 

@@ -17,6 +17,6 @@ inline bool isOpenExr(std::span<const std::uint8_t> bytes) {
 // it read what follows as another attribute. The walk holds every attribute of every header to both: its size
 // fits in the file and matches its type's layout. It also bounds the data window and the tile size, from which
 // OpenEXR sizes its buffers before it reads a pixel. The pixel data is OpenEXR's to check.
-Result<bool> checkExrHeaders(std::span<const std::uint8_t> bytes);
+Result<void> checkExrHeaders(std::span<const std::uint8_t> bytes);
 
 }  // namespace glint

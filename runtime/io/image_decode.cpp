@@ -38,7 +38,7 @@ Result<cv::Mat> decodeImageBytes(std::span<const std::uint8_t> bytes, int flags)
     if (bytes.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) return Error{"larger than 2 GiB"};
     if (isRadianceHdr(bytes)) return decodeRadianceHdr(bytes);
     if (isOpenExr(bytes)) {
-        if (Result<bool> headers = checkExrHeaders(bytes); !headers) return Error{headers.error()};
+        if (Result<void> headers = checkExrHeaders(bytes); !headers) return headers.failure();
     } else if (!isPng(bytes) && !isJpeg(bytes)) {
         // OpenCV would try every decoder it was built with (GDCM's DICOM reader takes seconds and gigabytes to
         // refuse some small files, found by fuzzing); Glint reads these four formats only.

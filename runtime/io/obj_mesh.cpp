@@ -52,7 +52,7 @@ Result<Mesh> parseObj(std::string_view text, const std::string& fileName) {
     int lineNumber = 0;
     std::size_t lineStart = 0;
     auto fail = [&](const std::string& message) {
-        return Error{fileName + ":" + std::to_string(lineNumber) + ": " + message};
+        return Error{message}.in(fileName + ":" + std::to_string(lineNumber));
     };
     while (lineStart <= text.size()) {
         const std::size_t lineEnd = std::min(text.find('\n', lineStart), text.size());

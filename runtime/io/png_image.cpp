@@ -24,7 +24,7 @@ Result<bool> writePng(const Rgba8Image& image, const std::string& path) {
         cv::cvtColor(rgba, encoded, opaque ? cv::COLOR_RGBA2BGR : cv::COLOR_RGBA2BGRA);
         if (!cv::imwrite(path, encoded, {cv::IMWRITE_PNG_COMPRESSION, 9})) return Error{"cannot write PNG '" + path + "'"};
     } catch (const cv::Exception& e) {
-        return Error{"cannot write PNG '" + path + "': " + e.what()};
+        return Error{"cannot write PNG '" + path + "'", Error{e.what()}};
     }
     return true;
 }
@@ -39,7 +39,7 @@ Result<Rgba8Image> readImage8(const std::string& path) {
 
 Result<Rgba8Image> decodeImage8(std::span<const std::uint8_t> bytes, const std::string& name) {
     Result<cv::Mat> decoded = decodeImageBytes(bytes, cv::IMREAD_UNCHANGED);
-    if (!decoded) return Error{"cannot read image '" + name + "': " + decoded.error()};
+    if (!decoded) return Error{"cannot read image '" + name + "'", decoded.failure()};
     const cv::Mat& bgra = decoded.value();
     if (bgra.depth() != CV_8U) return Error{"image '" + name + "' is not 8 bits per channel"};
     try {
@@ -56,7 +56,7 @@ Result<Rgba8Image> decodeImage8(std::span<const std::uint8_t> bytes, const std::
         }
         return image;
     } catch (const cv::Exception& e) {
-        return Error{"cannot read image '" + name + "': " + e.what()};
+        return Error{"cannot read image '" + name + "'", Error{e.what()}};
     }
 }
 

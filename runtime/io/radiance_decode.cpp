@@ -121,18 +121,18 @@ void storePixel(const std::uint8_t rgbe[4], float scale, float* bgr) {
     bgr[2] = static_cast<float>(rgbe[0]) * factor;
 }
 
-Result<bool> readFlatPixels(ByteReader& reader, std::size_t count, float scale, float* bgr) {
+Result<void> readFlatPixels(ByteReader& reader, std::size_t count, float scale, float* bgr) {
     std::uint8_t rgbe[4];
     for (std::size_t i = 0; i < count; ++i, bgr += 3) {
         if (!reader.read(rgbe, 4)) return Error{"the Radiance pixel data ends early"};
         storePixel(rgbe, scale, bgr);
     }
-    return true;
+    return {};
 }
 
 // One run-length scanline after its 4-byte start: each channel in turn, as runs (count > 128: one byte repeated
 // count - 128 times) and literals (count bytes).
-Result<bool> readRunLengthScanline(ByteReader& reader, int width, std::vector<std::uint8_t>& channels) {
+Result<void> readRunLengthScanline(ByteReader& reader, int width, std::vector<std::uint8_t>& channels) {
     for (int channel = 0; channel < 4; ++channel) {
         std::uint8_t* out = channels.data() + static_cast<std::size_t>(channel) * static_cast<std::size_t>(width);
         std::uint8_t* const end = out + width;
@@ -155,10 +155,10 @@ Result<bool> readRunLengthScanline(ByteReader& reader, int width, std::vector<st
             out += length;
         }
     }
-    return true;
+    return {};
 }
 
-Result<bool> readPixels(ByteReader& reader, const Header& header, cv::Mat& image) {
+Result<void> readPixels(ByteReader& reader, const Header& header, cv::Mat& image) {
     const float scale = static_cast<float>(1.0 / header.exposure);
     const int width = header.width;
     const std::size_t pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(header.height);
@@ -179,7 +179,7 @@ Result<bool> readPixels(ByteReader& reader, const Header& header, cv::Mat& image
             return Error{"a Radiance scanline claims " + std::to_string((start[2] << 8) | start[3]) + " pixels, expected " +
                          std::to_string(width)};
         }
-        if (Result<bool> read = readRunLengthScanline(reader, width, channels); !read) return read;
+        if (Result<void> read = readRunLengthScanline(reader, width, channels); !read) return read;
         for (int x = 0; x < width; ++x, bgr += 3) {
             const std::size_t w = static_cast<std::size_t>(width);
             const std::uint8_t rgbe[4] = {channels[static_cast<std::size_t>(x)], channels[w + static_cast<std::size_t>(x)],
@@ -187,7 +187,7 @@ Result<bool> readPixels(ByteReader& reader, const Header& header, cv::Mat& image
             storePixel(rgbe, scale, bgr);
         }
     }
-    return true;
+    return {};
 }
 
 }  // namespace
@@ -201,7 +201,7 @@ Result<cv::Mat> decodeRadianceHdr(std::span<const std::uint8_t> bytes) {
     if (!isRadianceHdr(bytes)) return Error{"not a Radiance file (no '#?RADIANCE' line)"};
     ByteReader reader(bytes);
     Result<Header> header = readHeader(reader);
-    if (!header) return Error{header.error()};
+    if (!header) return header.failure();
     const std::size_t width = static_cast<std::size_t>(header.value().width);
     const std::size_t height = static_cast<std::size_t>(header.value().height);
     // The smallest pixel data for this size: per scanline a 4-byte start and, per channel, one 2-byte run for
@@ -212,7 +212,7 @@ Result<cv::Mat> decodeRadianceHdr(std::span<const std::uint8_t> bytes) {
                      " pixels"};
     }
     cv::Mat image(header.value().height, header.value().width, CV_32FC3);
-    if (Result<bool> pixels = readPixels(reader, header.value(), image); !pixels) return Error{pixels.error()};
+    if (Result<void> pixels = readPixels(reader, header.value(), image); !pixels) return pixels.failure();
     return image;
 }
 

@@ -52,7 +52,7 @@ Result<double> readYamlNumber(const YAML::Node& node, const std::string& what, d
 
 Result<int> readYamlInteger(const YAML::Node& node, const std::string& what, int low, int high) {
     Result<double> value = readYamlNumber(node, what, low, high);
-    if (!value) return Error{value.error()};
+    if (!value) return value.failure();
     if (value.value() != std::floor(value.value())) return Error{what + " is " + shortNumber(value.value()) + ", not a whole number"};
     return static_cast<int>(value.value());
 }
@@ -69,7 +69,7 @@ Result<std::vector<double>> readYamlNumbers(const YAML::Node& node, const std::s
     for (std::size_t i = 0; i < node.size(); ++i) {
         Result<double> value = readYamlNumber(node[i], what + "[" + std::to_string(i) + "]",
                                               -std::numeric_limits<double>::max(), std::numeric_limits<double>::max());
-        if (!value) return Error{value.error()};
+        if (!value) return value.failure();
         values.push_back(value.value());
     }
     return values;
@@ -79,16 +79,16 @@ Result<YamlMatrix> readYamlMatrix(const YAML::Node& node, const std::string& wha
     if (!isPresent(node) || !node.IsMap()) return Error{what + " is missing or not a matrix"};
     YamlMatrix matrix;
     Result<int> rows = readYamlInteger(node["rows"], what + ": rows", 1, 1 << 20);
-    if (!rows) return Error{rows.error()};
+    if (!rows) return rows.failure();
     Result<int> cols = readYamlInteger(node["cols"], what + ": cols", 1, 1 << 20);
-    if (!cols) return Error{cols.error()};
+    if (!cols) return cols.failure();
     Result<std::string> type = readYamlString(node["dt"], what + ": dt");
-    if (!type) return Error{type.error()};
+    if (!type) return type.failure();
     if (type.value() != "f" && type.value() != "d") {
         return Error{what + ": dt is '" + type.value() + "', expected f or d (one channel of floats)"};
     }
     Result<std::vector<double>> values = readYamlNumbers(node["data"], what + ": data");
-    if (!values) return Error{values.error()};
+    if (!values) return values.failure();
     const std::size_t expected = static_cast<std::size_t>(rows.value()) * static_cast<std::size_t>(cols.value());
     if (values.value().size() != expected) {
         return Error{what + " declares " + std::to_string(rows.value()) + "x" + std::to_string(cols.value()) + " but holds " +

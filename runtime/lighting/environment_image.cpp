@@ -25,8 +25,8 @@ void enableOpenExr() {
     std::call_once(once, [] { setenv("OPENCV_IO_ENABLE_OPENEXR", "1", 0); });
 }
 
-Error readError(const std::string& path, const std::string& reason) {
-    return Error{"cannot read environment image '" + path + "': " + reason};
+Error readError(const std::string& path, Error reason) {
+    return Error{"cannot read environment image '" + path + "'", std::move(reason)};
 }
 
 // The sRGB decoding curve (IEC 61966-2-1), the default camera response of CONVENTIONS.md.
@@ -42,7 +42,7 @@ glm::vec3 rgbFromChannels(const float* pixel, int channels) {
 
 Result<RadianceImage> decode(const cv::Mat& mat, const std::string& name) {
     const int channels = mat.channels();
-    if (channels < 1 || channels > 4) return readError(name, std::to_string(channels) + " channels per pixel");
+    if (channels < 1 || channels > 4) return readError(name, Error{std::to_string(channels) + " channels per pixel"});
     const int depth = mat.depth();
     const bool displayReferred = depth == CV_8U || depth == CV_16U;
     cv::Mat values;
@@ -52,7 +52,7 @@ Result<RadianceImage> decode(const cv::Mat& mat, const std::string& name) {
         case CV_16F:
         case CV_32F:
         case CV_64F: mat.convertTo(values, CV_32F); break;
-        default: return readError(name, "unsupported pixel depth " + std::to_string(depth));
+        default: return readError(name, Error{"unsupported pixel depth " + std::to_string(depth)});
     }
     RadianceImage image(values.cols, values.rows);
     for (int y = 0; y < values.rows; ++y) {
@@ -80,27 +80,27 @@ Result<RadianceImage> decode(const cv::Mat& mat, const std::string& name) {
 
 Result<RadianceImage> loadEnvironmentImage(const std::string& path) {
     std::error_code status;
-    if (!std::filesystem::is_regular_file(path, status)) return readError(path, "no such file");
+    if (!std::filesystem::is_regular_file(path, status)) return readError(path, Error{"no such file"});
     std::ifstream file(path, std::ios::binary);
     const std::vector<std::uint8_t> bytes{std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
-    if (file.bad()) return readError(path, "the file could not be read");
+    if (file.bad()) return readError(path, Error{"the file could not be read"});
     return decodeEnvironmentImage(bytes, path);
 }
 
 Result<RadianceImage> decodeEnvironmentImage(std::span<const std::uint8_t> bytes, const std::string& name) {
     enableOpenExr();
     Result<cv::Mat> decoded = decodeImageBytes(bytes, cv::IMREAD_UNCHANGED);
-    if (!decoded) return readError(name, decoded.error());
+    if (!decoded) return readError(name, decoded.failure());
     try {
         return decode(decoded.value(), name);
     } catch (const cv::Exception& exception) {
-        return readError(name, exception.what());
+        return readError(name, Error{exception.what()});
     } catch (const std::exception& exception) {
-        return readError(name, exception.what());
+        return readError(name, Error{exception.what()});
     }
 }
 
-Result<bool> writeRadianceHdr(const std::string& path, RadianceView image) {
+Result<void> writeRadianceHdr(const std::string& path, RadianceView image) {
     if (image.empty()) return Error{"cannot write environment image '" + path + "': the image is empty"};
     try {
         cv::Mat bgr(image.height(), image.width(), CV_32FC3);
@@ -122,9 +122,9 @@ Result<bool> writeRadianceHdr(const std::string& path, RadianceView image) {
         file.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
         file.close();
         if (!file) return Error{"cannot write environment image '" + path + "': the file could not be written"};
-        return true;
+        return {};
     } catch (const cv::Exception& exception) {
-        return Error{"cannot write environment image '" + path + "': " + exception.what()};
+        return Error{"cannot write environment image '" + path + "'", Error{exception.what()}};
     }
 }
 

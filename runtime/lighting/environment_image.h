@@ -17,6 +17,6 @@ Result<RadianceImage> loadEnvironmentImage(const std::string& path);
 Result<RadianceImage> decodeEnvironmentImage(std::span<const std::uint8_t> bytes, const std::string& name);
 
 // Writes a Radiance .hdr file.
-Result<bool> writeRadianceHdr(const std::string& path, RadianceView image);
+Result<void> writeRadianceHdr(const std::string& path, RadianceView image);
 
 }  // namespace glint

@@ -23,7 +23,7 @@ private:
 Result<std::unique_ptr<EnvironmentSource>> openParsed(const SourceSpec& spec) {
     if (spec.camera()) {
         Result<std::unique_ptr<capture::CameraEnvironmentSource>> camera = capture::openCameraEnvironmentSource(spec);
-        if (!camera) return Error{camera.error()};
+        if (!camera) return camera.failure();
         return std::unique_ptr<EnvironmentSource>(std::move(camera.value()));
     }
     // The built-ins are generated at the probes' resolution so that they are filtered exactly as a real probe is.
@@ -31,7 +31,7 @@ Result<std::unique_ptr<EnvironmentSource>> openParsed(const SourceSpec& spec) {
     if (spec.kind == SourceKind::BuiltIn) builtIn = makeBuiltInEnvironment(spec.targets.front(), 1024, 512);
     if (spec.kind == SourceKind::BuiltIn && !builtIn) return spec.error("no such built-in environment");
     Result<RadianceImage> image = builtIn ? Result<RadianceImage>(std::move(*builtIn)) : loadEnvironmentImage(spec.targets.front());
-    if (!image) return Error{image.error()};
+    if (!image) return image.failure();
     return std::unique_ptr<EnvironmentSource>(std::make_unique<StaticEnvironmentSource>(spec.text, std::move(image.value())));
 }
 
@@ -39,15 +39,15 @@ Result<std::unique_ptr<EnvironmentSource>> openParsed(const SourceSpec& spec) {
 
 Result<std::unique_ptr<EnvironmentSource>> openEnvironmentSource(const std::string& sourceSpec) {
     Result<SourceSpec> spec = parseSourceSpec(sourceSpec);
-    if (!spec) return Error{spec.error()};
+    if (!spec) return spec.failure();
     return openParsed(spec.value());
 }
 
 Result<RadianceImage> readEnvironment(const std::string& sourceSpec) {
     Result<std::unique_ptr<EnvironmentSource>> source = openEnvironmentSource(sourceSpec);
-    if (!source) return Error{source.error()};
+    if (!source) return source.failure();
     Result<EnvironmentCapture> captured = source.value()->capture();
-    if (!captured) return Error{"environment source '" + sourceSpec + "': " + captured.error()};
+    if (!captured) return captured.failure().in("environment source '" + sourceSpec + "'");
     return std::move(captured.value().equirect);
 }
 

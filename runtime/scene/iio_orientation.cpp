@@ -41,12 +41,12 @@ Result<double> readNumber(const fs::path& file) {
 
 Result<glm::dvec3> readIioVector(const fs::path& deviceDirectory, const std::string& channel) {
     Result<double> scale = readNumber(deviceDirectory / ("in_" + channel + "_scale"));
-    if (!scale) return Error{scale.error()};
+    if (!scale) return scale.failure();
     glm::dvec3 vector(0.0);
     const char* axes[3] = {"x", "y", "z"};
     for (int i = 0; i < 3; ++i) {
         Result<double> raw = readNumber(deviceDirectory / ("in_" + channel + "_" + axes[i] + "_raw"));
-        if (!raw) return Error{raw.error()};
+        if (!raw) return raw.failure();
         vector[i] = raw.value() * scale.value();
     }
     return vector;
@@ -98,11 +98,11 @@ IioOrientation::IioOrientation(std::string spec, IioDevices devices, Complementa
 
 Result<Orientation> IioOrientation::sample(double seconds) {
     Result<glm::dvec3> accel = readIioVector(devices_.accelerometer, "accel");
-    if (!accel) return Error{spec_ + ": " + accel.error()};
+    if (!accel) return accel.failure().in(spec_);
     glm::dvec3 gyro(0.0);
     if (devices_.gyroscope) {
         Result<glm::dvec3> rates = readIioVector(*devices_.gyroscope, "anglvel");
-        if (!rates) return Error{spec_ + ": " + rates.error()};
+        if (!rates) return rates.failure().in(spec_);
         gyro = rates.value();
     }
     if (!lastSeconds_) {

@@ -106,9 +106,9 @@ Result<std::unique_ptr<Lighting>> Lighting::Builder::build() const {
                      std::to_string(specularLevels_) + " specular levels (the roughest level needs 4 texels)"};
     }
     Result<std::unique_ptr<EnvironmentSource>> source = openEnvironmentSource(sourceSpec_);
-    if (!source) return Error{source.error()};
+    if (!source) return source.failure();
     Result<EnvironmentCapture> environment = source.value()->capture();
-    if (!environment) return Error{"environment source '" + sourceSpec_ + "': " + environment.error()};
+    if (!environment) return environment.failure().in("environment source '" + sourceSpec_ + "'");
 
     auto state = std::make_unique<State>();
     state->sourceSpec = sourceSpec_;
@@ -161,12 +161,12 @@ Result<bool> Lighting::submitCameraFrames(const CameraFrames& frames) {
     camera::RigDescription rig;
     Result<camera::CameraModel> front = camera::CameraModel::fromHorizontalFov(
         camera::CameraFacing::Front, frames.front[0].width, frames.front[0].height, frames.frontFovDegrees);
-    if (!front) return Error{"camera frames: front camera: " + front.error()};
+    if (!front) return front.failure().in("front camera").in("camera frames");
     rig.front = front.value();
     if (!frames.back.empty()) {
         Result<camera::CameraModel> back = camera::CameraModel::fromHorizontalFov(
             camera::CameraFacing::Back, frames.back[0].width, frames.back[0].height, frames.backFovDegrees);
-        if (!back) return Error{"camera frames: back camera: " + back.error()};
+        if (!back) return back.failure().in("back camera").in("camera frames");
         rig.back = back.value();
     }
     const camera::PipelineSettings settings =
@@ -175,13 +175,13 @@ Result<bool> Lighting::submitCameraFrames(const CameraFrames& frames) {
     std::lock_guard lock(state_->cameraMutex);
     if (!state_->cameraPipeline || !sameRig(state_->cameraPipeline->settings(), settings)) {
         Result<camera::CameraPipeline> pipeline = camera::CameraPipeline::build(settings);
-        if (!pipeline) return Error{"camera frames: " + pipeline.error()};
+        if (!pipeline) return pipeline.failure().in("camera frames");
         state_->cameraPipeline = std::move(pipeline).value();
         state_->cameraEquirect = RadianceImage(settings.equirectWidth, settings.equirectWidth / 2);
     }
     Result<camera::PipelineStats> processed =
         state_->cameraPipeline->process(rigFrames, state_->cameraEquirect.view());
-    if (!processed) return Error{"camera frames: " + processed.error()};
+    if (!processed) return processed.failure().in("camera frames");
     submit(state_->cameraEquirect.view(), frames.capturedAt, camera::previewFrames(rigFrames));
     return true;
 }

@@ -9,7 +9,7 @@ namespace glint {
 namespace {
 
 Error lineError(const std::string& name, int line, const std::string& message) {
-    return Error{name + ":" + std::to_string(line) + ": " + message};
+    return Error{message}.in(name + ":" + std::to_string(line));
 }
 
 }  // namespace

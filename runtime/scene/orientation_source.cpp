@@ -71,18 +71,18 @@ Result<std::unique_ptr<OrientationSource>> openOrientationSource(const std::stri
                                                                  const OrientationSourceOptions& options) {
     if (startsWith(spec, "fixed:")) {
         Result<YawPitchRollDegrees> angles = parseYawPitchRoll(spec.substr(6));
-        if (!angles) return Error{"orientation source '" + spec + "': " + angles.error()};
+        if (!angles) return angles.failure().in("orientation source '" + spec + "'");
         return std::unique_ptr<OrientationSource>(
             std::make_unique<FixedOrientation>(spec, Orientation::fromYawPitchRoll(angles.value())));
     }
     if (startsWith(spec, "script:")) {
         Result<OrientationScript> script = OrientationScript::load(spec.substr(7));
-        if (!script) return Error{script.error()};
+        if (!script) return script.failure();
         return std::unique_ptr<OrientationSource>(std::make_unique<OrientationScript>(std::move(script.value())));
     }
     if (spec == "iio" || startsWith(spec, "iio:")) {
         Result<IioDevices> devices = spec == "iio" ? findIioDevices(options.iioRoot) : iioDevicesAt(spec.substr(4));
-        if (!devices) return Error{"orientation source '" + spec + "': " + devices.error()};
+        if (!devices) return devices.failure().in("orientation source '" + spec + "'");
         return std::unique_ptr<OrientationSource>(std::make_unique<IioOrientation>(spec, std::move(devices.value())));
     }
     return Error{"unknown orientation source '" + spec +

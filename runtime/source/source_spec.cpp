@@ -121,7 +121,7 @@ Result<SourceSpec> parseFaults(SourceSpec spec) {
     spec.faultPlan = spec.text.substr(kFaultsPrefix.size(), bar - kFaultsPrefix.size());
     const std::string innerText = spec.text.substr(bar + 1);
     Result<SourceSpec> inner = parseSourceSpec(innerText);
-    if (!inner) return Error{inner.error()};
+    if (!inner) return inner.failure();
     if (!inner.value().camera()) return spec.error("faults wrap a camera source, not '" + innerText + "'");
     spec.inner = std::make_shared<const SourceSpec>(std::move(inner.value()));
     return spec;
@@ -157,7 +157,9 @@ std::string SourceSpec::format() const {
     return formatted;
 }
 
-Error SourceSpec::error(const std::string& what) const { return Error{"source '" + text + "': " + what}; }
+Error SourceSpec::error(const std::string& what) const { return error(Error{what}); }
+
+Error SourceSpec::error(const Error& cause) const { return cause.in("source '" + text + "'"); }
 
 std::optional<std::string> SourceSpec::option(const std::string& key) const {
     for (const auto& [name, value] : options) {

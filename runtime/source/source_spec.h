@@ -51,8 +51,9 @@ struct SourceSpec {
     Result<double> doubleOption(const std::string& key, double fallback, double low, double high) const;
     // "WxH", sides in 8..8192
     Result<std::pair<int, int>> sizeOption(const std::string& key, std::pair<int, int> fallback) const;
-    // "source 'TEXT': WHAT": the prefix every message about this source carries.
+    // A failure of this source, placed at it: "source 'TEXT': WHAT", the place every message about a source names.
     Error error(const std::string& what) const;
+    Error error(const Error& cause) const;
 };
 
 Result<SourceSpec> parseSourceSpec(const std::string& text);

@@ -82,12 +82,12 @@ TEST(FrameDecode, MjpegRoundTripsAndCorruptStreamsAreErrors) {
     std::vector<std::uint8_t> encoded;
     ASSERT_TRUE(cv::imencode(".jpg", image, encoded));
     Rgba8Image out(32, 24);
-    Result<bool> decoded = camera::decodeFrame(frameOf(PixelFormat::Mjpeg, 32, 24, encoded), out.view());
+    Result<void> decoded = camera::decodeFrame(frameOf(PixelFormat::Mjpeg, 32, 24, encoded), out.view());
     ASSERT_TRUE(decoded.ok()) << decoded.error();
     EXPECT_NEAR(out.at(5, 5).r, 200, 3);
     EXPECT_NEAR(out.at(5, 5).b, 40, 3);
     std::vector<std::uint8_t> corrupt(encoded.size(), 0x5a);
-    Result<bool> bad = camera::decodeFrame(frameOf(PixelFormat::Mjpeg, 32, 24, corrupt), out.view());
+    Result<void> bad = camera::decodeFrame(frameOf(PixelFormat::Mjpeg, 32, 24, corrupt), out.view());
     ASSERT_FALSE(bad.ok());
     std::printf("corrupt MJPEG: %s\n", bad.error().c_str());
     std::vector<std::uint8_t> truncated(encoded.begin(), encoded.begin() + static_cast<std::ptrdiff_t>(encoded.size() / 3));
@@ -99,7 +99,7 @@ TEST(FrameDecode, MjpegRoundTripsAndCorruptStreamsAreErrors) {
 
 TEST(FrameDecode, ShortFramesAndBadStridesAreErrors) {
     Rgba8Image out(4, 4);
-    Result<bool> shortFrame = camera::decodeFrame(frameOf(PixelFormat::Rgb24, 4, 4, std::vector<std::uint8_t>(47)), out.view());
+    Result<void> shortFrame = camera::decodeFrame(frameOf(PixelFormat::Rgb24, 4, 4, std::vector<std::uint8_t>(47)), out.view());
     ASSERT_FALSE(shortFrame.ok());
     std::printf("short frame: %s\n", shortFrame.error().c_str());
     EXPECT_NE(shortFrame.error().find("short frame"), std::string::npos);

@@ -233,7 +233,7 @@ TEST(Stitch, WrongSizesAreErrorsThatNameTheCamera) {
     ASSERT_TRUE(stitcher.ok());
     const RadianceImage right(40, 30), wrong(20, 30);
     RadianceImage map(256, 128), small(64, 32);
-    Result<bool> result = stitcher.value().stitchEquirect(right.view(), wrong.view(), map.view());
+    Result<void> result = stitcher.value().stitchEquirect(right.view(), wrong.view(), map.view());
     ASSERT_FALSE(result.ok());
     EXPECT_NE(result.error().find("back"), std::string::npos) << result.error();
     EXPECT_FALSE(stitcher.value().stitchEquirect(right.view(), right.view(), small.view()).ok());
@@ -258,7 +258,7 @@ TEST(Stitch, WithoutADualMapTheEquirectIsTheSameAndTheGridsMayBeCoarser) {
     ASSERT_TRUE(withDual.value().stitchEquirect(front.view(), back.view(), a.view()).ok());
     ASSERT_TRUE(withoutDual.value().stitchEquirect(front.view(), back.view(), b.view()).ok());
     EXPECT_EQ(std::memcmp(a.data(), b.data(), sizeof(glm::vec3) * 256 * 128), 0);
-    const Result<bool> refused = withoutDual.value().stitchDual(front.view(), back.view(), dual.view());
+    const Result<void> refused = withoutDual.value().stitchDual(front.view(), back.view(), dual.view());
     ASSERT_FALSE(refused.ok());
     EXPECT_NE(refused.error().find("without a dual map"), std::string::npos) << refused.error();
 

@@ -2,6 +2,7 @@
 # The API tests use the public headers only and link libglint.so, so each declaration they reach must be
 # exported (GLINT_API).
 glint_add_test(embed_api_tests SOURCES api_test.cpp input_test.cpp image_test.cpp custom_widget_test.cpp context_loss_test.cpp
+  result_test.cpp
   LIBS glint_shared PkgConfig::EGL PkgConfig::GLESV2 LABELS embed)
 
 add_executable(embed_image_check embed_image_check.cpp)

@@ -43,13 +43,13 @@ Result<RadianceImage> readInput(const std::string& sourceSpec, InputLayout layou
     if (layout == InputLayout::Equirect) return readEnvironment(sourceSpec);
     // Only an image file holds a dual-hemisphere map: every other source delivers the equirect layout.
     Result<SourceSpec> spec = parseSourceSpec(sourceSpec);
-    if (!spec) return Error{spec.error()};
+    if (!spec) return spec.failure();
     if (spec.value().kind != SourceKind::Image) {
         return Error{"--from dual-hemisphere reads an image file, not the " + std::string(sourceKindName(spec.value().kind)) +
                      " source '" + sourceSpec + "'"};
     }
     Result<RadianceImage> dualMap = loadEnvironmentImage(sourceSpec);
-    if (!dualMap) return Error{dualMap.error()};
+    if (!dualMap) return dualMap.failure();
     const RadianceImage& dual = dualMap.value();
     if (dual.width() != 2 * dual.height()) {
         return Error{"dual-hemisphere image '" + sourceSpec + "' is " + sizeText(dual) +
@@ -60,13 +60,13 @@ Result<RadianceImage> readInput(const std::string& sourceSpec, InputLayout layou
     return equirectMap;
 }
 
-Result<bool> writeMap(const std::filesystem::path& directory, const std::string& name, const RadianceImage& image) {
+Result<void> writeMap(const std::filesystem::path& directory, const std::string& name, const RadianceImage& image) {
     const std::string path = (directory / name).string();
     progress("writing " + path + " (" + sizeText(image) + ")");
     return writeRadianceHdr(path, image.view());
 }
 
-Result<bool> writeSh9(const std::filesystem::path& directory, const SphericalHarmonics9& sh9) {
+Result<void> writeSh9(const std::filesystem::path& directory, const SphericalHarmonics9& sh9) {
     const std::string path = (directory / "sh9.txt").string();
     progress("writing " + path);
     std::ofstream file(path);
@@ -78,7 +78,7 @@ Result<bool> writeSh9(const std::filesystem::path& directory, const SphericalHar
     }
     file.close();
     if (!file) return Error{"cannot write '" + path + "'"};
-    return true;
+    return {};
 }
 
 int fail(const std::string& message) {
@@ -165,7 +165,7 @@ int bakeCommand(const std::vector<std::string>& arguments) {
           {"diffuse.hdr", &maps.diffuse},
           {"diffuse-sh9.hdr", &diffuseSh9},
           {"dcm-approx.hdr", &diffuseSeed}}) {
-        if (Result<bool> written = writeMap(directory, name, *image); !written) return fail(written.error());
+        if (Result<void> written = writeMap(directory, name, *image); !written) return fail(written.error());
     }
     const int lastLevel = static_cast<int>(maps.specular.size()) - 1;
     for (int level = 0; level <= lastLevel; ++level) {
@@ -175,12 +175,12 @@ int bakeCommand(const std::vector<std::string>& arguments) {
         progress("writing specular level " + std::to_string(level) + "/" + std::to_string(lastLevel) + " (roughness " +
                  roughness + ")...");
         const std::string name = "specular-" + std::to_string(level) + ".hdr";
-        if (Result<bool> written = writeMap(directory, name, maps.specular[static_cast<std::size_t>(level)]);
+        if (Result<void> written = writeMap(directory, name, maps.specular[static_cast<std::size_t>(level)]);
             !written) {
             return fail(written.error());
         }
     }
-    if (Result<bool> written = writeSh9(directory, maps.sh9); !written) return fail(written.error());
+    if (Result<void> written = writeSh9(directory, maps.sh9); !written) return fail(written.error());
     std::printf("baked %s into %s (%d specular levels)\n", sourceSpec.c_str(), directory.string().c_str(),
                 lastLevel + 1);
     return 0;

@@ -47,7 +47,7 @@ int calibrateCommand(const std::vector<std::string>& arguments) {
     std::vector<camera::CalibrationExposure> exposures;
     for (const camera::RawFrame& frame : bracket) {
         decoded.emplace_back(frame.width, frame.height);
-        if (Result<bool> ok = camera::decodeFrame(frame, decoded.back().view()); !ok) {
+        if (Result<void> ok = camera::decodeFrame(frame, decoded.back().view()); !ok) {
             std::fprintf(stderr, "glint calibrate: %s\n", ok.error().c_str());
             return 1;
         }

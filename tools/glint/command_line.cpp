@@ -91,7 +91,7 @@ Result<SnapshotRequest> sceneRequest(const ParsedArguments& args) {
     }
     if (const auto size = args.option("--size")) {
         Result<PixelSize> parsedSize = parseSize(*size);
-        if (!parsedSize) return Error{parsedSize.error()};
+        if (!parsedSize) return parsedSize.failure();
         request.size = parsedSize.value();
     }
     return request;

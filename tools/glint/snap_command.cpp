@@ -59,7 +59,7 @@ int snapCommand(const std::vector<std::string>& arguments) {
         }
         Result<std::unique_ptr<OrientationSource>> source = openOrientationSource(*spec);
         Result<Orientation> sampled =
-            source ? source.value()->sample(seconds) : Result<Orientation>(Error{source.error()});
+            source ? source.value()->sample(seconds) : Result<Orientation>(source.failure());
         if (!sampled) {
             std::fprintf(stderr, "glint snap: --orientation-source: %s\n", sampled.error().c_str());
             return 1;
