@@ -138,7 +138,8 @@ bool Ui::unregisterHandler(const std::string& name) { return tree_->behaviour.ha
 namespace {
 
 void layOut(UiTree& tree, PixelSize size) {
-    glint::layout(tree.root, {0.0f, 0.0f, static_cast<float>(size.width), static_cast<float>(size.height)});
+    const Rect available{0.0f, 0.0f, static_cast<float>(size.width), static_cast<float>(size.height)};
+    glint::layout(tree.root, available, *tree.text);
     tree.laidOutSize = size;
 }
 

@@ -1,7 +1,6 @@
 #include "layout.h"
 
 #include "custom_widget_type.h"
-#include "text/font_library.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,23 +8,16 @@
 namespace glint {
 namespace {
 
-// The shaped text's advance and line height, so labels fit their text.
-MeasuredSize textSize(const Widget& widget) {
-    const std::shared_ptr<FontLibrary> fonts = FontLibrary::shared();
-    if (!fonts || widget.text.empty()) return {0.0f, widget.fontSize * 1.25f};
-    const ShapedText shaped = fonts->shape(widget.text, static_cast<int>(std::lround(widget.fontSize)));
-    return {std::ceil(shaped.width), std::ceil(shaped.ascent + shaped.descent)};
-}
-
-// What a widget asks for when the markup gives it no size.
-MeasuredSize intrinsicSize(const Widget& widget) {
+// What a widget asks for when the markup gives it no size; labels fit their text.
+MeasuredSize intrinsicSize(const Widget& widget, const TextMeasurer& text) {
     switch (widget.kind) {
-        case WidgetKind::Button: return {std::max(160.0f, textSize(widget).width + 48.0f), 48.0f};
+        case WidgetKind::Button:
+            return {std::max(160.0f, text.measure(widget.text, widget.fontSize).width + 48.0f), 48.0f};
         case WidgetKind::Toggle: return {64.0f, 32.0f};
         case WidgetKind::Slider: return {240.0f, 32.0f};
         case WidgetKind::Model: return {160.0f, 160.0f};
         case WidgetKind::Image: return {128.0f, 128.0f};
-        case WidgetKind::Label: return textSize(widget);
+        case WidgetKind::Label: return text.measure(widget.text, widget.fontSize);
         case WidgetKind::Custom: return {widget.customType->width, widget.customType->height};
         default: return {0.0f, 0.0f};
     }
@@ -60,16 +52,16 @@ float alignedOffset(Alignment alignment, float space, float size) {
 
 }  // namespace
 
-MeasuredSize measure(const Widget& widget) {
+MeasuredSize measure(const Widget& widget, const TextMeasurer& text) {
     if (!widget.isContainer()) {
-        const MeasuredSize intrinsic = intrinsicSize(widget);
+        const MeasuredSize intrinsic = intrinsicSize(widget, text);
         return {fixedOrMeasured(widget.width, intrinsic.width), fixedOrMeasured(widget.height, intrinsic.height)};
     }
     MeasuredSize content;
     int visibleChildren = 0;
     for (const auto& child : widget.children) {
         if (!child->visible) continue;
-        const MeasuredSize size = measure(*child);
+        const MeasuredSize size = measure(*child, text);
         ++visibleChildren;
         if (isColumn(widget)) {
             content.width = std::max(content.width, size.width);
@@ -105,23 +97,25 @@ MeasuredSize measure(const Widget& widget) {
 
 namespace {
 
-MeasuredSize resolvedSize(const Widget& widget, float parentWidth, float parentHeight) {
-    const MeasuredSize measured = measure(widget);
+MeasuredSize resolvedSize(const Widget& widget, float parentWidth, float parentHeight, const TextMeasurer& text) {
+    const MeasuredSize measured = measure(widget, text);
     return {resolve(widget.width, parentWidth, measured.width), resolve(widget.height, parentHeight, measured.height)};
 }
 
-void place(Widget& widget, Rect frame);
+void place(Widget& widget, Rect frame, const TextMeasurer& text);
 
-void arrangeStack(const Widget& stack, const std::vector<Widget*>& children, Rect inner) {
+void arrangeStack(const Widget& stack, const std::vector<Widget*>& children, Rect inner, const TextMeasurer& text) {
     for (Widget* child : children) {
-        const MeasuredSize size = resolvedSize(*child, inner.width, inner.height);
-        place(*child, {inner.x + alignedOffset(stack.alignment, inner.width, size.width),
-                       inner.y + alignedOffset(stack.alignment, inner.height, size.height), size.width, size.height});
+        const MeasuredSize size = resolvedSize(*child, inner.width, inner.height, text);
+        place(*child,
+              {inner.x + alignedOffset(stack.alignment, inner.width, size.width),
+               inner.y + alignedOffset(stack.alignment, inner.height, size.height), size.width, size.height},
+              text);
     }
 }
 
 // Main axis: fixed and auto children take their size, fill children share what is left equally.
-void arrangeLine(const Widget& line, const std::vector<Widget*>& children, Rect inner) {
+void arrangeLine(const Widget& line, const std::vector<Widget*>& children, Rect inner, const TextMeasurer& text) {
     const bool column = isColumn(line);
     const float mainExtent = column ? inner.height : inner.width;
     const float crossExtent = column ? inner.width : inner.height;
@@ -133,7 +127,7 @@ void arrangeLine(const Widget& line, const std::vector<Widget*>& children, Rect 
         if (mainLength(*child).unit == Length::Unit::Fill) {
             ++fillCount;
         } else {
-            const MeasuredSize size = resolvedSize(*child, inner.width, inner.height);
+            const MeasuredSize size = resolvedSize(*child, inner.width, inner.height, text);
             used += column ? size.height : size.width;
         }
     }
@@ -141,19 +135,19 @@ void arrangeLine(const Widget& line, const std::vector<Widget*>& children, Rect 
 
     float cursor = column ? inner.y : inner.x;
     for (Widget* child : children) {
-        const MeasuredSize size = resolvedSize(*child, inner.width, inner.height);
+        const MeasuredSize size = resolvedSize(*child, inner.width, inner.height, text);
         const float mainSize = mainLength(*child).unit == Length::Unit::Fill ? fillShare
                                                                                : (column ? size.height : size.width);
         const float crossSize = column ? size.width : size.height;
         const float crossOffset = alignedOffset(line.alignment, crossExtent, crossSize);
         place(*child, column ? Rect{inner.x + crossOffset, cursor, crossSize, mainSize}
-                             : Rect{cursor, inner.y + crossOffset, mainSize, crossSize});
+                             : Rect{cursor, inner.y + crossOffset, mainSize, crossSize}, text);
         cursor += mainSize + line.spacing;
     }
 }
 
 // Equal-width columns; each row is as tall as its tallest cell; children align within their cells.
-void arrangeGrid(const Widget& grid, const std::vector<Widget*>& children, Rect inner) {
+void arrangeGrid(const Widget& grid, const std::vector<Widget*>& children, Rect inner, const TextMeasurer& text) {
     const int columns = std::max(grid.columns, 1);
     const float cellWidth =
         std::max(inner.width - grid.spacing * static_cast<float>(columns - 1), 0.0f) / static_cast<float>(columns);
@@ -162,20 +156,20 @@ void arrangeGrid(const Widget& grid, const std::vector<Widget*>& children, Rect 
         const std::size_t rowEnd = std::min(children.size(), rowStart + static_cast<std::size_t>(columns));
         float rowHeight = 0.0f;
         for (std::size_t i = rowStart; i < rowEnd; ++i) {
-            rowHeight = std::max(rowHeight, resolvedSize(*children[i], cellWidth, inner.height).height);
+            rowHeight = std::max(rowHeight, resolvedSize(*children[i], cellWidth, inner.height, text).height);
         }
         for (std::size_t i = rowStart; i < rowEnd; ++i) {
-            const MeasuredSize size = resolvedSize(*children[i], cellWidth, rowHeight);
+            const MeasuredSize size = resolvedSize(*children[i], cellWidth, rowHeight, text);
             const float cellX = inner.x + static_cast<float>(i - rowStart) * (cellWidth + grid.spacing);
             place(*children[i], {cellX + alignedOffset(grid.alignment, cellWidth, size.width),
                                  rowTop + alignedOffset(grid.alignment, rowHeight, size.height), size.width,
-                                 size.height});
+                                 size.height}, text);
         }
         rowTop += rowHeight + grid.spacing;
     }
 }
 
-void place(Widget& widget, Rect frame) {
+void place(Widget& widget, Rect frame, const TextMeasurer& text) {
     widget.frame = frame;
     if (!widget.isContainer()) return;
     const Rect inner{frame.x + widget.padding, frame.y + widget.padding,
@@ -188,19 +182,19 @@ void place(Widget& widget, Rect frame) {
     const bool stacked =
         widget.kind == WidgetKind::Stack || widget.kind == WidgetKind::GlassPanel || widget.kind == WidgetKind::Custom;
     if (stacked) {
-        arrangeStack(widget, visible, inner);
+        arrangeStack(widget, visible, inner, text);
     } else if (widget.kind == WidgetKind::Grid) {
-        arrangeGrid(widget, visible, inner);
+        arrangeGrid(widget, visible, inner, text);
     } else {
-        arrangeLine(widget, visible, inner);
+        arrangeLine(widget, visible, inner, text);
     }
 }
 
 }  // namespace
 
-void layout(Widget& widget, Rect available) {
-    const MeasuredSize size = resolvedSize(widget, available.width, available.height);
-    place(widget, {available.x, available.y, size.width, size.height});
+void layout(Widget& widget, Rect available, const TextMeasurer& text) {
+    const MeasuredSize size = resolvedSize(widget, available.width, available.height, text);
+    place(widget, {available.x, available.y, size.width, size.height}, text);
 }
 
 }  // namespace glint

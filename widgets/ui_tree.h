@@ -3,11 +3,13 @@
 #include <glint/Ui.h>
 
 #include "input.h"
+#include "text_measurer.h"
 #include "ui_behaviour.h"
 #include "widget.h"
 
 #include <glm/vec3.hpp>
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -26,6 +28,7 @@ struct UiTree {
     Widget root;  // a Stack covering the whole UI
     UiBehaviour behaviour;  // materials, data, bindings, handlers, states and transitions
     InputState input;       // hover, press, focus and drag (widgets/input.h)
+    std::shared_ptr<const TextMeasurer> text = bundledTextMeasurer();  // what layout measures labels with
     std::optional<PixelSize> laidOutSize;  // what Ui::layout last placed the widgets in; none before the first
 };
 

@@ -25,7 +25,7 @@ TEST(Layout, RowSharesLeftoverSpaceAmongFillChildren) {
     row.children.push_back(box(px(100), px(20)));
     row.children.push_back(box(fill(), px(20)));
     row.children.push_back(box(fill(), px(20)));
-    layout(row, {0, 0, 320, 50});
+    layout(row, {0, 0, 320, 50}, *bundledTextMeasurer());
     EXPECT_FLOAT_EQ(row.frame.width, 320);
     // 320 - 2*10 padding - 2*5 spacing - 100 fixed = 190, shared by two fill children.
     EXPECT_FLOAT_EQ(row.children[1]->frame.width, 95);
@@ -41,7 +41,7 @@ TEST(Layout, ColumnCentresChildrenOnTheCrossAxis) {
     column.width = fill();
     column.height = fill();
     column.children.push_back(box(px(200), px(64)));
-    layout(column, {0, 0, 320, 180});
+    layout(column, {0, 0, 320, 180}, *bundledTextMeasurer());
     EXPECT_FLOAT_EQ(column.children[0]->frame.x, 60);
     EXPECT_FLOAT_EQ(column.children[0]->frame.y, 0);
 }
@@ -55,7 +55,7 @@ TEST(Layout, AutoSizedContainersWrapTheirChildren) {
     column.children.push_back(box(px(50), px(10)));
     column.children.push_back(box(px(70), px(10)));
     column.children.back()->visible = false;  // invisible widgets take no space
-    const MeasuredSize size = measure(column);
+    const MeasuredSize size = measure(column, *bundledTextMeasurer());
     EXPECT_FLOAT_EQ(size.width, 58);
     EXPECT_FLOAT_EQ(size.height, 30);
 }
@@ -67,7 +67,7 @@ TEST(Layout, PercentagesResolveAgainstTheParent) {
     stack.width = fill();
     stack.height = fill();
     stack.children.push_back(box({Length::Unit::Percent, 50}, {Length::Unit::Percent, 25}));
-    layout(stack, {0, 0, 400, 200});
+    layout(stack, {0, 0, 400, 200}, *bundledTextMeasurer());
     EXPECT_FLOAT_EQ(stack.children[0]->frame.width, 200);
     EXPECT_FLOAT_EQ(stack.children[0]->frame.height, 50);
     EXPECT_FLOAT_EQ(stack.children[0]->frame.x, 200);
