@@ -45,10 +45,10 @@ std::optional<PropertyValue> PropertyReader::valueFor(const PropertyDescriptor& 
     expected.clear();
     std::optional<PropertyValue> value = parsePropertyValue(property, a.value, expected);
     if (!value) return std::nullopt;
-    if (property.name == "material" && !behaviour.material(a.value)) {
+    if (property.name == "material" && !behaviour.materials.find(a.value)) {
         expected.clear();
         sink.unresolved(Severity::Error, a.valueSite,
-                        "unknown material '" + a.value + "'" + didYouMean(a.value, behaviour.materialNames()),
+                        "unknown material '" + a.value + "'" + didYouMean(a.value, behaviour.materials.names()),
                         "material '" + a.value + "'");
         return std::nullopt;
     }

@@ -67,8 +67,8 @@ Result<bool> Ui::setProperty(const std::string& id, const std::string& name, con
     std::string expected;
     const std::optional<PropertyValue> parsed = parsePropertyValue(*descriptor, value, expected);
     if (!parsed) return Error{"invalid value '" + value + "' for '" + name + "' of '" + id + "': " + expected};
-    if (descriptor->name == "material" && !tree_->behaviour.material(value)) {
-        return Error{"unknown material '" + value + "'" + didYouMean(value, tree_->behaviour.materialNames())};
+    if (descriptor->name == "material" && !tree_->behaviour.materials.find(value)) {
+        return Error{"unknown material '" + value + "'" + didYouMean(value, tree_->behaviour.materials.names())};
     }
     setBaseProperty(*tree_, *widget, *descriptor, *parsed);
     return true;

@@ -102,6 +102,7 @@ public:
             readChildren(root, *tree);
         }
         if (sink_.hasErrors()) return nullptr;
+        tree->widgets = WidgetIndex(tree->root);
         visitWidgets(tree->root, [&](Widget& widget) { settleBehaviour(*tree, widget); });
         return tree;
     }
@@ -156,7 +157,7 @@ private:
                 widgets.push_back(&child);
             }
         }
-        tree.behaviour.materials = readMaterials(materials, sink_);
+        tree.behaviour.materials.defined = readMaterials(materials, sink_);
         DataDeclarations declarations = readData(data, sink_);
         tree.behaviour.data = std::move(declarations.declared);
         StyleSheet styleSheet;

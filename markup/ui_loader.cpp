@@ -5,7 +5,6 @@
 
 #include "include_expander.h"
 #include "ui_compiler.h"
-#include "widgets/bindings.h"
 #include "widgets/ui_files.h"
 #include "widgets/ui_tree.h"
 

@@ -116,6 +116,7 @@ std::unique_ptr<Widget> WidgetBuilder::buildWidget(const MarkupNode& element, co
     std::unique_ptr<Widget> widget =
         kind.custom ? makeCustomWidget(tree_.behaviour.widgetTypes.find(kind.custom->element)->definition())
                     : makeWidget(kind.kind);
+    widget->key = static_cast<WidgetKey>(widgetCount_);  // build() counted this widget: 1, 2, ... in build order
     checkNoText(element, sink_);
     const PropertyReader reader{tree_.behaviour, sink_};
 
@@ -142,7 +143,7 @@ std::unique_ptr<Widget> WidgetBuilder::buildWidget(const MarkupNode& element, co
     std::vector<Transition> transitions;
     for (const StyleRule* rule : styles_.matching(kind, id, classes)) {
         for (const PropertySetting& setting : rule->settings) {
-            if (setting.property->appliesTo(kind)) writeProperty(tree_, *widget, *setting.property, setting.value);
+            if (setting.property->appliesTo(kind)) writeProperty(tree_.behaviour.materials, *widget, *setting.property, setting.value);
         }
         std::vector<StateOverrides> ruleStates = rule->states;
         for (StateOverrides& state : ruleStates) {
@@ -153,7 +154,7 @@ std::unique_ptr<Widget> WidgetBuilder::buildWidget(const MarkupNode& element, co
         std::erase_if(ruleTransitions, [&](const Transition& t) { return !t.property->appliesTo(kind); });
         mergeTransitions(transitions, ruleTransitions);
     }
-    for (const PropertySetting& setting : own) writeProperty(tree_, *widget, *setting.property, setting.value);
+    for (const PropertySetting& setting : own) writeProperty(tree_.behaviour.materials, *widget, *setting.property, setting.value);
     for (const BindingRequest& request : bindings) bind(*widget, request);
     if (kind == WidgetKind::Image) {
         checkPicture(element, *widget, std::any_of(bindings.begin(), bindings.end(), [](const BindingRequest& b) {
@@ -190,7 +191,7 @@ std::unique_ptr<Widget> WidgetBuilder::buildWidget(const MarkupNode& element, co
     mergeTransitions(transitions, ownTransitions);
 
     if (!states.empty() || !transitions.empty()) {
-        WidgetBehaviour& behaviour = tree_.behaviour.widgets[widget.get()];
+        WidgetBehaviour& behaviour = tree_.behaviour.widgets[widget->key];
         behaviour.states = std::move(states);
         behaviour.transitions = std::move(transitions);
     }
@@ -248,8 +249,7 @@ void WidgetBuilder::bind(Widget& widget, const BindingRequest& request) {
                                      request.path + "' (" + typeDescription(declared->second) + ")");
         return;
     }
-    tree_.behaviour.bindings.push_back(
-        {&widget, request.property, request.path, isTwoWay(widget, *request.property)});
+    tree_.behaviour.bindings.push_back({widget.key, request.property, request.path, isTwoWay(widget, *request.property)});
 }
 
 // A picture is read when it is first drawn, and one that cannot be read is drawn as nothing; so that a typo shows

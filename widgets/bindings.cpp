@@ -1,9 +1,6 @@
 #include "bindings.h"
 
 #include "custom_widget_type.h"
-#include "events.h"
-#include "ui_tree.h"
-#include "widget_states.h"
 
 #include <algorithm>
 
@@ -64,22 +61,24 @@ std::optional<PropertyValue> toPropertyValue(const PropertyDescriptor& property,
     }
 }
 
-void connectBindings(UiTree& tree) {
-    UiBehaviour& behaviour = tree.behaviour;
-    for (const DataDeclaration& declaration : behaviour.data) behaviour.model->declare(declaration.path, declaration.initial);
-    for (const Binding& binding : behaviour.bindings) {
-        Widget& widget = *binding.widget;
+std::vector<DataModel::ObserverId> followBindings(BindingContext context) {
+    std::vector<DataModel::ObserverId> observers;
+    for (const Binding& binding : context.bindings) {
         const PropertyDescriptor& property = *binding.property;
-        auto follow = [&tree, &widget, &property](const DataValue& value, bool animate) {
-            if (auto shown = toPropertyValue(property, value)) setBaseProperty(tree, widget, property, *shown, animate);
+        auto follow = [states = context.states, &widgets = context.widgets, key = binding.widget, &property](
+                          const DataValue& value, bool animate) {
+            Widget* widget = widgets.find(key);
+            std::optional<PropertyValue> shown = toPropertyValue(property, value);
+            if (widget && shown) setBaseProperty(states, *widget, property, *shown, animate);
         };
-        if (const DataValue* current = behaviour.model->find(binding.path)) follow(*current, false);
-        behaviour.observers.push_back(
-            behaviour.model->observe(binding.path, [follow](const DataValue& value) { follow(value, true); }));
+        if (const DataValue* current = context.model.find(binding.path)) follow(*current, false);
+        observers.push_back(
+            context.model.observe(binding.path, [follow](const DataValue& value) { follow(value, true); }));
     }
+    return observers;
 }
 
-bool applyUserInput(UiTree& tree, Widget& widget, std::string_view propertyName, const PropertyValue& value) {
+bool applyUserInput(BindingContext context, Widget& widget, std::string_view propertyName, const PropertyValue& value) {
     const PropertyDescriptor* property = findProperty(classOf(widget), propertyName);
     if (!property || !widget.enabled || value.index() != property->get(widget).index()) return false;
     PropertyValue entered = value;
@@ -90,15 +89,13 @@ bool applyUserInput(UiTree& tree, Widget& widget, std::string_view propertyName,
     } else if (number && property->owner) {
         *number = std::clamp(*number, property->minimum, property->maximum);
     }
-    setBaseProperty(tree, widget, *property, entered);
-    for (const Binding& binding : tree.behaviour.bindings) {
-        if (binding.widget != &widget || binding.property != property || !binding.twoWay) continue;
-        if (const bool* on = std::get_if<bool>(&entered)) tree.behaviour.model->set(binding.path, *on);
-        if (const float* number = std::get_if<float>(&entered)) {
-            tree.behaviour.model->set(binding.path, static_cast<double>(*number));
-        }
+    setBaseProperty(context.states, widget, *property, entered);
+    for (const Binding& binding : context.bindings) {
+        if (binding.widget != widget.key || binding.property != property || !binding.twoWay) continue;
+        if (const bool* on = std::get_if<bool>(&entered)) context.model.set(binding.path, *on);
+        if (const float* number = std::get_if<float>(&entered)) context.model.set(binding.path, static_cast<double>(*number));
     }
-    dispatch(tree, widget, "change");
+    dispatch(context.events, widget, "change");
     return true;
 }
 

@@ -57,7 +57,7 @@ public:
     void surface(const SurfaceDraw& s) override {
         Material material = widget_.tint ? tinted(widget_.material, *widget_.tint) : widget_.material;
         if (!s.material.empty()) {
-            if (std::optional<Material> named = tree_.behaviour.material(s.material)) material = *named;
+            if (std::optional<Material> named = tree_.behaviour.materials.find(s.material)) material = *named;
         }
         if (s.tint) {
             const Material base = s.material.empty() ? widget_.material : material;

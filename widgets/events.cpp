@@ -1,7 +1,5 @@
 #include "events.h"
 
-#include "ui_tree.h"
-
 #include <array>
 
 namespace glint {
@@ -35,17 +33,17 @@ std::vector<std::string> HandlerRegistry::names() const {
 
 std::span<const std::string_view> eventNames() { return kEventNames; }
 
-bool dispatch(UiTree& tree, Widget& widget, std::string_view eventName) {
+bool dispatch(EventContext context, Widget& widget, std::string_view eventName) {
     if (!widget.enabled || !widget.visible) return false;
     const std::string* handlerName = eventName == "click"    ? &widget.clickHandler
                                      : eventName == "change" ? &widget.changeHandler
                                                              : nullptr;
     if (!handlerName || handlerName->empty()) return false;
-    const EventHandler* handler = tree.behaviour.handlers->find(*handlerName);
+    const EventHandler* handler = context.handlers.find(*handlerName);
     if (!handler) return false;
     // A copy: the handler may register or unregister handlers, or reload the UI's data, while it runs.
     const EventHandler call = *handler;
-    call(Event{eventName, tree, widget});
+    call(Event{eventName, widget});
     return true;
 }
 

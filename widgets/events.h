@@ -16,7 +16,6 @@ struct UiTree;
 
 struct Event {
     std::string_view name;  // "click" or "change"
-    UiTree& tree;
     Widget& widget;         // the widget whose on-click or on-change named the handler
 };
 
@@ -37,9 +36,17 @@ private:
 // The events widgets have, in the order their handler attributes appear in docs/markup.md.
 std::span<const std::string_view> eventNames();
 
+// What dispatch reaches: the handlers. A tree gives its own (ui_tree.cpp).
+struct EventContext {
+    const HandlerRegistry& handlers;
+
+    EventContext(const HandlerRegistry& registry) : handlers(registry) {}
+    EventContext(UiTree& tree);
+};
+
 // Calls the handler the widget names for `eventName` ("click" calls on-click, "change" calls on-change).
 // False, calling nothing, when the widget is disabled or hidden, names no handler for the event, or its handler
 // is not registered.
-bool dispatch(UiTree& tree, Widget& widget, std::string_view eventName);
+bool dispatch(EventContext context, Widget& widget, std::string_view eventName);
 
 }  // namespace glint

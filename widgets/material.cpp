@@ -50,4 +50,16 @@ std::vector<std::string_view> builtinMaterialNames() {
     return names;
 }
 
+std::optional<Material> UiMaterials::find(std::string_view name) const {
+    const auto found = defined.find(name);
+    if (found != defined.end()) return found->second;
+    return builtinMaterial(name);
+}
+
+std::vector<std::string_view> UiMaterials::names() const {
+    std::vector<std::string_view> all = builtinMaterialNames();
+    for (const auto& entry : defined) all.push_back(entry.first);
+    return all;
+}
+
 }  // namespace glint

@@ -3,6 +3,7 @@
 // C = D(n) * albedo * attDiffuse + S(r, roughness) * F(specularColor) * attReflection (CONVENTIONS.md).
 #include <glm/vec3.hpp>
 
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -41,5 +42,14 @@ Material tinted(Material material, glm::vec3 linearTint);
 // The built-in materials by name ("chrome", "gold", ...), or nothing for an unknown name.
 std::optional<Material> builtinMaterial(std::string_view name);
 std::vector<std::string_view> builtinMaterialNames();
+
+// The materials a UI's widgets may name: the markup's own <material> definitions, then the built-ins.
+struct UiMaterials {
+    std::map<std::string, Material, std::less<>> defined;  // the markup's <material> definitions
+
+    std::optional<Material> find(std::string_view name) const;
+    // Every name find() knows, for "did you mean".
+    std::vector<std::string_view> names() const;
+};
 
 }  // namespace glint

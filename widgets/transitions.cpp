@@ -1,6 +1,6 @@
 #include "transitions.h"
 
-#include "ui_tree.h"
+#include "widget_states.h"
 
 #include <algorithm>
 
@@ -29,8 +29,13 @@ PropertyValue interpolate(const PropertyValue& from, const PropertyValue& to, fl
     return progress >= 1.0f ? to : from;
 }
 
-void advanceTime(UiTree& tree, double seconds) {
-    for (auto& [widget, behaviour] : tree.behaviour.widgets) {
+void advanceTime(AnimationContext context, double seconds) {
+    for (auto& [key, behaviour] : context.behaviours) {
+        Widget* widget = context.widgets.find(key);
+        if (!widget) {  // not a widget of this tree: nothing to animate
+            behaviour.animations.clear();
+            continue;
+        }
         for (Animation& animation : behaviour.animations) {
             animation.elapsedSeconds += seconds;
             const double running = animation.elapsedSeconds - animation.transition.delaySeconds;
@@ -53,8 +58,8 @@ void advanceTime(UiTree& tree, double seconds) {
     }
 }
 
-bool isAnimating(const UiTree& tree) {
-    return std::any_of(tree.behaviour.widgets.begin(), tree.behaviour.widgets.end(),
+bool isAnimating(AnimationContext context) {
+    return std::any_of(context.behaviours.begin(), context.behaviours.end(),
                        [](const auto& entry) { return !entry.second.animations.empty(); });
 }
 

@@ -3,10 +3,14 @@
 // shown to its new value over a duration with an easing curve, as CSS transitions do. advanceTime steps them.
 #include "easing.h"
 #include "properties.h"
+#include "widget_index.h"
+
+#include <unordered_map>
 
 namespace glint {
 
 struct UiTree;
+struct WidgetBehaviour;
 
 struct Transition {
     const PropertyDescriptor* property = nullptr;
@@ -30,10 +34,21 @@ bool isAnimatable(PropertyType type);
 // channel as CSS does; lengths of different units, and values that do not animate, jump at the end.
 PropertyValue interpolate(const PropertyValue& from, const PropertyValue& to, float progress);
 
-// Moves every running transition of the tree `seconds` forward and writes the values they reach.
-void advanceTime(UiTree& tree, double seconds);
+// What transitions reach: the widgets' behaviours (widget_states.h), which hold the running transitions, and the
+// widgets they animate. A tree gives its own (ui_tree.cpp).
+struct AnimationContext {
+    std::unordered_map<WidgetKey, WidgetBehaviour>& behaviours;
+    const WidgetIndex& widgets;
 
-// Whether any transition of the tree is still running (a frame loop may sleep when none is).
-bool isAnimating(const UiTree& tree);
+    AnimationContext(std::unordered_map<WidgetKey, WidgetBehaviour>& widgetBehaviours, const WidgetIndex& index)
+        : behaviours(widgetBehaviours), widgets(index) {}
+    AnimationContext(UiTree& tree);
+};
+
+// Moves every running transition `seconds` forward and writes the values they reach.
+void advanceTime(AnimationContext context, double seconds);
+
+// Whether any transition is still running (a frame loop may sleep when none is).
+bool isAnimating(AnimationContext context);
 
 }  // namespace glint

@@ -9,11 +9,8 @@
 
 #include <glint/WidgetType.h>
 
-#include <map>
 #include <memory>
 #include <string>
-#include <string_view>
-#include <unordered_map>
 #include <vector>
 
 namespace glint {
@@ -26,31 +23,18 @@ struct DataDeclaration {
 struct UiBehaviour {
     std::shared_ptr<DataModel> model = std::make_shared<DataModel>();
     std::shared_ptr<HandlerRegistry> handlers = std::make_shared<HandlerRegistry>();
-    std::map<std::string, Material, std::less<>> materials;  // the markup's <material> definitions
-    WidgetRegistry widgetTypes;                              // the custom elements registered from C++
-    std::vector<DataDeclaration> data;                       // the markup's <data>, in source order
+    UiMaterials materials;                         // the markup's <material> definitions, then the built-ins
+    WidgetRegistry widgetTypes;                    // the custom elements registered from C++
+    std::vector<DataDeclaration> data;             // the markup's <data>, in source order
     std::vector<Binding> bindings;
-    std::unordered_map<Widget*, WidgetBehaviour> widgets;
-    std::vector<DataModel::ObserverId> observers;            // the bindings' subscriptions to `model`
+    WidgetBehaviours widgets;                      // the states and transitions of the widgets that have them
+    std::vector<DataModel::ObserverId> observers;  // the bindings' subscriptions to `model`
 
     UiBehaviour() = default;
     UiBehaviour(const UiBehaviour&) = delete;
     UiBehaviour& operator=(const UiBehaviour&) = delete;
     ~UiBehaviour() {
         for (DataModel::ObserverId id : observers) model->unobserve(id);
-    }
-
-    // A material by name: the markup's own first, then the built-ins.
-    std::optional<Material> material(std::string_view name) const {
-        const auto found = materials.find(name);
-        if (found != materials.end()) return found->second;
-        return builtinMaterial(name);
-    }
-    // Every name material() knows, for "did you mean".
-    std::vector<std::string_view> materialNames() const {
-        std::vector<std::string_view> names = builtinMaterialNames();
-        for (const auto& entry : materials) names.push_back(entry.first);
-        return names;
     }
 };
 

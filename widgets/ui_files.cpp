@@ -28,7 +28,7 @@ std::filesystem::path widgetFilePath(const std::filesystem::path& uiDirectory, c
 std::vector<std::string> filesNamedBy(const UiTree& tree) {
     std::vector<std::string> files;
     addWidgetFiles(tree.root, std::filesystem::path(tree.sourcePath).parent_path(), files);
-    for (const auto& [name, material] : tree.behaviour.materials) {
+    for (const auto& [name, material] : tree.behaviour.materials.defined) {
         for (const std::string* map : {&material.bumpMapPath, &material.normalMapPath, &material.glossMapPath}) {
             addFileOnce(files, *map);
         }

@@ -6,6 +6,7 @@
 
 #include <glm/vec4.hpp>
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -52,8 +53,14 @@ enum class WidgetKind { Column, Row, Stack, Grid, Button, Toggle, Slider, GlassP
 // A property's value (widgets/properties.h): Color is sRGB with alpha; Enum holds the index into the names.
 using PropertyValue = std::variant<bool, float, Length, glm::vec4, std::size_t, std::string>;
 
+// A widget's number in its tree, given in the order the markup builds the widgets, so that a rebuild of the same
+// markup gives the same numbers: what behaviours and bindings hold instead of a pointer, which a rebuild would leave
+// dangling. The root is 0; WidgetIndex (widget_index.h) finds a widget by it.
+using WidgetKey = std::uint32_t;
+
 struct Widget {
     WidgetKind kind = WidgetKind::Stack;
+    WidgetKey key = 0;
     std::string id;
     std::string styleClasses;  // the markup's class="a b": names that style rules select by
 

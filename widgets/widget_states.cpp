@@ -1,7 +1,5 @@
 #include "widget_states.h"
 
-#include "ui_tree.h"
-
 #include <algorithm>
 #include <array>
 
@@ -34,23 +32,23 @@ PropertyValue target(const WidgetBehaviour& behaviour, const PropertyDescriptor&
     return base;
 }
 
-void show(UiTree& tree, Widget& widget, WidgetBehaviour& behaviour, const PropertyDescriptor& property,
+void show(StateContext context, Widget& widget, WidgetBehaviour& behaviour, const PropertyDescriptor& property,
           const PropertyValue& value, bool animate) {
     std::erase_if(behaviour.animations, [&](const Animation& a) { return a.property == &property; });
     const Transition* transition = behaviour.transitionFor(property);
     const PropertyValue shown = property.get(widget);
     if (!animate || !transition || shown == value ||
         (transition->durationSeconds <= 0.0 && transition->delaySeconds <= 0.0)) {
-        writeProperty(tree, widget, property, value);
+        writeProperty(context.materials, widget, property, value);
         return;
     }
     // Start from what is on screen, so that a state flipping back mid-transition turns around smoothly.
     behaviour.animations.push_back({&property, shown, value, 0.0, *transition});
 }
 
-void refresh(UiTree& tree, Widget& widget, WidgetBehaviour& behaviour, bool animate) {
+void refresh(StateContext context, Widget& widget, WidgetBehaviour& behaviour, bool animate) {
     for (const auto& [property, base] : behaviour.base) {
-        show(tree, widget, behaviour, *property, target(behaviour, *property, base), animate);
+        show(context, widget, behaviour, *property, target(behaviour, *property, base), animate);
     }
 }
 
@@ -74,43 +72,44 @@ const Transition* WidgetBehaviour::transitionFor(const PropertyDescriptor& prope
     return nullptr;
 }
 
-bool setInteractionState(UiTree& tree, Widget& widget, std::string_view state, bool on) {
+bool setInteractionState(StateContext context, Widget& widget, std::string_view state, bool on) {
     const std::optional<InteractionState> parsed = interactionStateFromName(state);
     if (!parsed) return false;
-    setInteractionState(tree, widget, *parsed, on);
+    setInteractionState(context, widget, *parsed, on);
     return true;
 }
 
-void setInteractionState(UiTree& tree, Widget& widget, InteractionState state, bool on) {
-    WidgetBehaviour& behaviour = tree.behaviour.widgets[&widget];
+void setInteractionState(StateContext context, Widget& widget, InteractionState state, bool on) {
+    WidgetBehaviour& behaviour = context.behaviours[widget.key];
     const unsigned active = on ? behaviour.activeStates | bit(state) : behaviour.activeStates & ~bit(state);
     if (active == behaviour.activeStates) return;
     behaviour.activeStates = active;
-    refresh(tree, widget, behaviour, true);
+    refresh(context, widget, behaviour, true);
 }
 
-bool isInteractionStateOn(const UiTree& tree, const Widget& widget, InteractionState state) {
-    const auto found = tree.behaviour.widgets.find(const_cast<Widget*>(&widget));
-    return found != tree.behaviour.widgets.end() && (found->second.activeStates & bit(state)) != 0;
+bool isInteractionStateOn(StateContext context, const Widget& widget, InteractionState state) {
+    const auto found = context.behaviours.find(widget.key);
+    return found != context.behaviours.end() && (found->second.activeStates & bit(state)) != 0;
 }
 
-void setBaseProperty(UiTree& tree, Widget& widget, const PropertyDescriptor& property, const PropertyValue& value,
-                     bool animate) {
-    const auto found = tree.behaviour.widgets.find(&widget);
-    PropertyValue* base = found != tree.behaviour.widgets.end() ? findBase(found->second, property) : nullptr;
+void setBaseProperty(StateContext context, Widget& widget, const PropertyDescriptor& property,
+                     const PropertyValue& value, bool animate) {
+    const auto found = context.behaviours.find(widget.key);
+    PropertyValue* base = found != context.behaviours.end() ? findBase(found->second, property) : nullptr;
     if (base) {
         *base = value;
-        show(tree, widget, found->second, property, target(found->second, property, value), animate);
+        show(context, widget, found->second, property, target(found->second, property, value), animate);
     } else {
-        writeProperty(tree, widget, property, value);
+        writeProperty(context.materials, widget, property, value);
     }
-    if (property.name == "enabled") setInteractionState(tree, widget, InteractionState::Disabled, !widget.enabled);
-    if (property.name == "checked") setInteractionState(tree, widget, InteractionState::Checked, widget.checked);
+    if (property.name == "enabled") setInteractionState(context, widget, InteractionState::Disabled, !widget.enabled);
+    if (property.name == "checked") setInteractionState(context, widget, InteractionState::Checked, widget.checked);
 }
 
-void writeProperty(UiTree& tree, Widget& widget, const PropertyDescriptor& property, const PropertyValue& value) {
+void writeProperty(const UiMaterials& materials, Widget& widget, const PropertyDescriptor& property,
+                   const PropertyValue& value) {
     if (property.name == "material") {
-        const std::optional<Material> material = tree.behaviour.material(std::get<std::string>(value));
+        const std::optional<Material> material = materials.find(std::get<std::string>(value));
         if (!material) return;
         property.set(widget, value);
         widget.material = *material;
@@ -119,9 +118,9 @@ void writeProperty(UiTree& tree, Widget& widget, const PropertyDescriptor& prope
     property.set(widget, value);
 }
 
-void settleBehaviour(UiTree& tree, Widget& widget) {
-    const auto found = tree.behaviour.widgets.find(&widget);
-    if (found != tree.behaviour.widgets.end()) {
+void settleBehaviour(StateContext context, Widget& widget) {
+    const auto found = context.behaviours.find(widget.key);
+    if (found != context.behaviours.end()) {
         WidgetBehaviour& behaviour = found->second;
         auto remember = [&](const PropertyDescriptor* property) {
             if (!findBase(behaviour, *property)) behaviour.base.emplace_back(property, property->get(widget));
@@ -131,12 +130,12 @@ void settleBehaviour(UiTree& tree, Widget& widget) {
         }
         for (const Transition& transition : behaviour.transitions) remember(transition.property);
     }
-    if (!widget.enabled) setInteractionState(tree, widget, InteractionState::Disabled, true);
-    if (widget.checked) setInteractionState(tree, widget, InteractionState::Checked, true);
+    if (!widget.enabled) setInteractionState(context, widget, InteractionState::Disabled, true);
+    if (widget.checked) setInteractionState(context, widget, InteractionState::Checked, true);
     // The first values appear at once: a UI does not fade in from its base values when it loads.
-    const auto settled = tree.behaviour.widgets.find(&widget);
-    if (settled != tree.behaviour.widgets.end()) {
-        refresh(tree, widget, settled->second, false);
+    const auto settled = context.behaviours.find(widget.key);
+    if (settled != context.behaviours.end()) {
+        refresh(context, widget, settled->second, false);
         settled->second.animations.clear();
     }
 }

@@ -1,5 +1,5 @@
 // The runtime side of the markup: interaction states, transitions and easing, data bindings both ways, events
-// dispatched to handlers registered by name.
+// dispatched to handlers registered by name, and the widget keys they find widgets by.
 #include "markup_test_support.h"
 
 #include "widgets/easing.h"
@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 
 namespace glint {
 namespace {
@@ -214,6 +215,34 @@ TEST(DataModel, TypedValuesNotifyObserversOnceForEachChange) {
     EXPECT_EQ(seen, std::vector<double>{2.0});
     model.declare("a", std::string("now text"));
     EXPECT_EQ(typeOf(*model.find("a")), DataType::Text);
+}
+
+}  // namespace
+}  // namespace glint
+
+namespace glint {
+namespace {
+
+// Behaviours and bindings hold a widget's key, not its address: the key must find the widget, differ from every
+// other widget's, and be the same when the same markup is built again (a reload).
+TEST(WidgetKeys, EachWidgetHasItsOwnKeyWhichTheIndexFindsAndARebuildGivesAgain) {
+    const std::string markup = R"(<ui><column id="c"><button id="a"><state name="pressed" opacity="0.5"/></button>
+<row id="r"><label id="l" text="x"/><slider id="s"/></row></column><toggle id="t"/></ui>)";
+    auto firstUi = loadClean(markup);
+    auto secondUi = loadClean(markup);
+    UiTree& first = UiInternals::tree(*firstUi);
+    UiTree& second = UiInternals::tree(*secondUi);
+    std::set<WidgetKey> keys;
+    for (const char* id : {"c", "a", "r", "l", "s", "t"}) {
+        Widget& widget = test::widgetById(first.root, id);
+        EXPECT_TRUE(keys.insert(widget.key).second) << id << " shares its key " << widget.key;
+        EXPECT_EQ(first.widgets.find(widget.key), &widget) << id;
+        EXPECT_EQ(test::widgetById(second.root, id).key, widget.key) << id;
+    }
+    EXPECT_EQ(keys.count(first.root.key), 0u) << "the root shares a key";
+    EXPECT_EQ(first.widgets.find(first.root.key), &first.root);
+    // The state markup gave <button id="a"> is found under its key.
+    EXPECT_EQ(first.behaviour.widgets.count(test::widgetById(first.root, "a").key), 1u);
 }
 
 }  // namespace

@@ -114,7 +114,7 @@ TEST(Styles, StatesAndTransitionsFromAStyleMergeWithTheWidgetsOwn) {
     ASSERT_TRUE(ui);
     UiTree& tree = UiInternals::tree(*ui);
     Widget& button = *tree.root.children.at(0);
-    const WidgetBehaviour& behaviour = tree.behaviour.widgets.at(&button);
+    const WidgetBehaviour& behaviour = tree.behaviour.widgets.at(button.key);
     ASSERT_EQ(behaviour.states.size(), 1u);
     EXPECT_EQ(behaviour.states[0].overrides.size(), 2u);
     ASSERT_EQ(behaviour.transitions.size(), 1u);

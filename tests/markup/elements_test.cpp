@@ -211,7 +211,7 @@ TEST(Elements, StatesAndTransitionsAreRecordedPerWidget) {
 </ui>)ui");
     ASSERT_TRUE(ui);
     UiTree& tree = UiInternals::tree(*ui);
-    const WidgetBehaviour& b = tree.behaviour.widgets.at(tree.root.children.at(0).get());
+    const WidgetBehaviour& b = tree.behaviour.widgets.at(tree.root.children.at(0)->key);
     EXPECT_EQ(b.states.size(), 4u);
     ASSERT_EQ(b.transitions.size(), 2u);
     EXPECT_DOUBLE_EQ(b.transitions[0].durationSeconds, 0.15);

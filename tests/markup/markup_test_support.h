@@ -115,13 +115,13 @@ inline std::string dumpTree(const UiTree& tree) {
     dumpWidget(tree.root, 0, out);
     for (const DataDeclaration& d : tree.behaviour.data) out << "data " << d.path << " type=" << d.initial.index() << "\n";
     for (const Binding& b : tree.behaviour.bindings) {
-        out << "binding " << b.widget->id << "." << b.property->name << " <- " << b.path << (b.twoWay ? " two-way" : "")
+        out << "binding " << tree.widgets.find(b.widget)->id << "." << b.property->name << " <- " << b.path << (b.twoWay ? " two-way" : "")
             << "\n";
     }
     std::vector<std::string> behaviours;
-    for (const auto& [widget, behaviour] : tree.behaviour.widgets) {
+    for (const auto& [key, behaviour] : tree.behaviour.widgets) {
         std::ostringstream line;
-        line << "behaviour " << widget->id << " states=" << behaviour.states.size();
+        line << "behaviour " << tree.widgets.find(key)->id << " states=" << behaviour.states.size();
         for (const StateOverrides& s : behaviour.states) line << " " << interactionStateName(s.state) << ":" << s.overrides.size();
         line << " transitions=" << behaviour.transitions.size();
         for (const Transition& t : behaviour.transitions) line << " " << t.property->name << ":" << t.durationSeconds;

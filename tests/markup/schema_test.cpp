@@ -44,7 +44,7 @@ TEST(Schema, EveryDefaultTheTableStatesIsWhatTheCompilerKeepsWithoutTheAttribute
     EXPECT_EQ(spelt->display, bare->display);
     EXPECT_EQ(spelt->viewerDistance, bare->viewerDistance);
     EXPECT_EQ(spelt->lighting, bare->lighting);
-    EXPECT_EQ(spelt->behaviour.materials.at("m"), bare->behaviour.materials.at("m"));
+    EXPECT_EQ(spelt->behaviour.materials.defined.at("m"), bare->behaviour.materials.defined.at("m"));
 }
 
 TEST(Schema, LightingTakesTheRangesLightingBuilderChecks) {
