@@ -23,11 +23,10 @@ include(cmake/GlintWarnings.cmake)
 include(cmake/GlintSanitizers.cmake)
 include(cmake/GlintDependencies.cmake)
 include(cmake/GlintEmbedShaders.cmake)
+include(cmake/GlintModules.cmake)
 
 add_subdirectory(shaders)
 add_subdirectory(runtime)
-add_subdirectory(markup)
-add_subdirectory(widgets)
 add_subdirectory(tools)
 include(cmake/GlintInstall.cmake)
 

@@ -3,8 +3,8 @@
 #include "lighting/diffuse_map.h"
 #include "lighting/environment_baker.h"
 #include "lighting/equirect.h"
-#include "lighting/lane_fft.h"
-#include "lighting/specular_chain.h"
+#include "lighting/src/lane_fft.h"
+#include "lighting/src/specular_chain.h"
 #include "lighting/studio_environment.h"
 #include "lighting/lighting_reference.h"
 

@@ -10,12 +10,12 @@
 #include "allocation_count.h"
 #include "camera/camera_pipeline.h"
 #include "camera/dual_hemisphere.h"
-#include "capture/virtual_rig.h"
+#include "capture/src/virtual_rig.h"
 #include "lighting/diffuse_map.h"
 #include "lighting/environment_baker.h"
 #include "lighting/equirect.h"
-#include "lighting/sh9.h"
-#include "lighting/specular_chain.h"
+#include "lighting/src/sh9.h"
+#include "lighting/src/specular_chain.h"
 
 #include <benchmark/benchmark.h>
 

@@ -38,7 +38,7 @@ add_library(Glint::glint ALIAS glint_package)
 # public headers name no other third-party type, so OpenCV, EGL, FreeType and the rest stay private to it.
 set(GLINT_SHARED_MODULES ${GLINT_MODULE_LIBRARIES})
 list(REMOVE_ITEM GLINT_SHARED_MODULES glint_version)
-add_library(glint_shared SHARED ${PROJECT_SOURCE_DIR}/runtime/version/library_version.cpp)
+add_library(glint_shared SHARED ${PROJECT_SOURCE_DIR}/runtime/foundation/version/src/library_version.cpp)
 set_target_properties(glint_shared PROPERTIES OUTPUT_NAME glint EXPORT_NAME glint_shared
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 # The archives go in whole first; listed again as targets, they bring their own dependencies (and build order).

@@ -5,8 +5,8 @@ function(glint_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main glint_warnings)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/support ${PROJECT_SOURCE_DIR}/runtime
-    ${PROJECT_SOURCE_DIR})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/support ${PROJECT_SOURCE_DIR})
+  glint_internal_access(${name})
   target_compile_definitions(${name} PRIVATE
     GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     GLINT_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
@@ -47,6 +47,17 @@ glint_add_test(cli_tests SOURCES cli/cli_test.cpp cli/bake_test.cpp cli/snap_ori
   LIBS glint_io glint_scene LABELS cli)
 target_compile_definitions(cli_tests PRIVATE GLINT_CLI_PATH="$<TARGET_FILE:glint>")
 add_dependencies(cli_tests glint)
+
+# The module layers (docs/architecture.md): no include runs upward or reaches into another module's src/.
+add_test(NAME Architecture.ModuleLayers
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layers.cmake)
+set_tests_properties(Architecture.ModuleLayers PROPERTIES LABELS architecture)
+# The check itself, on a fixture tree that breaks each of its rules.
+add_test(NAME Architecture.LayerCheckCatchesEachBrokenRule
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/architecture/broken
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layers.cmake)
+set_tests_properties(Architecture.LayerCheckCatchesEachBrokenRule PROPERTIES LABELS architecture
+  PASS_REGULAR_EXPRESSION "stray: module folder not in the layer table.*upward.cpp:2: io includes render, a module above it.*upward.cpp:3: includes .render/src/private_part.h.: a module's src/ is private.*frame_part.h:3: public header includes .private_part.h.*5 include.s. break the module layers")
 
 # The viewer in a real window under Xvfb, driven by xdotool (scripts/install-dependencies installs both).
 find_program(XVFB Xvfb)

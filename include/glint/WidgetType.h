@@ -171,7 +171,7 @@ public:
 
     const std::string& element() const;
 
-    struct Definition;  // defined in widgets/; what the markup compiler and the renderer use
+    struct Definition;  // defined in runtime/interface/widgets/; what the markup compiler and the renderer use
     const std::shared_ptr<const Definition>& definition() const { return definition_; }
 
 private:

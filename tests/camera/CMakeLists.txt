@@ -8,6 +8,6 @@ glint_add_test(camera_tests
   LIBS glint_camera ${OpenCV_LIBS}
   LABELS camera)
 target_include_directories(camera_tests SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-# Every test again on the baseline copies of the wide loops (runtime/lighting/simd.h).
+# Every test again on the baseline copies of the wide loops (runtime/environment/lighting/include/lighting/simd.h).
 gtest_discover_tests(camera_tests TEST_SUFFIX .BaselineSimd DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS camera ENVIRONMENT GLINT_SIMD=default)

@@ -9,7 +9,7 @@ glint_add_test(capture_tests
   LIBS glint_capture glint_scene ${OpenCV_LIBS}
   LABELS capture)
 target_include_directories(capture_tests SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-# Every test again on the baseline copies of the wide loops (runtime/lighting/simd.h): the virtual rig's
+# Every test again on the baseline copies of the wide loops (runtime/environment/lighting/include/lighting/simd.h): the virtual rig's
 # pipeline runs the stitch, the spectrum and the zonal filters.
 gtest_discover_tests(capture_tests TEST_SUFFIX .BaselineSimd DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS capture ENVIRONMENT GLINT_SIMD=default)

@@ -1,7 +1,7 @@
 // The bracket bookkeeping of a manually exposed camera (capture/bracket_slots.h), driven as a camera with several
 // requests in flight drives it: requests complete in an order of the camera's choosing, with or without the exposure
 // the sensor reports.
-#include "capture/bracket_slots.h"
+#include "capture/src/bracket_slots.h"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 #include "capture/camera_environment.h"
-#include "capture/libcamera_rig.h"
+#include "capture/src/libcamera_rig.h"
 #include "scene/environment_source.h"
 
 #include "capture_test_support.h"

@@ -1,7 +1,7 @@
 #include "scene/live_environment.h"
 
 #include "capture/camera_environment.h"
-#include "capture/fault_injection.h"
+#include "capture/src/fault_injection.h"
 
 #include "capture_test_support.h"
 

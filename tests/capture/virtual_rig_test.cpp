@@ -1,5 +1,5 @@
 #include "capture/camera_environment.h"
-#include "capture/virtual_rig.h"
+#include "capture/src/virtual_rig.h"
 #include "camera/camera_pipeline.h"
 #include "camera/frame_decode.h"
 #include "camera/hdr_merge.h"

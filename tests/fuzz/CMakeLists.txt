@@ -10,8 +10,10 @@ if(CMAKE_CXX_COMPILER_ID MATCHES Clang)
   function(glint_add_fuzzer name)
     cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
     add_executable(${name} ${ARG_SOURCES})
-    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}
-      ${PROJECT_SOURCE_DIR}/runtime ${PROJECT_SOURCE_DIR}/markup)
+    glint_internal_access(${name})
+    foreach(module glint_io glint_lighting glint_camera glint_capture glint_text glint_widgets glint_markup)
+      target_include_directories(${name} PRIVATE $<TARGET_PROPERTY:${module},INTERFACE_INCLUDE_DIRECTORIES>)
+    endforeach()
     target_include_directories(${name} SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
     target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
     target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
@@ -29,16 +31,17 @@ if(CMAKE_CXX_COMPILER_ID MATCHES Clang)
   get_target_property(widget_links glint_widgets LINK_LIBRARIES)
   glint_add_fuzzer(markup_fuzz SOURCES markup_fuzz.cpp ${markup_sources} LIBS ${widget_links} PkgConfig::TINYXML2)
 
-  set(runtime ${PROJECT_SOURCE_DIR}/runtime)
+  set(io ${PROJECT_SOURCE_DIR}/runtime/foundation/io/src)
+  set(environment ${PROJECT_SOURCE_DIR}/runtime/environment)
   glint_add_fuzzer(image_fuzz
-    SOURCES image_fuzz.cpp ${runtime}/lighting/environment_image.cpp ${runtime}/io/png_image.cpp
-            ${runtime}/io/image_decode.cpp ${runtime}/io/exr_header_check.cpp ${runtime}/io/radiance_decode.cpp
+    SOURCES image_fuzz.cpp ${environment}/lighting/src/environment_image.cpp ${io}/png_image.cpp
+            ${io}/image_decode.cpp ${io}/exr_header_check.cpp ${io}/radiance_decode.cpp
     LIBS glm::glm ${OpenCV_LIBS})
   glint_add_fuzzer(profile_fuzz
-    SOURCES profile_fuzz.cpp ${runtime}/camera/response.cpp ${runtime}/io/yaml_document.cpp
+    SOURCES profile_fuzz.cpp ${environment}/camera/src/response.cpp ${io}/yaml_document.cpp
     LIBS glm::glm ${OpenCV_LIBS} PkgConfig::YAMLCPP)
   glint_add_fuzzer(manifest_fuzz
-    SOURCES manifest_fuzz.cpp ${runtime}/capture/frame_manifest.cpp ${runtime}/camera/camera_model.cpp
-            ${runtime}/io/yaml_document.cpp
+    SOURCES manifest_fuzz.cpp ${environment}/capture/src/frame_manifest.cpp ${environment}/camera/src/camera_model.cpp
+            ${io}/yaml_document.cpp
     LIBS glm::glm ${OpenCV_LIBS} PkgConfig::YAMLCPP)
 endif()

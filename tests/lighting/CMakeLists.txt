@@ -15,7 +15,7 @@ glint_add_test(lighting_tests
   LIBS glint_lighting glint_io ${OpenCV_LIBS}
   LABELS lighting)
 target_include_directories(lighting_tests SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-# Every test again on the baseline copies of the wide loops (runtime/lighting/simd.h), so that both paths meet
+# Every test again on the baseline copies of the wide loops (runtime/environment/lighting/include/lighting/simd.h), so that both paths meet
 # the accuracy bounds; a no-op difference on machines without AVX2.
 gtest_discover_tests(lighting_tests TEST_SUFFIX .BaselineSimd DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS lighting ENVIRONMENT GLINT_SIMD=default)

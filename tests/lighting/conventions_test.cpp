@@ -3,7 +3,7 @@
 // map brightest where the normal faces it (CONVENTIONS.md).
 #include "lighting/diffuse_map.h"
 #include "lighting/equirect.h"
-#include "lighting/sh9.h"
+#include "lighting/src/sh9.h"
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 
 #include "lighting/environment_baker.h"
 #include "lighting/equirect.h"
-#include "lighting/sh9.h"
+#include "lighting/src/sh9.h"
 #include "lighting/studio_environment.h"
 #include "lighting_reference.h"
 #include "reached_error.h"

@@ -1,6 +1,6 @@
 // The lane FFT (lighting/lane_fft.h) against a direct DFT in double, and its two stage loops against each other:
 // stages fused in pairs (when the lanes fill whole vectors) must give the bits of one stage at a time.
-#include "lighting/lane_fft.h"
+#include "lighting/src/lane_fft.h"
 
 #include "reached_error.h"
 

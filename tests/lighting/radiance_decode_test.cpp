@@ -1,7 +1,7 @@
 // Glint's Radiance decoder against OpenCV's on the same files (the reference: the floats must be identical),
 // the EXPOSURE header OpenCV ignores, malformed files as errors, and no file descriptor left open.
 #include "io/image_decode.h"
-#include "io/radiance_decode.h"
+#include "io/src/radiance_decode.h"
 #include "fuzz_inputs.h"
 #include "test_paths.h"
 

@@ -1,4 +1,4 @@
-#include "lighting/sh9.h"
+#include "lighting/src/sh9.h"
 
 #include "lighting/equirect.h"
 #include "lighting_reference.h"

@@ -5,7 +5,7 @@
 #include "lighting/diffuse_map.h"
 #include "lighting/equirect_spectrum.h"
 #include "lighting/simd.h"
-#include "lighting/specular_chain.h"
+#include "lighting/src/specular_chain.h"
 #include "test_probes.h"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-#include "lighting/specular_chain.h"
+#include "lighting/src/specular_chain.h"
 
 #include "lighting/equirect.h"
 #include "lighting/studio_environment.h"

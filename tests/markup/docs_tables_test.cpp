@@ -1,9 +1,9 @@
-// docs/markup.md's attribute tables against the element schema (markup/schema.h) and the widget property table
-// (widgets/properties.h): every attribute a table names is one its elements take, with the range and default the
+// docs/markup.md's attribute tables against the element schema (runtime/interface/markup/src/schema.h) and the widget property table
+// (runtime/interface/widgets/include/widgets/properties.h): every attribute a table names is one its elements take, with the range and default the
 // tables give, and an element a table documents has every attribute it takes in one.
 #include "markup_test_support.h"
 
-#include "markup/schema.h"
+#include "markup/src/schema.h"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
-// The element schema (markup/schema.h) against what the compiler does: each default the table states is the one
+// The element schema (runtime/interface/markup/src/schema.h) against what the compiler does: each default the table states is the one
 // the compiler keeps when the attribute is left out, and the <lighting> ranges are Lighting::Builder's.
 #include "markup_test_support.h"
 
-#include "markup/schema.h"
+#include "markup/src/schema.h"
 #include "markup/ui_compiler.h"
 
 #include <gtest/gtest.h>

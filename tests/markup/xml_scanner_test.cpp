@@ -1,5 +1,5 @@
 #include "markup/source_text.h"
-#include "markup/xml_scanner.h"
+#include "markup/src/xml_scanner.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// markup/schema/glint.xsd against the tables it is written from and the files it should accept: it is what
+// runtime/interface/markup/schema/glint.xsd against the tables it is written from and the files it should accept: it is what
 // `glint schema` writes, and every sample and every test UI the compiler accepts is valid against it (xmllint).
 #include "markup_test_support.h"
 
@@ -16,12 +16,12 @@ namespace glint::test {
 namespace {
 
 TEST(Xsd, TheCheckedInXsdIsTheOneTheTablesWrite) {
-    const std::optional<std::string> checkedIn = readFile(sourcePath("markup/schema/glint.xsd"));
+    const std::optional<std::string> checkedIn = readFile(sourcePath("runtime/interface/markup/schema/glint.xsd"));
     ASSERT_TRUE(checkedIn);
     // Not EXPECT_EQ: a diff of two 40 kB strings helps nobody; the fix is one command.
     EXPECT_TRUE(*checkedIn == markup::schemaXsd())
-        << "markup/schema/glint.xsd differs from what the element schema and the property table write; "
-           "regenerate it with `glint schema > markup/schema/glint.xsd`";
+        << "runtime/interface/markup/schema/glint.xsd differs from what the element schema and the property table write; "
+           "regenerate it with `glint schema > runtime/interface/markup/schema/glint.xsd`";
 }
 
 std::vector<std::filesystem::path> markupFiles(const std::string& folder) {
@@ -36,7 +36,7 @@ std::vector<std::filesystem::path> markupFiles(const std::string& folder) {
 // xmllint's verdict on `file` against the checked-in XSD: empty when valid.
 std::string xsdErrors(const std::filesystem::path& file) {
     const std::string report = outputPath("markup/xmllint.txt");
-    const std::string command = std::string(GLINT_XMLLINT) + " --noout --schema '" + sourcePath("markup/schema/glint.xsd") +
+    const std::string command = std::string(GLINT_XMLLINT) + " --noout --schema '" + sourcePath("runtime/interface/markup/schema/glint.xsd") +
                                 "' '" + file.string() + "' > '" + report + "' 2>&1";
     if (std::system(command.c_str()) == 0) return {};
     return readFile(report).value_or("xmllint gave no report");

@@ -3,7 +3,7 @@
 // with the product of two Gaussian edge profiles, the exact blur of that corner.
 #include <glint/RenderBackend.h>
 
-#include "render/blur.h"
+#include "render/src/blur.h"
 #include "float_texture.h"
 
 #include <gtest/gtest.h>

@@ -3,7 +3,7 @@
 // light each of its four levels was given (the downsampling filters keep energy; each level adds its own copy).
 #include <glint/RenderBackend.h>
 
-#include "render/bloom.h"
+#include "render/src/bloom.h"
 #include "float_texture.h"
 
 #include <gtest/gtest.h>

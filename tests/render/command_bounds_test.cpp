@@ -1,7 +1,7 @@
 // The parts of the scene a change of the draw list reaches (render/command_bounds.h), without GL: they cover where
 // each changed command was and is, grow over whatever reads the scene inside them, merge where they meet, take a
 // focus ring that comes or goes where it is, and give up on a list whose widgets changed in number.
-#include "render/command_bounds.h"
+#include "render/src/command_bounds.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 #pragma once
 // RGBA32F pictures in and out of GL textures, for the render tests that check a pass's numbers rather than its
 // 8-bit output.
-#include "render/gl.h"
+#include "gl/gl.h"
 
 #include <vector>
 

@@ -1,8 +1,8 @@
 // Without GL: how the parts of a partial frame are merged (render/rect_merge.h) and when a frame is drawn again
 // only in parts (render/frame_key.h).
-#include "render/command_bounds.h"
-#include "render/frame_key.h"
-#include "render/rect_merge.h"
+#include "render/src/command_bounds.h"
+#include "render/src/frame_key.h"
+#include "render/src/rect_merge.h"
 
 #include <gtest/gtest.h>
 

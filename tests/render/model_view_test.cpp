@@ -1,7 +1,7 @@
 // How a <model> is framed in its rectangle (render/model_view.h), without GL: whatever the rectangle's shape and
 // the model's turn, its bounding sphere is inside the view, fills it in the narrower direction and faces the
 // camera the right way round.
-#include "render/model_view.h"
+#include "render/src/model_view.h"
 
 #include <gtest/gtest.h>
 

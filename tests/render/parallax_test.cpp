@@ -1,5 +1,5 @@
 // Parallax occlusion mapping of bump-mapped materials: the GL render of a patch against the C++ reference
-// (runtime/render/height_field_reference.cpp), and the direction relief moves when seen from the side.
+// (runtime/drawing/render/src/height_field_reference.cpp), and the direction relief moves when seen from the side.
 #include <glint/Color.h>
 #include <glint/Lighting.h>
 #include <glint/Renderer.h>
@@ -8,8 +8,8 @@
 #include "headless_scene.h"
 #include "io/png_image.h"
 #include "pixel_stats.h"
-#include "render/height_field_reference.h"
-#include "render/shading_reference.h"
+#include "render/src/height_field_reference.h"
+#include "render/src/shading_reference.h"
 #include "test_paths.h"
 #include "markup/ui_internals.h"
 

@@ -1,6 +1,6 @@
 #include <glint/RenderBackend.h>
 
-#include "render/gl_program.h"
+#include "render/src/gl_program.h"
 
 #include <gtest/gtest.h>
 

@@ -1,11 +1,11 @@
 // Pins the shader to its C++ reference: flat patches of each material are rendered through GL (no tone curve, no
-// dither, no bloom) and every pixel is compared with runtime/render/shading_reference.cpp.
+// dither, no bloom) and every pixel is compared with runtime/drawing/render/src/shading_reference.cpp.
 #include <glint/Color.h>
 #include <glint/Lighting.h>
 #include <glint/Renderer.h>
 #include <glint/Ui.h>
 
-#include "render/shading_reference.h"
+#include "render/src/shading_reference.h"
 
 #include <gtest/gtest.h>
 

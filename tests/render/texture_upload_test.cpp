@@ -3,9 +3,9 @@
 #include <glint/Lighting.h>
 #include <glint/RenderBackend.h>
 
-#include "render/environment_textures.h"
-#include "render/gl_target.h"
-#include "render/image_cache.h"
+#include "render/src/environment_textures.h"
+#include "render/src/gl_target.h"
+#include "render/src/image_cache.h"
 #include "test_paths.h"
 
 #include <gtest/gtest.h>

@@ -3,7 +3,7 @@
 #include <glint/Lighting.h>
 
 #include "camera/camera_pipeline.h"
-#include "capture/virtual_rig.h"
+#include "capture/src/virtual_rig.h"
 #include "test_paths.h"
 
 #include <gtest/gtest.h>

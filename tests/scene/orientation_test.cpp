@@ -1,8 +1,8 @@
 // Orientation sources (docs/lighting.md, "Orientation sources"): scripts, the complementary filter and the IIO
 // sensor source against a fake sysfs tree.
-#include "scene/complementary_filter.h"
-#include "scene/iio_orientation.h"
-#include "scene/orientation_script.h"
+#include "scene/src/complementary_filter.h"
+#include "scene/src/iio_orientation.h"
+#include "scene/src/orientation_script.h"
 #include "scene/orientation_source.h"
 
 #include "test_paths.h"

@@ -1,6 +1,6 @@
 #pragma once
 // What a long run must keep flat: the process's resident memory and the GL objects alive in the current context.
-#include "render/gl.h"
+#include "gl/gl.h"
 
 #include <unistd.h>
 

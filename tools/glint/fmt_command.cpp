@@ -1,4 +1,4 @@
-// glint fmt [--write | --check] UI.xml...: prints each file as canonical markup (markup/markup_formatter.h).
+// glint fmt [--write | --check] UI.xml...: prints each file as canonical markup (runtime/interface/markup/include/markup/markup_formatter.h).
 // --write rewrites the files in place; --check prints nothing and exits 1 when a file is not canonical.
 // Exit 1 on a syntax error, 2 for a usage mistake.
 #include "markup/include_expander.h"

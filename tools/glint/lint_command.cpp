@@ -1,5 +1,5 @@
 // glint lint [--werror] UI.xml...: checks UI files as the runtime loads them and prints every diagnostic; an
-// include fragment is checked for what it can be alone (markup/ui_compiler.h, Fragments::CheckAlone).
+// include fragment is checked for what it can be alone (runtime/interface/markup/include/markup/ui_compiler.h, Fragments::CheckAlone).
 // Exit 0 when clean, 1 when any file has errors (or warnings, with --werror), 2 for a usage mistake.
 #include <glint/Diagnostic.h>
 

@@ -35,7 +35,7 @@ constexpr const char* kUsage =
     "  fmt UI.xml [--write | --check]\n"
     "        print a UI file in canonical form, rewrite it, or check that it already is\n"
     "  schema\n"
-    "        print the markup's XML Schema (markup/schema/glint.xsd is its output)\n"
+    "        print the markup's XML Schema (runtime/interface/markup/schema/glint.xsd is its output)\n"
     "  version\n"
     "        print the version and the asset folder in use\n"
     "\n"

@@ -1,5 +1,5 @@
-// glint schema: prints the markup's XML Schema (markup/schema_xsd.h), written from the element schema and the
-// widget property table; `glint schema > markup/schema/glint.xsd` regenerates the checked-in file.
+// glint schema: prints the markup's XML Schema (runtime/interface/markup/include/markup/schema_xsd.h), written from the element schema and the
+// widget property table; `glint schema > runtime/interface/markup/schema/glint.xsd` regenerates the checked-in file.
 #include "markup/schema_xsd.h"
 
 #include "commands.h"

@@ -1,0 +1,183 @@
+// A GLFW window with an OpenGL ES 3.0 context, so that one shader dialect serves the window and headless paths.
+#include <glint/WindowBackend.h>
+
+#include "gl/gl.h"
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <optional>
+#include <string>
+
+namespace glint {
+namespace {
+
+std::string lastGlfwError() {
+    const char* description = nullptr;
+    glfwGetError(&description);
+    return description ? description : "unknown GLFW error";
+}
+
+// The renderer draws into an offscreen RGBA8 framebuffer that present() copies to the window and swaps: a
+// window's back buffer is undefined after a swap, and the copy lets the renderer draw only what changed into a
+// frame that kept the last one (RenderBackend::keepsFramebuffer).
+class GlfwWindowBackend final : public WindowBackend {
+public:
+    ~GlfwWindowBackend() override {
+        if (window_ != nullptr) {
+            glfwMakeContextCurrent(window_);
+            glDeleteFramebuffers(1, &frameFramebuffer_);
+            glDeleteRenderbuffers(1, &frameColor_);
+            glfwDestroyWindow(window_);
+        }
+        glfwTerminate();
+    }
+
+    Result<void> initialise(PixelSize size, const std::string& title) {
+        if (std::getenv("DISPLAY") == nullptr && std::getenv("WAYLAND_DISPLAY") == nullptr) {
+            return Error{"no display (neither DISPLAY nor WAYLAND_DISPLAY is set)"};
+        }
+        if (!glfwInit()) return Error{"glfwInit failed: " + lastGlfwError()};
+        glfwWindowHint(GLFW_CLIENT_API, GLFW_OPENGL_ES_API);
+        glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+        glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 0);
+        window_ = glfwCreateWindow(size.width, size.height, title.c_str(), nullptr, nullptr);
+        if (window_ == nullptr) return Error{"cannot open an OpenGL ES 3.0 window: " + lastGlfwError()};
+        glfwMakeContextCurrent(window_);
+        glfwSwapInterval(1);
+        glfwSetWindowUserPointer(window_, this);
+        glfwSetCursorPosCallback(window_, [](GLFWwindow* w, double x, double y) { self(w).cursorMoved(x, y); });
+        glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int button, int action, int) {
+            self(w).buttonChanged(button, action);
+        });
+        glfwSetCursorEnterCallback(window_, [](GLFWwindow* w, int entered) {
+            if (!entered) self(w).input_.pointer.push_back({PointerEvent::Type::Leave, 0.0f, 0.0f});
+        });
+        glfwSetWindowRefreshCallback(window_, [](GLFWwindow* w) { self(w).input_.exposed = true; });
+        glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int mods) {
+            if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
+            if (std::optional<WindowKey> mapped = mapKey(key, mods)) self(w).input_.keys.push_back(*mapped);
+        });
+        const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+        description_ = std::string("GLFW window (") + (renderer ? renderer : "unknown renderer") + ")";
+        return {};
+    }
+
+    std::string description() const override { return description_; }
+    bool makeCurrent() override {
+        glfwMakeContextCurrent(window_);
+        return true;
+    }
+    // The offscreen frame at the window's current size, allocated anew when the size changed (the renderer
+    // then draws the whole frame: its size is part of what it compares).
+    unsigned framebuffer() const override {
+        const PixelSize size = framebufferSize();
+        if (frameFramebuffer_ != 0 && size == frameSize_) return frameFramebuffer_;
+        if (frameFramebuffer_ == 0) {
+            glGenFramebuffers(1, &frameFramebuffer_);
+            glGenRenderbuffers(1, &frameColor_);
+        }
+        glBindRenderbuffer(GL_RENDERBUFFER, frameColor_);
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, std::max(size.width, 1), std::max(size.height, 1));
+        glBindFramebuffer(GL_FRAMEBUFFER, frameFramebuffer_);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, frameColor_);
+        frameSize_ = size;
+        return frameFramebuffer_;
+    }
+    PixelSize framebufferSize() const override {
+        PixelSize size;
+        glfwGetFramebufferSize(window_, &size.width, &size.height);
+        return size;
+    }
+    void present() override {
+        if (frameFramebuffer_ != 0) {
+            glBindFramebuffer(GL_READ_FRAMEBUFFER, frameFramebuffer_);
+            glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+            glBlitFramebuffer(0, 0, frameSize_.width, frameSize_.height, 0, 0, frameSize_.width, frameSize_.height,
+                              GL_COLOR_BUFFER_BIT, GL_NEAREST);
+            glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        }
+        glfwSwapBuffers(window_);
+    }
+    bool keepsFramebuffer() const override { return true; }
+    bool pollEvents(double waitSeconds) override {
+        input_ = WindowInput{};
+        if (waitSeconds > 0.0) glfwWaitEventsTimeout(waitSeconds);
+        else glfwPollEvents();
+        return !glfwWindowShouldClose(window_);
+    }
+    const WindowInput& input() const override { return input_; }
+    void setTitle(const std::string& title) override { glfwSetWindowTitle(window_, title.c_str()); }
+
+private:
+    static GlfwWindowBackend& self(GLFWwindow* window) {
+        return *static_cast<GlfwWindowBackend*>(glfwGetWindowUserPointer(window));
+    }
+
+    static std::optional<WindowKey> mapKey(int key, int mods) {
+        switch (key) {
+            case GLFW_KEY_TAB: return (mods & GLFW_MOD_SHIFT) ? WindowKey::ShiftTab : WindowKey::Tab;
+            case GLFW_KEY_ENTER: return WindowKey::Enter;
+            case GLFW_KEY_SPACE: return WindowKey::Space;
+            case GLFW_KEY_LEFT: return WindowKey::Left;
+            case GLFW_KEY_RIGHT: return WindowKey::Right;
+            case GLFW_KEY_UP: return WindowKey::Up;
+            case GLFW_KEY_DOWN: return WindowKey::Down;
+            case GLFW_KEY_ESCAPE: return WindowKey::Escape;
+            case GLFW_KEY_S: return WindowKey::Screenshot;
+            case GLFW_KEY_I: return WindowKey::Inspector;
+            default: return std::nullopt;
+        }
+    }
+
+    // Window coordinates to framebuffer pixels, the space the UI is laid out in.
+    std::pair<float, float> toPixels(double x, double y) const {
+        int windowWidth = 1, windowHeight = 1, pixelWidth = 1, pixelHeight = 1;
+        glfwGetWindowSize(window_, &windowWidth, &windowHeight);
+        glfwGetFramebufferSize(window_, &pixelWidth, &pixelHeight);
+        return {static_cast<float>(x * pixelWidth / std::max(windowWidth, 1)),
+                static_cast<float>(y * pixelHeight / std::max(windowHeight, 1))};
+    }
+
+    void cursorMoved(double x, double y) {
+        const auto [px, py] = toPixels(x, y);
+        if (orbiting_) {
+            input_.orbitDx += px - lastX_;
+            input_.orbitDy += py - lastY_;
+        }
+        lastX_ = px;
+        lastY_ = py;
+        input_.pointer.push_back({PointerEvent::Type::Move, px, py});
+    }
+
+    void buttonChanged(int button, int action) {
+        if (button == GLFW_MOUSE_BUTTON_RIGHT) {
+            orbiting_ = action == GLFW_PRESS;
+        } else if (button == GLFW_MOUSE_BUTTON_LEFT) {
+            input_.pointer.push_back(
+                {action == GLFW_PRESS ? PointerEvent::Type::Press : PointerEvent::Type::Release, lastX_, lastY_});
+        }
+    }
+
+    GLFWwindow* window_ = nullptr;
+    mutable GLuint frameFramebuffer_ = 0, frameColor_ = 0;  // the offscreen frame, see framebuffer()
+    mutable PixelSize frameSize_;
+    WindowInput input_;
+    bool orbiting_ = false;
+    float lastX_ = 0.0f, lastY_ = 0.0f;
+    std::string description_;
+};
+
+}  // namespace
+
+Result<std::unique_ptr<WindowBackend>> createWindowBackend(PixelSize size, const std::string& title) {
+    auto backend = std::make_unique<GlfwWindowBackend>();
+    if (Result<void> opened = backend->initialise(size, title); !opened) {
+        return Error{"cannot open a window", opened.failure()};
+    }
+    return std::unique_ptr<WindowBackend>(std::move(backend));
+}
+
+}  // namespace glint

@@ -1,0 +1,149 @@
+#include "command_bounds.h"
+
+#include "rect_merge.h"
+
+#include <algorithm>
+#include <variant>
+
+namespace glint {
+namespace {
+
+Rect redrawReach(const DrawCommand& command, const TextReach& textReach) {
+    if (const TextRun* text = std::get_if<TextRun>(&command)) return textReach(*text);
+    const Rect bounds = boundsOf(command);
+    constexpr float kEdge = 2.0f;  // antialiased edges
+    return {bounds.x - kEdge, bounds.y - kEdge, bounds.width + 2.0f * kEdge, bounds.height + 2.0f * kEdge};
+}
+
+// Commands whose pixels depend on what the frame holds beneath them when they are drawn: glass blurs and refracts
+// it, and guarded text measures its contrast against it.
+bool readsTheScene(const DrawCommand& command, bool legibilityGuard) {
+    if (const LitSurface* surface = std::get_if<LitSurface>(&command)) return surface->material.transmission > 0.0f;
+    if (const TextRun* text = std::get_if<TextRun>(&command)) return legibilityGuard && !text->relief;
+    return false;
+}
+
+}  // namespace
+
+Rect unite(Rect a, Rect b) {
+    const float x0 = std::min(a.x, b.x), y0 = std::min(a.y, b.y);
+    const float x1 = std::max(a.x + a.width, b.x + b.width), y1 = std::max(a.y + a.height, b.y + b.height);
+    return {x0, y0, x1 - x0, y1 - y0};
+}
+
+bool overlaps(Rect a, Rect b) {
+    return a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height && b.y < a.y + a.height;
+}
+
+Rect boundsOf(const DrawCommand& command) {
+    return std::visit(
+        [](const auto& c) -> Rect {
+            using T = std::decay_t<decltype(c)>;
+            if constexpr (std::is_same_v<T, TextRun>) return c.box;
+            else if constexpr (std::is_same_v<T, LiftShadow>) {
+                const float grow = 1.5f * c.lift + 1.0f;
+                return {c.rect.x - grow, c.rect.y - grow, c.rect.width + 2 * grow, c.rect.height + 2 * grow + c.lift};
+            } else if constexpr (std::is_same_v<T, FocusRing>) {
+                return {c.rect.x - 8, c.rect.y - 8, c.rect.width + 16, c.rect.height + 16};
+            } else if constexpr (std::is_same_v<T, LitSurface>) {
+                // Glass reads what is around it for its blur and refraction.
+                const float grow = c.material.transmission > 0.0f ? 3.0f * c.material.frost * kFrostBlurPixels +
+                                                                        kGlassThicknessPixels + 2.0f
+                                                                  : 0.0f;
+                return {c.rect.x - grow, c.rect.y - grow, c.rect.width + 2 * grow, c.rect.height + 2 * grow};
+            } else {
+                return c.rect;
+            }
+        },
+        command);
+}
+
+bool contains(Rect outer, Rect inner) {
+    return inner.x >= outer.x && inner.y >= outer.y && inner.x + inner.width <= outer.x + outer.width &&
+           inner.y + inner.height <= outer.y + outer.height;
+}
+
+std::vector<Rect> redrawReaches(const std::vector<DrawCommand>& commands, const TextReach& textReach) {
+    std::vector<Rect> reaches;
+    reaches.reserve(commands.size());
+    for (const DrawCommand& command : commands) reaches.push_back(redrawReach(command, textReach));
+    return reaches;
+}
+
+std::vector<bool> deferrableText(const std::vector<DrawCommand>& commands, const std::vector<Rect>& reaches) {
+    std::vector<bool> deferred(commands.size(), false);
+    std::vector<Rect> drawnLater;  // what the commands after i that are drawn in place may write
+    for (std::size_t i = commands.size(); i-- > 0;) {
+        const Rect bounds = reaches[i];
+        if (std::holds_alternative<TextRun>(commands[i])) {
+            deferred[i] = std::none_of(drawnLater.begin(), drawnLater.end(),
+                                       [&](const Rect& later) { return overlaps(bounds, later); });
+        }
+        if (!deferred[i]) drawnLater.push_back(bounds);
+    }
+    return deferred;
+}
+
+std::optional<std::vector<Rect>> changedRegions(const std::vector<DrawCommand>& before,
+                                                const std::vector<Rect>& beforeReaches,
+                                                const std::vector<DrawCommand>& now,
+                                                const std::vector<Rect>& nowReaches, bool legibilityGuard) {
+    // Focus rings pair up apart from the rest: Tab moves the focus, a pointer press hides the ring, and a ring that
+    // comes or goes is a change where it is, not a list of another length. Where the rings differ at all (in number, look or
+    // place in the order), every ring of both lists is a part.
+    // Indices of the focus rings of a list, and of the rest.
+    const auto split = [](const std::vector<DrawCommand>& list, std::vector<std::size_t>& rings) {
+        std::vector<std::size_t> rest;
+        for (std::size_t i = 0; i < list.size(); ++i) (std::holds_alternative<FocusRing>(list[i]) ? rings : rest).push_back(i);
+        return rest;
+    };
+    std::vector<std::size_t> ringsBefore, ringsNow;
+    const std::vector<std::size_t> restBefore = split(before, ringsBefore), restNow = split(now, ringsNow);
+    std::vector<Rect> parts;
+    if (restBefore.size() == restNow.size()) {
+        // Command by command: a change is where the command was and is.
+        for (std::size_t i = 0; i < restNow.size(); ++i) {
+            if (before[restBefore[i]] == now[restNow[i]]) continue;
+            parts.push_back(beforeReaches[restBefore[i]]);
+            parts.push_back(nowReaches[restNow[i]]);
+        }
+    } else {
+        // A widget came or went: past the commands both lists begin with and end with, every command of either
+        // list is a part. A pixel outside them is drawn by the same commands in the same order in both frames.
+        const auto same = [&](std::size_t b, std::size_t n) { return before[restBefore[b]] == now[restNow[n]]; };
+        std::size_t head = 0, tail = 0;
+        while (head < restBefore.size() && head < restNow.size() && same(head, head)) ++head;
+        while (tail < restBefore.size() - head && tail < restNow.size() - head &&
+               same(restBefore.size() - 1 - tail, restNow.size() - 1 - tail)) {
+            ++tail;
+        }
+        for (std::size_t i = head; i + tail < restBefore.size(); ++i) parts.push_back(beforeReaches[restBefore[i]]);
+        for (std::size_t i = head; i + tail < restNow.size(); ++i) parts.push_back(nowReaches[restNow[i]]);
+    }
+    const bool ringsChanged = ringsBefore != ringsNow ||
+                              !std::all_of(ringsNow.begin(), ringsNow.end(), [&](std::size_t i) { return before[i] == now[i]; });
+    if (ringsChanged) {
+        for (const std::size_t i : ringsBefore) parts.push_back(beforeReaches[i]);
+        for (const std::size_t i : ringsNow) parts.push_back(nowReaches[i]);
+    }
+    if (parts.empty()) return std::nullopt;
+    // Until nothing moves: a part takes in the whole reach of each command that reads the scene and touches it,
+    // and parts within a pixel of each other become one (their window rectangles are rounded outward).
+    for (bool grew = true; grew;) {
+        grew = false;
+        for (std::size_t i = 0; i < now.size(); ++i) {
+            if (!readsTheScene(now[i], legibilityGuard)) continue;
+            const Rect reach = nowReaches[i];
+            for (Rect& part : parts) {
+                if (overlaps(reach, part) && !contains(part, reach)) {
+                    part = unite(part, reach);
+                    grew = true;
+                }
+            }
+        }
+        if (mergeNearRects(parts, 1.0f)) grew = true;
+    }
+    return parts;
+}
+
+}  // namespace glint

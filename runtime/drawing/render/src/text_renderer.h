@@ -1,0 +1,46 @@
+#pragma once
+// Draws shaped text from the font library's glyph atlas, behind a legibility backing when needed.
+#include "gl/gl.h"
+#include "gl_program.h"
+#include "text/font_library.h"
+#include "widgets/draw_list.h"
+
+#include <glm/vec2.hpp>
+#include <memory>
+
+namespace glint {
+
+class TextRenderer {
+public:
+    TextRenderer(std::shared_ptr<FontLibrary> fonts, gl::Program glyphProgram);
+    ~TextRenderer();
+    TextRenderer(const TextRenderer&) = delete;
+    TextRenderer& operator=(const TextRenderer&) = delete;
+
+    // Where the run's glyphs will go: the box of the shaped, ellipsised text in UI pixels (the font's ascent and
+    // descent by the advance).
+    Rect textBounds(const TextRun& run);
+    // Every pixel drawGlyphs may write: the box and each glyph's quad as drawn, which a bearing, an overhang or a
+    // stacked accent can take past the box.
+    Rect inkBounds(const TextRun& run);
+    // Draws the glyphs of `run` into the bound framebuffer (premultiplied blending must be on).
+    void drawGlyphs(const TextRun& run, glm::vec2 viewportSize);
+
+private:
+    struct Placed {
+        ShapedText shaped;
+        float originX = 0, baselineY = 0;
+    };
+    Placed place(const TextRun& run);
+    void uploadAtlas();
+
+    std::shared_ptr<FontLibrary> fonts_;
+    gl::Program program_;
+    GLuint atlasTexture_ = 0;
+    std::uint64_t uploadedVersion_ = ~std::uint64_t{0};
+    int uploadedHeight_ = 0;
+    GLuint vertexArray_ = 0;
+    GLuint vertexBuffer_ = 0;
+};
+
+}  // namespace glint

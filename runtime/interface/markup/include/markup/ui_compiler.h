@@ -1,0 +1,29 @@
+#pragma once
+// The markup compiler's pipeline: parse the file, splice includes, read <ui> and its definitions (lighting,
+// materials, data, styles, components), build the widgets. Every error in the file is reported, not only the
+// first; a file with any error gives no tree.
+#include "markup/include_expander.h"
+
+#include <glint/Diagnostic.h>
+
+#include "widgets/ui_tree.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace glint::markup {
+
+// What a file whose root is <ui-fragment> (an included file) gives. Refuse: an error, as a UI cannot be one.
+// CheckAlone (`glint lint`): its children are checked as a <ui>'s would be, every element, attribute and value,
+// and what only the including file can settle (data it binds, materials and components it uses, what its styles
+// match, where its <slot/> is) is left out and named in one note; a clean fragment gives a tree.
+enum class Fragments { Refuse, CheckAlone };
+
+// `fileName` names the text in diagnostics and anchors relative paths; `reader` reads included files;
+// `widgetTypes` are the custom elements the markup may use.
+std::unique_ptr<UiTree> compileUi(const std::string& fileName, std::string text, const FileReader& reader,
+                                  const WidgetRegistry& widgetTypes, std::vector<Diagnostic>& diagnostics,
+                                  Fragments fragments = Fragments::Refuse);
+
+}  // namespace glint::markup

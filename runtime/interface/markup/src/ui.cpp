@@ -1,0 +1,248 @@
+// Ui's members but loading (ui_loader.cpp): the running UI over its widget tree, and the frame it describes to
+// the renderer (ui_internals.h).
+#include <glint/Ui.h>
+
+#include "markup/ui_internals.h"
+#include "widgets/data_model.h"
+#include "widgets/events.h"
+#include "widgets/input.h"
+#include "widgets/layout.h"
+#include "widgets/properties.h"
+#include "widgets/property_values.h"
+#include "widgets/transitions.h"
+#include "widgets/ui_tree.h"
+#include "widgets/widget_states.h"
+
+#include <cstdio>
+#include <type_traits>
+
+namespace glint {
+
+Ui::Ui(std::unique_ptr<UiTree> tree) : tree_(std::move(tree)) {}
+Ui::~Ui() = default;
+
+PixelSize Ui::declaredSize() const { return tree_->declaredSize; }
+const LightingDeclaration& Ui::lighting() const { return tree_->lighting; }
+const DisplayDeclaration& Ui::display() const { return tree_->display; }
+const std::vector<std::string>& Ui::sourceFiles() const { return tree_->sourceFiles; }
+
+namespace {
+
+Widget* findById(Widget& widget, std::string_view id) {
+    if (widget.id == id) return &widget;
+    for (auto& child : widget.children) {
+        if (Widget* found = findById(*child, id)) return found;
+    }
+    return nullptr;
+}
+
+void collectIds(const Widget& widget, std::vector<std::string_view>& ids) {
+    if (!widget.id.empty()) ids.push_back(widget.id);
+    for (const auto& child : widget.children) collectIds(*child, ids);
+}
+
+// The error for an id no widget has, with the nearest id the UI does have.
+std::string unknownId(const Widget& root, const std::string& id) {
+    std::vector<std::string_view> ids;
+    collectIds(root, ids);
+    return "no widget with id '" + id + "'" + didYouMean(id, ids);
+}
+
+std::string unknownProperty(const Widget& widget, const std::string& id, const std::string& name) {
+    const WidgetClass widgetClass = classOf(widget);
+    const std::vector<std::string_view> names = propertyNames(widgetClass);
+    return "<" + std::string(elementName(widgetClass)) + " id=\"" + id + "\"> has no property '" + name + "'" +
+           didYouMean(name, names);
+}
+
+}  // namespace
+
+void Ui::update(double seconds) { advanceTime(*tree_, seconds); }
+
+Result<bool> Ui::setProperty(const std::string& id, const std::string& name, const std::string& value) {
+    Widget* widget = findById(tree_->root, id);
+    if (!widget) return Error{unknownId(tree_->root, id)};
+    const PropertyDescriptor* descriptor = findProperty(classOf(*widget), name);
+    if (!descriptor) return Error{unknownProperty(*widget, id, name)};
+    std::string expected;
+    const std::optional<PropertyValue> parsed = parsePropertyValue(*descriptor, value, expected);
+    if (!parsed) return Error{"invalid value '" + value + "' for '" + name + "' of '" + id + "': " + expected};
+    if (descriptor->name == "material" && !tree_->behaviour.materials.find(value)) {
+        return Error{"unknown material '" + value + "'" + didYouMean(value, tree_->behaviour.materials.names())};
+    }
+    setBaseProperty(*tree_, *widget, *descriptor, *parsed);
+    return true;
+}
+
+Result<std::string> Ui::property(const std::string& id, const std::string& name) const {
+    Widget* widget = findById(tree_->root, id);
+    if (!widget) return Error{unknownId(tree_->root, id)};
+    const PropertyDescriptor* descriptor = findProperty(classOf(*widget), name);
+    if (!descriptor) return Error{unknownProperty(*widget, id, name)};
+    return formatPropertyValue(*descriptor, descriptor->get(*widget));
+}
+
+namespace {
+
+static_assert(std::is_same_v<UiDataValue, DataValue>, "the public data value is the model's value");
+
+std::string typeMismatch(const std::string& path, const DataValue& held, const DataValue& given) {
+    return "data '" + path + "' has type " + std::string(dataTypeName(typeOf(held))) + "; the value given is " +
+           std::string(dataTypeName(typeOf(given)));
+}
+
+std::string undeclared(const DataModel& model, const std::string& path) {
+    const std::vector<std::string> paths = model.paths();
+    const std::vector<std::string_view> candidates(paths.begin(), paths.end());
+    const std::string hint = didYouMean(path, candidates);
+    return "no data '" + path + "' is declared" +
+           (hint.empty() ? "; markup declares it in <data> with <value name=\"" + path + "\" type=\"...\"/>" : hint);
+}
+
+}  // namespace
+
+Result<bool> Ui::setData(const std::string& path, UiDataValue value) {
+    DataModel& model = *tree_->behaviour.model;
+    const DataValue* held = model.find(path);
+    if (!held) return Error{undeclared(model, path)};
+    if (held->index() != value.index()) return Error{typeMismatch(path, *held, value)};
+    model.set(path, std::move(value));
+    return true;
+}
+
+Result<UiDataValue> Ui::data(const std::string& path) const {
+    const DataValue* held = tree_->behaviour.model->find(path);
+    if (!held) return Error{undeclared(*tree_->behaviour.model, path)};
+    return *held;
+}
+
+Ui::ObserverId Ui::observeData(const std::string& path, std::function<void(const UiDataValue&)> observer) {
+    if (!observer) return 0;
+    return tree_->behaviour.model->observe(path, std::move(observer));
+}
+
+void Ui::unobserveData(ObserverId id) { tree_->behaviour.model->unobserve(id); }
+
+void Ui::registerHandler(const std::string& name, std::function<void(const UiEvent&)> handler) {
+    if (!handler) {
+        unregisterHandler(name);
+        return;
+    }
+    tree_->behaviour.handlers->registerHandler(name, [handler = std::move(handler)](const Event& event) {
+        handler(UiEvent{std::string(event.name), event.widget.id});
+    });
+}
+
+bool Ui::unregisterHandler(const std::string& name) { return tree_->behaviour.handlers->unregisterHandler(name); }
+
+namespace {
+
+void layOut(UiTree& tree, PixelSize size) {
+    const Rect available{0.0f, 0.0f, static_cast<float>(size.width), static_cast<float>(size.height)};
+    glint::layout(tree.root, available, *tree.text);
+    tree.laidOutSize = size;
+}
+
+// Input before the first layout finds the widgets where a frame at the declared size would draw them, not nowhere.
+// Const callers (hitTest, frameOf) do this too: it sets only what any layout at that size would.
+void layOutIfNever(UiTree& tree) {
+    if (!tree.laidOutSize) layOut(tree, tree.declaredSize);
+}
+
+std::string formatPoint(float x, float y) {
+    char text[64];
+    std::snprintf(text, sizeof text, "(%g, %g)", static_cast<double>(x), static_cast<double>(y));
+    return text;
+}
+
+// How a widget is named in an error: by its id, or by its element when it has none.
+std::string nameOf(const Widget& widget) {
+    return widget.id.empty() ? "<" + std::string(elementName(classOf(widget))) + ">" : "'" + widget.id + "'";
+}
+
+struct PointerTarget {
+    float x = 0.0f;
+    float y = 0.0f;
+};
+
+PointerTarget pointIn(const Rect& frame, FramePoint at) {
+    return {frame.x + at.x * frame.width, frame.y + at.y * frame.height};
+}
+
+// The point `at` of widget `id`'s frame, where a pointer reaches that widget; or why it would not.
+Result<PointerTarget> pointerTarget(UiTree& tree, const std::string& id, FramePoint at) {
+    layOutIfNever(tree);
+    Widget* widget = id.empty() ? nullptr : findById(tree.root, id);
+    if (!widget) return Error{unknownId(tree.root, id)};
+    const PointerTarget point = pointIn(widget->frame, at);
+    const Widget* hit = glint::hitTest(tree.root, point.x, point.y);
+    if (hit == widget) return point;
+    const std::string where = "a pointer at " + formatPoint(point.x, point.y) + " in widget '" + id + "'";
+    if (!hit) return Error{where + " reaches no widget: '" + id + "' is hidden, disabled or takes no input"};
+    return Error{where + " reaches " + nameOf(*hit) + " instead"};
+}
+
+}  // namespace
+
+void Ui::layout(PixelSize size) { layOut(*tree_, size); }
+
+void UiInternals::prepareFrame(Ui& ui, PixelSize size, FrameDescription& frame) {
+    UiTree& tree = *ui.tree_;
+    layOut(tree, size);
+    collectDrawList(tree, frame.commands);
+    FrameSettings& settings = frame.settings;
+    settings.size = size;
+    settings.background = tree.background;
+    settings.viewerDistance = tree.viewerDistance;
+    settings.display = tree.display;
+    settings.lighting = tree.lighting;
+    settings.sourcePath = tree.sourcePath;
+}
+
+bool Ui::handlePointer(const PointerEvent& event) {
+    layOutIfNever(*tree_);
+    return glint::handlePointer(*tree_, event);
+}
+bool Ui::handleKey(NavigationKey key) { return glint::handleKey(*tree_, key); }
+
+std::string Ui::hitTest(float x, float y) const {
+    layOutIfNever(*tree_);
+    const Widget* hit = glint::hitTest(tree_->root, x, y);
+    return hit ? hit->id : std::string();
+}
+
+Result<UiRect> Ui::frameOf(const std::string& id) const {
+    layOutIfNever(*tree_);
+    const Widget* widget = id.empty() ? nullptr : findById(tree_->root, id);
+    if (!widget) return Error{unknownId(tree_->root, id)};
+    return UiRect{widget->frame.x, widget->frame.y, widget->frame.width, widget->frame.height};
+}
+
+Result<bool> Ui::hover(const std::string& id) {
+    const Result<PointerTarget> centre = pointerTarget(*tree_, id, {});
+    if (!centre) return Error{centre.error()};
+    return handlePointer({PointerEvent::Type::Move, centre.value().x, centre.value().y});
+}
+
+Result<bool> Ui::press(const std::string& id) {
+    const Result<PointerTarget> centre = pointerTarget(*tree_, id, {});
+    if (!centre) return Error{centre.error()};
+    const bool moved = handlePointer({PointerEvent::Type::Move, centre.value().x, centre.value().y});
+    return handlePointer({PointerEvent::Type::Press, centre.value().x, centre.value().y}) || moved;
+}
+
+Result<bool> Ui::click(const std::string& id) { return drag(id, {}, {}); }
+
+Result<bool> Ui::drag(const std::string& id, FramePoint from, FramePoint to) {
+    const Result<PointerTarget> start = pointerTarget(*tree_, id, from);
+    if (!start) return Error{start.error()};
+    const PointerTarget end = pointIn(findById(tree_->root, id)->frame, to);
+    bool changed = handlePointer({PointerEvent::Type::Move, start.value().x, start.value().y});
+    changed = handlePointer({PointerEvent::Type::Press, start.value().x, start.value().y}) || changed;
+    changed = handlePointer({PointerEvent::Type::Move, end.x, end.y}) || changed;
+    return handlePointer({PointerEvent::Type::Release, end.x, end.y}) || changed;
+}
+
+std::string Ui::focusedId() const { return tree_->input.focused ? tree_->input.focused->id : std::string(); }
+
+}  // namespace glint

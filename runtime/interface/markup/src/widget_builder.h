@@ -1,0 +1,51 @@
+#pragma once
+// Widget elements (and component instances) to widgets: defaults, then matching styles, then the element's own
+// attributes, all through the property table; bindings, states and transitions go to the tree's behaviour.
+#include "components.h"
+#include "markup/diagnostic_sink.h"
+#include "markup/markup_node.h"
+#include "property_reader.h"
+#include "style_rules.h"
+#include "widgets/data_model.h"
+#include "widgets/ui_tree.h"
+
+#include <map>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace glint::markup {
+
+class WidgetBuilder {
+public:
+    // `misdeclaredData`: paths whose <value> was reported as wrong, which bindings may name without a second error.
+    WidgetBuilder(UiTree& tree, DiagnosticSink& sink, const ComponentLibrary& components, const StyleSheet& styles,
+                  const std::set<std::string, std::less<>>& misdeclaredData);
+
+    // A widget for the element, or nothing after reporting why.
+    std::unique_ptr<Widget> build(const MarkupNode& element);
+
+private:
+    std::unique_ptr<Widget> buildInstance(const MarkupNode& instance);
+    std::unique_ptr<Widget> buildWidget(const MarkupNode& element, const WidgetClass& kind);
+    void readChildren(const MarkupNode& element, Widget& widget, std::vector<StateOverrides>& states,
+                      std::vector<const MarkupNode*>& transitions);
+    void bind(Widget& widget, const BindingRequest& request);
+    void checkPicture(const MarkupNode& element, Widget& widget, bool bound);
+    void claimId(const MarkupNode& element, const MarkupAttribute& attribute);
+    void reportMisplaced(const MarkupNode& element);
+
+    UiTree& tree_;
+    DiagnosticSink& sink_;
+    const ComponentLibrary& components_;
+    const StyleSheet& styles_;
+    std::map<std::string, DataType, std::less<>> dataTypes_;
+    const std::set<std::string, std::less<>>& misdeclaredData_;  // reported at their <value>
+    std::map<std::string, Site, std::less<>> ids_;  // each id where it was first given
+    std::vector<std::string> instancing_;  // the components being expanded, outermost first
+    std::size_t widgetCount_ = 0;
+    bool tooMany_ = false;
+};
+
+}  // namespace glint::markup

@@ -1,0 +1,91 @@
+#pragma once
+// What a laid-out widget tree draws, back to front: the list a frame description carries to the renderer
+// (frame_description.h). Widgets decide what they look like here (a toggle is a track and a knob); the renderer
+// only knows how to draw each command. Commands compare equal when they draw the same pixels, so that a frame
+// whose list is unchanged need not be drawn again.
+#include "widgets/widget.h"
+
+#include <glm/vec4.hpp>
+
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace glint {
+
+// A lit shape. A material with transmission > 0 is glass: it shows the blurred content behind it and, where
+// there is none, the environment behind the device.
+struct LitSurface {
+    Rect rect;
+    Shape shape;
+    Material material;
+    float opacity = 1.0f;
+    glm::vec3 emission{0.0f};  // linear radiance added to the shaded colour
+    bool operator==(const LitSurface&) const = default;
+};
+
+// The soft shadow a lifted widget casts on what is beneath it.
+struct LiftShadow {
+    Rect rect;
+    float cornerRadius = 0.0f;
+    float lift = 0.0f;  // pixels; the shadow falls lift/2 below and blurs over `lift`
+    float opacity = 1.0f;
+    bool operator==(const LiftShadow&) const = default;
+};
+
+// Engraved or embossed text is the surface beneath it drawn again over the letters, its normal tilted by the slope
+// of their blurred coverage, so the letters take the environment's light through that surface's material.
+struct TextReliefDraw {
+    TextRelief relief = TextRelief::None;
+    float depth = 0.0f;   // pixels into (engraved) or out of (embossed) the surface
+    LitSurface surface;   // the surface the letters are cut into
+    bool operator==(const TextReliefDraw&) const = default;
+};
+
+struct TextRun {
+    Rect box;               // the label's frame; the text is centred vertically and placed by `alignment`
+    std::string text;       // UTF-8
+    float fontSize = 16.0f;
+    glm::vec4 color{1.0f};  // sRGB with alpha; unused by relief text, which has its surface's material
+    Alignment alignment = Alignment::Start;
+    float opacity = 1.0f;
+    // Set when the text is engraved or embossed into an opaque lit surface beneath it; else it is drawn flat.
+    std::optional<TextReliefDraw> relief{};
+    bool operator==(const TextRun&) const = default;
+};
+
+struct ImageQuad {
+    Rect rect;
+    std::string source;
+    float opacity = 1.0f;
+    std::string sourcePlace;  // where the markup names the picture ("FILE:LINE:COL"), for the message when it cannot be read
+    bool operator==(const ImageQuad&) const = default;
+};
+
+struct ModelDraw {
+    Rect rect;
+    std::string source;
+    Material material;
+    float yawDegrees = 0.0f;
+    float pitchDegrees = 0.0f;
+    float opacity = 1.0f;
+    bool operator==(const ModelDraw&) const = default;
+};
+
+// The keyboard focus indicator around a widget.
+struct FocusRing {
+    Rect rect;
+    float cornerRadius = 0.0f;
+    float opacity = 1.0f;
+    bool operator==(const FocusRing&) const = default;
+};
+
+using DrawCommand = std::variant<LitSurface, LiftShadow, TextRun, ImageQuad, ModelDraw, FocusRing>;
+
+struct UiTree;
+// Replaces `commands` with the laid-out tree's, keeping the storage it holds (a frame's list reuses the last
+// one's); the focused widget gets a focus ring drawn over it.
+void collectDrawList(const UiTree& tree, std::vector<DrawCommand>& commands);
+
+}  // namespace glint

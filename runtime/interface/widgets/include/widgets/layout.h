@@ -1,0 +1,14 @@
+#pragma once
+// Box layout: columns and rows share their main axis among children, stacks overlay them.
+#include "widgets/text_measurer.h"
+#include "widgets/widget.h"
+
+namespace glint {
+
+// The size a widget asks for when its width or height is Auto; `text` measures labels' and buttons' text.
+MeasuredSize measure(const Widget& widget, const TextMeasurer& text);
+
+// Places `widget` and its descendants inside `available` (the widget's slot in its parent).
+void layout(Widget& widget, Rect available, const TextMeasurer& text);
+
+}  // namespace glint

@@ -1,0 +1,43 @@
+#pragma once
+// What a loaded UI holds: the declared root size, the background, the lighting declaration and the widgets. Each
+// part of the runtime is handed the parts it uses (EventContext, StateContext, AnimationContext, BindingContext,
+// a TextMeasurer), which the tree gives (ui_tree.cpp).
+#include <glint/Ui.h>
+
+#include "widgets/input.h"
+#include "widgets/text_measurer.h"
+#include "widgets/ui_behaviour.h"
+#include "widgets/widget.h"
+#include "widgets/widget_index.h"
+
+#include <glm/vec3.hpp>
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace glint {
+
+struct UiTree {
+    std::string sourcePath;
+    std::vector<std::string> sourceFiles;  // what Ui::sourceFiles reports
+    PixelSize declaredSize{640, 360};
+    glm::vec3 background{0.0f};  // linear radiance behind every widget
+    LightingDeclaration lighting;
+    DisplayDeclaration display;
+    // Distance of the eye from the screen in UI pixels; 0 picks 2.5 times the larger side of the UI.
+    float viewerDistance = 0.0f;
+    Widget root;  // a Stack covering the whole UI
+    WidgetIndex widgets;    // every widget under root by its key, once the tree is built
+    UiBehaviour behaviour;  // materials, data, bindings, handlers, states and transitions
+    InputState input;       // hover, press, focus and drag (runtime/interface/widgets/include/widgets/input.h)
+    std::shared_ptr<const TextMeasurer> text = bundledTextMeasurer();  // what layout measures labels with
+    std::optional<PixelSize> laidOutSize;  // what Ui::layout last placed the widgets in; none before the first
+};
+
+// Declares the tree's <data> in its model (values already there are kept), shows every bound value and keeps
+// the bound properties following the model until the tree is destroyed.
+void connectBindings(UiTree& tree);
+
+}  // namespace glint

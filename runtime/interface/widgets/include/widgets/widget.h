@@ -1,0 +1,123 @@
+#pragma once
+// The widget tree that markup builds and the renderer draws. Positions are in UI pixels, y down.
+#include "widgets/material.h"
+
+#include <glint/WidgetType.h>
+
+#include <glm/vec4.hpp>
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace glint {
+
+struct Length {
+    enum class Unit { Auto, Pixels, Percent, Fill };
+    Unit unit = Unit::Auto;
+    float value = 0.0f;
+    bool operator==(const Length&) const = default;
+};
+
+struct Rect {
+    float x = 0.0f;
+    float y = 0.0f;
+    float width = 0.0f;
+    float height = 0.0f;
+    bool contains(float px, float py) const { return px >= x && py >= y && px < x + width && py < y + height; }
+    bool operator==(const Rect&) const = default;
+};
+
+enum class BevelProfile { Flat, Round, Chamfer };
+enum class Alignment { Start, Center, End };
+// Text cut into the lit surface beneath it, or raised out of it; None draws it flat in its colour.
+enum class TextRelief { None, Engraved, Embossed };
+
+// The lit shape of a widget: a rounded rectangle whose normals come from its bevel profile.
+struct Shape {
+    float cornerRadius = 12.0f;
+    BevelProfile bevel = BevelProfile::Round;
+    float bevelWidth = 8.0f;
+    // Slope of the gently domed face at its edges (0 = flat). A flat mirror facing an orthographic viewer
+    // reflects a single direction; the dome lets the face sweep across the environment as real buttons do.
+    float curvature = 0.25f;
+    bool operator==(const Shape&) const = default;
+};
+
+// Custom: a type registered from C++ (include/glint/WidgetType.h); Widget::customType says which.
+enum class WidgetKind { Column, Row, Stack, Grid, Button, Toggle, Slider, GlassPanel, Label, Image, Model, Spacer, Custom };
+
+// A property's value (runtime/interface/widgets/include/widgets/properties.h): Color is sRGB with alpha; Enum holds the index into the names.
+using PropertyValue = std::variant<bool, float, Length, glm::vec4, std::size_t, std::string>;
+
+// A widget's number in its tree, given in the order the markup builds the widgets, so that a rebuild of the same
+// markup gives the same numbers: what behaviours and bindings hold instead of a pointer, which a rebuild would leave
+// dangling. The root is 0; WidgetIndex (widget_index.h) finds a widget by it.
+using WidgetKey = std::uint32_t;
+
+struct Widget {
+    WidgetKind kind = WidgetKind::Stack;
+    WidgetKey key = 0;
+    std::string id;
+    std::string styleClasses;  // the markup's class="a b": names that style rules select by
+
+    // What the widget's events call: names of handlers registered from C++ (runtime/interface/widgets/include/widgets/events.h).
+    std::string clickHandler;
+    std::string changeHandler;
+
+    // Layout.
+    Length width;
+    Length height;
+    float padding = 0.0f;
+    float spacing = 0.0f;
+    Alignment alignment = Alignment::Start;  // cross-axis alignment of a container's children
+    int columns = 2;                         // a grid's column count
+
+    // State every widget has.
+    bool visible = true;
+    bool enabled = true;
+    float opacity = 1.0f;
+
+    // The lit surface: buttons always draw one; a container draws one when it names a material (a backplate).
+    bool drawsSurface = false;
+    std::string materialName;  // resolved into `material` by the UI that owns the widget
+    Material material;
+    std::optional<glm::vec3> tint;  // linear; applied to `material` when the surface is drawn
+    Shape shape;
+
+    // Content.
+    std::string text;                    // a label's text, a button's caption
+    float fontSize = 16.0f;              // pixels
+    glm::vec4 textColor{1.0f};           // sRGB with alpha
+    TextRelief relief = TextRelief::None;
+    float reliefDepth = 2.0f;            // pixels the letters go into (or stand out of) the surface
+    bool checked = false;                // a toggle's state
+    float value = 0.0f;                  // a slider's value, kept within [minimum, maximum]
+    float minimum = 0.0f;
+    float maximum = 1.0f;
+    std::string source;                  // an image or model file, resolved against the UI file
+    std::string sourcePlace;             // where the markup names an image's picture ("FILE:LINE:COL"), for messages
+    // Lighting as a UI cue (the seed's future work): a state can make a widget glow or lift it off the surface.
+    glm::vec4 emission{1.0f};            // sRGB colour of the light the surface gives off
+    float emissionStrength = 0.0f;       // radiance of that light; above 1 it blooms
+    float lift = 0.0f;                   // pixels above the surface: a soft shadow beneath grows with it
+    float yawDegrees = 30.0f;            // a model's turn about the vertical axis
+    float pitchDegrees = 20.0f;          // and toward the viewer
+    float rotationRadians = 0.0f;        // an image's or model's turn about the axis out of the screen, clockwise
+
+    // A custom widget's type and the values of the properties it declares, in declaration order.
+    std::shared_ptr<const WidgetType::Definition> customType;
+    std::vector<PropertyValue> customValues;
+
+    std::vector<std::unique_ptr<Widget>> children;
+
+    Rect frame;  // set by layout
+
+    // Lays out children: the built-in containers, and a custom type that holds them.
+    bool isContainer() const;
+};
+
+}  // namespace glint

@@ -1,0 +1,127 @@
+#include "widgets/draw_list.h"
+
+#include "custom_widget_draw.h"
+
+#include <glint/Color.h>
+
+#include <algorithm>
+
+namespace glint {
+namespace {
+
+constexpr glm::vec3 kAccentLinear{0.07f, 0.45f, 0.12f};  // the "on" colour of toggles and slider fills
+
+glm::vec3 emissionOf(const Widget& widget) {
+    return srgbToLinear(glm::vec3(widget.emission)) * widget.emissionStrength * widget.emission.a;
+}
+
+Material effectiveMaterial(const Widget& widget) {
+    return widget.tint ? tinted(widget.material, *widget.tint) : widget.material;
+}
+
+// A circle of chrome: the knob of toggles and sliders.
+LitSurface knob(Rect rect, float opacity) {
+    Shape shape;
+    shape.cornerRadius = 0.5f * std::min(rect.width, rect.height);
+    shape.bevel = BevelProfile::Round;
+    shape.bevelWidth = shape.cornerRadius;
+    shape.curvature = 0.0f;
+    return {rect, shape, *builtinMaterial("chrome"), opacity};
+}
+
+void addToggle(const Widget& w, float opacity, std::vector<DrawCommand>& out) {
+    const Rect track = w.frame;
+    Shape trackShape = w.shape;
+    trackShape.cornerRadius = 0.5f * track.height;
+    trackShape.curvature = 0.0f;
+    Material trackMaterial = effectiveMaterial(w);
+    if (w.checked) trackMaterial = tinted(*builtinMaterial("plastic"), w.tint.value_or(kAccentLinear / 0.45f));
+    out.push_back(LitSurface{track, trackShape, trackMaterial, opacity});
+    const float inset = 3.0f;
+    const float size = track.height - 2.0f * inset;
+    const float x = w.checked ? track.x + track.width - inset - size : track.x + inset;
+    out.push_back(knob({x, track.y + inset, size, size}, opacity));
+}
+
+void addSlider(const Widget& w, float opacity, std::vector<DrawCommand>& out) {
+    const Rect frame = w.frame;
+    const float range = w.maximum - w.minimum;
+    const float fraction = range > 0.0f ? std::clamp((w.value - w.minimum) / range, 0.0f, 1.0f) : 0.0f;
+    const float thumb = frame.height;
+    const float trackHeight = std::max(6.0f, 0.3f * frame.height);
+    const Rect track{frame.x + 0.5f * thumb, frame.y + 0.5f * (frame.height - trackHeight),
+                     std::max(frame.width - thumb, 0.0f), trackHeight};
+    Shape trackShape = w.shape;
+    trackShape.cornerRadius = 0.5f * trackHeight;
+    trackShape.bevelWidth = 0.5f * trackHeight;
+    out.push_back(LitSurface{track, trackShape, effectiveMaterial(w), opacity});
+    const Rect filled{track.x, track.y, track.width * fraction, track.height};
+    if (filled.width > 1.0f) {
+        out.push_back(LitSurface{filled, trackShape, tinted(*builtinMaterial("plastic"), kAccentLinear / 0.45f), opacity});
+    }
+    out.push_back(knob({track.x + track.width * fraction - 0.5f * thumb, frame.y, thumb, thumb}, opacity));
+}
+
+// A label's or caption's text, engraved into or embossed out of `beneath` when it asks for relief and the surface is
+// opaque (glass has no material for letters to be cut into, so they stay flat there).
+TextRun textOf(const Widget& w, Alignment alignment, float opacity, const LitSurface* beneath) {
+    TextRun run{w.frame, w.text, w.fontSize, w.textColor, alignment, opacity};
+    if (w.relief != TextRelief::None && w.reliefDepth > 0.0f && beneath && beneath->material.transmission <= 0.0f) {
+        run.relief = TextReliefDraw{w.relief, w.reliefDepth, *beneath};
+        run.relief->surface.opacity = opacity;  // the letters fade with the label
+    }
+    return run;
+}
+
+// `beneath` is the lit surface the nearest enclosing widget drew, which relief text is cut into.
+void collect(const UiTree& tree, const Widget& w, float inheritedOpacity, const LitSurface* beneath,
+             std::vector<DrawCommand>& out) {
+    if (!w.visible) return;
+    const float opacity = inheritedOpacity * w.opacity;
+    if (opacity <= 0.0f) return;
+    std::optional<LitSurface> surface;  // what this widget draws that its text and children lie on
+    const auto addSurface = [&] {
+        surface = LitSurface{w.frame, w.shape, effectiveMaterial(w), opacity, emissionOf(w)};
+        out.push_back(*surface);
+        beneath = &*surface;
+    };
+    if (w.lift > 0.0f && (w.drawsSurface || w.customType)) out.push_back(LiftShadow{w.frame, w.shape.cornerRadius, w.lift, opacity});
+    switch (w.kind) {
+        case WidgetKind::Toggle: addToggle(w, opacity, out); break;
+        case WidgetKind::Slider: addSlider(w, opacity, out); break;
+        case WidgetKind::Label:
+            if (!w.text.empty()) out.push_back(textOf(w, Alignment::Start, opacity, beneath));
+            break;
+        case WidgetKind::Image:
+            // The backplate a material asks for lies behind the picture, and stays when there is none.
+            if (w.drawsSurface) addSurface();
+            if (!w.source.empty()) out.push_back(ImageQuad{w.frame, w.source, opacity, w.sourcePlace});
+            break;
+        case WidgetKind::Model:
+            out.push_back(ModelDraw{w.frame, w.source, effectiveMaterial(w), w.yawDegrees, w.pitchDegrees, opacity});
+            break;
+        case WidgetKind::Custom: addCustomWidget(tree, w, opacity, out); break;
+        case WidgetKind::Button:
+            addSurface();
+            if (!w.text.empty()) out.push_back(textOf(w, Alignment::Center, opacity, beneath));
+            break;
+        default:
+            if (w.drawsSurface) addSurface();
+            break;
+    }
+    if (&w == tree.input.focused && tree.input.focusVisible) {
+        const float radius = w.kind == WidgetKind::Toggle || w.kind == WidgetKind::Slider ? 0.5f * w.frame.height
+                                                                                         : w.shape.cornerRadius;
+        out.push_back(customFocusRing(tree, w, opacity).value_or(FocusRing{w.frame, radius, opacity}));
+    }
+    for (const auto& child : w.children) collect(tree, *child, opacity, beneath, out);
+}
+
+}  // namespace
+
+void collectDrawList(const UiTree& tree, std::vector<DrawCommand>& commands) {
+    commands.clear();
+    collect(tree, tree.root, 1.0f, nullptr, commands);
+}
+
+}  // namespace glint

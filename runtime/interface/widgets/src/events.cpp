@@ -1,0 +1,50 @@
+#include "widgets/events.h"
+
+#include <array>
+
+namespace glint {
+namespace {
+
+constexpr std::array<std::string_view, 2> kEventNames = {"click", "change"};
+
+}  // namespace
+
+void HandlerRegistry::registerHandler(std::string name, EventHandler handler) {
+    handlers_.insert_or_assign(std::move(name), std::move(handler));
+}
+
+bool HandlerRegistry::unregisterHandler(std::string_view name) {
+    const auto found = handlers_.find(name);
+    if (found == handlers_.end()) return false;
+    handlers_.erase(found);
+    return true;
+}
+
+const EventHandler* HandlerRegistry::find(std::string_view name) const {
+    const auto found = handlers_.find(name);
+    return found == handlers_.end() ? nullptr : &found->second;
+}
+
+std::vector<std::string> HandlerRegistry::names() const {
+    std::vector<std::string> out;
+    for (const auto& entry : handlers_) out.push_back(entry.first);
+    return out;
+}
+
+std::span<const std::string_view> eventNames() { return kEventNames; }
+
+bool dispatch(EventContext context, Widget& widget, std::string_view eventName) {
+    if (!widget.enabled || !widget.visible) return false;
+    const std::string* handlerName = eventName == "click"    ? &widget.clickHandler
+                                     : eventName == "change" ? &widget.changeHandler
+                                                             : nullptr;
+    if (!handlerName || handlerName->empty()) return false;
+    const EventHandler* handler = context.handlers.find(*handlerName);
+    if (!handler) return false;
+    // A copy: the handler may register or unregister handlers, or reload the UI's data, while it runs.
+    const EventHandler call = *handler;
+    call(Event{eventName, widget});
+    return true;
+}
+
+}  // namespace glint

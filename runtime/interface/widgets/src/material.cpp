@@ -1,0 +1,65 @@
+#include "widgets/material.h"
+
+#include <array>
+
+namespace glint {
+namespace {
+
+struct NamedMaterial {
+    std::string_view name;
+    Material material;
+};
+
+// Metals take their colour from F0 and have no diffuse term; F0 values are the measured reflectances of
+// the metals at normal incidence (linear RGB). Dielectrics reflect about 4% at normal incidence.
+const std::array kBuiltins = {
+    NamedMaterial{"chrome", {.specularColor = {0.549f, 0.556f, 0.554f}, .roughness = 0.08f, .metallic = true}},
+    NamedMaterial{"brushed-metal", {.specularColor = {0.913f, 0.922f, 0.924f}, .roughness = 0.3f, .metallic = true,
+                                    .anisotropy = 0.8f}},
+    NamedMaterial{"gold", {.specularColor = {1.0f, 0.766f, 0.336f}, .roughness = 0.18f, .metallic = true}},
+    NamedMaterial{"plastic", {.albedo = {0.45f, 0.45f, 0.45f}, .specularColor = {0.04f, 0.04f, 0.04f}, .roughness = 0.4f}},
+    NamedMaterial{"ceramic", {.albedo = {0.8f, 0.8f, 0.78f}, .specularColor = {0.04f, 0.04f, 0.04f}, .roughness = 0.12f}},
+    NamedMaterial{"glass", {.specularColor = {0.04f, 0.04f, 0.04f}, .roughness = 0.02f, .transmission = 1.0f}},
+    NamedMaterial{"frosted-glass", {.specularColor = {0.04f, 0.04f, 0.04f}, .roughness = 0.3f, .transmission = 1.0f,
+                                    .frost = 0.45f}},
+};
+
+}  // namespace
+
+std::optional<Material> builtinMaterial(std::string_view name) {
+    for (const NamedMaterial& entry : kBuiltins) {
+        if (entry.name == name) return entry.material;
+    }
+    return std::nullopt;
+}
+
+Material tinted(Material material, glm::vec3 linearTint) {
+    if (material.transmission > 0.0f) {
+        material.transmissionTint *= linearTint;
+    } else if (material.metallic) {
+        material.specularColor *= linearTint;
+    } else {
+        material.albedo *= linearTint;
+    }
+    return material;
+}
+
+std::vector<std::string_view> builtinMaterialNames() {
+    std::vector<std::string_view> names;
+    for (const NamedMaterial& entry : kBuiltins) names.emplace_back(entry.name);
+    return names;
+}
+
+std::optional<Material> UiMaterials::find(std::string_view name) const {
+    const auto found = defined.find(name);
+    if (found != defined.end()) return found->second;
+    return builtinMaterial(name);
+}
+
+std::vector<std::string_view> UiMaterials::names() const {
+    std::vector<std::string_view> all = builtinMaterialNames();
+    for (const auto& entry : defined) all.push_back(entry.first);
+    return all;
+}
+
+}  // namespace glint

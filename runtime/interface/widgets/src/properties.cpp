@@ -1,0 +1,376 @@
+#include "widgets/properties.h"
+
+#include "widgets/custom_widget_type.h"
+#include "widgets/property_values.h"
+
+#include <glint/Color.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace glint {
+namespace {
+
+constexpr unsigned bit(WidgetKind kind) { return 1u << static_cast<unsigned>(kind); }
+constexpr unsigned kContainers = bit(WidgetKind::Column) | bit(WidgetKind::Row) | bit(WidgetKind::Stack) |
+                                 bit(WidgetKind::Grid) | bit(WidgetKind::GlassPanel);
+constexpr unsigned kControls = bit(WidgetKind::Button) | bit(WidgetKind::Toggle) | bit(WidgetKind::Slider);
+// A custom widget takes the surface attributes: what it draws with its own material uses them.
+constexpr unsigned kSurfaces = kContainers | kControls | bit(WidgetKind::Model) | bit(WidgetKind::Custom);
+constexpr unsigned kTexts = bit(WidgetKind::Label) | bit(WidgetKind::Button);
+constexpr unsigned kAll = kSurfaces | bit(WidgetKind::Label) | bit(WidgetKind::Image) | bit(WidgetKind::Spacer);
+
+constexpr std::array<std::string_view, 3> kAlignmentNames = {"start", "center", "end"};
+constexpr std::array<std::string_view, 3> kBevelNames = {"flat", "round", "chamfer"};
+constexpr std::array<std::string_view, 3> kReliefNames = {"none", "engraved", "embossed"};
+
+// Accessors for plain fields, so that each table row names its field once.
+template <auto Field>
+void setField(Widget& w, const PropertyValue& v) {
+    using T = std::remove_reference_t<decltype(w.*Field)>;
+    w.*Field = std::get<T>(v);
+}
+template <auto Field>
+PropertyValue getField(const Widget& w) {
+    return w.*Field;
+}
+template <auto Field>
+void setShapeField(Widget& w, const PropertyValue& v) {
+    w.shape.*Field = std::get<float>(v);
+}
+template <auto Field>
+PropertyValue getShapeField(const Widget& w) {
+    return w.shape.*Field;
+}
+
+template <typename Enum, auto Field>
+void setEnumField(Widget& w, const PropertyValue& v) {
+    w.*Field = static_cast<Enum>(std::get<std::size_t>(v));
+}
+template <auto Field>
+PropertyValue getEnumField(const Widget& w) {
+    return static_cast<std::size_t>(w.*Field);
+}
+
+void setMaterial(Widget& w, const PropertyValue& v) {
+    w.materialName = std::get<std::string>(v);
+    w.drawsSurface = true;
+}
+PropertyValue getMaterial(const Widget& w) { return w.materialName; }
+
+void setTint(Widget& w, const PropertyValue& v) { w.tint = srgbToLinear(glm::vec3(std::get<glm::vec4>(v))); }
+PropertyValue getTint(const Widget& w) {
+    if (!w.tint) return glm::vec4(1.0f);
+    return glm::vec4(linearToSrgb(w.tint->r), linearToSrgb(w.tint->g), linearToSrgb(w.tint->b), 1.0f);
+}
+
+void setColumns(Widget& w, const PropertyValue& v) { w.columns = static_cast<int>(std::get<float>(v)); }
+PropertyValue getColumns(const Widget& w) { return static_cast<float>(w.columns); }
+
+void setBevel(Widget& w, const PropertyValue& v) { w.shape.bevel = static_cast<BevelProfile>(std::get<std::size_t>(v)); }
+PropertyValue getBevel(const Widget& w) { return static_cast<std::size_t>(w.shape.bevel); }
+
+const std::array kProperties = {
+    PropertyDescriptor{"id", PropertyType::Text, kAll, 0, 0, {},
+                       "names the widget for #id styles and for C++; unique in the UI", setField<&Widget::id>,
+                       getField<&Widget::id>},
+    PropertyDescriptor{"class", PropertyType::Names, kAll, 0, 0, {}, "what .class styles select",
+                       setField<&Widget::styleClasses>, getField<&Widget::styleClasses>},
+    PropertyDescriptor{"on-click", PropertyType::Name, kAll, 0, 0, {}, "the handler a click calls",
+                       setField<&Widget::clickHandler>, getField<&Widget::clickHandler>},
+    PropertyDescriptor{"on-change", PropertyType::Name,
+                       bit(WidgetKind::Toggle) | bit(WidgetKind::Slider) | bit(WidgetKind::Custom), 0, 0, {},
+                       "the handler called when the user changes the value", setField<&Widget::changeHandler>,
+                       getField<&Widget::changeHandler>},
+    PropertyDescriptor{"width", PropertyType::Length, kAll, 0, 0, {}, "the widget's width", setField<&Widget::width>,
+                       getField<&Widget::width>},
+    PropertyDescriptor{"height", PropertyType::Length, kAll, 0, 0, {}, "the widget's height", setField<&Widget::height>,
+                       getField<&Widget::height>},
+    PropertyDescriptor{"padding", PropertyType::Number, kContainers | bit(WidgetKind::Custom), 0, 4096, {},
+                       "space inside the edge", setField<&Widget::padding>, getField<&Widget::padding>},
+    PropertyDescriptor{"spacing", PropertyType::Number, kContainers, 0, 4096, {}, "space between children",
+                       setField<&Widget::spacing>, getField<&Widget::spacing>},
+    PropertyDescriptor{"align", PropertyType::Enum, kContainers | bit(WidgetKind::Custom), 0, 0, kAlignmentNames,
+                       "cross-axis placement of children (both axes in a stack)",
+                       setEnumField<Alignment, &Widget::alignment>, getEnumField<&Widget::alignment>},
+    PropertyDescriptor{"columns", PropertyType::Number, bit(WidgetKind::Grid), 1, 64, {}, "cells per row", setColumns,
+                       getColumns},
+    PropertyDescriptor{"visible", PropertyType::Boolean, kAll, 0, 0, {}, "an invisible widget takes no space",
+                       setField<&Widget::visible>, getField<&Widget::visible>},
+    PropertyDescriptor{"enabled", PropertyType::Boolean, kAll, 0, 0, {},
+                       "false turns the disabled state on; a disabled widget dispatches no events",
+                       setField<&Widget::enabled>, getField<&Widget::enabled>},
+    PropertyDescriptor{"opacity", PropertyType::Number, kAll, 0, 1, {}, "multiplies the opacity of everything inside",
+                       setField<&Widget::opacity>, getField<&Widget::opacity>},
+    PropertyDescriptor{"material", PropertyType::Text, kAll, 0, 0, {},
+                       "the lit surface: a built-in or defined material", setMaterial, getMaterial},
+    PropertyDescriptor{"tint", PropertyType::Color, kAll, 0, 0, {},
+                       "colours a metal's reflectance, a dielectric's albedo, the light through glass", setTint,
+                       getTint},
+    PropertyDescriptor{"corner-radius", PropertyType::Number, kSurfaces, 0, 4096, {},
+                       "clamped to half the shorter side (a pill)", setShapeField<&Shape::cornerRadius>,
+                       getShapeField<&Shape::cornerRadius>},
+    PropertyDescriptor{"bevel", PropertyType::Enum, kSurfaces, 0, 0, kBevelNames,
+                       "the edge profile the normals come from", setBevel, getBevel},
+    PropertyDescriptor{"bevel-width", PropertyType::Number, kSurfaces, 0, 4096, {},
+                       "how far the bevel reaches in from the edge", setShapeField<&Shape::bevelWidth>,
+                       getShapeField<&Shape::bevelWidth>},
+    PropertyDescriptor{"curvature", PropertyType::Number, kSurfaces, 0, 1, {},
+                       "slope of the gently domed face at its edges; 0 is flat", setShapeField<&Shape::curvature>,
+                       getShapeField<&Shape::curvature>},
+    PropertyDescriptor{"text", PropertyType::Text, kTexts, 0, 0, {}, "the caption or the label's line",
+                       setField<&Widget::text>, getField<&Widget::text>},
+    PropertyDescriptor{"font-size", PropertyType::Number, kTexts, 4, 512, {}, "the text's size in pixels",
+                       setField<&Widget::fontSize>, getField<&Widget::fontSize>},
+    PropertyDescriptor{"color", PropertyType::Color, kTexts, 0, 0, {},
+                       "the text's colour; unused by relief text, which has the surface's material",
+                       setField<&Widget::textColor>, getField<&Widget::textColor>},
+    PropertyDescriptor{"relief", PropertyType::Enum, kTexts, 0, 0, kReliefNames,
+                       "the text cut into the surface or raised out of it", setEnumField<TextRelief, &Widget::relief>,
+                       getEnumField<&Widget::relief>},
+    PropertyDescriptor{"relief-depth", PropertyType::Number, kTexts, 0, 16, {},
+                       "how far the letters go in or stand out", setField<&Widget::reliefDepth>,
+                       getField<&Widget::reliefDepth>},
+    PropertyDescriptor{"checked", PropertyType::Boolean, bit(WidgetKind::Toggle), 0, 0, {},
+                       "on or off; turns the checked state on", setField<&Widget::checked>, getField<&Widget::checked>},
+    PropertyDescriptor{"value", PropertyType::Number, bit(WidgetKind::Slider), -1e6f, 1e6f, {},
+                       "kept within minimum..maximum by user input", setField<&Widget::value>,
+                       getField<&Widget::value>},
+    PropertyDescriptor{"minimum", PropertyType::Number, bit(WidgetKind::Slider), -1e6f, 1e6f, {},
+                       "the slider's lowest value", setField<&Widget::minimum>, getField<&Widget::minimum>},
+    PropertyDescriptor{"maximum", PropertyType::Number, bit(WidgetKind::Slider), -1e6f, 1e6f, {},
+                       "the slider's highest value", setField<&Widget::maximum>, getField<&Widget::maximum>},
+    PropertyDescriptor{"yaw", PropertyType::Number, bit(WidgetKind::Model), -360, 360, {},
+                       "a model's turn about the vertical axis, in degrees", setField<&Widget::yawDegrees>,
+                       getField<&Widget::yawDegrees>},
+    PropertyDescriptor{"pitch", PropertyType::Number, bit(WidgetKind::Model), -90, 90, {},
+                       "a model's turn toward the viewer, in degrees", setField<&Widget::pitchDegrees>,
+                       getField<&Widget::pitchDegrees>},
+    PropertyDescriptor{"emission", PropertyType::Color, kSurfaces, 0, 0, {},
+                       "the colour of the light the surface gives off", setField<&Widget::emission>,
+                       getField<&Widget::emission>},
+    PropertyDescriptor{"emission-strength", PropertyType::Number, kSurfaces, 0, 64, {},
+                       "the radiance of that light; above 1 it blooms", setField<&Widget::emissionStrength>,
+                       getField<&Widget::emissionStrength>},
+    PropertyDescriptor{"lift", PropertyType::Number, kSurfaces, 0, 64, {},
+                       "pixels above the surface; a soft shadow beneath grows with it", setField<&Widget::lift>,
+                       getField<&Widget::lift>},
+    PropertyDescriptor{"src", PropertyType::Text, bit(WidgetKind::Image) | bit(WidgetKind::Model), 0, 0, {},
+                       "the picture or model file, resolved against the UI file", setField<&Widget::source>,
+                       getField<&Widget::source>},
+    PropertyDescriptor{"rotation", PropertyType::Angle, bit(WidgetKind::Image) | bit(WidgetKind::Model), 0, 0, {},
+                       "a turn about the axis out of the screen, clockwise", setField<&Widget::rotationRadians>,
+                       getField<&Widget::rotationRadians>},
+};
+
+// In WidgetKind order.
+constexpr std::array<std::string_view, 12> kElementNames = {"column", "row",   "stack", "grid",  "button", "toggle",
+                                                            "slider", "glass-panel", "label", "image", "model", "spacer"};
+
+std::string enumList(std::span<const std::string_view> names) {
+    std::string list;
+    for (std::size_t i = 0; i < names.size(); ++i) list += (i ? ", " : "") + std::string(names[i]);
+    return list;
+}
+
+}  // namespace
+
+WidgetClass classOf(const Widget& widget) {
+    return widget.customType ? WidgetClass(*widget.customType) : WidgetClass(widget.kind);
+}
+
+void PropertyDescriptor::set(Widget& widget, const PropertyValue& value) const {
+    if (owner) {
+        widget.customValues[slot] = value;
+    } else {
+        setter(widget, value);
+    }
+}
+
+PropertyValue PropertyDescriptor::get(const Widget& widget) const {
+    return owner ? widget.customValues[slot] : getter(widget);
+}
+
+bool PropertyDescriptor::appliesTo(const WidgetClass& widgetClass) const {
+    if (owner) return owner == widgetClass.custom;
+    return (kinds & bit(widgetClass.kind)) != 0;
+}
+
+const PropertyDescriptor* findProperty(const WidgetClass& widgetClass, std::string_view name) {
+    if (widgetClass.custom) {
+        if (const PropertyDescriptor* own = widgetClass.custom->findProperty(name)) return own;
+    }
+    for (const PropertyDescriptor& property : kProperties) {
+        if (property.name == name && property.appliesTo(widgetClass)) return &property;
+    }
+    return nullptr;
+}
+
+const PropertyDescriptor* findPropertyByName(std::string_view name) {
+    for (const PropertyDescriptor& property : kProperties) {
+        if (property.name == name) return &property;
+    }
+    return nullptr;
+}
+
+std::vector<const PropertyDescriptor*> propertiesNamed(std::string_view name, const WidgetRegistry& types) {
+    std::vector<const PropertyDescriptor*> found;
+    if (const PropertyDescriptor* builtIn = findPropertyByName(name)) found.push_back(builtIn);
+    for (const WidgetType& type : types.types()) {
+        if (const PropertyDescriptor* declared = type.definition()->findProperty(name)) found.push_back(declared);
+    }
+    return found;
+}
+
+std::vector<std::string_view> allPropertyNames(const WidgetRegistry& types) {
+    std::vector<std::string_view> names;
+    for (const PropertyDescriptor& property : kProperties) names.push_back(property.name);
+    for (const WidgetType& type : types.types()) {
+        for (const PropertyDescriptor& property : type.definition()->properties) names.push_back(property.name);
+    }
+    return names;
+}
+
+std::vector<std::string_view> propertyNames(const WidgetClass& widgetClass) {
+    std::vector<std::string_view> names;
+    if (widgetClass.custom) {
+        for (const PropertyDescriptor& property : widgetClass.custom->properties) names.push_back(property.name);
+    }
+    for (const PropertyDescriptor& property : kProperties) {
+        if (property.appliesTo(widgetClass)) names.push_back(property.name);
+    }
+    return names;
+}
+
+bool isCommonProperty(std::string_view name) {
+    const PropertyDescriptor* property = findPropertyByName(name);
+    return property && property->appliesTo(WidgetKind::Custom);
+}
+
+bool measuredInPixels(const PropertyDescriptor& property) {
+    constexpr std::string_view kPixelNumbers[] = {"padding",   "spacing",      "corner-radius", "bevel-width",
+                                                  "font-size", "relief-depth", "lift"};
+    return !property.owner && std::find(std::begin(kPixelNumbers), std::end(kPixelNumbers), property.name) !=
+                                  std::end(kPixelNumbers);
+}
+
+std::optional<PropertyValue> parsePropertyValue(const PropertyDescriptor& property, std::string_view text,
+                                                std::string& error) {
+    switch (property.type) {
+        case PropertyType::Boolean:
+            if (auto value = parseBoolean(text)) return *value;
+            error = "expected true or false";
+            return std::nullopt;
+        case PropertyType::Number: {
+            const bool pixels = measuredInPixels(property);
+            const std::optional<float> value = pixels ? parsePixels(text) : parseNumber(text);
+            if (value && *value >= property.minimum && *value <= property.maximum) return *value;
+            std::ostringstream expected;
+            expected << "expected a number " << (pixels ? "of pixels " : "") << "from " << property.minimum << " to "
+                     << property.maximum << (pixels ? " (such as 12 or 12px)" : "");
+            error = expected.str();
+            return std::nullopt;
+        }
+        case PropertyType::Length:
+            if (auto value = parseLength(text)) return *value;
+            error = "expected a length (pixels such as 120 or 120px, a percentage, or fill)";
+            return std::nullopt;
+        case PropertyType::Color:
+            if (auto value = parseColor(text)) return *value;
+            error = "expected a colour (#rgb, #rrggbb, #rrggbbaa or a name)";
+            return std::nullopt;
+        case PropertyType::Enum:
+            for (std::size_t i = 0; i < property.names.size(); ++i) {
+                if (property.names[i] == text) return i;
+            }
+            error = "expected one of " + enumList(property.names) + didYouMean(text, property.names);
+            return std::nullopt;
+        case PropertyType::Text:
+            return std::string(text);
+        case PropertyType::Name:
+            if (isName(text)) return std::string(text);
+            error = "expected a name (a letter or '_', then letters, digits, '_', '-' or '.')";
+            return std::nullopt;
+        case PropertyType::Names: {
+            // Canonical form: single spaces, so that styles and the formatter see one spelling.
+            std::string names;
+            std::size_t at = 0;
+            while (at < text.size()) {
+                const std::size_t start = text.find_first_not_of(" \t\r\n", at);
+                if (start == std::string_view::npos) break;
+                const std::size_t end = std::min(text.find_first_of(" \t\r\n", start), text.size());
+                const std::string_view name = text.substr(start, end - start);
+                if (!isName(name)) {
+                    error = "expected names separated by spaces; '" + std::string(name) + "' is not a name";
+                    return std::nullopt;
+                }
+                names += (names.empty() ? "" : " ") + std::string(name);
+                at = end;
+            }
+            return names;
+        }
+        case PropertyType::Angle:
+            if (auto value = parseAngle(text)) return *value;
+            error = "expected an angle with its unit (90deg or 1.57rad)";
+            return std::nullopt;
+    }
+    return std::nullopt;
+}
+
+std::string formatPropertyValue(const PropertyDescriptor& property, const PropertyValue& value) {
+    auto number = [](float v) {
+        std::ostringstream out;
+        out << v;
+        return out.str();
+    };
+    switch (property.type) {
+        case PropertyType::Boolean: return std::get<bool>(value) ? "true" : "false";
+        case PropertyType::Number: return number(std::get<float>(value));
+        case PropertyType::Length: {
+            const Length& length = std::get<Length>(value);
+            switch (length.unit) {
+                case Length::Unit::Fill: return "fill";
+                case Length::Unit::Percent: return number(length.value) + "%";
+                case Length::Unit::Pixels: return number(length.value);
+                case Length::Unit::Auto: return "auto";
+            }
+            return "auto";
+        }
+        case PropertyType::Color: {
+            const glm::vec4 c = std::get<glm::vec4>(value);
+            char text[16];
+            auto byte = [](float v) { return static_cast<unsigned>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); };
+            if (byte(c.a) == 255) {
+                std::snprintf(text, sizeof text, "#%02x%02x%02x", byte(c.r), byte(c.g), byte(c.b));
+            } else {
+                std::snprintf(text, sizeof text, "#%02x%02x%02x%02x", byte(c.r), byte(c.g), byte(c.b), byte(c.a));
+            }
+            return text;
+        }
+        case PropertyType::Enum: return std::string(property.names[std::get<std::size_t>(value)]);
+        case PropertyType::Text:
+        case PropertyType::Name:
+        case PropertyType::Names: return std::get<std::string>(value);
+        case PropertyType::Angle: return number(std::get<float>(value)) + "rad";  // parseAngle keeps radians
+    }
+    return {};
+}
+
+std::string_view elementName(const WidgetClass& widgetClass) {
+    if (widgetClass.custom) return widgetClass.custom->element;
+    return kElementNames[static_cast<std::size_t>(widgetClass.kind)];
+}
+
+std::optional<WidgetKind> widgetKindFromElement(std::string_view element) {
+    for (std::size_t i = 0; i < kElementNames.size(); ++i) {
+        if (kElementNames[i] == element) return static_cast<WidgetKind>(i);
+    }
+    return std::nullopt;
+}
+
+std::span<const std::string_view> widgetElementNames() { return kElementNames; }
+
+}  // namespace glint

@@ -1,0 +1,21 @@
+#include "widgets/ui_tree.h"
+
+namespace glint {
+
+EventContext::EventContext(UiTree& tree) : EventContext(*tree.behaviour.handlers) {}
+
+StateContext::StateContext(UiTree& tree) : StateContext(tree.behaviour.widgets, tree.behaviour.materials) {}
+
+AnimationContext::AnimationContext(UiTree& tree) : AnimationContext(tree.behaviour.widgets, tree.widgets) {}
+
+BindingContext::BindingContext(UiTree& tree)
+    : BindingContext(*tree.behaviour.model, tree.behaviour.bindings, tree.widgets, tree, tree) {}
+
+void connectBindings(UiTree& tree) {
+    UiBehaviour& behaviour = tree.behaviour;
+    for (const DataDeclaration& declaration : behaviour.data) behaviour.model->declare(declaration.path, declaration.initial);
+    std::vector<DataModel::ObserverId> observers = followBindings(tree);
+    behaviour.observers.insert(behaviour.observers.end(), observers.begin(), observers.end());
+}
+
+}  // namespace glint

@@ -1,0 +1,2 @@
+#pragma once
+// A fixture for check_layers.cmake: a private header.
