@@ -6,7 +6,7 @@ function(glint_add_module target)
   target_include_directories(${target} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/include)
 endfunction()
 
-# glint_internal_access(TARGET): a white-box test, benchmark or fuzzer, which may also include a module's private
+# glint_internal_access(TARGET): a white-box test or benchmark, which may also include a module's private
 # headers, spelled "<module>/src/<header>.h" so that the reach into a module's inside shows where it is made.
 function(glint_internal_access target)
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/runtime/foundation
