@@ -1,9 +1,11 @@
 #pragma once
 // A loaded UI: the widget tree built from a markup file, and what its <lighting> element asks for.
+#include <glint/DataValue.h>
 #include <glint/Diagnostic.h>
 #include <glint/EnvironmentMaps.h>
 #include <glint/Export.h>
 #include <glint/Input.h>
+#include <glint/ListModel.h>
 #include <glint/RenderBackend.h>
 #include <glint/Result.h>
 #include <glint/WidgetType.h>
@@ -63,10 +65,6 @@ struct DisplayDeclaration {
     bool legibilityGuard = true;  // back labels whose contrast with what is behind them is under 4.5:1
     bool operator==(const DisplayDeclaration&) const = default;
 };
-
-// A value of the UI's data model (<value name type default/> in <data>): a number, a boolean, text, or a colour
-// (sRGB with alpha, 0..1). Ui::setData takes any integer or floating-point number for a number (19 or 19.5).
-using UiDataValue = std::variant<double, bool, std::string, glm::vec4>;
 
 // What a registered handler hears: the event ("click", "change") and the id of the widget whose on-click or
 // on-change attribute named the handler (empty when that widget has no id).
@@ -138,6 +136,9 @@ public:
     // observer observes nothing and gets id 0, which unobserveData ignores.
     ObserverId observeData(const std::string& path, std::function<void(const UiDataValue&)> observer);
     void unobserveData(ObserverId id);
+    // The list <list name="..."> in <data> declares (include/glint/ListModel.h); the error names an undeclared
+    // path, with the nearest list's, or a path that is a value, not a list.
+    Result<ListModel> list(const std::string& path);
 
     // The function markup names in on-click="NAME" or on-change="NAME"; replaces one registered under `name`.
     // Handlers outlive reload(). A handler may set data or properties; it runs inside handlePointer/handleKey.

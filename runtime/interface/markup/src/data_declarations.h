@@ -1,6 +1,7 @@
 #pragma once
-// <data>: the values a UI binds to, declared with a type and a default, so that a binding to a name nobody
-// declared is a load-time error at the binding, not a widget that silently never changes.
+// <data>: the values a UI binds to, declared with a type and a default, and the lists <repeat> shows, declared
+// with typed fields and default rows, so that a binding to a name nobody declared is a load-time error at the
+// binding, not a widget that silently never changes.
 #include "markup/diagnostic_sink.h"
 #include "markup/markup_node.h"
 #include "widgets/ui_behaviour.h"
@@ -17,7 +18,8 @@ bool isDataPath(std::string_view path);
 
 struct DataDeclarations {
     std::vector<DataDeclaration> declared;
-    // Paths a <value> names whose type or default is wrong: reported there, so a binding to one is not reported
+    std::vector<ListDeclaration> lists;
+    // Paths a <value> or <list> names whose declaration is wrong: reported there, so a binding to one is not reported
     // again as a binding to undeclared data.
     std::set<std::string, std::less<>> misdeclared;
 };

@@ -1,5 +1,6 @@
 #include "schema.h"
 
+#include "widgets/data_list.h"
 #include "widgets/data_model.h"
 #include "widgets/properties.h"
 #include "widgets/widget_states.h"
@@ -95,6 +96,18 @@ const AttributeSchema kValue[] = {
      .doc = "the first value; 0, false, empty text or transparent without it"},
 };
 
+const AttributeSchema kList[] = {
+    {.name = "name", .kind = Kind::DataPath, .doc = "the path <repeat model> and <list-view model> use",
+     .required = true},
+};
+
+const AttributeSchema kField[] = {
+    {.name = "name", .kind = Kind::Name, .doc = "what {item.NAME} in a template and <item NAME=\"...\"> use",
+     .required = true},
+    {.name = "type", .kind = Kind::Enum, .names = fieldTypeNames(), .doc = "an image is a picture's path",
+     .required = true},
+};
+
 const AttributeSchema kStyle[] = {
     {.name = "selector", .kind = Kind::Selector, .doc = "element names, .class and #id, comma-separated",
      .required = true},
@@ -125,7 +138,8 @@ const AttributeSchema kTransition[] = {
 };
 
 constexpr std::string_view kMaterialsHold[] = {"material", "include"};
-constexpr std::string_view kDataHolds[] = {"value", "include"};
+constexpr std::string_view kDataHolds[] = {"value", "list", "include"};
+constexpr std::string_view kListHolds[] = {"field", "item"};
 constexpr std::string_view kBehaviour[] = {"state", "transition"};
 
 const ElementSchema kElements[] = {
@@ -136,6 +150,9 @@ const ElementSchema kElements[] = {
     {.name = "material", .attributes = kMaterial},
     {.name = "data", .attributes = {}, .children = kDataHolds},
     {.name = "value", .attributes = kValue},
+    {.name = "list", .attributes = kList, .children = kListHolds},
+    {.name = "field", .attributes = kField},
+    {.name = "item", .attributes = {}, .takesFieldValues = true},
     {.name = "style", .attributes = kStyle, .children = kBehaviour, .takesWidgetProperties = true},
     {.name = "component", .attributes = kComponent, .open = true},
     {.name = "param", .attributes = kParam},

@@ -55,6 +55,8 @@ struct ElementSchema {
     std::span<const std::string_view> children{};
     // <style> and <state> also take widget properties, checked against the property table.
     bool takesWidgetProperties = false;
+    // A <list>'s <item> takes one attribute per field of its list, checked against the list's <field>s.
+    bool takesFieldValues = false;
 };
 
 // The elements that are not widgets, in the order the XSD and docs/markup.md present them.

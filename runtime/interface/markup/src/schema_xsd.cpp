@@ -205,7 +205,7 @@ private:
         for (const AttributeSchema& attribute : element.attributes) {
             writeAttribute(attribute.name, typeOf(attribute), attribute.fallback, attribute.doc, attribute.required);
         }
-        if (element.takesWidgetProperties) {
+        if (element.takesWidgetProperties || element.takesFieldValues) {
             out_ += "      <xs:anyAttribute namespace=\"##local\" processContents=\"skip\"/>\n";
         }
         out_ += "    </xs:complexType>\n  </xs:element>\n";

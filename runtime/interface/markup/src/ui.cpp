@@ -92,6 +92,7 @@ std::string typeMismatch(const std::string& path, const DataValue& held, const D
 }
 
 std::string undeclared(const DataModel& model, const std::string& path) {
+    if (model.findList(path)) return "data '" + path + "' is a list, not a value; edit it through Ui::list";
     const std::vector<std::string> paths = model.paths();
     const std::vector<std::string_view> candidates(paths.begin(), paths.end());
     const std::string hint = didYouMean(path, candidates);

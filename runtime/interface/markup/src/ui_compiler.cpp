@@ -108,7 +108,7 @@ public:
     }
 
 private:
-    // A fragment included in <materials> holds <material> elements, one included in <data> <value> elements:
+    // A fragment included in <materials> holds <material> elements, one included in <data> <value> and <list> elements:
     // alone, they are read as if their group element held them.
     static MarkupNode groupDefinitions(const MarkupNode& fragment) {
         MarkupNode grouped = fragment;
@@ -122,7 +122,7 @@ private:
         for (const MarkupNode& child : fragment.children) {
             if (child.isElement() && child.name == "material") {
                 materials.children.push_back(child);
-            } else if (child.isElement() && child.name == "value") {
+            } else if (child.isElement() && (child.name == "value" || child.name == "list")) {
                 data.children.push_back(child);
             } else {
                 grouped.children.push_back(child);
@@ -160,6 +160,7 @@ private:
         tree.behaviour.materials.defined = readMaterials(materials, sink_);
         DataDeclarations declarations = readData(data, sink_);
         tree.behaviour.data = std::move(declarations.declared);
+        tree.behaviour.lists = std::move(declarations.lists);
         StyleSheet styleSheet;
         const PropertyReader reader{tree.behaviour, sink_};
         for (const MarkupNode* style : styles) styleSheet.add(*style, reader);

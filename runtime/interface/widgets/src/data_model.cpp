@@ -1,5 +1,7 @@
 #include "widgets/data_model.h"
 
+#include "widgets/data_list.h"
+
 #include "widgets/property_values.h"
 
 #include <algorithm>
@@ -41,6 +43,9 @@ std::optional<DataValue> parseDataValue(DataType type, std::string_view text) {
     return std::nullopt;
 }
 
+DataModel::DataModel() = default;
+DataModel::~DataModel() = default;
+
 void DataModel::declare(const std::string& path, DataValue initial) {
     const auto found = values_.find(path);
     if (found == values_.end()) {
@@ -72,6 +77,26 @@ bool DataModel::set(std::string_view path, DataValue value) {
     found->second = std::move(value);
     notify(found->first, found->second);
     return true;
+}
+
+DataList& DataModel::declareList(const std::string& path, std::vector<ListField> fields, std::vector<DataValue> cells) {
+    const auto found = lists_.find(path);
+    if (found != lists_.end()) {
+        found->second->declare(std::move(fields), std::move(cells));
+        return *found->second;
+    }
+    return *lists_.emplace(path, std::make_unique<DataList>(path, std::move(fields), std::move(cells))).first->second;
+}
+
+DataList* DataModel::findList(std::string_view path) const {
+    const auto found = lists_.find(path);
+    return found == lists_.end() ? nullptr : found->second.get();
+}
+
+std::vector<std::string> DataModel::listPaths() const {
+    std::vector<std::string> out;
+    for (const auto& entry : lists_) out.push_back(entry.first);
+    return out;
 }
 
 DataModel::ObserverId DataModel::observe(std::string path, Observer observer) {

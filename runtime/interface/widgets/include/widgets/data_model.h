@@ -1,12 +1,16 @@
 #pragma once
 // The data a UI shows and edits: typed values by dotted path ("player.volume"), with observers told of every
-// change. Markup declares the values (<data>); bindings connect them to widget properties (runtime/interface/widgets/include/widgets/bindings.h).
+// change, and lists of rows (widgets/data_list.h). Markup declares both (<data>); bindings connect them to widget
+// properties (runtime/interface/widgets/include/widgets/bindings.h).
 // The model outlives a reload of the markup, so what the user set survives an edit of the file.
+#include <glint/DataValue.h>
+
 #include <glm/vec4.hpp>
 
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -18,7 +22,10 @@ namespace glint {
 
 enum class DataType { Number, Boolean, Text, Color };
 // In DataType order; a colour is sRGB with alpha, as colour properties hold it.
-using DataValue = std::variant<double, bool, std::string, glm::vec4>;
+using DataValue = UiDataValue;
+
+class DataList;
+struct ListField;
 
 DataType typeOf(const DataValue& value);
 std::string_view dataTypeName(DataType type);  // "number", "boolean", "text", "color"
@@ -47,10 +54,23 @@ public:
     ObserverId observe(std::string path, Observer observer);
     void unobserve(ObserverId id);
 
+    // Declares the list `path` with `fields` and the rows `cells` (each row's values in field order), or, for a
+    // list already declared, hands both to DataList::declare, which keeps the rows when the fields are the same.
+    // A list stays where it is for the model's life, so a DataList& stays valid.
+    DataList& declareList(const std::string& path, std::vector<ListField> fields, std::vector<DataValue> cells);
+    DataList* findList(std::string_view path) const;
+    std::vector<std::string> listPaths() const;
+
+    DataModel();
+    ~DataModel();
+    DataModel(const DataModel&) = delete;
+    DataModel& operator=(const DataModel&) = delete;
+
 private:
     void notify(const std::string& path, const DataValue& value);
 
     std::map<std::string, DataValue, std::less<>> values_;
+    std::map<std::string, std::unique_ptr<DataList>, std::less<>> lists_;
     struct Subscription {
         ObserverId id;
         std::string path;

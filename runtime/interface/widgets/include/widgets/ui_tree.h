@@ -36,7 +36,7 @@ struct UiTree {
     std::optional<PixelSize> laidOutSize;  // what Ui::layout last placed the widgets in; none before the first
 };
 
-// Declares the tree's <data> in its model (values already there are kept), shows every bound value and keeps
+// Declares the tree's <data> in its model (values and the rows of lists already there are kept), shows every bound value and keeps
 // the bound properties following the model until the tree is destroyed.
 void connectBindings(UiTree& tree);
 
