@@ -19,7 +19,9 @@ target_compile_definitions(render_bench PRIVATE GLINT_SOURCE_DIR="${PROJECT_SOUR
 add_executable(markup_bench markup_bench.cpp)
 target_compile_definitions(markup_bench PRIVATE GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(markup_bench PRIVATE glint_markup benchmark::benchmark PkgConfig::TINYXML2 glint_warnings)
+add_executable(list_bench list_bench.cpp allocation_count.cpp)
+target_link_libraries(list_bench PRIVATE glint_widgets benchmark::benchmark glint_warnings)
 # The benchmarks time a module's stages one by one, so they reach its private headers as the tests do.
-foreach(bench lighting_bench update_bench render_bench markup_bench)
+foreach(bench lighting_bench update_bench render_bench markup_bench list_bench)
   glint_internal_access(${bench})
 endforeach()

@@ -46,9 +46,22 @@ DataValue defaultValue(ListFieldType type) {
     return 0.0;
 }
 
-DataList::DataList(std::string path, std::vector<ListField> fields, std::vector<DataValue> cells)
-    : path_(std::move(path)), fields_(std::move(fields)), cells_(std::move(cells)) {
-    rows_ = fields_.empty() ? 0 : cells_.size() / fields_.size();
+DataList::DataList(std::string path, std::vector<ListField> fields, std::span<const DataValue> cells)
+    : path_(std::move(path)), fields_(std::move(fields)) {
+    assignRows(cells);
+}
+
+void DataList::assignRows(std::span<const DataValue> cells) {
+    const std::size_t width = fields_.size();
+    rows_.clear();
+    if (width == 0) return;
+    rows_.reserve(cells.size() / width);
+    for (std::size_t first = 0; first + width <= cells.size(); first += width) {
+        Row row(new DataValue[width]);
+        std::copy(cells.begin() + static_cast<std::ptrdiff_t>(first),
+                  cells.begin() + static_cast<std::ptrdiff_t>(first + width), row.get());
+        rows_.push_back(std::move(row));
+    }
 }
 
 std::optional<std::size_t> DataList::fieldIndex(std::string_view name) const {
@@ -59,8 +72,8 @@ std::optional<std::size_t> DataList::fieldIndex(std::string_view name) const {
 }
 
 Result<void> DataList::checkRow(std::size_t row) const {
-    if (row < rows_) return {};
-    return Error{"row " + std::to_string(row) + " is out of range (it holds " + rowsHeld(rows_) + ")"}.in(
+    if (row < rows_.size()) return {};
+    return Error{"row " + std::to_string(row) + " is out of range (it holds " + rowsHeld(rows_.size()) + ")"}.in(
         "list '" + path_ + "'");
 }
 
@@ -87,10 +100,9 @@ Result<DataValue> DataList::typed(std::size_t row, std::size_t field, DataValue 
         .in("list '" + path_ + "' row " + std::to_string(row));
 }
 
-Result<std::vector<DataValue>> DataList::typedRow(std::size_t row, std::span<const ListFieldValue> values) const {
-    std::vector<DataValue> cells;
-    cells.reserve(fields_.size());
-    for (const ListField& field : fields_) cells.push_back(defaultValue(field.type));
+Result<DataList::Row> DataList::makeRow(std::size_t row, std::span<const ListFieldValue> values) const {
+    Row cells(new DataValue[fields_.size()]);
+    for (std::size_t field = 0; field < fields_.size(); ++field) cells[field] = defaultValue(fields_[field].type);
     for (const ListFieldValue& given : values) {
         const Result<std::size_t> field = checkField(row, given.field);
         if (!field) return field.failure();
@@ -102,29 +114,26 @@ Result<std::vector<DataValue>> DataList::typedRow(std::size_t row, std::span<con
 }
 
 Result<void> DataList::insert(std::size_t at, std::span<const ListFieldValue> values) {
-    if (at > rows_) {
-        return Error{"cannot insert before row " + std::to_string(at) + " (it holds " + rowsHeld(rows_) + ")"}.in(
-            "list '" + path_ + "'");
+    if (at > rows_.size()) {
+        return Error{"cannot insert before row " + std::to_string(at) + " (it holds " + rowsHeld(rows_.size()) + ")"}
+            .in("list '" + path_ + "'");
     }
-    Result<std::vector<DataValue>> cells = typedRow(at, values);
-    if (!cells) return cells.failure();
-    cells_.insert(cells_.begin() + static_cast<std::ptrdiff_t>(at * fields_.size()),
-                  std::make_move_iterator(cells.value().begin()), std::make_move_iterator(cells.value().end()));
-    ++rows_;
+    Result<Row> row = makeRow(at, values);
+    if (!row) return row.failure();
+    rows_.insert(rows_.begin() + static_cast<std::ptrdiff_t>(at), std::move(row.value()));
     notify({ListChange::Kind::Inserted, at, 1, 0, 0});
     return {};
 }
 
 Result<void> DataList::remove(std::size_t at, std::size_t count) {
     if (count == 0) return {};
-    if (at >= rows_ || count > rows_ - at) {
-        return Error{"rows " + std::to_string(at) + " to " + std::to_string(at + count - 1) + " are out of range (it holds " +
-                     rowsHeld(rows_) + ")"}
+    if (at >= rows_.size() || count > rows_.size() - at) {
+        return Error{"rows " + std::to_string(at) + " to " + std::to_string(at + count - 1) +
+                     " are out of range (it holds " + rowsHeld(rows_.size()) + ")"}
             .in("list '" + path_ + "'");
     }
-    const auto first = cells_.begin() + static_cast<std::ptrdiff_t>(at * fields_.size());
-    cells_.erase(first, first + static_cast<std::ptrdiff_t>(count * fields_.size()));
-    rows_ -= count;
+    const auto first = rows_.begin() + static_cast<std::ptrdiff_t>(at);
+    rows_.erase(first, first + static_cast<std::ptrdiff_t>(count));
     notify({ListChange::Kind::Removed, at, count, 0, 0});
     return {};
 }
@@ -133,8 +142,7 @@ Result<void> DataList::move(std::size_t from, std::size_t to) {
     if (Result<void> checked = checkRow(from); !checked) return checked;
     if (Result<void> checked = checkRow(to); !checked) return checked;
     if (from == to) return {};
-    const std::ptrdiff_t width = static_cast<std::ptrdiff_t>(fields_.size());
-    const auto rowAt = [&](std::size_t row) { return cells_.begin() + static_cast<std::ptrdiff_t>(row) * width; };
+    const auto rowAt = [&](std::size_t row) { return rows_.begin() + static_cast<std::ptrdiff_t>(row); };
     if (from < to) {
         std::rotate(rowAt(from), rowAt(from + 1), rowAt(to + 1));
     } else {
@@ -150,7 +158,7 @@ Result<void> DataList::set(std::size_t row, std::string_view fieldName, DataValu
     if (!field) return field.failure();
     Result<DataValue> checked = typed(row, field.value(), std::move(value));
     if (!checked) return checked.failure();
-    DataValue& cell = cells_[row * fields_.size() + field.value()];
+    DataValue& cell = rows_[row][field.value()];
     if (cell == checked.value()) return {};
     cell = std::move(checked.value());
     notify({ListChange::Kind::Changed, row, 1, 0, field.value()});
@@ -158,26 +166,23 @@ Result<void> DataList::set(std::size_t row, std::string_view fieldName, DataValu
 }
 
 Result<void> DataList::reset(std::span<const ListRow> rows) {
-    std::vector<DataValue> cells;
-    cells.reserve(rows.size() * fields_.size());
+    std::vector<Row> made;
+    made.reserve(rows.size());
     for (std::size_t row = 0; row < rows.size(); ++row) {
-        Result<std::vector<DataValue>> typedCells = typedRow(row, rows[row]);
-        if (!typedCells) return typedCells.failure();
-        cells.insert(cells.end(), std::make_move_iterator(typedCells.value().begin()),
-                     std::make_move_iterator(typedCells.value().end()));
+        Result<Row> cells = makeRow(row, rows[row]);
+        if (!cells) return cells.failure();
+        made.push_back(std::move(cells.value()));
     }
-    cells_ = std::move(cells);
-    rows_ = rows.size();
-    notify({ListChange::Kind::Reset, 0, rows_, 0, 0});
+    rows_ = std::move(made);
+    notify({ListChange::Kind::Reset, 0, rows_.size(), 0, 0});
     return {};
 }
 
-void DataList::declare(std::vector<ListField> fields, std::vector<DataValue> cells) {
+void DataList::declare(std::vector<ListField> fields, std::span<const DataValue> cells) {
     if (fields == fields_) return;
     fields_ = std::move(fields);
-    cells_ = std::move(cells);
-    rows_ = fields_.empty() ? 0 : cells_.size() / fields_.size();
-    notify({ListChange::Kind::Reset, 0, rows_, 0, 0});
+    assignRows(cells);
+    notify({ListChange::Kind::Reset, 0, rows_.size(), 0, 0});
 }
 
 DataList::ObserverId DataList::observe(Observer observer) {

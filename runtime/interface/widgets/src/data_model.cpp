@@ -79,13 +79,13 @@ bool DataModel::set(std::string_view path, DataValue value) {
     return true;
 }
 
-DataList& DataModel::declareList(const std::string& path, std::vector<ListField> fields, std::vector<DataValue> cells) {
+DataList& DataModel::declareList(const std::string& path, std::vector<ListField> fields, std::span<const DataValue> cells) {
     const auto found = lists_.find(path);
     if (found != lists_.end()) {
-        found->second->declare(std::move(fields), std::move(cells));
+        found->second->declare(std::move(fields), cells);
         return *found->second;
     }
-    return *lists_.emplace(path, std::make_unique<DataList>(path, std::move(fields), std::move(cells))).first->second;
+    return *lists_.emplace(path, std::make_unique<DataList>(path, std::move(fields), cells)).first->second;
 }
 
 DataList* DataModel::findList(std::string_view path) const {

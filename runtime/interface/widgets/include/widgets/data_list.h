@@ -1,14 +1,17 @@
 #pragma once
-// A list of the data model (<list> in <data>, glint::ListModel in C++): rows of typed fields, stored row after
-// row in one array of values, so that a row is found in O(1) and a list of 100,000 rows is one allocation (with
-// the text longer than a short string's buffer beside it). Each edit is checked whole, then done and announced
-// to the list's observers once (include/glint/ListModel.h says what each ListChange means).
+// A list of the data model (<list> in <data>, glint::ListModel in C++): rows of typed fields, each row one array
+// of its values, found by index in O(1). Inserting or removing a row moves pointers, not values: in the middle
+// of 100,000 rows that is about ten times quicker than one array of every value row after row, which reads all
+// rows 1.5 times quicker and loads at the same speed (bench/list_bench.cpp, bench/README.md). Each edit is
+// checked whole, then done and announced to the list's observers once (include/glint/ListModel.h says what each
+// ListChange means).
 #include <glint/ListModel.h>
 
 #include "widgets/data_model.h"
 
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -29,18 +32,17 @@ public:
     using Observer = std::function<void(const ListChange&)>;
     using ObserverId = std::uint64_t;
 
-    // `cells`: the rows, each its fields' values in field order, typed already (a <list>'s default rows).
-    DataList(std::string path, std::vector<ListField> fields, std::vector<DataValue> cells = {});
+    // `cells`: the rows one after another, each its fields' values in field order, typed already (a <list>'s
+    // default rows).
+    DataList(std::string path, std::vector<ListField> fields, std::span<const DataValue> cells = {});
 
     const std::string& path() const { return path_; }
     const std::vector<ListField>& fields() const { return fields_; }
     std::optional<std::size_t> fieldIndex(std::string_view name) const;
-    std::size_t size() const { return rows_; }
+    std::size_t size() const { return rows_.size(); }
     // Unchecked: row < size(), field < fields().size().
-    const DataValue& value(std::size_t row, std::size_t field) const { return cells_[row * fields_.size() + field]; }
-    std::span<const DataValue> row(std::size_t row) const {
-        return {cells_.data() + row * fields_.size(), fields_.size()};
-    }
+    const DataValue& value(std::size_t row, std::size_t field) const { return rows_[row][field]; }
+    std::span<const DataValue> row(std::size_t row) const { return {rows_[row].get(), fields_.size()}; }
 
     // A checked read: the error names the row out of range or the unknown field.
     Result<DataValue> read(std::size_t row, std::string_view field) const;
@@ -53,7 +55,7 @@ public:
 
     // What a reload of the markup declares: the same fields keep the rows there are (what the application put
     // there); other fields take `cells`, the markup's rows in field order, and observers hear a Reset.
-    void declare(std::vector<ListField> fields, std::vector<DataValue> cells);
+    void declare(std::vector<ListField> fields, std::span<const DataValue> cells);
 
     ObserverId observe(Observer observer);
     void unobserve(ObserverId id);
@@ -62,13 +64,15 @@ private:
     Result<void> checkRow(std::size_t row) const;
     Result<std::size_t> checkField(std::size_t row, std::string_view name) const;
     Result<DataValue> typed(std::size_t row, std::size_t field, DataValue value) const;
-    Result<std::vector<DataValue>> typedRow(std::size_t row, std::span<const ListFieldValue> values) const;
+    using Row = std::unique_ptr<DataValue[]>;
+    // Row `row` made from `values`: each field given, the others' defaults.
+    Result<Row> makeRow(std::size_t row, std::span<const ListFieldValue> values) const;
+    void assignRows(std::span<const DataValue> cells);
     void notify(const ListChange& change);
 
     std::string path_;
     std::vector<ListField> fields_;
-    std::vector<DataValue> cells_;  // row-major: row r's field f at r * fields_.size() + f
-    std::size_t rows_ = 0;          // kept apart so that a list with no fields still counts its rows
+    std::vector<Row> rows_;  // each holds fields_.size() values
     struct Subscription {
         ObserverId id;
         Observer observer;

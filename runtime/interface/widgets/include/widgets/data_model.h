@@ -57,7 +57,7 @@ public:
     // Declares the list `path` with `fields` and the rows `cells` (each row's values in field order), or, for a
     // list already declared, hands both to DataList::declare, which keeps the rows when the fields are the same.
     // A list stays where it is for the model's life, so a DataList& stays valid.
-    DataList& declareList(const std::string& path, std::vector<ListField> fields, std::vector<DataValue> cells);
+    DataList& declareList(const std::string& path, std::vector<ListField> fields, std::span<const DataValue> cells);
     DataList* findList(std::string_view path) const;
     std::vector<std::string> listPaths() const;
 
