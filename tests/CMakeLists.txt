@@ -21,7 +21,7 @@ add_subdirectory(embed)
 add_subdirectory(soak)
 
 glint_add_test(markup_tests
-  SOURCES markup/xml_scanner_test.cpp markup/ui_loader_test.cpp markup/diagnostics_test.cpp markup/include_test.cpp markup/components_styles_test.cpp markup/elements_test.cpp markup/behaviour_test.cpp markup/reload_test.cpp markup/formatter_test.cpp markup/value_parsing_test.cpp markup/fuzz_regressions_test.cpp markup/schema_test.cpp markup/xsd_test.cpp markup/docs_tables_test.cpp
+  SOURCES markup/xml_scanner_test.cpp markup/ui_loader_test.cpp markup/diagnostics_test.cpp markup/include_test.cpp markup/components_styles_test.cpp markup/elements_test.cpp markup/behaviour_test.cpp markup/reload_test.cpp markup/formatter_test.cpp markup/value_parsing_test.cpp markup/fuzz_regressions_test.cpp markup/expression_bindings_test.cpp markup/schema_test.cpp markup/xsd_test.cpp markup/docs_tables_test.cpp
   markup/list_data_test.cpp
   LIBS glint_markup LABELS markup)
 # The schema test validates markup with xmllint (libxml2-utils, which scripts/install-dependencies installs).
@@ -31,7 +31,7 @@ if(NOT XMLLINT)
   message(STATUS "xmllint not found: the XSD validation tests skip (scripts/install-dependencies installs it)")
 endif()
 target_compile_definitions(markup_tests PRIVATE GLINT_XMLLINT="${XMLLINT}")
-glint_add_test(widgets_tests SOURCES widgets/layout_test.cpp widgets/property_values_test.cpp
+glint_add_test(widgets_tests SOURCES widgets/layout_test.cpp widgets/property_values_test.cpp widgets/expression_test.cpp
   LIBS glint_widgets LABELS widgets)
 glint_add_test(input_tests SOURCES widgets/input_test.cpp widgets/custom_container_test.cpp LIBS glint_markup glint_widgets LABELS widgets)
 glint_add_test(render_tests

@@ -304,14 +304,14 @@ const DiagnosticCase kCases[] = {
      "  <data><value name=\"player.volume\" type=\"number\"/></data>\n"
      "  <slider value=\"{player.volum}\"/>\n"
      "</ui>",
-     "case.xml:3:18: error: binding to undeclared data 'player.volum'; did you mean 'player.volume'?\n"
+     "case.xml:3:19: error: binding to undeclared data 'player.volum'; did you mean 'player.volume'?\n"
      "   <slider value=\"{player.volum}\"/>\n"
-     "                  ^\n"},
+     "                   ^\n"},
     {"UndeclaredBinding",
      "<ui>\n  <slider value=\"{mixer.gain}\"/>\n</ui>",
-     "case.xml:2:18: error: binding to undeclared data 'mixer.gain'; declare it in <data> with <value name=\"mixer.gain\" type=\"...\"/>\n"
+     "case.xml:2:19: error: binding to undeclared data 'mixer.gain'; declare it in <data> with <value name=\"mixer.gain\" type=\"...\"/>\n"
      "   <slider value=\"{mixer.gain}\"/>\n"
-     "                  ^\n"},
+     "                   ^\n"},
     {"BindingOfTheWrongType",
      "<ui>\n"
      "  <data><value name=\"title\" type=\"text\"/></data>\n"
@@ -320,6 +320,47 @@ const DiagnosticCase kCases[] = {
      "case.xml:3:18: error: cannot bind 'value' (a number) to 'title' (text)\n"
      "   <slider value=\"{title}\"/>\n"
      "                  ^\n"},
+    {"ExpressionTypeErrorAtItsOperator",
+     "<ui>\n"
+     "  <data><value name=\"car.speed\" type=\"number\"/><value name=\"car.name\" type=\"text\"/></data>\n"
+     "  <label text=\"{car.name - car.speed} km/h\"/>\n"
+     "</ui>",
+     "case.xml:3:26: error: cannot apply '-' to text and a number\n"
+     "   <label text=\"{car.name - car.speed} km/h\"/>\n"
+     "                          ^\n"},
+    {"UndeclaredNameInAnExpressionAfterAnEntity",
+     "<ui>\n"
+     "  <data><value name=\"player.playing\" type=\"boolean\"/><value name=\"player.muted\" type=\"boolean\"/></data>\n"
+     "  <button visible=\"{player.playing &amp;&amp; !player.mute}\"/>\n"
+     "</ui>",
+     "case.xml:3:48: error: binding to undeclared data 'player.mute'; did you mean 'player.muted'?\n"
+     "   <button visible=\"{player.playing &amp;&amp; !player.mute}\"/>\n"
+     "                                                ^\n"},
+    {"ExpressionBoundTwoWay",
+     "<ui>\n"
+     "  <data><value name=\"v\" type=\"number\"/></data>\n"
+     "  <slider value=\"{v * 2}\"/>\n"
+     "</ui>",
+     "case.xml:3:18: error: 'value' of <slider> is edited by the user and written back to the data, so it binds "
+     "one plain path such as {player.volume}, not an expression\n"
+     "   <slider value=\"{v * 2}\"/>\n"
+     "                  ^\n"},
+    {"TextAroundABindingOfANumber",
+     "<ui>\n"
+     "  <data><value name=\"w\" type=\"number\"/></data>\n"
+     "  <button width=\"{w}px\"/>\n"
+     "</ui>",
+     "case.xml:3:21: error: text outside the braces: only a text property shows words around a binding\n"
+     "   <button width=\"{w}px\"/>\n"
+     "                     ^\n"},
+    {"ExpressionOfTheWrongType",
+     "<ui>\n"
+     "  <data><value name=\"t\" type=\"number\"/></data>\n"
+     "  <button visible=\"{t * 2}\"/>\n"
+     "</ui>",
+     "case.xml:3:20: error: cannot bind 'visible' (a boolean) to '{t * 2}' (a number)\n"
+     "   <button visible=\"{t * 2}\"/>\n"
+     "                    ^\n"},
     {"BindingInAStyle",
      "<ui>\n"
      "  <data><value name=\"o\" type=\"number\"/></data>\n"
@@ -390,9 +431,9 @@ const DiagnosticCase kCases[] = {
      "case.xml:3:3: error: unknown element <buton>; did you mean <button>?\n"
      "   <buton/>\n"
      "   ^\n"
-     "case.xml:4:18: error: binding to undeclared data 'volume'; declare it in <data> with <value name=\"volume\" type=\"...\"/>\n"
+     "case.xml:4:19: error: binding to undeclared data 'volume'; declare it in <data> with <value name=\"volume\" type=\"...\"/>\n"
      "   <slider value=\"{volume}\"/>\n"
-     "                  ^\n"},
+     "                   ^\n"},
     {"SyntaxErrorAtItsPlace",
      "<ui>\n  <row>\n    <button/>\n  </column>\n</ui>",
      "case.xml:4:3: error: closing tag </column> does not match <row>\n"

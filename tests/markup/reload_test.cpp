@@ -59,10 +59,10 @@ TEST(Reload, BadEditKeepsThePreviousTreeRunningAndReturnsEveryError) {
     test::writeText(folder / "ui.xml", "<ui>\n  <slider value=\"{player.volum}\"/>\n  <buton/>\n</ui>\n");
     const std::vector<Diagnostic> diagnostics = loaded.ui->reload();
     EXPECT_EQ(test::printed(diagnostics),
-              path + ":2:18: error: binding to undeclared data 'player.volum'; declare it in <data> with <value "
+              path + ":2:19: error: binding to undeclared data 'player.volum'; declare it in <data> with <value "
                      "name=\"player.volum\" type=\"...\"/>\n"
                      "   <slider value=\"{player.volum}\"/>\n"
-                     "                  ^\n" +
+                     "                   ^\n" +
                   path + ":3:3: error: unknown element <buton>; did you mean <button>?\n   <buton/>\n   ^\n");
     EXPECT_EQ(&test::widgetById(UiInternals::tree(*loaded.ui).root, "volume"), before);
     UiInternals::tree(*loaded.ui).behaviour.model->set("player.volume", 0.7);

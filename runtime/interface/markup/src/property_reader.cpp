@@ -1,8 +1,10 @@
 #include "property_reader.h"
 
-#include "data_declarations.h"
+#include "binding_compiler.h"
 #include "widgets/custom_widget_type.h"
 #include "widgets/property_values.h"
+
+#include <algorithm>
 
 namespace glint::markup {
 namespace {
@@ -22,13 +24,6 @@ const char* forbidden(std::string_view property, PropertyPlace place) {
 }
 
 }  // namespace
-
-std::optional<std::string> bindingPath(std::string_view value) {
-    if (value.size() < 3 || value.front() != '{' || value.back() != '}') return std::nullopt;
-    const std::string_view path = value.substr(1, value.size() - 2);
-    if (!isDataPath(path)) return std::nullopt;
-    return std::string(path);
-}
 
 bool PropertyReader::settableHere(const MarkupAttribute& a, std::string_view where, PropertyPlace place) const {
     const char* why = forbidden(a.name, place);
@@ -72,12 +67,12 @@ std::optional<std::variant<PropertySetting, BindingRequest>> PropertyReader::rea
         return std::nullopt;
     }
     if (!settableHere(a, where, place)) return std::nullopt;
-    if (std::optional<std::string> path = bindingPath(a.value)) {
+    if (holdsBinding(a, *property)) {
         if (place != PropertyPlace::Widget) {
             refuseBinding(a, where);
             return std::nullopt;
         }
-        return BindingRequest{property, std::move(*path), &a};
+        return BindingRequest{property, &a};
     }
     std::string expected;
     std::optional<PropertyValue> value = valueFor(*property, a, expected);
@@ -100,7 +95,7 @@ std::vector<PropertySetting> PropertyReader::readForAnyClass(const MarkupAttribu
         return {};
     }
     if (!settableHere(a, where, place)) return {};
-    if (bindingPath(a.value)) {
+    if (std::any_of(candidates.begin(), candidates.end(), [&](const PropertyDescriptor* p) { return holdsBinding(a, *p); })) {
         refuseBinding(a, where);
         return {};
     }

@@ -1,6 +1,7 @@
 #pragma once
 // Reads one widget property from an attribute, for a widget element, a <style> or a <state>: every value goes
-// through the property table (runtime/interface/widgets/include/widgets/properties.h), and a whole-value {data.path} is a binding.
+// through the property table (runtime/interface/widgets/include/widgets/properties.h), and a value with braces is a binding
+// (binding_compiler.h).
 #include "markup/diagnostic_sink.h"
 #include "markup/markup_node.h"
 #include "widgets/properties.h"
@@ -22,12 +23,8 @@ struct PropertySetting {
 
 struct BindingRequest {
     const PropertyDescriptor* property = nullptr;
-    std::string path;
-    const MarkupAttribute* attribute = nullptr;
+    const MarkupAttribute* attribute = nullptr;  // its value, compiled when the widget is built
 };
-
-// "{player.volume}" -> "player.volume"; nothing for a value that is not one whole binding.
-std::optional<std::string> bindingPath(std::string_view value);
 
 struct PropertyReader {
     const UiBehaviour& behaviour;  // its materials resolve material names

@@ -1,6 +1,7 @@
 #include "widget_builder.h"
 
 #include "behaviour_reader.h"
+#include "binding_compiler.h"
 #include "element_checks.h"
 #include "property_reader.h"
 #include "schema.h"
@@ -35,25 +36,11 @@ std::string placeOf(std::string_view element) {
     return "<" + std::string(element) + "> is not allowed here";
 }
 
-std::string typeDescription(DataType type) {
-    switch (type) {
-        case DataType::Number: return "a number";
-        case DataType::Boolean: return "a boolean";
-        case DataType::Text: return "text";
-        case DataType::Color: return "a colour";
-    }
-    return "a value";
-}
-
 }  // namespace
 
 WidgetBuilder::WidgetBuilder(UiTree& tree, DiagnosticSink& sink, const ComponentLibrary& components,
                              const StyleSheet& styles, const std::set<std::string, std::less<>>& misdeclaredData)
-    : tree_(tree), sink_(sink), components_(components), styles_(styles), misdeclaredData_(misdeclaredData) {
-    for (const DataDeclaration& declaration : tree.behaviour.data) {
-        dataTypes_.emplace(declaration.path, typeOf(declaration.initial));
-    }
-}
+    : tree_(tree), sink_(sink), components_(components), styles_(styles), names_(tree.behaviour.data, misdeclaredData) {}
 
 std::unique_ptr<Widget> WidgetBuilder::build(const MarkupNode& element) {
     if (tooMany_) return nullptr;
@@ -229,27 +216,13 @@ void WidgetBuilder::readChildren(const MarkupNode& element, Widget& widget, std:
 }
 
 void WidgetBuilder::bind(Widget& widget, const BindingRequest& request) {
-    const MarkupAttribute& a = *request.attribute;
-    const auto declared = dataTypes_.find(request.path);
-    if (declared == dataTypes_.end() && misdeclaredData_.count(request.path)) return;
-    if (declared == dataTypes_.end()) {
-        std::vector<std::string_view> paths;
-        for (const auto& entry : dataTypes_) paths.push_back(entry.first);
-        const std::string hint = didYouMean(request.path, paths);
-        sink_.unresolved(Severity::Error, a.valueSite,
-                         "binding to undeclared data '" + request.path + "'" +
-                             (hint.empty() ? "; declare it in <data> with <value name=\"" + request.path +
-                                                 "\" type=\"...\"/>"
-                                           : hint),
-                         "data '" + request.path + "'");
-        return;
-    }
-    if (!canBind(*request.property, declared->second)) {
-        sink_.error(a.valueSite, "cannot bind '" + a.name + "' (" + bindableDescription(*request.property) + ") to '" +
-                                     request.path + "' (" + typeDescription(declared->second) + ")");
-        return;
-    }
-    tree_.behaviour.bindings.push_back({widget.key, request.property, request.path, isTwoWay(widget, *request.property)});
+    const bool twoWay = isTwoWay(widget, *request.property);
+    std::optional<Expression> value =
+        compileBinding(*request.attribute, *request.property, elementName(classOf(widget)), twoWay, names_, sink_);
+    if (!value) return;
+    std::string path = value->plainPath().value_or(request.attribute->value);
+    tree_.behaviour.bindings.push_back(
+        {widget.key, request.property, std::move(path), std::make_shared<const Expression>(std::move(*value)), twoWay});
 }
 
 // A picture is read when it is first drawn, and one that cannot be read is drawn as nothing; so that a typo shows

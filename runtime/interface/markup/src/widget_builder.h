@@ -1,6 +1,7 @@
 #pragma once
 // Widget elements (and component instances) to widgets: defaults, then matching styles, then the element's own
 // attributes, all through the property table; bindings, states and transitions go to the tree's behaviour.
+#include "binding_names.h"
 #include "components.h"
 #include "markup/diagnostic_sink.h"
 #include "markup/markup_node.h"
@@ -40,8 +41,7 @@ private:
     DiagnosticSink& sink_;
     const ComponentLibrary& components_;
     const StyleSheet& styles_;
-    std::map<std::string, DataType, std::less<>> dataTypes_;
-    const std::set<std::string, std::less<>>& misdeclaredData_;  // reported at their <value>
+    BindingNames names_;
     std::map<std::string, Site, std::less<>> ids_;  // each id where it was first given
     std::vector<std::string> instancing_;  // the components being expanded, outermost first
     std::size_t widgetCount_ = 0;

@@ -61,19 +61,51 @@ std::optional<PropertyValue> toPropertyValue(const PropertyDescriptor& property,
     }
 }
 
+namespace {
+
+// One bound property following its inputs, shared by the observers of each input.
+class FollowedValue {
+public:
+    FollowedValue(const Binding& binding, const DataModel& model, StateContext states, const WidgetIndex& widgets)
+        : binding_(binding), model_(model), states_(states), widgets_(widgets) {}
+
+    void show(bool animate) {
+        const Expression& expression = *binding_.value;
+        std::vector<const DataValue*> inputs;
+        inputs.reserve(expression.inputs.size());
+        for (std::size_t i = 0; i < expression.inputs.size(); ++i) {
+            const DataValue* input = model_.find(expression.inputs[i]);
+            // A reload may declare a path again with another type before this binding lets go of it.
+            if (!input || typeOf(*input) != expression.inputTypes[i]) return;
+            inputs.push_back(input);
+        }
+        ++*binding_.evaluations;
+        DataValue value = evaluate(expression, inputs);
+        if (shown_ && *shown_ == value) return;
+        Widget* widget = widgets_.find(binding_.widget);
+        std::optional<PropertyValue> property = toPropertyValue(*binding_.property, value);
+        shown_ = std::move(value);
+        if (widget && property) setBaseProperty(states_, *widget, *binding_.property, *property, animate);
+    }
+
+private:
+    Binding binding_;  // a copy: the tree's bindings may move while this follows
+    const DataModel& model_;
+    StateContext states_;
+    const WidgetIndex& widgets_;
+    std::optional<DataValue> shown_;
+};
+
+}  // namespace
+
 std::vector<DataModel::ObserverId> followBindings(BindingContext context) {
     std::vector<DataModel::ObserverId> observers;
     for (const Binding& binding : context.bindings) {
-        const PropertyDescriptor& property = *binding.property;
-        auto follow = [states = context.states, &widgets = context.widgets, key = binding.widget, &property](
-                          const DataValue& value, bool animate) {
-            Widget* widget = widgets.find(key);
-            std::optional<PropertyValue> shown = toPropertyValue(property, value);
-            if (widget && shown) setBaseProperty(states, *widget, property, *shown, animate);
-        };
-        if (const DataValue* current = context.model.find(binding.path)) follow(*current, false);
-        observers.push_back(
-            context.model.observe(binding.path, [follow](const DataValue& value) { follow(value, true); }));
+        auto followed = std::make_shared<FollowedValue>(binding, context.model, context.states, context.widgets);
+        followed->show(false);
+        for (const std::string& input : binding.value->inputs) {
+            observers.push_back(context.model.observe(input, [followed](const DataValue&) { followed->show(true); }));
+        }
     }
     return observers;
 }

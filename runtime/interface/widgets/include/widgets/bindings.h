@@ -1,13 +1,17 @@
 #pragma once
 // Bindings connect widget properties to the data model: value="{player.volume}" makes the slider follow the
 // model, and, because a slider's value, a toggle's checked and a custom type's dragged number are what the user
-// edits, the user's edits flow back into the model (two-way). Everything else follows the model one way.
+// edits, the user's edits flow back into the model (two-way). Everything else follows the model one way, and
+// may be an expression over it (widgets/expression.h): visible="{player.playing}", text="{t:mm:ss} left".
 #include "widgets/data_model.h"
 #include "widgets/events.h"
+#include "widgets/expression.h"
 #include "widgets/properties.h"
 #include "widgets/widget_index.h"
 #include "widgets/widget_states.h"
 
+#include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -19,8 +23,11 @@ struct UiTree;
 struct Binding {
     WidgetKey widget = 0;
     const PropertyDescriptor* property = nullptr;
-    std::string path;
-    bool twoWay = false;
+    std::string path;  // the data path of a plain {path}; for an expression, the value as written
+    std::shared_ptr<const Expression> value;
+    bool twoWay = false;  // only for a plain path, which the user's edits are written back to
+    // How often the value was computed: once when it is first shown, then once per change of one of its inputs.
+    std::shared_ptr<std::uint64_t> evaluations = std::make_shared<std::uint64_t>(0);
 };
 
 // Whether a property can show data of `type`: numbers feed numbers, lengths (pixels) and angles (degrees),
@@ -49,8 +56,10 @@ struct BindingContext {
     BindingContext(UiTree& tree);
 };
 
-// Shows every bound value and keeps the bound properties following the model; the subscriptions it returns are
-// the caller's to end (DataModel::unobserve) before the widgets or the context's parts go.
+// Shows every bound value and keeps the bound properties following the model: a value is computed again only
+// when one of its inputs changes, and a property is set (through its transition) only when the value differs
+// from the one shown. The subscriptions it returns are the caller's to end (DataModel::unobserve) before the
+// widgets or the context's parts go.
 std::vector<DataModel::ObserverId> followBindings(BindingContext context);
 
 // The user changed a widget's value (moved a slider, flipped a toggle): sets the property, writes it back to the
