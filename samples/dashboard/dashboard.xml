@@ -3,11 +3,16 @@
      sliders and chrome toggles, over a dark backplate. Snapshot cases render it in a light studio and at sunset. -->
 <ui width="640" height="400" background="#0e1014">
   <lighting source="default"/>
+  <!-- The slider sets the climate target across 16-26 °C; the label computes the temperature from it. -->
+  <data>
+    <value name="climate.level" type="number" default="0.55"/>
+    <value name="energy.today" type="number" default="7.2"/>
+  </data>
   <grid columns="3" spacing="16" padding="20" width="fill" height="fill">
     <column id="climate" material="ceramic" tint="#dfe6ee" corner-radius="18" padding="14" spacing="10" width="fill" height="170">
       <label text="Climate" font-size="18" color="#1d2430"/>
-      <label text="21.5 °C" font-size="30" color="#1d2430"/>
-      <slider id="target-temperature" value="0.55" width="fill" height="24"/>
+      <label text="{16 + climate.level * 10:0.1} °C" font-size="30" color="#1d2430"/>
+      <slider id="target-temperature" value="{climate.level}" width="fill" height="24"/>
     </column>
     <column id="lights" material="ceramic" tint="#efe6d6" corner-radius="18" padding="14" spacing="12" width="fill" height="170">
       <label text="Lights" font-size="18" color="#2a2010"/>
@@ -16,7 +21,7 @@
     </column>
     <column id="energy" material="ceramic" tint="#dde9df" corner-radius="18" padding="14" spacing="10" width="fill" height="170">
       <label text="Energy today" font-size="18" color="#13281a"/>
-      <label text="7.2 kWh" font-size="30" color="#13281a"/>
+      <label text="{energy.today:0.1} kWh" font-size="30" color="#13281a"/>
       <slider id="budget" value="0.72" width="fill" height="24"/>
     </column>
     <button id="scene-morning" material="gold" corner-radius="22" text="Morning" font-size="18" color="#2e2004" width="fill" height="64"/>

@@ -48,6 +48,27 @@ TEST(Components, AnArgumentCanBeABindingAndSlotsTakeTheInstanceChildren) {
     EXPECT_TRUE(UiInternals::tree(*ui).behaviour.bindings[0].twoWay);
 }
 
+TEST(Components, ParametersAreOperandsOfTheBodysExpressions) {
+    auto ui = loadClean(R"(<ui>
+  <data><value name="audio.volume" type="number" default="0.62"/></data>
+  <component name="Meter"><param name="label"/><param name="level"/><param name="floor" default="0.2"/>
+    <label id="{label}" text="{label}: {level * 100:1} % of {'it' + label}" opacity="{clamp(level, floor, 1)}"/>
+  </component>
+  <column><Meter label="Volume" level="{audio.volume}"/><Meter label="Fixed" level="0.1" floor="0"/></column>
+</ui>)");
+    ASSERT_TRUE(ui);
+    UiTree& tree = UiInternals::tree(*ui);
+    const Widget& volume = test::widgetById(tree.root, "Volume");
+    EXPECT_EQ(volume.text, "Volume: 62 % of itVolume");
+    EXPECT_FLOAT_EQ(volume.opacity, 0.62f);
+    const Widget& fixed = test::widgetById(tree.root, "Fixed");
+    EXPECT_EQ(fixed.text, "Fixed: 10 % of itFixed");
+    EXPECT_FLOAT_EQ(fixed.opacity, 0.1f);
+    ASSERT_TRUE(ui->setData("audio.volume", 0.1).ok());
+    EXPECT_EQ(volume.text, "Volume: 10 % of itVolume");
+    EXPECT_FLOAT_EQ(volume.opacity, 0.2f);  // held at the default floor
+}
+
 TEST(Components, ChildrenWithoutASlotAreAnError) {
     const UiLoadResult result = test::loadMarkup(
         "<ui>\n  <component name=\"Card\"><button/></component>\n  <Card><label/></Card>\n</ui>");

@@ -17,21 +17,100 @@ struct Argument {
 
 using Arguments = std::map<std::string, Argument, std::less<>>;
 
-// Replaces each {parameter} in `value`; braces around anything else are left alone (they may be a binding).
+bool isNameStart(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
+bool isNamePart(char c) { return isNameStart(c) || (c >= '0' && c <= '9'); }
+
+// An argument as an operand of an expression: a binding's own expression in brackets, a number, boolean or
+// colour as written, and anything else as a text literal.
+std::string asOperand(const std::string& argument) {
+    if (argument.size() > 2 && argument.front() == '{' && argument.back() == '}') {
+        return "(" + argument.substr(1, argument.size() - 2) + ")";
+    }
+    if (parseNumber(argument) || parseBoolean(argument) || (argument.starts_with('#') && parseColor(argument))) return argument;
+    std::string quoted = "'";
+    for (const char c : argument) {
+        if (c == '\\' || c == '\'') quoted += '\\';
+        quoted += c;
+    }
+    return quoted + "'";
+}
+
+// The hole's expression with each name that is a parameter replaced by its argument as an operand. Names are
+// read as the expression lexer reads them (joined by '.' and '-'); a path (a.b), a function (min(...)), text in
+// quotes and a colour's digits are left alone.
+std::string substituteInExpression(std::string_view expression, const Arguments& arguments) {
+    std::string out;
+    std::size_t at = 0;
+    while (at < expression.size()) {
+        const char c = expression[at];
+        if (c == '\'' || c == '"') {
+            std::size_t end = at + 1;
+            while (end < expression.size() && expression[end] != c) end += expression[end] == '\\' ? 2 : 1;
+            end = std::min(end + 1, expression.size());
+            out.append(expression.substr(at, end - at));
+            at = end;
+            continue;
+        }
+        const bool afterWord = at > 0 && (isNamePart(expression[at - 1]) || expression[at - 1] == '#');
+        if (!isNameStart(c) || afterWord) {
+            out += c;
+            ++at;
+            continue;
+        }
+        std::size_t end = at;
+        bool path = false;
+        while (end < expression.size()) {
+            if (isNamePart(expression[end])) {
+                ++end;
+            } else if ((expression[end] == '.' || expression[end] == '-') && end + 1 < expression.size() &&
+                       isNameStart(expression[end + 1])) {
+                path = path || expression[end] == '.';
+                end += 2;
+            } else {
+                break;
+            }
+        }
+        const std::string_view name = expression.substr(at, end - at);
+        std::size_t next = end;
+        while (next < expression.size() && expression[next] == ' ') ++next;
+        const bool called = next < expression.size() && expression[next] == '(';
+        const auto argument = path || called ? arguments.end() : arguments.find(name);
+        if (argument != arguments.end()) {
+            out += asOperand(argument->second.attribute->value);
+        } else {
+            out.append(name);
+        }
+        at = end;
+    }
+    return out;
+}
+
+// Replaces each {parameter} in `value` with its argument, and each parameter inside a longer {expression} with
+// its argument as an operand; braces around anything else are left alone (they may be a binding), and so is
+// "{{", a brace in text.
 std::string substitute(const std::string& value, const Arguments& arguments) {
     std::string out;
     std::size_t at = 0;
     while (at < value.size()) {
         const std::size_t open = value.find('{', at);
         if (open == std::string::npos) break;
-        const std::size_t close = value.find('}', open + 1);
-        if (close == std::string::npos) break;
-        const auto argument = arguments.find(std::string_view(value).substr(open + 1, close - open - 1));
         out.append(value, at, open - at);
+        if (open + 1 < value.size() && value[open + 1] == '{') {
+            out += "{{";
+            at = open + 2;
+            continue;
+        }
+        const std::size_t close = value.find('}', open + 1);
+        if (close == std::string::npos) {
+            at = open;
+            break;
+        }
+        const std::string_view inside = std::string_view(value).substr(open + 1, close - open - 1);
+        const auto argument = arguments.find(inside);
         if (argument != arguments.end()) {
             out += argument->second.attribute->value;
         } else {
-            out.append(value, open, close + 1 - open);
+            out += "{" + substituteInExpression(inside, arguments) + "}";
         }
         at = close + 1;
     }

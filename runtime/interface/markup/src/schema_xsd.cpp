@@ -24,11 +24,12 @@ constexpr std::string_view kHeader = R"xsd(<?xml version="1.0" encoding="UTF-8"?
      150ms) and of numbers written with an exponent are the runtime's to check. -->
 <xs:schema xmlns:xs="http://www.w3.org/2001/XMLSchema" elementFormDefault="qualified">
 
-  <!-- A binding to declared data ({player.volume}) or, inside a component, a parameter ({title}): any widget
-       attribute may be one. -->
+  <!-- A binding to declared data ({player.volume}), an expression over it ({1 - player.volume}) or, inside a
+       component, a parameter ({title}): any widget attribute may be one. The expression itself is the runtime's
+       to check (docs/markup.md, Expressions); a text attribute may hold {holes} inside longer text. -->
   <xs:simpleType name="binding">
     <xs:restriction base="xs:string">
-      <xs:pattern value="\{[A-Za-z_][A-Za-z0-9_\-]*(\.[A-Za-z_][A-Za-z0-9_\-]*)*\}"/>
+      <xs:pattern value="\{.+\}"/>
     </xs:restriction>
   </xs:simpleType>
   <xs:simpleType name="plain-length">
