@@ -4,6 +4,7 @@
 #include "markup_test_support.h"
 
 #include "markup/src/schema.h"
+#include "widgets/src/expression_functions.h"
 
 #include <gtest/gtest.h>
 
@@ -185,6 +186,32 @@ TEST(DocsTables, TheDocsAttributeTablesNameWhatTheTablesSay) {
     for (std::string_view element : {"ui", "lighting", "material", "value", "transition", "button", "slider"}) {
         EXPECT_TRUE(documented.count(std::string(element))) << "docs/markup.md has no attribute table for <" << element << ">";
     }
+}
+
+// The function table of docs/markup.md's Expressions section names each overload of the expression functions
+// (runtime/interface/widgets/src/expression_functions.h) with its count of arguments, and nothing else.
+TEST(DocsTables, FunctionTableListsEveryExpressionFunction) {
+    std::map<std::pair<std::string, int>, int> documented, defined;
+    std::istringstream text(readFile(sourcePath("docs/markup.md")).value());
+    const std::regex call("`([a-z]+)\\(([^)]*)\\)`");
+    bool inTable = false;
+    for (std::string line; std::getline(text, line);) {
+        if (line == "| function | takes | gives |") {
+            inTable = true;
+            continue;
+        }
+        if (!inTable || line.starts_with("| ---")) continue;
+        if (!line.starts_with("|")) break;
+        const std::string cell = line.substr(1, line.find('|', 1) - 1);
+        for (auto match = std::sregex_iterator(cell.begin(), cell.end(), call); match != std::sregex_iterator(); ++match) {
+            const std::string arguments = (*match)[2];
+            ++documented[{(*match)[1], arguments.empty() ? 0 : static_cast<int>(std::count(arguments.begin(), arguments.end(), ',')) + 1}];
+        }
+    }
+    for (const expression::FunctionOverload& overload : expression::functionOverloads()) {
+        ++defined[{std::string(overload.name), overload.arity}];
+    }
+    EXPECT_EQ(documented, defined);
 }
 
 }  // namespace
