@@ -14,6 +14,7 @@
 #include "lighting/diffuse_map.h"
 #include "lighting/environment_baker.h"
 #include "lighting/equirect.h"
+#include "lighting/point_lights.h"
 #include "lighting/src/sh9.h"
 #include "lighting/src/specular_chain.h"
 
@@ -101,11 +102,14 @@ BENCHMARK(GlintUpdate)->Arg(256)->Arg(64)->Arg(32)->Arg(16)->Unit(benchmark::kMi
 // Stages of the 256x128 update.
 struct Glint256 {
     RadianceImage equirect{256, 128}, dual{256, 128};
-    EquirectSpectrum spectrum;
+    EquirectSpectrum spectrum;  // of the map without its lights (the map itself when it has none, as here)
+    PointLights lights;
     Glint256() {
         auto pipeline = camera::CameraPipeline::build(settingsFor(256));
         (void)pipeline.value().process(fixture().frames, equirect.view(), dual.view());
-        computeSpectrum(equirect.view(), spectrum);
+        RadianceImage residual;
+        lights = takePointLights(equirect.view(), residual);
+        computeSpectrum(lights.empty() ? equirect.view() : residual.view(), spectrum);
     }
 };
 const Glint256& glint256() {
@@ -132,15 +136,27 @@ void GlintStageSpectrum(benchmark::State& state) {
 }
 BENCHMARK(GlintStageSpectrum)->Unit(benchmark::kMillisecond);
 
+// The bake's search for bright texels (point_lights.h). A camera map's radiance is compressed to at most 1.5, so
+// it ends after one pass over the map, with no lights.
+void GlintStageBrightTexels(benchmark::State& state) {
+    RadianceImage residual;
+    for (auto _ : state) {
+        PointLights lights = takePointLights(glint256().equirect.view(), residual);
+        benchmark::DoNotOptimize(lights.lights.data());
+    }
+    state.counters["lights"] = static_cast<double>(glint256().lights.lights.size());
+}
+BENCHMARK(GlintStageBrightTexels)->Unit(benchmark::kMillisecond);
+
 void GlintStageSh9(benchmark::State& state) {
-    for (auto _ : state) benchmark::DoNotOptimize(projectSh9(glint256().spectrum));
+    for (auto _ : state) benchmark::DoNotOptimize(projectSh9(glint256().spectrum, glint256().lights));
 }
 BENCHMARK(GlintStageSh9)->Unit(benchmark::kMillisecond);
 
 void GlintStageDiffuse(benchmark::State& state) {
     RadianceImage diffuse(64, 32);
     for (auto _ : state) {
-        convolveDiffuse(glint256().spectrum, diffuse.view());
+        convolveDiffuse(glint256().spectrum, glint256().lights, diffuse.view());
         benchmark::DoNotOptimize(diffuse.data());
     }
 }
@@ -148,7 +164,7 @@ BENCHMARK(GlintStageDiffuse)->Unit(benchmark::kMillisecond);
 
 void GlintStageSpecular(benchmark::State& state) {
     for (auto _ : state) {
-        std::vector<RadianceImage> chain = buildSpecularChain(glint256().equirect.view(), glint256().spectrum, kLevels);
+        std::vector<RadianceImage> chain = buildSpecularChain(glint256().equirect.view(), glint256().spectrum, glint256().lights, kLevels);
         benchmark::DoNotOptimize(chain.data());
     }
 }
@@ -495,6 +511,7 @@ public:
         }
         printRow("camera stage 256x128", "GlintStageCamera", "OpenCvStageCamera/FullFrames", "OpenCvStageCamera/SameSamples");
         std::printf("  the stages after it read maps of one size from either baseline; Glint's start from the spectrum:\n");
+        printRow("bright texels", "GlintStageBrightTexels", "", "");
         printRow("longitude spectrum", "GlintStageSpectrum", "", "");
         printRow("SH9", "GlintStageSh9", "OpenCvStageSh9", "OpenCvStageSh9");
         printRow("diffuse 64x32", "GlintStageDiffuse", "OpenCvStageDiffuse", "OpenCvStageDiffuse");
@@ -504,7 +521,8 @@ public:
             for (const char* name : names) total += time(name);
             return total;
         };
-        const double glint = sum({"GlintStageCamera", "GlintStageSpectrum", "GlintStageSh9", "GlintStageDiffuse", "GlintStageSpecular"});
+        const double glint = sum({"GlintStageCamera", "GlintStageBrightTexels", "GlintStageSpectrum", "GlintStageSh9",
+                                  "GlintStageDiffuse", "GlintStageSpecular"});
         const double after = sum({"OpenCvStageSh9", "OpenCvStageDiffuse", "OpenCvStageSpecular"});
         const double full = time("OpenCvStageCamera/FullFrames") + after, same = time("OpenCvStageCamera/SameSamples") + after;
         std::printf("  %-22s Glint %8.3f ms  full frames %8.3f ms %6.1fx  same samples %8.3f ms %6.1fx\n", "sum of the stages",

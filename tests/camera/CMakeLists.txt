@@ -5,6 +5,7 @@ glint_add_test(camera_tests
     frame_decode_test.cpp
     response_test.cpp
     profile_fuzz_regressions_test.cpp
+    camera_map_bake_test.cpp
   LIBS glint_camera ${OpenCV_LIBS}
   LABELS camera)
 target_include_directories(camera_tests SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

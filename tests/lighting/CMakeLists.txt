@@ -12,6 +12,7 @@ glint_add_test(lighting_tests
     radiance_decode_test.cpp
     simd_paths_test.cpp
     lane_fft_test.cpp
+    sun_in_probe_test.cpp
   LIBS glint_lighting glint_io ${OpenCV_LIBS}
   LABELS lighting)
 target_include_directories(lighting_tests SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -67,14 +67,15 @@ const ReachedError& reachedFor(const ReachedError (&table)[N], const std::string
 }
 
 TEST(DiffuseMap, ConvolutionEqualsBruteForceSumOverTheSameTexels) {
-    // The zonal filter sums the same texels with the same solid angles and clamp; what it leaves out are the
-    // longitude harmonics of a row pair's kernel below 1e-7 of the output row's weight (zonal_filter.cpp) and
-    // float rounding. 192 wide takes the path for widths that are not powers of two. Reached: the largest max
-    // relative error over the three source widths (the mean is not bounded here).
+    // The zonal filter sums the same texels with the same solid angles and clamp, the brightest texels at their
+    // own directions (point_lights.h); what it leaves out are the longitude harmonics of a row pair's kernel below
+    // 1e-7 of the output row's weight (zonal_filter.cpp) and float rounding. 192 wide takes the path for widths
+    // that are not powers of two. Reached: the largest max relative error over the three source widths (the mean
+    // is not bounded here); before the bright texels were taken out, 2.0e-5 on the studio probe.
     constexpr ReachedError kReached[] = {
-        {"studio_small_03", 0.0, 2.0e-5},
-        {"st_fagans_interior", 0.0, 1.7e-6},
-        {"venice_sunset", 0.0, 1.6e-6},
+        {"studio_small_03", 0.0, 4.3e-6},
+        {"st_fagans_interior", 0.0, 2.7e-6},
+        {"venice_sunset", 0.0, 1.4e-6},
         {"studio (procedural)", 0.0, 2.8e-6},
     };
     for (const Environment& environment : shippedEnvironments()) {
@@ -101,10 +102,12 @@ TEST(DiffuseMap, ConvolutionEqualsBruteForceSumOverTheSameTexels) {
 // as findings.
 TEST(DiffuseMap, BakedMapMatchesTheIntegralOverA1024x512Source) {
     constexpr double kMeanCeiling = 0.01, kMaxCeiling = 0.03;
+    // Before the bright texels were taken out (point_lights.h): studio 2.4e-4 / 1.44e-2, st_fagans 2.5e-4 / 2.9e-3,
+    // venice 3.1e-4 / 2.5e-3.
     constexpr ReachedError kReached[] = {
-        {"studio_small_03_1k.hdr", 2.4e-4, 1.44e-2},
-        {"st_fagans_interior_1k.hdr", 2.5e-4, 2.9e-3},
-        {"venice_sunset_1k.exr", 3.1e-4, 2.5e-3},
+        {"studio_small_03_1k.hdr", 1.08e-4, 2.02e-3},
+        {"st_fagans_interior_1k.hdr", 1.03e-4, 8.0e-4},
+        {"venice_sunset_1k.exr", 7.0e-5, 4.6e-4},
         {"studio (procedural)", 8.8e-5, 9.7e-4},
     };
     for (const Environment& environment : fullResolutionEnvironments()) {

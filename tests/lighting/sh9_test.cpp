@@ -1,5 +1,6 @@
 #include "lighting/src/sh9.h"
 
+#include "lighting/environment_baker.h"
 #include "lighting/equirect.h"
 #include "lighting_reference.h"
 #include "reached_error.h"
@@ -60,6 +61,28 @@ TEST(Sh9, ProjectionMatchesDoublePrecisionReferenceOnProbes) {
         }
         const double bound = test::boundForReached(kReached[p]);
         std::printf("%s: projectSh9 vs float64 reference, max |dL| / L00 = %.2g (bound %.2g)\n", probe.name, worst, bound);
+        EXPECT_LT(worst, bound) << probe.name;
+    }
+}
+
+TEST(Sh9, BakedCoefficientsKeepTheBrightTexelsTakenOut) {
+    // The bake projects the map without its brightest texels through the spectrum and adds the texels' own
+    // terms (point_lights.h): the same sum over every texel. The shipped probes have 22, 18 and 1 such texels.
+    // Reached max |dL| / L00, in the order of testing::kProbes.
+    constexpr double kReached[] = {2.0e-7, 7.3e-8, 4.6e-8};
+    for (std::size_t p = 0; p < testing::kProbes.size(); ++p) {
+        const testing::Probe& probe = testing::kProbes[p];
+        const RadianceImage map = testing::loadProbe(probe);
+        const SphericalHarmonics9 sh = bakeEnvironment(map.view(), BakeSettings{}, Orientation()).sh9;
+        const std::array<glm::dvec3, 9> expected = referenceProjection(map.view());
+        double worst = 0.0;
+        for (std::size_t k = 0; k < 9; ++k) {
+            for (int c = 0; c < 3; ++c) {
+                worst = std::max(worst, std::abs(sh.coefficients[k][c] - expected[k][c]) / std::abs(expected[0][c]));
+            }
+        }
+        const double bound = test::boundForReached(kReached[p]);
+        std::printf("%s: baked SH9 vs float64 reference, max |dL| / L00 = %.2g (bound %.2g)\n", probe.name, worst, bound);
         EXPECT_LT(worst, bound) << probe.name;
     }
 }

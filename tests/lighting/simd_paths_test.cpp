@@ -26,8 +26,8 @@ Bake bake(const RadianceImage& probe, bool baseline) {
     simd::forceBaseline(baseline);
     Bake out;
     computeSpectrum(probe.view(), out.spectrum);
-    out.chain = buildSpecularChain(probe.view(), out.spectrum, 5);
-    convolveDiffuse(out.spectrum, out.diffuse.view());
+    out.chain = buildSpecularChain(probe.view(), out.spectrum, PointLights{}, 5);
+    convolveDiffuse(out.spectrum, PointLights{}, out.diffuse.view());
     simd::forceBaseline(false);
     return out;
 }

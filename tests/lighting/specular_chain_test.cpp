@@ -18,21 +18,22 @@ constexpr int kLevels = 5;
 
 // What each level reaches against brute-force GGX over the whole 256x128 mirror, mean and max relative error per
 // texel (docs/lighting.md); the test fails past test::kReachedMargin times these. Every level sums every texel,
-// so the only error is the harmonics the zonal filter drops (below 1e-7 of a row's weight), largest at level 1
-// on the studio probe's dark wall beside its lamps. The design's ceiling, which no level comes near, is 1% mean
-// and 5% max.
+// the brightest at their own directions (point_lights.h), so the only error is the harmonics the zonal filter
+// drops (below 1e-7 of a row's weight) and rounding; largest at level 1 on the studio probe's dark wall beside
+// its lamps (1.5% before the lamps' texels were taken out). The design's ceiling, which no level comes near, is
+// 1% mean and 5% max.
 struct ReachedLevelError {
     const char* environment;
     int level;
     double mean, max;
 };
 constexpr ReachedLevelError kReached[] = {
-    {"studio_small_03", 1, 1.9e-4, 1.53e-2},    {"studio_small_03", 2, 1.2e-5, 9.1e-4},
-    {"studio_small_03", 3, 1.6e-6, 2.5e-5},     {"studio_small_03", 4, 9.3e-7, 5.4e-6},
-    {"st_fagans_interior", 1, 1.3e-6, 4.2e-5},  {"st_fagans_interior", 2, 8.7e-7, 2.8e-5},
-    {"st_fagans_interior", 3, 3.8e-7, 3.5e-6},  {"st_fagans_interior", 4, 3.2e-7, 6.8e-7},
-    {"venice_sunset", 1, 1.9e-6, 4.6e-5},       {"venice_sunset", 2, 1.9e-6, 7.7e-5},
-    {"venice_sunset", 3, 7.9e-7, 5.8e-5},       {"venice_sunset", 4, 3.6e-7, 9.9e-7},
+    {"studio_small_03", 1, 1.8e-5, 9.2e-4},     {"studio_small_03", 2, 1.6e-6, 1.0e-4},
+    {"studio_small_03", 3, 4.1e-7, 7.7e-6},     {"studio_small_03", 4, 2.4e-7, 1.8e-6},
+    {"st_fagans_interior", 1, 8.7e-7, 2.3e-5},  {"st_fagans_interior", 2, 5.3e-7, 1.0e-5},
+    {"st_fagans_interior", 3, 2.8e-7, 2.4e-6},  {"st_fagans_interior", 4, 2.8e-7, 1.2e-6},
+    {"venice_sunset", 1, 5.1e-7, 6.8e-6},       {"venice_sunset", 2, 4.0e-7, 1.8e-6},
+    {"venice_sunset", 3, 4.9e-7, 2.0e-6},       {"venice_sunset", 4, 3.0e-7, 1.1e-6},
     {"studio (procedural)", 1, 1.8e-6, 1.1e-5}, {"studio (procedural)", 2, 8.4e-7, 4.9e-6},
     {"studio (procedural)", 3, 4.7e-7, 2.3e-6}, {"studio (procedural)", 4, 6.0e-7, 2.4e-6},
 };

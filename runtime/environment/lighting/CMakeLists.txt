@@ -6,6 +6,7 @@ glint_add_module(glint_lighting
   src/lane_fft.cpp
   src/equirect_spectrum.cpp
   src/zonal_filter.cpp
+  src/point_lights.cpp
   src/specular_chain.cpp
   src/studio_environment.cpp
   src/environment_image.cpp

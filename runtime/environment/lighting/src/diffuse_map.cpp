@@ -16,14 +16,16 @@ constexpr double kPi = std::numbers::pi;
 
 }  // namespace
 
-void convolveDiffuse(const EquirectSpectrum& source, MutableRadianceView diffuse) {
-    applyZonalFilter(source, ZonalKernel::clampedCosine(), diffuse);
+void convolveDiffuse(const EquirectSpectrum& residual, const PointLights& lights, MutableRadianceView diffuse) {
+    applyZonalFilter(residual, lights, ZonalKernel::clampedCosine(), diffuse);
 }
 
 void convolveDiffuse(RadianceView source, MutableRadianceView diffuse) {
+    RadianceImage residual;
+    const PointLights lights = takePointLights(source, residual);
     EquirectSpectrum spectrum;
-    computeSpectrum(source, spectrum);
-    convolveDiffuse(spectrum, diffuse);
+    computeSpectrum(lights.empty() ? source : residual.view(), spectrum);
+    convolveDiffuse(spectrum, lights, diffuse);
 }
 
 void diffuseFromSh9(const SphericalHarmonics9& sh9, MutableRadianceView diffuse) {

@@ -2,6 +2,7 @@
 
 #include "lighting/diffuse_map.h"
 #include "lighting/equirect.h"
+#include "lighting/point_lights.h"
 #include "sh9.h"
 #include "specular_chain.h"
 
@@ -27,13 +28,26 @@ EnvironmentMaps bakeEnvironment(RadianceView equirect, const BakeSettings& setti
     RadianceImage mirror(reflectionWidth, reflectionWidth / 2);
     equirect::resample(equirect, mirror.view());
 
-    // One longitude transform of the mirror (or its copy, when wider) serves the chain, SH9 and, when it is the
-    // diffuse source too (the defaults), the diffuse map. Per thread, so that its 400 KB are allocated once.
+    // The environment's brightest texels are taken out at its own resolution and summed exactly by every filter;
+    // the filters read the rest (the input itself when it has none) through copies of the mirror's size.
+    RadianceImage residual;
+    const PointLights lights = takePointLights(equirect, residual);
+    const RadianceView filtered = lights.empty() ? equirect : residual.view();
+
+    // One longitude transform of the mirror without the lights (or its copy, when wider) serves the chain, SH9
+    // and, when it is the diffuse source too (the defaults), the diffuse map. Per thread, so that its 400 KB are
+    // allocated once.
     thread_local EquirectSpectrum mirrorSpectrum;
-    specularSourceSpectrum(mirror.view(), mirrorSpectrum);
-    maps.specular = buildSpecularChain(std::move(mirror), mirrorSpectrum, settings.specularLevels);
+    if (lights.empty()) {
+        specularSourceSpectrum(mirror.view(), mirrorSpectrum);
+    } else {
+        RadianceImage residualMirror(mirror.width(), mirror.height());
+        equirect::resample(filtered, residualMirror.view());
+        specularSourceSpectrum(residualMirror.view(), mirrorSpectrum);
+    }
+    maps.specular = buildSpecularChain(std::move(mirror), mirrorSpectrum, lights, settings.specularLevels);
     const RadianceView mirrorView = maps.specular.front().view();
-    maps.sh9 = projectSh9(mirrorSpectrum);
+    maps.sh9 = projectSh9(mirrorSpectrum, lights);
 
     const int diffuseWidth = std::max(2, settings.diffuseWidth);
     maps.diffuse = RadianceImage(diffuseWidth, diffuseWidth / 2);
@@ -45,13 +59,13 @@ EnvironmentMaps bakeEnvironment(RadianceView equirect, const BakeSettings& setti
             const int sourceWidth = smallInput ? equirect.width() : kDiffuseSourceWidth;
             const int sourceHeight = smallInput ? equirect.height() : kDiffuseSourceWidth / 2;
             if (mirrorSpectrum.width == sourceWidth && mirrorSpectrum.height == sourceHeight) {
-                convolveDiffuse(mirrorSpectrum, maps.diffuse.view());
-            } else if (smallInput) {
-                convolveDiffuse(equirect, maps.diffuse.view());
+                convolveDiffuse(mirrorSpectrum, lights, maps.diffuse.view());
             } else {
-                RadianceImage resized(kDiffuseSourceWidth, kDiffuseSourceWidth / 2);
-                equirect::resample(equirect, resized.view());
-                convolveDiffuse(resized.view(), maps.diffuse.view());
+                RadianceImage resized(sourceWidth, sourceHeight);
+                equirect::resample(filtered, resized.view());
+                EquirectSpectrum spectrum;
+                computeSpectrum(resized.view(), spectrum);
+                convolveDiffuse(spectrum, lights, maps.diffuse.view());
             }
             break;
         }

@@ -88,6 +88,15 @@ SphericalHarmonics9 projectSh9(const EquirectSpectrum& equirect) {
     return sh;
 }
 
+SphericalHarmonics9 projectSh9(const EquirectSpectrum& residual, const PointLights& lights) {
+    SphericalHarmonics9 sh = projectSh9(residual);
+    for (std::size_t i = 0; i < lights.memberDirections.size(); ++i) {
+        const std::array<float, 9> basis = sh9Basis(lights.memberDirections[i]);
+        for (std::size_t k = 0; k < 9; ++k) sh.coefficients[k] += basis[k] * lights.memberPower[i];
+    }
+    return sh;
+}
+
 SphericalHarmonics9 projectSh9(RadianceView equirect) {
     EquirectSpectrum spectrum;
     computeSpectrum(equirect, spectrum);

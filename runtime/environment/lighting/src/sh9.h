@@ -1,6 +1,7 @@
 #pragma once
 // Projection of an equirect environment onto nine real spherical harmonics (Ramamoorthi & Hanrahan 2001).
 #include "lighting/equirect_spectrum.h"
+#include "lighting/point_lights.h"
 
 #include <glint/EnvironmentMaps.h>
 
@@ -15,5 +16,8 @@ std::array<float, 9> sh9Basis(glm::vec3 direction);
 // functions hold longitude harmonics 0..2 only, so the sum over a row is read from the row's spectrum.
 SphericalHarmonics9 projectSh9(RadianceView equirect);
 SphericalHarmonics9 projectSh9(const EquirectSpectrum& equirect);
+// The projection of a map whose brightest texels were taken out: the residual's spectrum plus the lights'
+// terms L Y_lm dOmega at their own directions.
+SphericalHarmonics9 projectSh9(const EquirectSpectrum& residual, const PointLights& lights);
 
 }  // namespace glint

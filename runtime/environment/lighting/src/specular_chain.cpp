@@ -14,22 +14,25 @@ void prefilterGgx(RadianceView source, float roughness, MutableRadianceView dest
         equirect::resample(source, destination);
         return;
     }
+    RadianceImage residual;
+    const PointLights lights = takePointLights(source, residual);
     EquirectSpectrum spectrum;
-    computeSpectrum(source, spectrum);
-    applyZonalFilter(spectrum, ZonalKernel::ggx(roughness), destination);
+    computeSpectrum(lights.empty() ? source : residual.view(), spectrum);
+    applyZonalFilter(spectrum, lights, ZonalKernel::ggx(roughness), destination);
 }
 
-void specularSourceSpectrum(RadianceView mirror, EquirectSpectrum& out) {
-    if (mirror.width() <= kMaxSpecularSourceWidth) {
-        computeSpectrum(mirror, out);
+void specularSourceSpectrum(RadianceView residual, EquirectSpectrum& out) {
+    if (residual.width() <= kMaxSpecularSourceWidth) {
+        computeSpectrum(residual, out);
         return;
     }
-    RadianceImage copy(kMaxSpecularSourceWidth, std::max(1, mirror.height() * kMaxSpecularSourceWidth / mirror.width()));
-    equirect::resample(mirror, copy.view());
+    RadianceImage copy(kMaxSpecularSourceWidth, std::max(1, residual.height() * kMaxSpecularSourceWidth / residual.width()));
+    equirect::resample(residual, copy.view());
     computeSpectrum(copy.view(), out);
 }
 
-std::vector<RadianceImage> buildSpecularChain(RadianceImage mirror, const EquirectSpectrum& source, int levels) {
+std::vector<RadianceImage> buildSpecularChain(RadianceImage mirror, const EquirectSpectrum& residual,
+                                              const PointLights& lights, int levels) {
     std::vector<RadianceImage> chain;
     levels = std::max(levels, 1);
     const int width = mirror.width(), height = mirror.height();
@@ -38,22 +41,25 @@ std::vector<RadianceImage> buildSpecularChain(RadianceImage mirror, const Equire
     // Every level from the full-resolution source, never from the previous level: GGX of GGX is not GGX.
     for (int k = 1; k < levels; ++k) {
         RadianceImage level(std::max(1, width >> k), std::max(1, height >> k));
-        applyZonalFilter(source, ZonalKernel::ggx(static_cast<double>(k) / (levels - 1)), level.view());
+        applyZonalFilter(residual, lights, ZonalKernel::ggx(static_cast<double>(k) / (levels - 1)), level.view());
         chain.push_back(std::move(level));
     }
     return chain;
 }
 
-std::vector<RadianceImage> buildSpecularChain(RadianceView mirror, const EquirectSpectrum& source, int levels) {
+std::vector<RadianceImage> buildSpecularChain(RadianceView mirror, const EquirectSpectrum& residual,
+                                              const PointLights& lights, int levels) {
     RadianceImage level0(mirror.width(), mirror.height());
     for (int y = 0; y < mirror.height(); ++y) std::copy_n(mirror.row(y), mirror.width(), &level0.at(0, y));
-    return buildSpecularChain(std::move(level0), source, levels);
+    return buildSpecularChain(std::move(level0), residual, lights, levels);
 }
 
 std::vector<RadianceImage> buildSpecularChain(RadianceView mirror, int levels) {
-    EquirectSpectrum source;
-    specularSourceSpectrum(mirror, source);
-    return buildSpecularChain(mirror, source, levels);
+    RadianceImage residual;
+    const PointLights lights = takePointLights(mirror, residual);
+    EquirectSpectrum spectrum;
+    specularSourceSpectrum(lights.empty() ? mirror : residual.view(), spectrum);
+    return buildSpecularChain(mirror, spectrum, lights, levels);
 }
 
 }  // namespace glint

@@ -4,6 +4,8 @@
 #include "lane_fft.h"
 #include "lighting/simd.h"
 
+#include <glm/geometric.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -66,6 +68,8 @@ struct FilterTables {
     std::vector<FloatLanes> coefficients;    // kappa, `lanes` floats per run and source row
     std::vector<float> phaseRe, phaseIm;     // per frequency (blocks * lanes)
     std::vector<float> rowScale;             // per output row: 1 / (Ws * weight sum) or 1 / Ws
+    std::vector<double> lightScale;          // per output row: 1 / weight sum or 1, for the point lights
+    std::vector<glm::vec3> outDirections;    // the output texels' directions, for the point lights
     LaneFft inverse{1};
 
     const Run& run(int block, int row, int parity) const {
@@ -85,6 +89,7 @@ std::unique_ptr<FilterTables> buildTables(const ZonalKernel& kernel, int sourceW
     tables->outHeight = outHeight;
     tables->lanes = lanes;
     tables->inverse = LaneFft(outWidth);
+    tables->outDirections = equirect::Tables::build(outWidth, outHeight).texelDirections;
     const int factor = sourceWidth / outWidth;
     const double shift = factor % 2 == 0 ? 0.5 : 0.0;
     const int harmonics = sourceWidth / 2 + 1;
@@ -126,6 +131,7 @@ std::unique_ptr<FilterTables> buildTables(const ZonalKernel& kernel, int sourceW
         rowWeights.push_back(weightSum);
         const bool normalise = kernel.shape == ZonalKernel::Shape::Ggx;
         tables->rowScale.push_back(static_cast<float>(1.0 / (sourceWidth * (normalise ? std::max(weightSum, 1e-300) : 1.0))));
+        tables->lightScale.push_back(normalise ? 1.0 / std::max(weightSum, 1e-300) : 1.0);
         if (o >= halfOut) continue;  // the lower half's kappa is the upper half's, mirrored
         forward.forward(re.data(), im.data(), sourceHeight);
         for (int m = 0; m < harmonics; ++m) {
@@ -365,9 +371,47 @@ void filterAligned(const EquirectSpectrum& source, const FilterTables& tables, M
     }
 }
 
+// Adds the lights' terms at every output texel, in double. A cluster above the normal's horizon enters through its
+// moments (the cosine lobe: exact) or as one light at its mean direction (GGX); one that the horizon crosses
+// enters member by member, as the filter would have summed its texels.
+void addPointLights(const PointLights& lights, const FilterTables& tables, MutableRadianceView destination) {
+    const bool cosine = tables.kernel.shape == ZonalKernel::Shape::ClampedCosine;
+    for (int o = 0; o < tables.outHeight; ++o) {
+        glm::vec3* row = destination.row(o);
+        const glm::vec3* normals = tables.outDirections.data() + static_cast<std::ptrdiff_t>(o) * tables.outWidth;
+        const double scale = tables.lightScale[static_cast<std::size_t>(o)];
+        for (int x = 0; x < tables.outWidth; ++x) {
+            const glm::dvec3 normal(normals[x]);
+            glm::dvec3 sum(0.0);
+            for (const PointLight& light : lights.lights) {
+                const double c = glm::dot(normal, glm::dvec3(light.direction));
+                if (c <= -light.sinRadius) continue;
+                if (c >= light.sinRadius) {
+                    if (cosine) {
+                        for (int k = 0; k < 3; ++k) sum[k] += glm::dot(normal, glm::dvec3(light.moment[static_cast<std::size_t>(k)])) / kPi;
+                    } else {
+                        sum += kernelWeight(tables.kernel, c) * glm::dvec3(light.power);
+                    }
+                    continue;
+                }
+                for (int m = light.firstMember; m < light.firstMember + light.memberCount; ++m) {
+                    const double weight = kernelWeight(tables.kernel, glm::dot(normal, glm::dvec3(lights.memberDirections[static_cast<std::size_t>(m)])));
+                    sum += weight * glm::dvec3(lights.memberPower[static_cast<std::size_t>(m)]);
+                }
+            }
+            row[x] += glm::vec3(sum * scale);
+        }
+    }
+}
+
 }  // namespace
 
 void applyZonalFilter(const EquirectSpectrum& source, const ZonalKernel& kernel, MutableRadianceView destination) {
+    applyZonalFilter(source, PointLights{}, kernel, destination);
+}
+
+void applyZonalFilter(const EquirectSpectrum& source, const PointLights& lights, const ZonalKernel& kernel,
+                      MutableRadianceView destination) {
     if (destination.empty()) return;
     if (source.width <= 0 || source.height <= 0) {
         for (int y = 0; y < destination.height(); ++y) std::fill_n(destination.row(y), destination.width(), glm::vec3(0.0f));
@@ -378,10 +422,12 @@ void applyZonalFilter(const EquirectSpectrum& source, const ZonalKernel& kernel,
     const FilterTables& tables = cachedTables(kernel, source.width, source.height, width, destination.height(), source.lanes);
     if (width == destination.width()) {
         filterAligned(source, tables, destination);
+        if (!lights.empty()) addPointLights(lights, tables, destination);
         return;
     }
     RadianceImage aligned(width, destination.height());
     filterAligned(source, tables, aligned.view());
+    if (!lights.empty()) addPointLights(lights, tables, aligned.view());
     equirect::resample(aligned.view(), destination);
 }
 

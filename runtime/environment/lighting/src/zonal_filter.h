@@ -4,6 +4,7 @@
 // Each output texel is an exact sum over every source texel (same centres and solid angles as the brute-force
 // references), computed per row pair in the longitude-frequency domain (docs/lighting.md, "Zonal filters").
 #include "lighting/equirect_spectrum.h"
+#include "lighting/point_lights.h"
 
 #include <glint/Image.h>
 
@@ -27,5 +28,9 @@ struct ZonalKernel {
 // When the destination width does not divide the source width, the largest width that does is filtered and
 // resampled to the destination.
 void applyZonalFilter(const EquirectSpectrum& source, const ZonalKernel& kernel, MutableRadianceView destination);
+// The same for a map whose brightest texels were taken out (takePointLights): `source` is the spectrum of the
+// residual and every light's weight is evaluated at its own direction, normalised (GGX) by the same weight sum.
+void applyZonalFilter(const EquirectSpectrum& source, const PointLights& lights, const ZonalKernel& kernel,
+                      MutableRadianceView destination);
 
 }  // namespace glint
