@@ -33,18 +33,19 @@ endif()
 target_compile_definitions(markup_tests PRIVATE GLINT_XMLLINT="${XMLLINT}")
 glint_add_test(widgets_tests SOURCES widgets/layout_test.cpp widgets/property_values_test.cpp widgets/expression_test.cpp
   LIBS glint_widgets LABELS widgets)
-glint_add_test(input_tests SOURCES widgets/input_test.cpp widgets/custom_container_test.cpp LIBS glint_markup glint_widgets LABELS widgets)
+glint_add_test(input_tests SOURCES widgets/input_test.cpp widgets/custom_container_test.cpp widgets/scroll_view_test.cpp LIBS glint_markup glint_widgets LABELS widgets)
 glint_add_test(render_tests
   SOURCES render/render_test.cpp render/shader_program_test.cpp render/shading_reference_test.cpp
     render/missing_assets_test.cpp render/headless_backend_test.cpp render/parallax_test.cpp render/text_relief_test.cpp
     render/backdrop_blur_test.cpp render/texture_upload_test.cpp render/image_widget_test.cpp
-    render/render_if_changed_test.cpp render/command_bounds_test.cpp render/frame_parts_test.cpp render/model_view_test.cpp render/bloom_test.cpp render/legibility_test.cpp
+    render/render_if_changed_test.cpp render/scroll_clip_test.cpp render/command_bounds_test.cpp render/frame_parts_test.cpp render/model_view_test.cpp render/bloom_test.cpp render/legibility_test.cpp
   LIBS glint_render glint_backends glint_markup glint_io glint_snapshot LABELS render)
 glint_add_test(snapshot_tests SOURCES snapshots/snapshot_test.cpp LIBS glint_snapshot glint_io LABELS snapshot)
 glint_add_test(source_tests SOURCES source/source_spec_test.cpp LIBS glint_source LABELS source)
 glint_add_test(scene_tests SOURCES scene/orientation_test.cpp scene/camera_frames_test.cpp scene/lighting_builder_test.cpp
   LIBS glint_scene glint_capture glint_camera LABELS scene)
 glint_add_test(cli_tests SOURCES cli/cli_test.cpp cli/bake_test.cpp cli/snap_orientation_test.cpp cli/snap_inspector_test.cpp
+  cli/snap_scroll_test.cpp
   LIBS glint_io glint_scene LABELS cli)
 target_compile_definitions(cli_tests PRIVATE GLINT_CLI_PATH="$<TARGET_FILE:glint>")
 add_dependencies(cli_tests glint)

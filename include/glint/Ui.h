@@ -154,6 +154,9 @@ public:
     // Feeds input; true when it changed something (a state, a value, the focus) or called a handler.
     bool handlePointer(const PointerEvent& event);
     bool handleKey(NavigationKey key);
+    // The wheel or trackpad: moves the content of the innermost scroll view under the pointer that scrolls along
+    // the delta; true when it moved.
+    bool handleWheel(const WheelEvent& event);
     // The id of the topmost interactive widget under (x, y), or empty.
     std::string hitTest(float x, float y) const;
     // The rectangle widget `id` was last laid out in, in UI pixels; the error names an unknown id and the UI's
@@ -170,6 +173,10 @@ public:
     Result<bool> press(const std::string& id);
     Result<bool> click(const std::string& id);
     Result<bool> drag(const std::string& id, FramePoint from, FramePoint to);
+    // Scrolls the scroll view `id` as a wheel at its centre would, by (dx, dy) pixels of content motion
+    // (WheelEvent: dy < 0 scrolls the content up). Fails, naming the widget, for an unknown id, a widget that is
+    // no scroll view, or when a wheel there would reach another scroll view or none.
+    Result<bool> scroll(const std::string& id, float dx, float dy);
     // The id of the focused widget, or empty.
     std::string focusedId() const;
 

@@ -9,12 +9,18 @@
 namespace glint {
 
 // Keys the window reports beyond text entry: navigation, and the viewer's commands.
-enum class WindowKey { Tab, ShiftTab, Enter, Space, Left, Right, Up, Down, Escape, Screenshot, Inspector };
+enum class WindowKey {
+    Tab, ShiftTab, Enter, Space, Left, Right, Up, Down, PageUp, PageDown, Home, End, Escape, Screenshot, Inspector
+};
+
+// Pixels of content motion per notch of a mouse wheel (GLFW reports notches; trackpads report fractions of one).
+inline constexpr float kWheelPixelsPerStep = 48.0f;
 
 // What happened in the window since the last pollEvents: pointer events in window pixels (the framebuffer's when
 // they differ, as on HiDPI screens), keys, and the drag of the secondary button that turns the device.
 struct WindowInput {
     std::vector<PointerEvent> pointer;
+    std::vector<WheelEvent> wheel;  // at the pointer, kWheelPixelsPerStep per notch
     std::vector<WindowKey> keys;
     float orbitDx = 0.0f;  // pixels dragged with the right button held
     float orbitDy = 0.0f;

@@ -97,6 +97,7 @@ int runViewer(Ui& ui, std::unique_ptr<Lighting> lighting, WindowBackend& window,
         bool screenshot = false;
         ui.layout(window.framebufferSize());
         for (const PointerEvent& event : input.pointer) ui.handlePointer(event);
+        for (const WheelEvent& event : input.wheel) ui.handleWheel(event);
         angles.yaw -= input.orbitDx * kDegreesPerDragPixel;
         angles.pitch -= input.orbitDy * kDegreesPerDragPixel;
         for (WindowKey key : input.keys) {
@@ -105,15 +106,24 @@ int runViewer(Ui& ui, std::unique_ptr<Lighting> lighting, WindowBackend& window,
                 case WindowKey::ShiftTab: ui.handleKey(NavigationKey::ShiftTab); break;
                 case WindowKey::Enter:
                 case WindowKey::Space: ui.handleKey(NavigationKey::Activate); break;
-                // Arrows step a focused slider; with nothing focused they turn the device.
+                // Arrows step a focused slider or scroll the focused scroll view; with nothing focused they turn
+                // the device.
                 case WindowKey::Left:
-                    if (!ui.handleKey(NavigationKey::Decrease)) angles.yaw += kDegreesPerArrowKey;
+                    if (!ui.handleKey(NavigationKey::Left)) angles.yaw += kDegreesPerArrowKey;
                     break;
                 case WindowKey::Right:
-                    if (!ui.handleKey(NavigationKey::Increase)) angles.yaw -= kDegreesPerArrowKey;
+                    if (!ui.handleKey(NavigationKey::Right)) angles.yaw -= kDegreesPerArrowKey;
                     break;
-                case WindowKey::Up: angles.pitch += kDegreesPerArrowKey; break;
-                case WindowKey::Down: angles.pitch -= kDegreesPerArrowKey; break;
+                case WindowKey::Up:
+                    if (!ui.handleKey(NavigationKey::Up)) angles.pitch += kDegreesPerArrowKey;
+                    break;
+                case WindowKey::Down:
+                    if (!ui.handleKey(NavigationKey::Down)) angles.pitch -= kDegreesPerArrowKey;
+                    break;
+                case WindowKey::PageUp: ui.handleKey(NavigationKey::PageUp); break;
+                case WindowKey::PageDown: ui.handleKey(NavigationKey::PageDown); break;
+                case WindowKey::Home: ui.handleKey(NavigationKey::Home); break;
+                case WindowKey::End: ui.handleKey(NavigationKey::End); break;
                 case WindowKey::Inspector:
                     inspector = !inspector;
                     if (!inspector) renderer.setOverlayImage({});

@@ -52,6 +52,11 @@ public:
         glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int button, int action, int) {
             self(w).buttonChanged(button, action);
         });
+        glfwSetScrollCallback(window_, [](GLFWwindow* w, double dx, double dy) {
+            GlfwWindowBackend& window = self(w);
+            window.input_.wheel.push_back({window.lastX_, window.lastY_, static_cast<float>(dx) * kWheelPixelsPerStep,
+                                           static_cast<float>(dy) * kWheelPixelsPerStep});
+        });
         glfwSetCursorEnterCallback(window_, [](GLFWwindow* w, int entered) {
             if (!entered) self(w).input_.pointer.push_back({PointerEvent::Type::Leave, 0.0f, 0.0f});
         });
@@ -125,6 +130,10 @@ private:
             case GLFW_KEY_RIGHT: return WindowKey::Right;
             case GLFW_KEY_UP: return WindowKey::Up;
             case GLFW_KEY_DOWN: return WindowKey::Down;
+            case GLFW_KEY_PAGE_UP: return WindowKey::PageUp;
+            case GLFW_KEY_PAGE_DOWN: return WindowKey::PageDown;
+            case GLFW_KEY_HOME: return WindowKey::Home;
+            case GLFW_KEY_END: return WindowKey::End;
             case GLFW_KEY_ESCAPE: return WindowKey::Escape;
             case GLFW_KEY_S: return WindowKey::Screenshot;
             case GLFW_KEY_I: return WindowKey::Inspector;

@@ -70,6 +70,11 @@ std::vector<Rect> redrawReaches(const std::vector<DrawCommand>& commands, const 
     return reaches;
 }
 
+Rect writtenPart(const DrawCommand& command, Rect reach) {
+    const std::optional<Rect>& clip = clipOf(command);
+    return clip ? intersection(reach, *clip) : reach;
+}
+
 std::vector<bool> deferrableText(const std::vector<DrawCommand>& commands, const std::vector<Rect>& reaches) {
     std::vector<bool> deferred(commands.size(), false);
     std::vector<Rect> drawnLater;  // what the commands after i that are drawn in place may write
@@ -79,7 +84,7 @@ std::vector<bool> deferrableText(const std::vector<DrawCommand>& commands, const
             deferred[i] = std::none_of(drawnLater.begin(), drawnLater.end(),
                                        [&](const Rect& later) { return overlaps(bounds, later); });
         }
-        if (!deferred[i]) drawnLater.push_back(bounds);
+        if (!deferred[i]) drawnLater.push_back(writtenPart(commands[i], bounds));
     }
     return deferred;
 }
@@ -100,12 +105,19 @@ std::optional<std::vector<Rect>> changedRegions(const std::vector<DrawCommand>& 
     std::vector<std::size_t> ringsBefore, ringsNow;
     const std::vector<std::size_t> restBefore = split(before, ringsBefore), restNow = split(now, ringsNow);
     std::vector<Rect> parts;
+    bool changed = false;
+    // A changed command is a part where it writes; one wholly clipped away (scrolled out of view) is none.
+    const auto addPart = [&](const std::vector<DrawCommand>& list, const std::vector<Rect>& reaches, std::size_t i) {
+        changed = true;
+        const Rect written = writtenPart(list[i], reaches[i]);
+        if (written.width > 0.0f && written.height > 0.0f) parts.push_back(written);
+    };
     if (restBefore.size() == restNow.size()) {
         // Command by command: a change is where the command was and is.
         for (std::size_t i = 0; i < restNow.size(); ++i) {
             if (before[restBefore[i]] == now[restNow[i]]) continue;
-            parts.push_back(beforeReaches[restBefore[i]]);
-            parts.push_back(nowReaches[restNow[i]]);
+            addPart(before, beforeReaches, restBefore[i]);
+            addPart(now, nowReaches, restNow[i]);
         }
     } else {
         // A widget came or went: past the commands both lists begin with and end with, every command of either
@@ -117,23 +129,26 @@ std::optional<std::vector<Rect>> changedRegions(const std::vector<DrawCommand>& 
                same(restBefore.size() - 1 - tail, restNow.size() - 1 - tail)) {
             ++tail;
         }
-        for (std::size_t i = head; i + tail < restBefore.size(); ++i) parts.push_back(beforeReaches[restBefore[i]]);
-        for (std::size_t i = head; i + tail < restNow.size(); ++i) parts.push_back(nowReaches[restNow[i]]);
+        for (std::size_t i = head; i + tail < restBefore.size(); ++i) addPart(before, beforeReaches, restBefore[i]);
+        for (std::size_t i = head; i + tail < restNow.size(); ++i) addPart(now, nowReaches, restNow[i]);
     }
     const bool ringsChanged = ringsBefore != ringsNow ||
                               !std::all_of(ringsNow.begin(), ringsNow.end(), [&](std::size_t i) { return before[i] == now[i]; });
     if (ringsChanged) {
-        for (const std::size_t i : ringsBefore) parts.push_back(beforeReaches[i]);
-        for (const std::size_t i : ringsNow) parts.push_back(nowReaches[i]);
+        for (const std::size_t i : ringsBefore) addPart(before, beforeReaches, i);
+        for (const std::size_t i : ringsNow) addPart(now, nowReaches, i);
     }
-    if (parts.empty()) return std::nullopt;
-    // Until nothing moves: a part takes in the whole reach of each command that reads the scene and touches it,
-    // and parts within a pixel of each other become one (their window rectangles are rounded outward).
+    if (!changed) return std::nullopt;
+    // Until nothing moves: a part takes in the whole reach of each command that reads the scene and touches it
+    // (its clip aside: glass near a scroll view's edge reads what lies beyond it), and parts within a pixel of each
+    // other become one (their window rectangles are rounded outward).
     for (bool grew = true; grew;) {
         grew = false;
         for (std::size_t i = 0; i < now.size(); ++i) {
             if (!readsTheScene(now[i], legibilityGuard)) continue;
             const Rect reach = nowReaches[i];
+            const Rect written = writtenPart(now[i], reach);
+            if (written.width <= 0.0f || written.height <= 0.0f) continue;  // it reads for nothing it shows
             for (Rect& part : parts) {
                 if (overlaps(reach, part) && !contains(part, reach)) {
                     part = unite(part, reach);

@@ -34,6 +34,10 @@ using TextReach = std::function<Rect(const TextRun&)>;
 // what `textReach` says. Measured once per frame (text is shaped to measure it) and read by everything below.
 std::vector<Rect> redrawReaches(const std::vector<DrawCommand>& commands, const TextReach& textReach);
 
+// What of `reach` (a command's redrawReach) the command writes: the part inside its clip. A reach itself stays
+// whole, since what a command reads (glass behind it, the text a guard measures) does not stop at its clip.
+Rect writtenPart(const DrawCommand& command, Rect reach);
+
 // Text that nothing drawn after it touches can wait until the end of the frame and share one backdrop capture
 // with the other such text. A capture reads the frame being drawn, which makes the driver finish everything
 // drawn so far; one per label costs a tile-based or software rasteriser a flush each. `reaches` are the

@@ -85,6 +85,7 @@ void Renderer::Impl::drawScene(const std::vector<DrawCommand>& commands, const s
     // The scene: widgets over a transparent clear; the background is added in the post pass, so glass can tell
     // content behind it (alpha) from the environment behind the device (no alpha).
     r.scene.bind();
+    r.commandClip.reset();
     r.clipScene();
     glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -93,16 +94,17 @@ void Renderer::Impl::drawScene(const std::vector<DrawCommand>& commands, const s
     glBindVertexArray(r.emptyVertexArray);
     std::vector<const TextRun*> lastTexts;
     for (std::size_t i = 0; i < commands.size(); ++i) {
-        // A command that writes nothing inside the part drawn again is left out (its glass blur with it).
-        if (r.redrawn) {
-            const WindowRect touched = intersect(toWindow(reaches[i], 0.0f, r.size), *r.redrawn);
-            if (touched.width <= 0 || touched.height <= 0) continue;
-        }
+        // A command that writes nothing inside its clip, or inside the part drawn again, is left out (its glass
+        // blur with it).
+        WindowRect touched = toWindow(writtenPart(commands[i], reaches[i]), 0.0f, r.size);
+        if (r.redrawn) touched = intersect(touched, *r.redrawn);
+        if (touched.width <= 0 || touched.height <= 0) continue;
         if (deferred[i]) {
             lastTexts.push_back(&std::get<TextRun>(commands[i]));
             continue;
         }
         r.scene.bind();
+        r.useCommandClip(clipOf(commands[i]));
         std::visit(
             [&r](const auto& c) {
                 using T = std::decay_t<decltype(c)>;
@@ -125,6 +127,7 @@ void Renderer::Impl::drawScene(const std::vector<DrawCommand>& commands, const s
     r.flushSurfaces();
     r.scene.bind();
     r.drawTextRuns(lastTexts);
+    r.useCommandClip(std::nullopt);
     if (!r.overlayLines.empty()) {
         constexpr float kLineHeight = 18.0f;
         std::vector<TextRun> overlay;

@@ -71,10 +71,15 @@ struct __attribute__((visibility("hidden"))) Renderer::Impl {
     std::optional<WindowRect> redrawn;
     float redrawnShare = 1.0f;  // of the last frame drawn, for Renderer::lastRedrawnShare
 
-    // Every draw into the scene goes through the scissor this sets: `within` (or everything) and the part of the
-    // frame drawn again. Passes that scissor their own targets call it again when they return to the scene.
+    // The clip of the command being drawn (the viewport of the scroll views it lies in); none: the whole frame.
+    std::optional<WindowRect> commandClip;
+
+    // Every draw into the scene goes through the scissor this sets: `within` (or everything), the command's clip
+    // and the part of the frame drawn again. Passes that scissor their own targets call it again when they return
+    // to the scene.
     void clipScene(std::optional<WindowRect> within = std::nullopt) {
         std::optional<WindowRect> clip = within;
+        if (commandClip) clip = clip ? intersect(*clip, *commandClip) : *commandClip;
         if (redrawn) clip = clip ? intersect(*clip, *redrawn) : *redrawn;
         if (!clip) {
             glDisable(GL_SCISSOR_TEST);
@@ -82,6 +87,20 @@ struct __attribute__((visibility("hidden"))) Renderer::Impl {
         }
         glEnable(GL_SCISSOR_TEST);
         glScissor(clip->x, clip->y, clip->width, clip->height);
+    }
+
+    // Makes `clip` (UI pixels) the clip of what is drawn next. Opaque surfaces queued under another clip are
+    // drawn first, since one instanced draw has one scissor.
+    void useCommandClip(const std::optional<Rect>& clip) {
+        const std::optional<WindowRect> next = clip ? std::optional(toWindow(*clip, 0.0f, size)) : std::nullopt;
+        const auto same = [](const std::optional<WindowRect>& a, const std::optional<WindowRect>& b) {
+            return a.has_value() == b.has_value() &&
+                   (!a || (a->x == b->x && a->y == b->y && a->width == b->width && a->height == b->height));
+        };
+        if (same(next, commandClip)) return;
+        flushSurfaces();
+        commandClip = next;
+        clipScene();
     }
 
     // render() and renderIfChanged(): the UI describes the frame (UiInternals::prepareFrame) into nextFrame, the

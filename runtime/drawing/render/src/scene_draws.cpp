@@ -10,6 +10,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <cmath>
+#include <utility>
 
 namespace glint {
 
@@ -43,10 +44,15 @@ void Renderer::Impl::setRect(const gl::Program& program, Rect rect) {
 
 gl::WindowRect Renderer::Impl::captureBackdrop(Rect region, float margin) {
     const WindowRect w = toWindow(region, margin, size);
+    // What a clipped command reads does not stop at its clip: the copy is scissored by the part drawn again only.
+    const std::optional<WindowRect> clip = std::exchange(commandClip, std::nullopt);
+    clipScene();
     glBindFramebuffer(GL_READ_FRAMEBUFFER, scene.framebuffer());
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, backdrop.framebuffer());
     glBlitFramebuffer(w.x, w.y, w.x + w.width, w.y + w.height, w.x, w.y, w.x + w.width, w.y + w.height,
                       GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    commandClip = clip;
+    clipScene();
     return w;
 }
 

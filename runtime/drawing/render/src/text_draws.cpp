@@ -28,8 +28,12 @@ TextReach Renderer::Impl::textReach(bool guard) const {
 void Renderer::Impl::drawTextRuns(const std::vector<const TextRun*>& runs) {
     std::vector<const TextRun*> flat;
     for (const TextRun* run : runs) {
-        if (run->relief) drawReliefText(*run);
-        else flat.push_back(run);
+        if (!run->relief) {
+            flat.push_back(run);
+            continue;
+        }
+        useCommandClip(run->clip);
+        drawReliefText(*run);
     }
     if (flat.empty()) return;
     if (legibilityGuard) {
@@ -38,7 +42,10 @@ void Renderer::Impl::drawTextRuns(const std::vector<const TextRun*>& runs) {
         captureBackdrop(covered, 1.0f);
         scene.bind();
     }
-    for (const TextRun* run : flat) drawText(*run);
+    for (const TextRun* run : flat) {
+        useCommandClip(run->clip);  // deferred runs of several scroll views share the capture
+        drawText(*run);
+    }
 }
 
 void Renderer::Impl::drawReliefText(const TextRun& run) {

@@ -2,9 +2,48 @@
 
 #include "lighting/map_preview.h"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <optional>
+
 namespace glint {
 
 namespace {
+
+// Numbers separated by commas, each whole: "0,-240" or "0,-300,0.12".
+std::optional<std::vector<float>> parseNumbers(const std::string& text) {
+    std::vector<float> numbers;
+    std::size_t at = 0;
+    while (true) {
+        const std::size_t comma = std::min(text.find(',', at), text.size());
+        const std::string part = text.substr(at, comma - at);
+        char* end = nullptr;
+        const float value = std::strtof(part.c_str(), &end);
+        if (part.empty() || *end != '\0' || !std::isfinite(value)) return std::nullopt;
+        numbers.push_back(value);
+        if (comma == text.size()) return numbers;
+        at = comma + 1;
+    }
+}
+
+// A pointer pressed at the centre of `id`, moved steadily by (dx, dy) over `seconds` in frames of 1/60 s (the UI
+// clock advancing between moves, as a frame loop's would) and let go: a flick at (dx, dy) / seconds.
+Result<bool> dragOver(Ui& ui, const std::string& id, float dx, float dy, float seconds) {
+    const Result<UiRect> frame = ui.frameOf(id);
+    if (!frame) return Error{frame.error()};
+    const float x = frame.value().x + 0.5f * frame.value().width, y = frame.value().y + 0.5f * frame.value().height;
+    constexpr double kFrame = 1.0 / 60.0;
+    const int steps = std::max(1, static_cast<int>(std::lround(seconds / kFrame)));
+    bool changed = ui.handlePointer({PointerEvent::Type::Move, x, y});
+    changed = ui.handlePointer({PointerEvent::Type::Press, x, y}) || changed;
+    for (int step = 1; step <= steps; ++step) {
+        ui.update(static_cast<double>(seconds) / steps);
+        const float along = static_cast<float>(step) / static_cast<float>(steps);
+        changed = ui.handlePointer({PointerEvent::Type::Move, x + along * dx, y + along * dy}) || changed;
+    }
+    return ui.handlePointer({PointerEvent::Type::Release, x + dx, y + dy}) || changed;
+}
 
 Result<bool> applyAction(Ui& ui, const std::string& action) {
     const std::size_t colon = action.find(':');
@@ -24,7 +63,21 @@ Result<bool> applyAction(Ui& ui, const std::string& action) {
     }
     if (verb == "hover") return ui.hover(target);
     if (verb == "press") return ui.press(target);
-    return Error{"unknown action '" + verb + "' (hover, press, focus, set)"};
+    if (verb == "scroll" || verb == "drag") {
+        // scroll:ID=DX,DY and drag:ID=DX,DY,SECONDS: pixels of content motion, as a wheel or a pointer gives them.
+        const std::size_t equals = target.find('=');
+        const std::optional<std::vector<float>> numbers =
+            equals == std::string::npos ? std::nullopt : parseNumbers(target.substr(equals + 1));
+        const bool scroll = verb == "scroll";
+        if (!numbers || numbers->size() != (scroll ? 2u : 3u) || (!scroll && !((*numbers)[2] > 0.0f))) {
+            return Error{"action '" + action + "' is not " +
+                         (scroll ? "scroll:ID=DX,DY" : "drag:ID=DX,DY,SECONDS (SECONDS above 0)")};
+        }
+        const std::string id = target.substr(0, equals);
+        if (scroll) return ui.scroll(id, (*numbers)[0], (*numbers)[1]);
+        return dragOver(ui, id, (*numbers)[0], (*numbers)[1], (*numbers)[2]);
+    }
+    return Error{"unknown action '" + verb + "' (hover, press, focus, set, scroll, drag)"};
 }
 
 }  // namespace

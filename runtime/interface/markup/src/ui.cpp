@@ -9,6 +9,7 @@
 #include "widgets/layout.h"
 #include "widgets/properties.h"
 #include "widgets/property_values.h"
+#include "widgets/scrolling.h"
 #include "widgets/transitions.h"
 #include "widgets/ui_tree.h"
 #include "widgets/widget_states.h"
@@ -57,7 +58,10 @@ std::string unknownProperty(const Widget& widget, const std::string& id, const s
 
 }  // namespace
 
-void Ui::update(double seconds) { advanceTime(*tree_, seconds); }
+void Ui::update(double seconds) {
+    advanceTime(*tree_, seconds);
+    advanceScrolling(*tree_, seconds);
+}
 
 Result<bool> Ui::setProperty(const std::string& id, const std::string& name, const std::string& value) {
     Widget* widget = findById(tree_->root, id);
@@ -205,6 +209,10 @@ bool Ui::handlePointer(const PointerEvent& event) {
     return glint::handlePointer(*tree_, event);
 }
 bool Ui::handleKey(NavigationKey key) { return glint::handleKey(*tree_, key); }
+bool Ui::handleWheel(const WheelEvent& event) {
+    layOutIfNever(*tree_);
+    return glint::handleWheel(*tree_, event);
+}
 
 std::string Ui::hitTest(float x, float y) const {
     layOutIfNever(*tree_);
@@ -242,6 +250,21 @@ Result<bool> Ui::drag(const std::string& id, FramePoint from, FramePoint to) {
     changed = handlePointer({PointerEvent::Type::Press, start.value().x, start.value().y}) || changed;
     changed = handlePointer({PointerEvent::Type::Move, end.x, end.y}) || changed;
     return handlePointer({PointerEvent::Type::Release, end.x, end.y}) || changed;
+}
+
+Result<bool> Ui::scroll(const std::string& id, float dx, float dy) {
+    layOutIfNever(*tree_);
+    Widget* view = id.empty() ? nullptr : findById(tree_->root, id);
+    if (!view) return Error{unknownId(tree_->root, id)};
+    if (!isScrollView(*view)) return Error{nameOf(*view) + " is a <" + std::string(elementName(classOf(*view))) + ">, not a scroll view"};
+    const PointerTarget centre = pointIn(view->frame, {});
+    const Widget* reached = glint::scrollViewAt(tree_->root, centre.x, centre.y, dx != 0.0f, dy != 0.0f);
+    if (reached != view) {
+        const std::string where = "a wheel at " + formatPoint(centre.x, centre.y) + " in '" + id + "'";
+        if (!reached) return Error{where + " reaches no scroll view: '" + id + "' is hidden, disabled or does not scroll that way"};
+        return Error{where + " reaches " + nameOf(*reached) + " instead"};
+    }
+    return handleWheel({centre.x, centre.y, dx, dy});
 }
 
 std::string Ui::focusedId() const { return tree_->input.focused ? tree_->input.focused->id : std::string(); }

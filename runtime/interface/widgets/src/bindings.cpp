@@ -43,7 +43,8 @@ bool isTwoWay(const Widget& widget, const PropertyDescriptor& property) {
         return property.owner == widget.customType.get() && widget.customType->dragSlot == property.slot;
     }
     return (widget.kind == WidgetKind::Slider && property.name == "value") ||
-           (widget.kind == WidgetKind::Toggle && property.name == "checked");
+           (widget.kind == WidgetKind::Toggle && property.name == "checked") ||
+           (widget.kind == WidgetKind::ScrollView && (property.name == "scroll-x" || property.name == "scroll-y"));
 }
 
 std::optional<PropertyValue> toPropertyValue(const PropertyDescriptor& property, const DataValue& value) {

@@ -1,6 +1,7 @@
 #include "widgets/draw_list.h"
 
 #include "custom_widget_draw.h"
+#include "widgets/scrolling.h"
 
 #include <glint/Color.h>
 
@@ -62,6 +63,30 @@ void addSlider(const Widget& w, float opacity, std::vector<DrawCommand>& out) {
     out.push_back(knob({track.x + track.width * fraction - 0.5f * thumb, frame.y, thumb, thumb}, opacity));
 }
 
+// A scroll bar: a pill of chrome along the viewport's right (or bottom) edge whose thumb is to its track as the
+// viewport is to the content, placed as the offset is in the range, and shortened by an overscroll.
+constexpr float kScrollBarThickness = 6.0f;
+constexpr float kScrollBarInset = 3.0f;
+constexpr float kScrollBarShortestThumb = 24.0f;
+
+void addScrollBar(const ScrollAxis& axis, Rect frame, bool vertical, float opacity, std::vector<DrawCommand>& out) {
+    if (axis.range <= 0.0f || axis.viewport <= 0.0f || opacity <= 0.0f) return;
+    const float track = (vertical ? frame.height : frame.width) - 2.0f * kScrollBarInset;
+    const float content = axis.range + axis.viewport;
+    const float natural = std::max(track * axis.viewport / content, std::min(kScrollBarShortestThumb, track));
+    const float thumb = std::max(natural - std::abs(axis.overscroll()), kScrollBarThickness);
+    const float along = kScrollBarInset + std::max(track - thumb, 0.0f) * axis.offset() / axis.range;
+    const Rect rect = vertical ? Rect{frame.x + frame.width - kScrollBarInset - kScrollBarThickness, frame.y + along,
+                                      kScrollBarThickness, thumb}
+                               : Rect{frame.x + along, frame.y + frame.height - kScrollBarInset - kScrollBarThickness,
+                                      thumb, kScrollBarThickness};
+    Shape shape;
+    shape.cornerRadius = 0.5f * kScrollBarThickness;
+    shape.bevelWidth = 0.5f * kScrollBarThickness;
+    shape.curvature = 0.0f;
+    out.push_back(LitSurface{rect, shape, *builtinMaterial("chrome"), opacity});
+}
+
 // A label's or caption's text, engraved into or embossed out of `beneath` when it asks for relief and the surface is
 // opaque (glass has no material for letters to be cut into, so they stay flat there).
 TextRun textOf(const Widget& w, Alignment alignment, float opacity, const LitSurface* beneath) {
@@ -114,10 +139,31 @@ void collect(const UiTree& tree, const Widget& w, float inheritedOpacity, const 
                                                                                          : w.shape.cornerRadius;
         out.push_back(customFocusRing(tree, w, opacity).value_or(FocusRing{w.frame, radius, opacity}));
     }
+    const std::size_t content = out.size();
     for (const auto& child : w.children) collect(tree, *child, opacity, beneath, out);
+    if (isScrollView(w)) {
+        const float bar = opacity * w.scroll.barOpacity();
+        if (w.scroll.scrollsY()) addScrollBar(w.scroll.y, w.frame, true, bar, out);
+        if (w.scroll.scrollsX()) addScrollBar(w.scroll.x, w.frame, false, bar, out);
+        for (std::size_t i = content; i < out.size(); ++i) clipTo(out[i], w.frame);
+    }
 }
 
 }  // namespace
+
+Rect intersection(Rect a, Rect b) {
+    const float x0 = std::max(a.x, b.x), y0 = std::max(a.y, b.y);
+    const float x1 = std::min(a.x + a.width, b.x + b.width), y1 = std::min(a.y + a.height, b.y + b.height);
+    return {x0, y0, std::max(x1 - x0, 0.0f), std::max(y1 - y0, 0.0f)};
+}
+
+const std::optional<Rect>& clipOf(const DrawCommand& command) {
+    return std::visit([](const auto& c) -> const std::optional<Rect>& { return c.clip; }, command);
+}
+
+void clipTo(DrawCommand& command, Rect viewport) {
+    std::visit([viewport](auto& c) { c.clip = c.clip ? intersection(*c.clip, viewport) : viewport; }, command);
+}
 
 void collectDrawList(const UiTree& tree, std::vector<DrawCommand>& commands) {
     commands.clear();

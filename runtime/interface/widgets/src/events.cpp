@@ -5,7 +5,7 @@
 namespace glint {
 namespace {
 
-constexpr std::array<std::string_view, 2> kEventNames = {"click", "change"};
+constexpr std::array<std::string_view, 3> kEventNames = {"click", "change", "scroll"};
 
 }  // namespace
 
@@ -37,6 +37,7 @@ bool dispatch(EventContext context, Widget& widget, std::string_view eventName) 
     if (!widget.enabled || !widget.visible) return false;
     const std::string* handlerName = eventName == "click"    ? &widget.clickHandler
                                      : eventName == "change" ? &widget.changeHandler
+                                     : eventName == "scroll" ? &widget.scrollHandler
                                                              : nullptr;
     if (!handlerName || handlerName->empty()) return false;
     const EventHandler* handler = context.handlers.find(*handlerName);

@@ -4,6 +4,7 @@
 #include "widgets/custom_widget_type.h"
 #include "widgets/events.h"
 #include "widgets/properties.h"
+#include "widgets/scrolling.h"
 #include "widgets/ui_tree.h"
 #include "widgets/widget_states.h"
 
@@ -15,9 +16,11 @@
 namespace glint {
 namespace {
 
+// A scroll view is one too: a press on its content focuses it, and with the focus it takes the scrolling keys.
 bool isControl(const Widget& w) {
     if (w.customType) return w.customType->interactive;
-    return w.kind == WidgetKind::Button || w.kind == WidgetKind::Toggle || w.kind == WidgetKind::Slider;
+    return w.kind == WidgetKind::Button || w.kind == WidgetKind::Toggle || w.kind == WidgetKind::Slider ||
+           isScrollView(w);
 }
 
 void collectControls(Widget& widget, std::vector<Widget*>& out) {
@@ -28,6 +31,7 @@ void collectControls(Widget& widget, std::vector<Widget*>& out) {
 
 Widget* hitTestIn(Widget& widget, float x, float y) {
     if (!widget.visible || !widget.enabled) return nullptr;
+    if (isScrollView(widget) && !widget.frame.contains(x, y)) return nullptr;  // its content is clipped to it
     // Children draw over their parent, and later siblings over earlier ones: test them in reverse.
     for (auto it = widget.children.rbegin(); it != widget.children.rend(); ++it) {
         if (Widget* hit = hitTestIn(**it, x, y)) return hit;
@@ -142,12 +146,14 @@ bool handlePointer(UiTree& tree, const PointerEvent& event) {
         case PointerEvent::Type::Move: {
             bool changed = setHovered(tree, hitTest(tree.root, event.x, event.y));
             if (input.dragging && input.pressed) changed = dragTo(tree, *input.pressed, event.x, event.y) || changed;
-            return changed;
+            return dragScrollContent(tree, event.x, event.y) || changed;
         }
         case PointerEvent::Type::Press: {
             Widget* target = hitTest(tree.root, event.x, event.y);
             setHovered(tree, target);
             setFocused(tree, target, FocusOrigin::Pointer);
+            // A press that stops moving content is only that: the control under it is not pressed.
+            if (pressScrollContent(tree, event.x, event.y, target)) return true;
             if (!target) return false;
             input.pressed = target;
             setInteractionState(tree, *target, InteractionState::Pressed, true);
@@ -158,17 +164,19 @@ bool handlePointer(UiTree& tree, const PointerEvent& event) {
             return true;
         }
         case PointerEvent::Type::Release: {
+            const bool letGo = releaseScrollContent(tree, event.x, event.y, true);
             Widget* pressed = input.pressed;
             input.pressed = nullptr;
             input.dragging = false;
-            if (!pressed) return false;
+            if (!pressed) return letGo;
             setInteractionState(tree, *pressed, InteractionState::Pressed, false);
             // A click is a press and a release on the same widget; releasing elsewhere cancels it.
             if (hitTest(tree.root, event.x, event.y) == pressed) activate(tree, *pressed);
             return true;
         }
         case PointerEvent::Type::Leave: {
-            const bool changed = setHovered(tree, nullptr);
+            const bool letGo = releaseScrollContent(tree, event.x, event.y, false);
+            const bool changed = setHovered(tree, nullptr) || letGo;
             if (input.pressed) setInteractionState(tree, *input.pressed, InteractionState::Pressed, false);
             input.pressed = nullptr;
             input.dragging = false;
@@ -191,7 +199,9 @@ bool handleKey(UiTree& tree, NavigationKey key) {
             std::ptrdiff_t index = current == controls.end() ? (key == NavigationKey::Tab ? -1 : count)
                                                              : current - controls.begin();
             index = key == NavigationKey::Tab ? (index + 1) % count : (index - 1 + count) % count;
-            return setFocused(tree, controls[static_cast<std::size_t>(index)], FocusOrigin::Keyboard);
+            Widget& next = *controls[static_cast<std::size_t>(index)];
+            const bool moved = setFocused(tree, &next, FocusOrigin::Keyboard);
+            return scrollIntoView(tree, next) || moved;
         }
         case NavigationKey::Activate: {
             const bool shown = showFocus(tree);
@@ -202,6 +212,22 @@ bool handleKey(UiTree& tree, NavigationKey key) {
             const bool shown = showFocus(tree);
             const float step = key == NavigationKey::Increase ? 1.0f : -1.0f;
             return (input.focused && stepDragged(tree, *input.focused, step)) || shown;
+        }
+        case NavigationKey::Up:
+        case NavigationKey::Down:
+        case NavigationKey::Left:
+        case NavigationKey::Right: {
+            const bool shown = showFocus(tree);
+            const float step = key == NavigationKey::Up || key == NavigationKey::Right ? 1.0f : -1.0f;
+            if (input.focused && draggedProperty(*input.focused)) return stepDragged(tree, *input.focused, step) || shown;
+            return scrollByKey(tree, key) || shown;
+        }
+        case NavigationKey::PageUp:
+        case NavigationKey::PageDown:
+        case NavigationKey::Home:
+        case NavigationKey::End: {
+            const bool shown = showFocus(tree);
+            return scrollByKey(tree, key) || shown;
         }
     }
     return false;

@@ -23,8 +23,14 @@ MeasuredSize intrinsicSize(const Widget& widget, const TextMeasurer& text) {
     }
 }
 
-bool isColumn(const Widget& w) { return w.kind == WidgetKind::Column; }
-bool isRow(const Widget& w) { return w.kind == WidgetKind::Row; }
+// A scroll view lays its children out as a column when it scrolls vertically, a row when horizontally, and as a
+// stack when both ways.
+bool isColumn(const Widget& w) {
+    return w.kind == WidgetKind::Column || (w.kind == WidgetKind::ScrollView && w.scroll.direction == ScrollDirection::Vertical);
+}
+bool isRow(const Widget& w) {
+    return w.kind == WidgetKind::Row || (w.kind == WidgetKind::ScrollView && w.scroll.direction == ScrollDirection::Horizontal);
+}
 
 // A length resolved against the parent's extent; Fill and Auto resolve later (Fill by the container).
 float resolve(const Length& length, float parentExtent, float measured) {
@@ -52,11 +58,10 @@ float alignedOffset(Alignment alignment, float space, float size) {
 
 }  // namespace
 
-MeasuredSize measure(const Widget& widget, const TextMeasurer& text) {
-    if (!widget.isContainer()) {
-        const MeasuredSize intrinsic = intrinsicSize(widget, text);
-        return {fixedOrMeasured(widget.width, intrinsic.width), fixedOrMeasured(widget.height, intrinsic.height)};
-    }
+namespace {
+
+// What a container's children ask for together, with its padding.
+MeasuredSize measureContent(const Widget& widget, const TextMeasurer& text) {
     MeasuredSize content;
     int visibleChildren = 0;
     for (const auto& child : widget.children) {
@@ -92,6 +97,17 @@ MeasuredSize measure(const Widget& widget, const TextMeasurer& text) {
         content.width = std::max(content.width, widget.customType->width);
         content.height = std::max(content.height, widget.customType->height);
     }
+    return content;
+}
+
+}  // namespace
+
+MeasuredSize measure(const Widget& widget, const TextMeasurer& text) {
+    if (!widget.isContainer()) {
+        const MeasuredSize intrinsic = intrinsicSize(widget, text);
+        return {fixedOrMeasured(widget.width, intrinsic.width), fixedOrMeasured(widget.height, intrinsic.height)};
+    }
+    const MeasuredSize content = measureContent(widget, text);
     return {fixedOrMeasured(widget.width, content.width), fixedOrMeasured(widget.height, content.height)};
 }
 
@@ -169,18 +185,39 @@ void arrangeGrid(const Widget& grid, const std::vector<Widget*>& children, Rect 
     }
 }
 
+// A scroll view's content is as large as its children ask for along the axes it scrolls (and at least the
+// viewport, the view's inner rectangle), as large as the viewport along the others, and is placed shifted by the
+// scroll position in whole pixels. The axes learn their range and viewport here; a view at rest whose content
+// shrank stays within its ends.
+Rect scrolledContent(Widget& view, Rect inner, const TextMeasurer& text) {
+    ScrollState& scroll = view.scroll;
+    const MeasuredSize asked = measureContent(view, text);
+    const float width = scroll.scrollsX() ? std::max(asked.width - 2.0f * view.padding, inner.width) : inner.width;
+    const float height = scroll.scrollsY() ? std::max(asked.height - 2.0f * view.padding, inner.height) : inner.height;
+    const auto settle = [](ScrollAxis& axis, float viewport, float extent) {
+        axis.viewport = viewport;
+        axis.range = extent - viewport;
+        if (axis.motion == AxisMotion::Still) axis.position = axis.offset();
+    };
+    settle(scroll.x, inner.width, width);
+    settle(scroll.y, inner.height, height);
+    scroll.shown = {std::round(scroll.x.position), std::round(scroll.y.position)};
+    return {inner.x - scroll.shown.x, inner.y - scroll.shown.y, width, height};
+}
+
 void place(Widget& widget, Rect frame, const TextMeasurer& text) {
     widget.frame = frame;
     if (!widget.isContainer()) return;
-    const Rect inner{frame.x + widget.padding, frame.y + widget.padding,
-                     std::max(frame.width - 2.0f * widget.padding, 0.0f),
-                     std::max(frame.height - 2.0f * widget.padding, 0.0f)};
+    Rect inner{frame.x + widget.padding, frame.y + widget.padding, std::max(frame.width - 2.0f * widget.padding, 0.0f),
+               std::max(frame.height - 2.0f * widget.padding, 0.0f)};
+    if (widget.kind == WidgetKind::ScrollView) inner = scrolledContent(widget, inner, text);
     std::vector<Widget*> visible;
     for (auto& child : widget.children) {
         if (child->visible) visible.push_back(child.get());
     }
-    const bool stacked =
-        widget.kind == WidgetKind::Stack || widget.kind == WidgetKind::GlassPanel || widget.kind == WidgetKind::Custom;
+    const bool stacked = widget.kind == WidgetKind::Stack || widget.kind == WidgetKind::GlassPanel ||
+                         widget.kind == WidgetKind::Custom ||
+                         (widget.kind == WidgetKind::ScrollView && widget.scroll.direction == ScrollDirection::Both);
     if (stacked) {
         arrangeStack(widget, visible, inner, text);
     } else if (widget.kind == WidgetKind::Grid) {

@@ -16,7 +16,8 @@ namespace {
 
 constexpr unsigned bit(WidgetKind kind) { return 1u << static_cast<unsigned>(kind); }
 constexpr unsigned kContainers = bit(WidgetKind::Column) | bit(WidgetKind::Row) | bit(WidgetKind::Stack) |
-                                 bit(WidgetKind::Grid) | bit(WidgetKind::GlassPanel);
+                                 bit(WidgetKind::Grid) | bit(WidgetKind::GlassPanel) | bit(WidgetKind::ScrollView);
+constexpr unsigned kScrollViews = bit(WidgetKind::ScrollView);
 constexpr unsigned kControls = bit(WidgetKind::Button) | bit(WidgetKind::Toggle) | bit(WidgetKind::Slider);
 // A custom widget takes the surface attributes: what it draws with its own material uses them.
 constexpr unsigned kSurfaces = kContainers | kControls | bit(WidgetKind::Model) | bit(WidgetKind::Custom);
@@ -26,6 +27,7 @@ constexpr unsigned kAll = kSurfaces | bit(WidgetKind::Label) | bit(WidgetKind::I
 constexpr std::array<std::string_view, 3> kAlignmentNames = {"start", "center", "end"};
 constexpr std::array<std::string_view, 3> kBevelNames = {"flat", "round", "chamfer"};
 constexpr std::array<std::string_view, 3> kReliefNames = {"none", "engraved", "embossed"};
+constexpr std::array<std::string_view, 3> kDirectionNames = {"vertical", "horizontal", "both"};
 
 // Accessors for plain fields, so that each table row names its field once.
 template <auto Field>
@@ -73,6 +75,24 @@ PropertyValue getColumns(const Widget& w) { return static_cast<float>(w.columns)
 void setBevel(Widget& w, const PropertyValue& v) { w.shape.bevel = static_cast<BevelProfile>(std::get<std::size_t>(v)); }
 PropertyValue getBevel(const Widget& w) { return static_cast<std::size_t>(w.shape.bevel); }
 
+void setDirection(Widget& w, const PropertyValue& v) {
+    w.scroll.direction = static_cast<ScrollDirection>(std::get<std::size_t>(v));
+}
+PropertyValue getDirection(const Widget& w) { return static_cast<std::size_t>(w.scroll.direction); }
+
+// Setting a scroll position stops the axis's motion there; setting the offset it already reads changes nothing,
+// so that the model a scroll writes back through a binding does not stop the flick that wrote it.
+void setScrollPosition(ScrollAxis& axis, float position) {
+    if (position == axis.offset()) return;
+    axis.position = position;
+    axis.velocity = 0.0f;
+    axis.motion = AxisMotion::Still;
+}
+void setScrollX(Widget& w, const PropertyValue& v) { setScrollPosition(w.scroll.x, std::get<float>(v)); }
+PropertyValue getScrollX(const Widget& w) { return w.scroll.x.offset(); }
+void setScrollY(Widget& w, const PropertyValue& v) { setScrollPosition(w.scroll.y, std::get<float>(v)); }
+PropertyValue getScrollY(const Widget& w) { return w.scroll.y.offset(); }
+
 const std::array kProperties = {
     PropertyDescriptor{"id", PropertyType::Text, kAll, 0, 0, {},
                        "names the widget for #id styles and for C++; unique in the UI", setField<&Widget::id>,
@@ -85,6 +105,9 @@ const std::array kProperties = {
                        bit(WidgetKind::Toggle) | bit(WidgetKind::Slider) | bit(WidgetKind::Custom), 0, 0, {},
                        "the handler called when the user changes the value", setField<&Widget::changeHandler>,
                        getField<&Widget::changeHandler>},
+    PropertyDescriptor{"on-scroll", PropertyType::Name, kScrollViews, 0, 0, {},
+                       "the handler called when the content's scroll position changes", setField<&Widget::scrollHandler>,
+                       getField<&Widget::scrollHandler>},
     PropertyDescriptor{"width", PropertyType::Length, kAll, 0, 0, {}, "the widget's width", setField<&Widget::width>,
                        getField<&Widget::width>},
     PropertyDescriptor{"height", PropertyType::Length, kAll, 0, 0, {}, "the widget's height", setField<&Widget::height>,
@@ -143,6 +166,15 @@ const std::array kProperties = {
                        "the slider's lowest value", setField<&Widget::minimum>, getField<&Widget::minimum>},
     PropertyDescriptor{"maximum", PropertyType::Number, bit(WidgetKind::Slider), -1e6f, 1e6f, {},
                        "the slider's highest value", setField<&Widget::maximum>, getField<&Widget::maximum>},
+    PropertyDescriptor{"direction", PropertyType::Enum, kScrollViews, 0, 0, kDirectionNames,
+                       "the axes the content scrolls along; a column, a row or a stack of children", setDirection,
+                       getDirection},
+    PropertyDescriptor{"scroll-x", PropertyType::Number, kScrollViews, 0, 1e6f, {},
+                       "pixels the content is scrolled left by, held within its range; follows the user (two-way)",
+                       setScrollX, getScrollX},
+    PropertyDescriptor{"scroll-y", PropertyType::Number, kScrollViews, 0, 1e6f, {},
+                       "pixels the content is scrolled up by, held within its range; follows the user (two-way)",
+                       setScrollY, getScrollY},
     PropertyDescriptor{"yaw", PropertyType::Number, bit(WidgetKind::Model), -360, 360, {},
                        "a model's turn about the vertical axis, in degrees", setField<&Widget::yawDegrees>,
                        getField<&Widget::yawDegrees>},
@@ -167,8 +199,9 @@ const std::array kProperties = {
 };
 
 // In WidgetKind order.
-constexpr std::array<std::string_view, 12> kElementNames = {"column", "row",   "stack", "grid",  "button", "toggle",
-                                                            "slider", "glass-panel", "label", "image", "model", "spacer"};
+constexpr std::array<std::string_view, 13> kElementNames = {
+    "column", "row", "stack", "grid", "button", "toggle", "slider", "glass-panel", "label", "image", "model", "spacer",
+    "scroll-view"};
 
 std::string enumList(std::span<const std::string_view> names) {
     std::string list;

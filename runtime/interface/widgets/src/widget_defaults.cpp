@@ -33,6 +33,7 @@ std::unique_ptr<Widget> makeWidget(WidgetKind kind) {
         case WidgetKind::Row:
         case WidgetKind::Stack:
         case WidgetKind::Grid:
+        case WidgetKind::ScrollView:
         case WidgetKind::Image:
             widget->shape.curvature = 0.0f;  // backplates are flat unless asked otherwise
             break;

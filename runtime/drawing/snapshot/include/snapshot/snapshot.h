@@ -20,8 +20,11 @@ struct SnapshotRequest {
     std::optional<PixelSize> size;          // default: the size the <ui> element declares
     std::optional<std::string> environment; // default: the <lighting source> of the UI
     YawPitchRollDegrees orientation;
-    // What a user did before the frame, in order: "hover:ID", "press:ID" (held down), "focus:ID" (by Tab) or
-    // "set:ID.PROPERTY=VALUE". Transitions are run to their end before the frame is drawn.
+    // What a user did before the frame, in order: "hover:ID", "press:ID" (held down), "focus:ID" (by Tab),
+    // "set:ID.PROPERTY=VALUE", "scroll:ID=DX,DY" (a wheel at the centre of scroll view ID moving its content by
+    // DX, DY pixels: scroll:tracks=0,-240 scrolls it up by 240) or "drag:ID=DX,DY,SECONDS" (a pointer pressed at
+    // the centre of ID, moved by DX, DY over SECONDS in frames of 1/60 s, and let go: a flick). Transitions and
+    // flicks are run to their end before the frame is drawn.
     std::vector<std::string> actions;
     // Draw the lighting maps over the frame's bottom-left corner and name them at its top-left, as the
     // viewer's inspector does.

@@ -1,8 +1,9 @@
 #pragma once
 // Bindings connect widget properties to the data model: value="{player.volume}" makes the slider follow the
-// model, and, because a slider's value, a toggle's checked and a custom type's dragged number are what the user
-// edits, the user's edits flow back into the model (two-way). Everything else follows the model one way, and
-// may be an expression over it (widgets/expression.h): visible="{player.playing}", text="{t:mm:ss} left".
+// model, and, because a slider's value, a toggle's checked, a custom type's dragged number and a scroll view's
+// scroll-x and scroll-y are what the user edits, the user's edits flow back into the model (two-way). Everything
+// else follows the model one way, and may be an expression over it (widgets/expression.h):
+// visible="{player.playing}", text="{t:mm:ss} left".
 #include "widgets/data_model.h"
 #include "widgets/events.h"
 #include "widgets/expression.h"

@@ -2,7 +2,9 @@
 // What a laid-out widget tree draws, back to front: the list a frame description carries to the renderer
 // (frame_description.h). Widgets decide what they look like here (a toggle is a track and a knob); the renderer
 // only knows how to draw each command. Commands compare equal when they draw the same pixels, so that a frame
-// whose list is unchanged need not be drawn again.
+// whose list is unchanged need not be drawn again. A command inside a scroll view carries the view's viewport as
+// its clip (the intersection of every scroll view it lies in): it writes nothing outside it, so content scrolled
+// out of view adds nothing to the frame, its glass blur and its glow included.
 #include "widgets/widget.h"
 
 #include <glm/vec4.hpp>
@@ -22,6 +24,7 @@ struct LitSurface {
     Material material;
     float opacity = 1.0f;
     glm::vec3 emission{0.0f};  // linear radiance added to the shaded colour
+    std::optional<Rect> clip{};  // set inside a scroll view: the command draws only within it
     bool operator==(const LitSurface&) const = default;
 };
 
@@ -31,6 +34,7 @@ struct LiftShadow {
     float cornerRadius = 0.0f;
     float lift = 0.0f;  // pixels; the shadow falls lift/2 below and blurs over `lift`
     float opacity = 1.0f;
+    std::optional<Rect> clip{};  // set inside a scroll view: the command draws only within it
     bool operator==(const LiftShadow&) const = default;
 };
 
@@ -52,6 +56,7 @@ struct TextRun {
     float opacity = 1.0f;
     // Set when the text is engraved or embossed into an opaque lit surface beneath it; else it is drawn flat.
     std::optional<TextReliefDraw> relief{};
+    std::optional<Rect> clip{};  // set inside a scroll view: the command draws only within it
     bool operator==(const TextRun&) const = default;
 };
 
@@ -60,6 +65,7 @@ struct ImageQuad {
     std::string source;
     float opacity = 1.0f;
     std::string sourcePlace;  // where the markup names the picture ("FILE:LINE:COL"), for the message when it cannot be read
+    std::optional<Rect> clip{};  // set inside a scroll view: the command draws only within it
     bool operator==(const ImageQuad&) const = default;
 };
 
@@ -70,6 +76,7 @@ struct ModelDraw {
     float yawDegrees = 0.0f;
     float pitchDegrees = 0.0f;
     float opacity = 1.0f;
+    std::optional<Rect> clip{};  // set inside a scroll view: the command draws only within it
     bool operator==(const ModelDraw&) const = default;
 };
 
@@ -78,10 +85,18 @@ struct FocusRing {
     Rect rect;
     float cornerRadius = 0.0f;
     float opacity = 1.0f;
+    std::optional<Rect> clip{};  // set inside a scroll view: the command draws only within it
     bool operator==(const FocusRing&) const = default;
 };
 
 using DrawCommand = std::variant<LitSurface, LiftShadow, TextRun, ImageQuad, ModelDraw, FocusRing>;
+
+// The overlap of two rectangles; zero-sized where they do not meet.
+Rect intersection(Rect a, Rect b);
+// The rectangle a command is clipped to, if any.
+const std::optional<Rect>& clipOf(const DrawCommand& command);
+// Narrows a command's clip to `viewport` (a scroll view it lies in).
+void clipTo(DrawCommand& command, Rect viewport);
 
 struct UiTree;
 // Replaces `commands` with the laid-out tree's, keeping the storage it holds (a frame's list reuses the last

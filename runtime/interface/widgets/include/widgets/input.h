@@ -5,9 +5,29 @@
 
 #include "widgets/widget.h"
 
+#include <array>
+#include <cstddef>
+
 namespace glint {
 
 struct UiTree;
+
+struct PointerSample {
+    double seconds = 0.0;  // InputState::clock when the pointer was there
+    float x = 0.0f;
+    float y = 0.0f;
+};
+
+// A press that may drag a scroll view's content (scrolling.h).
+struct ScrollDrag {
+    Widget* view = nullptr;    // none: the press is no scroll view's
+    PointerSample pressedAt;
+    float startX = 0.0f;       // the view's position at the press, as the drag that would have put it there
+    float startY = 0.0f;
+    bool dragging = false;     // the pointer has passed the slop and moves the content
+    std::array<PointerSample, 16> samples{};  // the latest, oldest overwritten first
+    std::size_t sampleCount = 0;
+};
 
 struct InputState {
     Widget* hovered = nullptr;
@@ -17,6 +37,8 @@ struct InputState {
     // :focus-visible does, and not for the focus a pointer press gives; the Focused state applies either way.
     bool focusVisible = false;
     bool dragging = false;      // `pressed` follows the pointer: a slider, or a custom type with a drag
+    ScrollDrag scrollDrag;
+    double clock = 0.0;         // seconds of Ui::update so far, which times the pointer's samples
 };
 
 // The topmost visible, enabled control (button, toggle, slider, interactive custom widget) whose frame contains

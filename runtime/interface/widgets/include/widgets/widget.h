@@ -1,6 +1,7 @@
 #pragma once
 // The widget tree that markup builds and the renderer draws. Positions are in UI pixels, y down.
 #include "widgets/material.h"
+#include "widgets/scroll_motion.h"
 
 #include <glint/WidgetType.h>
 
@@ -48,7 +49,9 @@ struct Shape {
 };
 
 // Custom: a type registered from C++ (include/glint/WidgetType.h); Widget::customType says which.
-enum class WidgetKind { Column, Row, Stack, Grid, Button, Toggle, Slider, GlassPanel, Label, Image, Model, Spacer, Custom };
+enum class WidgetKind {
+    Column, Row, Stack, Grid, Button, Toggle, Slider, GlassPanel, Label, Image, Model, Spacer, ScrollView, Custom
+};
 
 // A property's value (runtime/interface/widgets/include/widgets/properties.h): Color is sRGB with alpha; Enum holds the index into the names.
 using PropertyValue = std::variant<bool, float, Length, glm::vec4, std::size_t, std::string>;
@@ -67,6 +70,7 @@ struct Widget {
     // What the widget's events call: names of handlers registered from C++ (runtime/interface/widgets/include/widgets/events.h).
     std::string clickHandler;
     std::string changeHandler;
+    std::string scrollHandler;
 
     // Layout.
     Length width;
@@ -107,6 +111,8 @@ struct Widget {
     float yawDegrees = 30.0f;            // a model's turn about the vertical axis
     float pitchDegrees = 20.0f;          // and toward the viewer
     float rotationRadians = 0.0f;        // an image's or model's turn about the axis out of the screen, clockwise
+
+    ScrollState scroll;                  // a scroll view's: its direction, position and motion
 
     // A custom widget's type and the values of the properties it declares, in declaration order.
     std::shared_ptr<const WidgetType::Definition> customType;
