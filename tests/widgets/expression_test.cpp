@@ -128,6 +128,7 @@ TEST(Expressions, TextInterpolatesHolesWithFormats) {
     EXPECT_EQ(textOf("{1 / 3:0.001}"), "0.333");
     EXPECT_EQ(textOf("{{braces}} and {a}"), "{braces} and 2");
     EXPECT_EQ(textOf("{ a : 0.1 }"), "2.0");
+    EXPECT_EQ(textOf(""), "");
 }
 
 TEST(Expressions, InputsAreEachPathOnceAndAPlainPathIsKnown) {

@@ -93,7 +93,7 @@ private:
             at = lexer_.position();
         }
         if (!flushLiteral()) return std::nullopt;
-        return joined;
+        return joined ? joined : constant(std::string(), 0);  // an empty value is empty text
     }
 
     // condition ? a : b, right-associative, below every binary operator.
