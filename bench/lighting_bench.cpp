@@ -7,6 +7,7 @@
 #include "lighting/src/specular_chain.h"
 #include "lighting/studio_environment.h"
 #include "lighting/lighting_reference.h"
+#include "lighting/sun_environment.h"
 
 #include <benchmark/benchmark.h>
 
@@ -95,6 +96,19 @@ void BakeEnvironment1024x512(benchmark::State& state) {
     }
 }
 BENCHMARK(BakeEnvironment1024x512)->Unit(benchmark::kMillisecond);
+
+// A bake with bright texels taken out (point_lights.h) beside one without: the 1024x512 sky of the sun tests with
+// its 0.5-degree sun carrying 80% of the energy at 10 degrees (6 lights), and the same sky without it (none).
+void BakeSky1024x512(benchmark::State& state) {
+    static const glint::RadianceImage sky = glint::testing::makeSky(1024, 512);
+    static const glint::RadianceImage withSun = glint::testing::makeSunSky({10.0, 0.8}, 1024, 512);
+    const glint::RadianceImage& map = state.range(0) ? withSun : sky;
+    for (auto _ : state) {
+        glint::EnvironmentMaps maps = glint::bakeEnvironment(map.view(), glint::BakeSettings{}, glint::Orientation());
+        benchmark::DoNotOptimize(maps.diffuse.data());
+    }
+}
+BENCHMARK(BakeSky1024x512)->ArgName("sun")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 // The lane FFT beside FFTW (docs/architecture.md, "Parts of our own"), at the sizes and lane counts the filters
 // call it with: equirect widths 16..2048, 48 lanes (computeSpectrum's blocks) and 3 width / 4 lanes (the zonal

@@ -107,9 +107,10 @@ struct Glint256 {
     Glint256() {
         auto pipeline = camera::CameraPipeline::build(settingsFor(256));
         (void)pipeline.value().process(fixture().frames, equirect.view(), dual.view());
-        RadianceImage residual;
-        lights = takePointLights(equirect.view(), residual);
-        computeSpectrum(lights.empty() ? equirect.view() : residual.view(), spectrum);
+        lights = takePointLights(equirect.view());
+        RadianceImage residual = equirect;
+        equirect::resampleWithout(equirect.view(), lights.texels, residual.view());
+        computeSpectrum(residual.view(), spectrum);
     }
 };
 const Glint256& glint256() {
@@ -139,9 +140,8 @@ BENCHMARK(GlintStageSpectrum)->Unit(benchmark::kMillisecond);
 // The bake's search for bright texels (point_lights.h). A camera map's radiance is compressed to at most 1.5, so
 // it ends after one pass over the map, with no lights.
 void GlintStageBrightTexels(benchmark::State& state) {
-    RadianceImage residual;
     for (auto _ : state) {
-        PointLights lights = takePointLights(glint256().equirect.view(), residual);
+        PointLights lights = takePointLights(glint256().equirect.view());
         benchmark::DoNotOptimize(lights.lights.data());
     }
     state.counters["lights"] = static_cast<double>(glint256().lights.lights.size());

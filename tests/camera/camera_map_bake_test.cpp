@@ -32,8 +32,7 @@ TEST(CameraMapBake, AClippedSunTakesNoLightsAndTheBakeIsExactOverTheMapsOwnTexel
         const RadianceImage scene = testing::makeSunSky(sun, kWidth, kHeight);
         RadianceImage camera = scene;
         scaleRadianceOf(camera);
-        RadianceImage residual;
-        EXPECT_TRUE(takePointLights(camera.view(), residual).empty()) << testing::describe(sun);
+        EXPECT_TRUE(takePointLights(camera.view()).empty()) << testing::describe(sun);
 
         const EnvironmentMaps maps = bakeEnvironment(camera.view(), BakeSettings{}, Orientation());
         RadianceImage overCamera(64, 32), overScene(64, 32);

@@ -21,10 +21,16 @@ void convolveDiffuse(const EquirectSpectrum& residual, const PointLights& lights
 }
 
 void convolveDiffuse(RadianceView source, MutableRadianceView diffuse) {
-    RadianceImage residual;
-    const PointLights lights = takePointLights(source, residual);
+    const PointLights lights = takePointLights(source);
     EquirectSpectrum spectrum;
-    computeSpectrum(lights.empty() ? source : residual.view(), spectrum);
+    if (lights.empty()) {
+        computeSpectrum(source, spectrum);
+    } else {
+        RadianceImage residual(source.width(), source.height());
+        equirect::resample(source, residual.view());
+        equirect::resampleWithout(source, lights.texels, residual.view());
+        computeSpectrum(residual.view(), spectrum);
+    }
     convolveDiffuse(spectrum, lights, diffuse);
 }
 

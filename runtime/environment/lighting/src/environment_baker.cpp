@@ -29,10 +29,8 @@ EnvironmentMaps bakeEnvironment(RadianceView equirect, const BakeSettings& setti
     equirect::resample(equirect, mirror.view());
 
     // The environment's brightest texels are taken out at its own resolution and summed exactly by every filter;
-    // the filters read the rest (the input itself when it has none) through copies of the mirror's size.
-    RadianceImage residual;
-    const PointLights lights = takePointLights(equirect, residual);
-    const RadianceView filtered = lights.empty() ? equirect : residual.view();
+    // the filters read the rest through copies of the mirror's size.
+    const PointLights lights = takePointLights(equirect);
 
     // One longitude transform of the mirror without the lights (or its copy, when wider) serves the chain, SH9
     // and, when it is the diffuse source too (the defaults), the diffuse map. Per thread, so that its 400 KB are
@@ -41,8 +39,8 @@ EnvironmentMaps bakeEnvironment(RadianceView equirect, const BakeSettings& setti
     if (lights.empty()) {
         specularSourceSpectrum(mirror.view(), mirrorSpectrum);
     } else {
-        RadianceImage residualMirror(mirror.width(), mirror.height());
-        equirect::resample(filtered, residualMirror.view());
+        RadianceImage residualMirror = mirror;
+        equirect::resampleWithout(equirect, lights.texels, residualMirror.view());
         specularSourceSpectrum(residualMirror.view(), mirrorSpectrum);
     }
     maps.specular = buildSpecularChain(std::move(mirror), mirrorSpectrum, lights, settings.specularLevels);
@@ -62,7 +60,8 @@ EnvironmentMaps bakeEnvironment(RadianceView equirect, const BakeSettings& setti
                 convolveDiffuse(mirrorSpectrum, lights, maps.diffuse.view());
             } else {
                 RadianceImage resized(sourceWidth, sourceHeight);
-                equirect::resample(filtered, resized.view());
+                equirect::resample(equirect, resized.view());
+                equirect::resampleWithout(equirect, lights.texels, resized.view());
                 EquirectSpectrum spectrum;
                 computeSpectrum(resized.view(), spectrum);
                 convolveDiffuse(spectrum, lights, maps.diffuse.view());

@@ -3,6 +3,7 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <numbers>
 
@@ -188,6 +189,60 @@ void resample(RadianceView source, MutableRadianceView destination) {
             const float weight = tap.weights[i];
             for (int x = 0; x < width; ++x) destinationRow[x] += passRow[x] * weight;
         }
+    }
+}
+
+void resampleWithout(RadianceView source, std::span<const glm::ivec2> excluded, MutableRadianceView destination) {
+    if (excluded.empty() || destination.empty() || source.empty()) return;
+    if (source.width() == destination.width() && source.height() == destination.height()) {
+        for (const glm::ivec2 texel : excluded) destination.at(texel.x, texel.y) = glm::vec3(0.0f);
+        return;
+    }
+    const std::vector<FilterTap> columns = columnTaps(source.width(), destination.width());
+    const std::vector<FilterTap> rows = rowTaps(source.height(), destination.height());
+    // Which destination columns and rows read each source column and row (wrapped and clamped as resample does).
+    std::vector<std::vector<int>> columnReaders(static_cast<std::size_t>(source.width()));
+    std::vector<std::vector<int>> rowReaders(static_cast<std::size_t>(source.height()));
+    for (int x = 0; x < destination.width(); ++x) {
+        const FilterTap& tap = columns[static_cast<std::size_t>(x)];
+        for (std::size_t i = 0; i < tap.weights.size(); ++i) {
+            columnReaders[static_cast<std::size_t>(wrapIndex(tap.firstSource + static_cast<int>(i), source.width()))].push_back(x);
+        }
+    }
+    for (int y = 0; y < destination.height(); ++y) {
+        const FilterTap& tap = rows[static_cast<std::size_t>(y)];
+        for (std::size_t i = 0; i < tap.weights.size(); ++i) {
+            rowReaders[static_cast<std::size_t>(std::min(tap.firstSource + static_cast<int>(i), source.height() - 1))].push_back(y);
+        }
+    }
+    const auto index = [](glm::ivec2 texel, int width) { return static_cast<std::int64_t>(texel.y) * width + texel.x; };
+    std::vector<std::int64_t> skipped, touched;
+    for (const glm::ivec2 texel : excluded) {
+        skipped.push_back(index(texel, source.width()));
+        for (int y : rowReaders[static_cast<std::size_t>(texel.y)]) {
+            for (int x : columnReaders[static_cast<std::size_t>(texel.x)]) touched.push_back(index({x, y}, destination.width()));
+        }
+    }
+    std::sort(skipped.begin(), skipped.end());
+    std::sort(touched.begin(), touched.end());
+    touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+    // Each touched texel summed as resample sums it (the column pass, then the row pass), the skipped texels left out.
+    for (const std::int64_t at : touched) {
+        const int x = static_cast<int>(at % destination.width()), y = static_cast<int>(at / destination.width());
+        const FilterTap& column = columns[static_cast<std::size_t>(x)];
+        const FilterTap& row = rows[static_cast<std::size_t>(y)];
+        glm::vec3 sum(0.0f);
+        for (std::size_t i = 0; i < row.weights.size(); ++i) {
+            const int sy = std::min(row.firstSource + static_cast<int>(i), source.height() - 1);
+            glm::vec3 columnSum(0.0f);
+            for (std::size_t j = 0; j < column.weights.size(); ++j) {
+                const int sx = wrapIndex(column.firstSource + static_cast<int>(j), source.width());
+                if (std::binary_search(skipped.begin(), skipped.end(), index({sx, sy}, source.width()))) continue;
+                columnSum += source.at(sx, sy) * column.weights[j];
+            }
+            sum += columnSum * row.weights[i];
+        }
+        destination.at(x, y) = sum;
     }
 }
 

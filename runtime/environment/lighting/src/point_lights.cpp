@@ -87,7 +87,7 @@ bool clusterWithin(const std::vector<glm::dvec3>& directions, double radius, std
 
 }  // namespace
 
-PointLights takePointLights(RadianceView map, RadianceImage& residual) {
+PointLights takePointLights(RadianceView map) {
     PointLights lights;
     if (map.empty()) return lights;
     thread_local std::vector<float> rowPeaks;  // per thread, so that a bake of a camera map allocates nothing here
@@ -161,9 +161,7 @@ PointLights takePointLights(RadianceView map, RadianceImage& residual) {
         lights.lights.push_back(light);
     }
 
-    residual = RadianceImage(map.width(), map.height());
-    for (int y = 0; y < map.height(); ++y) std::copy_n(map.row(y), map.width(), &residual.at(0, y));
-    for (const BrightTexel& texel : bright) residual.at(texel.x, texel.y) = glm::vec3(0.0f);
+    for (const BrightTexel& texel : bright) lights.texels.emplace_back(texel.x, texel.y);
     return lights;
 }
 

@@ -14,10 +14,16 @@ void prefilterGgx(RadianceView source, float roughness, MutableRadianceView dest
         equirect::resample(source, destination);
         return;
     }
-    RadianceImage residual;
-    const PointLights lights = takePointLights(source, residual);
+    const PointLights lights = takePointLights(source);
     EquirectSpectrum spectrum;
-    computeSpectrum(lights.empty() ? source : residual.view(), spectrum);
+    if (lights.empty()) {
+        computeSpectrum(source, spectrum);
+    } else {
+        RadianceImage residual(source.width(), source.height());
+        equirect::resample(source, residual.view());
+        equirect::resampleWithout(source, lights.texels, residual.view());
+        computeSpectrum(residual.view(), spectrum);
+    }
     applyZonalFilter(spectrum, lights, ZonalKernel::ggx(roughness), destination);
 }
 
@@ -55,10 +61,16 @@ std::vector<RadianceImage> buildSpecularChain(RadianceView mirror, const Equirec
 }
 
 std::vector<RadianceImage> buildSpecularChain(RadianceView mirror, int levels) {
-    RadianceImage residual;
-    const PointLights lights = takePointLights(mirror, residual);
+    const PointLights lights = takePointLights(mirror);
     EquirectSpectrum spectrum;
-    specularSourceSpectrum(lights.empty() ? mirror : residual.view(), spectrum);
+    if (lights.empty()) {
+        specularSourceSpectrum(mirror, spectrum);
+    } else {
+        RadianceImage residual(mirror.width(), mirror.height());
+        equirect::resample(mirror, residual.view());
+        equirect::resampleWithout(mirror, lights.texels, residual.view());
+        specularSourceSpectrum(residual.view(), spectrum);
+    }
     return buildSpecularChain(mirror, spectrum, lights, levels);
 }
 

@@ -5,8 +5,10 @@
 #include <glint/Image.h>
 
 #include <glm/vec2.hpp>
+#include <glm/ext/vector_int2.hpp>
 #include <glm/vec3.hpp>
 
+#include <span>
 #include <vector>
 
 namespace glint::equirect {
@@ -33,5 +35,8 @@ glm::vec3 sampleBilinear(RadianceView map, glm::vec3 direction);
 
 // Resizes an equirect map: solid-angle weighted box filtering where it shrinks, bilinear where it grows.
 void resample(RadianceView source, MutableRadianceView destination);
+// For `destination` holding resample(source, destination): makes it the resample of `source` with the texels
+// `excluded` (x, y) taken as zero, summing again only the destination texels they reach.
+void resampleWithout(RadianceView source, std::span<const glm::ivec2> excluded, MutableRadianceView destination);
 
 }  // namespace glint::equirect

@@ -6,6 +6,7 @@
 // a texel 1e5 times the map's mean.
 #include <glint/Image.h>
 
+#include <glm/ext/vector_int2.hpp>
 #include <glm/vec3.hpp>
 
 #include <array>
@@ -40,13 +41,14 @@ struct PointLights {
     std::vector<PointLight> lights;
     std::vector<glm::vec3> memberDirections;  // texel centres
     std::vector<glm::vec3> memberPower;       // radiance times the texel's solid angle
+    std::vector<glm::ivec2> texels;           // the members' (x, y) in the map they were taken from
 
     bool empty() const { return lights.empty(); }
 };
 
 // The texels of `map` brighter than kLightBrightness times its mean (at most kMaxBrightTexels of the brightest),
-// as at most kMaxLights lights. When there are any, `residual` becomes `map` with those texels set to zero, so that
-// the residual's sum plus the lights' is the map's sum over every texel; else it is left as it was.
-PointLights takePointLights(RadianceView map, RadianceImage& residual);
+// as at most kMaxLights lights. The filters then read the map without them (equirect::resampleWithout of its copy
+// at their size, `texels`), so that the residual's sum plus the lights' is the map's sum over every texel.
+PointLights takePointLights(RadianceView map);
 
 }  // namespace glint
