@@ -214,8 +214,9 @@ TEST(SunInProbe, TheCoarseCopyPutsTheSunOnTheWrongSideOfTheHorizon) {
 }
 
 // The real 1024x512 probes (beside the repository in ../shared/data/probes/), every map of the bake against the
-// brute-force sum over all their texels. Too slow for every run (about a minute a probe on one core: 524288 source
-// texels for each of the 12928 output texels), so it is run by name for docs/lighting.md:
+// brute-force sum over all their texels. Too slow for every run (524288 source texels for each of the 12928 output
+// texels: about four minutes a probe on the loaded 2-core development VM), so it is run by name for
+// docs/lighting.md:
 //   build/tests/lighting/lighting_tests --gtest_also_run_disabled_tests --gtest_filter='SunInProbe.DISABLED_*'
 // The diffuse map is held by DiffuseMap.BakedMapMatchesTheIntegralOverA1024x512Source.
 TEST(SunInProbe, DISABLED_RealProbesAgainstTheBruteForceSumOverTheFullResolutionSource) {
