@@ -16,6 +16,8 @@ target_compile_definitions(update_bench PRIVATE GLINT_SOURCE_DIR="${PROJECT_SOUR
 add_executable(render_bench render_bench.cpp allocation_count.cpp)
 target_link_libraries(render_bench PRIVATE glint_render glint_backends glint_markup benchmark::benchmark glint_warnings)
 target_compile_definitions(render_bench PRIVATE GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(scroll_bench scroll_bench.cpp allocation_count.cpp)
+target_link_libraries(scroll_bench PRIVATE glint_render glint_backends glint_markup benchmark::benchmark glint_warnings)
 add_executable(markup_bench markup_bench.cpp)
 target_compile_definitions(markup_bench PRIVATE GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(markup_bench PRIVATE glint_markup benchmark::benchmark PkgConfig::TINYXML2 glint_warnings)

@@ -4,6 +4,7 @@
 #include <glint/Ui.h>
 
 #include "markup/ui_internals.h"
+#include "widgets/frame_description.h"
 #include "markup_loading.h"
 #include "widgets/scroll_motion.h"
 #include "widgets/scrolling.h"
@@ -230,6 +231,24 @@ TEST_F(ScrollView, FocusMovesIntoViewAndHitTestsStopAtTheViewport) {
     for (int i = 0; i < 3; ++i) ui->handleKey(NavigationKey::ShiftTab);  // b4 and b3 are in view, b2 is not
     EXPECT_EQ(ui->focusedId(), "b2");
     EXPECT_EQ(modelY(), 2 * 50) << "b2 came into view at the top";
+}
+
+TEST_F(ScrollView, ContentFarOutOfViewIsNotDescribedAndTheRestIsClippedToTheViewport) {
+    FrameDescription frame;
+    UiInternals::prepareFrame(*ui, {300, 260}, frame);
+    // The viewport is y 50..270 on the frame; rows more than 256 pixels below it (b10 on, from y 560) are left out.
+    std::size_t clipped = 0;
+    for (const DrawCommand& command : frame.commands) {
+        if (!clipOf(command)) continue;
+        ++clipped;
+        EXPECT_EQ(*clipOf(command), (Rect{20.0f, 50.0f, 240.0f, 220.0f}));
+    }
+    EXPECT_EQ(clipped, 10u) << "b0..b9, one surface each";
+    ASSERT_TRUE(ui->setProperty("list", "scroll-y", "790"));
+    UiInternals::prepareFrame(*ui, {300, 260}, frame);
+    clipped = 0;
+    for (const DrawCommand& command : frame.commands) clipped += clipOf(command).has_value();
+    EXPECT_EQ(clipped, 10u) << "b10..b19 at the end";
 }
 
 TEST_F(ScrollView, TheBarShowsWhileScrollingAndFadesAfter) {

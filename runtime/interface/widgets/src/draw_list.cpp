@@ -87,6 +87,35 @@ void addScrollBar(const ScrollAxis& axis, Rect frame, bool vertical, float opaci
     out.push_back(LitSurface{rect, shape, *builtinMaterial("chrome"), opacity});
 }
 
+// A scroll view leaves out the children that lie wholly farther than this outside its frame: nothing a widget draws
+// reaches farther past the frames of it and its descendants than a 64-pixel lift's shadow (161 pixels) and a
+// glyph's overhang, so what is left out would be clipped away whole. (A label whose text runs more than 95 pixels
+// past its frame is the one thing that could show and does not, while its frame is out of view.)
+constexpr float kScrolledOutMargin = 256.0f;
+
+// The rectangle around a widget's frame and all its visible descendants'.
+Rect subtreeBounds(const Widget& w) {
+    Rect bounds = w.frame;
+    for (const auto& child : w.children) {
+        if (!child->visible) continue;
+        const Rect inner = subtreeBounds(*child);
+        const float x0 = std::min(bounds.x, inner.x), y0 = std::min(bounds.y, inner.y);
+        const float x1 = std::max(bounds.x + bounds.width, inner.x + inner.width);
+        const float y1 = std::max(bounds.y + bounds.height, inner.y + inner.height);
+        bounds = {x0, y0, x1 - x0, y1 - y0};
+    }
+    return bounds;
+}
+
+bool scrolledOut(const Widget& child, Rect viewport) {
+    if (!child.visible) return false;
+    const Rect b = subtreeBounds(child);
+    const Rect reach{b.x - kScrolledOutMargin, b.y - kScrolledOutMargin, b.width + 2.0f * kScrolledOutMargin,
+                     b.height + 2.0f * kScrolledOutMargin};
+    const Rect met = intersection(reach, viewport);
+    return met.width <= 0.0f || met.height <= 0.0f;
+}
+
 // A label's or caption's text, engraved into or embossed out of `beneath` when it asks for relief and the surface is
 // opaque (glass has no material for letters to be cut into, so they stay flat there).
 TextRun textOf(const Widget& w, Alignment alignment, float opacity, const LitSurface* beneath) {
@@ -140,7 +169,10 @@ void collect(const UiTree& tree, const Widget& w, float inheritedOpacity, const 
         out.push_back(customFocusRing(tree, w, opacity).value_or(FocusRing{w.frame, radius, opacity}));
     }
     const std::size_t content = out.size();
-    for (const auto& child : w.children) collect(tree, *child, opacity, beneath, out);
+    for (const auto& child : w.children) {
+        if (isScrollView(w) && scrolledOut(*child, w.frame)) continue;
+        collect(tree, *child, opacity, beneath, out);
+    }
     if (isScrollView(w)) {
         const float bar = opacity * w.scroll.barOpacity();
         if (w.scroll.scrollsY()) addScrollBar(w.scroll.y, w.frame, true, bar, out);
