@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- The rows of the settings screen: a label beside a slider or a toggle. Included by ../settings.xml. -->
+<!-- The rows of the settings screen: a label beside a slider (and its value as a percentage, computed from the
+     data the slider edits) or a toggle. Included by ../settings.xml. -->
 <ui-fragment>
   <component name="SettingSlider">
     <param name="label"/>
@@ -7,6 +8,7 @@
     <row width="fill" spacing="16" align="center">
       <label text="{label}" width="140"/>
       <slider value="{value}" width="fill" height="28" on-change="settingChanged"/>
+      <label text="{value * 100:1} %" width="52"/>
     </row>
   </component>
   <component name="SettingToggle">
