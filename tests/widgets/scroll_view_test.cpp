@@ -251,6 +251,23 @@ TEST_F(ScrollView, ContentFarOutOfViewIsNotDescribedAndTheRestIsClippedToTheView
     EXPECT_EQ(clipped, 10u) << "b10..b19 at the end";
 }
 
+TEST(ScrollViewDrags, APressOnASliderDragsTheSliderNotTheContent) {
+    std::unique_ptr<Ui> ui = test::loadClean(R"(<ui width="200" height="120">
+  <scroll-view id="view" width="200" height="120">
+    <slider id="volume" width="180" height="30"/>
+    <spacer height="400"/>
+  </scroll-view>
+</ui>)", "drags.xml");
+    ASSERT_TRUE(ui);
+    ui->layout({200, 120});
+    ui->handlePointer({PointerEvent::Type::Press, 90.0f, 15.0f});
+    for (int i = 1; i <= 10; ++i) ui->handlePointer({PointerEvent::Type::Move, 120.0f, 15.0f - 10.0f * static_cast<float>(i)});
+    ui->handlePointer({PointerEvent::Type::Release, 120.0f, -85.0f});
+    ui->update(1.0);
+    EXPECT_EQ(ui->property("view", "scroll-y").value(), "0");
+    EXPECT_NE(ui->property("volume", "value").value(), "0") << "the slider followed the pointer";
+}
+
 TEST_F(ScrollView, TheBarShowsWhileScrollingAndFadesAfter) {
     ScrollState& scroll = widget("list").scroll;
     EXPECT_EQ(scroll.barOpacity(), 0.0f);

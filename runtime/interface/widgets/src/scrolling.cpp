@@ -1,6 +1,7 @@
 #include "widgets/scrolling.h"
 
 #include "widgets/bindings.h"
+#include "widgets/custom_widget_type.h"
 #include "widgets/events.h"
 #include "widgets/ui_tree.h"
 #include "widgets/widget_states.h"
@@ -158,8 +159,11 @@ bool pressScrollContent(UiTree& tree, float x, float y, Widget* control) {
     drag = ScrollDrag{};
     Widget* view = scrollViewAt(tree.root, x, y, true, true);
     if (!view) return false;
-    // A control that takes drags keeps them, unless the content under it is moving: then the press catches it.
-    if (control && control->kind == WidgetKind::Slider && !view->scroll.moving()) return false;
+    // A control that takes drags (a slider, a custom type with a drag) keeps them, unless the content under it is
+    // moving: then the press catches the content.
+    const bool takesDrags =
+        control && (control->kind == WidgetKind::Slider || (control->customType && control->customType->dragSlot));
+    if (takesDrags && !view->scroll.moving()) return false;
     ScrollState& scroll = view->scroll;
     drag.view = view;
     drag.pressedAt = {tree.input.clock, x, y};

@@ -28,9 +28,10 @@ Widget* scrollViewAt(Widget& root, float x, float y, bool alongX, bool alongY);
 bool handleWheel(UiTree& tree, const WheelEvent& event);
 
 // A pointer press, move and release as a scroll view sees them; handlePointer (input.cpp) calls these before it
-// treats the event as its controls do. A press on a control that takes drags (a slider) is the control's.
-// Press: true when it caught moving content. Move: true when it moved the content; past the slop it takes the
-// press from the control under it. Release (and leave): true when it let go of content it held.
+// treats the event as its controls do. A press on a control that takes drags (a slider, a custom type with a
+// drag) is the control's. Press: true when it caught moving content. Move: true when it moved the content; past
+// the slop it takes the press from the control under it. Release (and leave): true when it let go of content it
+// held.
 bool pressScrollContent(UiTree& tree, float x, float y, Widget* control);
 bool dragScrollContent(UiTree& tree, float x, float y);
 bool releaseScrollContent(UiTree& tree, float x, float y, bool withVelocity);
