@@ -108,6 +108,11 @@ const AttributeSchema kField[] = {
      .required = true},
 };
 
+const AttributeSchema kRepeat[] = {
+    {.name = "model", .kind = Kind::Text, .doc = "the list, as {path}, each of whose rows gets a copy of the template",
+     .required = true},
+};
+
 const AttributeSchema kStyle[] = {
     {.name = "selector", .kind = Kind::Selector, .doc = "element names, .class and #id, comma-separated",
      .required = true},
@@ -153,6 +158,7 @@ const ElementSchema kElements[] = {
     {.name = "list", .attributes = kList, .children = kListHolds},
     {.name = "field", .attributes = kField},
     {.name = "item", .attributes = {}, .takesFieldValues = true},
+    {.name = "repeat", .attributes = kRepeat, .open = true},
     {.name = "style", .attributes = kStyle, .children = kBehaviour, .takesWidgetProperties = true},
     {.name = "component", .attributes = kComponent, .open = true},
     {.name = "param", .attributes = kParam},

@@ -103,6 +103,7 @@ public:
         }
         if (sink_.hasErrors()) return nullptr;
         tree->widgets = WidgetIndex(tree->root);
+        tree->widgets.reserveKeys(lastKey_);  // the keys of <repeat> templates, whose rows take keys after them
         visitWidgets(tree->root, [&](Widget& widget) { settleBehaviour(*tree, widget); });
         return tree;
     }
@@ -166,9 +167,8 @@ private:
         for (const MarkupNode* style : styles) styleSheet.add(*style, reader);
 
         WidgetBuilder builder(tree, sink_, components, styleSheet, declarations.misdeclared);
-        for (const MarkupNode* child : widgets) {
-            if (std::unique_ptr<Widget> widget = builder.build(*child)) tree.root.children.push_back(std::move(widget));
-        }
+        for (const MarkupNode* child : widgets) builder.buildChild(*child, tree.root);
+        lastKey_ = builder.lastKey();
         styleSheet.warnUnmatched(tree.root, sink_);
     }
 
@@ -236,6 +236,7 @@ private:
 
     SourceSet sources_;
     DiagnosticSink& sink_;
+    WidgetKey lastKey_ = 0;
 };
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "widget_builder.h"
 
 #include "behaviour_reader.h"
+#include "data_declarations.h"
 #include "binding_compiler.h"
 #include "element_checks.h"
 #include "property_reader.h"
@@ -27,7 +28,8 @@ std::string placeOf(std::string_view element) {
         return "<" + std::string(element) + "> must be a direct child of <ui>";
     }
     if (element == "material") return "<material> belongs inside <materials>";
-    if (element == "value") return "<value> belongs inside <data>";
+    if (element == "value" || element == "list") return "<" + std::string(element) + "> belongs inside <data>";
+    if (element == "field" || element == "item") return "<" + std::string(element) + "> belongs inside a <list>";
     if (element == "param") return "<param> belongs inside <component>";
     if (element == "slot") return "<slot/> belongs inside a component's body";
     if (element == "state" || element == "transition") {
@@ -40,7 +42,9 @@ std::string placeOf(std::string_view element) {
 
 WidgetBuilder::WidgetBuilder(UiTree& tree, DiagnosticSink& sink, const ComponentLibrary& components,
                              const StyleSheet& styles, const std::set<std::string, std::less<>>& misdeclaredData)
-    : tree_(tree), sink_(sink), components_(components), styles_(styles), names_(tree.behaviour.data, misdeclaredData) {}
+    : tree_(tree), sink_(sink), components_(components), styles_(styles), names_(tree.behaviour.data, misdeclaredData) {
+    for (const ListDeclaration& list : tree.behaviour.lists) lists_.emplace(list.path, &list);
+}
 
 std::unique_ptr<Widget> WidgetBuilder::build(const MarkupNode& element) {
     if (tooMany_) return nullptr;
@@ -211,18 +215,118 @@ void WidgetBuilder::readChildren(const MarkupNode& element, Widget& widget, std:
             reportedLeaf = true;
             continue;
         }
-        if (std::unique_ptr<Widget> built = build(child)) widget.children.push_back(std::move(built));
+        buildChild(child, widget);
     }
 }
 
+void WidgetBuilder::buildChild(const MarkupNode& element, Widget& parent) {
+    if (element.name == "repeat") {
+        buildRepeat(element, parent);
+    } else if (std::unique_ptr<Widget> built = build(element)) {
+        parent.children.push_back(std::move(built));
+    }
+}
+
+// The list a <repeat>'s model names, or none after reporting why (nothing more when its declaration was wrong).
+const ListDeclaration* WidgetBuilder::repeatedList(const MarkupAttribute& model) {
+    const std::string_view value = model.value;
+    const std::optional<std::string> path =
+        value.size() > 2 && value.front() == '{' && value.back() == '}' && isDataPath(value.substr(1, value.size() - 2))
+            ? std::optional<std::string>(value.substr(1, value.size() - 2))
+            : std::nullopt;
+    if (!path) {
+        reportInvalidValue(model, "expected a list as {path}, such as {library.tracks}", sink_);
+        return nullptr;
+    }
+    if (const auto list = lists_.find(*path); list != lists_.end()) return list->second;
+    const ResolvedName declared = names_.resolve(*path);
+    if (declared.type) {
+        sink_.error(model.valueSite, "'" + *path + "' is a value, not a list: <repeat> repeats the rows of a <list> in <data>");
+        return nullptr;
+    }
+    if (declared.problem.empty()) return nullptr;  // its declaration was reported
+    std::vector<std::string_view> paths;
+    for (const auto& entry : lists_) paths.push_back(entry.first);
+    const std::string hint = didYouMean(*path, paths);
+    sink_.unresolved(Severity::Error, model.valueSite,
+                     "unknown list '" + *path + "'" +
+                         (hint.empty() ? "; declare it in <data> with <list name=\"" + *path + "\">" : hint),
+                     "list '" + *path + "'");
+    return nullptr;
+}
+
+// A <repeat> builds its one child once, as the template (RowTemplate) that each row of the list gets a copy of
+// when the tree runs (widgets/repeat.h). The template takes the keys, bindings and behaviours built for it out of
+// the tree, and the repeat is declared where its rows go: in `parent`, after the children built so far.
+void WidgetBuilder::buildRepeat(const MarkupNode& repeat, Widget& parent) {
+    checkAttributes(repeat, sink_);
+    checkNoText(repeat, sink_);
+    const MarkupAttribute* model = requireAttribute(repeat, "model", sink_);
+    const ListDeclaration* list = model ? repeatedList(*model) : nullptr;
+    std::vector<const MarkupNode*> children;
+    for (const MarkupNode& child : repeat.children) {
+        if (child.isElement()) children.push_back(&child);
+    }
+    if (children.empty()) {
+        sink_.error(repeat.site, "<repeat> has no template: give it one widget, which each row of the list gets a copy of");
+        return;
+    }
+    if (children.size() > 1) {
+        sink_.error(children[1]->site, "<repeat> takes one template, and this is a second: put the row's widgets in "
+                                       "one <row>, <column> or <stack>");
+    }
+    auto row = std::make_shared<RowTemplate>();
+    const WidgetKey firstKey = static_cast<WidgetKey>(widgetCount_ + 1);
+    const std::size_t bindingsBefore = tree_.behaviour.bindings.size();
+    templates_.push_back(row.get());
+    names_.enterRow(list ? &list->fields : nullptr);
+    rows_.push_back(list);
+    std::unique_ptr<Widget> built = build(*children.front());
+    templates_.pop_back();
+    names_.leaveRow();
+    rows_.pop_back();
+
+    std::vector<Binding>& bindings = tree_.behaviour.bindings;
+    row->dataBindings.assign(bindings.begin() + static_cast<std::ptrdiff_t>(bindingsBefore), bindings.end());
+    bindings.resize(bindingsBefore);
+    row->firstKey = firstKey;
+    row->keyCount = widgetCount_ + 1 - firstKey;
+    for (WidgetKey key = firstKey; key < firstKey + row->keyCount; ++key) {
+        if (auto found = tree_.behaviour.widgets.extract(key)) row->behaviours.insert(std::move(found));
+    }
+    if (!built || !list || children.size() > 1) return;
+    row->prototype = std::move(built);
+    RepeatDeclaration declaration{list->path, parent.key, parent.children.size(), std::move(row)};
+    (templates_.empty() ? tree_.repeats : templates_.back()->repeats).push_back(std::move(declaration));
+}
+
+
+// A binding that reads the row (item.FIELD, item.index) belongs to the template being built, whose rows each
+// evaluate it with their own values; any other follows the data model.
 void WidgetBuilder::bind(Widget& widget, const BindingRequest& request) {
     const bool twoWay = isTwoWay(widget, *request.property);
     std::optional<Expression> value =
         compileBinding(*request.attribute, *request.property, elementName(classOf(widget)), twoWay, names_, sink_);
     if (!value) return;
-    std::string path = value->plainPath().value_or(request.attribute->value);
-    tree_.behaviour.bindings.push_back(
-        {widget.key, request.property, std::move(path), std::make_shared<const Expression>(std::move(*value)), twoWay});
+    const auto readsRow = std::count_if(value->inputs.begin(), value->inputs.end(),
+                                        [](const std::string& input) { return isRowPath(input); });
+    if (readsRow == 0) {
+        std::string path = value->plainPath().value_or(request.attribute->value);
+        tree_.behaviour.bindings.push_back(
+            {widget.key, request.property, std::move(path), std::make_shared<const Expression>(std::move(*value)), twoWay});
+        return;
+    }
+    if (static_cast<std::size_t>(readsRow) != value->inputs.size()) {
+        sink_.error(request.attribute->valueSite, "a value that reads the row (item.*) cannot read data too; put "
+                                                  "what it needs from the data in the list's rows");
+        return;
+    }
+    ItemBinding binding{widget.key, request.property, nullptr, {}};
+    for (const std::string& input : value->inputs) binding.inputs.push_back(*rowInput(input, rows_.back()->fields));
+    binding.value = std::make_shared<const Expression>(std::move(*value));
+    RowTemplate& row = *templates_.back();
+    row.showsIndex = row.showsIndex || binding.readsIndex();
+    row.itemBindings.push_back(std::move(binding));
 }
 
 // A picture is read when it is first drawn, and one that cannot be read is drawn as nothing; so that a typo shows
@@ -248,6 +352,11 @@ void WidgetBuilder::checkPicture(const MarkupNode& element, Widget& widget, bool
 
 void WidgetBuilder::claimId(const MarkupNode& element, const MarkupAttribute& attribute) {
     if (attribute.value.empty()) return;
+    if (!templates_.empty()) {
+        sink_.error(attribute.valueSite, "an id names one widget, and every row of a <repeat> gets a copy of this "
+                                         "one: give it a class, and bind what differs to {item.FIELD}");
+        return;
+    }
     const auto [first, claimed] = ids_.emplace(attribute.value, attribute.valueSite);
     if (claimed) return;
     if (!element.fromComponent.empty() && !attribute.fromArgument) {

@@ -8,6 +8,7 @@
 #include "property_reader.h"
 #include "style_rules.h"
 #include "widgets/data_model.h"
+#include "widgets/repeat.h"
 #include "widgets/ui_tree.h"
 
 #include <map>
@@ -26,8 +27,14 @@ public:
 
     // A widget for the element, or nothing after reporting why.
     std::unique_ptr<Widget> build(const MarkupNode& element);
+    // The element as a child of `parent`: a widget it holds, or a <repeat> whose rows it will hold.
+    void buildChild(const MarkupNode& element, Widget& parent);
+    // The last key a widget was given, template widgets' included.
+    WidgetKey lastKey() const { return static_cast<WidgetKey>(widgetCount_); }
 
 private:
+    void buildRepeat(const MarkupNode& repeat, Widget& parent);
+    const ListDeclaration* repeatedList(const MarkupAttribute& model);
     std::unique_ptr<Widget> buildInstance(const MarkupNode& instance);
     std::unique_ptr<Widget> buildWidget(const MarkupNode& element, const WidgetClass& kind);
     void readChildren(const MarkupNode& element, Widget& widget, std::vector<StateOverrides>& states,
@@ -42,6 +49,11 @@ private:
     const ComponentLibrary& components_;
     const StyleSheet& styles_;
     BindingNames names_;
+    std::map<std::string, const ListDeclaration*, std::less<>> lists_;
+    // The <repeat> templates being built, innermost last, and the lists whose rows they show (null: a list that
+    // could not be read).
+    std::vector<RowTemplate*> templates_;
+    std::vector<const ListDeclaration*> rows_;
     std::map<std::string, Site, std::less<>> ids_;  // each id where it was first given
     std::vector<std::string> instancing_;  // the components being expanded, outermost first
     std::size_t widgetCount_ = 0;

@@ -17,6 +17,7 @@ void connectBindings(UiTree& tree) {
     for (const ListDeclaration& list : behaviour.lists) behaviour.model->declareList(list.path, list.fields, list.cells);
     std::vector<DataModel::ObserverId> observers = followBindings(tree);
     behaviour.observers.insert(behaviour.observers.end(), observers.begin(), observers.end());
+    startRepeaters(tree);
 }
 
 }  // namespace glint

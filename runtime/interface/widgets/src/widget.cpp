@@ -4,6 +4,16 @@
 
 namespace glint {
 
+WidgetChildren::WidgetChildren(const WidgetChildren& other) : std::vector<std::unique_ptr<Widget>>() {
+    reserve(other.size());
+    for (const std::unique_ptr<Widget>& child : other) push_back(std::make_unique<Widget>(*child));
+}
+
+WidgetChildren& WidgetChildren::operator=(const WidgetChildren& other) {
+    if (this != &other) *this = WidgetChildren(other);
+    return *this;
+}
+
 bool Widget::isContainer() const {
     if (kind == WidgetKind::Custom) return customType && customType->container;
     return kind == WidgetKind::Column || kind == WidgetKind::Row || kind == WidgetKind::Stack ||

@@ -10,6 +10,21 @@ void WidgetIndex::add(Widget& widget) {
     for (auto& child : widget.children) add(*child);
 }
 
+void WidgetIndex::remove(const Widget& widget) {
+    if (widget.key < byKey_.size() && byKey_[widget.key] == &widget) byKey_[widget.key] = nullptr;
+    for (const auto& child : widget.children) remove(*child);
+}
+
+void WidgetIndex::reserveKeys(WidgetKey last) {
+    if (last >= byKey_.size()) byKey_.resize(static_cast<std::size_t>(last) + 1, nullptr);
+}
+
+WidgetKey WidgetIndex::claimKeys(std::size_t count) {
+    const auto first = static_cast<WidgetKey>(byKey_.size());
+    byKey_.resize(byKey_.size() + count, nullptr);
+    return first;
+}
+
 Widget* WidgetIndex::find(WidgetKey key) const { return key < byKey_.size() ? byKey_[key] : nullptr; }
 
 }  // namespace glint

@@ -5,6 +5,7 @@
 #include <glint/Ui.h>
 
 #include "widgets/input.h"
+#include "widgets/repeat.h"
 #include "widgets/text_measurer.h"
 #include "widgets/ui_behaviour.h"
 #include "widgets/widget.h"
@@ -34,10 +35,13 @@ struct UiTree {
     InputState input;       // hover, press, focus and drag (runtime/interface/widgets/include/widgets/input.h)
     std::shared_ptr<const TextMeasurer> text = bundledTextMeasurer();  // what layout measures labels with
     std::optional<PixelSize> laidOutSize;  // what Ui::layout last placed the widgets in; none before the first
+    std::vector<RepeatDeclaration> repeats;  // the <repeat>s outside any template, in source order
+    // Their rows, following the lists; last, so that they let go of the model before the rest of the tree goes.
+    std::vector<std::unique_ptr<Repeater>> repeaters;
 };
 
 // Declares the tree's <data> in its model (values and the rows of lists already there are kept), shows every bound value and keeps
-// the bound properties following the model until the tree is destroyed.
+// the bound properties following the model until the tree is destroyed; fills each <repeat> with its rows.
 void connectBindings(UiTree& tree);
 
 }  // namespace glint

@@ -61,6 +61,20 @@ using PropertyValue = std::variant<bool, float, Length, glm::vec4, std::size_t, 
 // dangling. The root is 0; WidgetIndex (widget_index.h) finds a widget by it.
 using WidgetKey = std::uint32_t;
 
+struct Widget;
+
+// A widget's children, which it owns. Copying a widget copies its whole subtree: what a <repeat> does for each row
+// of its list (widgets/repeat.h).
+class WidgetChildren : public std::vector<std::unique_ptr<Widget>> {
+public:
+    WidgetChildren() = default;
+    WidgetChildren(WidgetChildren&&) = default;
+    WidgetChildren& operator=(WidgetChildren&&) = default;
+    WidgetChildren(const WidgetChildren& other);
+    WidgetChildren& operator=(const WidgetChildren& other);
+    ~WidgetChildren() = default;
+};
+
 struct Widget {
     WidgetKind kind = WidgetKind::Stack;
     WidgetKey key = 0;
@@ -118,7 +132,7 @@ struct Widget {
     std::shared_ptr<const WidgetType::Definition> customType;
     std::vector<PropertyValue> customValues;
 
-    std::vector<std::unique_ptr<Widget>> children;
+    WidgetChildren children;
 
     Rect frame;  // set by layout
 

@@ -15,8 +15,15 @@ public:
     // The widget with `key`, or none.
     Widget* find(WidgetKey key) const;
 
-private:
+    // Every widget under `widget`, `widget` included, by the key it has; and no more.
     void add(Widget& widget);
+    void remove(const Widget& widget);
+    // Keys up to `last` are taken, by widgets in the index or not (a <repeat>'s template, which is in no tree).
+    void reserveKeys(WidgetKey last);
+    // `count` keys no widget has had, in a row: the first of them.
+    WidgetKey claimKeys(std::size_t count);
+
+private:
 
     std::vector<Widget*> byKey_;
 };
