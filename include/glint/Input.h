@@ -1,12 +1,12 @@
 #pragma once
-// Input a Ui understands: pointer (mouse or touch) events in UI pixels, the wheel, and the keys of keyboard
-// navigation.
+// Input a Ui understands: pointer (mouse or touch) events in framebuffer pixels, the wheel, and the keys of
+// keyboard navigation.
 namespace glint {
 
 struct PointerEvent {
     enum class Type { Move, Press, Release, Leave };
     Type type = Type::Move;
-    float x = 0.0f;  // UI pixels, y down, in the size the Ui was last laid out at
+    float x = 0.0f;  // framebuffer pixels, y down, in the frame the Ui was last laid out in (Ui::transform)
     float y = 0.0f;
 };
 
@@ -15,7 +15,7 @@ struct PointerEvent {
 // from the user does; dx > 0 moves it right. (The window backend turns a wheel's notch into
 // kWheelPixelsPerStep, WindowBackend.h.)
 struct WheelEvent {
-    float x = 0.0f;  // UI pixels, as PointerEvent's
+    float x = 0.0f;  // framebuffer pixels, as PointerEvent's; so are dx and dy
     float y = 0.0f;
     float dx = 0.0f;
     float dy = 0.0f;

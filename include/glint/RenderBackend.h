@@ -30,6 +30,9 @@ public:
     // The GL framebuffer object that receives the final image (0 for a window's default framebuffer).
     virtual unsigned framebuffer() const = 0;
     virtual PixelSize framebufferSize() const = 0;
+    // Framebuffer pixels per point of the display (2 on a HiDPI screen): how large a UI unit is drawn under the
+    // default scale policy (Ui.h, ScalePolicy::Device).
+    virtual float devicePixelRatio() const { return 1.0f; }
     // Shows the finished frame: swaps a window's buffers; nothing for an offscreen target.
     virtual void present() = 0;
     // True when the framebuffer still holds the last frame the renderer drew when the next one starts (an
@@ -39,7 +42,8 @@ public:
 };
 
 // An offscreen RGBA8 framebuffer on Mesa's surfaceless EGL platform: no display, no GPU needed (llvmpipe). It
-// keeps the renderer's last frame (keepsFramebuffer), so draw into it only through the renderer.
-GLINT_API Result<std::unique_ptr<RenderBackend>> createHeadlessBackend(PixelSize size);
+// keeps the renderer's last frame (keepsFramebuffer), so draw into it only through the renderer. `devicePixelRatio`
+// is the display it stands in for (`glint snap --scale`).
+GLINT_API Result<std::unique_ptr<RenderBackend>> createHeadlessBackend(PixelSize size, float devicePixelRatio = 1.0f);
 
 }  // namespace glint

@@ -66,6 +66,23 @@ struct DisplayDeclaration {
     bool operator==(const DisplayDeclaration&) const = default;
 };
 
+// How a UI fills a framebuffer of another size than it declares (<ui scale>). Layout works in UI units; the frame is
+// drawn in framebuffer pixels, so text and shapes are as sharp at any scale as at 1.
+enum class ScalePolicy {
+    Device,  // a UI unit is the device's pixel ratio in pixels (1 headless; a HiDPI window's 2): the layout reflows
+    Fit,     // the declared size, scaled to fill the framebuffer keeping its aspect and centred in it
+    None,    // a UI unit is a framebuffer pixel whatever the device's ratio: the layout reflows
+};
+
+// Where the last layout put UI units in the framebuffer: pixel = unit * scale + offset. Pointer events arrive in
+// framebuffer pixels and go back through it, so a press at 2x reaches the widget drawn there.
+struct UiTransform {
+    float scale = 1.0f;  // framebuffer pixels per UI unit
+    float offsetX = 0.0f;
+    float offsetY = 0.0f;
+    bool operator==(const UiTransform&) const = default;
+};
+
 // What a registered handler hears: the event ("click", "change") and the id of the widget whose on-click or
 // on-change attribute named the handler (empty when that widget has no id).
 struct UiEvent {
@@ -147,17 +164,20 @@ public:
     // False when no handler is registered under `name`.
     bool unregisterHandler(const std::string& name);
 
-    // Places the widgets in a framebuffer of `size`; the renderer does this every frame, input uses the result.
-    // Until the first layout, input, hitTest and frameOf lay the UI out at its declared size themselves; reload()
-    // lays the new tree out at the last size.
-    void layout(PixelSize size);
+    // Places the widgets in a framebuffer of `size` pixels on a device with `devicePixelRatio` pixels per point, as
+    // the UI's scale policy says; the renderer does this every frame (with its backend's ratio), input uses the
+    // result. Until the first layout, input, hitTest and frameOf lay the UI out at its declared size themselves;
+    // reload() lays the new tree out at the last size and ratio.
+    void layout(PixelSize size, float devicePixelRatio = 1.0f);
+    // The mapping of UI units to framebuffer pixels the last layout chose (identity before one).
+    UiTransform transform() const;
     // Feeds input; true when it changed something (a state, a value, the focus) or called a handler.
     bool handlePointer(const PointerEvent& event);
     bool handleKey(NavigationKey key);
     // The wheel or trackpad: moves the content of the innermost scroll view under the pointer that scrolls along
     // the delta; true when it moved.
     bool handleWheel(const WheelEvent& event);
-    // The id of the topmost interactive widget under (x, y), or empty.
+    // The id of the topmost interactive widget under (x, y) in framebuffer pixels, or empty.
     std::string hitTest(float x, float y) const;
     // The rectangle widget `id` was last laid out in, in UI pixels; the error names an unknown id and the UI's
     // nearest one.
@@ -180,8 +200,9 @@ public:
     // The id of the focused widget, or empty.
     std::string focusedId() const;
 
-    // The size the root element declares (<ui width height>).
+    // The size the root element declares (<ui width height>), in UI units.
     PixelSize declaredSize() const;
+    ScalePolicy scalePolicy() const;
     const LightingDeclaration& lighting() const;
     const DisplayDeclaration& display() const;
 

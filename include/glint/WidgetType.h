@@ -44,6 +44,7 @@ struct UiRect {
     float y = 0.0f;
     float width = 0.0f;
     float height = 0.0f;
+    bool operator==(const UiRect&) const = default;
 };
 
 enum class SurfaceBevel { Flat, Round, Chamfer };

@@ -20,8 +20,8 @@ TextReach boxReach(bool guarded) {
 // changedRegions with the lists' reaches measured as boxReach does.
 std::optional<std::vector<Rect>> regions(const std::vector<DrawCommand>& before, const std::vector<DrawCommand>& now,
                                          bool guarded) {
-    return changedRegions(before, redrawReaches(before, boxReach(guarded)), now, redrawReaches(now, boxReach(guarded)),
-                          guarded);
+    return changedRegions(before, redrawReaches(before, boxReach(guarded), 1.0f), now,
+                          redrawReaches(now, boxReach(guarded), 1.0f), guarded);
 }
 
 LitSurface surface(Rect rect, float transmission = 0.0f) {
@@ -56,8 +56,8 @@ TEST(CommandBounds, ChangesApartArePartsApart) {
     const std::optional<std::vector<Rect>> parts = regions(before, now, true);
     ASSERT_TRUE(parts);
     ASSERT_EQ(parts->size(), 2u);
-    EXPECT_TRUE(contains((*parts)[0], boundsOf(ring)));
-    EXPECT_TRUE(contains((*parts)[1], boundsOf(moved)));
+    EXPECT_TRUE(contains((*parts)[0], boundsOf(ring, 1.0f)));
+    EXPECT_TRUE(contains((*parts)[1], boundsOf(moved, 1.0f)));
     EXPECT_FALSE(overlaps((*parts)[0], (*parts)[1]));
 }
 
@@ -69,7 +69,7 @@ TEST(CommandBounds, GlassThatReadsTwoPartsJoinsThem) {
     const std::optional<std::vector<Rect>> parts = regions(before, now, false);
     ASSERT_TRUE(parts);
     ASSERT_EQ(parts->size(), 1u);
-    EXPECT_TRUE(contains((*parts)[0], boundsOf(glass)));
+    EXPECT_TRUE(contains((*parts)[0], boundsOf(glass, 1.0f)));
 }
 
 TEST(CommandBounds, GlassOverAChangeIsDrawnWholeAndSoIsWhatItReads) {
@@ -80,8 +80,8 @@ TEST(CommandBounds, GlassOverAChangeIsDrawnWholeAndSoIsWhatItReads) {
     const std::optional<std::vector<Rect>> parts = regions(before, now, false);
     ASSERT_TRUE(parts);
     ASSERT_EQ(parts->size(), 1u);
-    EXPECT_TRUE(contains((*parts)[0], boundsOf(glass)));
-    EXPECT_LT((*parts)[0].x, boundsOf(glass).x);
+    EXPECT_TRUE(contains((*parts)[0], boundsOf(glass, 1.0f)));
+    EXPECT_LT((*parts)[0].x, boundsOf(glass, 1.0f).x);
 }
 
 TEST(CommandBounds, GuardedTextNearAChangeIsIncludedOnlyWhenGuarded) {
@@ -110,10 +110,10 @@ TEST(CommandBounds, TextWaitsOnlyWhenNothingLaterTouchesWhereItWrites) {
         return Rect{run.box.x, run.box.y - 10.0f, run.box.width, run.box.height + 20.0f};
     };
     const std::vector<DrawCommand> apart = {surface({0, 0, 400, 300}), label, surface({200, 20, 20, 20})};
-    EXPECT_EQ(deferrableText(apart, redrawReaches(apart, shaped)), (std::vector<bool>{false, true, false}));
+    EXPECT_EQ(deferrableText(apart, redrawReaches(apart, shaped, 1.0f)), (std::vector<bool>{false, true, false}));
     // The surface below misses the box but not the glyphs that reach 10 px beneath it.
     const std::vector<DrawCommand> under = {surface({0, 0, 400, 300}), label, surface({20, 36, 20, 20})};
-    EXPECT_EQ(deferrableText(under, redrawReaches(under, shaped)), (std::vector<bool>{false, false, false}));
+    EXPECT_EQ(deferrableText(under, redrawReaches(under, shaped, 1.0f)), (std::vector<bool>{false, false, false}));
 }
 
 // Pressing a widget gives it the focus: its ring comes, and that is a change where the ring is.
@@ -125,11 +125,11 @@ TEST(CommandBounds, AFocusRingThatComesIsAPartWhereItIs) {
     const std::optional<std::vector<Rect>> parts = regions(before, now, true);
     ASSERT_TRUE(parts);
     ASSERT_EQ(parts->size(), 1u);
-    EXPECT_TRUE(contains((*parts)[0], boundsOf(ring)));
+    EXPECT_TRUE(contains((*parts)[0], boundsOf(ring, 1.0f)));
     EXPECT_LT((*parts)[0].width, 70.0f);
     const std::optional<std::vector<Rect>> gone = regions(now, before, true);
     ASSERT_TRUE(gone);
-    EXPECT_TRUE(contains((*gone)[0], boundsOf(ring))) << "and where it went from, when it goes";
+    EXPECT_TRUE(contains((*gone)[0], boundsOf(ring, 1.0f))) << "and where it went from, when it goes";
 }
 
 // A widget that comes (visible turned on) is a part where it is; one that goes, where it was. Commands before
@@ -142,12 +142,12 @@ TEST(CommandBounds, AWidgetThatComesOrGoesIsAPartWhereItIsOrWas) {
     const std::optional<std::vector<Rect>> came = regions(before, now, true);
     ASSERT_TRUE(came);
     ASSERT_EQ(came->size(), 1u);
-    EXPECT_TRUE(contains((*came)[0], boundsOf(now[2])));
+    EXPECT_TRUE(contains((*came)[0], boundsOf(now[2], 1.0f)));
     EXPECT_LT((*came)[0].width, 40.0f) << "only the new widget, not those after it in the list";
     const std::optional<std::vector<Rect>> went = regions(now, before, true);
     ASSERT_TRUE(went);
     ASSERT_EQ(went->size(), 1u);
-    EXPECT_TRUE(contains((*went)[0], boundsOf(now[2])));
+    EXPECT_TRUE(contains((*went)[0], boundsOf(now[2], 1.0f)));
 
     // Between the common head and tail everything is a part: here a change beside the new widget.
     std::vector<DrawCommand> changedToo = now;

@@ -60,7 +60,7 @@ FrameKey frame(std::vector<DrawCommand> commands) {
 }
 
 std::vector<Rect> reachesOf(const FrameKey& key) {
-    return redrawReaches(key.frame.commands, [](const TextRun& run) { return run.box; });
+    return redrawReaches(key.frame.commands, [](const TextRun& run) { return run.box; }, 1.0f);
 }
 
 std::optional<std::vector<WindowRect>> parts(const FrameKey& before, const FrameKey& now, bool overlayImage = false) {

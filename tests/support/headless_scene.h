@@ -13,9 +13,11 @@ namespace glint::test {
 
 // `name` is the markup's file name in diagnostics; `size` the frame's, the UI's declared size when none.
 // `lighting` defaults to the built-in studio with a 64-texel reflection map, which is enough for most tests.
+// `devicePixelRatio` is the backend's (a HiDPI display's 2).
 inline HeadlessScene openHeadlessScene(const std::string& markup, const std::string& name,
                                        std::optional<PixelSize> size = std::nullopt,
-                                       const Lighting::Builder& lighting = Lighting::Builder().reflectionWidth(64)) {
+                                       const Lighting::Builder& lighting = Lighting::Builder().reflectionWidth(64),
+                                       float devicePixelRatio = 1.0f) {
     HeadlessScene scene;
     UiLoadResult loaded = Ui::loadString(markup, name);
     EXPECT_TRUE(loaded.ui) << (loaded.diagnostics.empty() ? "" : formatDiagnostic(loaded.diagnostics[0]));
@@ -24,7 +26,7 @@ inline HeadlessScene openHeadlessScene(const std::string& markup, const std::str
     Result<std::unique_ptr<Lighting>> lit = lighting.build();
     EXPECT_TRUE(lit) << lit.error();
     if (!lit) return scene;
-    Result<std::unique_ptr<RenderBackend>> backend = createHeadlessBackend(size ? *size : loaded.ui->declaredSize());
+    Result<std::unique_ptr<RenderBackend>> backend = createHeadlessBackend(size ? *size : loaded.ui->declaredSize(), devicePixelRatio);
     EXPECT_TRUE(backend) << backend.error();
     if (!backend) return scene;
     Result<std::unique_ptr<Renderer>> renderer = Renderer::create(*backend.value());

@@ -2,7 +2,8 @@
 # The viewer for real: a window under Xvfb, driven with xdotool as a person would drive it. It clicks the play
 # button, tabs the focus, takes screenshots, breaks and mends the UI file while it runs (the last good UI keeps
 # running, the diagnostics show, the mended UI replaces them), edits a file the UI includes (the edit shows, as
-# `glint snap` draws it), and quits with Escape.
+# `glint snap` draws it), resizes the window under scale="fit" (the UI scales as `glint snap --scale 2` draws it), and
+# quits with Escape.
 # Usage: viewer_test.sh GLINT_BINARY SOURCE_DIR WORK_DIR
 set -euo pipefail
 glint="$1"; source_dir="$2"; work="$3"
@@ -96,12 +97,19 @@ wait_for "parts/title.xml changed: reloaded"
 sleep 1
 shoot 5
 snap 5
+# Under scale="fit" a resized window scales the UI: at 1440x840 it is the frame `glint snap --scale 2` draws.
+sed -i 's|<ui |<ui scale="fit" |' "$ui"
+wait_for "showcase.xml changed: reloaded"
+xdotool windowsize "$window" 1440 840
+sleep 2
+shoot 6
+"$glint" snap "$ui" --scale 2 -o "$work/snap-6.png" >"$work/snap.log" 2>&1 || { echo "FAIL: glint snap"; cat "$work/snap.log"; exit 1; }
 send key Escape
 for _ in $(seq 150); do kill -0 $viewer 2>/dev/null || break; sleep 0.2; done
 if kill -0 $viewer 2>/dev/null; then echo "FAIL: the viewer did not quit on Escape"; exit 1; fi
 wait $viewer || { echo "FAIL: the viewer exited with an error"; cat "$work/viewer.log"; exit 1; }
 
-for n in 1 2 3 4 5; do
+for n in 1 2 3 4 5 6; do
   shot="$work/shot-$n.png"
   [ -s "$shot" ] || { echo "FAIL: screenshot $shot missing"; cat "$work/viewer.log"; exit 1; }
   # A real frame compresses to tens of kilobytes; a black or flat one to a few hundred bytes.
@@ -112,5 +120,6 @@ cmp -s "$work/shot-1.png" "$work/shot-2.png" && { echo "FAIL: focus and the insp
 cmp -s "$work/shot-4.png" "$work/snap-4.png" || { echo "FAIL: the window after the mended edit is not the mended UI"; exit 1; }
 cmp -s "$work/shot-4.png" "$work/shot-5.png" && { echo "FAIL: the edit of the included file did not show"; exit 1; }
 cmp -s "$work/shot-5.png" "$work/snap-5.png" || { echo "FAIL: the window after the included file's edit is not the edited UI"; exit 1; }
-echo "viewer: window, click, focus, inspector, screenshots, live reload of the UI and its include with diagnostics and Escape all work"
+cmp -s "$work/shot-6.png" "$work/snap-6.png" || { echo "FAIL: the fitted window at 1440x840 is not the UI at 2x"; exit 1; }
+echo "viewer: window, click, focus, inspector, screenshots, live reload of the UI and its include with diagnostics, a resize under scale=\"fit\" and Escape all work"
 cat "$work/viewer.log"

@@ -27,14 +27,14 @@ double percentile(const std::vector<double>& sorted, double fraction) {
 }  // namespace
 
 int benchCommand(const std::vector<std::string>& arguments) {
-    Result<ParsedArguments> parsed = parseArguments(arguments, {"--size", "--env", "--frames", "--action"}, {});
+    Result<ParsedArguments> parsed = parseArguments(arguments, {"--size", "--scale", "--env", "--frames", "--action"}, {});
     if (!parsed) {
         std::fprintf(stderr, "glint bench: %s\n", parsed.error().c_str());
         return 2;
     }
     const ParsedArguments& args = parsed.value();
     if (args.positionals.size() != 1) {
-        std::fputs("usage: glint bench UI.xml [--size WxH] [--env SOURCE] [--frames N] [--action A]...\n", stderr);
+        std::fputs("usage: glint bench UI.xml [--size WxH] [--scale RATIO] [--env SOURCE] [--frames N] [--action A]...\n", stderr);
         return 2;
     }
     Result<SnapshotRequest> read = sceneRequest(args);

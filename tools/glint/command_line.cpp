@@ -65,6 +65,13 @@ Result<PixelSize> parseSize(std::string_view text) {
     return PixelSize{*width, *height};
 }
 
+Result<float> parseScale(std::string_view text) {
+    const std::optional<float> scale = parseFloat(text);
+    if (!scale) return Error{"--scale '" + std::string(text) + "' is not a number"};
+    if (*scale < 0.25f || *scale > 8.0f) return Error{"--scale '" + std::string(text) + "' is outside 0.25..8"};
+    return *scale;
+}
+
 Result<YawPitchRollDegrees> parseOrientation(std::string_view text) {
     float angles[3] = {};
     std::size_t start = 0;
@@ -93,6 +100,11 @@ Result<SnapshotRequest> sceneRequest(const ParsedArguments& args) {
         Result<PixelSize> parsedSize = parseSize(*size);
         if (!parsedSize) return parsedSize.failure();
         request.size = parsedSize.value();
+    }
+    if (const auto scale = args.option("--scale")) {
+        Result<float> parsedScale = parseScale(*scale);
+        if (!parsedScale) return parsedScale.failure();
+        request.scale = parsedScale.value();
     }
     return request;
 }

@@ -26,10 +26,13 @@ Result<ParsedArguments> parseArguments(const std::vector<std::string>& arguments
 
 // "WxH", each 1..16384.
 Result<PixelSize> parseSize(std::string_view text);
+// A device pixel ratio for --scale: a number from 0.25 to 8.
+Result<float> parseScale(std::string_view text);
 // "yaw,pitch,roll" in degrees.
 Result<YawPitchRollDegrees> parseOrientation(std::string_view text);
 
-// What snap and bench read alike: the UI file (the one positional), --env, --size and each --action in order.
+// What snap and bench read alike: the UI file (the one positional), --env, --size, --scale and each --action in
+// order.
 Result<SnapshotRequest> sceneRequest(const ParsedArguments& args);
 
 }  // namespace glint::cli

@@ -12,7 +12,7 @@ namespace glint::cli {
 
 int snapCommand(const std::vector<std::string>& arguments) {
     Result<ParsedArguments> parsed =
-        parseArguments(arguments, {"-o", "--output", "--size", "--env", "--orientation", "--action",
+        parseArguments(arguments, {"-o", "--output", "--size", "--scale", "--env", "--orientation", "--action",
                                    "--orientation-source", "--time"},
                        {"--inspector"});
     if (!parsed) {
@@ -22,8 +22,8 @@ int snapCommand(const std::vector<std::string>& arguments) {
     const ParsedArguments& args = parsed.value();
     const std::optional<std::string> output = args.option("-o") ? args.option("-o") : args.option("--output");
     if (args.positionals.size() != 1 || !output) {
-        std::fputs("usage: glint snap UI.xml -o OUT.png [--size WxH] [--env SOURCE] [--orientation Y,P,R] [--action A]\n"
-                   "       [--orientation-source SPEC [--time SECONDS]] [--inspector]\n",
+        std::fputs("usage: glint snap UI.xml -o OUT.png [--size WxH] [--scale RATIO] [--env SOURCE] [--orientation Y,P,R]\n"
+                   "       [--action A] [--orientation-source SPEC [--time SECONDS]] [--inspector]\n",
                    stderr);
         return 2;
     }

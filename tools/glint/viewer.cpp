@@ -95,7 +95,7 @@ int runViewer(Ui& ui, std::unique_ptr<Lighting> lighting, WindowBackend& window,
 
         const WindowInput& input = window.input();
         bool screenshot = false;
-        ui.layout(window.framebufferSize());
+        ui.layout(window.framebufferSize(), window.devicePixelRatio());
         for (const PointerEvent& event : input.pointer) ui.handlePointer(event);
         for (const WheelEvent& event : input.wheel) ui.handleWheel(event);
         angles.yaw -= input.orbitDx * kDegreesPerDragPixel;

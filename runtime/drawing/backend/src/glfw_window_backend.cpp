@@ -96,6 +96,11 @@ public:
         glfwGetFramebufferSize(window_, &size.width, &size.height);
         return size;
     }
+    float devicePixelRatio() const override {
+        int windowWidth = 1, windowHeight = 1;
+        glfwGetWindowSize(window_, &windowWidth, &windowHeight);
+        return static_cast<float>(framebufferSize().width) / static_cast<float>(std::max(windowWidth, 1));
+    }
     void present() override {
         if (frameFramebuffer_ != 0) {
             glBindFramebuffer(GL_READ_FRAMEBUFFER, frameFramebuffer_);

@@ -7,6 +7,7 @@
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 
+#include <cmath>
 #include <cstring>
 #include <mutex>
 #include <string>
@@ -61,12 +62,16 @@ public:
         releaseDisplay(display_);
     }
 
-    Result<void> initialise(PixelSize size) {
+    Result<void> initialise(PixelSize size, float devicePixelRatio) {
         if (size.width <= 0 || size.height <= 0 || size.width > 16384 || size.height > 16384) {
             return Error{"headless framebuffer size " + std::to_string(size.width) + "x" +
                          std::to_string(size.height) + " is outside 1..16384"};
         }
+        if (!(devicePixelRatio > 0.0f) || !std::isfinite(devicePixelRatio)) {
+            return Error{"headless device pixel ratio " + std::to_string(devicePixelRatio) + " is not above 0"};
+        }
         size_ = size;
+        devicePixelRatio_ = devicePixelRatio;
         const char* clientExtensions = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
         if (!hasExtension(clientExtensions, "EGL_MESA_platform_surfaceless")) {
             return Error{"EGL has no surfaceless platform (EGL_MESA_platform_surfaceless); install the Debian "
@@ -118,6 +123,7 @@ public:
     }
     unsigned framebuffer() const override { return framebuffer_; }
     PixelSize framebufferSize() const override { return size_; }
+    float devicePixelRatio() const override { return devicePixelRatio_; }
     void present() override { glFinish(); }
     bool keepsFramebuffer() const override { return true; }
 
@@ -127,14 +133,15 @@ private:
     GLuint framebuffer_ = 0;
     GLuint colorBuffer_ = 0;
     PixelSize size_;
+    float devicePixelRatio_ = 1.0f;
     std::string description_;
 };
 
 }  // namespace
 
-Result<std::unique_ptr<RenderBackend>> createHeadlessBackend(PixelSize size) {
+Result<std::unique_ptr<RenderBackend>> createHeadlessBackend(PixelSize size, float devicePixelRatio) {
     auto backend = std::make_unique<HeadlessEglBackend>();
-    if (Result<void> started = backend->initialise(size); !started) {
+    if (Result<void> started = backend->initialise(size, devicePixelRatio); !started) {
         return Error{"cannot start headless rendering", started.failure()};
     }
     return std::unique_ptr<RenderBackend>(std::move(backend));

@@ -8,9 +8,9 @@
 namespace glint {
 namespace {
 
-Rect redrawReach(const DrawCommand& command, const TextReach& textReach) {
+Rect redrawReach(const DrawCommand& command, const TextReach& textReach, float scale) {
     if (const TextRun* text = std::get_if<TextRun>(&command)) return textReach(*text);
-    const Rect bounds = boundsOf(command);
+    const Rect bounds = boundsOf(command, scale);
     constexpr float kEdge = 2.0f;  // antialiased edges
     return {bounds.x - kEdge, bounds.y - kEdge, bounds.width + 2.0f * kEdge, bounds.height + 2.0f * kEdge};
 }
@@ -35,21 +35,22 @@ bool overlaps(Rect a, Rect b) {
     return a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height && b.y < a.y + a.height;
 }
 
-Rect boundsOf(const DrawCommand& command) {
+Rect boundsOf(const DrawCommand& command, float scale) {
     return std::visit(
-        [](const auto& c) -> Rect {
+        [scale](const auto& c) -> Rect {
             using T = std::decay_t<decltype(c)>;
             if constexpr (std::is_same_v<T, TextRun>) return c.box;
             else if constexpr (std::is_same_v<T, LiftShadow>) {
                 const float grow = 1.5f * c.lift + 1.0f;
                 return {c.rect.x - grow, c.rect.y - grow, c.rect.width + 2 * grow, c.rect.height + 2 * grow + c.lift};
             } else if constexpr (std::is_same_v<T, FocusRing>) {
-                return {c.rect.x - 8, c.rect.y - 8, c.rect.width + 16, c.rect.height + 16};
+                const float margin = kFocusRingMargin * scale;
+                return {c.rect.x - margin, c.rect.y - margin, c.rect.width + 2 * margin, c.rect.height + 2 * margin};
             } else if constexpr (std::is_same_v<T, LitSurface>) {
                 // Glass reads what is around it for its blur and refraction.
-                const float grow = c.material.transmission > 0.0f ? 3.0f * c.material.frost * kFrostBlurPixels +
-                                                                        kGlassThicknessPixels + 2.0f
-                                                                  : 0.0f;
+                const float grow = c.material.transmission > 0.0f
+                                       ? (3.0f * c.material.frost * kFrostBlurPixels + kGlassThicknessPixels) * scale + 2.0f
+                                       : 0.0f;
                 return {c.rect.x - grow, c.rect.y - grow, c.rect.width + 2 * grow, c.rect.height + 2 * grow};
             } else {
                 return c.rect;
@@ -63,10 +64,10 @@ bool contains(Rect outer, Rect inner) {
            inner.y + inner.height <= outer.y + outer.height;
 }
 
-std::vector<Rect> redrawReaches(const std::vector<DrawCommand>& commands, const TextReach& textReach) {
+std::vector<Rect> redrawReaches(const std::vector<DrawCommand>& commands, const TextReach& textReach, float scale) {
     std::vector<Rect> reaches;
     reaches.reserve(commands.size());
-    for (const DrawCommand& command : commands) reaches.push_back(redrawReach(command, textReach));
+    for (const DrawCommand& command : commands) reaches.push_back(redrawReach(command, textReach, scale));
     return reaches;
 }
 

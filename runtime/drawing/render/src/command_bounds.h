@@ -1,5 +1,5 @@
 #pragma once
-// Where each draw command may write and what it reads, in UI pixels: the geometry the renderer draws with, the
+// Where each draw command may write and what it reads, in framebuffer pixels: the geometry the renderer draws with, the
 // bounds that let text wait for one shared backdrop capture, and the part of the scene a change of the draw list
 // reaches (Renderer::renderIfChanged draws only that part again).
 #include "widgets/draw_list.h"
@@ -13,6 +13,7 @@ namespace glint {
 inline constexpr float kFrostBlurPixels = 24.0f;  // Gaussian sigma of the blur behind glass at frost 1
 inline constexpr float kGlassThicknessPixels = 10.0f;
 inline constexpr float kBackingPadding = 6.0f;
+inline constexpr float kFocusRingMargin = 8.0f;  // holds the ring's band (focus_ring.frag.glsl) outside the widget
 // Relief text: the Gaussian that rounds the letters' walls, as a fraction of the font size (a bold stem is about
 // 0.15 of it, so each wall, about 3 sigma across, takes half a stem), and never so narrow that it aliases.
 inline constexpr float kReliefWallPerFontPixel = 0.025f;
@@ -22,8 +23,9 @@ Rect unite(Rect a, Rect b);
 bool overlaps(Rect a, Rect b);
 bool contains(Rect outer, Rect inner);
 
-// What a command may touch when drawn, in UI pixels; glass includes what its blur and refraction read.
-Rect boundsOf(const DrawCommand& command);
+// What a command may touch when drawn, in framebuffer pixels; glass includes what its blur and refraction read.
+// `scale` is FrameSettings::scale, by which the renderer's own sizes (glass blur and thickness, the focus ring) grow.
+Rect boundsOf(const DrawCommand& command, float scale);
 
 // Where a text run writes, with its antialiased edges: the renderer measures it from the shaped text (its
 // glyphs as drawn, which can pass the run's box, and the backing the legibility guard may add, or the walls of
@@ -32,7 +34,7 @@ using TextReach = std::function<Rect(const TextRun&)>;
 
 // The pixels each command of a list may write, in order, with their antialiased edges: boundsOf, and for text
 // what `textReach` says. Measured once per frame (text is shaped to measure it) and read by everything below.
-std::vector<Rect> redrawReaches(const std::vector<DrawCommand>& commands, const TextReach& textReach);
+std::vector<Rect> redrawReaches(const std::vector<DrawCommand>& commands, const TextReach& textReach, float scale);
 
 // What of `reach` (a command's redrawReach) the command writes: the part inside its clip. A reach itself stays
 // whole, since what a command reads (glass behind it, the text a guard measures) does not stop at its clip.

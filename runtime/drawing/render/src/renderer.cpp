@@ -160,7 +160,7 @@ Result<bool> Renderer::Impl::frame(Ui& ui, const Lighting& lighting, bool onlyIf
     if (!maps) return Error{"the lighting has no environment maps yet"};
 
     FrameKey& key = r.nextFrame;
-    UiInternals::prepareFrame(ui, r.size, key.frame);
+    UiInternals::prepareFrame(ui, r.size, r.backend.devicePixelRatio(), key.frame);
     key.frame.settings.mapGeneration = maps->generation;
     key.frame.settings.lookupRotation = lighting.orientation().lookupRotation(maps->capturedAt);
     key.renderer.overlayLines = r.overlayLines;
@@ -177,7 +177,9 @@ Result<bool> Renderer::Impl::drawNextFrame(const EnvironmentMaps& maps, bool inP
     const std::vector<DrawCommand>& commands = key.frame.commands;
     r.environment.update(maps);
     r.lookupRotation = settings.lookupRotation;
-    std::vector<Rect> reaches = redrawReaches(commands, r.textReach(settings.display.legibilityGuard));
+    r.uiScale = settings.scale;
+    std::vector<Rect> reaches =
+        redrawReaches(commands, r.textReach(settings.display.legibilityGuard), settings.scale);
     // The parts drawn again (none: the whole frame).
     std::optional<std::vector<WindowRect>> parts;
     if (inParts && r.lastFrameDrawn) {

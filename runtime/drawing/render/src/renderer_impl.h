@@ -127,6 +127,7 @@ struct __attribute__((visibility("hidden"))) Renderer::Impl {
     glm::vec3 viewerPosition{0.0f};
     glm::mat3 lookupRotation{1.0f};
     bool legibilityGuard = true;
+    float uiScale = 1.0f;  // FrameSettings::scale: the renderer's own sizes below are in UI units
     std::filesystem::path uiDirectory;
 
     explicit Impl(RenderBackend& b) : backend(b) {
@@ -241,7 +242,7 @@ struct __attribute__((visibility("hidden"))) Renderer::Impl {
     // the letters take light through the surface's own material.
     void drawReliefText(const TextRun& run);
 
-    static Rect backingRect(Rect bounds);
+    Rect backingRect(Rect bounds) const;
 
     // The backdrop must already hold what is beneath `run` (drawTextRuns captures it).
     void drawText(const TextRun& run);

@@ -143,8 +143,9 @@ void Renderer::Impl::drawDetailedSurface(const LitSurface& s) {
 void Renderer::Impl::drawGlass(const LitSurface& s) {
     flushSurfaces();
     const Material& m = s.material;
-    const float sigma = m.frost * kFrostBlurPixels;
-    const float margin = 3.0f * sigma + kGlassThicknessPixels + 2.0f;
+    const float sigma = m.frost * kFrostBlurPixels * uiScale;
+    const float thickness = kGlassThicknessPixels * uiScale;
+    const float margin = 3.0f * sigma + thickness + 2.0f;
     // A blur reads the scene itself, drawing into targets of its own; clear glass reads a copy of what is
     // behind it, since a draw cannot read the target it draws into.
     const bool clear = gl::BackdropBlur::reductionFor(sigma) == 1;
@@ -163,7 +164,7 @@ void Renderer::Impl::drawGlass(const LitSurface& s) {
     glUniform1f(p.uniform("uIndexOfRefraction"), m.indexOfRefraction);
     glUniform1f(p.uniform("uFrost"), m.frost);
     glUniform3fv(p.uniform("uTransmissionTint"), 1, glm::value_ptr(m.transmissionTint));
-    glUniform1f(p.uniform("uGlassThickness"), kGlassThicknessPixels);
+    glUniform1f(p.uniform("uGlassThickness"), thickness);
     glActiveTexture(GL_TEXTURE2);
     glBindTexture(GL_TEXTURE_2D, behind.value().texture);
     glUniform1i(p.uniform("uBackdrop"), 2);
@@ -187,10 +188,11 @@ void Renderer::Impl::drawShadow(const LiftShadow& shadow) {
 }
 
 void Renderer::Impl::drawFocusRing(const FocusRing& ring) {
-    constexpr float kMargin = 8.0f;
+    const float margin = kFocusRingMargin * uiScale;
     const gl::Program& p = focusRingProgram;
     glUseProgram(p.name());
-    setRect(p, {ring.rect.x - kMargin, ring.rect.y - kMargin, ring.rect.width + 2 * kMargin, ring.rect.height + 2 * kMargin});
+    setRect(p, {ring.rect.x - margin, ring.rect.y - margin, ring.rect.width + 2 * margin, ring.rect.height + 2 * margin});
+    glUniform1f(p.uniform("uScale"), uiScale);
     glUniform2f(p.uniform("uShapeHalfSize"), 0.5f * ring.rect.width, 0.5f * ring.rect.height);
     glUniform1f(p.uniform("uCornerRadius"), ring.cornerRadius);
     const glm::vec3 accent = srgbToLinear(glm::vec3(0.25f, 0.6f, 1.0f)) * 1.6f;

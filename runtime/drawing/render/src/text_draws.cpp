@@ -100,9 +100,9 @@ void Renderer::Impl::drawReliefText(const TextRun& run) {
     clipScene();
 }
 
-Rect Renderer::Impl::backingRect(Rect bounds) {
-    return {bounds.x - kBackingPadding, bounds.y - 0.5f * kBackingPadding, bounds.width + 2.0f * kBackingPadding,
-            bounds.height + kBackingPadding};
+Rect Renderer::Impl::backingRect(Rect bounds) const {
+    const float padding = kBackingPadding * uiScale;
+    return {bounds.x - padding, bounds.y - 0.5f * padding, bounds.width + 2.0f * padding, bounds.height + padding};
 }
 
 void Renderer::Impl::drawText(const TextRun& run) {

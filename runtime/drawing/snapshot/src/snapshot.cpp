@@ -32,7 +32,12 @@ std::optional<std::vector<float>> parseNumbers(const std::string& text) {
 Result<bool> dragOver(Ui& ui, const std::string& id, float dx, float dy, float seconds) {
     const Result<UiRect> frame = ui.frameOf(id);
     if (!frame) return Error{frame.error()};
-    const float x = frame.value().x + 0.5f * frame.value().width, y = frame.value().y + 0.5f * frame.value().height;
+    // The pointer moves in framebuffer pixels; the frame and (dx, dy) are in UI units.
+    const UiTransform t = ui.transform();
+    const float x = (frame.value().x + 0.5f * frame.value().width) * t.scale + t.offsetX;
+    const float y = (frame.value().y + 0.5f * frame.value().height) * t.scale + t.offsetY;
+    dx *= t.scale;
+    dy *= t.scale;
     constexpr double kFrame = 1.0 / 60.0;
     const int steps = std::max(1, static_cast<int>(std::lround(seconds / kFrame)));
     bool changed = ui.handlePointer({PointerEvent::Type::Move, x, y});
@@ -88,8 +93,12 @@ HeadlessScene openHeadlessScene(const SnapshotRequest& request) {
     scene.diagnostics = std::move(loaded.diagnostics);
     if (!loaded.ui) return scene;
     Ui& ui = *loaded.ui;
-    const PixelSize size = request.size.value_or(ui.declaredSize());
-    ui.layout(size);
+    const PixelSize uiSize = request.size.value_or(ui.declaredSize());
+    const auto pixels = [&request](int units) {
+        return static_cast<int>(std::lround(static_cast<double>(units) * request.scale));
+    };
+    const PixelSize size{pixels(uiSize.width), pixels(uiSize.height)};
+    ui.layout(size, request.scale);
     for (const std::string& action : request.actions) {
         if (Result<bool> applied = applyAction(ui, action); !applied) {
             scene.error = applied.error();
@@ -107,7 +116,7 @@ HeadlessScene openHeadlessScene(const SnapshotRequest& request) {
         scene.error = lighting.error();
         return scene;
     }
-    Result<std::unique_ptr<RenderBackend>> backend = createHeadlessBackend(size);
+    Result<std::unique_ptr<RenderBackend>> backend = createHeadlessBackend(size, request.scale);
     if (!backend) {
         scene.error = backend.error();
         return scene;

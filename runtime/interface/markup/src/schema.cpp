@@ -16,6 +16,7 @@ namespace {
 using Kind = AttributeKind;
 
 constexpr std::string_view kOutputs[] = {"rgb888", "rgb565"};
+constexpr std::string_view kScalePolicies[] = {"device", "fit", "none"};  // ScalePolicy's order
 constexpr std::string_view kToneMaps[] = {"highlight", "aces", "reinhard", "clamp"};
 constexpr std::string_view kDiffuseMethods[] = {"convolution", "sh9", "approx"};
 
@@ -28,6 +29,9 @@ const AttributeSchema kUi[] = {
      .doc = "the width the UI is designed for; glint snap --size overrides it"},
     {.name = "height", .kind = Kind::WholePixels, .minimum = 1, .maximum = 16384, .fallback = "360",
      .doc = "the height the UI is designed for; glint snap --size overrides it"},
+    {.name = "scale", .kind = Kind::Enum, .names = kScalePolicies, .fallback = "device",
+     .doc = "how the UI fills a window of another size: device (reflow, UI units the device's pixel ratio large), "
+            "fit (the declared size scaled to fit, keeping its aspect, centred) or none (reflow in pixels)"},
     {.name = "background", .kind = Kind::Color, .fallback = "#000", .doc = "what shows behind every widget"},
     {.name = "viewer-distance", .kind = Kind::Number, .minimum = 1, .maximum = 1e6f,
      .doc = "how far the eye is from the screen in pixels (2.5 x the larger side without it)"},

@@ -11,6 +11,7 @@
 #include "widgets/property_values.h"
 #include "widgets/scrolling.h"
 #include "widgets/transitions.h"
+#include "widgets/ui_scale.h"
 #include "widgets/ui_tree.h"
 #include "widgets/widget_states.h"
 
@@ -23,6 +24,7 @@ Ui::Ui(std::unique_ptr<UiTree> tree) : tree_(std::move(tree)) {}
 Ui::~Ui() = default;
 
 PixelSize Ui::declaredSize() const { return tree_->declaredSize; }
+ScalePolicy Ui::scalePolicy() const { return tree_->scalePolicy; }
 const LightingDeclaration& Ui::lighting() const { return tree_->lighting; }
 const DisplayDeclaration& Ui::display() const { return tree_->display; }
 const std::vector<std::string>& Ui::sourceFiles() const { return tree_->sourceFiles; }
@@ -142,17 +144,20 @@ bool Ui::unregisterHandler(const std::string& name) { return tree_->behaviour.ha
 
 namespace {
 
-void layOut(UiTree& tree, PixelSize size) {
-    const Rect available{0.0f, 0.0f, static_cast<float>(size.width), static_cast<float>(size.height)};
-    glint::layout(tree.root, available, *tree.text);
-    tree.laidOutSize = size;
+void layOut(UiTree& tree, PixelSize size, float devicePixelRatio) {
+    const ScaledArea scaled = scaledArea(tree.scalePolicy, tree.declaredSize, size, devicePixelRatio);
+    glint::layout(tree.root, scaled.area, *tree.text);
+    tree.laidOut = UiTree::LaidOut{size, devicePixelRatio, scaled.transform};
 }
 
 // Input before the first layout finds the widgets where a frame at the declared size would draw them, not nowhere.
 // Const callers (hitTest, frameOf) do this too: it sets only what any layout at that size would.
 void layOutIfNever(UiTree& tree) {
-    if (!tree.laidOutSize) layOut(tree, tree.declaredSize);
+    if (!tree.laidOut) layOut(tree, tree.declaredSize, 1.0f);
 }
+
+// Input in UI units, as hover, press and drag aim it.
+bool pointAt(UiTree& tree, const PointerEvent& event) { return glint::handlePointer(tree, event); }
 
 std::string formatPoint(float x, float y) {
     char text[64];
@@ -189,16 +194,21 @@ Result<PointerTarget> pointerTarget(UiTree& tree, const std::string& id, FramePo
 
 }  // namespace
 
-void Ui::layout(PixelSize size) { layOut(*tree_, size); }
+void Ui::layout(PixelSize size, float devicePixelRatio) { layOut(*tree_, size, devicePixelRatio); }
 
-void UiInternals::prepareFrame(Ui& ui, PixelSize size, FrameDescription& frame) {
+UiTransform Ui::transform() const { return tree_->laidOut ? tree_->laidOut->transform : UiTransform{}; }
+
+void UiInternals::prepareFrame(Ui& ui, PixelSize size, float devicePixelRatio, FrameDescription& frame) {
     UiTree& tree = *ui.tree_;
-    layOut(tree, size);
+    layOut(tree, size, devicePixelRatio);
     collectDrawList(tree, frame.commands);
+    const UiTransform& transform = tree.laidOut->transform;
+    toFramebufferPixels(frame.commands, transform);
     FrameSettings& settings = frame.settings;
     settings.size = size;
     settings.background = tree.background;
-    settings.viewerDistance = tree.viewerDistance;
+    settings.viewerDistance = tree.viewerDistance * transform.scale;
+    settings.scale = transform.scale;
     settings.display = tree.display;
     settings.lighting = tree.lighting;
     settings.sourcePath = tree.sourcePath;
@@ -206,17 +216,18 @@ void UiInternals::prepareFrame(Ui& ui, PixelSize size, FrameDescription& frame) 
 
 bool Ui::handlePointer(const PointerEvent& event) {
     layOutIfNever(*tree_);
-    return glint::handlePointer(*tree_, event);
+    return pointAt(*tree_, toUiUnits(event, tree_->laidOut->transform));
 }
 bool Ui::handleKey(NavigationKey key) { return glint::handleKey(*tree_, key); }
 bool Ui::handleWheel(const WheelEvent& event) {
     layOutIfNever(*tree_);
-    return glint::handleWheel(*tree_, event);
+    return glint::handleWheel(*tree_, toUiUnits(event, tree_->laidOut->transform));
 }
 
 std::string Ui::hitTest(float x, float y) const {
     layOutIfNever(*tree_);
-    const Widget* hit = glint::hitTest(tree_->root, x, y);
+    const PointerEvent at = toUiUnits({PointerEvent::Type::Move, x, y}, tree_->laidOut->transform);
+    const Widget* hit = glint::hitTest(tree_->root, at.x, at.y);
     return hit ? hit->id : std::string();
 }
 
@@ -230,14 +241,14 @@ Result<UiRect> Ui::frameOf(const std::string& id) const {
 Result<bool> Ui::hover(const std::string& id) {
     const Result<PointerTarget> centre = pointerTarget(*tree_, id, {});
     if (!centre) return Error{centre.error()};
-    return handlePointer({PointerEvent::Type::Move, centre.value().x, centre.value().y});
+    return pointAt(*tree_, {PointerEvent::Type::Move, centre.value().x, centre.value().y});
 }
 
 Result<bool> Ui::press(const std::string& id) {
     const Result<PointerTarget> centre = pointerTarget(*tree_, id, {});
     if (!centre) return Error{centre.error()};
-    const bool moved = handlePointer({PointerEvent::Type::Move, centre.value().x, centre.value().y});
-    return handlePointer({PointerEvent::Type::Press, centre.value().x, centre.value().y}) || moved;
+    const bool moved = pointAt(*tree_, {PointerEvent::Type::Move, centre.value().x, centre.value().y});
+    return pointAt(*tree_, {PointerEvent::Type::Press, centre.value().x, centre.value().y}) || moved;
 }
 
 Result<bool> Ui::click(const std::string& id) { return drag(id, {}, {}); }
@@ -246,10 +257,10 @@ Result<bool> Ui::drag(const std::string& id, FramePoint from, FramePoint to) {
     const Result<PointerTarget> start = pointerTarget(*tree_, id, from);
     if (!start) return Error{start.error()};
     const PointerTarget end = pointIn(findById(tree_->root, id)->frame, to);
-    bool changed = handlePointer({PointerEvent::Type::Move, start.value().x, start.value().y});
-    changed = handlePointer({PointerEvent::Type::Press, start.value().x, start.value().y}) || changed;
-    changed = handlePointer({PointerEvent::Type::Move, end.x, end.y}) || changed;
-    return handlePointer({PointerEvent::Type::Release, end.x, end.y}) || changed;
+    bool changed = pointAt(*tree_, {PointerEvent::Type::Move, start.value().x, start.value().y});
+    changed = pointAt(*tree_, {PointerEvent::Type::Press, start.value().x, start.value().y}) || changed;
+    changed = pointAt(*tree_, {PointerEvent::Type::Move, end.x, end.y}) || changed;
+    return pointAt(*tree_, {PointerEvent::Type::Release, end.x, end.y}) || changed;
 }
 
 Result<bool> Ui::scroll(const std::string& id, float dx, float dy) {
@@ -264,7 +275,7 @@ Result<bool> Ui::scroll(const std::string& id, float dx, float dy) {
         if (!reached) return Error{where + " reaches no scroll view: '" + id + "' is hidden, disabled or does not scroll that way"};
         return Error{where + " reaches " + nameOf(*reached) + " instead"};
     }
-    return handleWheel({centre.x, centre.y, dx, dy});
+    return glint::handleWheel(*tree_, {centre.x, centre.y, dx, dy});
 }
 
 std::string Ui::focusedId() const { return tree_->input.focused ? tree_->input.focused->id : std::string(); }

@@ -26,6 +26,8 @@ using Setters = std::map<std::string_view, void (*)(Target&, const AttributeValu
 const Setters<UiTree> kUiSetters = {
     {"width", [](UiTree& t, const AttributeValue& v) { t.declaredSize.width = std::get<int>(v); }},
     {"height", [](UiTree& t, const AttributeValue& v) { t.declaredSize.height = std::get<int>(v); }},
+    {"scale",
+     [](UiTree& t, const AttributeValue& v) { t.scalePolicy = static_cast<ScalePolicy>(std::get<std::size_t>(v)); }},
     {"background",
      [](UiTree& t, const AttributeValue& v) {
          const glm::vec4 color = std::get<glm::vec4>(v);

@@ -76,9 +76,10 @@ std::vector<Diagnostic> Ui::reload() {
     tree->behaviour.model = tree_->behaviour.model;
     tree->behaviour.handlers = tree_->behaviour.handlers;
     connectBindings(*tree);
-    const std::optional<PixelSize> laidOutSize = tree_->laidOutSize;
+    const std::optional<UiTree::LaidOut> laidOut = tree_->laidOut;
     tree_ = std::move(tree);
-    if (laidOutSize) layout(*laidOutSize);  // input finds the new widgets where the next frame will draw them
+    // Input finds the new widgets where the next frame will draw them.
+    if (laidOut) layout(laidOut->framebuffer, laidOut->devicePixelRatio);
     return diagnostics;
 }
 

@@ -17,7 +17,10 @@ namespace glint {
 
 struct SnapshotRequest {
     std::string uiPath;
-    std::optional<PixelSize> size;          // default: the size the <ui> element declares
+    std::optional<PixelSize> size;          // in UI units; default: the size the <ui> element declares
+    // The device pixel ratio the frame is drawn for: the image is size x scale pixels, and a UI under the default
+    // scale policy lays out at `size` and draws each UI unit this many pixels large.
+    float scale = 1.0f;
     std::optional<std::string> environment; // default: the <lighting source> of the UI
     YawPitchRollDegrees orientation;
     // What a user did before the frame, in order: "hover:ID", "press:ID" (held down), "focus:ID" (by Tab),

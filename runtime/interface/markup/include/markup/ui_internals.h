@@ -13,9 +13,10 @@ struct UiInternals {
     static UiTree& tree(Ui& ui) { return *ui.tree_; }
     static const UiTree& tree(const Ui& ui) { return *ui.tree_; }
 
-    // What the renderer draws: lays `ui` out at `size` (as Ui::layout) and describes its frame into `frame`,
-    // reusing the storage `frame` holds. The lighting's part of the settings is left as it was.
-    static void prepareFrame(Ui& ui, PixelSize size, FrameDescription& frame);
+    // What the renderer draws: lays `ui` out for a framebuffer of `size` (as Ui::layout) and describes its frame
+    // into `frame` in framebuffer pixels, reusing the storage `frame` holds. The lighting's part of the settings is
+    // left as it was.
+    static void prepareFrame(Ui& ui, PixelSize size, float devicePixelRatio, FrameDescription& frame);
 };
 
 }  // namespace glint

@@ -18,9 +18,12 @@ namespace glint {
 
 // Everything beside the draw list that the frame's pixels depend on.
 struct FrameSettings {
-    PixelSize size;              // what the widgets were laid out in: the framebuffer's size
+    PixelSize size;              // the framebuffer's size; the draw list is in its pixels
+    // Framebuffer pixels per UI unit (Ui::transform): the renderer's own sizes in UI units (the blur behind frosted
+    // glass, its thickness, the focus ring's band, the legibility backing's padding) are drawn this much larger.
+    float scale = 1.0f;
     glm::vec3 background{0.0f};  // linear radiance behind every widget
-    // Distance of the eye from the screen in UI pixels; 0 picks 2.5 times the larger side of the frame.
+    // Distance of the eye from the screen in framebuffer pixels; 0 picks 2.5 times the larger side of the frame.
     float viewerDistance = 0.0f;
     DisplayDeclaration display;
     LightingDeclaration lighting;  // the post pass's exposure and tone mapping

@@ -23,7 +23,8 @@ namespace glint {
 struct UiTree {
     std::string sourcePath;
     std::vector<std::string> sourceFiles;  // what Ui::sourceFiles reports
-    PixelSize declaredSize{640, 360};
+    PixelSize declaredSize{640, 360};  // in UI units
+    ScalePolicy scalePolicy = ScalePolicy::Device;
     glm::vec3 background{0.0f};  // linear radiance behind every widget
     LightingDeclaration lighting;
     DisplayDeclaration display;
@@ -34,7 +35,14 @@ struct UiTree {
     UiBehaviour behaviour;  // materials, data, bindings, handlers, states and transitions
     InputState input;       // hover, press, focus and drag (runtime/interface/widgets/include/widgets/input.h)
     std::shared_ptr<const TextMeasurer> text = bundledTextMeasurer();  // what layout measures labels with
-    std::optional<PixelSize> laidOutSize;  // what Ui::layout last placed the widgets in; none before the first
+    // The framebuffer and device pixel ratio Ui::layout last placed the widgets for, and the transform it chose;
+    // none before the first.
+    struct LaidOut {
+        PixelSize framebuffer;
+        float devicePixelRatio = 1.0f;
+        UiTransform transform;
+    };
+    std::optional<LaidOut> laidOut;
     std::vector<RepeatDeclaration> repeats;  // the <repeat>s outside any template, in source order
     // Their rows, following the lists; last, so that they let go of the model before the rest of the tree goes.
     std::vector<std::unique_ptr<Repeater>> repeaters;
