@@ -156,6 +156,7 @@ std::unique_ptr<Widget> WidgetBuilder::buildWidget(const MarkupNode& element, co
     std::vector<StateOverrides> ownStates;
     std::vector<const MarkupNode*> transitionElements;
     readChildren(element, *widget, ownStates, transitionElements);
+    if (kind == WidgetKind::Pages) checkPages(element, *widget);
     mergeStates(states, ownStates);
     std::vector<Transition> ownTransitions;
     for (const MarkupNode* t : transitionElements) {
@@ -208,6 +209,10 @@ void WidgetBuilder::readChildren(const MarkupNode& element, Widget& widget, std:
         }
         if (child.name == "transition") {
             transitions.push_back(&child);
+            continue;
+        }
+        if (widget.kind == WidgetKind::Pages && child.name != "page") {
+            sink_.error(child.site, "<pages> holds only <page> elements, not <" + child.name + ">");
             continue;
         }
         if (!widget.isContainer()) {
@@ -303,6 +308,28 @@ void WidgetBuilder::buildRepeat(const MarkupNode& repeat, Widget& parent) {
 
 // A binding that reads the row (item.FIELD, item.index) belongs to the template being built, whose rows each
 // evaluate it with their own values; any other follows the data model.
+// Page names are unique among their <pages>, and a `current` written out names one of them; a bound one is
+// checked as it changes (widgets/pages.h keeps the page shown before).
+void WidgetBuilder::checkPages(const MarkupNode& element, const Widget& pages) {
+    std::vector<std::string_view> names;
+    std::size_t page = 0;
+    for (const MarkupNode& child : element.children) {
+        if (!child.isElement() || child.name != "page") continue;
+        if (page >= pages.children.size()) break;
+        const std::string& name = pages.children[page++]->pageName;
+        if (std::find(names.begin(), names.end(), name) != names.end()) {
+            const MarkupAttribute* attribute = child.attribute("name");
+            sink_.error(attribute ? attribute->valueSite : child.site, "<pages> has two pages named '" + name + "'");
+        }
+        names.push_back(name);
+    }
+    const MarkupAttribute* current = element.attribute("current");
+    if (!current || current->value.find('{') != std::string::npos) return;
+    if (std::find(names.begin(), names.end(), current->value) != names.end()) return;
+    sink_.error(current->valueSite, "current='" + current->value + "' names no <page> of this <pages>" +
+                                        didYouMean(current->value, names));
+}
+
 void WidgetBuilder::bind(Widget& widget, const BindingRequest& request) {
     const bool twoWay = isTwoWay(widget, *request.property);
     std::optional<Expression> value =

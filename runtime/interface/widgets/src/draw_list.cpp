@@ -1,6 +1,7 @@
 #include "widgets/draw_list.h"
 
 #include "custom_widget_draw.h"
+#include "widgets/pages.h"
 #include "widgets/scrolling.h"
 
 #include <glint/Color.h>
@@ -171,6 +172,7 @@ void collect(const UiTree& tree, const Widget& w, float inheritedOpacity, const 
     const std::size_t content = out.size();
     for (const auto& child : w.children) {
         if (isScrollView(w) && scrolledOut(*child, w.frame)) continue;
+        if (isHiddenPage(w, *child)) continue;
         collect(tree, *child, opacity, beneath, out);
     }
     if (isScrollView(w)) {

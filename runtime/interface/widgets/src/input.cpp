@@ -4,6 +4,7 @@
 #include "widgets/custom_widget_type.h"
 #include "widgets/events.h"
 #include "widgets/properties.h"
+#include "widgets/pages.h"
 #include "widgets/scrolling.h"
 #include "widgets/ui_tree.h"
 #include "widgets/widget_states.h"
@@ -26,7 +27,9 @@ bool isControl(const Widget& w) {
 void collectControls(Widget& widget, std::vector<Widget*>& out) {
     if (!widget.visible || !widget.enabled) return;
     if (isControl(widget)) out.push_back(&widget);
-    for (auto& child : widget.children) collectControls(*child, out);
+    for (auto& child : widget.children) {
+        if (!isHiddenPage(widget, *child)) collectControls(*child, out);
+    }
 }
 
 Widget* hitTestIn(Widget& widget, float x, float y) {
@@ -34,6 +37,7 @@ Widget* hitTestIn(Widget& widget, float x, float y) {
     if (isScrollView(widget) && !widget.frame.contains(x, y)) return nullptr;  // its content is clipped to it
     // Children draw over their parent, and later siblings over earlier ones: test them in reverse.
     for (auto it = widget.children.rbegin(); it != widget.children.rend(); ++it) {
+        if (isHiddenPage(widget, **it)) continue;
         if (Widget* hit = hitTestIn(**it, x, y)) return hit;
     }
     return isControl(widget) && widget.frame.contains(x, y) ? &widget : nullptr;

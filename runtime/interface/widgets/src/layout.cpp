@@ -1,6 +1,7 @@
 #include "widgets/layout.h"
 
 #include "widgets/custom_widget_type.h"
+#include "widgets/pages.h"
 
 #include <algorithm>
 #include <cmath>
@@ -211,12 +212,14 @@ void place(Widget& widget, Rect frame, const TextMeasurer& text) {
     Rect inner{frame.x + widget.padding, frame.y + widget.padding, std::max(frame.width - 2.0f * widget.padding, 0.0f),
                std::max(frame.height - 2.0f * widget.padding, 0.0f)};
     if (widget.kind == WidgetKind::ScrollView) inner = scrolledContent(widget, inner, text);
+    if (isPages(widget)) settleShownPage(widget);
     std::vector<Widget*> visible;
     for (auto& child : widget.children) {
-        if (child->visible) visible.push_back(child.get());
+        if (child->visible && !isHiddenPage(widget, *child)) visible.push_back(child.get());
     }
     const bool stacked = widget.kind == WidgetKind::Stack || widget.kind == WidgetKind::GlassPanel ||
-                         widget.kind == WidgetKind::Custom ||
+                         widget.kind == WidgetKind::Custom || widget.kind == WidgetKind::Pages ||
+                         widget.kind == WidgetKind::Page ||
                          (widget.kind == WidgetKind::ScrollView && widget.scroll.direction == ScrollDirection::Both);
     if (stacked) {
         arrangeStack(widget, visible, inner, text);

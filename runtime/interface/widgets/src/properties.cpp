@@ -16,7 +16,8 @@ namespace {
 
 constexpr unsigned bit(WidgetKind kind) { return 1u << static_cast<unsigned>(kind); }
 constexpr unsigned kContainers = bit(WidgetKind::Column) | bit(WidgetKind::Row) | bit(WidgetKind::Stack) |
-                                 bit(WidgetKind::Grid) | bit(WidgetKind::GlassPanel) | bit(WidgetKind::ScrollView);
+                                 bit(WidgetKind::Grid) | bit(WidgetKind::GlassPanel) | bit(WidgetKind::ScrollView) |
+                                 bit(WidgetKind::Pages) | bit(WidgetKind::Page);
 constexpr unsigned kScrollViews = bit(WidgetKind::ScrollView);
 constexpr unsigned kControls = bit(WidgetKind::Button) | bit(WidgetKind::Toggle) | bit(WidgetKind::Slider);
 // A custom widget takes the surface attributes: what it draws with its own material uses them.
@@ -169,6 +170,12 @@ const std::array kProperties = {
     PropertyDescriptor{"direction", PropertyType::Enum, kScrollViews, 0, 0, kDirectionNames,
                        "the axes the content scrolls along; a column, a row or a stack of children", setDirection,
                        getDirection},
+    PropertyDescriptor{"current", PropertyType::Text, bit(WidgetKind::Pages), 0, 0, {},
+                       "the name of the <page> shown; one naming no page keeps the page shown before",
+                       setField<&Widget::currentPage>, getField<&Widget::currentPage>},
+    PropertyDescriptor{"name", PropertyType::Text, bit(WidgetKind::Page), 0, 0, {},
+                       "what the <pages>' current names to show this page", setField<&Widget::pageName>,
+                       getField<&Widget::pageName>},
     PropertyDescriptor{"scroll-x", PropertyType::Number, kScrollViews, 0, 1e6f, {},
                        "pixels the content is scrolled left by, held within its range; follows the user (two-way)",
                        setScrollX, getScrollX},
@@ -199,9 +206,9 @@ const std::array kProperties = {
 };
 
 // In WidgetKind order.
-constexpr std::array<std::string_view, 13> kElementNames = {
+constexpr std::array<std::string_view, 15> kElementNames = {
     "column", "row", "stack", "grid", "button", "toggle", "slider", "glass-panel", "label", "image", "model", "spacer",
-    "scroll-view"};
+    "scroll-view", "pages", "page"};
 
 std::string enumList(std::span<const std::string_view> names) {
     std::string list;

@@ -17,7 +17,8 @@ WidgetChildren& WidgetChildren::operator=(const WidgetChildren& other) {
 bool Widget::isContainer() const {
     if (kind == WidgetKind::Custom) return customType && customType->container;
     return kind == WidgetKind::Column || kind == WidgetKind::Row || kind == WidgetKind::Stack ||
-           kind == WidgetKind::Grid || kind == WidgetKind::GlassPanel || kind == WidgetKind::ScrollView;
+           kind == WidgetKind::Grid || kind == WidgetKind::GlassPanel || kind == WidgetKind::ScrollView ||
+           kind == WidgetKind::Pages || kind == WidgetKind::Page;
 }
 
 }  // namespace glint

@@ -34,6 +34,8 @@ std::unique_ptr<Widget> makeWidget(WidgetKind kind) {
         case WidgetKind::Stack:
         case WidgetKind::Grid:
         case WidgetKind::ScrollView:
+        case WidgetKind::Pages:
+        case WidgetKind::Page:
         case WidgetKind::Image:
             widget->shape.curvature = 0.0f;  // backplates are flat unless asked otherwise
             break;

@@ -50,7 +50,8 @@ struct Shape {
 
 // Custom: a type registered from C++ (include/glint/WidgetType.h); Widget::customType says which.
 enum class WidgetKind {
-    Column, Row, Stack, Grid, Button, Toggle, Slider, GlassPanel, Label, Image, Model, Spacer, ScrollView, Custom
+    Column, Row, Stack, Grid, Button, Toggle, Slider, GlassPanel, Label, Image, Model, Spacer, ScrollView, Pages, Page,
+    Custom
 };
 
 // A property's value (runtime/interface/widgets/include/widgets/properties.h): Color is sRGB with alpha; Enum holds the index into the names.
@@ -127,6 +128,11 @@ struct Widget {
     float rotationRadians = 0.0f;        // an image's or model's turn about the axis out of the screen, clockwise
 
     ScrollState scroll;                  // a scroll view's: its direction, position and motion
+    // <pages> shows the one <page> whose pageName its `current` names (pages.h); while `current` names none it
+    // keeps the page it showed last (shownPage), and before any, its first.
+    std::string currentPage;
+    std::string shownPage;
+    std::string pageName;
 
     // A custom widget's type and the values of the properties it declares, in declaration order.
     std::shared_ptr<const WidgetType::Definition> customType;
