@@ -30,7 +30,7 @@ std::string markup(const std::string& pages) {
 
 std::size_t drawCommands(Ui& ui) {
     FrameDescription frame;
-    UiInternals::prepareFrame(ui, {400, 300}, frame);
+    UiInternals::prepareFrame(ui, {400, 300}, 1.0f, frame);
     return frame.commands.size();
 }
 
