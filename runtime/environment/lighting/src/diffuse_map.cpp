@@ -27,8 +27,7 @@ void convolveDiffuse(RadianceView source, MutableRadianceView diffuse) {
         computeSpectrum(source, spectrum);
     } else {
         RadianceImage residual(source.width(), source.height());
-        equirect::resample(source, residual.view());
-        equirect::resampleWithout(source, lights.texels, residual.view());
+        resampleWithoutLights(source, lights, residual.view());
         computeSpectrum(residual.view(), spectrum);
     }
     convolveDiffuse(spectrum, lights, diffuse);

@@ -60,8 +60,7 @@ EnvironmentMaps bakeEnvironment(RadianceView equirect, const BakeSettings& setti
                 convolveDiffuse(mirrorSpectrum, lights, maps.diffuse.view());
             } else {
                 RadianceImage resized(sourceWidth, sourceHeight);
-                equirect::resample(equirect, resized.view());
-                equirect::resampleWithout(equirect, lights.texels, resized.view());
+                resampleWithoutLights(equirect, lights, resized.view());
                 EquirectSpectrum spectrum;
                 computeSpectrum(resized.view(), spectrum);
                 convolveDiffuse(spectrum, lights, maps.diffuse.view());

@@ -165,4 +165,9 @@ PointLights takePointLights(RadianceView map) {
     return lights;
 }
 
+void resampleWithoutLights(RadianceView map, const PointLights& lights, MutableRadianceView destination) {
+    equirect::resample(map, destination);
+    if (!lights.empty()) equirect::resampleWithout(map, lights.texels, destination);
+}
+
 }  // namespace glint

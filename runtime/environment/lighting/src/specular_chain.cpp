@@ -20,8 +20,7 @@ void prefilterGgx(RadianceView source, float roughness, MutableRadianceView dest
         computeSpectrum(source, spectrum);
     } else {
         RadianceImage residual(source.width(), source.height());
-        equirect::resample(source, residual.view());
-        equirect::resampleWithout(source, lights.texels, residual.view());
+        resampleWithoutLights(source, lights, residual.view());
         computeSpectrum(residual.view(), spectrum);
     }
     applyZonalFilter(spectrum, lights, ZonalKernel::ggx(roughness), destination);
@@ -67,8 +66,7 @@ std::vector<RadianceImage> buildSpecularChain(RadianceView mirror, int levels) {
         specularSourceSpectrum(mirror, spectrum);
     } else {
         RadianceImage residual(mirror.width(), mirror.height());
-        equirect::resample(mirror, residual.view());
-        equirect::resampleWithout(mirror, lights.texels, residual.view());
+        resampleWithoutLights(mirror, lights, residual.view());
         specularSourceSpectrum(residual.view(), spectrum);
     }
     return buildSpecularChain(mirror, spectrum, lights, levels);

@@ -51,4 +51,8 @@ struct PointLights {
 // at their size, `texels`), so that the residual's sum plus the lights' is the map's sum over every texel.
 PointLights takePointLights(RadianceView map);
 
+// What the filters read beside `lights`: the copy of `map` at `destination`'s size with the lights' texels taken
+// out (zero).
+void resampleWithoutLights(RadianceView map, const PointLights& lights, MutableRadianceView destination);
+
 }  // namespace glint
