@@ -235,7 +235,7 @@ TEST_F(ScrollView, FocusMovesIntoViewAndHitTestsStopAtTheViewport) {
 
 TEST_F(ScrollView, ContentFarOutOfViewIsNotDescribedAndTheRestIsClippedToTheViewport) {
     FrameDescription frame;
-    UiInternals::prepareFrame(*ui, {300, 260}, frame);
+    UiInternals::prepareFrame(*ui, {300, 260}, 1.0f, frame);
     // The viewport is y 50..270 on the frame; rows more than 256 pixels below it (b10 on, from y 560) are left out.
     std::size_t clipped = 0;
     for (const DrawCommand& command : frame.commands) {
@@ -245,7 +245,7 @@ TEST_F(ScrollView, ContentFarOutOfViewIsNotDescribedAndTheRestIsClippedToTheView
     }
     EXPECT_EQ(clipped, 10u) << "b0..b9, one surface each";
     ASSERT_TRUE(ui->setProperty("list", "scroll-y", "790"));
-    UiInternals::prepareFrame(*ui, {300, 260}, frame);
+    UiInternals::prepareFrame(*ui, {300, 260}, 1.0f, frame);
     clipped = 0;
     for (const DrawCommand& command : frame.commands) clipped += clipOf(command).has_value();
     EXPECT_EQ(clipped, 10u) << "b10..b19 at the end";
