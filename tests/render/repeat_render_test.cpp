@@ -55,7 +55,9 @@ TEST(RepeatRender, EditsOfTheListRedrawnInPartGiveTheWholeFrame) {
                     name.c_str(), 100.0f * share, worst);
         EXPECT_EQ(worst, 0) << name;
         // A field of one row redraws that row: 3.6% and 4.9% of the frame when measured, bounded at 3 times that.
-        if (name.starts_with("row 2") || name.starts_with("row 0")) EXPECT_LT(share, 0.15f) << name;
+        if (name.starts_with("row 2") || name.starts_with("row 0")) {
+            EXPECT_LT(share, 0.15f) << name;
+        }
     }
 }
 
