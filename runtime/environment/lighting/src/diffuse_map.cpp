@@ -22,14 +22,9 @@ void convolveDiffuse(const EquirectSpectrum& residual, const PointLights& lights
 
 void convolveDiffuse(RadianceView source, MutableRadianceView diffuse) {
     const PointLights lights = takePointLights(source);
+    RadianceImage residual;
     EquirectSpectrum spectrum;
-    if (lights.empty()) {
-        computeSpectrum(source, spectrum);
-    } else {
-        RadianceImage residual(source.width(), source.height());
-        resampleWithoutLights(source, lights, residual.view());
-        computeSpectrum(residual.view(), spectrum);
-    }
+    computeSpectrum(withoutLights(source, lights, residual), spectrum);
     convolveDiffuse(spectrum, lights, diffuse);
 }
 

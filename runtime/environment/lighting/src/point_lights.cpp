@@ -170,4 +170,11 @@ void resampleWithoutLights(RadianceView map, const PointLights& lights, MutableR
     if (!lights.empty()) equirect::resampleWithout(map, lights.texels, destination);
 }
 
+RadianceView withoutLights(RadianceView map, const PointLights& lights, RadianceImage& storage) {
+    if (lights.empty()) return map;
+    storage = RadianceImage(map.width(), map.height());
+    resampleWithoutLights(map, lights, storage.view());
+    return storage.view();
+}
+
 }  // namespace glint

@@ -15,14 +15,9 @@ void prefilterGgx(RadianceView source, float roughness, MutableRadianceView dest
         return;
     }
     const PointLights lights = takePointLights(source);
+    RadianceImage residual;
     EquirectSpectrum spectrum;
-    if (lights.empty()) {
-        computeSpectrum(source, spectrum);
-    } else {
-        RadianceImage residual(source.width(), source.height());
-        resampleWithoutLights(source, lights, residual.view());
-        computeSpectrum(residual.view(), spectrum);
-    }
+    computeSpectrum(withoutLights(source, lights, residual), spectrum);
     applyZonalFilter(spectrum, lights, ZonalKernel::ggx(roughness), destination);
 }
 
@@ -61,14 +56,9 @@ std::vector<RadianceImage> buildSpecularChain(RadianceView mirror, const Equirec
 
 std::vector<RadianceImage> buildSpecularChain(RadianceView mirror, int levels) {
     const PointLights lights = takePointLights(mirror);
+    RadianceImage residual;
     EquirectSpectrum spectrum;
-    if (lights.empty()) {
-        specularSourceSpectrum(mirror, spectrum);
-    } else {
-        RadianceImage residual(mirror.width(), mirror.height());
-        resampleWithoutLights(mirror, lights, residual.view());
-        specularSourceSpectrum(residual.view(), spectrum);
-    }
+    specularSourceSpectrum(withoutLights(mirror, lights, residual), spectrum);
     return buildSpecularChain(mirror, spectrum, lights, levels);
 }
 

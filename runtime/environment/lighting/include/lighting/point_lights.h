@@ -55,4 +55,8 @@ PointLights takePointLights(RadianceView map);
 // out (zero).
 void resampleWithoutLights(RadianceView map, const PointLights& lights, MutableRadianceView destination);
 
+// What the filters take the spectrum of: `map` itself when it has no lights, else its copy without them, made in
+// `storage` (at the map's own size) so that the view stays valid while `storage` lives.
+RadianceView withoutLights(RadianceView map, const PointLights& lights, RadianceImage& storage);
+
 }  // namespace glint
