@@ -49,7 +49,6 @@ TEST(CliSnapOrientation, BadSourcesAreNamed) {
     EXPECT_EQ(bad.exitCode, 1);
     EXPECT_NE(bad.output.find(script + ":2:"), std::string::npos);
     EXPECT_EQ(runGlint("snap " + ui + " -o " + out + " --orientation-source compass").exitCode, 1);
-    EXPECT_EQ(runGlint("snap " + ui + " -o " + out + " --time 2").exitCode, 2);
     EXPECT_EQ(runGlint("snap " + ui + " -o " + out + " --orientation 1,2,3 --orientation-source fixed:1,2,3").exitCode,
               2);
 }

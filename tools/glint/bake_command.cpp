@@ -23,8 +23,16 @@
 namespace glint::cli {
 namespace {
 
-constexpr const char* kBakeUsage =
-    "usage: glint bake SOURCE -o DIR [--size WxH] [--from equirect|dual-hemisphere] [--levels N]\n";
+const CommandSyntax kBake{
+    .name = "bake",
+    .usage = "usage: glint bake SOURCE -o DIR [options]\n"
+             "  write the baked lighting maps (.hdr) and sh9.txt into DIR\n"
+             "  --size WxH                       the reflection map, 2:1, 16x8..4096x2048\n"
+             "  --from equirect|dual-hemisphere  the layout of an image SOURCE (default equirect)\n"
+             "  --levels N                       the specular chain's levels, 2..8\n",
+    .valued = {"-o", "--output", "--size", "--from", "--levels"},
+    .positionals = {"SOURCE"},
+};
 
 // The diffuse maps are small: the cosine kernel leaves nothing finer to see (docs/lighting.md).
 constexpr int kDiffuseWidth = 64;
@@ -89,17 +97,11 @@ int fail(const std::string& message) {
 }  // namespace
 
 int bakeCommand(const std::vector<std::string>& arguments) {
-    Result<ParsedArguments> parsed = parseArguments(arguments, {"-o", "--output", "--size", "--from", "--levels"});
-    if (!parsed) {
-        std::fprintf(stderr, "glint bake: %s\n%s", parsed.error().c_str(), kBakeUsage);
-        return 2;
-    }
-    const ParsedArguments& args = parsed.value();
+    const CommandLine line = readCommandLine(kBake, arguments);
+    if (!line.arguments) return line.exitStatus;
+    const ParsedArguments& args = *line.arguments;
     const std::optional<std::string> output = args.option("-o") ? args.option("-o") : args.option("--output");
-    if (args.positionals.size() != 1 || !output) {
-        std::fputs(kBakeUsage, stderr);
-        return 2;
-    }
+    if (!output) return usageMistake(kBake, "missing option -o DIR");
     const std::string sourceSpec = args.positionals.front();
 
     // Parameter values that parse but cannot be baked are errors of that parameter (exit 1), named in the message.

@@ -24,32 +24,34 @@ double percentile(const std::vector<double>& sorted, double fraction) {
     return sorted[std::min(rank, sorted.size() - 1)];
 }
 
+const CommandSyntax kBench{
+    .name = "bench",
+    .usage = "usage: glint bench UI.xml [options]\n"
+             "  render frames headless and print their times\n"
+             "  --size WxH         the window in UI units (default: the size <ui> declares)\n"
+             "  --scale RATIO      the device pixel ratio, 0.25..8\n"
+             "  --env SOURCE       the environment instead of the <lighting> source\n"
+             "  --frames N         how many frames to time, 1..100000 (default 60)\n"
+             "  --data PATH=VALUE  set declared data, typed as declared, before the actions (repeatable)\n"
+             "  --action A         what a user did before the frames, as glint snap takes it (repeatable)\n",
+    .valued = {"--size", "--scale", "--env", "--frames", "--data", "--action"},
+    .positionals = {"UI.xml"},
+};
+
 }  // namespace
 
 int benchCommand(const std::vector<std::string>& arguments) {
-    Result<ParsedArguments> parsed = parseArguments(arguments, {"--size", "--scale", "--env", "--frames", "--action"}, {});
-    if (!parsed) {
-        std::fprintf(stderr, "glint bench: %s\n", parsed.error().c_str());
-        return 2;
-    }
-    const ParsedArguments& args = parsed.value();
-    if (args.positionals.size() != 1) {
-        std::fputs("usage: glint bench UI.xml [--size WxH] [--scale RATIO] [--env SOURCE] [--frames N] [--action A]...\n", stderr);
-        return 2;
-    }
+    const CommandLine line = readCommandLine(kBench, arguments);
+    if (!line.arguments) return line.exitStatus;
+    const ParsedArguments& args = *line.arguments;
     Result<SnapshotRequest> read = sceneRequest(args);
-    if (!read) {
-        std::fprintf(stderr, "glint bench: %s\n", read.error().c_str());
-        return 2;
-    }
+    if (!read) return usageMistake(kBench, read.error());
     const SnapshotRequest& request = read.value();
     int frames = 60;
     if (const auto count = args.option("--frames")) {
         const auto [end, error] = std::from_chars(count->data(), count->data() + count->size(), frames);
         if (error != std::errc() || end != count->data() + count->size() || frames < 1 || frames > 100000) {
-            std::fprintf(stderr, "glint bench: --frames '%s' is not a number of frames from 1 to 100000\n",
-                         count->c_str());
-            return 2;
+            return usageMistake(kBench, "--frames '" + *count + "' is not a number of frames from 1 to 100000");
         }
     }
 

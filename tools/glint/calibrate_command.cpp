@@ -10,22 +10,39 @@
 #include <cstdlib>
 
 namespace glint::cli {
+namespace {
+
+const CommandSyntax kCalibrate{
+    .name = "calibrate",
+    .usage = "usage: glint calibrate SOURCE -o camera.yml [options]\n"
+             "  recover a camera response curve from an exposure bracket\n"
+             "  --camera front|back  the camera whose bracket is used (default front)\n"
+             "  --capture N          the capture to use, counted from 0 (default 0)\n",
+    .valued = {"-o", "--output", "--camera", "--capture"},
+    .positionals = {"SOURCE"},
+};
+
+}  // namespace
 
 int calibrateCommand(const std::vector<std::string>& arguments) {
-    Result<ParsedArguments> parsed = parseArguments(arguments, {"-o", "--output", "--camera", "--capture"});
-    if (!parsed) {
-        std::fprintf(stderr, "glint calibrate: %s\n", parsed.error().c_str());
-        return 2;
-    }
-    const ParsedArguments& args = parsed.value();
+    const CommandLine line = readCommandLine(kCalibrate, arguments);
+    if (!line.arguments) return line.exitStatus;
+    const ParsedArguments& args = *line.arguments;
     const std::optional<std::string> output = args.option("-o") ? args.option("-o") : args.option("--output");
+    if (!output) return usageMistake(kCalibrate, "missing option -o camera.yml");
     const std::string cameraName = args.option("--camera").value_or("front");
-    if (args.positionals.size() != 1 || !output || (cameraName != "front" && cameraName != "back")) {
-        std::fputs("usage: glint calibrate SOURCE -o camera.yml [--camera front|back] [--capture N]\n", stderr);
-        return 2;
+    if (cameraName != "front" && cameraName != "back") {
+        return usageMistake(kCalibrate, "--camera '" + cameraName + "' is not 'front' or 'back'");
     }
     int captureIndex = 0;
-    if (const auto text = args.option("--capture")) captureIndex = std::atoi(text->c_str());
+    if (const auto text = args.option("--capture")) {
+        char* end = nullptr;
+        const long value = std::strtol(text->c_str(), &end, 10);
+        if (text->empty() || *end != '\0' || value < 0 || value > 100000) {
+            return usageMistake(kCalibrate, "--capture '" + *text + "' is not a number in 0..100000");
+        }
+        captureIndex = static_cast<int>(value);
+    }
     Result<std::unique_ptr<capture::RigSource>> source = capture::openRigSource(args.positionals.front());
     if (!source) {
         std::fprintf(stderr, "glint calibrate: %s\n", source.error().c_str());

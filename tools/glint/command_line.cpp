@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 
 namespace glint::cli {
 namespace {
@@ -30,27 +31,66 @@ std::optional<std::string> ParsedArguments::option(std::string_view name) const 
     return std::nullopt;
 }
 
-Result<ParsedArguments> parseArguments(const std::vector<std::string>& arguments,
-                                       const std::vector<std::string_view>& valued,
-                                       const std::vector<std::string_view>& flags) {
+namespace {
+
+bool listed(const std::vector<std::string_view>& names, std::string_view name) {
+    return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+// The splitting itself; a mistake is the error.
+Result<ParsedArguments> splitArguments(const CommandSyntax& syntax, const std::vector<std::string>& arguments) {
     ParsedArguments parsed;
     for (std::size_t i = 0; i < arguments.size(); ++i) {
         const std::string& argument = arguments[i];
         if (argument.size() < 2 || argument[0] != '-') {
+            const std::size_t most = syntax.positionals.size();
+            if (parsed.positionals.size() >= most && !(syntax.repeats && most > 0)) {
+                return Error{"unexpected argument '" + argument + "'"};
+            }
             parsed.positionals.push_back(argument);
             continue;
         }
-        if (std::find(flags.begin(), flags.end(), argument) != flags.end()) {
-            parsed.options.emplace_back(argument, "");
+        const std::size_t equals = argument.starts_with("--") ? argument.find('=') : std::string::npos;
+        const std::string name = argument.substr(0, equals);
+        if (listed(syntax.flags, name)) {
+            if (equals != std::string::npos) return Error{"option '" + name + "' takes no value"};
+            parsed.options.emplace_back(name, "");
             continue;
         }
-        if (std::find(valued.begin(), valued.end(), argument) == valued.end()) {
-            return Error{"unknown option '" + argument + "'"};
+        if (!listed(syntax.valued, name)) return Error{"unknown option '" + name + "'"};
+        if (equals != std::string::npos) {
+            parsed.options.emplace_back(name, argument.substr(equals + 1));
+            continue;
         }
-        if (i + 1 >= arguments.size()) return Error{"option '" + argument + "' needs a value"};
-        parsed.options.emplace_back(argument, arguments[++i]);
+        if (i + 1 >= arguments.size()) return Error{"option '" + name + "' needs a value"};
+        parsed.options.emplace_back(name, arguments[++i]);
+    }
+    if (parsed.positionals.size() < syntax.positionals.size()) {
+        return Error{"missing argument " + std::string(syntax.positionals[parsed.positionals.size()])};
     }
     return parsed;
+}
+
+}  // namespace
+
+CommandLine readCommandLine(const CommandSyntax& syntax, const std::vector<std::string>& arguments) {
+    // A call for help wins over any mistake beside it: the usage is what its author needs then.
+    const auto help = [](const std::string& argument) { return argument == "--help" || argument == "-h"; };
+    if (std::any_of(arguments.begin(), arguments.end(), help)) {
+        std::fwrite(syntax.usage.data(), 1, syntax.usage.size(), stdout);
+        return {std::nullopt, 0};
+    }
+    Result<ParsedArguments> split = splitArguments(syntax, arguments);
+    if (!split) return {std::nullopt, usageMistake(syntax, split.error())};
+    return {std::move(split).value(), 0};
+}
+
+int usageMistake(const CommandSyntax& syntax, const std::string& what) {
+    const std::string name(syntax.name);
+    const std::string_view synopsis = syntax.usage.substr(0, syntax.usage.find('\n'));
+    std::fprintf(stderr, "glint %s: %s\n%.*s\nglint %s --help says more\n", name.c_str(), what.c_str(),
+                 static_cast<int>(synopsis.size()), synopsis.data(), name.c_str());
+    return 2;
 }
 
 Result<PixelSize> parseSize(std::string_view text) {
@@ -95,6 +135,7 @@ Result<SnapshotRequest> sceneRequest(const ParsedArguments& args) {
     request.environment = args.option("--env");
     for (const auto& [name, value] : args.options) {
         if (name == "--action") request.actions.push_back(value);
+        if (name == "--data") request.data.push_back(value);
     }
     if (const auto size = args.option("--size")) {
         Result<PixelSize> parsedSize = parseSize(*size);

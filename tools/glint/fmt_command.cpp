@@ -4,34 +4,37 @@
 #include "markup/include_expander.h"
 #include "markup/markup_formatter.h"
 
+#include "command_line.h"
 #include "commands.h"
 
 #include <cstdio>
 #include <fstream>
 
 namespace glint::cli {
+namespace {
+
+const CommandSyntax kFmt{
+    .name = "fmt",
+    .usage = "usage: glint fmt [--write | --check] UI.xml...\n"
+             "  print each UI file in canonical form\n"
+             "  --write  rewrite the files in place instead\n"
+             "  --check  print nothing; fail when a file is not canonical\n",
+    .valued = {},
+    .flags = {"--write", "--check"},
+    .positionals = {"UI.xml"},
+    .repeats = true,
+};
+
+}  // namespace
 
 int fmtCommand(const std::vector<std::string>& arguments) {
-    bool write = false, check = false;
-    std::vector<std::string> paths;
-    for (const std::string& argument : arguments) {
-        if (argument == "--write") {
-            write = true;
-        } else if (argument == "--check") {
-            check = true;
-        } else if (argument.starts_with("-")) {
-            std::fprintf(stderr, "glint fmt: unknown option '%s'\n", argument.c_str());
-            return 2;
-        } else {
-            paths.push_back(argument);
-        }
-    }
-    if (paths.empty() || (write && check)) {
-        std::fputs("usage: glint fmt [--write | --check] UI.xml...\n", stderr);
-        return 2;
-    }
+    const CommandLine line = readCommandLine(kFmt, arguments);
+    if (!line.arguments) return line.exitStatus;
+    const bool write = line.arguments->option("--write").has_value();
+    const bool check = line.arguments->option("--check").has_value();
+    if (write && check) return usageMistake(kFmt, "--write and --check are alternatives; give one");
     int failures = 0;
-    for (const std::string& path : paths) {
+    for (const std::string& path : line.arguments->positionals) {
         std::optional<std::string> text = markup::readFileFromDisk(path);
         if (!text) {
             std::fprintf(stderr, "%s: error: cannot open UI file\n", path.c_str());

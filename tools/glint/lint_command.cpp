@@ -3,6 +3,7 @@
 // Exit 0 when clean, 1 when any file has errors (or warnings, with --werror), 2 for a usage mistake.
 #include <glint/Diagnostic.h>
 
+#include "command_line.h"
 #include "commands.h"
 #include "markup/include_expander.h"
 #include "markup/ui_compiler.h"
@@ -12,26 +13,27 @@
 #include <optional>
 
 namespace glint::cli {
+namespace {
+
+const CommandSyntax kLint{
+    .name = "lint",
+    .usage = "usage: glint lint [--werror] UI.xml...\n"
+             "  check UI files as the runtime loads them and print their diagnostics\n"
+             "  --werror  fail on warnings too\n",
+    .valued = {},
+    .flags = {"--werror"},
+    .positionals = {"UI.xml"},
+    .repeats = true,
+};
+
+}  // namespace
 
 int lintCommand(const std::vector<std::string>& arguments) {
-    bool warningsAreErrors = false;
-    std::vector<std::string> paths;
-    for (const std::string& argument : arguments) {
-        if (argument == "--werror") {
-            warningsAreErrors = true;
-        } else if (argument.starts_with("-")) {
-            std::fprintf(stderr, "glint lint: unknown option '%s'\n", argument.c_str());
-            return 2;
-        } else {
-            paths.push_back(argument);
-        }
-    }
-    if (paths.empty()) {
-        std::fputs("usage: glint lint [--werror] UI.xml...\n", stderr);
-        return 2;
-    }
+    const CommandLine line = readCommandLine(kLint, arguments);
+    if (!line.arguments) return line.exitStatus;
+    const bool warningsAreErrors = line.arguments->option("--werror").has_value();
     int failures = 0;
-    for (const std::string& path : paths) {
+    for (const std::string& path : line.arguments->positionals) {
         std::vector<Diagnostic> diagnostics;
         if (std::optional<std::string> text = markup::readFileFromDisk(path)) {
             markup::compileUi(path, std::move(*text), markup::readFileFromDisk, {}, diagnostics,

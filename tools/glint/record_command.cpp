@@ -8,26 +8,32 @@
 #include <cstdlib>
 
 namespace glint::cli {
+namespace {
+
+const CommandSyntax kRecord{
+    .name = "record",
+    .usage = "usage: glint record SOURCE -o DIR [options]\n"
+             "  record camera frames (frames:DIR) from a camera source\n"
+             "  --count N       how many captures, 1..100000 (default 1)\n"
+             "  --profile FILE  the camera response profile to record with the frames\n",
+    .valued = {"-o", "--output", "--count", "--profile"},
+    .positionals = {"SOURCE"},
+};
+
+}  // namespace
 
 int recordCommand(const std::vector<std::string>& arguments) {
-    Result<ParsedArguments> parsed = parseArguments(arguments, {"-o", "--output", "--count", "--profile"});
-    if (!parsed) {
-        std::fprintf(stderr, "glint record: %s\n", parsed.error().c_str());
-        return 2;
-    }
-    const ParsedArguments& args = parsed.value();
+    const CommandLine line = readCommandLine(kRecord, arguments);
+    if (!line.arguments) return line.exitStatus;
+    const ParsedArguments& args = *line.arguments;
     const std::optional<std::string> output = args.option("-o") ? args.option("-o") : args.option("--output");
-    if (args.positionals.size() != 1 || !output) {
-        std::fputs("usage: glint record SOURCE -o DIR [--count N] [--profile FILE]\n", stderr);
-        return 2;
-    }
+    if (!output) return usageMistake(kRecord, "missing option -o DIR");
     int count = 1;
     if (const auto text = args.option("--count")) {
         char* end = nullptr;
         const long value = std::strtol(text->c_str(), &end, 10);
-        if (*end != '\0' || value < 1 || value > 100000) {
-            std::fprintf(stderr, "glint record: --count %s is not a number in 1..100000\n", text->c_str());
-            return 2;
+        if (text->empty() || *end != '\0' || value < 1 || value > 100000) {
+            return usageMistake(kRecord, "--count '" + *text + "' is not a number in 1..100000");
         }
         count = static_cast<int>(value);
     }

@@ -9,65 +9,68 @@
 #include <cstdlib>
 
 namespace glint::cli {
+namespace {
+
+const CommandSyntax kSnap{
+    .name = "snap",
+    .usage = "usage: glint snap UI.xml -o OUT.png [options]\n"
+             "  render one frame headless and write an 8-bit sRGB PNG\n"
+             "  --size WxH                 the window in UI units (default: the size <ui> declares)\n"
+             "  --scale RATIO              the device pixel ratio, 0.25..8: the image is WxH times RATIO pixels\n"
+             "  --env SOURCE               the environment instead of the <lighting> source\n"
+             "  --orientation Y,P,R        the device's orientation, in degrees\n"
+             "  --orientation-source SPEC  the orientation an orientation source gives at --time\n"
+             "  --data PATH=VALUE          set declared data, typed as declared, before the actions (repeatable)\n"
+             "  --action A                 what a user did before the frame, in order (repeatable): hover:ID,\n"
+             "                             press:ID, focus:ID, set:ID.PROPERTY=VALUE, scroll:ID=DX,DY (wheel\n"
+             "                             pixels), drag:ID=DX,DY,SECONDS (a flick)\n"
+             "  --time SECONDS             the frame that many seconds after the data and the actions, with\n"
+             "                             transitions part way (default: every transition finished)\n"
+             "  --inspector                draw the lighting maps over the frame and name them\n",
+    .valued = {"-o", "--output", "--size", "--scale", "--env", "--orientation", "--orientation-source", "--data",
+               "--action", "--time"},
+    .flags = {"--inspector"},
+    .positionals = {"UI.xml"},
+};
+
+}  // namespace
 
 int snapCommand(const std::vector<std::string>& arguments) {
-    Result<ParsedArguments> parsed =
-        parseArguments(arguments, {"-o", "--output", "--size", "--scale", "--env", "--orientation", "--action",
-                                   "--orientation-source", "--time"},
-                       {"--inspector"});
-    if (!parsed) {
-        std::fprintf(stderr, "glint snap: %s\n", parsed.error().c_str());
-        return 2;
-    }
-    const ParsedArguments& args = parsed.value();
+    const CommandLine line = readCommandLine(kSnap, arguments);
+    if (!line.arguments) return line.exitStatus;
+    const ParsedArguments& args = *line.arguments;
     const std::optional<std::string> output = args.option("-o") ? args.option("-o") : args.option("--output");
-    if (args.positionals.size() != 1 || !output) {
-        std::fputs("usage: glint snap UI.xml -o OUT.png [--size WxH] [--scale RATIO] [--env SOURCE] [--orientation Y,P,R]\n"
-                   "       [--action A] [--orientation-source SPEC [--time SECONDS]] [--inspector]\n",
-                   stderr);
-        return 2;
-    }
+    if (!output) return usageMistake(kSnap, "missing option -o OUT.png");
 
     Result<SnapshotRequest> read = sceneRequest(args);
-    if (!read) {
-        std::fprintf(stderr, "glint snap: %s\n", read.error().c_str());
-        return 2;
-    }
+    if (!read) return usageMistake(kSnap, read.error());
     SnapshotRequest request = std::move(read).value();
     request.inspector = args.option("--inspector").has_value();
     if (const auto orientation = args.option("--orientation")) {
         Result<YawPitchRollDegrees> angles = parseOrientation(*orientation);
-        if (!angles) {
-            std::fprintf(stderr, "glint snap: %s\n", angles.error().c_str());
-            return 2;
-        }
+        if (!angles) return usageMistake(kSnap, angles.error());
         request.orientation = angles.value();
+    }
+    if (const auto time = args.option("--time")) {
+        char* end = nullptr;
+        const double seconds = std::strtod(time->c_str(), &end);
+        if (time->empty() || *end != '\0' || !std::isfinite(seconds) || seconds < 0.0) {
+            return usageMistake(kSnap, "--time '" + *time + "' is not a number of seconds from 0");
+        }
+        request.time = seconds;
     }
     if (const auto spec = args.option("--orientation-source")) {
         if (args.option("--orientation")) {
-            std::fputs("glint snap: --orientation and --orientation-source are alternatives; give one\n", stderr);
-            return 2;
-        }
-        double seconds = 0.0;
-        if (const auto time = args.option("--time")) {
-            char* end = nullptr;
-            seconds = std::strtod(time->c_str(), &end);
-            if (time->empty() || *end != '\0' || !std::isfinite(seconds)) {
-                std::fprintf(stderr, "glint snap: --time '%s' is not a number of seconds\n", time->c_str());
-                return 2;
-            }
+            return usageMistake(kSnap, "--orientation and --orientation-source are alternatives; give one");
         }
         Result<std::unique_ptr<OrientationSource>> source = openOrientationSource(*spec);
         Result<Orientation> sampled =
-            source ? source.value()->sample(seconds) : Result<Orientation>(source.failure());
+            source ? source.value()->sample(request.time.value_or(0.0)) : Result<Orientation>(source.failure());
         if (!sampled) {
             std::fprintf(stderr, "glint snap: --orientation-source: %s\n", sampled.error().c_str());
             return 1;
         }
         request.orientation = yawPitchRollFromOrientation(sampled.value());
-    } else if (args.option("--time")) {
-        std::fputs("glint snap: --time needs --orientation-source\n", stderr);
-        return 2;
     }
 
     const SnapshotResult result = renderSnapshot(request);

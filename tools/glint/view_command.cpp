@@ -13,17 +13,27 @@
 #include <cstdlib>
 
 namespace glint::cli {
+namespace {
+
+const CommandSyntax kView{
+    .name = "view",
+    .usage = "usage: glint view UI.xml [options]\n"
+             "  open the UI in a window, rendered live, and reload it when the file changes\n"
+             "  --env SOURCE               the environment instead of the <lighting> source\n"
+             "  --size WxH                 the window in UI units (default: the size <ui> declares)\n"
+             "  --orientation-source SPEC  the device's orientation from a source, sampled each frame\n"
+             "  --frames N                 close after N frames\n"
+             "  --screenshot-prefix PATH   where the screenshot key writes its PNGs\n",
+    .valued = {"--env", "--size", "--orientation-source", "--frames", "--screenshot-prefix"},
+    .positionals = {"UI.xml"},
+};
+
+}  // namespace
 
 int viewCommand(const std::vector<std::string>& arguments) {
-    Result<ParsedArguments> parsed =
-        parseArguments(arguments, {"--env", "--size", "--orientation-source", "--frames", "--screenshot-prefix"});
-    if (!parsed || parsed.value().positionals.size() != 1) {
-        if (!parsed) std::fprintf(stderr, "glint view: %s\n", parsed.error().c_str());
-        std::fputs("usage: glint view UI.xml [--env SOURCE] [--size WxH] [--orientation-source SPEC] [--frames N]\n"
-                   "                      [--screenshot-prefix PATH]\n", stderr);
-        return 2;
-    }
-    const ParsedArguments& args = parsed.value();
+    const CommandLine line = readCommandLine(kView, arguments);
+    if (!line.arguments) return line.exitStatus;
+    const ParsedArguments& args = *line.arguments;
     UiLoadResult loaded = Ui::loadFile(args.positionals.front());
     for (const Diagnostic& diagnostic : loaded.diagnostics) std::fputs(formatDiagnostic(diagnostic).c_str(), stderr);
     if (!loaded.ui) return 1;
@@ -32,10 +42,7 @@ int viewCommand(const std::vector<std::string>& arguments) {
     PixelSize size = ui.declaredSize();
     if (const auto sizeText = args.option("--size")) {
         Result<PixelSize> parsedSize = parseSize(*sizeText);
-        if (!parsedSize) {
-            std::fprintf(stderr, "glint view: %s\n", parsedSize.error().c_str());
-            return 2;
-        }
+        if (!parsedSize) return usageMistake(kView, parsedSize.error());
         size = parsedSize.value();
     }
     const std::optional<std::string> environment = args.option("--env");

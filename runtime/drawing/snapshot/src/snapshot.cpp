@@ -1,6 +1,7 @@
 #include "snapshot/snapshot.h"
 
 #include "lighting/map_preview.h"
+#include "widgets/data_model.h"
 
 #include <algorithm>
 #include <cmath>
@@ -62,8 +63,9 @@ Result<bool> applyAction(Ui& ui, const std::string& action) {
         return ui.setProperty(target.substr(0, dot), target.substr(dot + 1, equals - dot - 1), target.substr(equals + 1));
     }
     if (verb == "focus") {
+        if (Result<UiRect> known = ui.frameOf(target); !known) return Error{known.error()};
         for (int step = 0; step < 1000 && ui.focusedId() != target; ++step) ui.handleKey(NavigationKey::Tab);
-        if (ui.focusedId() != target) return Error{"no focusable widget with id '" + target + "'"};
+        if (ui.focusedId() != target) return Error{"widget '" + target + "' takes no keyboard focus"};
         return true;
     }
     if (verb == "hover") return ui.hover(target);
@@ -85,6 +87,23 @@ Result<bool> applyAction(Ui& ui, const std::string& action) {
     return Error{"unknown action '" + verb + "' (hover, press, focus, set, scroll, drag)"};
 }
 
+// "PATH=VALUE": the value read as the type `path` is declared with.
+Result<bool> applyData(Ui& ui, const std::string& assignment) {
+    const std::size_t equals = assignment.find('=');
+    if (equals == std::string::npos) return Error{"--data '" + assignment + "' is not PATH=VALUE"};
+    const std::string path = assignment.substr(0, equals), text = assignment.substr(equals + 1);
+    const Result<UiDataValue> declared = ui.data(path);
+    if (!declared) return Error{"--data '" + assignment + "': " + declared.error()};
+    const DataType type = typeOf(declared.value());
+    std::optional<UiDataValue> value = parseDataValue(type, text);
+    if (!value) {
+        const std::string typeName(dataTypeName(type));
+        return Error{"--data '" + assignment + "': '" + text + "' is not a " + typeName + " ('" + path +
+                     "' is declared a " + typeName + ")"};
+    }
+    return ui.setData(path, std::move(*value));
+}
+
 }  // namespace
 
 HeadlessScene openHeadlessScene(const SnapshotRequest& request) {
@@ -99,13 +118,19 @@ HeadlessScene openHeadlessScene(const SnapshotRequest& request) {
     };
     const PixelSize size{pixels(uiSize.width), pixels(uiSize.height)};
     ui.layout(size, request.scale);
+    for (const std::string& assignment : request.data) {
+        if (Result<bool> applied = applyData(ui, assignment); !applied) {
+            scene.error = applied.error();
+            return scene;
+        }
+    }
     for (const std::string& action : request.actions) {
         if (Result<bool> applied = applyAction(ui, action); !applied) {
             scene.error = applied.error();
             return scene;
         }
     }
-    ui.update(60.0);  // every transition finished
+    ui.update(request.time.value_or(60.0));  // without a time, every transition finished
 
     Result<std::unique_ptr<Lighting>> lighting = Lighting::Builder::from(ui.lighting())
                                                      .source(request.environment.value_or(ui.lighting().source))

@@ -23,12 +23,16 @@ struct SnapshotRequest {
     float scale = 1.0f;
     std::optional<std::string> environment; // default: the <lighting source> of the UI
     YawPitchRollDegrees orientation;
+    // Declared data set before the actions, in order: "PATH=VALUE", the value read as the path's declared type.
+    std::vector<std::string> data;
     // What a user did before the frame, in order: "hover:ID", "press:ID" (held down), "focus:ID" (by Tab),
     // "set:ID.PROPERTY=VALUE", "scroll:ID=DX,DY" (a wheel at the centre of scroll view ID moving its content by
     // DX, DY pixels: scroll:tracks=0,-240 scrolls it up by 240) or "drag:ID=DX,DY,SECONDS" (a pointer pressed at
-    // the centre of ID, moved by DX, DY over SECONDS in frames of 1/60 s, and let go: a flick). Transitions and
-    // flicks are run to their end before the frame is drawn.
+    // the centre of ID, moved by DX, DY over SECONDS in frames of 1/60 s, and let go: a flick).
     std::vector<std::string> actions;
+    // How long after the data and the actions the frame is drawn, in seconds; none runs every transition and
+    // flick to its end.
+    std::optional<double> time;
     // Draw the lighting maps over the frame's bottom-left corner and name them at its top-left, as the
     // viewer's inspector does.
     bool inspector = false;
