@@ -1,5 +1,6 @@
 #pragma once
 // A loaded UI: the widget tree built from a markup file, and what its <lighting> element asks for.
+#include <glint/Clipboard.h>
 #include <glint/DataValue.h>
 #include <glint/Diagnostic.h>
 #include <glint/EnvironmentMaps.h>
@@ -174,6 +175,20 @@ public:
     // Feeds input; true when it changed something (a state, a value, the focus) or called a handler.
     bool handlePointer(const PointerEvent& event);
     bool handleKey(NavigationKey key);
+    // A named key with its modifiers (Input.h): the focused text field edits with it (arrows, Home, End, Backspace,
+    // Delete, Enter, Control+A, C, X, V); otherwise it navigates as the NavigationKey it stands for (Tab, Shift+Tab,
+    // Enter and Space activate, the arrows, Page Up and Down, Home and End). False when it did nothing.
+    bool handleKey(const KeyEvent& event);
+    // Text as typed, UTF-8 (one character or an input method's whole commit): the focused text field inserts it at
+    // its caret. Apart from handleKey, so that a key's text comes from the keyboard layout and the input method,
+    // not from the key's name. False when no editable text field has the focus or nothing was inserted.
+    bool handleText(std::string_view utf8);
+    // Whether the focused widget takes text (an editable text field): a window should then send it text rather
+    // than read letter keys as its own shortcuts, as Dear ImGui's WantTextInput says.
+    bool wantsText() const;
+    // Where text fields cut and copy to and paste from; the Ui's own in-memory clipboard until given one, and again
+    // when given null. A window backend offers the system's (WindowBackend::clipboard). reload() keeps it.
+    void setClipboard(std::shared_ptr<Clipboard> clipboard);
     // The wheel or trackpad: moves the content of the innermost scroll view under the pointer that scrolls along
     // the delta; true when it moved.
     bool handleWheel(const WheelEvent& event);
@@ -197,6 +212,10 @@ public:
     // (WheelEvent: dy < 0 scrolls the content up). Fails, naming the widget, for an unknown id, a widget that is
     // no scroll view, or when a wheel there would reach another scroll view or none.
     Result<bool> scroll(const std::string& id, float dx, float dy);
+    // Presses `key` with widget `id` focused, giving the focus first as Tab would (when it is not the focused
+    // widget already), then sends the key through handleKey. Fails, naming the widget, for an unknown id or one
+    // that takes no focus.
+    Result<bool> pressKey(const std::string& id, const KeyEvent& key);
     // The id of the focused widget, or empty.
     std::string focusedId() const;
 

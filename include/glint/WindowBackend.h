@@ -1,27 +1,28 @@
 #pragma once
 // A desktop window (GLFW) with an OpenGL ES 3 context, for the viewer and for apps that let Glint own the window.
+#include <glint/Clipboard.h>
 #include <glint/Export.h>
 #include <glint/Input.h>
 #include <glint/RenderBackend.h>
 
+#include <memory>
+#include <string>
+#include <variant>
 #include <vector>
 
 namespace glint {
-
-// Keys the window reports beyond text entry: navigation, and the viewer's commands.
-enum class WindowKey {
-    Tab, ShiftTab, Enter, Space, Left, Right, Up, Down, PageUp, PageDown, Home, End, Escape, Screenshot, Inspector
-};
 
 // Pixels of content motion per notch of a mouse wheel (GLFW reports notches; trackpads report fractions of one).
 inline constexpr float kWheelPixelsPerStep = 48.0f;
 
 // What happened in the window since the last pollEvents: pointer events in window pixels (the framebuffer's when
-// they differ, as on HiDPI screens), keys, and the drag of the secondary button that turns the device.
+// they differ, as on HiDPI screens), keys, text, and the drag of the secondary button that turns the device.
 struct WindowInput {
     std::vector<PointerEvent> pointer;
     std::vector<WheelEvent> wheel;  // at the pointer, kWheelPixelsPerStep per notch
-    std::vector<WindowKey> keys;
+    // Each press and each repeat of a held key (for Ui::handleKey) and the text typed (UTF-8, for Ui::handleText),
+    // in the order they came: a key's press comes before the text it types.
+    std::vector<std::variant<KeyEvent, std::string>> keyboard;
     float orbitDx = 0.0f;  // pixels dragged with the right button held
     float orbitDy = 0.0f;
     bool exposed = false;  // the window system lost the window's content (uncovered, restored): draw again
@@ -36,6 +37,8 @@ public:
     // The input gathered by the last pollEvents.
     virtual const WindowInput& input() const = 0;
     virtual void setTitle(const std::string& title) = 0;
+    // The system clipboard, for Ui::setClipboard; it reaches the system only while this backend lives.
+    virtual std::shared_ptr<Clipboard> clipboard() = 0;
 };
 
 // Fails with a message when no display is available (for example, no DISPLAY or WAYLAND_DISPLAY).

@@ -1,7 +1,7 @@
 # The embedding API (embed_api_tests) and the installed package used from outside the tree (embed_package).
 # The API tests use the public headers only and link libglint.so, so each declaration they reach must be
 # exported (GLINT_API).
-glint_add_test(embed_api_tests SOURCES api_test.cpp input_test.cpp image_test.cpp custom_widget_test.cpp context_loss_test.cpp
+glint_add_test(embed_api_tests SOURCES api_test.cpp input_test.cpp keyboard_test.cpp image_test.cpp custom_widget_test.cpp context_loss_test.cpp
   result_test.cpp
   LIBS glint_shared PkgConfig::EGL PkgConfig::GLESV2 LABELS embed)
 

@@ -58,6 +58,7 @@ int runViewer(Ui& ui, std::unique_ptr<Lighting> lighting, WindowBackend& window,
     int framesSinceStats = 0;
     double framesPerSecond = 0.0;
     bool drewLast = true;
+    ui.setClipboard(window.clipboard());
 
     // Frames are drawn only when they would change (Renderer::renderIfChanged): an idle UI costs no GPU time.
     for (int frame = 0; window.pollEvents(drewLast ? 0.0 : kIdleWaitSeconds) && (options.maxFrames == 0 || frame < options.maxFrames);
@@ -100,37 +101,31 @@ int runViewer(Ui& ui, std::unique_ptr<Lighting> lighting, WindowBackend& window,
         for (const WheelEvent& event : input.wheel) ui.handleWheel(event);
         angles.yaw -= input.orbitDx * kDegreesPerDragPixel;
         angles.pitch -= input.orbitDy * kDegreesPerDragPixel;
-        for (WindowKey key : input.keys) {
-            switch (key) {
-                case WindowKey::Tab: ui.handleKey(NavigationKey::Tab); break;
-                case WindowKey::ShiftTab: ui.handleKey(NavigationKey::ShiftTab); break;
-                case WindowKey::Enter:
-                case WindowKey::Space: ui.handleKey(NavigationKey::Activate); break;
-                // Arrows step a focused slider or scroll the focused scroll view; with nothing focused they turn
-                // the device.
-                case WindowKey::Left:
-                    if (!ui.handleKey(NavigationKey::Left)) angles.yaw += kDegreesPerArrowKey;
-                    break;
-                case WindowKey::Right:
-                    if (!ui.handleKey(NavigationKey::Right)) angles.yaw -= kDegreesPerArrowKey;
-                    break;
-                case WindowKey::Up:
-                    if (!ui.handleKey(NavigationKey::Up)) angles.pitch += kDegreesPerArrowKey;
-                    break;
-                case WindowKey::Down:
-                    if (!ui.handleKey(NavigationKey::Down)) angles.pitch -= kDegreesPerArrowKey;
-                    break;
-                case WindowKey::PageUp: ui.handleKey(NavigationKey::PageUp); break;
-                case WindowKey::PageDown: ui.handleKey(NavigationKey::PageDown); break;
-                case WindowKey::Home: ui.handleKey(NavigationKey::Home); break;
-                case WindowKey::End: ui.handleKey(NavigationKey::End); break;
-                case WindowKey::Inspector:
+        for (const auto& keyboard : input.keyboard) {
+            if (const std::string* text = std::get_if<std::string>(&keyboard)) {
+                ui.handleText(*text);
+                continue;
+            }
+            const KeyEvent& key = std::get<KeyEvent>(keyboard);
+            // Escape leaves; S and I are the viewer's own only while no text field takes the letters.
+            if (key.key == Key::Escape) return 0;
+            const bool typing = ui.wantsText();
+            if (ui.handleKey(key)) continue;
+            if (key.modifiers != KeyModifiers::None || typing) continue;
+            switch (key.key) {
+                // Arrows step a focused slider or scroll the focused scroll view; when the UI takes none they
+                // turn the device.
+                case Key::Left: angles.yaw += kDegreesPerArrowKey; break;
+                case Key::Right: angles.yaw -= kDegreesPerArrowKey; break;
+                case Key::Up: angles.pitch += kDegreesPerArrowKey; break;
+                case Key::Down: angles.pitch -= kDegreesPerArrowKey; break;
+                case Key::I:
                     inspector = !inspector;
                     if (!inspector) renderer.setOverlayImage({});
                     previewedGeneration = 0;
                     break;
-                case WindowKey::Screenshot: screenshot = true; break;
-                case WindowKey::Escape: return 0;
+                case Key::S: screenshot = true; break;
+                default: break;
             }
         }
         const std::optional<Orientation> sensed = options.orientationSource ? options.orientationSource(seconds)

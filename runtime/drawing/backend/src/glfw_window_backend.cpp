@@ -20,6 +20,37 @@ std::string lastGlfwError() {
     return description ? description : "unknown GLFW error";
 }
 
+// GLFW reports typed text a code point at a time.
+void appendUtf8(std::string& text, unsigned codepoint) {
+    if (codepoint < 0x80) {
+        text += static_cast<char>(codepoint);
+    } else if (codepoint < 0x800) {
+        text += static_cast<char>(0xC0 | (codepoint >> 6));
+        text += static_cast<char>(0x80 | (codepoint & 0x3F));
+    } else if (codepoint < 0x10000) {
+        text += static_cast<char>(0xE0 | (codepoint >> 12));
+        text += static_cast<char>(0x80 | ((codepoint >> 6) & 0x3F));
+        text += static_cast<char>(0x80 | (codepoint & 0x3F));
+    } else if (codepoint < 0x110000) {
+        text += static_cast<char>(0xF0 | (codepoint >> 18));
+        text += static_cast<char>(0x80 | ((codepoint >> 12) & 0x3F));
+        text += static_cast<char>(0x80 | ((codepoint >> 6) & 0x3F));
+        text += static_cast<char>(0x80 | (codepoint & 0x3F));
+    }
+}
+
+// The system clipboard through GLFW (the X11 selection or Wayland's data device); empty when it holds no text.
+// GLFW 3.3 takes no window for it (the argument is deprecated), so one outliving the window dangles nothing: after
+// glfwTerminate it reads empty and writes nowhere.
+class GlfwClipboard final : public Clipboard {
+public:
+    std::string text() const override {
+        const char* text = glfwGetClipboardString(nullptr);
+        return text ? text : "";
+    }
+    void setText(std::string_view utf8) override { glfwSetClipboardString(nullptr, std::string(utf8).c_str()); }
+};
+
 // The renderer draws into an offscreen RGBA8 framebuffer that present() copies to the window and swaps: a
 // window's back buffer is undefined after a swap, and the copy lets the renderer draw only what changed into a
 // frame that kept the last one (RenderBackend::keepsFramebuffer).
@@ -63,8 +94,16 @@ public:
         glfwSetWindowRefreshCallback(window_, [](GLFWwindow* w) { self(w).input_.exposed = true; });
         glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int mods) {
             if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
-            if (std::optional<WindowKey> mapped = mapKey(key, mods)) self(w).input_.keys.push_back(*mapped);
+            if (std::optional<Key> mapped = mapKey(key)) {
+                self(w).input_.keyboard.emplace_back(KeyEvent{*mapped, modifiersOf(mods)});
+            }
         });
+        glfwSetCharCallback(window_, [](GLFWwindow* w, unsigned codepoint) {
+            auto& keyboard = self(w).input_.keyboard;
+            if (keyboard.empty() || !std::holds_alternative<std::string>(keyboard.back())) keyboard.emplace_back(std::string());
+            appendUtf8(std::get<std::string>(keyboard.back()), codepoint);
+        });
+        clipboard_ = std::make_shared<GlfwClipboard>();
         const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
         description_ = std::string("GLFW window (") + (renderer ? renderer : "unknown renderer") + ")";
         return {};
@@ -120,30 +159,43 @@ public:
     }
     const WindowInput& input() const override { return input_; }
     void setTitle(const std::string& title) override { glfwSetWindowTitle(window_, title.c_str()); }
+    std::shared_ptr<Clipboard> clipboard() override { return clipboard_; }
 
 private:
     static GlfwWindowBackend& self(GLFWwindow* window) {
         return *static_cast<GlfwWindowBackend*>(glfwGetWindowUserPointer(window));
     }
 
-    static std::optional<WindowKey> mapKey(int key, int mods) {
+    // GLFW names keys by their place on a US layout; so does Key.
+    static std::optional<Key> mapKey(int key) {
+        if (key >= GLFW_KEY_A && key <= GLFW_KEY_Z) return static_cast<Key>(static_cast<int>(Key::A) + key - GLFW_KEY_A);
         switch (key) {
-            case GLFW_KEY_TAB: return (mods & GLFW_MOD_SHIFT) ? WindowKey::ShiftTab : WindowKey::Tab;
-            case GLFW_KEY_ENTER: return WindowKey::Enter;
-            case GLFW_KEY_SPACE: return WindowKey::Space;
-            case GLFW_KEY_LEFT: return WindowKey::Left;
-            case GLFW_KEY_RIGHT: return WindowKey::Right;
-            case GLFW_KEY_UP: return WindowKey::Up;
-            case GLFW_KEY_DOWN: return WindowKey::Down;
-            case GLFW_KEY_PAGE_UP: return WindowKey::PageUp;
-            case GLFW_KEY_PAGE_DOWN: return WindowKey::PageDown;
-            case GLFW_KEY_HOME: return WindowKey::Home;
-            case GLFW_KEY_END: return WindowKey::End;
-            case GLFW_KEY_ESCAPE: return WindowKey::Escape;
-            case GLFW_KEY_S: return WindowKey::Screenshot;
-            case GLFW_KEY_I: return WindowKey::Inspector;
+            case GLFW_KEY_TAB: return Key::Tab;
+            case GLFW_KEY_ENTER:
+            case GLFW_KEY_KP_ENTER: return Key::Enter;
+            case GLFW_KEY_SPACE: return Key::Space;
+            case GLFW_KEY_ESCAPE: return Key::Escape;
+            case GLFW_KEY_BACKSPACE: return Key::Backspace;
+            case GLFW_KEY_DELETE: return Key::Delete;
+            case GLFW_KEY_LEFT: return Key::Left;
+            case GLFW_KEY_RIGHT: return Key::Right;
+            case GLFW_KEY_UP: return Key::Up;
+            case GLFW_KEY_DOWN: return Key::Down;
+            case GLFW_KEY_HOME: return Key::Home;
+            case GLFW_KEY_END: return Key::End;
+            case GLFW_KEY_PAGE_UP: return Key::PageUp;
+            case GLFW_KEY_PAGE_DOWN: return Key::PageDown;
             default: return std::nullopt;
         }
+    }
+
+    static KeyModifiers modifiersOf(int mods) {
+        KeyModifiers held = KeyModifiers::None;
+        if (mods & GLFW_MOD_SHIFT) held = held | KeyModifiers::Shift;
+        if (mods & GLFW_MOD_CONTROL) held = held | KeyModifiers::Control;
+        if (mods & GLFW_MOD_ALT) held = held | KeyModifiers::Alt;
+        if (mods & GLFW_MOD_SUPER) held = held | KeyModifiers::Super;
+        return held;
     }
 
     // Window coordinates to framebuffer pixels, the space the UI is laid out in.
@@ -179,6 +231,7 @@ private:
     mutable GLuint frameFramebuffer_ = 0, frameColor_ = 0;  // the offscreen frame, see framebuffer()
     mutable PixelSize frameSize_;
     WindowInput input_;
+    std::shared_ptr<Clipboard> clipboard_;
     bool orbiting_ = false;
     float lastX_ = 0.0f, lastY_ = 0.0f;
     std::string description_;

@@ -219,6 +219,12 @@ bool Ui::handlePointer(const PointerEvent& event) {
     return pointAt(*tree_, toUiUnits(event, tree_->laidOut->transform));
 }
 bool Ui::handleKey(NavigationKey key) { return glint::handleKey(*tree_, key); }
+bool Ui::handleKey(const KeyEvent& event) { return glint::handleKey(*tree_, event); }
+bool Ui::handleText(std::string_view utf8) { return glint::handleText(*tree_, utf8); }
+bool Ui::wantsText() const { return glint::wantsText(*tree_); }
+void Ui::setClipboard(std::shared_ptr<Clipboard> clipboard) {
+    tree_->clipboard = clipboard ? std::move(clipboard) : std::make_shared<MemoryClipboard>();
+}
 bool Ui::handleWheel(const WheelEvent& event) {
     layOutIfNever(*tree_);
     return glint::handleWheel(*tree_, toUiUnits(event, tree_->laidOut->transform));
@@ -276,6 +282,15 @@ Result<bool> Ui::scroll(const std::string& id, float dx, float dy) {
         return Error{where + " reaches " + nameOf(*reached) + " instead"};
     }
     return glint::handleWheel(*tree_, {centre.x, centre.y, dx, dy});
+}
+
+Result<bool> Ui::pressKey(const std::string& id, const KeyEvent& key) {
+    layOutIfNever(*tree_);
+    Widget* widget = id.empty() ? nullptr : findById(tree_->root, id);
+    if (!widget) return Error{unknownId(tree_->root, id)};
+    if (!isFocusable(*tree_, *widget)) return Error{nameOf(*widget) + " takes no focus: it is hidden, disabled or no control"};
+    const bool focused = focusByKeyboard(*tree_, *widget);
+    return glint::handleKey(*tree_, key) || focused;
 }
 
 std::string Ui::focusedId() const { return tree_->input.focused ? tree_->input.focused->id : std::string(); }

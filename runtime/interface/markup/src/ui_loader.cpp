@@ -75,6 +75,7 @@ std::vector<Diagnostic> Ui::reload() {
     // the old tree's bindings let go of the model when it is destroyed.
     tree->behaviour.model = tree_->behaviour.model;
     tree->behaviour.handlers = tree_->behaviour.handlers;
+    tree->clipboard = tree_->clipboard;
     connectBindings(*tree);
     const std::optional<UiTree::LaidOut> laidOut = tree_->laidOut;
     tree_ = std::move(tree);

@@ -140,9 +140,48 @@ bool activate(UiTree& tree, Widget& widget) {
     return false;
 }
 
+// The navigation a key stands for when no text field takes it.
+std::optional<NavigationKey> navigationOf(const KeyEvent& event) {
+    const bool shift = holds(event.modifiers, KeyModifiers::Shift);
+    if (event.modifiers != KeyModifiers::None && !(event.key == Key::Tab && event.modifiers == KeyModifiers::Shift)) {
+        return std::nullopt;  // Control+Left and the like are a text field's, or the application's
+    }
+    switch (event.key) {
+        case Key::Tab: return shift ? NavigationKey::ShiftTab : NavigationKey::Tab;
+        case Key::Enter:
+        case Key::Space: return NavigationKey::Activate;
+        case Key::Left: return NavigationKey::Left;
+        case Key::Right: return NavigationKey::Right;
+        case Key::Up: return NavigationKey::Up;
+        case Key::Down: return NavigationKey::Down;
+        case Key::Home: return NavigationKey::Home;
+        case Key::End: return NavigationKey::End;
+        case Key::PageUp: return NavigationKey::PageUp;
+        case Key::PageDown: return NavigationKey::PageDown;
+        default: return std::nullopt;
+    }
+}
+
 }  // namespace
 
 Widget* hitTest(Widget& root, float x, float y) { return hitTestIn(root, x, y); }
+
+bool focusByKeyboard(UiTree& tree, Widget& widget) { return setFocused(tree, &widget, FocusOrigin::Keyboard); }
+
+bool isFocusable(UiTree& tree, const Widget& widget) {
+    std::vector<Widget*> controls;
+    collectControls(tree.root, controls);
+    return std::find(controls.begin(), controls.end(), &widget) != controls.end();
+}
+
+bool handleKey(UiTree& tree, const KeyEvent& event) {
+    const std::optional<NavigationKey> navigation = navigationOf(event);
+    return navigation && handleKey(tree, *navigation);
+}
+
+bool handleText(UiTree&, std::string_view) { return false; }
+
+bool wantsText(const UiTree&) { return false; }
 
 bool handlePointer(UiTree& tree, const PointerEvent& event) {
     InputState& input = tree.input;

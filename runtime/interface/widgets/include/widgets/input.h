@@ -47,5 +47,15 @@ Widget* hitTest(Widget& root, float x, float y);
 
 bool handlePointer(UiTree& tree, const PointerEvent& event);
 bool handleKey(UiTree& tree, NavigationKey key);
+// A named key: the focused text field's when it takes it, else the navigation key it stands for (Ui::handleKey).
+bool handleKey(UiTree& tree, const KeyEvent& event);
+// Text as typed, for the focused text field (Ui::handleText).
+bool handleText(UiTree& tree, std::string_view utf8);
+// Whether the focused widget takes text.
+bool wantsText(const UiTree& tree);
+// Gives `widget` the focus as the keyboard does (its ring shows); false when it had it already.
+bool focusByKeyboard(UiTree& tree, Widget& widget);
+// Whether Tab reaches `widget`: a visible, enabled control on a shown page.
+bool isFocusable(UiTree& tree, const Widget& widget);
 
 }  // namespace glint

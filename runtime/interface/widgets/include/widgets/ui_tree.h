@@ -2,6 +2,7 @@
 // What a loaded UI holds: the declared root size, the background, the lighting declaration and the widgets. Each
 // part of the runtime is handed the parts it uses (EventContext, StateContext, AnimationContext, BindingContext,
 // a TextMeasurer), which the tree gives (ui_tree.cpp).
+#include <glint/Clipboard.h>
 #include <glint/Ui.h>
 
 #include "widgets/input.h"
@@ -35,6 +36,8 @@ struct UiTree {
     UiBehaviour behaviour;  // materials, data, bindings, handlers, states and transitions
     InputState input;       // hover, press, focus and drag (runtime/interface/widgets/include/widgets/input.h)
     std::shared_ptr<const TextMeasurer> text = bundledTextMeasurer();  // what layout measures labels with
+    // Where a text field's cut and copy put text and its paste takes it (Ui::setClipboard); a reload keeps it.
+    std::shared_ptr<Clipboard> clipboard = std::make_shared<MemoryClipboard>();
     // The framebuffer and device pixel ratio Ui::layout last placed the widgets for, and the transform it chose;
     // none before the first.
     struct LaidOut {
