@@ -166,12 +166,17 @@ TEST(CommandLine, SnapDataIsTypedAsDeclared) {
 TEST(CommandLine, AnActionIdGetsADidYouMean) {
     const std::string ui = test::outputPath("cli/action-ids.xml");
     std::ofstream(ui) << "<ui width=\"120\" height=\"100\">\n  <scroll-view id=\"tracks\" height=\"100\">\n"
-                         "    <button id=\"play\" text=\"1\"/>\n  </scroll-view>\n</ui>\n";
+                         "    <button id=\"play\" text=\"1\"/>\n    <label id=\"title\" text=\"t\"/>\n  </scroll-view>\n</ui>\n";
     const std::string out = " -o " + test::outputPath("cli/never.png");
+    EXPECT_EQ(runGlint("snap " + ui + out + " --action scroll:trax=0,-10").output,
+              "glint snap: no widget with id 'trax'; did you mean 'tracks'?\n");
     EXPECT_EQ(runGlint("snap " + ui + out + " --action hover:paly").output,
               "glint snap: no widget with id 'paly'; did you mean 'play'?\n");
     EXPECT_EQ(runGlint("snap " + ui + out + " --action focus:plya").output,
               "glint snap: no widget with id 'plya'; did you mean 'play'?\n");
+    EXPECT_EQ(runGlint("snap " + ui + out + " --action focus:title").output,
+              "glint snap: widget 'title' takes no keyboard focus\n");
+    EXPECT_EQ(runGlint("snap " + ui + out + " --action press:zzz").output, "glint snap: no widget with id 'zzz'\n");
 }
 
 }  // namespace

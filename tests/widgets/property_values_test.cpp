@@ -50,5 +50,14 @@ TEST(PropertyValues, DidYouMeanSuggestsOnlyCloseNames) {
     EXPECT_EQ(didYouMean("buton", names, "<", ">"), "; did you mean <button>?");
 }
 
+// A word that starts as a name does may be a short form of it, further off than a slip of the finger.
+TEST(PropertyValues, DidYouMeanTakesAShortFormWithTheSameStart) {
+    constexpr std::array<std::string_view, 3> ids = {"tracks", "play", "volume"};
+    EXPECT_EQ(closestName("trax", ids), "tracks");  // 3 edits: too many for a 4-letter word without the start
+    EXPECT_EQ(closestName("vol", ids), "volume");
+    EXPECT_FALSE(closestName("trek", ids));         // 3 edits, and only "tr" in common
+    EXPECT_FALSE(closestName("tra-ck-list", ids));  // the same start, but half the name is too far
+}
+
 }  // namespace
 }  // namespace glint

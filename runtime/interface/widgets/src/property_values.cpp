@@ -4,6 +4,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace glint {
@@ -173,10 +174,15 @@ bool isName(std::string_view text) {
 
 std::optional<std::string> closestName(std::string_view word, std::span<const std::string_view> candidates) {
     std::optional<std::string> best;
-    std::size_t bestDistance = std::max<std::size_t>(2, word.size() / 3) + 1;
+    std::size_t bestDistance = std::numeric_limits<std::size_t>::max();
+    const std::size_t near = std::max<std::size_t>(2, word.size() / 3);
+    constexpr std::size_t kSharedStart = 3;
     for (std::string_view candidate : candidates) {
         const std::size_t distance = editDistance(word, candidate);
-        if (distance < bestDistance) {
+        // A word that starts as the candidate does may be further off, a short form of it ('trax' for 'tracks').
+        const bool sameStart = word.size() >= kSharedStart && candidate.starts_with(word.substr(0, kSharedStart));
+        const std::size_t limit = sameStart ? std::max(near, candidate.size() / 2) : near;
+        if (distance <= limit && distance < bestDistance) {
             bestDistance = distance;
             best = std::string(candidate);
         }
