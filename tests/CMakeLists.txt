@@ -33,7 +33,8 @@ endif()
 target_compile_definitions(markup_tests PRIVATE GLINT_XMLLINT="${XMLLINT}")
 glint_add_test(widgets_tests SOURCES widgets/layout_test.cpp widgets/property_values_test.cpp widgets/expression_test.cpp
   LIBS glint_widgets LABELS widgets)
-glint_add_test(input_tests SOURCES widgets/input_test.cpp widgets/custom_container_test.cpp widgets/scroll_view_test.cpp widgets/pages_test.cpp LIBS glint_markup glint_widgets LABELS widgets)
+glint_add_test(input_tests SOURCES widgets/input_test.cpp widgets/custom_container_test.cpp widgets/scroll_view_test.cpp widgets/pages_test.cpp
+  widgets/list_view_test.cpp LIBS glint_markup glint_widgets LABELS widgets)
 glint_add_test(render_tests
   SOURCES render/render_test.cpp render/shader_program_test.cpp render/shading_reference_test.cpp
     render/missing_assets_test.cpp render/headless_backend_test.cpp render/parallax_test.cpp render/text_relief_test.cpp

@@ -145,7 +145,7 @@ const DiagnosticCase kCases[] = {
      "    <state name=\"presed\" opacity=\"0.5\"/>\n"
      "  </button>\n"
      "</ui>",
-     "case.xml:3:18: error: invalid value 'presed' for 'name': expected one of hovered, focused, pressed, checked, disabled; did you mean 'pressed'?\n"
+     "case.xml:3:18: error: invalid value 'presed' for 'name': expected one of hovered, focused, pressed, checked, selected, disabled; did you mean 'pressed'?\n"
      "     <state name=\"presed\" opacity=\"0.5\"/>\n"
      "                  ^\n"},
     {"BadDataDefault",

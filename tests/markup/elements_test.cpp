@@ -19,8 +19,13 @@ TEST(Elements, EveryWidgetTakesIdMaterialVisibleEnabledOpacityClassAndOnClick) {
     for (std::string_view element : widgetElementNames()) {
         const std::string name(element);
         const std::string picture = name == "image" ? " src=\"" + kPicture + "\"" : "";
-        auto ui = loadClean("<ui><" + name + picture + " id=\"w\" class=\"a b\" material=\"gold\" visible=\"false\""
-                            " enabled=\"false\" opacity=\"0.5\" on-click=\"tapped\"/></ui>");
+        // A list view needs its list, a height and a template.
+        const bool list = name == "list-view";
+        const std::string data = list ? "<data><list name=\"l\"><field name=\"t\" type=\"text\"/></list></data>" : "";
+        const std::string required = list ? " model=\"{l}\" height=\"100\"" : "";
+        const std::string body = list ? "><label/></" + name + ">" : "/>";
+        auto ui = loadClean("<ui>" + data + "<" + name + picture + required + " id=\"w\" class=\"a b\" material=\"gold\""
+                            " visible=\"false\" enabled=\"false\" opacity=\"0.5\" on-click=\"tapped\"" + body + "</ui>");
         ASSERT_TRUE(ui) << name;
         const Widget& w = *UiInternals::tree(*ui).root.children.at(0);
         EXPECT_EQ(elementName(w.kind), element);

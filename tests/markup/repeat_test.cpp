@@ -286,5 +286,46 @@ TEST(Repeat, EveryMistakeIsReportedAtItsPlace) {
     EXPECT_EQ(messages, expected) << test::printed(result.diagnostics);
 }
 
+// A <list-view> takes its template and its model as a <repeat> does, and needs a height it does not take from its
+// content, in containers whose heights are not their content's either.
+TEST(ListViewMarkup, EveryMistakeIsReportedAtItsPlace) {
+    const UiLoadResult result = test::loadMarkup(R"(<ui>
+  <data>
+    <value name="count" type="number"/>
+    <list name="tracks"><field name="title" type="text"/></list>
+  </data>
+  <column>
+    <list-view model="{tracks}"><label text="{item.title}"/></list-view>
+    <list-view model="{tracks}" height="fill"><label text="{item.title}"/></list-view>
+    <list-view model="{count}" height="100"><label/></list-view>
+    <list-view model="{tracks}" height="100"/>
+    <list-view model="{tracks}" height="100"><label text="{item.titel}"/><label/></list-view>
+    <list-view height="100"><label/></list-view>
+    <repeat model="{tracks}"><list-view model="{tracks}" height="40"><label/></list-view></repeat>
+  </column>
+  <list-view model="{tracks}" height="50%"><label text="{item.title}"/></list-view>
+</ui>)");
+    EXPECT_FALSE(result.ui);
+    std::vector<std::string> messages;
+    for (const Diagnostic& d : result.diagnostics) {
+        messages.push_back(std::to_string(d.line) + ":" + std::to_string(d.column) + ": " + d.message);
+    }
+    const std::vector<std::string> expected = {
+        "7:5: <list-view> has no height: it shows as many rows as its height holds; give it height=\"N\", a "
+        "percentage or fill",
+        "8:5: <list-view> takes its height from a container whose height comes from its content: give the list view "
+        "a height in pixels, or the container one",
+        "9:23: 'count' is a value, not a list: <list-view> shows the rows of a <list> in <data>",
+        "10:5: <list-view> has no template: give it one widget, which each row of the list gets a copy of",
+        "11:60: the row has no field 'titel'; did you mean 'title'?",
+        "11:74: <list-view> takes one template, and this is a second: put the row's widgets in one <row>, <column> or "
+        "<stack>",
+        "12:5: missing required attribute 'model' on <list-view>",
+        "13:30: a <list-view> cannot be inside a <repeat>'s or another <list-view>'s template: put it beside the "
+        "repeat, or show the inner rows with a <repeat>",
+    };
+    EXPECT_EQ(messages, expected) << test::printed(result.diagnostics);
+}
+
 }  // namespace
 }  // namespace glint

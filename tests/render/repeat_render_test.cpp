@@ -18,19 +18,17 @@
 namespace glint {
 namespace {
 
-TEST(RepeatRender, EditsOfTheListRedrawnInPartGiveTheWholeFrame) {
+// Each change, made to two scenes of `file`: one redrawn by renderIfChanged, one drawn whole by render(); their
+// pixels must agree to the bit. `bounded`: the changes that must redraw under 15% of the frame.
+void expectPartsGiveTheWholeFrame(const char* file,
+                                  const std::vector<std::pair<std::string, std::function<void(Ui&)>>>& changes,
+                                  const std::function<bool(const std::string&)>& bounded) {
     SnapshotRequest request;
-    request.uiPath = test::sourcePath("tests/render/repeat_rows.xml");
+    request.uiPath = test::sourcePath(file);
     HeadlessScene partialScene = openHeadlessScene(request);
     HeadlessScene wholeScene = openHeadlessScene(request);
     ASSERT_TRUE(partialScene.ready() && wholeScene.ready()) << partialScene.error;
     ASSERT_TRUE(partialScene.renderer->renderIfChanged(*partialScene.ui, *partialScene.lighting));
-    const std::vector<std::pair<std::string, std::function<void(Ui&)>>> changes = {
-        {"row 2 lit", [](Ui& ui) { ASSERT_TRUE(ui.list("tracks").value().set(2, "lit", true)); }},
-        {"row 0 renamed", [](Ui& ui) { ASSERT_TRUE(ui.list("tracks").value().set(0, "title", std::string("Milestones"))); }},
-        {"row inserted at 1", [](Ui& ui) { ASSERT_TRUE(ui.list("tracks").value().insert(1, {{"title", "Flamenco"}})); }},
-        {"row 3 removed", [](Ui& ui) { ASSERT_TRUE(ui.list("tracks").value().remove(3)); }},
-    };
     for (const auto& [name, change] : changes) {
         change(*partialScene.ui);
         change(*wholeScene.ui);
@@ -54,12 +52,40 @@ TEST(RepeatRender, EditsOfTheListRedrawnInPartGiveTheWholeFrame) {
         std::printf("%-18s redrawn over %5.1f%% of the frame; largest difference from the whole frame %d/255\n",
                     name.c_str(), 100.0f * share, worst);
         EXPECT_EQ(worst, 0) << name;
-        // A field of one row redraws that row: 3.6% and 4.9% of the frame when measured, bounded at 3 times that.
-        if (name.starts_with("row 2") || name.starts_with("row 0")) {
+        if (bounded(name)) {
             EXPECT_LT(share, 0.15f) << name;
         }
     }
 }
+
+TEST(RepeatRender, EditsOfTheListRedrawnInPartGiveTheWholeFrame) {
+    // A field of one row redraws that row: 3.6% and 4.9% of the frame when measured, bounded at 3 times that.
+    expectPartsGiveTheWholeFrame(
+        "tests/render/repeat_rows.xml",
+        {
+            {"row 2 lit", [](Ui& ui) { ASSERT_TRUE(ui.list("tracks").value().set(2, "lit", true)); }},
+            {"row 0 renamed", [](Ui& ui) { ASSERT_TRUE(ui.list("tracks").value().set(0, "title", std::string("Milestones"))); }},
+            {"row inserted at 1", [](Ui& ui) { ASSERT_TRUE(ui.list("tracks").value().insert(1, {{"title", "Flamenco"}})); }},
+            {"row 3 removed", [](Ui& ui) { ASSERT_TRUE(ui.list("tracks").value().remove(3)); }},
+        },
+        [](const std::string& name) { return name.starts_with("row 2") || name.starts_with("row 0"); });
+}
+
+// A <list-view>'s rows, recycled as it scrolls and rebound by edits and selection, give the whole frame to the bit.
+TEST(ListViewRender, ScrolledEditedAndSelectedRowsRedrawnInPartGiveTheWholeFrame) {
+    expectPartsGiveTheWholeFrame(
+        "tests/render/list_view_rows.xml",
+        {
+            {"row 2 lit", [](Ui& ui) { ASSERT_TRUE(ui.list("tracks").value().set(2, "lit", true)); }},
+            {"scrolled 100 px", [](Ui& ui) { ASSERT_TRUE(ui.scroll("tracks", 0.0f, -100.0f)); }},
+            {"row inserted at 3", [](Ui& ui) { ASSERT_TRUE(ui.list("tracks").value().insert(3, {{"title", "Flamenco"}})); }},
+            {"row 4 selected", [](Ui& ui) { ASSERT_TRUE(ui.setData("selected", 4.0)); }},
+            {"row 5 removed", [](Ui& ui) { ASSERT_TRUE(ui.list("tracks").value().remove(5)); }},
+            {"scrolled back", [](Ui& ui) { ASSERT_TRUE(ui.scroll("tracks", 0.0f, 400.0f)); }},
+        },
+        [](const std::string& name) { return name == "row 2 lit"; });
+}
+
 
 }  // namespace
 }  // namespace glint

@@ -7,6 +7,7 @@
 #include "widgets/events.h"
 #include "widgets/input.h"
 #include "widgets/layout.h"
+#include "widgets/list_view.h"
 #include "widgets/properties.h"
 #include "widgets/property_values.h"
 #include "widgets/scrolling.h"
@@ -147,6 +148,7 @@ namespace {
 void layOut(UiTree& tree, PixelSize size, float devicePixelRatio) {
     const ScaledArea scaled = scaledArea(tree.scalePolicy, tree.declaredSize, size, devicePixelRatio);
     glint::layout(tree.root, scaled.area, *tree.text);
+    layOutListViews(tree);  // now that each list view has its frame
     tree.laidOut = UiTree::LaidOut{size, devicePixelRatio, scaled.transform};
 }
 

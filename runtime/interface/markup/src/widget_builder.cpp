@@ -114,6 +114,7 @@ std::unique_ptr<Widget> WidgetBuilder::buildWidget(const MarkupNode& element, co
     std::vector<PropertySetting> own;
     std::vector<BindingRequest> bindings;
     for (const MarkupAttribute& a : element.attributes) {
+        if (kind == WidgetKind::ListView && a.name == "model") continue;  // the list, which buildListView reads
         auto read = reader.read(a, kind, element.name, PropertyPlace::Widget);
         if (!read) continue;
         if (auto* setting = std::get_if<PropertySetting>(&*read)) {
@@ -194,6 +195,7 @@ void WidgetBuilder::readChildren(const MarkupNode& element, Widget& widget, std:
                                  std::vector<const MarkupNode*>& transitions) {
     const PropertyReader reader{tree_.behaviour, sink_};
     bool reportedLeaf = false;
+    std::vector<const MarkupNode*> templates;  // a list view's
     for (const MarkupNode& child : element.children) {
         if (!child.isElement()) continue;
         if (child.name == "state") {
@@ -215,6 +217,10 @@ void WidgetBuilder::readChildren(const MarkupNode& element, Widget& widget, std:
             sink_.error(child.site, "<pages> holds only <page> elements, not <" + child.name + ">");
             continue;
         }
+        if (widget.kind == WidgetKind::ListView) {
+            templates.push_back(&child);
+            continue;
+        }
         if (!widget.isContainer()) {
             if (!reportedLeaf) sink_.error(child.site, "<" + element.name + "> cannot contain elements");
             reportedLeaf = true;
@@ -222,6 +228,7 @@ void WidgetBuilder::readChildren(const MarkupNode& element, Widget& widget, std:
         }
         buildChild(child, widget);
     }
+    if (widget.kind == WidgetKind::ListView) buildListView(element, widget, templates);
 }
 
 void WidgetBuilder::buildChild(const MarkupNode& element, Widget& parent) {
@@ -233,7 +240,7 @@ void WidgetBuilder::buildChild(const MarkupNode& element, Widget& parent) {
 }
 
 // The list a <repeat>'s model names, or none after reporting why (nothing more when its declaration was wrong).
-const ListDeclaration* WidgetBuilder::repeatedList(const MarkupAttribute& model) {
+const ListDeclaration* WidgetBuilder::repeatedList(const MarkupAttribute& model, std::string_view element) {
     const std::string_view value = model.value;
     const std::optional<std::string> path =
         value.size() > 2 && value.front() == '{' && value.back() == '}' && isDataPath(value.substr(1, value.size() - 2))
@@ -246,7 +253,8 @@ const ListDeclaration* WidgetBuilder::repeatedList(const MarkupAttribute& model)
     if (const auto list = lists_.find(*path); list != lists_.end()) return list->second;
     const ResolvedName declared = names_.resolve(*path);
     if (declared.type) {
-        sink_.error(model.valueSite, "'" + *path + "' is a value, not a list: <repeat> repeats the rows of a <list> in <data>");
+        sink_.error(model.valueSite, "'" + *path + "' is a value, not a list: <" + std::string(element) + "> " +
+                                         (element == "repeat" ? "repeats" : "shows") + " the rows of a <list> in <data>");
         return nullptr;
     }
     if (declared.problem.empty()) return nullptr;  // its declaration was reported
@@ -261,24 +269,53 @@ const ListDeclaration* WidgetBuilder::repeatedList(const MarkupAttribute& model)
 }
 
 // A <repeat> builds its one child once, as the template (RowTemplate) that each row of the list gets a copy of
-// when the tree runs (widgets/repeat.h). The template takes the keys, bindings and behaviours built for it out of
-// the tree, and the repeat is declared where its rows go: in `parent`, after the children built so far.
+// when the tree runs (widgets/repeat.h), and is declared where its rows go: in `parent`, after the children built
+// so far.
 void WidgetBuilder::buildRepeat(const MarkupNode& repeat, Widget& parent) {
     checkAttributes(repeat, sink_);
     checkNoText(repeat, sink_);
     const MarkupAttribute* model = requireAttribute(repeat, "model", sink_);
-    const ListDeclaration* list = model ? repeatedList(*model) : nullptr;
+    const ListDeclaration* list = model ? repeatedList(*model, "repeat") : nullptr;
     std::vector<const MarkupNode*> children;
     for (const MarkupNode& child : repeat.children) {
         if (child.isElement()) children.push_back(&child);
     }
-    if (children.empty()) {
-        sink_.error(repeat.site, "<repeat> has no template: give it one widget, which each row of the list gets a copy of");
+    std::shared_ptr<RowTemplate> row = buildTemplate(repeat, children, list);
+    if (!row) return;
+    RepeatDeclaration declaration{list->path, parent.key, parent.children.size(), std::move(row)};
+    (templates_.empty() ? tree_.repeats : templates_.back()->repeats).push_back(std::move(declaration));
+}
+
+// A <list-view>'s one widget child is the template of its rows (widgets/list_view.h), built as a <repeat>'s is.
+// A list view shows the rows of a template's row in no tree of its own, so it cannot be in a template.
+void WidgetBuilder::buildListView(const MarkupNode& element, Widget& view, const std::vector<const MarkupNode*>& templates) {
+    listViewSites_.emplace(view.key, element.site);
+    const MarkupAttribute* model = requireAttribute(element, "model", sink_);
+    const ListDeclaration* list = model ? repeatedList(*model, "list-view") : nullptr;
+    if (!templates_.empty()) {
+        sink_.error(element.site, "a <list-view> cannot be inside a <repeat>'s or another <list-view>'s template: put "
+                                  "it beside the repeat, or show the inner rows with a <repeat>");
         return;
     }
+    std::shared_ptr<RowTemplate> row = buildTemplate(element, templates, list);
+    if (!row) return;
+    tree_.listViewDeclarations.push_back({list->path, view.key, std::move(row)});
+}
+
+// The template of a <repeat> or <list-view>, `owner`, from its element children: one widget, built once with the
+// row's names in scope, taking the keys, bindings and behaviours built for it out of the tree. None after
+// reporting why (or when the list could not be read).
+std::shared_ptr<RowTemplate> WidgetBuilder::buildTemplate(const MarkupNode& owner,
+                                                          const std::vector<const MarkupNode*>& children,
+                                                          const ListDeclaration* list) {
+    const std::string name = "<" + owner.name + ">";
+    if (children.empty()) {
+        sink_.error(owner.site, name + " has no template: give it one widget, which each row of the list gets a copy of");
+        return nullptr;
+    }
     if (children.size() > 1) {
-        sink_.error(children[1]->site, "<repeat> takes one template, and this is a second: put the row's widgets in "
-                                       "one <row>, <column> or <stack>");
+        sink_.error(children[1]->site, name + " takes one template, and this is a second: put the row's widgets in "
+                                              "one <row>, <column> or <stack>");
     }
     auto row = std::make_shared<RowTemplate>();
     const WidgetKey firstKey = static_cast<WidgetKey>(widgetCount_ + 1);
@@ -299,12 +336,48 @@ void WidgetBuilder::buildRepeat(const MarkupNode& repeat, Widget& parent) {
     for (WidgetKey key = firstKey; key < firstKey + row->keyCount; ++key) {
         if (auto found = tree_.behaviour.widgets.extract(key)) row->behaviours.insert(std::move(found));
     }
-    if (!built || !list || children.size() > 1) return;
+    if (!built || !list || children.size() > 1) return nullptr;
     row->prototype = std::move(built);
-    RepeatDeclaration declaration{list->path, parent.key, parent.children.size(), std::move(row)};
-    (templates_.empty() ? tree_.repeats : templates_.back()->repeats).push_back(std::move(declaration));
+    return row;
 }
 
+namespace {
+
+// Whether a child's height is known before its content is: pixels, or a share of a parent whose height is known
+// and that hands its children a share of it (a vertical scroll view's content and a grid's cells are as tall as
+// what they hold).
+bool heightIsDefinite(const Widget& child, const Widget& parent, bool parentDefinite) {
+    switch (child.height.unit) {
+        case Length::Unit::Pixels: return true;
+        case Length::Unit::Auto: return false;
+        case Length::Unit::Percent:
+        case Length::Unit::Fill:
+            return parentDefinite && parent.kind != WidgetKind::Grid &&
+                   !(parent.kind == WidgetKind::ScrollView && parent.scroll.scrollsY());
+    }
+    return false;
+}
+
+}  // namespace
+
+void WidgetBuilder::checkListViewHeights(const Widget& root) {
+    const auto visit = [&](const auto& self, const Widget& widget, bool definite) -> void {
+        for (const auto& child : widget.children) {
+            const bool childDefinite = heightIsDefinite(*child, widget, definite);
+            const auto site = listViewSites_.find(child->key);
+            if (site != listViewSites_.end() && !childDefinite) {
+                sink_.error(site->second,
+                            child->height.unit == Length::Unit::Auto
+                                ? "<list-view> has no height: it shows as many rows as its height holds; give it "
+                                  "height=\"N\", a percentage or fill"
+                                : "<list-view> takes its height from a container whose height comes from its content: "
+                                  "give the list view a height in pixels, or the container one");
+            }
+            self(self, *child, childDefinite);
+        }
+    };
+    visit(visit, root, true);
+}
 
 // A binding that reads the row (item.FIELD, item.index) belongs to the template being built, whose rows each
 // evaluate it with their own values; any other follows the data model.

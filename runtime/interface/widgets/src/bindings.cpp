@@ -44,7 +44,8 @@ bool isTwoWay(const Widget& widget, const PropertyDescriptor& property) {
     }
     return (widget.kind == WidgetKind::Slider && property.name == "value") ||
            (widget.kind == WidgetKind::Toggle && property.name == "checked") ||
-           (widget.kind == WidgetKind::ScrollView && (property.name == "scroll-x" || property.name == "scroll-y"));
+           (widget.kind == WidgetKind::ScrollView && (property.name == "scroll-x" || property.name == "scroll-y")) ||
+           (widget.kind == WidgetKind::ListView && (property.name == "scroll-y" || property.name == "selected-index"));
 }
 
 std::optional<PropertyValue> toPropertyValue(const PropertyDescriptor& property, const DataValue& value) {

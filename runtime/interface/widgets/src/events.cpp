@@ -5,7 +5,7 @@
 namespace glint {
 namespace {
 
-constexpr std::array<std::string_view, 3> kEventNames = {"click", "change", "scroll"};
+constexpr std::array<std::string_view, 4> kEventNames = {"click", "change", "scroll", "select"};
 
 }  // namespace
 
@@ -38,6 +38,7 @@ bool dispatch(EventContext context, Widget& widget, std::string_view eventName) 
     const std::string* handlerName = eventName == "click"    ? &widget.clickHandler
                                      : eventName == "change" ? &widget.changeHandler
                                      : eventName == "scroll" ? &widget.scrollHandler
+                                     : eventName == "select" ? &widget.selectHandler
                                                              : nullptr;
     if (!handlerName || handlerName->empty()) return false;
     const EventHandler* handler = context.handlers.find(*handlerName);

@@ -3,6 +3,7 @@
 #include "widgets/bindings.h"
 #include "widgets/custom_widget_type.h"
 #include "widgets/events.h"
+#include "widgets/list_view.h"
 #include "widgets/properties.h"
 #include "widgets/pages.h"
 #include "widgets/scrolling.h"
@@ -214,7 +215,13 @@ bool handlePointer(UiTree& tree, const PointerEvent& event) {
             if (!pressed) return letGo;
             setInteractionState(tree, *pressed, InteractionState::Pressed, false);
             // A click is a press and a release on the same widget; releasing elsewhere cancels it.
-            if (hitTest(tree.root, event.x, event.y) == pressed) activate(tree, *pressed);
+            if (hitTest(tree.root, event.x, event.y) == pressed) {
+                // A click on a list view's row, or on a control in it, selects the row.
+                if (ListView* list = listViewHolding(tree, pressed)) {
+                    if (const std::optional<std::size_t> row = list->rowAt(event.x, event.y)) list->select(*row);
+                }
+                activate(tree, *pressed);
+            }
             return true;
         }
         case PointerEvent::Type::Leave: {
@@ -263,6 +270,7 @@ bool handleKey(UiTree& tree, NavigationKey key) {
             const bool shown = showFocus(tree);
             const float step = key == NavigationKey::Up || key == NavigationKey::Right ? 1.0f : -1.0f;
             if (input.focused && draggedProperty(*input.focused)) return stepDragged(tree, *input.focused, step) || shown;
+            if (ListView* list = listViewHolding(tree, input.focused); list && list->handleKey(key)) return true;
             return scrollByKey(tree, key) || shown;
         }
         case NavigationKey::PageUp:
@@ -270,6 +278,7 @@ bool handleKey(UiTree& tree, NavigationKey key) {
         case NavigationKey::Home:
         case NavigationKey::End: {
             const bool shown = showFocus(tree);
+            if (ListView* list = listViewHolding(tree, input.focused); list && list->handleKey(key)) return true;
             return scrollByKey(tree, key) || shown;
         }
     }

@@ -104,7 +104,8 @@ MeasuredSize measureContent(const Widget& widget, const TextMeasurer& text) {
 }  // namespace
 
 MeasuredSize measure(const Widget& widget, const TextMeasurer& text) {
-    if (!widget.isContainer()) {
+    // A list view asks for nothing of its rows: it is as large as its width and height say.
+    if (!widget.isContainer() || widget.kind == WidgetKind::ListView) {
         const MeasuredSize intrinsic = intrinsicSize(widget, text);
         return {fixedOrMeasured(widget.width, intrinsic.width), fixedOrMeasured(widget.height, intrinsic.height)};
     }
@@ -213,6 +214,7 @@ void place(Widget& widget, Rect frame, const TextMeasurer& text) {
                std::max(frame.height - 2.0f * widget.padding, 0.0f)};
     if (widget.kind == WidgetKind::ScrollView) inner = scrolledContent(widget, inner, text);
     if (isPages(widget)) settleShownPage(widget);
+    if (widget.kind == WidgetKind::ListView) return;  // its rows are placed by the list view (list_view.h)
     std::vector<Widget*> visible;
     for (auto& child : widget.children) {
         if (child->visible && !isHiddenPage(widget, *child)) visible.push_back(child.get());
@@ -231,6 +233,8 @@ void place(Widget& widget, Rect frame, const TextMeasurer& text) {
 }
 
 }  // namespace
+
+void layoutAt(Widget& widget, Rect frame, const TextMeasurer& text) { place(widget, frame, text); }
 
 void layout(Widget& widget, Rect available, const TextMeasurer& text) {
     const MeasuredSize size = resolvedSize(widget, available.width, available.height, text);

@@ -17,8 +17,9 @@ namespace {
 constexpr unsigned bit(WidgetKind kind) { return 1u << static_cast<unsigned>(kind); }
 constexpr unsigned kContainers = bit(WidgetKind::Column) | bit(WidgetKind::Row) | bit(WidgetKind::Stack) |
                                  bit(WidgetKind::Grid) | bit(WidgetKind::GlassPanel) | bit(WidgetKind::ScrollView) |
-                                 bit(WidgetKind::Pages) | bit(WidgetKind::Page);
-constexpr unsigned kScrollViews = bit(WidgetKind::ScrollView);
+                                 bit(WidgetKind::Pages) | bit(WidgetKind::Page) | bit(WidgetKind::ListView);
+constexpr unsigned kListViews = bit(WidgetKind::ListView);
+constexpr unsigned kScrollViews = bit(WidgetKind::ScrollView) | kListViews;
 constexpr unsigned kControls = bit(WidgetKind::Button) | bit(WidgetKind::Toggle) | bit(WidgetKind::Slider);
 // A custom widget takes the surface attributes: what it draws with its own material uses them.
 constexpr unsigned kSurfaces = kContainers | kControls | bit(WidgetKind::Model) | bit(WidgetKind::Custom);
@@ -94,6 +95,9 @@ PropertyValue getScrollX(const Widget& w) { return w.scroll.x.offset(); }
 void setScrollY(Widget& w, const PropertyValue& v) { setScrollPosition(w.scroll.y, std::get<float>(v)); }
 PropertyValue getScrollY(const Widget& w) { return w.scroll.y.offset(); }
 
+// A selected index is a row number: a fraction would name no row.
+void setSelectedIndex(Widget& w, const PropertyValue& v) { w.selectedIndex = std::floor(std::get<float>(v)); }
+
 const std::array kProperties = {
     PropertyDescriptor{"id", PropertyType::Text, kAll, 0, 0, {},
                        "names the widget for #id styles and for C++; unique in the UI", setField<&Widget::id>,
@@ -109,6 +113,9 @@ const std::array kProperties = {
     PropertyDescriptor{"on-scroll", PropertyType::Name, kScrollViews, 0, 0, {},
                        "the handler called when the content's scroll position changes", setField<&Widget::scrollHandler>,
                        getField<&Widget::scrollHandler>},
+    PropertyDescriptor{"on-select", PropertyType::Name, kListViews, 0, 0, {},
+                       "the handler called when the user selects a row (a click, or a key that moves the selection)",
+                       setField<&Widget::selectHandler>, getField<&Widget::selectHandler>},
     PropertyDescriptor{"width", PropertyType::Length, kAll, 0, 0, {}, "the widget's width", setField<&Widget::width>,
                        getField<&Widget::width>},
     PropertyDescriptor{"height", PropertyType::Length, kAll, 0, 0, {}, "the widget's height", setField<&Widget::height>,
@@ -167,7 +174,7 @@ const std::array kProperties = {
                        "the slider's lowest value", setField<&Widget::minimum>, getField<&Widget::minimum>},
     PropertyDescriptor{"maximum", PropertyType::Number, bit(WidgetKind::Slider), -1e6f, 1e6f, {},
                        "the slider's highest value", setField<&Widget::maximum>, getField<&Widget::maximum>},
-    PropertyDescriptor{"direction", PropertyType::Enum, kScrollViews, 0, 0, kDirectionNames,
+    PropertyDescriptor{"direction", PropertyType::Enum, bit(WidgetKind::ScrollView), 0, 0, kDirectionNames,
                        "the axes the content scrolls along; a column, a row or a stack of children", setDirection,
                        getDirection},
     PropertyDescriptor{"current", PropertyType::Text, bit(WidgetKind::Pages), 0, 0, {},
@@ -176,7 +183,16 @@ const std::array kProperties = {
     PropertyDescriptor{"name", PropertyType::Text, bit(WidgetKind::Page), 0, 0, {},
                        "what the <pages>' current names to show this page", setField<&Widget::pageName>,
                        getField<&Widget::pageName>},
-    PropertyDescriptor{"scroll-x", PropertyType::Number, kScrollViews, 0, 1e6f, {},
+    PropertyDescriptor{"model", PropertyType::Text, kListViews, 0, 0, {},
+                       "the list, as {path}, whose rows it shows: a copy of its one template for each row near its "
+                       "viewport", setField<&Widget::listPath>, getField<&Widget::listPath>},
+    PropertyDescriptor{"row-height", PropertyType::Number, kListViews, 0, 4096, {},
+                       "every row's height in pixels; 0 measures each row as it is laid out",
+                       setField<&Widget::rowHeight>, getField<&Widget::rowHeight>},
+    PropertyDescriptor{"selected-index", PropertyType::Number, kListViews, -1, 1e9f, {},
+                       "the selected row from 0, -1 for none; follows clicks and keys (two-way)",
+                       setSelectedIndex, getField<&Widget::selectedIndex>},
+    PropertyDescriptor{"scroll-x", PropertyType::Number, bit(WidgetKind::ScrollView), 0, 1e6f, {},
                        "pixels the content is scrolled left by, held within its range; follows the user (two-way)",
                        setScrollX, getScrollX},
     PropertyDescriptor{"scroll-y", PropertyType::Number, kScrollViews, 0, 1e6f, {},
@@ -206,9 +222,9 @@ const std::array kProperties = {
 };
 
 // In WidgetKind order.
-constexpr std::array<std::string_view, 15> kElementNames = {
+constexpr std::array<std::string_view, 16> kElementNames = {
     "column", "row", "stack", "grid", "button", "toggle", "slider", "glass-panel", "label", "image", "model", "spacer",
-    "scroll-view", "pages", "page"};
+    "scroll-view", "pages", "page", "list-view"};
 
 std::string enumList(std::span<const std::string_view> names) {
     std::string list;

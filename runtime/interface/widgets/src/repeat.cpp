@@ -51,6 +51,14 @@ void showRowValue(UiTree& tree, const RowTemplate& tmpl, const RowInstance& inst
 
 }  // namespace
 
+void forgetInputIn(InputState& input, const Widget& root) {
+    for (Widget** held : {&input.hovered, &input.pressed, &input.focused}) {
+        if (contains(root, *held)) *held = nullptr;
+    }
+    if (!input.pressed) input.dragging = false;
+    if (contains(root, input.scrollDrag.view)) input.scrollDrag = ScrollDrag{};
+}
+
 WidgetKey RowInstance::keyOf(const RowTemplate& tmpl, WidgetKey templateKey) const {
     return firstKey + (templateKey - tmpl.firstKey);
 }
@@ -98,11 +106,7 @@ void releaseRow(UiTree& tree, const RowTemplate& tmpl, RowInstance& instance, Ro
     const WidgetKey end = first + static_cast<WidgetKey>(tmpl.keyCount);
     std::erase_if(behaviour.bindings, [&](const Binding& b) { return b.widget >= first && b.widget < end; });
     for (WidgetKey key = first; key < end; ++key) behaviour.widgets.erase(key);
-    InputState& input = tree.input;
-    for (Widget** held : {&input.hovered, &input.pressed, &input.focused}) {
-        if (contains(*instance.root, *held)) *held = nullptr;
-    }
-    if (!input.pressed) input.dragging = false;
+    forgetInputIn(tree.input, *instance.root);
     visitSubtree(*instance.root, [&](Widget&) { ++counts.widgetsReleased; });
     tree.widgets.remove(*instance.root);
 }

@@ -3,6 +3,7 @@
 #include "widgets/bindings.h"
 #include "widgets/custom_widget_type.h"
 #include "widgets/events.h"
+#include "widgets/list_view.h"
 #include "widgets/ui_tree.h"
 #include "widgets/widget_states.h"
 
@@ -34,7 +35,9 @@ void shiftFrames(Widget& widget, float dx, float dy) {
 void contentMoved(UiTree& tree, Widget& view, Offsets before) {
     ScrollState& scroll = view.scroll;
     const float shownX = std::round(scroll.x.position), shownY = std::round(scroll.y.position);
-    if (shownX != scroll.shown.x || shownY != scroll.shown.y) {
+    if (ListView* list = isListView(view) ? listViewOf(tree, view) : nullptr) {
+        list->layOutRows();  // the rows that scroll in are taken, those that scroll out recycled
+    } else if (shownX != scroll.shown.x || shownY != scroll.shown.y) {
         for (auto& child : view.children) shiftFrames(*child, scroll.shown.x - shownX, scroll.shown.y - shownY);
         scroll.shown = {shownX, shownY};
     }
@@ -136,7 +139,13 @@ void ageScrollViews(UiTree& tree, Widget& widget, double seconds) {
 
 }  // namespace
 
-bool isScrollView(const Widget& widget) { return widget.kind == WidgetKind::ScrollView; }
+bool isScrollView(const Widget& widget) {
+    return widget.kind == WidgetKind::ScrollView || widget.kind == WidgetKind::ListView;
+}
+
+bool scrollTo(UiTree& tree, Widget& view, float x, float y) {
+    return moveContentBy(tree, view, view.scroll.x.offset() - x, view.scroll.y.offset() - y);
+}
 
 Widget* scrollViewAt(Widget& widget, float x, float y, bool alongX, bool alongY) {
     if (!widget.visible || !widget.enabled) return nullptr;

@@ -18,6 +18,7 @@ void connectBindings(UiTree& tree) {
     std::vector<DataModel::ObserverId> observers = followBindings(tree);
     behaviour.observers.insert(behaviour.observers.end(), observers.begin(), observers.end());
     startRepeaters(tree);
+    startListViews(tree);
 }
 
 }  // namespace glint

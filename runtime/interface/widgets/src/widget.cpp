@@ -18,7 +18,7 @@ bool Widget::isContainer() const {
     if (kind == WidgetKind::Custom) return customType && customType->container;
     return kind == WidgetKind::Column || kind == WidgetKind::Row || kind == WidgetKind::Stack ||
            kind == WidgetKind::Grid || kind == WidgetKind::GlassPanel || kind == WidgetKind::ScrollView ||
-           kind == WidgetKind::Pages || kind == WidgetKind::Page;
+           kind == WidgetKind::Pages || kind == WidgetKind::Page || kind == WidgetKind::ListView;
 }
 
 }  // namespace glint

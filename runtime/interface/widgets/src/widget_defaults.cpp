@@ -34,6 +34,7 @@ std::unique_ptr<Widget> makeWidget(WidgetKind kind) {
         case WidgetKind::Stack:
         case WidgetKind::Grid:
         case WidgetKind::ScrollView:
+        case WidgetKind::ListView:
         case WidgetKind::Pages:
         case WidgetKind::Page:
         case WidgetKind::Image:

@@ -6,7 +6,8 @@
 namespace glint {
 namespace {
 
-constexpr std::array<std::string_view, 5> kStateNames = {"hovered", "focused", "pressed", "checked", "disabled"};
+constexpr std::array<std::string_view, 6> kStateNames = {"hovered", "focused", "pressed", "checked", "selected",
+                                                         "disabled"};
 
 unsigned bit(InteractionState state) { return 1u << static_cast<unsigned>(state); }
 

@@ -11,4 +11,8 @@ MeasuredSize measure(const Widget& widget, const TextMeasurer& text);
 // Places `widget` and its descendants inside `available` (the widget's slot in its parent).
 void layout(Widget& widget, Rect available, const TextMeasurer& text);
 
+// Places `widget` at exactly `frame`, whatever size it asks for, and lays out its descendants: a list view's row
+// in its slot (list_view.h).
+void layoutAt(Widget& widget, Rect frame, const TextMeasurer& text);
+
 }  // namespace glint

@@ -11,6 +11,7 @@
 #include "widgets/bindings.h"
 #include "widgets/data_list.h"
 #include "widgets/expression.h"
+#include "widgets/input.h"
 #include "widgets/widget.h"
 #include "widgets/widget_states.h"
 
@@ -91,6 +92,10 @@ void bindRow(UiTree& tree, const RowTemplate& tmpl, RowInstance& instance, const
 // Forgets `instance` before its widgets are destroyed: its keys, data bindings, behaviours and any hover, press
 // or focus on them; its nested repeats stop following their lists.
 void releaseRow(UiTree& tree, const RowTemplate& tmpl, RowInstance& instance, RowCounts& counts);
+
+// Lets go of any hover, press, focus or scroll drag on `root` or a widget under it: what input holds are raw
+// pointers, which a row's widgets released or recycled for another row must not be left behind in.
+void forgetInputIn(InputState& input, const Widget& root);
 
 class Repeater {
 public:

@@ -18,6 +18,7 @@ inline constexpr double kFlickSampleSeconds = 0.1;
 // The arrow keys scroll by a line; Page Up and Down by the viewport less a line.
 inline constexpr float kScrollLinePixels = 40.0f;
 
+// A <scroll-view>, or a <list-view>, which scrolls as one does.
 bool isScrollView(const Widget& widget);
 
 // The innermost visible, enabled scroll view at (x, y) that scrolls along x (when `alongX`) or y (`alongY`).
@@ -39,6 +40,9 @@ bool releaseScrollContent(UiTree& tree, float x, float y, bool withVelocity);
 // The arrows, Page Up and Down, Home and End on the innermost scroll view that is or holds the focused widget.
 // False when none takes the key.
 bool scrollByKey(UiTree& tree, NavigationKey key);
+
+// Moves the view's content to offsets (x, y), held within its ends, as a wheel would. True when it moved.
+bool scrollTo(UiTree& tree, Widget& view, float x, float y);
 
 // Scrolls every scroll view that holds `widget` (innermost first) by the least that brings its frame into view.
 bool scrollIntoView(UiTree& tree, Widget& widget);

@@ -6,6 +6,7 @@
 #include <glint/Ui.h>
 
 #include "widgets/input.h"
+#include "widgets/list_view.h"
 #include "widgets/repeat.h"
 #include "widgets/text_measurer.h"
 #include "widgets/ui_behaviour.h"
@@ -49,6 +50,8 @@ struct UiTree {
     std::vector<RepeatDeclaration> repeats;  // the <repeat>s outside any template, in source order
     // Their rows, following the lists; last, so that they let go of the model before the rest of the tree goes.
     std::vector<std::unique_ptr<Repeater>> repeaters;
+    std::vector<ListViewDeclaration> listViewDeclarations;  // the <list-view>s, in source order
+    std::vector<std::unique_ptr<ListView>> listViews;        // their rows, following the lists (as repeaters do)
 };
 
 // Declares the tree's <data> in its model (values and the rows of lists already there are kept), shows every bound value and keeps

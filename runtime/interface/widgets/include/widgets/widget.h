@@ -51,7 +51,7 @@ struct Shape {
 // Custom: a type registered from C++ (include/glint/WidgetType.h); Widget::customType says which.
 enum class WidgetKind {
     Column, Row, Stack, Grid, Button, Toggle, Slider, GlassPanel, Label, Image, Model, Spacer, ScrollView, Pages, Page,
-    Custom
+    ListView, Custom
 };
 
 // A property's value (runtime/interface/widgets/include/widgets/properties.h): Color is sRGB with alpha; Enum holds the index into the names.
@@ -86,6 +86,7 @@ struct Widget {
     std::string clickHandler;
     std::string changeHandler;
     std::string scrollHandler;
+    std::string selectHandler;
 
     // Layout.
     Length width;
@@ -133,6 +134,11 @@ struct Widget {
     std::string currentPage;
     std::string shownPage;
     std::string pageName;
+    // <list-view> (list_view.h): the list it shows, its rows' height (0: each row's own, measured as it is laid
+    // out) and the row selected (-1: none).
+    std::string listPath;
+    float rowHeight = 0.0f;
+    float selectedIndex = -1.0f;
 
     // A custom widget's type and the values of the properties it declares, in declaration order.
     std::shared_ptr<const WidgetType::Definition> customType;

@@ -18,7 +18,8 @@ namespace glint {
 struct UiTree;
 
 // In priority order: when several states are on, a later one's override wins (disabled beats everything).
-enum class InteractionState { Hovered, Focused, Pressed, Checked, Disabled };
+// Selected: the row a <list-view> has selected (list_view.h), on every widget of that row.
+enum class InteractionState { Hovered, Focused, Pressed, Checked, Selected, Disabled };
 
 std::optional<InteractionState> interactionStateFromName(std::string_view name);
 std::string_view interactionStateName(InteractionState state);
