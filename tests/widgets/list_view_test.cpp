@@ -174,6 +174,10 @@ TEST_F(ListViewTest, AClickSelectsTheRowUnderThePointerAndTheModelSelectsToo) {
     EXPECT_EQ(selections, 1) << "on-select is the user's";
     ASSERT_TRUE(ui->scroll("tracks", 0.0f, -500.0f * 50.0f));
     EXPECT_TRUE(selectedState(rowWidget(500)));
+    // Scrolling writes the scroll position back, not the selection, which is two-way too.
+    ui->layout({320, 340});
+    EXPECT_EQ(modelSelected(), 500.0);
+    EXPECT_EQ(view().selected(), std::optional<std::size_t>(500));
 }
 
 TEST_F(ListViewTest, AnInsertInTheMiddleOfAHundredThousandRowsTouchesNoRowOutOfView) {

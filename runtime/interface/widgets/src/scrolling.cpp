@@ -45,7 +45,9 @@ void contentMoved(UiTree& tree, Widget& view, Offsets before) {
     const Offsets now = offsetsOf(view);
     if (now == before) return;
     for (const Binding& binding : tree.behaviour.bindings) {
+        // Only the offsets: a list view's selected-index is two-way too.
         if (binding.widget != view.key || !binding.twoWay) continue;
+        if (binding.property->name != "scroll-x" && binding.property->name != "scroll-y") continue;
         const float value = binding.property->name == "scroll-x" ? now.x : now.y;
         tree.behaviour.model->set(binding.path, static_cast<double>(value));
     }
