@@ -25,6 +25,7 @@ struct SnapshotCase {
     std::string environment;
     YawPitchRollDegrees orientation;
     std::vector<std::string> actions;
+    std::optional<double> time;  // the ACTIONS column's time:T: the frame T seconds after the actions
     ImageTolerance tolerance;
     std::string toleranceReason;
     std::string formatError;  // what is wrong with the case's line, or empty
@@ -52,7 +53,13 @@ std::vector<SnapshotCase> readCases() {
         std::sscanf(fields.at(3).c_str(), "%f,%f,%f", &c.orientation.yaw, &c.orientation.pitch, &c.orientation.roll);
         if (fields.size() >= 5 && fields[4] != "-") {
             std::istringstream actions(fields[4]);
-            for (std::string action; actions >> action;) c.actions.push_back(action);
+            for (std::string action; actions >> action;) {
+                if (action.starts_with("time:")) {
+                    c.time = std::stod(action.substr(5));
+                } else {
+                    c.actions.push_back(action);
+                }
+            }
         }
         if (fields.size() == 9) {
             c.tolerance.maxChannelDifference = std::stoi(fields[5]);
@@ -121,6 +128,7 @@ SnapshotRequest requestFor(const SnapshotCase& c) {
     request.environment = resolveEnvironment(c.environment);
     request.orientation = c.orientation;
     request.actions = c.actions;
+    request.time = c.time;
     return request;
 }
 
