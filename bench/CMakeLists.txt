@@ -27,3 +27,6 @@ target_link_libraries(list_bench PRIVATE glint_widgets benchmark::benchmark glin
 foreach(bench lighting_bench update_bench render_bench markup_bench list_bench)
   glint_internal_access(${bench})
 endforeach()
+add_executable(list_view_bench list_view_bench.cpp allocation_count.cpp)
+target_link_libraries(list_view_bench PRIVATE glint_render glint_backends glint_markup benchmark::benchmark glint_warnings)
+glint_internal_access(list_view_bench)
