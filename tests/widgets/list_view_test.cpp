@@ -227,6 +227,13 @@ TEST_F(ListViewTest, MeasuredRowsCorrectTheEstimateWithoutMovingTheRowsOnScreen)
     const float firstY = rowWidget(first).frame.y;
     ui->layout({320, 340});
     EXPECT_EQ(rowWidget(first).frame.y, firstY);
+    // A row measured earlier and changed out of view counts as the estimate until it is built again.
+    const float before = extents.height(1);
+    ASSERT_TRUE(ui->list("library.tracks").value().set(1, "lines", 3.0));
+    EXPECT_EQ(extents.height(1), extents.estimate());
+    ASSERT_TRUE(ui->scroll("tracks", 0.0f, 40000.0f));
+    EXPECT_EQ(extents.height(1), three) << "measured again with three lines, not " << before;
+    ASSERT_TRUE(ui->scroll("tracks", 0.0f, -30000.0f));
     // Every row shown is as tall as its lines, and the next starts after it.
     for (std::size_t i = 0; i + 1 < view().view().children.size(); ++i) {
         const Widget& row = *view().view().children[i];

@@ -239,13 +239,16 @@ void ListView::follow(const ListChange& change) {
             if (selected) selected = moved(*selected);
             break;
         }
-        case ListChange::Kind::Changed:
-            for (LiveRow& row : live_) {
-                if (row.index == change.row) {
-                    bindRow(tree_, *declaration_.row, row.instance, *list_, row.index, change.field, true, counts_);
-                }
+        case ListChange::Kind::Changed: {
+            const auto built = std::find_if(live_.begin(), live_.end(),
+                                            [&](const LiveRow& row) { return row.index == change.row; });
+            if (built != live_.end()) {
+                bindRow(tree_, *declaration_.row, built->instance, *list_, built->index, change.field, true, counts_);
+            } else {
+                extents_.forget(change.row);  // its height may be another now; measured again when it is built
             }
             break;
+        }
         case ListChange::Kind::Reset:
             resetRows();
             selected.reset();

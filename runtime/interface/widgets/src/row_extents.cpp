@@ -78,6 +78,14 @@ bool RowExtents::measure(std::size_t row, float height) {
     return true;
 }
 
+void RowExtents::forget(std::size_t row) {
+    if (fixed() || row >= rows_ || heights_[row] <= 0.0f) return;
+    add(row, -static_cast<double>(heights_[row]), -1);
+    measuredTotal_ -= heights_[row];
+    --measuredRows_;
+    heights_[row] = 0.0f;
+}
+
 void RowExtents::insert(std::size_t at, std::size_t count) {
     rows_ += count;
     if (fixed()) return;

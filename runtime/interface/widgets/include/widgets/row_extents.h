@@ -34,6 +34,9 @@ public:
 
     // Records a row's measured height (ignored for fixed rows); true when it changed what the row counts as.
     bool measure(std::size_t row, float height);
+    // Forgets a row's measured height (its content changed while it was not laid out): it counts as the estimate
+    // until it is measured again.
+    void forget(std::size_t row);
     // Edits that follow the list's: inserted rows are not measured yet.
     void insert(std::size_t at, std::size_t count);
     void remove(std::size_t at, std::size_t count);
