@@ -22,7 +22,7 @@ TEST(Elements, EveryWidgetTakesIdMaterialVisibleEnabledOpacityClassAndOnClick) {
         // A list view needs its list, a height and a template.
         const bool list = name == "list-view";
         const std::string data = list ? "<data><list name=\"l\"><field name=\"t\" type=\"text\"/></list></data>" : "";
-        const std::string required = list ? " model=\"{l}\" height=\"100\"" : "";
+        const std::string required = list ? " model=\"{l}\" width=\"100\" height=\"100\"" : "";
         const std::string body = list ? "><label/></" + name + ">" : "/>";
         auto ui = loadClean("<ui>" + data + "<" + name + picture + required + " id=\"w\" class=\"a b\" material=\"gold\""
                             " visible=\"false\" enabled=\"false\" opacity=\"0.5\" on-click=\"tapped\"" + body + "</ui>");

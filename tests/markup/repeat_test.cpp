@@ -295,15 +295,17 @@ TEST(ListViewMarkup, EveryMistakeIsReportedAtItsPlace) {
     <list name="tracks"><field name="title" type="text"/></list>
   </data>
   <column>
-    <list-view model="{tracks}"><label text="{item.title}"/></list-view>
-    <list-view model="{tracks}" height="fill"><label text="{item.title}"/></list-view>
-    <list-view model="{count}" height="100"><label/></list-view>
-    <list-view model="{tracks}" height="100"/>
-    <list-view model="{tracks}" height="100"><label text="{item.titel}"/><label/></list-view>
-    <list-view height="100"><label/></list-view>
+    <list-view model="{tracks}" width="200"><label text="{item.title}"/></list-view>
+    <list-view model="{tracks}" width="200" height="fill"><label text="{item.title}"/></list-view>
+    <list-view model="{count}" width="200" height="100"><label/></list-view>
+    <list-view model="{tracks}" width="200" height="100"/>
+    <list-view model="{tracks}" width="200" height="100"><label text="{item.titel}"/><label/></list-view>
+    <list-view width="200" height="100"><label/></list-view>
     <repeat model="{tracks}"><list-view model="{tracks}" height="40"><label/></list-view></repeat>
+    <list-view model="{tracks}" width="fill" height="100"><label text="{item.title}"/></list-view>
+    <list-view model="{tracks}" height="100"><label text="{item.title}"/></list-view>
   </column>
-  <list-view model="{tracks}" height="50%"><label text="{item.title}"/></list-view>
+  <list-view model="{tracks}" width="50%" height="50%"><label text="{item.title}"/></list-view>
 </ui>)");
     EXPECT_FALSE(result.ui);
     std::vector<std::string> messages;
@@ -317,12 +319,16 @@ TEST(ListViewMarkup, EveryMistakeIsReportedAtItsPlace) {
         "a height in pixels, or the container one",
         "9:23: 'count' is a value, not a list: <list-view> shows the rows of a <list> in <data>",
         "10:5: <list-view> has no template: give it one widget, which each row of the list gets a copy of",
-        "11:60: the row has no field 'titel'; did you mean 'title'?",
-        "11:74: <list-view> takes one template, and this is a second: put the row's widgets in one <row>, <column> or "
+        "11:72: the row has no field 'titel'; did you mean 'title'?",
+        "11:86: <list-view> takes one template, and this is a second: put the row's widgets in one <row>, <column> or "
         "<stack>",
         "12:5: missing required attribute 'model' on <list-view>",
         "13:30: a <list-view> cannot be inside a <repeat>'s or another <list-view>'s template: put it beside the "
         "repeat, or show the inner rows with a <repeat>",
+        "14:5: <list-view> takes its width from a container whose width comes from its content: give the list view "
+        "a width in pixels, or the container one",
+        "15:5: <list-view> has no width: it shows as many rows as its width holds; give it width=\"N\", a "
+        "percentage or fill",
     };
     EXPECT_EQ(messages, expected) << test::printed(result.diagnostics);
 }

@@ -170,7 +170,7 @@ private:
 
         WidgetBuilder builder(tree, sink_, components, styleSheet, declarations.misdeclared);
         for (const MarkupNode* child : widgets) builder.buildChild(*child, tree.root);
-        builder.checkListViewHeights(tree.root);
+        builder.checkListViewSizes(tree.root);
         lastKey_ = builder.lastKey();
         styleSheet.warnUnmatched(tree.root, sink_);
     }

@@ -343,40 +343,46 @@ std::shared_ptr<RowTemplate> WidgetBuilder::buildTemplate(const MarkupNode& owne
 
 namespace {
 
-// Whether a child's height is known before its content is: pixels, or a share of a parent whose height is known
-// and that hands its children a share of it (a vertical scroll view's content and a grid's cells are as tall as
-// what they hold).
-bool heightIsDefinite(const Widget& child, const Widget& parent, bool parentDefinite) {
-    switch (child.height.unit) {
+// Whether a child's extent along one axis is known before its content is: pixels, or a share of a parent whose
+// extent is known and that hands its children a share of it (a scroll view's content along the axes it scrolls,
+// and a grid's rows, are as large as what they hold).
+bool extentIsDefinite(const Length& length, const Widget& parent, bool parentDefinite, bool vertical) {
+    switch (length.unit) {
         case Length::Unit::Pixels: return true;
         case Length::Unit::Auto: return false;
         case Length::Unit::Percent:
-        case Length::Unit::Fill:
-            return parentDefinite && parent.kind != WidgetKind::Grid &&
-                   !(parent.kind == WidgetKind::ScrollView && parent.scroll.scrollsY());
+        case Length::Unit::Fill: {
+            const bool scrolled = parent.kind == WidgetKind::ScrollView &&
+                                  (vertical ? parent.scroll.scrollsY() : parent.scroll.scrollsX());
+            return parentDefinite && !scrolled && !(vertical && parent.kind == WidgetKind::Grid);
+        }
     }
     return false;
 }
 
 }  // namespace
 
-void WidgetBuilder::checkListViewHeights(const Widget& root) {
-    const auto visit = [&](const auto& self, const Widget& widget, bool definite) -> void {
+void WidgetBuilder::checkListViewSizes(const Widget& root) {
+    const auto visit = [&](const auto& self, const Widget& widget, bool definiteWidth, bool definiteHeight) -> void {
         for (const auto& child : widget.children) {
-            const bool childDefinite = heightIsDefinite(*child, widget, definite);
+            const bool width = extentIsDefinite(child->width, widget, definiteWidth, false);
+            const bool height = extentIsDefinite(child->height, widget, definiteHeight, true);
             const auto site = listViewSites_.find(child->key);
-            if (site != listViewSites_.end() && !childDefinite) {
+            const auto report = [&](const Length& length, const std::string& extent) {
                 sink_.error(site->second,
-                            child->height.unit == Length::Unit::Auto
-                                ? "<list-view> has no height: it shows as many rows as its height holds; give it "
-                                  "height=\"N\", a percentage or fill"
-                                : "<list-view> takes its height from a container whose height comes from its content: "
-                                  "give the list view a height in pixels, or the container one");
-            }
-            self(self, *child, childDefinite);
+                            length.unit == Length::Unit::Auto
+                                ? "<list-view> has no " + extent + ": it shows as many rows as its " + extent +
+                                      " holds; give it " + extent + "=\"N\", a percentage or fill"
+                                : "<list-view> takes its " + extent + " from a container whose " + extent +
+                                      " comes from its content: give the list view a " + extent +
+                                      " in pixels, or the container one");
+            };
+            if (site != listViewSites_.end() && !height) report(child->height, "height");
+            if (site != listViewSites_.end() && !width) report(child->width, "width");
+            self(self, *child, width, height);
         }
     };
-    visit(visit, root, true);
+    visit(visit, root, true, true);
 }
 
 // A binding that reads the row (item.FIELD, item.index) belongs to the template being built, whose rows each

@@ -29,9 +29,9 @@ public:
     std::unique_ptr<Widget> build(const MarkupNode& element);
     // The element as a child of `parent`: a widget it holds, or a <repeat> whose rows it will hold.
     void buildChild(const MarkupNode& element, Widget& parent);
-    // A <list-view> shows as many rows as its height holds: each built under `root` must have a height that does
-    // not come from its content, in containers whose heights do not either.
-    void checkListViewHeights(const Widget& root);
+    // A <list-view> shows as many rows as its size holds: each built under `root` must have a width and a height
+    // that do not come from its content, in containers whose sizes do not either.
+    void checkListViewSizes(const Widget& root);
     // The last key a widget was given, template widgets' included.
     WidgetKey lastKey() const { return static_cast<WidgetKey>(widgetCount_); }
 
@@ -61,7 +61,7 @@ private:
     // could not be read).
     std::vector<RowTemplate*> templates_;
     std::vector<const ListDeclaration*> rows_;
-    std::map<WidgetKey, Site> listViewSites_;  // each <list-view> built, for checkListViewHeights
+    std::map<WidgetKey, Site> listViewSites_;  // each <list-view> built, for checkListViewSizes
     std::map<std::string, Site, std::less<>> ids_;  // each id where it was first given
     std::vector<std::string> instancing_;  // the components being expanded, outermost first
     std::size_t widgetCount_ = 0;

@@ -12,7 +12,7 @@
     <list name="library.tags"><field name="name" type="text"/><item name="modal"/></list>
   </data>
   <column padding="8" spacing="8" width="fill" height="fill">
-    <list-view id="tracks" model="{library.tracks}" row-height="32" spacing="4" height="fill"
+    <list-view id="tracks" model="{library.tracks}" row-height="32" spacing="4" width="fill" height="fill"
                selected-index="{library.selected}" on-select="picked" on-scroll="scrolled" scroll-y="10">
       <row width="fill" padding="4" material="chrome">
         <state name="selected" material="gold"/>
@@ -21,7 +21,7 @@
         <repeat model="{library.tags}"><label text="{item.name}"/></repeat>
       </row>
     </list-view>
-    <list-view id="measured" model="{library.tracks}" height="80">
+    <list-view id="measured" model="{library.tracks}" width="fill" height="80">
       <column width="fill"><label text="{item.title}"/><image src="{item.cover}" height="{item.length / 10}"/></column>
     </list-view>
   </column>
