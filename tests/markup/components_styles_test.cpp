@@ -104,6 +104,25 @@ TEST(Styles, IdBeatsClassBeatsElementAndTheElementsOwnAttributeBeatsAll) {
     EXPECT_FLOAT_EQ(buttons[2]->shape.cornerRadius, 10.0f);
 }
 
+// An attribute written in a component's body is the widget's own, whether its value is written out or comes from
+// a parameter, given or defaulted: it beats every style. What the body leaves out, a style sets.
+TEST(Styles, AComponentsBodyAttributesBeatClassStylesEvenFromAParameterDefault) {
+    auto ui = loadClean(R"(<ui>
+  <style selector=".card-title" font-size="30" opacity="0.5"/>
+  <component name="Card"><param name="tag"/><param name="size" default="14"/>
+    <label id="{tag}" class="card-title" font-size="{size}"/>
+  </component>
+  <column><Card tag="defaulted"/><Card tag="given" size="20"/></column>
+</ui>)");
+    ASSERT_TRUE(ui);
+    UiTree& tree = UiInternals::tree(*ui);
+    const Widget& defaulted = test::widgetById(tree.root, "defaulted");
+    const Widget& given = test::widgetById(tree.root, "given");
+    EXPECT_FLOAT_EQ(defaulted.fontSize, 14.0f);
+    EXPECT_FLOAT_EQ(given.fontSize, 20.0f);
+    EXPECT_FLOAT_EQ(defaulted.opacity, 0.5f);  // left out of the body: the style's
+}
+
 TEST(Styles, CompoundSelectorsNeedEveryPartAndListsApplyToEach) {
     auto ui = loadClean(R"(<ui>
   <style selector="button.primary.large" opacity="0.5"/>

@@ -200,9 +200,9 @@ const DiagnosticCase kCases[] = {
      "   <image src=\"\"/>\n"
      "               ^\n"},
     {"ImagePictureNotFound",
-     "<ui>\n  <image src=\"no/such/cover.png\"/>\n</ui>",
-     "case.xml:2:15: warning: image 'no/such/cover.png' not found (looked for 'no/such/cover.png')\n"
-     "   <image src=\"no/such/cover.png\"/>\n"
+     "<ui>\n  <image src=\"/no/such/cover.png\"/>\n</ui>",
+     "case.xml:2:15: warning: image '/no/such/cover.png' not found (looked for '/no/such/cover.png')\n"
+     "   <image src=\"/no/such/cover.png\"/>\n"
      "               ^\n"},
     {"MissingComponentName",
      "<ui>\n  <component><button/></component>\n</ui>",
@@ -237,7 +237,10 @@ const DiagnosticCase kCases[] = {
      "  <button id=\"play\"/>\n"
      "  <button id=\"play\"/>\n"
      "</ui>",
-     "case.xml:3:15: error: duplicate id 'play'; the first is at case.xml:2:15\n"
+     "case.xml:3:15: error: duplicate id 'play'\n"
+     "   <button id=\"play\"/>\n"
+     "               ^\n"
+     "case.xml:2:15: note: the first widget with id 'play' is here\n"
      "   <button id=\"play\"/>\n"
      "               ^\n"},
     {"DuplicateIdFromComponent",
@@ -255,7 +258,10 @@ const DiagnosticCase kCases[] = {
      "  <Card id=\"a\"/>\n"
      "  <Card id=\"a\"/>\n"
      "</ui>",
-     "case.xml:4:13: error: duplicate id 'a'; the first is at case.xml:3:13\n"
+     "case.xml:4:13: error: duplicate id 'a'\n"
+     "   <Card id=\"a\"/>\n"
+     "             ^\n"
+     "case.xml:3:13: note: the first widget with id 'a' is here\n"
      "   <Card id=\"a\"/>\n"
      "             ^\n"},
     {"UnknownMaterialOnWidget",
@@ -410,6 +416,27 @@ const DiagnosticCase kCases[] = {
      "case.xml:2:20: warning: style '#paly' matches no widget; did you mean '#play'?\n"
      "   <style selector=\"#paly\" opacity=\"0.5\"/>\n"
      "                    ^\n"},
+    {"DescendantSelectorIsNotTaken",
+     "<ui>\n"
+     "  <style selector=\"#bedroom .card-title\" opacity=\"0.5\"/>\n"
+     "  <column id=\"bedroom\"><label class=\"card-title\"/></column>\n"
+     "</ui>",
+     "case.xml:2:20: error: invalid value '#bedroom .card-title' for 'selector': '#bedroom .card-title' selects by "
+     "where a widget stands, which styles do not: a selector names one widget's element, .class and #id; give those "
+     "widgets a class of their own\n"
+     "   <style selector=\"#bedroom .card-title\" opacity=\"0.5\"/>\n"
+     "                    ^\n"},
+    {"PixelsWithTheirUnitOnEveryPixelAttribute",
+     "<ui viewer-distance=\"1200px\">\n"
+     "  <materials><material name=\"tile\" extends=\"gold\" bump-depth=\"2px\"/></materials>\n"
+     "  <label font-size=\"48px\" relief-depth=\"2px\"/>\n"
+     "  <scroll-view scroll-y=\"10px\" padding=\"4px\"/>\n"
+     "  <label font-size=\"48pt\"/>\n"
+     "</ui>",
+     "case.xml:5:21: error: invalid value '48pt' for 'font-size': expected a number of pixels from 4 to 512 (such as "
+     "12 or 12px)\n"
+     "   <label font-size=\"48pt\"/>\n"
+     "                     ^\n"},
     {"TransitionWithoutEffectWarns",
      "<ui>\n"
      "  <button>\n"
@@ -438,7 +465,35 @@ const DiagnosticCase kCases[] = {
      "<ui>\n  <row>\n    <button/>\n  </column>\n</ui>",
      "case.xml:4:3: error: closing tag </column> does not match <row>\n"
      "   </column>\n"
+     "   ^\n"
+     "case.xml:2:3: note: <row> is opened here\n"
+     "   <row>\n"
      "   ^\n"},
+    {"MismatchedClosingTagDoesNotStopTheCheck",
+     "<ui>\n  <row>\n    <button material=\"chrome\">\n  </row>\n  <buton/>\n</ui>",
+     "case.xml:4:3: error: closing tag </row> does not match <button>\n"
+     "   </row>\n"
+     "   ^\n"
+     "case.xml:3:5: note: <button> is opened here\n"
+     "     <button material=\"chrome\">\n"
+     "     ^\n"
+     "case.xml:5:3: error: unknown element <buton>; did you mean <button>?\n"
+     "   <buton/>\n"
+     "   ^\n"},
+    {"ElementNeverClosedDoesNotStopTheCheck",
+     "<ui>\n  <column>\n    <slider valeu=\"1\"/>\n",
+     "case.xml:2:3: error: element <column> is never closed\n"
+     "   <column>\n"
+     "   ^\n"
+     "case.xml:3:13: error: unknown attribute 'valeu' on <slider>; did you mean 'value'?\n"
+     "     <slider valeu=\"1\"/>\n"
+     "             ^\n"},
+    {"BrokenTagSaysHowMuchIsNotChecked",
+     "<ui>\n  <button id=a/>\n  <buton/>\n</ui>",
+     "case.xml:2:14: error: the value of attribute 'id' must be in quotes; nothing else in the file is checked until "
+     "this is fixed (lines 3-4 are not read)\n"
+     "   <button id=a/>\n"
+     "              ^\n"},
     {"InvalidUtf8InAnAttributeValue",
      "<ui>\n  <label text=\"caf\xE9\"/>\n</ui>",
      "case.xml:2:19: error: invalid UTF-8: byte 0xE9 begins a character that the bytes after it do not complete "

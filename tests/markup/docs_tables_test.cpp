@@ -135,7 +135,8 @@ std::optional<TableEntry> tableEntry(const std::string& element, const std::stri
     }
     const AttributeSchema* row = markup::findAttribute(*findElement(element), attribute);
     if (!row) return std::nullopt;
-    const bool ranged = row->kind == markup::AttributeKind::Number || row->kind == markup::AttributeKind::WholePixels;
+    const bool ranged = row->kind == markup::AttributeKind::Number || row->kind == markup::AttributeKind::Pixels ||
+                        row->kind == markup::AttributeKind::WholePixels;
     return TableEntry{ranged ? std::optional(std::pair{row->minimum, row->maximum}) : std::nullopt,
                       std::string(row->fallback)};
 }

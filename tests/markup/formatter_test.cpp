@@ -37,12 +37,35 @@ TEST(Formatter, PrintsCanonicalMarkup) {
     EXPECT_EQ(format(messy), R"(<?xml version="1.0" encoding="UTF-8"?>
 <ui width="320" height="180">
   <!-- keep me -->
+
   <row>
     <button id="a" text="Tom &amp; Jerry &lt;3" tint="#fff"/>
     <spacer width="fill"/>
   </row>
 </ui>
 )");
+}
+
+// A blank line the author left between elements groups them: one is kept, several read as one, and none is kept
+// right after an opening tag.
+TEST(Formatter, KeepsSingleBlankLinesBetweenElements) {
+    const std::string grouped = "<ui>\n\n  <label id=\"title\"/>\n  <label id=\"subtitle\"/>\n\n\n\n"
+                                "  <!-- controls -->\n  <row>\n    <button/>\n   \n    <button/>\n  </row>\n</ui>\n";
+    const std::string expected = R"(<?xml version="1.0" encoding="UTF-8"?>
+<ui>
+  <label id="title"/>
+  <label id="subtitle"/>
+
+  <!-- controls -->
+  <row>
+    <button/>
+
+    <button/>
+  </row>
+</ui>
+)";
+    EXPECT_EQ(format(grouped), expected);
+    EXPECT_EQ(format(expected), expected);
 }
 
 TEST(Formatter, WrapsLongTagsWithTheAttributesAligned) {
@@ -83,7 +106,8 @@ TEST(Formatter, FormattedMarkupBuildsTheSameTree) {
 TEST(Formatter, SyntaxErrorIsReportedAndNothingIsPrinted) {
     std::vector<Diagnostic> diagnostics;
     EXPECT_FALSE(markup::formatMarkupText("bad.xml", "<ui>\n  <row>\n</ui>\n", diagnostics));
-    EXPECT_EQ(test::printed(diagnostics), "bad.xml:3:1: error: closing tag </ui> does not match <row>\n </ui>\n ^\n");
+    EXPECT_EQ(test::printed(diagnostics), "bad.xml:3:1: error: closing tag </ui> does not match <row>\n </ui>\n ^\n"
+                                          "bad.xml:2:3: note: <row> is opened here\n   <row>\n   ^\n");
 }
 
 }  // namespace

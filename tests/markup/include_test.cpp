@@ -62,6 +62,22 @@ TEST(Include, MissingFileIsAnErrorAtTheSource) {
                   "                 ^\n");
 }
 
+// A file named relative to a file given by a relative path is looked for where it resolves to, and the message
+// says where that is.
+TEST(Include, WhatWasLookedForIsTheResolvedPath) {
+    const UiLoadResult result =
+        test::loadMarkup("<ui>\n  <include src=\"controls.xml\"/>\n  <image src=\"cover.png\"/>\n</ui>\n", "parts/dash.xml");
+    const std::string resolved = (std::filesystem::current_path() / "parts").string();
+    EXPECT_EQ(test::printed(result.diagnostics),
+              "parts/dash.xml:2:17: error: cannot open included file 'controls.xml' (looked for '" + resolved +
+                  "/controls.xml')\n"
+                  "   <include src=\"controls.xml\"/>\n"
+                  "                 ^\n"
+                  "parts/dash.xml:3:15: warning: image 'cover.png' not found (looked for '" + resolved + "/cover.png')\n"
+                  "   <image src=\"cover.png\"/>\n"
+                  "               ^\n");
+}
+
 TEST(Include, CycleIsAnErrorNamingEveryFileInIt) {
     const auto folder = test::scratchFolder("include-cycle");
     test::writeText(folder / "a.xml", "<ui-fragment>\n  <include src=\"b.xml\"/>\n</ui-fragment>\n");
@@ -131,10 +147,11 @@ TEST(Include, SyntaxErrorInAnIncludedFileIsReportedThereAndTheIncluderStillCheck
     test::writeText(folder / "part.xml", "<ui-fragment>\n  <row>\n</ui-fragment>\n");
     const std::string main = test::writeText(folder / "main.xml", "<ui>\n  <include src=\"part.xml\"/>\n  <buton/>\n</ui>\n");
     const UiLoadResult result = Ui::loadFile(main);
-    ASSERT_EQ(result.diagnostics.size(), 2u) << test::printed(result.diagnostics);
+    ASSERT_EQ(result.diagnostics.size(), 3u) << test::printed(result.diagnostics);
     EXPECT_EQ(result.diagnostics[0].file, folder.string() + "/part.xml");
     EXPECT_EQ(result.diagnostics[0].message, "closing tag </ui-fragment> does not match <row>");
-    EXPECT_EQ(result.diagnostics[1].message, "unknown element <buton>; did you mean <button>?");
+    EXPECT_EQ(result.diagnostics[1].message, "<row> is opened here");
+    EXPECT_EQ(result.diagnostics[2].message, "unknown element <buton>; did you mean <button>?");
 }
 
 }  // namespace

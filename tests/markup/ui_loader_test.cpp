@@ -74,10 +74,13 @@ TEST(UiLoader, BadValuesPointAtTheValue) {
 }
 
 TEST(UiLoader, DuplicateIdsAndMisplacedElementsAreErrors) {
-    Diagnostic d = onlyError(load("<ui><button id=\"a\"/><button id=\"a\"/></ui>"));
-    EXPECT_EQ(d.message, "duplicate id 'a'; the first is at case.xml:1:17");
-    EXPECT_EQ(d.column, 33);
-    d = onlyError(load("<ui><button><button/></button></ui>"));
+    const UiLoadResult duplicate = load("<ui><button id=\"a\"/><button id=\"a\"/></ui>");
+    ASSERT_EQ(duplicate.diagnostics.size(), 2u);
+    EXPECT_EQ(duplicate.diagnostics[0].message, "duplicate id 'a'");
+    EXPECT_EQ(duplicate.diagnostics[0].column, 33);
+    EXPECT_EQ(duplicate.diagnostics[1].severity, Severity::Note);
+    EXPECT_EQ(duplicate.diagnostics[1].column, 17);
+    Diagnostic d = onlyError(load("<ui><button><button/></button></ui>"));
     EXPECT_EQ(d.message, "<button> cannot contain elements");
     d = onlyError(load("<ui><lighting/><lighting/></ui>"));
     EXPECT_EQ(d.message, "a <ui> has at most one <lighting> element");
@@ -134,10 +137,16 @@ TEST(UiLoader, MalformedSourceStringsAreReportedAtTheSource) {
 }
 
 TEST(UiLoader, SyntaxErrorsGiveOneErrorWithLineAndColumn) {
-    const Diagnostic d = onlyError(load("<ui>\n  <row>\n    <button/>\n  </column>\n</ui>\n"));
+    const UiLoadResult result = load("<ui>\n  <row>\n    <button/>\n  </column>\n</ui>\n");
+    EXPECT_FALSE(result.ui);
+    ASSERT_EQ(result.diagnostics.size(), 2u);
+    const Diagnostic& d = result.diagnostics[0];
     EXPECT_EQ(d.line, 4);
     EXPECT_EQ(d.column, 3);
     EXPECT_EQ(d.message, "closing tag </column> does not match <row>");
+    EXPECT_EQ(result.diagnostics[1].severity, Severity::Note);
+    EXPECT_EQ(result.diagnostics[1].line, 2);
+    EXPECT_EQ(result.diagnostics[1].message, "<row> is opened here");
 }
 
 TEST(UiLoader, MissingFileIsAnErrorNamingIt) {

@@ -5,11 +5,12 @@
 
 namespace glint::markup {
 
-void DiagnosticSink::report(Severity severity, Site site, std::string message) {
+namespace {
+
+Diagnostic placed(Severity severity, Site site, std::string message) {
     Diagnostic d;
     d.severity = severity;
     d.message = std::move(message);
-    std::vector<std::size_t> order;
     if (site.file) {
         const SourcePosition position = site.file->text.positionOf(site.offset);
         d.file = site.file->text.fileName();
@@ -17,12 +18,25 @@ void DiagnosticSink::report(Severity severity, Site site, std::string message) {
         d.column = position.column;
         d.sourceLine = std::string(site.file->text.lineText(position.line));
         d.includeChain = site.file->includeChain;
+    }
+    return d;
+}
+
+}  // namespace
+
+void DiagnosticSink::report(Severity severity, Site site, std::string message, std::vector<DiagnosticNote> notes) {
+    Diagnostic d = placed(severity, site, std::move(message));
+    std::vector<std::size_t> order;
+    if (site.file) {
         order = site.file->includeOffsets;
         order.push_back(site.offset);
     }
     if (!seen_.emplace(d.file, d.line, d.column, d.message).second) return;
     if (severity == Severity::Error) ++errorCount_;
-    entries_.push_back({std::move(order), entries_.size(), std::move(d)});
+    entries_.push_back({order, entries_.size(), std::move(d)});
+    for (DiagnosticNote& note : notes) {
+        entries_.push_back({order, entries_.size(), placed(Severity::Note, note.site, std::move(note.message))});
+    }
 }
 
 void DiagnosticSink::fileError(const std::string& file, std::string message) {

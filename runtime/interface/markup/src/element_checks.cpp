@@ -50,6 +50,12 @@ void reportInvalidValue(const MarkupAttribute& attribute, std::string_view expec
                "invalid value '" + attribute.value + "' for '" + attribute.name + "': " + std::string(expected));
 }
 
+std::string lookedFor(const std::filesystem::path& path) {
+    std::error_code error;
+    const std::filesystem::path absolute = std::filesystem::absolute(path, error);
+    return " (looked for '" + (error ? path : absolute.lexically_normal()).string() + "')";
+}
+
 std::optional<float> readNumber(const MarkupAttribute& attribute, float low, float high, DiagnosticSink& sink) {
     const std::optional<float> value = parseNumber(attribute.value);
     if (!value || *value < low || *value > high) {
@@ -102,6 +108,15 @@ std::optional<AttributeValue> readAttribute(const AttributeSchema& schema, const
     switch (schema.kind) {
         case AttributeKind::Boolean: return read(readBoolean(attribute, sink));
         case AttributeKind::Number: return read(readNumber(attribute, schema.minimum, schema.maximum, sink));
+        case AttributeKind::Pixels: {
+            const std::optional<float> pixels = parsePixels(attribute.value);
+            if (pixels && *pixels >= schema.minimum && *pixels <= schema.maximum) return *pixels;
+            std::ostringstream expected;
+            expected << "expected a number of pixels from " << schema.minimum << " to " << schema.maximum
+                     << " (such as 12 or 12px)";
+            reportInvalidValue(attribute, expected.str(), sink);
+            return std::nullopt;
+        }
         case AttributeKind::WholePixels: {
             const std::optional<int> pixels = parseWholePixels(attribute.value);
             if (pixels && static_cast<float>(*pixels) >= schema.minimum && static_cast<float>(*pixels) <= schema.maximum) {

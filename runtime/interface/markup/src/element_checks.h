@@ -7,6 +7,7 @@
 
 #include <glm/vec4.hpp>
 
+#include <filesystem>
 #include <optional>
 #include <span>
 #include <string>
@@ -23,6 +24,10 @@ const MarkupAttribute* requireAttribute(const MarkupNode& element, std::string_v
 // Text between tags would be silently lost: labels take theirs in an attribute.
 void checkNoText(const MarkupNode& element, DiagnosticSink& sink);
 void checkNoChildren(const MarkupNode& element, DiagnosticSink& sink);
+
+// " (looked for '/the/resolved/path')": where a named file was looked for, as an absolute path, so that a relative
+// name written in an included file is seen resolved.
+std::string lookedFor(const std::filesystem::path& path);
 
 // "invalid value 'VALUE' for 'NAME': EXPECTED" at the value.
 void reportInvalidValue(const MarkupAttribute& attribute, std::string_view expected, DiagnosticSink& sink);

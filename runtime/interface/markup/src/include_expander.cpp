@@ -96,7 +96,7 @@ private:
         }
         std::optional<std::string> text = sources_.read(name);
         if (!text) {
-            sink_.error(src->valueSite, "cannot open included file '" + src->value + "' (looked for '" + name + "')");
+            sink_.error(src->valueSite, "cannot open included file '" + src->value + "'" + lookedFor(name));
             return {};
         }
 

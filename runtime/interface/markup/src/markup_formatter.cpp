@@ -34,15 +34,40 @@ std::string_view trimmed(std::string_view text) {
     return text.substr(start, text.find_last_not_of(" \t\r\n") - start + 1);
 }
 
+// Whether the author left a blank line before `node`: the white space just before its line holds two line breaks.
+// Blank lines group elements, so one is kept; several read as one.
+bool blankLineBefore(const MarkupNode& node) {
+    if (!node.site.file) return false;
+    const std::string& text = node.site.file->text.text();
+    int breaks = 0;
+    for (std::size_t at = std::min(node.site.offset, text.size()); at > 0; --at) {
+        const char c = text[at - 1];
+        if (c == '\n') {
+            ++breaks;
+        } else if (c != ' ' && c != '\t' && c != '\r') {
+            break;
+        }
+    }
+    return breaks >= 2;
+}
+
 class Formatter {
 public:
     std::string run(const MarkupDocument& document) {
         out_ = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-        for (const MarkupNode& node : document.nodes) write(node, 0);
+        writeAll(document.nodes, 0);
         return std::move(out_);
     }
 
 private:
+    // The first of a list follows its parent's opening tag (or the declaration) directly.
+    void writeAll(const std::vector<MarkupNode>& nodes, std::size_t indent) {
+        for (std::size_t i = 0; i < nodes.size(); ++i) {
+            if (i > 0 && blankLineBefore(nodes[i])) out_ += "\n";
+            write(nodes[i], indent);
+        }
+    }
+
     void write(const MarkupNode& node, std::size_t indent) {
         const std::string pad(indent, ' ');
         switch (node.kind) {
@@ -68,7 +93,7 @@ private:
             return;
         }
         out_ += line + ">\n";
-        for (const MarkupNode& child : node.children) write(child, indent + kIndent);
+        writeAll(node.children, indent + kIndent);
         out_ += pad + "</" + node.name + ">\n";
     }
 
@@ -85,9 +110,10 @@ std::optional<std::string> formatMarkupText(const std::string& fileName, std::st
     const SourceFile& file = sources.add(fileName, std::move(text));
     DiagnosticSink sink;
     std::optional<MarkupDocument> document = parseMarkup(file, sink);
+    const bool broken = sink.hasErrors();  // a repaired document is no canonical form of the file
     std::vector<Diagnostic> reported = sink.take();
     diagnostics.insert(diagnostics.end(), reported.begin(), reported.end());
-    if (!document) return std::nullopt;
+    if (!document || broken) return std::nullopt;
     return formatMarkup(*document);
 }
 

@@ -95,10 +95,18 @@ std::optional<MarkupDocument> parseMarkup(const SourceFile& file, DiagnosticSink
         return std::nullopt;
     }
     const ScanResult scan = scanXml(text);
-    for (const SyntaxError& error : scan.errors) sink.error({&file, error.offset}, error.message);
-    if (!scan.errors.empty()) return std::nullopt;
+    for (const SyntaxError& error : scan.errors) {
+        std::vector<DiagnosticNote> notes;
+        for (const SyntaxNote& note : error.notes) notes.push_back({{&file, note.offset}, note.message});
+        sink.error({&file, error.offset}, error.message, std::move(notes));
+    }
+    if (!scan.complete) return std::nullopt;
+    // Tags that did not pair up were repaired: the document is built from the repaired text, which has the same
+    // lines, so that the rest of the file is checked too (its errors already make the load fail).
+    const std::string repaired = repairedText(text, scan.repairs);
     tinyxml2::XMLDocument document;
-    if (document.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS || !document.RootElement()) {
+    if (document.Parse(repaired.c_str(), repaired.size()) != tinyxml2::XML_SUCCESS || !document.RootElement()) {
+        if (!scan.errors.empty()) return std::nullopt;  // reported above
         // The scanner accepted what tinyxml2 rejects: tinyxml2 knows only the line.
         const int line = std::max(document.ErrorLineNum(), 1);
         sink.error({&file, file.text.offsetOfLine(line)}, document.ErrorStr() ? document.ErrorStr() : "malformed XML");

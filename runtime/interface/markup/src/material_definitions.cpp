@@ -174,7 +174,7 @@ private:
         if (path.is_relative()) path = std::filesystem::path(element.site.file->text.fileName()).parent_path() / path;
         std::error_code error;
         if (a.value.empty() || !std::filesystem::is_regular_file(path, error)) {
-            sink_.error(a.valueSite, "image '" + a.value + "' not found (looked for '" + path.string() + "')");
+            sink_.error(a.valueSite, "image '" + a.value + "' not found" + lookedFor(path));
             return {};
         }
         return path.lexically_normal().string();

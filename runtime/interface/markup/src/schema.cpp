@@ -33,7 +33,7 @@ const AttributeSchema kUi[] = {
      .doc = "how the UI fills a window of another size: device (reflow, UI units the device's pixel ratio large), "
             "fit (the declared size scaled to fit, keeping its aspect, centred) or none (reflow in pixels)"},
     {.name = "background", .kind = Kind::Color, .fallback = "#000", .doc = "what shows behind every widget"},
-    {.name = "viewer-distance", .kind = Kind::Number, .minimum = 1, .maximum = 1e6f,
+    {.name = "viewer-distance", .kind = Kind::Pixels, .minimum = 1, .maximum = 1e6f,
      .doc = "how far the eye is from the screen in pixels (2.5 x the larger side without it)"},
     {.name = "output", .kind = Kind::Enum, .names = kOutputs, .fallback = "rgb888",
      .doc = "the levels the post pass quantises to"},
@@ -76,7 +76,7 @@ const AttributeSchema kMaterial[] = {
     {.name = "bump-map", .kind = Kind::Path, .doc = "height map"},
     {.name = "normal-map", .kind = Kind::Path, .doc = "tangent-space normal map"},
     {.name = "gloss-map", .kind = Kind::Path, .doc = "roughness-scale map"},
-    {.name = "bump-depth", .kind = Kind::Number, .minimum = 0, .maximum = 64, .fallback = "1.5",
+    {.name = "bump-depth", .kind = Kind::Pixels, .minimum = 0, .maximum = 64, .fallback = "1.5",
      .doc = "pixels of relief at full height of the bump map"},
     {.name = "parallax", .kind = Kind::Boolean, .fallback = "false",
      .doc = "read the detail maps where the view ray meets the bump map's relief; needs a bump-map"},

@@ -19,6 +19,7 @@ namespace glint::markup {
 enum class AttributeKind {
     Boolean,
     Number,       // decimal, minimum..maximum
+    Pixels,       // pixels, minimum..maximum, bare or with px
     WholePixels,  // whole pixels, minimum..maximum, bare or with px
     Color,
     Enum,         // one of `names`
@@ -39,7 +40,7 @@ enum class AttributeKind {
 struct AttributeSchema {
     std::string_view name;
     AttributeKind kind = AttributeKind::Text;
-    float minimum = 0.0f, maximum = 0.0f;       // Number, WholePixels, Duration
+    float minimum = 0.0f, maximum = 0.0f;       // Number, Pixels, WholePixels, Duration
     std::span<const std::string_view> names{};  // Enum
     std::string_view fallback{};                // the default as markup writes it; empty when there is none to write
     std::string_view doc{};                     // one line, for the XSD's annotation
@@ -70,8 +71,8 @@ std::span<const std::string_view> elementNames();
 // The elements a widget that is not a container may hold.
 std::span<const std::string_view> behaviourElements();
 
-// A value readAttribute read: Boolean bool, Number float, WholePixels int, Color sRGB glm::vec4 with alpha, Enum
-// the index of the name, Angle radians (float), Duration seconds (double), the text kinds std::string.
+// A value readAttribute read: Boolean bool, Number and Pixels float, WholePixels int, Color sRGB glm::vec4 with
+// alpha, Enum the index of the name, Angle radians (float), Duration seconds (double), the text kinds std::string.
 using AttributeValue = std::variant<bool, float, int, glm::vec4, std::size_t, double, std::string>;
 
 }  // namespace glint::markup

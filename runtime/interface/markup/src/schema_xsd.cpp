@@ -125,6 +125,8 @@ XsdType typeOf(const AttributeSchema& attribute) {
     switch (attribute.kind) {
         case AttributeKind::Boolean: return {"plain-boolean", {}};
         case AttributeKind::Number: return {{}, restriction("xs:decimal", range(attribute.minimum, attribute.maximum))};
+        case AttributeKind::Pixels:
+            return {{}, unionOf("pixels-with-unit", restriction("xs:decimal", range(attribute.minimum, attribute.maximum)))};
         case AttributeKind::WholePixels:
             return {{}, unionOf("whole-pixels-with-unit", restriction("xs:integer", range(attribute.minimum, attribute.maximum)))};
         case AttributeKind::Color: return {"plain-color", {}};

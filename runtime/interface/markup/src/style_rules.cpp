@@ -84,6 +84,12 @@ std::optional<std::vector<Selector>> parseSelectors(std::string_view text, const
         std::string_view part = text.substr(at, comma - at);
         while (!part.empty() && part.front() == ' ') part.remove_prefix(1);
         while (!part.empty() && part.back() == ' ') part.remove_suffix(1);
+        // A style matches each widget by what the widget itself is: where it stands is not a selector's to say.
+        if (part.find_first_of(" \t\n>+~") != std::string_view::npos) {
+            error = "'" + std::string(part) + "' selects by where a widget stands, which styles do not: a selector "
+                    "names one widget's element, .class and #id; give those widgets a class of their own";
+            return std::nullopt;
+        }
         std::optional<Selector> selector = parseSelector(part, widgetTypes, error);
         if (!selector) return std::nullopt;
         selectors.push_back(std::move(*selector));

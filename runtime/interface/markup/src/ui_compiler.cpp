@@ -232,7 +232,7 @@ private:
         if (path.is_relative()) path = std::filesystem::path(a.valueSite.file->text.fileName()).parent_path() / path;
         std::error_code error;
         if (folder ? !std::filesystem::is_directory(path, error) : !std::filesystem::is_regular_file(path, error)) {
-            sink_.error(a.valueSite, what + " '" + named + "' not found (looked for '" + path.string() + "')");
+            sink_.error(a.valueSite, what + " '" + named + "' not found" + lookedFor(path));
         }
         return path.string();
     }

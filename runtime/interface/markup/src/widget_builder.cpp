@@ -452,7 +452,7 @@ void WidgetBuilder::checkPicture(const MarkupNode& element, Widget& widget, bool
     const std::filesystem::path path = widgetFilePath(std::filesystem::path(tree_.sourcePath).parent_path(), widget.source);
     std::error_code error;
     if (!std::filesystem::is_regular_file(path, error)) {
-        sink_.warning(site, "image '" + widget.source + "' not found (looked for '" + path.string() + "')");
+        sink_.warning(site, "image '" + widget.source + "' not found" + lookedFor(path));
     }
 }
 
@@ -470,8 +470,8 @@ void WidgetBuilder::claimId(const MarkupNode& element, const MarkupAttribute& at
                                               "> gets this id from its component; pass the id as a parameter");
         return;
     }
-    sink_.error(attribute.valueSite, "duplicate id '" + attribute.value + "'; the first is at " +
-                                         describeSite(first->second));
+    sink_.error(attribute.valueSite, "duplicate id '" + attribute.value + "'",
+                {{first->second, "the first widget with id '" + attribute.value + "' is here"}});
 }
 
 }  // namespace glint::markup

@@ -107,7 +107,10 @@ public:
             }
         }
         if (!stopped_ && !open_.empty()) {
-            fail(open_.back().offset, "element <" + open_.back().name + "> is never closed");
+            report(open_.back().offset, "element <" + open_.back().name + "> is never closed");
+            std::string closing;
+            for (auto open = open_.rbegin(); open != open_.rend(); ++open) closing += "</" + open->name + ">";
+            result_.repairs.push_back({text_.size(), 0, std::move(closing)});
         }
         if (!stopped_ && result_.startTags.empty()) fail(0, "the file has no root element");
         std::stable_sort(result_.errors.begin(), result_.errors.end(),
@@ -118,15 +121,33 @@ public:
 private:
     bool startsWith(std::string_view prefix) const { return text_.substr(at_, prefix.size()) == prefix; }
 
-    // A broken structure: nothing after it can be paired with the right element, so the scan ends here.
+    // A broken structure: nothing after it can be paired with the right element, so the scan ends here, and the
+    // message says how much of the file that leaves unread.
     void fail(std::size_t offset, std::string message) {
         if (stopped_) return;
         stopped_ = true;
-        result_.errors.push_back({offset, std::move(message)});
+        result_.complete = false;
+        const auto lineAt = [this](std::size_t at) {
+            return 1 + std::count(text_.begin(), text_.begin() + static_cast<std::ptrdiff_t>(std::min(at, text_.size())), '\n');
+        };
+        const long line = lineAt(offset), last = lineAt(text_.size() - (text_.ends_with('\n') ? 1 : 0));
+        message += "; nothing else in the file is checked until this is fixed";
+        if (last > line) message += " (lines " + std::to_string(line + 1) + "-" + std::to_string(last) + " are not read)";
+        result_.errors.push_back({offset, std::move(message), {}});
     }
 
-    // A bad character or reference: the structure around it is intact, so the scan goes on.
-    void report(std::size_t offset, std::string message) { result_.errors.push_back({offset, std::move(message)}); }
+    // A bad character or reference, or tags that do not pair up: the structure around it is intact or repaired,
+    // so the scan goes on.
+    void report(std::size_t offset, std::string message, std::vector<SyntaxNote> notes = {}) {
+        result_.errors.push_back({offset, std::move(message), std::move(notes)});
+    }
+
+    // Replaces [offset, at_) by `replacement`, keeping the newlines it held.
+    void repair(std::size_t offset, std::string replacement) {
+        const std::string_view replaced = text_.substr(offset, at_ - offset);
+        replacement.append(static_cast<std::size_t>(std::count(replaced.begin(), replaced.end(), '\n')), '\n');
+        result_.repairs.push_back({offset, replaced.size(), std::move(replacement)});
+    }
 
     void checkCharacters() {
         std::size_t found = 0;
@@ -237,12 +258,27 @@ private:
         }
         ++at_;
         if (open_.empty()) {
-            fail(start, "closing tag </" + name + "> has no matching opening tag");
-        } else if (open_.back().name != name) {
-            fail(start, "closing tag </" + name + "> does not match <" + open_.back().name + ">");
-        } else {
+            report(start, "closing tag </" + name + "> has no matching opening tag");
+            repair(start, "");
+            return;
+        }
+        if (open_.back().name == name) {
+            open_.pop_back();
+            return;
+        }
+        // The element open here was not closed. When the tag closes one further out, the elements inside that
+        // are closed with it; when it closes nothing open, it is taken as this element's misspelt closing tag.
+        const OpenElement unclosed = open_.back();
+        report(start, "closing tag </" + name + "> does not match <" + unclosed.name + ">",
+               {{unclosed.offset, "<" + unclosed.name + "> is opened here"}});
+        const auto outer = std::find_if(open_.rbegin(), open_.rend(), [&](const OpenElement& e) { return e.name == name; });
+        const std::size_t closed = outer == open_.rend() ? 1 : static_cast<std::size_t>(outer - open_.rbegin()) + 1;
+        std::string closing;
+        for (std::size_t i = 0; i < closed; ++i) {
+            closing += "</" + open_.back().name + ">";
             open_.pop_back();
         }
+        repair(start, std::move(closing));
     }
 
     void startTag() {
@@ -343,5 +379,17 @@ const ScannedAttribute* ScannedTag::attribute(std::string_view attributeName) co
 }
 
 ScanResult scanXml(std::string_view text) { return Scanner(text).run(); }
+
+std::string repairedText(std::string_view text, const std::vector<TextRepair>& repairs) {
+    std::string out;
+    std::size_t copied = 0;
+    for (const TextRepair& repair : repairs) {
+        out.append(text.substr(copied, repair.offset - copied));
+        out.append(repair.replacement);
+        copied = repair.offset + repair.length;
+    }
+    out.append(text.substr(copied));
+    return out;
+}
 
 }  // namespace glint::markup

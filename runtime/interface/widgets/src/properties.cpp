@@ -307,8 +307,8 @@ bool isCommonProperty(std::string_view name) {
 }
 
 bool measuredInPixels(const PropertyDescriptor& property) {
-    constexpr std::string_view kPixelNumbers[] = {"padding",   "spacing",      "corner-radius", "bevel-width",
-                                                  "font-size", "relief-depth", "lift"};
+    constexpr std::string_view kPixelNumbers[] = {"padding",      "spacing", "corner-radius", "bevel-width", "font-size",
+                                                  "relief-depth", "lift",    "scroll-x",      "scroll-y"};
     return !property.owner && std::find(std::begin(kPixelNumbers), std::end(kPixelNumbers), property.name) !=
                                   std::end(kPixelNumbers);
 }

@@ -16,11 +16,20 @@
 
 namespace glint::markup {
 
+// A place that explains a diagnostic ("<button> opened here"), printed right after it.
+struct DiagnosticNote {
+    Site site;
+    std::string message;
+};
+
 class DiagnosticSink {
 public:
-    void error(Site site, std::string message) { report(Severity::Error, site, std::move(message)); }
+    void error(Site site, std::string message, std::vector<DiagnosticNote> notes = {}) {
+        report(Severity::Error, site, std::move(message), std::move(notes));
+    }
     void warning(Site site, std::string message) { report(Severity::Warning, site, std::move(message)); }
-    void report(Severity severity, Site site, std::string message);
+    // The notes follow the diagnostic wherever it sorts, and are dropped with it when it is a duplicate.
+    void report(Severity severity, Site site, std::string message, std::vector<DiagnosticNote> notes = {});
     // A problem with a whole file (it cannot be read), reported without a position.
     void fileError(const std::string& file, std::string message);
 

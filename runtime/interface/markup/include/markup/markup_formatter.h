@@ -1,7 +1,8 @@
 #pragma once
 // Canonical markup (`glint fmt`): an XML declaration, one element per line indented by two spaces, attributes in
 // the order written with double quotes and the XML escapes, lines past 120 columns wrapped with the attributes
-// aligned, comments kept. Formatting a formatted file changes nothing, and the result builds the same tree.
+// aligned, comments kept, a blank line between two nodes kept as one. Formatting a formatted file changes nothing,
+// and the result builds the same tree.
 #include <glint/Diagnostic.h>
 
 #include "markup/markup_parser.h"

@@ -17,7 +17,9 @@ struct MarkupDocument {
     MarkupNode& root();
 };
 
-// Nothing (and every error the scanner found, in `sink`) when the text is not well-formed XML.
+// Every syntax error goes to `sink`. Tags that do not pair up (a closing tag that does not match, an element never
+// closed) are repaired and the document still comes back, to be checked further; any other syntax error gives
+// nothing.
 std::optional<MarkupDocument> parseMarkup(const SourceFile& file, DiagnosticSink& sink);
 
 }  // namespace glint::markup
