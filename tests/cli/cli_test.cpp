@@ -126,6 +126,27 @@ TEST(Cli, AnActionNamesTheWidgetItCannotReach) {
     EXPECT_EQ(misspelt.output, "glint snap: no widget with id 'plya'; did you mean 'play'?\n");
 }
 
+// A row whose children need more width than the frame gives it is a warning naming it and the pixels it is short;
+// the frame is still drawn. At a size that fits, or wrapping, nothing is said.
+TEST(Cli, SnapWarnsAboutARowItsChildrenRunPast) {
+    const std::string ui = test::outputPath("cli/overflow.xml");
+    std::ofstream(ui) << "<ui width=\"600\" height=\"60\">\n  <row id=\"controls\" width=\"fill\" padding=\"10\">\n"
+                         "    <button width=\"160\"/><button width=\"160\"/><button width=\"160\"/>\n  </row>\n</ui>\n";
+    const std::string out = test::outputPath("cli/overflow.png");
+    const ProgramRun narrow = runGlint("snap " + ui + " -o " + out + " --size 400x60");
+    EXPECT_EQ(narrow.exitCode, 0);
+    const std::string warning = ui + ": warning: <row id=\"controls\"> is 380 pixels wide inside its padding, and its "
+                                     "children need 480: they run 100 pixels past its edge (wrap=\"true\" or a "
+                                     "<scroll-view> would show them)\n";
+    EXPECT_EQ(narrow.output.substr(0, warning.size() + 6), warning + "wrote ") << narrow.output;
+    const ProgramRun wide = runGlint("snap " + ui + " -o " + out);
+    EXPECT_EQ(wide.output.find("warning"), std::string::npos) << wide.output;
+    std::ofstream(ui) << "<ui width=\"600\" height=\"60\">\n  <row id=\"controls\" width=\"fill\" wrap=\"true\">\n"
+                         "    <button width=\"160\"/><button width=\"160\"/><button width=\"160\"/>\n  </row>\n</ui>\n";
+    const ProgramRun wrapped = runGlint("snap " + ui + " -o " + out + " --size 400x60");
+    EXPECT_EQ(wrapped.output.find("warning"), std::string::npos) << wrapped.output;
+}
+
 // glint bench draws the frames it is asked for and prints their times; what it cannot use is named.
 TEST(Cli, BenchTimesTheFramesItIsAskedFor) {
     const std::string ui = test::sourcePath("samples/first-button/first-button.xml");

@@ -1,7 +1,9 @@
 #include "snapshot/snapshot.h"
 
 #include "lighting/map_preview.h"
+#include "markup/ui_internals.h"
 #include "widgets/data_model.h"
+#include "widgets/overflow.h"
 
 #include <algorithm>
 #include <cmath>
@@ -131,6 +133,11 @@ HeadlessScene openHeadlessScene(const SnapshotRequest& request) {
         }
     }
     ui.update(request.time.value_or(60.0));  // without a time, every transition finished
+    // The frame's layout, as the renderer will make it: what runs past its container's edge is said, not hidden.
+    ui.layout(size, request.scale);
+    for (std::string& overflow : describeOverflow(UiInternals::tree(ui).root)) {
+        scene.diagnostics.push_back({Severity::Warning, request.uiPath, 0, 0, std::move(overflow), {}, {}});
+    }
 
     Result<std::unique_ptr<Lighting>> lighting = Lighting::Builder::from(ui.lighting())
                                                      .source(request.environment.value_or(ui.lighting().source))

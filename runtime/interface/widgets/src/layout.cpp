@@ -48,6 +48,11 @@ float fixedOrMeasured(const Length& length, float measured) {
     return length.unit == Length::Unit::Pixels ? length.value : measured;
 }
 
+// Within the widget's min- and max- bounds; a max below the min wins, as the tighter promise.
+float boundedWidth(const Widget& w, float width) { return std::min(std::max(width, w.minWidth), w.maxWidth); }
+float boundedHeight(const Widget& w, float height) { return std::min(std::max(height, w.minHeight), w.maxHeight); }
+MeasuredSize bounded(const Widget& w, MeasuredSize size) { return {boundedWidth(w, size.width), boundedHeight(w, size.height)}; }
+
 float alignedOffset(Alignment alignment, float space, float size) {
     switch (alignment) {
         case Alignment::Start: return 0.0f;
@@ -61,13 +66,31 @@ float alignedOffset(Alignment alignment, float space, float size) {
 
 namespace {
 
-// What a container's children ask for together, with its padding.
+// How deep a wrapping row's lines are at `width`: the lines arrangeLine breaks the children into, `spacing` apart.
+float wrappedDepth(const std::vector<MeasuredSize>& sizes, float width, float spacing) {
+    float depth = 0.0f, lineWidth = 0.0f, lineDepth = 0.0f;
+    for (std::size_t i = 0; i < sizes.size(); ++i) {
+        if (i > 0 && lineWidth + spacing + sizes[i].width > width) {
+            depth += lineDepth + spacing;
+            lineWidth = 0.0f;
+            lineDepth = 0.0f;
+        }
+        lineWidth += (lineWidth > 0.0f ? spacing : 0.0f) + sizes[i].width;
+        lineDepth = std::max(lineDepth, sizes[i].height);
+    }
+    return depth + lineDepth;
+}
+
+// What a container's children ask for together, with its padding. A wrapping row of a fixed width asks for the
+// depth of its lines at that width.
 MeasuredSize measureContent(const Widget& widget, const TextMeasurer& text) {
     MeasuredSize content;
     int visibleChildren = 0;
+    std::vector<MeasuredSize> sizes;
     for (const auto& child : widget.children) {
         if (!child->visible) continue;
         const MeasuredSize size = measure(*child, text);
+        sizes.push_back(size);
         ++visibleChildren;
         if (isColumn(widget)) {
             content.width = std::max(content.width, size.width);
@@ -86,6 +109,10 @@ MeasuredSize measureContent(const Widget& widget, const TextMeasurer& text) {
     const float gaps = widget.spacing * static_cast<float>(std::max(visibleChildren - 1, 0));
     if (isColumn(widget)) content.height += gaps;
     if (isRow(widget)) content.width += gaps;
+    if (isRow(widget) && widget.wrap && widget.width.unit == Length::Unit::Pixels) {
+        content.width = std::max(widget.width.value - 2.0f * widget.padding, 0.0f);
+        content.height = wrappedDepth(sizes, content.width, widget.spacing);
+    }
     if (widget.kind == WidgetKind::Grid) {
         const int columns = std::max(widget.columns, 1);
         const int rows = (visibleChildren + columns - 1) / columns;
@@ -105,19 +132,17 @@ MeasuredSize measureContent(const Widget& widget, const TextMeasurer& text) {
 
 MeasuredSize measure(const Widget& widget, const TextMeasurer& text) {
     // A list view asks for nothing of its rows: it is as large as its width and height say.
-    if (!widget.isContainer() || widget.kind == WidgetKind::ListView) {
-        const MeasuredSize intrinsic = intrinsicSize(widget, text);
-        return {fixedOrMeasured(widget.width, intrinsic.width), fixedOrMeasured(widget.height, intrinsic.height)};
-    }
-    const MeasuredSize content = measureContent(widget, text);
-    return {fixedOrMeasured(widget.width, content.width), fixedOrMeasured(widget.height, content.height)};
+    const bool content = widget.isContainer() && widget.kind != WidgetKind::ListView;
+    const MeasuredSize asked = content ? measureContent(widget, text) : intrinsicSize(widget, text);
+    return bounded(widget, {fixedOrMeasured(widget.width, asked.width), fixedOrMeasured(widget.height, asked.height)});
 }
 
 namespace {
 
 MeasuredSize resolvedSize(const Widget& widget, float parentWidth, float parentHeight, const TextMeasurer& text) {
     const MeasuredSize measured = measure(widget, text);
-    return {resolve(widget.width, parentWidth, measured.width), resolve(widget.height, parentHeight, measured.height)};
+    return bounded(widget, {resolve(widget.width, parentWidth, measured.width),
+                            resolve(widget.height, parentHeight, measured.height)});
 }
 
 void place(Widget& widget, Rect frame, const TextMeasurer& text);
@@ -132,35 +157,83 @@ void arrangeStack(const Widget& stack, const std::vector<Widget*>& children, Rec
     }
 }
 
-// Main axis: fixed and auto children take their size, fill children share what is left equally.
-void arrangeLine(const Widget& line, const std::vector<Widget*>& children, Rect inner, const TextMeasurer& text) {
-    const bool column = isColumn(line);
-    const float mainExtent = column ? inner.height : inner.width;
-    const float crossExtent = column ? inner.width : inner.height;
-    auto mainLength = [column](const Widget& w) -> const Length& { return column ? w.height : w.width; };
+struct LineSlot {
+    Widget* child;
+    float main;   // along the line
+    float cross;  // across it
+};
 
-    float used = line.spacing * static_cast<float>(std::max<std::size_t>(children.size(), 1) - 1);
+// One line of children along [start, start + extent): fixed and auto children take their size, fill children share
+// what is left equally (each held within its min- and max- bounds), and what is still left over places them as
+// `justify` says. The children sit in a band `crossExtent` deep at `crossStart`, aligned in it as `align` says.
+void arrangeSlots(const Widget& line, std::vector<LineSlot>& slots, float start, float extent, float crossStart,
+                  float crossExtent, const TextMeasurer& text) {
+    const bool column = isColumn(line);
+    auto mainLength = [column](const Widget& w) -> const Length& { return column ? w.height : w.width; };
+    auto mainBounded = [column](const Widget& w, float size) { return column ? boundedHeight(w, size) : boundedWidth(w, size); };
+    const float gaps = line.spacing * static_cast<float>(std::max<std::size_t>(slots.size(), 1) - 1);
+    float used = gaps;
     int fillCount = 0;
-    for (const Widget* child : children) {
-        if (mainLength(*child).unit == Length::Unit::Fill) {
+    for (const LineSlot& slot : slots) {
+        if (mainLength(*slot.child).unit == Length::Unit::Fill) {
             ++fillCount;
         } else {
-            const MeasuredSize size = resolvedSize(*child, inner.width, inner.height, text);
-            used += column ? size.height : size.width;
+            used += slot.main;
         }
     }
-    const float fillShare = fillCount > 0 ? std::max(mainExtent - used, 0.0f) / static_cast<float>(fillCount) : 0.0f;
+    const float fillShare = fillCount > 0 ? std::max(extent - used, 0.0f) / static_cast<float>(fillCount) : 0.0f;
+    float total = gaps;
+    for (LineSlot& slot : slots) {
+        if (mainLength(*slot.child).unit == Length::Unit::Fill) slot.main = mainBounded(*slot.child, fillShare);
+        total += slot.main;
+    }
+    const float spare = std::max(extent - total, 0.0f);
+    float cursor = start, between = line.spacing;
+    switch (line.justification) {
+        case Justification::Start: break;
+        case Justification::Center: cursor += spare * 0.5f; break;
+        case Justification::End: cursor += spare; break;
+        case Justification::SpaceBetween:
+            if (slots.size() > 1) between += spare / static_cast<float>(slots.size() - 1);
+            break;
+    }
+    for (const LineSlot& slot : slots) {
+        const float crossOffset = crossStart + alignedOffset(line.alignment, crossExtent, slot.cross);
+        place(*slot.child, column ? Rect{crossOffset, cursor, slot.cross, slot.main}
+                                  : Rect{cursor, crossOffset, slot.main, slot.cross}, text);
+        cursor += slot.main + between;
+    }
+}
 
-    float cursor = column ? inner.y : inner.x;
+// A row or column lays its children out on one line; a wrapping row starts a further line below (`spacing` apart)
+// whenever the next child would run past its width, each line as deep as its deepest child.
+void arrangeLine(const Widget& line, const std::vector<Widget*>& children, Rect inner, const TextMeasurer& text) {
+    const bool column = isColumn(line);
+    std::vector<LineSlot> slots;
     for (Widget* child : children) {
         const MeasuredSize size = resolvedSize(*child, inner.width, inner.height, text);
-        const float mainSize = mainLength(*child).unit == Length::Unit::Fill ? fillShare
-                                                                               : (column ? size.height : size.width);
-        const float crossSize = column ? size.width : size.height;
-        const float crossOffset = alignedOffset(line.alignment, crossExtent, crossSize);
-        place(*child, column ? Rect{inner.x + crossOffset, cursor, crossSize, mainSize}
-                             : Rect{cursor, inner.y + crossOffset, mainSize, crossSize}, text);
-        cursor += mainSize + line.spacing;
+        slots.push_back({child, column ? size.height : size.width, column ? size.width : size.height});
+    }
+    if (column || !line.wrap) {
+        arrangeSlots(line, slots, column ? inner.y : inner.x, column ? inner.height : inner.width,
+                     column ? inner.x : inner.y, column ? inner.width : inner.height, text);
+        return;
+    }
+    float top = inner.y;
+    for (std::size_t first = 0; first < slots.size();) {
+        std::size_t end = first + 1;
+        float width = slots[first].main;
+        while (end < slots.size() && width + line.spacing + slots[end].main <= inner.width) {
+            width += line.spacing + slots[end].main;
+            ++end;
+        }
+        std::vector<LineSlot> lineSlots(slots.begin() + static_cast<std::ptrdiff_t>(first),
+                                        slots.begin() + static_cast<std::ptrdiff_t>(end));
+        float depth = 0.0f;
+        for (const LineSlot& slot : lineSlots) depth = std::max(depth, slot.cross);
+        arrangeSlots(line, lineSlots, inner.x, inner.width, top, depth, text);
+        top += depth + line.spacing;
+        first = end;
     }
 }
 

@@ -27,6 +27,8 @@ constexpr unsigned kTexts = bit(WidgetKind::Label) | bit(WidgetKind::Button);
 constexpr unsigned kAll = kSurfaces | bit(WidgetKind::Label) | bit(WidgetKind::Image) | bit(WidgetKind::Spacer);
 
 constexpr std::array<std::string_view, 3> kAlignmentNames = {"start", "center", "end"};
+constexpr std::array<std::string_view, 4> kJustificationNames = {"start", "center", "end", "space-between"};
+constexpr unsigned kLines = bit(WidgetKind::Column) | bit(WidgetKind::Row) | bit(WidgetKind::ScrollView);
 constexpr std::array<std::string_view, 3> kBevelNames = {"flat", "round", "chamfer"};
 constexpr std::array<std::string_view, 3> kReliefNames = {"none", "engraved", "embossed"};
 constexpr std::array<std::string_view, 3> kDirectionNames = {"vertical", "horizontal", "both"};
@@ -127,6 +129,24 @@ const std::array kProperties = {
     PropertyDescriptor{"align", PropertyType::Enum, kContainers | bit(WidgetKind::Custom), 0, 0, kAlignmentNames,
                        "cross-axis placement of children (both axes in a stack)",
                        setEnumField<Alignment, &Widget::alignment>, getEnumField<&Widget::alignment>},
+    PropertyDescriptor{"justify", PropertyType::Enum, kLines, 0, 0, kJustificationNames,
+                       "main-axis placement of the children when they leave space over",
+                       setEnumField<Justification, &Widget::justification>, getEnumField<&Widget::justification>},
+    PropertyDescriptor{"wrap", PropertyType::Boolean, bit(WidgetKind::Row), 0, 0, {},
+                       "children that do not fit the row's width go on to a further line below",
+                       setField<&Widget::wrap>, getField<&Widget::wrap>},
+    PropertyDescriptor{"min-width", PropertyType::Number, kAll, 0, Widget::kUnbounded, {},
+                       "the least width the widget resolves to", setField<&Widget::minWidth>,
+                       getField<&Widget::minWidth>},
+    PropertyDescriptor{"max-width", PropertyType::Number, kAll, 0, Widget::kUnbounded, {},
+                       "the most width the widget resolves to", setField<&Widget::maxWidth>,
+                       getField<&Widget::maxWidth>},
+    PropertyDescriptor{"min-height", PropertyType::Number, kAll, 0, Widget::kUnbounded, {},
+                       "the least height the widget resolves to", setField<&Widget::minHeight>,
+                       getField<&Widget::minHeight>},
+    PropertyDescriptor{"max-height", PropertyType::Number, kAll, 0, Widget::kUnbounded, {},
+                       "the most height the widget resolves to", setField<&Widget::maxHeight>,
+                       getField<&Widget::maxHeight>},
     PropertyDescriptor{"columns", PropertyType::Number, bit(WidgetKind::Grid), 1, 64, {}, "cells per row", setColumns,
                        getColumns},
     PropertyDescriptor{"visible", PropertyType::Boolean, kAll, 0, 0, {}, "an invisible widget takes no space",
@@ -307,8 +327,10 @@ bool isCommonProperty(std::string_view name) {
 }
 
 bool measuredInPixels(const PropertyDescriptor& property) {
-    constexpr std::string_view kPixelNumbers[] = {"padding",      "spacing", "corner-radius", "bevel-width", "font-size",
-                                                  "relief-depth", "lift",    "scroll-x",      "scroll-y"};
+    constexpr std::string_view kPixelNumbers[] = {"padding",   "spacing",    "corner-radius", "bevel-width",
+                                                  "font-size", "relief-depth", "lift",        "scroll-x",
+                                                  "scroll-y",  "min-width",  "max-width",     "min-height",
+                                                  "max-height"};
     return !property.owner && std::find(std::begin(kPixelNumbers), std::end(kPixelNumbers), property.name) !=
                                   std::end(kPixelNumbers);
 }

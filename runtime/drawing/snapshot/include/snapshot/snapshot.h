@@ -40,7 +40,7 @@ struct SnapshotRequest {
 
 struct SnapshotResult {
     Rgba8Image image;                     // empty when the frame could not be made
-    std::vector<Diagnostic> diagnostics;  // from the markup
+    std::vector<Diagnostic> diagnostics;  // from the markup, then what overflows its container in the frame
     std::string error;                    // a failure outside the markup (environment, GL), or empty
     std::string backend;                  // the backend description, for reports
     bool ok() const { return !image.empty(); }
@@ -55,7 +55,7 @@ struct HeadlessScene {
     std::unique_ptr<Lighting> lighting;
     std::unique_ptr<RenderBackend> backend;
     std::unique_ptr<Renderer> renderer;
-    std::vector<Diagnostic> diagnostics;  // from the markup
+    std::vector<Diagnostic> diagnostics;  // from the markup, then what overflows its container in the frame
     std::string error;                    // what stopped it outside the markup, or empty
     bool ready() const { return renderer != nullptr; }
 };

@@ -34,6 +34,8 @@ struct Rect {
 
 enum class BevelProfile { Flat, Round, Chamfer };
 enum class Alignment { Start, Center, End };
+// Where a row's or a column's children sit along its main axis when they leave space over.
+enum class Justification { Start, Center, End, SpaceBetween };
 // Text cut into the lit surface beneath it, or raised out of it; None draws it flat in its colour.
 enum class TextRelief { None, Engraved, Embossed };
 
@@ -94,6 +96,11 @@ struct Widget {
     float padding = 0.0f;
     float spacing = 0.0f;
     Alignment alignment = Alignment::Start;  // cross-axis alignment of a container's children
+    Justification justification = Justification::Start;  // main-axis placement in a row or column
+    bool wrap = false;  // a row's children flow onto further lines instead of running past its width
+    // Bounds on the size the width and height resolve to (a fill share, a percentage, the content), in pixels.
+    static constexpr float kUnbounded = 16384.0f;
+    float minWidth = 0.0f, maxWidth = kUnbounded, minHeight = 0.0f, maxHeight = kUnbounded;
     int columns = 2;                         // a grid's column count
 
     // State every widget has.
