@@ -78,10 +78,33 @@ TEST(Components, ChildrenWithoutASlotAreAnError) {
               "   ^\n");
 }
 
-TEST(Components, ManyInstancesOfAComponentErrorReportItOnce) {
+// A mistake in a component's body (a parameter's default included) is reported once, where it is written, with a
+// note at the first instance that shows it; a mistake in an instance's own arguments is the instance's, with no note.
+TEST(Components, ManyInstancesOfAComponentErrorReportItOnceNamingTheFirst) {
     const UiLoadResult result = test::loadMarkup(
-        "<ui>\n  <component name=\"Card\"><button bevel=\"rond\"/></component>\n  <Card/><Card/><Card/>\n</ui>");
-    EXPECT_EQ(result.diagnostics.size(), 1u) << test::printed(result.diagnostics);
+        "<ui>\n  <component name=\"Card\"><param name=\"b\" default=\"flat\"/><button bevel=\"rond\" bevel-width=\"{b}\"/>"
+        "</component>\n  <Card/><Card/>\n  <Card b=\"wide\"/>\n</ui>");
+    EXPECT_EQ(test::printed(result.diagnostics),
+              "case.xml:2:51: error: invalid value 'flat' for 'bevel-width': expected a number of pixels from 0 to 4096 "
+              "(such as 12 or 12px)\n"
+              "   <component name=\"Card\"><param name=\"b\" default=\"flat\"/><button bevel=\"rond\" "
+              "bevel-width=\"{b}\"/></component>\n"
+              "                                                   ^\n"
+              "case.xml:3:3: note: in the <Card> used here\n"
+              "   <Card/><Card/>\n"
+              "   ^\n"
+              "case.xml:2:73: error: invalid value 'rond' for 'bevel': expected one of flat, round, chamfer; did you "
+              "mean 'round'?\n"
+              "   <component name=\"Card\"><param name=\"b\" default=\"flat\"/><button bevel=\"rond\" "
+              "bevel-width=\"{b}\"/></component>\n"
+              "                                                                         ^\n"
+              "case.xml:3:3: note: in the <Card> used here\n"
+              "   <Card/><Card/>\n"
+              "   ^\n"
+              "case.xml:4:12: error: invalid value 'wide' for 'bevel-width': expected a number of pixels from 0 to 4096 "
+              "(such as 12 or 12px)\n"
+              "   <Card b=\"wide\"/>\n"
+              "            ^\n");
 }
 
 TEST(Styles, IdBeatsClassBeatsElementAndTheElementsOwnAttributeBeatsAll) {

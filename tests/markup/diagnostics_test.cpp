@@ -304,7 +304,10 @@ const DiagnosticCase kCases[] = {
      "</ui>",
      "case.xml:2:34: error: component <Loop> uses itself: <Loop> -> <Loop>\n"
      "   <component name=\"Loop\"><column><Loop/></column></component>\n"
-     "                                  ^\n"},
+     "                                  ^\n"
+     "case.xml:3:3: note: in the <Loop> used here\n"
+     "   <Loop/>\n"
+     "   ^\n"},
     {"UndeclaredBindingWithSuggestion",
      "<ui>\n"
      "  <data><value name=\"player.volume\" type=\"number\"/></data>\n"

@@ -22,6 +22,23 @@ Diagnostic placed(Severity severity, Site site, std::string message) {
     return d;
 }
 
+// Whether `site` lies inside the start tag that begins at `tag` (its attributes, quoted values with '>' included).
+bool withinTag(Site tag, Site site) {
+    if (!tag.file || site.file != tag.file || site.offset < tag.offset) return false;
+    const std::string& text = tag.file->text.text();
+    char quote = 0;
+    for (std::size_t at = tag.offset; at < text.size() && at <= site.offset; ++at) {
+        if (quote) {
+            if (text[at] == quote) quote = 0;
+        } else if (text[at] == '"' || text[at] == '\'') {
+            quote = text[at];
+        } else if (text[at] == '>') {
+            return at >= site.offset;
+        }
+    }
+    return true;
+}
+
 }  // namespace
 
 void DiagnosticSink::report(Severity severity, Site site, std::string message, std::vector<DiagnosticNote> notes) {
@@ -34,6 +51,9 @@ void DiagnosticSink::report(Severity severity, Site site, std::string message, s
     if (!seen_.emplace(d.file, d.line, d.column, d.message).second) return;
     if (severity == Severity::Error) ++errorCount_;
     entries_.push_back({order, entries_.size(), std::move(d)});
+    for (auto instance = instances_.rbegin(); instance != instances_.rend(); ++instance) {
+        if (!withinTag(instance->first, site)) notes.push_back({instance->first, "in the <" + instance->second + "> used here"});
+    }
     for (DiagnosticNote& note : notes) {
         entries_.push_back({order, entries_.size(), placed(Severity::Note, note.site, std::move(note.message))});
     }

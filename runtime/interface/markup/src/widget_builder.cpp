@@ -98,7 +98,9 @@ std::unique_ptr<Widget> WidgetBuilder::buildInstance(const MarkupNode& instance)
     std::optional<MarkupNode> expanded = components_.instantiate(instance, sink_);
     if (!expanded) return nullptr;
     instancing_.push_back(instance.name);
+    sink_.enterInstance(instance.site, instance.name);
     std::unique_ptr<Widget> widget = build(*expanded);
+    sink_.leaveInstance();
     instancing_.pop_back();
     return widget;
 }

@@ -39,6 +39,11 @@ public:
     // that noteWhatIsLeft() adds at the fragment's root, after every other diagnostic.
     void unresolved(Severity severity, Site site, std::string message, std::string reference);
     void checkFragmentAlone(Site root) { fragmentRoot_ = root; }
+    // While a component instance is built: a diagnostic in the component's body (anywhere but the instance's own
+    // tag) gets a note at the instance, "in the <Card> used here", so that the one report of a body's mistake
+    // (duplicates are dropped) names an instance that shows it.
+    void enterInstance(Site instance, std::string name) { instances_.push_back({instance, std::move(name)}); }
+    void leaveInstance() { instances_.pop_back(); }
     void noteWhatIsLeft();
 
     bool hasErrors() const { return errorCount_ > 0; }
@@ -55,6 +60,7 @@ private:
     std::set<std::tuple<std::string, int, int, std::string>> seen_;
     std::size_t errorCount_ = 0;
     std::optional<Site> fragmentRoot_;
+    std::vector<std::pair<Site, std::string>> instances_;
     std::vector<std::string> leftToIncluder_;
 };
 
