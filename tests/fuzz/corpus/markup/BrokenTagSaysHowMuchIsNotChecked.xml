@@ -1,0 +1,4 @@
+<ui>
+  <button id=a/>
+  <buton/>
+</ui>

@@ -1,0 +1,3 @@
+<ui>
+  <column>
+    <slider valeu="1"/>

@@ -1,0 +1,6 @@
+<ui>
+  <row>
+    <button material="chrome">
+  </row>
+  <buton/>
+</ui>
