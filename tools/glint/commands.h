@@ -12,5 +12,6 @@ int schemaCommand(const std::vector<std::string>& arguments);
 int viewCommand(const std::vector<std::string>& arguments);
 int bakeCommand(const std::vector<std::string>& arguments);
 int benchCommand(const std::vector<std::string>& arguments);
+int testCommand(const std::vector<std::string>& arguments);
 
 }  // namespace glint::cli

@@ -18,6 +18,7 @@ constexpr const char* kUsage =
     "commands (glint COMMAND --help prints the command's options):\n"
     "  snap UI.xml -o OUT.png      render one frame headless and write an 8-bit sRGB PNG\n"
     "  bench UI.xml                render frames headless and print their times\n"
+    "  test CASES                  render a cases file's snapshot cases and compare them with their goldens\n"
     "  view UI.xml                 open the UI in a window, rendered live\n"
     "  record SOURCE -o DIR        record camera frames (frames:DIR) from a camera source\n"
     "  calibrate SOURCE -o camera.yml\n"
@@ -48,6 +49,7 @@ int main(int argc, char** argv) {
     if (command == "view") return glint::cli::viewCommand(arguments);
     if (command == "bake") return glint::cli::bakeCommand(arguments);
     if (command == "bench") return glint::cli::benchCommand(arguments);
+    if (command == "test") return glint::cli::testCommand(arguments);
     if (command == "record") return glint::cli::recordCommand(arguments);
     if (command == "calibrate") return glint::cli::calibrateCommand(arguments);
     if (command == "version" || command == "--version") {
