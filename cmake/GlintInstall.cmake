@@ -66,10 +66,11 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/assets/fonts ${PROJECT_SOURCE_DIR}/asset
 set(GLINT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/Glint)
 install(EXPORT GlintTargets NAMESPACE Glint:: DESTINATION ${GLINT_CMAKE_DIR})
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/GlintConfig.cmake.in
-  ${PROJECT_BINARY_DIR}/GlintConfig.cmake INSTALL_DESTINATION ${GLINT_CMAKE_DIR} PATH_VARS CMAKE_INSTALL_DATADIR)
+  ${PROJECT_BINARY_DIR}/GlintConfig.cmake INSTALL_DESTINATION ${GLINT_CMAKE_DIR}
+  PATH_VARS CMAKE_INSTALL_DATADIR CMAKE_INSTALL_BINDIR)
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/GlintConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/GlintConfig.cmake ${PROJECT_BINARY_DIR}/GlintConfigVersion.cmake
-  DESTINATION ${GLINT_CMAKE_DIR})
+  ${PROJECT_SOURCE_DIR}/cmake/GlintSnapshotTests.cmake DESTINATION ${GLINT_CMAKE_DIR})
 
 # glint.pc: the same libraries for builds that use pkg-config. Static libraries, so the dependencies are public.
 # glint-shared.pc requires GLM only (see libglint.so above).

@@ -51,6 +51,11 @@ glint_add_test(cli_tests SOURCES cli/cli_test.cpp cli/bake_test.cpp cli/snap_ori
   LIBS glint_io glint_scene LABELS cli)
 target_compile_definitions(cli_tests PRIVATE GLINT_CLI_PATH="$<TARGET_FILE:glint>")
 add_dependencies(cli_tests glint)
+# glint_add_snapshot_tests(CASES FILE) (cmake/GlintSnapshotTests.cmake) used by a project of its own.
+add_test(NAME cli_add_snapshot_tests
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/add-snapshot-tests
+          -DGLINT=$<TARGET_FILE:glint> -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/add_snapshot_tests_test.cmake)
+set_tests_properties(cli_add_snapshot_tests PROPERTIES LABELS cli TIMEOUT 120)
 
 # The module layers (docs/architecture.md): no include runs upward or reaches into another module's src/.
 add_test(NAME Architecture.ModuleLayers
