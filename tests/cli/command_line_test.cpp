@@ -83,6 +83,10 @@ TEST(CommandLine, MistakesAreNamedWithTheSynopsis) {
                       "usage: glint calibrate SOURCE -o camera.yml [options]\n"));
     EXPECT_EQ(runGlint("record default -o d --count 0").output,
               mistake("record", "--count '0' is not a number in 1..100000", "usage: glint record SOURCE -o DIR [options]\n"));
+    EXPECT_EQ(runGlint("view " + ui + " --frames soon").output,
+              mistake("view", "--frames 'soon' is not a number in 1..1000000000", "usage: glint view UI.xml [options]\n"));
+    EXPECT_EQ(runGlint("bench " + ui + " --frames 0").output,
+              mistake("bench", "--frames '0' is not a number in 1..100000", "usage: glint bench UI.xml [options]\n"));
 }
 
 // --name=value reads as --name value: the same frame.

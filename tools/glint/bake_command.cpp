@@ -13,7 +13,6 @@
 #include "scene/live_environment.h"
 #include "source/source_spec.h"
 
-#include <charconv>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -118,12 +117,9 @@ int bakeCommand(const std::vector<std::string>& arguments) {
         settings.reflectionWidth = pixels.width;
     }
     if (const auto text = args.option("--levels")) {
-        int levels = 0;
-        const auto [end, error] = std::from_chars(text->data(), text->data() + text->size(), levels);
-        if (error != std::errc{} || end != text->data() + text->size() || levels < 2 || levels > 8) {
-            return fail("--levels '" + *text + "' is not a number in 2..8");
-        }
-        settings.specularLevels = levels;
+        const Result<int> levels = parseCount("--levels", *text, 2, 8);
+        if (!levels) return fail(levels.error());
+        settings.specularLevels = levels.value();
     }
     InputLayout layout = InputLayout::Equirect;
     if (const auto text = args.option("--from")) {

@@ -5,7 +5,6 @@
 #include "snapshot/snapshot.h"
 
 #include <algorithm>
-#include <charconv>
 #include <chrono>
 #include <cstdio>
 #include <numeric>
@@ -49,10 +48,9 @@ int benchCommand(const std::vector<std::string>& arguments) {
     const SnapshotRequest& request = read.value();
     int frames = 60;
     if (const auto count = args.option("--frames")) {
-        const auto [end, error] = std::from_chars(count->data(), count->data() + count->size(), frames);
-        if (error != std::errc() || end != count->data() + count->size() || frames < 1 || frames > 100000) {
-            return usageMistake(kBench, "--frames '" + *count + "' is not a number of frames from 1 to 100000");
-        }
+        const Result<int> counted = parseCount("--frames", *count, 1, 100000);
+        if (!counted) return usageMistake(kBench, counted.error());
+        frames = counted.value();
     }
 
     const auto opening = std::chrono::steady_clock::now();

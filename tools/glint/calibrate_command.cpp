@@ -7,7 +7,6 @@
 #include "capture/rig_source.h"
 
 #include <cstdio>
-#include <cstdlib>
 
 namespace glint::cli {
 namespace {
@@ -36,12 +35,9 @@ int calibrateCommand(const std::vector<std::string>& arguments) {
     }
     int captureIndex = 0;
     if (const auto text = args.option("--capture")) {
-        char* end = nullptr;
-        const long value = std::strtol(text->c_str(), &end, 10);
-        if (text->empty() || *end != '\0' || value < 0 || value > 100000) {
-            return usageMistake(kCalibrate, "--capture '" + *text + "' is not a number in 0..100000");
-        }
-        captureIndex = static_cast<int>(value);
+        const Result<int> index = parseCount("--capture", *text, 0, 100000);
+        if (!index) return usageMistake(kCalibrate, index.error());
+        captureIndex = index.value();
     }
     Result<std::unique_ptr<capture::RigSource>> source = capture::openRigSource(args.positionals.front());
     if (!source) {

@@ -105,6 +105,15 @@ Result<PixelSize> parseSize(std::string_view text) {
     return PixelSize{*width, *height};
 }
 
+Result<int> parseCount(std::string_view option, std::string_view text, int least, int most) {
+    const std::optional<int> count = parseInt(text);
+    if (!count || *count < least || *count > most) {
+        return Error{std::string(option) + " '" + std::string(text) + "' is not a number in " + std::to_string(least) +
+                     ".." + std::to_string(most)};
+    }
+    return *count;
+}
+
 Result<float> parseScale(std::string_view text) {
     const std::optional<float> scale = parseFloat(text);
     if (!scale) return Error{"--scale '" + std::string(text) + "' is not a number"};

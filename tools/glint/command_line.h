@@ -46,6 +46,9 @@ int usageMistake(const CommandSyntax& syntax, const std::string& what);
 
 // "WxH", each 1..16384.
 Result<PixelSize> parseSize(std::string_view text);
+// A whole number from `least` to `most` given to `option` ("--frames"): what --frames, --count, --levels and
+// --capture take.
+Result<int> parseCount(std::string_view option, std::string_view text, int least, int most);
 // A device pixel ratio for --scale: a number from 0.25 to 8.
 Result<float> parseScale(std::string_view text);
 // "yaw,pitch,roll" in degrees.

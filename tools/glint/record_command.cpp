@@ -5,7 +5,6 @@
 #include "capture/frame_set.h"
 
 #include <cstdio>
-#include <cstdlib>
 
 namespace glint::cli {
 namespace {
@@ -30,12 +29,9 @@ int recordCommand(const std::vector<std::string>& arguments) {
     if (!output) return usageMistake(kRecord, "missing option -o DIR");
     int count = 1;
     if (const auto text = args.option("--count")) {
-        char* end = nullptr;
-        const long value = std::strtol(text->c_str(), &end, 10);
-        if (text->empty() || *end != '\0' || value < 1 || value > 100000) {
-            return usageMistake(kRecord, "--count '" + *text + "' is not a number in 1..100000");
-        }
-        count = static_cast<int>(value);
+        const Result<int> read = parseCount("--count", *text, 1, 100000);
+        if (!read) return usageMistake(kRecord, read.error());
+        count = read.value();
     }
     Result<std::unique_ptr<capture::RigSource>> source = capture::openRigSource(args.positionals.front());
     if (!source) {

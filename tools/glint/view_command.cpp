@@ -8,9 +8,8 @@
 #include "scene/orientation_source.h"
 #include "viewer.h"
 
-#include <algorithm>
 #include <cstdio>
-#include <cstdlib>
+#include <optional>
 
 namespace glint::cli {
 namespace {
@@ -34,21 +33,32 @@ int viewCommand(const std::vector<std::string>& arguments) {
     const CommandLine line = readCommandLine(kView, arguments);
     if (!line.arguments) return line.exitStatus;
     const ParsedArguments& args = *line.arguments;
+    // Every option is read before the UI loads and the window opens, so that a mistake in one is named first.
+    std::optional<PixelSize> requestedSize;
+    if (const auto sizeText = args.option("--size")) {
+        Result<PixelSize> parsedSize = parseSize(*sizeText);
+        if (!parsedSize) return usageMistake(kView, parsedSize.error());
+        requestedSize = parsedSize.value();
+    }
+    ViewerOptions options;
+    options.uiPath = args.positionals.front();
+    if (const auto prefix = args.option("--screenshot-prefix")) options.screenshotPrefix = *prefix;
+    if (const auto frames = args.option("--frames")) {
+        const Result<int> count = parseCount("--frames", *frames, 1, 1000000000);
+        if (!count) return usageMistake(kView, count.error());
+        options.maxFrames = count.value();
+    }
     UiLoadResult loaded = Ui::loadFile(args.positionals.front());
     for (const Diagnostic& diagnostic : loaded.diagnostics) std::fputs(formatDiagnostic(diagnostic).c_str(), stderr);
     if (!loaded.ui) return 1;
     Ui& ui = *loaded.ui;
+    const PixelSize size = requestedSize.value_or(ui.declaredSize());
 
-    PixelSize size = ui.declaredSize();
-    if (const auto sizeText = args.option("--size")) {
-        Result<PixelSize> parsedSize = parseSize(*sizeText);
-        if (!parsedSize) return usageMistake(kView, parsedSize.error());
-        size = parsedSize.value();
-    }
     const std::optional<std::string> environment = args.option("--env");
     const auto buildLighting = [environment](const LightingDeclaration& declared) {
         return Lighting::Builder::from(declared).source(environment.value_or(declared.source)).build();
     };
+    options.buildLighting = buildLighting;
     Result<std::unique_ptr<Lighting>> lighting = buildLighting(ui.lighting());
     if (!lighting) {
         std::fprintf(stderr, "glint view: %s\n", lighting.error().c_str());
@@ -69,11 +79,6 @@ int viewCommand(const std::vector<std::string>& arguments) {
         std::fprintf(stderr, "glint view: %s\n", window.error().c_str());
         return 1;
     }
-    ViewerOptions options;
-    options.uiPath = args.positionals.front();
-    options.buildLighting = buildLighting;
-    if (const auto prefix = args.option("--screenshot-prefix")) options.screenshotPrefix = *prefix;
-    if (const auto frames = args.option("--frames")) options.maxFrames = std::max(std::atoi(frames->c_str()), 0);
     bool orientationFailing = false;
     if (orientationSource) {
         // The device rotation between environment updates (seed eq. 4.3): sampled once per frame.
