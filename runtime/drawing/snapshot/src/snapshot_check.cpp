@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <vector>
 
 namespace glint {
 namespace {
@@ -101,16 +102,19 @@ Result<std::string> writeSnapshotReport(const std::string& outputFolder, const s
     html << "<!doctype html><meta charset=\"utf-8\"><title>Snapshot tests</title>\n"
             "<style>body{font:14px sans-serif;background:#222;color:#ddd}img{max-width:32vw;margin:2px}"
             ".fail{color:#f66}.pass{color:#6d6}td{vertical-align:top}</style>\n"
-            "<h1>Snapshot tests</h1><p>A failing case shows actual | expected (golden) | difference (x8, failing "
-            "pixels magenta).</p>\n<table>\n";
+            "<h1>Snapshot tests</h1><p>A passing case shows its frame; a failing one actual | expected (golden) | "
+            "difference (x8, failing pixels magenta).</p>\n<table>\n";
     for (std::size_t i = 0; i < cases.size() && i < checks.size(); ++i) {
         const SnapshotCheck& check = checks[i];
         html << "<tr><td colspan=3><h3 class=\"" << (check.ok() ? "pass" : "fail") << "\">"
              << htmlEscaped(cases[i].name) << " — " << (check.ok() ? "pass" : "FAIL") << "</h3>"
              << htmlEscaped(check.message) << "</td></tr>\n";
-        if (check.ok()) continue;
+        // A passing case shows its frame alone, so the page still shows the whole suite at a glance.
+        const std::vector<std::string> images =
+            check.ok() ? std::vector<std::string>{check.actualPath}
+                       : std::vector<std::string>{check.actualPath, check.expectedPath, check.diffPath};
         html << "<tr>";
-        for (const std::string& image : {check.actualPath, check.expectedPath, check.diffPath}) {
+        for (const std::string& image : images) {
             // Beside the page, so the folder can be moved or published as it is.
             html << "<td>"
                  << (image.empty() ? "(none)"

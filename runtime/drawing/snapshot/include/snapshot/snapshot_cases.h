@@ -50,8 +50,8 @@ struct SnapshotCheck {
 // `outputFolder`; with `update`, writes the frame as the golden instead unless they are identical.
 SnapshotCheck checkSnapshotCase(const SnapshotCase& snapshotCase, const std::string& outputFolder, bool update);
 
-// One HTML page in `outputFolder` (index.html): every case's verdict and numbers, and the actual, expected and
-// difference images of each failing one. Returns the page's path.
+// One HTML page in `outputFolder` (index.html): every case's verdict, numbers and frame, and the expected and
+// difference images beside the frame of each failing one. Returns the page's path.
 Result<std::string> writeSnapshotReport(const std::string& outputFolder, const std::vector<SnapshotCase>& cases,
                                         const std::vector<SnapshotCheck>& checks);
 
