@@ -93,7 +93,8 @@ TEST(GlintTest, AChangedGoldenFailsWithItsNumbersAndTheImagesInTheReport) {
 }
 
 TEST(GlintTest, ABadLineIsNamedByLineAndColumnAndExitsTwo) {
-    std::string cases = casesFolder("bad-orientation", "# a comment | with bars\nbutton | ui.xml | default | 0,x,0 | -\n");
+    std::string cases =
+        casesFolder("bad-orientation", "# a comment | with bars\nbutton | ui.xml | default | 0,x,0 | -\n");
     ProgramRun run = runGlint("test " + cases);
     EXPECT_EQ(run.exitCode, 2) << run.output;
     EXPECT_EQ(run.output, "glint test: " + cases + ":2:29: orientation '0,x,0' is not yaw,pitch,roll in degrees\n");
@@ -102,14 +103,29 @@ TEST(GlintTest, ABadLineIsNamedByLineAndColumnAndExitsTwo) {
     run = runGlint("test " + cases);
     EXPECT_EQ(run.exitCode, 2) << run.output;
     EXPECT_EQ(run.output, "glint test: " + cases +
-                              ":1:1: 4 columns; a case has 5 (NAME | UI FILE | ENVIRONMENT | ORIENTATION | ACTIONS), or "
-                              "9 with MAX-DIFF | MAX-FRACTION | MAX-MEAN | REASON\n");
+                              ":1:1: 4 columns; a case has 5 (NAME | UI FILE | ENVIRONMENT | ORIENTATION | "
+                              "ACTIONS), or 9 with MAX-DIFF | MAX-FRACTION | MAX-MEAN | REASON\n");
 
     cases = casesFolder("bad-time", "button | ui.xml | default | 0,0,0 | hover:play time:soon\n");
     run = runGlint("test " + cases);
     EXPECT_EQ(run.exitCode, 2) << run.output;
     EXPECT_EQ(run.output,
               "glint test: " + cases + ":1:48: 'time:soon' is not time:SECONDS with a number from 0\n");
+
+    cases = casesFolder("bad-fraction", "button | ui.xml | default | 0,0,0 | - | 5 | 2 | 0.5 | why\n");
+    run = runGlint("test " + cases);
+    EXPECT_EQ(run.exitCode, 2) << run.output;
+    EXPECT_EQ(run.output, "glint test: " + cases + ":1:45: MAX-FRACTION '2' is not a fraction from 0 to 1\n");
+
+    cases = casesFolder("twice", "button | ui.xml | default | 0,0,0 | -\nbutton | ui.xml | default | 0,0,0 | -\n");
+    run = runGlint("test " + cases);
+    EXPECT_EQ(run.exitCode, 2) << run.output;
+    EXPECT_EQ(run.output, "glint test: " + cases + ":2:1: case 'button' is already on line 1\n");
+
+    const std::string none = test::outputPath("cli/glint-test/none.txt");
+    run = runGlint("test " + none);
+    EXPECT_EQ(run.exitCode, 2) << run.output;
+    EXPECT_EQ(run.output, "glint test: " + none + ": cannot read the cases file\n");
 }
 
 TEST(GlintTest, FilterRunsOnlyTheMatchingCases) {
