@@ -25,6 +25,7 @@ glint_require_pkg(GLESV2 glesv2 libgles-dev)
 glint_require_pkg(GLFW glfw3 libglfw3-dev)
 glint_require_pkg(FREETYPE freetype2 libfreetype-dev)
 glint_require_pkg(HARFBUZZ harfbuzz libharfbuzz-dev)
+glint_require_pkg(ICU icu-uc libicu-dev)
 
 glint_require_config(glm libglm-dev)
 glint_require_config(OpenCV libopencv-dev)

@@ -1,5 +1,5 @@
-# Text: HarfBuzz shaping and FreeType rasterisation with the bundled DejaVu Sans.
-glint_add_module(glint_text src/font_library.cpp src/asset_directory.cpp)
+# Text: HarfBuzz shaping and FreeType rasterisation with the bundled DejaVu Sans; ICU's text segmentation.
+glint_add_module(glint_text src/font_library.cpp src/asset_directory.cpp src/text_boundaries.cpp)
 # The assets are found at run time (asset_directory.h): share/glint relative to the library or program in any
 # prefix, the configured prefix's share/glint, or, for the build's own copies only, the source tree.
 include(GNUInstallDirs)
@@ -12,4 +12,4 @@ target_compile_definitions(glint_text PRIVATE
   GLINT_BUILD_DIR="${PROJECT_BINARY_DIR}"
   GLINT_SOURCE_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
 target_link_libraries(glint_text PUBLIC glm::glm
-  PRIVATE PkgConfig::FREETYPE PkgConfig::HARFBUZZ ${CMAKE_DL_LIBS} glint_warnings)
+  PRIVATE PkgConfig::FREETYPE PkgConfig::HARFBUZZ PkgConfig::ICU ${CMAKE_DL_LIBS} glint_warnings)

@@ -6,6 +6,9 @@
 #include FT_FREETYPE_H
 #include <hb-ft.h>
 #include <hb.h>
+#include <unicode/ubidi.h>
+#include <unicode/uchar.h>
+#include <unicode/utf8.h>
 
 #include <algorithm>
 #include <cmath>
@@ -65,33 +68,138 @@ std::shared_ptr<FontLibrary> FontLibrary::shared() {
     return library;
 }
 
+namespace {
+
+// A run of one direction, in bytes of the text, in the order the line shows the runs (left to right).
+struct DirectionalRun {
+    std::size_t begin = 0;
+    std::size_t length = 0;
+    bool rightToLeft = false;
+};
+
+// The runs the bidirectional algorithm finds. ICU reads UTF-16: the text is converted with a map from each UTF-16
+// unit back to its byte, so that the runs come back in bytes. Text with no right-to-left character is one run.
+std::vector<DirectionalRun> directionalRuns(std::string_view utf8) {
+    std::u16string units;
+    std::vector<std::size_t> byteOf;  // per UTF-16 unit, and one for the end
+    const auto* bytes = reinterpret_cast<const std::uint8_t*>(utf8.data());
+    const int32_t length = static_cast<int32_t>(utf8.size());
+    bool anyRightToLeft = false;
+    for (int32_t at = 0; at < length;) {
+        const int32_t start = at;
+        UChar32 c = 0;
+        U8_NEXT(bytes, at, length, c);
+        if (c < 0) c = 0xFFFD;
+        const UCharDirection direction = u_charDirection(c);
+        anyRightToLeft |= direction == U_RIGHT_TO_LEFT || direction == U_RIGHT_TO_LEFT_ARABIC;
+        if (c > 0xFFFF) {
+            units.push_back(static_cast<char16_t>(U16_LEAD(c)));
+            units.push_back(static_cast<char16_t>(U16_TRAIL(c)));
+            byteOf.push_back(static_cast<std::size_t>(start));
+            byteOf.push_back(static_cast<std::size_t>(start));
+        } else {
+            units.push_back(static_cast<char16_t>(c));
+            byteOf.push_back(static_cast<std::size_t>(start));
+        }
+    }
+    byteOf.push_back(utf8.size());
+    if (!anyRightToLeft) return {{0, utf8.size(), false}};
+    UErrorCode status = U_ZERO_ERROR;
+    UBiDi* bidi = ubidi_open();
+    ubidi_setPara(bidi, reinterpret_cast<const UChar*>(units.data()), static_cast<int32_t>(units.size()),
+                  UBIDI_DEFAULT_LTR, nullptr, &status);
+    const int32_t runCount = U_SUCCESS(status) ? ubidi_countRuns(bidi, &status) : 0;
+    std::vector<DirectionalRun> runs;
+    for (int32_t i = 0; U_SUCCESS(status) && i < runCount; ++i) {
+        int32_t start = 0, count = 0;
+        const UBiDiDirection direction = ubidi_getVisualRun(bidi, i, &start, &count);
+        const std::size_t begin = byteOf[static_cast<std::size_t>(start)];
+        runs.push_back({begin, byteOf[static_cast<std::size_t>(start + count)] - begin, direction == UBIDI_RTL});
+    }
+    ubidi_close(bidi);
+    if (U_FAILURE(status) || runs.empty()) return {{0, utf8.size(), false}};
+    return runs;
+}
+
+}  // namespace
+
 ShapedText FontLibrary::shape(std::string_view utf8, int pixelSize) {
     std::lock_guard lock(mutex_);
     pixelSize = std::clamp(pixelSize, 1, 512);
     faces_->setPixelSize(pixelSize);
-    hb_buffer_t* buffer = hb_buffer_create();
-    hb_buffer_add_utf8(buffer, utf8.data(), static_cast<int>(utf8.size()), 0, static_cast<int>(utf8.size()));
-    hb_buffer_guess_segment_properties(buffer);
-    hb_shape(faces_->shaper, buffer, nullptr, 0);
-
-    unsigned count = 0;
-    const hb_glyph_info_t* infos = hb_buffer_get_glyph_infos(buffer, &count);
-    const hb_glyph_position_t* positions = hb_buffer_get_glyph_positions(buffer, &count);
     ShapedText shaped;
     shaped.pixelSize = pixelSize;
     float pen = 0.0f;
-    for (unsigned i = 0; i < count; ++i) {
-        // HarfBuzz positions are in 26.6 fixed point when the font comes from FreeType.
-        shaped.glyphs.push_back({infos[i].codepoint, pen + static_cast<float>(positions[i].x_offset) / 64.0f,
-                                 -static_cast<float>(positions[i].y_offset) / 64.0f});
-        pen += static_cast<float>(positions[i].x_advance) / 64.0f;
+    for (const DirectionalRun& run : directionalRuns(utf8)) {
+        hb_buffer_t* buffer = hb_buffer_create();
+        // The whole text is the context (for joining across a run's ends); clusters are byte offsets into it.
+        hb_buffer_add_utf8(buffer, utf8.data(), static_cast<int>(utf8.size()), static_cast<unsigned>(run.begin),
+                           static_cast<int>(run.length));
+        hb_buffer_set_direction(buffer, run.rightToLeft ? HB_DIRECTION_RTL : HB_DIRECTION_LTR);
+        hb_buffer_guess_segment_properties(buffer);
+        hb_shape(faces_->shaper, buffer, nullptr, 0);
+        unsigned count = 0;
+        const hb_glyph_info_t* infos = hb_buffer_get_glyph_infos(buffer, &count);
+        const hb_glyph_position_t* positions = hb_buffer_get_glyph_positions(buffer, &count);
+        for (unsigned i = 0; i < count; ++i) {
+            // HarfBuzz positions are in 26.6 fixed point when the font comes from FreeType.
+            const float advance = static_cast<float>(positions[i].x_advance) / 64.0f;
+            shaped.glyphs.push_back({infos[i].codepoint, pen + static_cast<float>(positions[i].x_offset) / 64.0f,
+                                     -static_cast<float>(positions[i].y_offset) / 64.0f, advance, infos[i].cluster,
+                                     run.rightToLeft});
+            pen += advance;
+        }
+        hb_buffer_destroy(buffer);
     }
-    hb_buffer_destroy(buffer);
     shaped.width = pen;
     const FT_Size_Metrics& metrics = faces_->face->size->metrics;
     shaped.ascent = static_cast<float>(metrics.ascender) / 64.0f;
     shaped.descent = -static_cast<float>(metrics.descender) / 64.0f;
     return shaped;
+}
+
+std::vector<float> FontLibrary::caretOffsets(std::string_view utf8, int pixelSize,
+                                            std::span<const std::size_t> offsets) {
+    const ShapedText shaped = shape(utf8, pixelSize);
+    // Each cluster's extent on the line: [left, right] over its glyphs, the pen before each glyph's advance.
+    struct Cluster {
+        std::size_t begin = 0;
+        float left = 0.0f, right = 0.0f;
+        bool rightToLeft = false;
+    };
+    std::vector<Cluster> clusters;
+    for (const ShapedGlyph& g : shaped.glyphs) {
+        const float pen = g.x;  // x_offset moves ink, not the pen; close enough for a caret's place
+        const auto found = std::find_if(clusters.begin(), clusters.end(),
+                                        [&](const Cluster& c) { return c.begin == g.cluster; });
+        if (found == clusters.end()) {
+            clusters.push_back({g.cluster, pen, pen + g.advance, g.rightToLeft});
+        } else {
+            found->left = std::min(found->left, pen);
+            found->right = std::max(found->right, pen + g.advance);
+        }
+    }
+    std::sort(clusters.begin(), clusters.end(), [](const Cluster& a, const Cluster& b) { return a.begin < b.begin; });
+    std::vector<float> carets;
+    carets.reserve(offsets.size());
+    for (const std::size_t offset : offsets) {
+        if (clusters.empty()) {
+            carets.push_back(0.0f);
+            continue;
+        }
+        // The cluster holding the offset; the end is the last one's trailing edge.
+        const bool atEnd = offset >= utf8.size();
+        auto holding = std::upper_bound(clusters.begin(), clusters.end(), offset,
+                                        [](std::size_t at, const Cluster& c) { return at < c.begin; });
+        if (holding != clusters.begin()) --holding;
+        const std::size_t next = holding + 1 == clusters.end() ? utf8.size() : (holding + 1)->begin;
+        const float share = atEnd ? 1.0f
+                                  : static_cast<float>(offset - std::min(offset, holding->begin)) /
+                                        static_cast<float>(std::max<std::size_t>(next - holding->begin, 1));
+        const float width = holding->right - holding->left;
+        carets.push_back(holding->rightToLeft ? holding->right - share * width : holding->left + share * width);
+    }
+    return carets;
 }
 
 ShapedText FontLibrary::shapeFitting(std::string_view utf8, int pixelSize, float maxWidth) {

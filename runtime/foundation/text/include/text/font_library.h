@@ -8,6 +8,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -18,6 +19,9 @@ struct ShapedGlyph {
     std::uint32_t glyphIndex = 0;
     float x = 0.0f;  // pen position of the glyph origin, pixels from the start of the run
     float y = 0.0f;  // baseline offset, pixels, y down
+    float advance = 0.0f;     // how far the pen moves past it
+    std::size_t cluster = 0;  // the byte offset of the first character it draws (HarfBuzz's cluster)
+    bool rightToLeft = false; // it lies in a right-to-left run
 };
 
 struct ShapedText {
@@ -40,8 +44,16 @@ public:
     static std::shared_ptr<FontLibrary> shared();
     static Result<std::shared_ptr<FontLibrary>> load(const std::string& fontPath);
 
-    // Shapes UTF-8 text (kerning and ligatures by HarfBuzz). Invalid UTF-8 shapes as replacement glyphs.
+    // Shapes UTF-8 text (kerning and ligatures by HarfBuzz) as one line: the Unicode bidirectional algorithm
+    // (UAX #9, ICU) splits it into runs of one direction, in a paragraph whose direction its first strong character
+    // sets (left to right without one), and the glyphs come left to right in the order the runs show. Invalid
+    // UTF-8 shapes as replacement glyphs.
     ShapedText shape(std::string_view utf8, int pixelSize);
+    // The x, from the start of the line shape() sets, of a caret standing before the byte offset of each of
+    // `offsets` (ascending; utf8.size() is the end): the leading edge of the character there, the left edge in a
+    // left-to-right run and the right edge in a right-to-left one, and an even share of a ligature's advance for an
+    // offset inside one. The end stands at the trailing edge of the last character.
+    std::vector<float> caretOffsets(std::string_view utf8, int pixelSize, std::span<const std::size_t> offsets);
     // Shapes `utf8`, cutting it and appending an ellipsis when it is wider than `maxWidth` pixels.
     ShapedText shapeFitting(std::string_view utf8, int pixelSize, float maxWidth);
 
