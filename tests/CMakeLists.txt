@@ -35,6 +35,7 @@ glint_add_test(widgets_tests SOURCES widgets/layout_test.cpp widgets/property_va
   LIBS glint_widgets LABELS widgets)
 glint_add_test(input_tests SOURCES widgets/input_test.cpp widgets/custom_container_test.cpp widgets/scroll_view_test.cpp widgets/pages_test.cpp
   widgets/list_view_test.cpp LIBS glint_markup glint_widgets LABELS widgets)
+glint_add_test(text_field_tests SOURCES widgets/text_editing_test.cpp widgets/text_field_test.cpp LIBS glint_markup glint_widgets LABELS widgets)
 glint_add_test(render_tests
   SOURCES render/render_test.cpp render/shader_program_test.cpp render/shading_reference_test.cpp
     render/missing_assets_test.cpp render/headless_backend_test.cpp render/parallax_test.cpp render/text_relief_test.cpp
@@ -47,7 +48,7 @@ glint_add_test(source_tests SOURCES source/source_spec_test.cpp LIBS glint_sourc
 glint_add_test(scene_tests SOURCES scene/orientation_test.cpp scene/camera_frames_test.cpp scene/lighting_builder_test.cpp
   LIBS glint_scene glint_capture glint_camera LABELS scene)
 glint_add_test(cli_tests SOURCES cli/cli_test.cpp cli/bake_test.cpp cli/snap_orientation_test.cpp cli/snap_inspector_test.cpp
-  cli/snap_scroll_test.cpp cli/command_line_test.cpp cli/test_command_test.cpp
+  cli/snap_scroll_test.cpp cli/snap_text_test.cpp cli/command_line_test.cpp cli/test_command_test.cpp
   LIBS glint_io glint_scene LABELS cli)
 target_compile_definitions(cli_tests PRIVATE GLINT_CLI_PATH="$<TARGET_FILE:glint>")
 add_dependencies(cli_tests glint)

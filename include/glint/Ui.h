@@ -212,6 +212,10 @@ public:
     // (WheelEvent: dy < 0 scrolls the content up). Fails, naming the widget, for an unknown id, a widget that is
     // no scroll view, or when a wheel there would reach another scroll view or none.
     Result<bool> scroll(const std::string& id, float dx, float dy);
+    // Types `utf8` into the text field `id` as a user would: the field takes the focus first as Tab gives it (the
+    // caret at the end of what it holds) unless it has it already, then the text arrives through handleText. Fails,
+    // naming the widget, for an unknown id, a widget that is no text field, or one that takes no focus.
+    Result<bool> type(const std::string& id, std::string_view utf8);
     // Presses `key` with widget `id` focused, giving the focus first as Tab would (when it is not the focused
     // widget already), then sends the key through handleKey. Fails, naming the widget, for an unknown id or one
     // that takes no focus.

@@ -11,6 +11,7 @@
 #include "widgets/custom_widget_type.h"
 #include "widgets/bindings.h"
 #include "widgets/events.h"
+#include "widgets/text_field.h"
 #include "widgets/transitions.h"
 #include "widgets/widget_states.h"
 
@@ -56,6 +57,27 @@ inline const glint::WidgetRegistry& fuzzWidgetTypes() {
     return types;
 }
 
+// A text input sequence the input itself writes: the placeholder typed, then each of its bytes read as a key with
+// modifiers (so a seed's placeholder is a script of edits: word jumps, selections, cuts, pastes, max-length cuts),
+// a press and a drag where its bytes say, the text typed again, and the frame's draw list.
+inline void typeInto(glint::UiTree& tree, glint::Widget& field) {
+    constexpr int kKeys = static_cast<int>(glint::Key::Z) + 1;
+    tree.input.focused = &field;
+    glint::textFieldText(tree, field, field.placeholder);
+    for (const char c : field.placeholder) {
+        const int byte = static_cast<unsigned char>(c);
+        const auto modifiers = static_cast<glint::KeyModifiers>((byte / kKeys) % 4);  // none, Shift, Control, both
+        glint::textFieldKey(tree, field, {static_cast<glint::Key>(byte % kKeys), modifiers});
+        glint::pressTextField(tree, field, field.frame.x + static_cast<float>(byte));
+        glint::dragTextField(tree, field, field.frame.x + static_cast<float>(255 - byte));
+    }
+    const std::string again = field.text;
+    glint::textFieldText(tree, field, again);
+    std::vector<glint::DrawCommand> commands;
+    glint::collectDrawList(tree, commands);
+    tree.input.focused = nullptr;
+}
+
 inline void exercise(glint::UiTree& tree, glint::Widget& widget) {
     for (const std::string_view state : glint::interactionStateNames()) glint::setInteractionState(tree, widget, state, true);
     glint::advanceTime(tree, 0.05);
@@ -63,6 +85,7 @@ inline void exercise(glint::UiTree& tree, glint::Widget& widget) {
     if (widget.kind == glint::WidgetKind::Slider) glint::applyUserInput(tree, widget, "value", 0.25f);
     if (widget.kind == glint::WidgetKind::Toggle) glint::applyUserInput(tree, widget, "checked", true);
     if (widget.customType) glint::applyUserInput(tree, widget, "value", 2.0f);  // past its range: held in it
+    if (glint::isTextField(widget)) typeInto(tree, widget);
     for (const std::string_view state : glint::interactionStateNames()) glint::setInteractionState(tree, widget, state, false);
     for (auto& child : widget.children) exercise(tree, *child);
 }

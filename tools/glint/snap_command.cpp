@@ -23,7 +23,8 @@ const CommandSyntax kSnap{
              "  --data PATH=VALUE          set declared data, typed as declared, before the actions (repeatable)\n"
              "  --action A                 what a user did before the frame, in order (repeatable): hover:ID,\n"
              "                             press:ID, focus:ID, set:ID.PROPERTY=VALUE, scroll:ID=DX,DY (wheel\n"
-             "                             pixels), drag:ID=DX,DY,SECONDS (a flick)\n"
+             "                             pixels), drag:ID=DX,DY,SECONDS (a flick), type:ID=TEXT (into a\n"
+             "                             text field), key:ID=NAME (Left, Home, Backspace, Enter, Shift+Left)\n"
              "  --time SECONDS             the frame that many seconds after the data and the actions, with\n"
              "                             transitions part way (default: every transition finished)\n"
              "  --inspector                draw the lighting maps over the frame and name them\n",

@@ -86,7 +86,19 @@ Result<bool> applyAction(Ui& ui, const std::string& action) {
         if (scroll) return ui.scroll(id, (*numbers)[0], (*numbers)[1]);
         return dragOver(ui, id, (*numbers)[0], (*numbers)[1], (*numbers)[2]);
     }
-    return Error{"unknown action '" + verb + "' (hover, press, focus, set, scroll, drag)"};
+    if (verb == "type" || verb == "key") {
+        // type:ID=TEXT types TEXT into text field ID; key:ID=NAME presses a named key there (Left, Shift+Home, ...).
+        const std::size_t equals = target.find('=');
+        if (equals == std::string::npos || equals == 0) {
+            return Error{"action '" + action + "' is not " + (verb == "type" ? "type:ID=TEXT" : "key:ID=NAME")};
+        }
+        const std::string id = target.substr(0, equals), value = target.substr(equals + 1);
+        if (verb == "type") return ui.type(id, value);
+        const Result<KeyEvent> key = parseKeyEvent(value);
+        if (!key) return Error{"action '" + action + "'", key.failure()};
+        return ui.pressKey(id, key.value());
+    }
+    return Error{"unknown action '" + verb + "' (hover, press, focus, set, scroll, drag, type, key)"};
 }
 
 // "PATH=VALUE": the value read as the type `path` is declared with.

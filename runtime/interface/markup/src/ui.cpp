@@ -11,6 +11,7 @@
 #include "widgets/properties.h"
 #include "widgets/property_values.h"
 #include "widgets/scrolling.h"
+#include "widgets/text_field.h"
 #include "widgets/transitions.h"
 #include "widgets/ui_scale.h"
 #include "widgets/ui_tree.h"
@@ -286,12 +287,22 @@ Result<bool> Ui::scroll(const std::string& id, float dx, float dy) {
     return glint::handleWheel(*tree_, {centre.x, centre.y, dx, dy});
 }
 
+Result<bool> Ui::type(const std::string& id, std::string_view utf8) {
+    layOutIfNever(*tree_);
+    Widget* widget = id.empty() ? nullptr : findById(tree_->root, id);
+    if (!widget) return Error{unknownId(tree_->root, id)};
+    if (!isTextField(*widget)) return Error{nameOf(*widget) + " is a <" + std::string(elementName(classOf(*widget))) + ">, not a text field"};
+    if (!isFocusable(*tree_, *widget)) return Error{nameOf(*widget) + " takes no focus: it is hidden or disabled"};
+    const bool focused = tree_->input.focused != widget && focusByKeyboard(*tree_, *widget);
+    return glint::handleText(*tree_, utf8) || focused;
+}
+
 Result<bool> Ui::pressKey(const std::string& id, const KeyEvent& key) {
     layOutIfNever(*tree_);
     Widget* widget = id.empty() ? nullptr : findById(tree_->root, id);
     if (!widget) return Error{unknownId(tree_->root, id)};
     if (!isFocusable(*tree_, *widget)) return Error{nameOf(*widget) + " takes no focus: it is hidden, disabled or no control"};
-    const bool focused = focusByKeyboard(*tree_, *widget);
+    const bool focused = tree_->input.focused != widget && focusByKeyboard(*tree_, *widget);
     return glint::handleKey(*tree_, key) || focused;
 }
 

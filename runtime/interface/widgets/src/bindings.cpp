@@ -44,6 +44,7 @@ bool isTwoWay(const Widget& widget, const PropertyDescriptor& property) {
     }
     return (widget.kind == WidgetKind::Slider && property.name == "value") ||
            (widget.kind == WidgetKind::Toggle && property.name == "checked") ||
+           (widget.kind == WidgetKind::TextField && property.name == "text") ||
            (widget.kind == WidgetKind::ScrollView && (property.name == "scroll-x" || property.name == "scroll-y")) ||
            (widget.kind == WidgetKind::ListView && (property.name == "scroll-y" || property.name == "selected-index"));
 }
@@ -128,6 +129,7 @@ bool applyUserInput(BindingContext context, Widget& widget, std::string_view pro
         if (binding.widget != widget.key || binding.property != property || !binding.twoWay) continue;
         if (const bool* on = std::get_if<bool>(&entered)) context.model.set(binding.path, *on);
         if (const float* number = std::get_if<float>(&entered)) context.model.set(binding.path, static_cast<double>(*number));
+        if (const std::string* text = std::get_if<std::string>(&entered)) context.model.set(binding.path, *text);
     }
     dispatch(context.events, widget, "change");
     return true;

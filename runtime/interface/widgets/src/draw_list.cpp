@@ -3,6 +3,7 @@
 #include "custom_widget_draw.h"
 #include "widgets/pages.h"
 #include "widgets/scrolling.h"
+#include "widgets/text_field.h"
 
 #include <glint/Color.h>
 
@@ -156,6 +157,7 @@ void collect(const UiTree& tree, const Widget& w, float inheritedOpacity, const 
             out.push_back(ModelDraw{w.frame, w.source, effectiveMaterial(w), w.yawDegrees, w.pitchDegrees, opacity});
             break;
         case WidgetKind::Custom: addCustomWidget(tree, w, opacity, out); break;
+        case WidgetKind::TextField: addTextField(tree, w, opacity, out); break;
         case WidgetKind::Button:
             addSurface();
             if (!w.text.empty()) out.push_back(textOf(w, Alignment::Center, opacity, beneath));

@@ -5,7 +5,7 @@
 namespace glint {
 namespace {
 
-constexpr std::array<std::string_view, 4> kEventNames = {"click", "change", "scroll", "select"};
+constexpr std::array<std::string_view, 5> kEventNames = {"click", "change", "scroll", "select", "submit"};
 
 }  // namespace
 
@@ -39,6 +39,7 @@ bool dispatch(EventContext context, Widget& widget, std::string_view eventName) 
                                      : eventName == "change" ? &widget.changeHandler
                                      : eventName == "scroll" ? &widget.scrollHandler
                                      : eventName == "select" ? &widget.selectHandler
+                                     : eventName == "submit" ? &widget.submitHandler
                                                              : nullptr;
     if (!handlerName || handlerName->empty()) return false;
     const EventHandler* handler = context.handlers.find(*handlerName);

@@ -7,6 +7,7 @@
 #include "widgets/properties.h"
 #include "widgets/pages.h"
 #include "widgets/scrolling.h"
+#include "widgets/text_field.h"
 #include "widgets/ui_tree.h"
 #include "widgets/widget_states.h"
 
@@ -22,7 +23,7 @@ namespace {
 bool isControl(const Widget& w) {
     if (w.customType) return w.customType->interactive;
     return w.kind == WidgetKind::Button || w.kind == WidgetKind::Toggle || w.kind == WidgetKind::Slider ||
-           isScrollView(w);
+           isTextField(w) || isScrollView(w);
 }
 
 void collectControls(Widget& widget, std::vector<Widget*>& out) {
@@ -82,6 +83,7 @@ const PropertyDescriptor* draggedProperty(const Widget& widget) {
 // Sets the dragged property to what the pointer at (x, y) says; false when nothing was set (a custom type's
 // number that the pointer leaves where it was sets nothing, so a still pointer calls no on-change).
 bool dragTo(UiTree& tree, Widget& widget, float x, float y) {
+    if (isTextField(widget)) return dragTextField(tree, widget, x);
     if (widget.kind == WidgetKind::Slider) return applyUserInput(tree, widget, "value", sliderValueAt(widget, x));
     const PropertyDescriptor* property = draggedProperty(widget);
     if (!property) return false;
@@ -114,14 +116,17 @@ bool setHovered(UiTree& tree, Widget* widget) {
 
 enum class FocusOrigin { Pointer, Keyboard };
 
+// A text field shows its ring for a pointer's focus too, as browsers' :focus-visible does for text inputs: the
+// keyboard is what it is focused for.
 bool setFocused(UiTree& tree, Widget* widget, FocusOrigin origin) {
     InputState& input = tree.input;
-    const bool visible = origin == FocusOrigin::Keyboard;
+    const bool visible = origin == FocusOrigin::Keyboard || (widget && isTextField(*widget));
     if (input.focused == widget && input.focusVisible == visible) return false;
     input.focusVisible = visible;
     if (input.focused == widget) return true;  // the same focus, its ring now shown or hidden
     if (input.focused) setInteractionState(tree, *input.focused, InteractionState::Focused, false);
     input.focused = widget;
+    if (widget && isTextField(*widget) && origin == FocusOrigin::Keyboard) focusTextField(tree, *widget);
     if (widget) setInteractionState(tree, *widget, InteractionState::Focused, true);
     return true;
 }
@@ -176,13 +181,23 @@ bool isFocusable(UiTree& tree, const Widget& widget) {
 }
 
 bool handleKey(UiTree& tree, const KeyEvent& event) {
+    // The focused text field has every key but Tab and Escape, whether or not it does anything with it: an arrow
+    // at the end of the line neither scrolls what holds the field nor reaches the application.
+    Widget* focused = tree.input.focused;
+    if (focused && isTextField(*focused) && event.key != Key::Tab && event.key != Key::Escape) {
+        const bool shown = showFocus(tree);
+        return textFieldKey(tree, *focused, event) || shown;
+    }
     const std::optional<NavigationKey> navigation = navigationOf(event);
     return navigation && handleKey(tree, *navigation);
 }
 
-bool handleText(UiTree&, std::string_view) { return false; }
+bool handleText(UiTree& tree, std::string_view utf8) {
+    Widget* focused = tree.input.focused;
+    return focused && textFieldText(tree, *focused, utf8);
+}
 
-bool wantsText(const UiTree&) { return false; }
+bool wantsText(const UiTree& tree) { return tree.input.focused && takesTyping(*tree.input.focused); }
 
 bool handlePointer(UiTree& tree, const PointerEvent& event) {
     InputState& input = tree.input;
@@ -201,7 +216,10 @@ bool handlePointer(UiTree& tree, const PointerEvent& event) {
             if (!target) return false;
             input.pressed = target;
             setInteractionState(tree, *target, InteractionState::Pressed, true);
-            if (draggedProperty(*target)) {
+            if (isTextField(*target)) {
+                input.dragging = true;  // the selection follows the pointer
+                pressTextField(tree, *target, event.x);
+            } else if (draggedProperty(*target)) {
                 input.dragging = true;
                 dragTo(tree, *target, event.x, event.y);
             }

@@ -16,6 +16,8 @@ MeasuredSize intrinsicSize(const Widget& widget, const TextMeasurer& text) {
             return {std::max(160.0f, text.measure(widget.text, widget.fontSize).width + 48.0f), 48.0f};
         case WidgetKind::Toggle: return {64.0f, 32.0f};
         case WidgetKind::Slider: return {240.0f, 32.0f};
+        case WidgetKind::TextField:
+            return {240.0f, std::ceil(text.measure("", widget.fontSize).height + 2.0f * widget.padding)};
         case WidgetKind::Model: return {160.0f, 160.0f};
         case WidgetKind::Image: return {128.0f, 128.0f};
         case WidgetKind::Label: return text.measure(widget.text, widget.fontSize);

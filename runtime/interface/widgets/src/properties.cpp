@@ -20,10 +20,12 @@ constexpr unsigned kContainers = bit(WidgetKind::Column) | bit(WidgetKind::Row) 
                                  bit(WidgetKind::Pages) | bit(WidgetKind::Page) | bit(WidgetKind::ListView);
 constexpr unsigned kListViews = bit(WidgetKind::ListView);
 constexpr unsigned kScrollViews = bit(WidgetKind::ScrollView) | kListViews;
-constexpr unsigned kControls = bit(WidgetKind::Button) | bit(WidgetKind::Toggle) | bit(WidgetKind::Slider);
+constexpr unsigned kTextFields = bit(WidgetKind::TextField);
+constexpr unsigned kControls = bit(WidgetKind::Button) | bit(WidgetKind::Toggle) | bit(WidgetKind::Slider) | kTextFields;
 // A custom widget takes the surface attributes: what it draws with its own material uses them.
 constexpr unsigned kSurfaces = kContainers | kControls | bit(WidgetKind::Model) | bit(WidgetKind::Custom);
 constexpr unsigned kTexts = bit(WidgetKind::Label) | bit(WidgetKind::Button);
+constexpr unsigned kTextColours = kTexts | kTextFields;  // a text field's text is flat: it takes no relief
 constexpr unsigned kAll = kSurfaces | bit(WidgetKind::Label) | bit(WidgetKind::Image) | bit(WidgetKind::Spacer);
 
 constexpr std::array<std::string_view, 3> kAlignmentNames = {"start", "center", "end"};
@@ -100,6 +102,19 @@ PropertyValue getScrollY(const Widget& w) { return w.scroll.y.offset(); }
 // A selected index is a row number: a fraction would name no row.
 void setSelectedIndex(Widget& w, const PropertyValue& v) { w.selectedIndex = std::floor(std::get<float>(v)); }
 
+// A text field's caret and selection stay on its text when the text is set from outside (a binding, setProperty):
+// at their offsets where the text still reaches, else at its end, and always at a cluster boundary.
+void setText(Widget& w, const PropertyValue& v) {
+    w.text = std::get<std::string>(v);
+    if (w.kind != WidgetKind::TextField) return;
+    TextFieldState& field = w.textField;
+    const TextEditState placed = placeCaret({w.text, field.caret, field.anchor}, std::min(field.anchor, w.text.size()), false);
+    field.anchor = placed.caret;
+    field.caret = placeCaret(placed, std::min(field.caret, w.text.size()), false).caret;
+}
+
+void setMaxLength(Widget& w, const PropertyValue& v) { w.maxLength = std::floor(std::get<float>(v)); }
+
 const std::array kProperties = {
     PropertyDescriptor{"id", PropertyType::Text, kAll, 0, 0, {},
                        "names the widget for #id styles and for C++; unique in the UI", setField<&Widget::id>,
@@ -109,7 +124,7 @@ const std::array kProperties = {
     PropertyDescriptor{"on-click", PropertyType::Name, kAll, 0, 0, {}, "the handler a click calls",
                        setField<&Widget::clickHandler>, getField<&Widget::clickHandler>},
     PropertyDescriptor{"on-change", PropertyType::Name,
-                       bit(WidgetKind::Toggle) | bit(WidgetKind::Slider) | bit(WidgetKind::Custom), 0, 0, {},
+                       bit(WidgetKind::Toggle) | bit(WidgetKind::Slider) | kTextFields | bit(WidgetKind::Custom), 0, 0, {},
                        "the handler called when the user changes the value", setField<&Widget::changeHandler>,
                        getField<&Widget::changeHandler>},
     PropertyDescriptor{"on-scroll", PropertyType::Name, kScrollViews, 0, 0, {},
@@ -118,11 +133,14 @@ const std::array kProperties = {
     PropertyDescriptor{"on-select", PropertyType::Name, kListViews, 0, 0, {},
                        "the handler called when the user selects a row (a click, or a key that moves the selection)",
                        setField<&Widget::selectHandler>, getField<&Widget::selectHandler>},
+    PropertyDescriptor{"on-submit", PropertyType::Name, kTextFields, 0, 0, {},
+                       "the handler Enter calls in the text field", setField<&Widget::submitHandler>,
+                       getField<&Widget::submitHandler>},
     PropertyDescriptor{"width", PropertyType::Length, kAll, 0, 0, {}, "the widget's width", setField<&Widget::width>,
                        getField<&Widget::width>},
     PropertyDescriptor{"height", PropertyType::Length, kAll, 0, 0, {}, "the widget's height", setField<&Widget::height>,
                        getField<&Widget::height>},
-    PropertyDescriptor{"padding", PropertyType::Number, kContainers | bit(WidgetKind::Custom), 0, 4096, {},
+    PropertyDescriptor{"padding", PropertyType::Number, kContainers | kTextFields | bit(WidgetKind::Custom), 0, 4096, {},
                        "space inside the edge", setField<&Widget::padding>, getField<&Widget::padding>},
     PropertyDescriptor{"spacing", PropertyType::Number, kContainers, 0, 4096, {}, "space between children",
                        setField<&Widget::spacing>, getField<&Widget::spacing>},
@@ -172,11 +190,12 @@ const std::array kProperties = {
     PropertyDescriptor{"curvature", PropertyType::Number, kSurfaces, 0, 1, {},
                        "slope of the gently domed face at its edges; 0 is flat", setShapeField<&Shape::curvature>,
                        getShapeField<&Shape::curvature>},
-    PropertyDescriptor{"text", PropertyType::Text, kTexts, 0, 0, {}, "the caption or the label's line",
-                       setField<&Widget::text>, getField<&Widget::text>},
-    PropertyDescriptor{"font-size", PropertyType::Number, kTexts, 4, 512, {}, "the text's size in pixels",
+    PropertyDescriptor{"text", PropertyType::Text, kTextColours, 0, 0, {},
+                       "the caption, the label's line or what the text field holds (two-way in a text field)",
+                       setText, getField<&Widget::text>},
+    PropertyDescriptor{"font-size", PropertyType::Number, kTextColours, 4, 512, {}, "the text's size in pixels",
                        setField<&Widget::fontSize>, getField<&Widget::fontSize>},
-    PropertyDescriptor{"color", PropertyType::Color, kTexts, 0, 0, {},
+    PropertyDescriptor{"color", PropertyType::Color, kTextColours, 0, 0, {},
                        "the text's colour; unused by relief text, which has the surface's material",
                        setField<&Widget::textColor>, getField<&Widget::textColor>},
     PropertyDescriptor{"relief", PropertyType::Enum, kTexts, 0, 0, kReliefNames,
@@ -185,6 +204,18 @@ const std::array kProperties = {
     PropertyDescriptor{"relief-depth", PropertyType::Number, kTexts, 0, 16, {},
                        "how far the letters go in or stand out", setField<&Widget::reliefDepth>,
                        getField<&Widget::reliefDepth>},
+    PropertyDescriptor{"placeholder", PropertyType::Text, kTextFields, 0, 0, {},
+                       "what the text field shows, dimmed, while it is empty", setField<&Widget::placeholder>,
+                       getField<&Widget::placeholder>},
+    PropertyDescriptor{"max-length", PropertyType::Number, kTextFields, 0, 1e6f, {},
+                       "the most characters (grapheme clusters) the user can enter; 0 for no limit", setMaxLength,
+                       getField<&Widget::maxLength>},
+    PropertyDescriptor{"password", PropertyType::Boolean, kTextFields, 0, 0, {},
+                       "shows a bullet for each character, and copy and cut give nothing",
+                       setField<&Widget::password>, getField<&Widget::password>},
+    PropertyDescriptor{"read-only", PropertyType::Boolean, kTextFields, 0, 0, {},
+                       "the text can be selected and copied, not edited", setField<&Widget::readOnly>,
+                       getField<&Widget::readOnly>},
     PropertyDescriptor{"checked", PropertyType::Boolean, bit(WidgetKind::Toggle), 0, 0, {},
                        "on or off; turns the checked state on", setField<&Widget::checked>, getField<&Widget::checked>},
     PropertyDescriptor{"value", PropertyType::Number, bit(WidgetKind::Slider), -1e6f, 1e6f, {},
@@ -242,9 +273,9 @@ const std::array kProperties = {
 };
 
 // In WidgetKind order.
-constexpr std::array<std::string_view, 16> kElementNames = {
+constexpr std::array<std::string_view, 17> kElementNames = {
     "column", "row", "stack", "grid", "button", "toggle", "slider", "glass-panel", "label", "image", "model", "spacer",
-    "scroll-view", "pages", "page", "list-view"};
+    "scroll-view", "pages", "page", "list-view", "text-field"};
 
 std::string enumList(std::span<const std::string_view> names) {
     std::string list;

@@ -173,7 +173,8 @@ bool pressScrollContent(UiTree& tree, float x, float y, Widget* control) {
     // A control that takes drags (a slider, a custom type with a drag) keeps them, unless the content under it is
     // moving: then the press catches the content.
     const bool takesDrags =
-        control && (control->kind == WidgetKind::Slider || (control->customType && control->customType->dragSlot));
+        control && (control->kind == WidgetKind::Slider || control->kind == WidgetKind::TextField ||
+                    (control->customType && control->customType->dragSlot));
     if (takesDrags && !view->scroll.moving()) return false;
     ScrollState& scroll = view->scroll;
     drag.view = view;

@@ -15,6 +15,12 @@ MeasuredSize FontTextMeasurer::measure(std::string_view utf8, float fontSize) co
     return {std::ceil(shaped.width), std::ceil(shaped.ascent + shaped.descent)};
 }
 
+std::vector<float> FontTextMeasurer::caretOffsets(std::string_view utf8, float fontSize,
+                                                  std::span<const std::size_t> offsets) const {
+    if (!fonts_) return std::vector<float>(offsets.size(), 0.0f);
+    return fonts_->caretOffsets(utf8, static_cast<int>(std::lround(fontSize)), offsets);
+}
+
 std::shared_ptr<const TextMeasurer> bundledTextMeasurer() {
     static const std::shared_ptr<const TextMeasurer> measurer =
         std::make_shared<FontTextMeasurer>(FontLibrary::shared());

@@ -40,6 +40,17 @@ std::unique_ptr<Widget> makeWidget(WidgetKind kind) {
         case WidgetKind::Image:
             widget->shape.curvature = 0.0f;  // backplates are flat unless asked otherwise
             break;
+        case WidgetKind::TextField:
+            // A recessed pale face with dark text, as paper-white fields are on every desktop.
+            widget->materialName = "ceramic";
+            widget->drawsSurface = true;
+            widget->shape.curvature = 0.0f;
+            widget->shape.cornerRadius = 8.0f;
+            widget->shape.bevel = BevelProfile::Chamfer;
+            widget->shape.bevelWidth = 3.0f;
+            widget->textColor = {0.11f, 0.11f, 0.12f, 1.0f};
+            widget->padding = 10.0f;
+            break;
         case WidgetKind::Label:
         case WidgetKind::Spacer:
         case WidgetKind::Custom:

@@ -28,7 +28,9 @@ struct SnapshotRequest {
     // What a user did before the frame, in order: "hover:ID", "press:ID" (held down), "focus:ID" (by Tab),
     // "set:ID.PROPERTY=VALUE", "scroll:ID=DX,DY" (a wheel at the centre of scroll view ID moving its content by
     // DX, DY pixels: scroll:tracks=0,-240 scrolls it up by 240) or "drag:ID=DX,DY,SECONDS" (a pointer pressed at
-    // the centre of ID, moved by DX, DY over SECONDS in frames of 1/60 s, and let go: a flick).
+    // the centre of ID, moved by DX, DY over SECONDS in frames of 1/60 s, and let go: a flick), "type:ID=TEXT"
+    // (text field ID focused, as Tab would, and TEXT typed at its caret) or "key:ID=NAME" (ID focused and the key
+    // NAME pressed: Left, Home, Backspace, Enter, Shift+Left, Control+A; include/glint/Input.h).
     std::vector<std::string> actions;
     // How long after the data and the actions the frame is drawn, in seconds; none runs every transition and
     // flick to its end.

@@ -2,8 +2,11 @@
 // How big a line of text is set: what layout asks when a label or a button sizes itself to its text. Layout is
 // handed one rather than reaching a process-wide font library, so that what a tree is measured with is the tree's
 // to say (UiTree::text).
+#include <cstddef>
 #include <memory>
+#include <span>
 #include <string_view>
+#include <vector>
 
 namespace glint {
 
@@ -20,6 +23,10 @@ public:
     virtual ~TextMeasurer() = default;
     // The advance and line height of `utf8` set at `fontSize` pixels, rounded up to whole pixels.
     virtual MeasuredSize measure(std::string_view utf8, float fontSize) const = 0;
+    // The x of a caret before each byte offset of `offsets` (ascending, at grapheme cluster boundaries;
+    // utf8.size() is the end), from where the line starts, as the renderer sets it (FontLibrary::caretOffsets).
+    virtual std::vector<float> caretOffsets(std::string_view utf8, float fontSize,
+                                            std::span<const std::size_t> offsets) const = 0;
 };
 
 // Measures with a font library's shaping (kerning and ligatures included), as the renderer sets the text.
@@ -27,6 +34,8 @@ class FontTextMeasurer final : public TextMeasurer {
 public:
     explicit FontTextMeasurer(std::shared_ptr<FontLibrary> fonts);
     MeasuredSize measure(std::string_view utf8, float fontSize) const override;
+    std::vector<float> caretOffsets(std::string_view utf8, float fontSize,
+                                    std::span<const std::size_t> offsets) const override;
 
 private:
     std::shared_ptr<FontLibrary> fonts_;

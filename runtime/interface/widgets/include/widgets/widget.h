@@ -2,6 +2,7 @@
 // The widget tree that markup builds and the renderer draws. Positions are in UI pixels, y down.
 #include "widgets/material.h"
 #include "widgets/scroll_motion.h"
+#include "widgets/text_editing.h"
 
 #include <glint/WidgetType.h>
 
@@ -53,7 +54,7 @@ struct Shape {
 // Custom: a type registered from C++ (include/glint/WidgetType.h); Widget::customType says which.
 enum class WidgetKind {
     Column, Row, Stack, Grid, Button, Toggle, Slider, GlassPanel, Label, Image, Model, Spacer, ScrollView, Pages, Page,
-    ListView, Custom
+    ListView, TextField, Custom
 };
 
 // A property's value (runtime/interface/widgets/include/widgets/properties.h): Color is sRGB with alpha; Enum holds the index into the names.
@@ -89,6 +90,7 @@ struct Widget {
     std::string changeHandler;
     std::string scrollHandler;
     std::string selectHandler;
+    std::string submitHandler;
 
     // Layout.
     Length width;
@@ -116,7 +118,7 @@ struct Widget {
     Shape shape;
 
     // Content.
-    std::string text;                    // a label's text, a button's caption
+    std::string text;                    // a label's text, a button's caption, a text field's content
     float fontSize = 16.0f;              // pixels
     glm::vec4 textColor{1.0f};           // sRGB with alpha
     TextRelief relief = TextRelief::None;
@@ -136,6 +138,13 @@ struct Widget {
     float rotationRadians = 0.0f;        // an image's or model's turn about the axis out of the screen, clockwise
 
     ScrollState scroll;                  // a scroll view's: its direction, position and motion
+    // A text field's (text_field.h): what it shows while empty, the most grapheme clusters it takes (0: no limit),
+    // whether it masks what it holds or takes no edits, and its caret, selection and scroll.
+    std::string placeholder;
+    float maxLength = 0.0f;
+    bool password = false;
+    bool readOnly = false;
+    TextFieldState textField;
     // <pages> shows the one <page> whose pageName its `current` names (pages.h); while `current` names none it
     // keeps the page it showed last (shownPage), and before any, its first.
     std::string currentPage;
