@@ -22,7 +22,7 @@ add_subdirectory(soak)
 
 glint_add_test(markup_tests
   SOURCES markup/xml_scanner_test.cpp markup/ui_loader_test.cpp markup/diagnostics_test.cpp markup/include_test.cpp markup/components_styles_test.cpp markup/elements_test.cpp markup/behaviour_test.cpp markup/reload_test.cpp markup/formatter_test.cpp markup/value_parsing_test.cpp markup/fuzz_regressions_test.cpp markup/expression_bindings_test.cpp markup/schema_test.cpp markup/xsd_test.cpp markup/docs_tables_test.cpp
-  markup/list_data_test.cpp markup/repeat_test.cpp markup/ui_scale_test.cpp
+  markup/list_data_test.cpp markup/repeat_test.cpp markup/ui_scale_test.cpp markup/animation_test.cpp
   LIBS glint_markup LABELS markup)
 # The schema test validates markup with xmllint (libxml2-utils, which scripts/install-dependencies installs).
 find_program(XMLLINT xmllint)

@@ -84,6 +84,39 @@ TEST(RenderIfChanged, DrawsOnlyWhatWouldDifferFromTheLastFrame) {
     EXPECT_FALSE(f.draws()) << "render() counts as the last frame drawn";
 }
 
+// A pulsing glow that data starts and stops: while it runs every frame differs and is drawn; once it stops, one
+// frame gives the button its own glow back and then nothing is drawn at all.
+TEST(RenderIfChanged, DrawsEachFrameWhileAnAnimationRunsAndNoneOnceItStops) {
+    HeadlessScene scene = test::openHeadlessScene(R"(<ui width="120" height="80" legibility-guard="false">
+  <data><value name="pulsing" type="boolean" default="true"/></data>
+  <button id="glow" material="chrome" width="80" height="50" emission="#ff8040">
+    <animation property="emission-strength" from="0" to="1.5" duration="1.2s" easing="ease-in-out"
+               repeat="infinite" direction="alternate" running="{pulsing}"/>
+  </button>
+</ui>)", "pulse.xml");
+    ASSERT_TRUE(scene.ready());
+    const auto framesDrawn = [&](int frames) {
+        int drawn = 0;
+        for (int i = 0; i < frames; ++i) {
+            scene.ui->update(1.0 / 60.0);
+            const Result<bool> frame = scene.renderer->renderIfChanged(*scene.ui, *scene.lighting);
+            EXPECT_TRUE(frame) << frame.error();
+            drawn += frame && frame.value() ? 1 : 0;
+        }
+        return drawn;
+    };
+    EXPECT_EQ(framesDrawn(1), 1) << "the first frame";
+    const int running = framesDrawn(120);
+    ASSERT_TRUE(scene.ui->setData("pulsing", false));
+    const int stopping = framesDrawn(1);
+    const int stopped = framesDrawn(120);
+    std::printf("frames drawn of 120 while the glow pulses: %d; when it stops: %d; of 120 after: %d\n", running, stopping,
+                stopped);
+    EXPECT_EQ(running, 120);
+    EXPECT_EQ(stopping, 1);
+    EXPECT_EQ(stopped, 0);
+}
+
 // The centre of the widget `id` on screen, found as a pointer would find it.
 std::pair<float, float> centreOf(const Ui& ui, const std::string& id) {
     const PixelSize size = ui.declaredSize();

@@ -146,10 +146,37 @@ const AttributeSchema kTransition[] = {
     {.name = "delay", .kind = Kind::Duration, .minimum = 0, .maximum = 60, .fallback = "0s"},
 };
 
+constexpr std::string_view kDirections[] = {"normal", "alternate"};
+
+const AttributeSchema kAnimation[] = {
+    {.name = "property", .kind = Kind::Property, .doc = "the property of the widget that moves", .required = true},
+    {.name = "from", .kind = Kind::Text, .doc = "the value at the start of each iteration; the property's own without it"},
+    {.name = "to", .kind = Kind::Text, .doc = "the value at the end of each iteration; the property's own without it"},
+    {.name = "duration", .kind = Kind::Duration, .minimum = 0.01f, .maximum = 3600, .doc = "of one iteration",
+     .required = true},
+    {.name = "easing", .kind = Kind::Easing, .fallback = "ease", .doc = "applied within each interval between keyframes"},
+    {.name = "delay", .kind = Kind::Duration, .minimum = 0, .maximum = 3600, .fallback = "0s",
+     .doc = "from the start to the first iteration"},
+    {.name = "repeat", .kind = Kind::Text, .fallback = "1",
+     .doc = "the iterations: a whole number from 1 to 1000000, or infinite"},
+    {.name = "direction", .kind = Kind::Enum, .names = kDirections, .fallback = "normal",
+     .doc = "alternate runs every other iteration backwards"},
+    {.name = "running", .kind = Kind::Text, .fallback = "true",
+     .doc = "true, false, or a boolean binding such as {player.playing}: it starts from the beginning each time it turns true"},
+};
+
+const AttributeSchema kKeyframe[] = {
+    {.name = "at", .kind = Kind::Number, .minimum = 0, .maximum = 1, .doc = "the fraction of an iteration",
+     .required = true},
+    {.name = "value", .kind = Kind::Text, .doc = "the property's value there", .required = true},
+};
+
 constexpr std::string_view kMaterialsHold[] = {"material", "include"};
 constexpr std::string_view kDataHolds[] = {"value", "list", "include"};
 constexpr std::string_view kListHolds[] = {"field", "item"};
 constexpr std::string_view kBehaviour[] = {"state", "transition"};
+constexpr std::string_view kWidgetBehaviour[] = {"state", "transition", "animation"};
+constexpr std::string_view kAnimationHolds[] = {"keyframe"};
 
 const ElementSchema kElements[] = {
     {.name = "ui", .attributes = kUi, .open = true},
@@ -170,6 +197,8 @@ const ElementSchema kElements[] = {
     {.name = "include", .attributes = kInclude},
     {.name = "state", .attributes = kState, .takesWidgetProperties = true},
     {.name = "transition", .attributes = kTransition},
+    {.name = "animation", .attributes = kAnimation, .children = kAnimationHolds},
+    {.name = "keyframe", .attributes = kKeyframe},
 };
 
 const std::vector<std::vector<std::string_view>> kAttributeNames = [] {
@@ -212,6 +241,6 @@ std::span<const std::string_view> attributeNames(const ElementSchema& element) {
 
 std::span<const std::string_view> elementNames() { return kElementNames; }
 
-std::span<const std::string_view> behaviourElements() { return kBehaviour; }
+std::span<const std::string_view> behaviourElements() { return kWidgetBehaviour; }
 
 }  // namespace glint::markup

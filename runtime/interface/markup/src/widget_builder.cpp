@@ -1,5 +1,6 @@
 #include "widget_builder.h"
 
+#include "animation_reader.h"
 #include "behaviour_reader.h"
 #include "data_declarations.h"
 #include "binding_compiler.h"
@@ -35,6 +36,8 @@ std::string placeOf(std::string_view element) {
     if (element == "state" || element == "transition") {
         return "<" + std::string(element) + "> belongs inside a widget or a <style>";
     }
+    if (element == "animation") return "<animation> belongs inside a widget";
+    if (element == "keyframe") return "<keyframe> belongs inside an <animation>";
     return "<" + std::string(element) + "> is not allowed here";
 }
 
@@ -158,7 +161,8 @@ std::unique_ptr<Widget> WidgetBuilder::buildWidget(const MarkupNode& element, co
 
     std::vector<StateOverrides> ownStates;
     std::vector<const MarkupNode*> transitionElements;
-    readChildren(element, *widget, ownStates, transitionElements);
+    std::vector<Animation> animations;
+    readChildren(element, *widget, ownStates, transitionElements, animations);
     if (kind == WidgetKind::Pages) checkPages(element, *widget);
     mergeStates(states, ownStates);
     std::vector<Transition> ownTransitions;
@@ -185,16 +189,17 @@ std::unique_ptr<Widget> WidgetBuilder::buildWidget(const MarkupNode& element, co
     }
     mergeTransitions(transitions, ownTransitions);
 
-    if (!states.empty() || !transitions.empty()) {
+    if (!states.empty() || !transitions.empty() || !animations.empty()) {
         WidgetBehaviour& behaviour = tree_.behaviour.widgets[widget->key];
         behaviour.states = std::move(states);
         behaviour.transitions = std::move(transitions);
+        behaviour.animations = std::move(animations);
     }
     return widget;
 }
 
 void WidgetBuilder::readChildren(const MarkupNode& element, Widget& widget, std::vector<StateOverrides>& states,
-                                 std::vector<const MarkupNode*>& transitions) {
+                                 std::vector<const MarkupNode*>& transitions, std::vector<Animation>& animations) {
     const PropertyReader reader{tree_.behaviour, sink_};
     bool reportedLeaf = false;
     std::vector<const MarkupNode*> templates;  // a list view's
@@ -213,6 +218,18 @@ void WidgetBuilder::readChildren(const MarkupNode& element, Widget& widget, std:
         }
         if (child.name == "transition") {
             transitions.push_back(&child);
+            continue;
+        }
+        if (child.name == "animation") {
+            std::optional<Animation> animation = readAnimation(child, classOf(widget), names_, sink_);
+            if (!animation) continue;
+            if (animation->runningWhen && !templates_.empty()) {
+                // The rows of a <repeat> are built after the data's followers are set up.
+                sink_.error(child.attribute("running")->valueSite,
+                            "a bound 'running' is not followed in the rows of a <repeat>: write true or false");
+                continue;
+            }
+            animations.push_back(std::move(*animation));
             continue;
         }
         if (widget.kind == WidgetKind::Pages && child.name != "page") {

@@ -44,7 +44,7 @@ private:
     std::unique_ptr<Widget> buildInstance(const MarkupNode& instance);
     std::unique_ptr<Widget> buildWidget(const MarkupNode& element, const WidgetClass& kind);
     void readChildren(const MarkupNode& element, Widget& widget, std::vector<StateOverrides>& states,
-                      std::vector<const MarkupNode*>& transitions);
+                      std::vector<const MarkupNode*>& transitions, std::vector<Animation>& animations);
     void checkPages(const MarkupNode& element, const Widget& pages);
     void bind(Widget& widget, const BindingRequest& request);
     void checkPicture(const MarkupNode& element, Widget& widget, bool bound);

@@ -66,6 +66,19 @@ std::optional<PropertyValue> toPropertyValue(const PropertyDescriptor& property,
 
 namespace {
 
+// The expression's value over the model; none while an input is missing or of another type (a reload may
+// declare a path again with another type before this binding lets go of it).
+std::optional<DataValue> evaluateOver(const DataModel& model, const Expression& expression) {
+    std::vector<const DataValue*> inputs;
+    inputs.reserve(expression.inputs.size());
+    for (std::size_t i = 0; i < expression.inputs.size(); ++i) {
+        const DataValue* input = model.find(expression.inputs[i]);
+        if (!input || typeOf(*input) != expression.inputTypes[i]) return std::nullopt;
+        inputs.push_back(input);
+    }
+    return evaluate(expression, inputs);
+}
+
 // One bound property following its inputs, shared by the observers of each input.
 class FollowedValue {
 public:
@@ -73,17 +86,10 @@ public:
         : binding_(binding), model_(model), states_(states), widgets_(widgets) {}
 
     void show(bool animate) {
-        const Expression& expression = *binding_.value;
-        std::vector<const DataValue*> inputs;
-        inputs.reserve(expression.inputs.size());
-        for (std::size_t i = 0; i < expression.inputs.size(); ++i) {
-            const DataValue* input = model_.find(expression.inputs[i]);
-            // A reload may declare a path again with another type before this binding lets go of it.
-            if (!input || typeOf(*input) != expression.inputTypes[i]) return;
-            inputs.push_back(input);
-        }
+        std::optional<DataValue> computed = evaluateOver(model_, *binding_.value);
+        if (!computed) return;
         ++*binding_.evaluations;
-        DataValue value = evaluate(expression, inputs);
+        DataValue value = std::move(*computed);
         if (shown_ && *shown_ == value) return;
         Widget* widget = widgets_.find(binding_.widget);
         std::optional<PropertyValue> property = toPropertyValue(*binding_.property, value);
@@ -108,6 +114,30 @@ std::vector<DataModel::ObserverId> followBindings(BindingContext context) {
         followed->show(false);
         for (const std::string& input : binding.value->inputs) {
             observers.push_back(context.model.observe(input, [followed](const DataValue&) { followed->show(true); }));
+        }
+    }
+    return observers;
+}
+
+std::vector<DataModel::ObserverId> followAnimationSwitches(BindingContext context) {
+    std::vector<DataModel::ObserverId> observers;
+    for (auto& [key, behaviour] : context.states.behaviours) {
+        for (std::size_t i = 0; i < behaviour.animations.size(); ++i) {
+            std::shared_ptr<const Expression> when = behaviour.animations[i].runningWhen;
+            if (!when) continue;
+            // By key and index, looked up at each change: the map of behaviours may move its entries.
+            auto follow = [&model = context.model, &behaviours = context.states.behaviours, &widgets = context.widgets,
+                           key, i, when] {
+                const std::optional<DataValue> on = evaluateOver(model, *when);
+                const auto found = behaviours.find(key);
+                Widget* widget = widgets.find(key);
+                if (!on || found == behaviours.end() || !widget || i >= found->second.animations.size()) return;
+                setAnimationRunning(found->second.animations[i], *widget, std::get<bool>(*on));
+            };
+            follow();
+            for (const std::string& input : when->inputs) {
+                observers.push_back(context.model.observe(input, [follow](const DataValue&) { follow(); }));
+            }
         }
     }
     return observers;

@@ -29,38 +29,47 @@ PropertyValue interpolate(const PropertyValue& from, const PropertyValue& to, fl
     return progress >= 1.0f ? to : from;
 }
 
+PropertyValue withinRange(const PropertyDescriptor& property, PropertyValue value) {
+    if (float* number = std::get_if<float>(&value); number && property.type == PropertyType::Number) {
+        *number = std::clamp(*number, property.minimum, property.maximum);
+    }
+    if (Length* length = std::get_if<Length>(&value)) length->value = std::max(length->value, 0.0f);
+    return value;
+}
+
 void advanceTime(AnimationContext context, double seconds) {
     for (auto& [key, behaviour] : context.behaviours) {
         Widget* widget = context.widgets.find(key);
         if (!widget) {  // not a widget of this tree: nothing to animate
+            behaviour.runningTransitions.clear();
             behaviour.animations.clear();
             continue;
         }
-        for (Animation& animation : behaviour.animations) {
+        for (RunningTransition& animation : behaviour.runningTransitions) {
             animation.elapsedSeconds += seconds;
             const double running = animation.elapsedSeconds - animation.transition.delaySeconds;
             if (running < 0.0) continue;
             const double duration = animation.transition.durationSeconds;
             const float fraction = duration > 0.0 ? static_cast<float>(std::min(running / duration, 1.0)) : 1.0f;
             const float eased = fraction >= 1.0f ? 1.0f : easedProgress(animation.transition.easing, fraction);
-            PropertyValue shown = fraction >= 1.0f ? animation.to : interpolate(animation.from, animation.to, eased);
-            // A curve that overshoots (cubic-bezier with y outside [0, 1]) must not leave the property's range.
             const PropertyDescriptor& property = *animation.property;
-            if (float* number = std::get_if<float>(&shown); number && property.type == PropertyType::Number) {
-                *number = std::clamp(*number, property.minimum, property.maximum);
-            }
-            if (Length* length = std::get_if<Length>(&shown)) length->value = std::max(length->value, 0.0f);
-            property.set(*widget, shown);
+            property.set(*widget, withinRange(property, fraction >= 1.0f ? animation.to
+                                                                           : interpolate(animation.from, animation.to, eased)));
         }
-        std::erase_if(behaviour.animations, [](const Animation& a) {
+        std::erase_if(behaviour.runningTransitions, [](const RunningTransition& a) {
             return a.elapsedSeconds - a.transition.delaySeconds >= a.transition.durationSeconds;
         });
+        // After the transitions, so that an animation shows over the value a transition reaches.
+        for (Animation& animation : behaviour.animations) advanceAnimation(animation, *widget, seconds);
     }
 }
 
 bool isAnimating(AnimationContext context) {
-    return std::any_of(context.behaviours.begin(), context.behaviours.end(),
-                       [](const auto& entry) { return !entry.second.animations.empty(); });
+    return std::any_of(context.behaviours.begin(), context.behaviours.end(), [](const auto& entry) {
+        const WidgetBehaviour& behaviour = entry.second;
+        return !behaviour.runningTransitions.empty() ||
+               std::any_of(behaviour.animations.begin(), behaviour.animations.end(), isInEffect);
+    });
 }
 
 }  // namespace glint

@@ -15,8 +15,10 @@ void connectBindings(UiTree& tree) {
     UiBehaviour& behaviour = tree.behaviour;
     for (const DataDeclaration& declaration : behaviour.data) behaviour.model->declare(declaration.path, declaration.initial);
     for (const ListDeclaration& list : behaviour.lists) behaviour.model->declareList(list.path, list.fields, list.cells);
-    std::vector<DataModel::ObserverId> observers = followBindings(tree);
-    behaviour.observers.insert(behaviour.observers.end(), observers.begin(), observers.end());
+    for (const auto& follow : {followBindings, followAnimationSwitches}) {
+        std::vector<DataModel::ObserverId> observers = follow(tree);
+        behaviour.observers.insert(behaviour.observers.end(), observers.begin(), observers.end());
+    }
     startRepeaters(tree);
     startListViews(tree);
 }

@@ -35,7 +35,7 @@ PropertyValue target(const WidgetBehaviour& behaviour, const PropertyDescriptor&
 
 void show(StateContext context, Widget& widget, WidgetBehaviour& behaviour, const PropertyDescriptor& property,
           const PropertyValue& value, bool animate) {
-    std::erase_if(behaviour.animations, [&](const Animation& a) { return a.property == &property; });
+    std::erase_if(behaviour.runningTransitions, [&](const RunningTransition& a) { return a.property == &property; });
     const Transition* transition = behaviour.transitionFor(property);
     const PropertyValue shown = property.get(widget);
     if (!animate || !transition || shown == value ||
@@ -44,7 +44,7 @@ void show(StateContext context, Widget& widget, WidgetBehaviour& behaviour, cons
         return;
     }
     // Start from what is on screen, so that a state flipping back mid-transition turns around smoothly.
-    behaviour.animations.push_back({&property, shown, value, 0.0, *transition});
+    behaviour.runningTransitions.push_back({&property, shown, value, 0.0, *transition});
 }
 
 void refresh(StateContext context, Widget& widget, WidgetBehaviour& behaviour, bool animate) {
@@ -137,7 +137,8 @@ void settleBehaviour(StateContext context, Widget& widget) {
     const auto settled = context.behaviours.find(widget.key);
     if (settled != context.behaviours.end()) {
         refresh(context, widget, settled->second, false);
-        settled->second.animations.clear();
+        settled->second.runningTransitions.clear();
+        for (Animation& animation : settled->second.animations) advanceAnimation(animation, widget, 0.0);
     }
 }
 

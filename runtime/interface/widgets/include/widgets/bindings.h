@@ -63,6 +63,10 @@ struct BindingContext {
 // widgets or the context's parts go.
 std::vector<DataModel::ObserverId> followBindings(BindingContext context);
 
+// Starts and stops each animation whose `running` is bound (running="{player.playing}") as its value turns true
+// and false, from the value it has now. The subscriptions are the caller's to end, as followBindings' are.
+std::vector<DataModel::ObserverId> followAnimationSwitches(BindingContext context);
+
 // The user changed a widget's value (moved a slider, flipped a toggle): sets the property, writes it back to the
 // model through a two-way binding and dispatches "change". False for a property the widget does not have.
 bool applyUserInput(BindingContext context, Widget& widget, std::string_view property, const PropertyValue& value);

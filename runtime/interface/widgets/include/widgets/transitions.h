@@ -19,7 +19,7 @@ struct Transition {
     Easing easing;
 };
 
-struct Animation {
+struct RunningTransition {
     const PropertyDescriptor* property = nullptr;
     PropertyValue from;
     PropertyValue to;
@@ -34,6 +34,10 @@ bool isAnimatable(PropertyType type);
 // channel as CSS does; lengths of different units, and values that do not animate, jump at the end.
 PropertyValue interpolate(const PropertyValue& from, const PropertyValue& to, float progress);
 
+// The value held within what the property takes (a number within its range, a length not below 0): an easing
+// curve that overshoots (cubic-bezier with y outside [0, 1]) must not leave it.
+PropertyValue withinRange(const PropertyDescriptor& property, PropertyValue value);
+
 // What transitions reach: the widgets' behaviours (widget_states.h), which hold the running transitions, and the
 // widgets they animate. A tree gives its own (ui_tree.cpp).
 struct AnimationContext {
@@ -45,10 +49,10 @@ struct AnimationContext {
     AnimationContext(UiTree& tree);
 };
 
-// Moves every running transition `seconds` forward and writes the values they reach.
+// Moves every running transition and animation (animations.h) `seconds` forward and writes the values they reach.
 void advanceTime(AnimationContext context, double seconds);
 
-// Whether any transition is still running (a frame loop may sleep when none is).
+// Whether any transition or animation is still running (a frame loop may sleep when none is).
 bool isAnimating(AnimationContext context);
 
 }  // namespace glint

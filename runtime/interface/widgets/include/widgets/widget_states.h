@@ -2,6 +2,7 @@
 // Interaction states (pressed, hovered, ...) and what they change. A widget's <state> children override
 // properties while the state is on; the values beneath the overrides are kept as the widget's base, so that a
 // state turning off, or a binding writing while a state is on, always lands on the right value.
+#include "widgets/animations.h"
 #include "widgets/material.h"
 #include "widgets/properties.h"
 #include "widgets/transitions.h"
@@ -35,14 +36,16 @@ struct StateOverrides {
     std::vector<PropertyOverride> overrides;
 };
 
-// The behaviour markup gave one widget; widgets without states or transitions have none until a state is set.
+// The behaviour markup gave one widget; widgets without states, transitions or animations have none until a state
+// is set.
 struct WidgetBehaviour {
     std::vector<StateOverrides> states;
     std::vector<Transition> transitions;
     unsigned activeStates = 0;  // bit per InteractionState
     // The value beneath the overrides of every property a state overrides or a transition animates.
     std::vector<std::pair<const PropertyDescriptor*, PropertyValue>> base;
-    std::vector<Animation> animations;
+    std::vector<RunningTransition> runningTransitions;
+    std::vector<Animation> animations;  // its <animation>s, in source order: a later one shows over an earlier
 
     const Transition* transitionFor(const PropertyDescriptor& property) const;
 };
@@ -79,7 +82,8 @@ void writeProperty(const UiMaterials& materials, Widget& widget, const PropertyD
                    const PropertyValue& value);
 
 // Records the current values of the properties that states override or transitions animate as the widget's
-// base, and turns on the states its properties imply (disabled, checked). Called once when the tree is built.
+// base, turns on the states its properties imply (disabled, checked) and shows its running animations' first
+// values. Called once when the tree is built.
 void settleBehaviour(StateContext context, Widget& widget);
 
 }  // namespace glint
