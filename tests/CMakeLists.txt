@@ -33,7 +33,7 @@ endif()
 target_compile_definitions(markup_tests PRIVATE GLINT_XMLLINT="${XMLLINT}")
 glint_add_test(widgets_tests SOURCES widgets/layout_test.cpp widgets/property_values_test.cpp widgets/expression_test.cpp
   LIBS glint_widgets LABELS widgets)
-glint_add_test(input_tests SOURCES widgets/input_test.cpp widgets/custom_container_test.cpp widgets/scroll_view_test.cpp widgets/pages_test.cpp
+glint_add_test(input_tests SOURCES widgets/input_test.cpp widgets/custom_container_test.cpp widgets/scroll_view_test.cpp widgets/pages_test.cpp widgets/page_transitions_test.cpp
   widgets/list_view_test.cpp LIBS glint_markup glint_widgets LABELS widgets)
 glint_add_test(text_field_tests SOURCES widgets/text_editing_test.cpp widgets/text_field_test.cpp LIBS glint_markup glint_widgets LABELS widgets)
 glint_add_test(render_tests

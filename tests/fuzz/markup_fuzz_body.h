@@ -11,6 +11,7 @@
 #include "widgets/custom_widget_type.h"
 #include "widgets/bindings.h"
 #include "widgets/events.h"
+#include "widgets/pages.h"
 #include "widgets/text_field.h"
 #include "widgets/transitions.h"
 #include "widgets/widget_states.h"
@@ -117,6 +118,7 @@ inline void fuzzMarkupOnce(const std::string& text) {
         tree->behaviour.handlers->registerHandler("h", [](const glint::Event&) {});
         exercise(*tree, tree->root);
         glint::advanceTime(*tree, 10.0);
+        glint::advancePages(*tree, 10.0);
     }
 
     std::vector<glint::Diagnostic> formatDiagnostics;

@@ -117,6 +117,8 @@ XsdType typeOf(const PropertyDescriptor& property) {
         case PropertyType::Name: return {"name", {}};
         case PropertyType::Names: return {"names", {}};
         case PropertyType::Angle: return {"angle", {}};
+        case PropertyType::Duration: return {"duration", {}};
+        case PropertyType::Easing: return {"easing", {}};
     }
     return {"xs:string", {}};
 }
@@ -177,6 +179,10 @@ private:
         }
         out_ += "  <xs:simpleType name=\"easing\">\n    <xs:restriction base=\"xs:string\">\n      <xs:pattern value=\"" +
                 easing + "\"/>\n    </xs:restriction>\n  </xs:simpleType>\n";
+        // A handler attribute names a handler or sets data (on-click="set(nav.page, 'settings')").
+        out_ += "  <xs:simpleType name=\"set-action\">\n    <xs:restriction base=\"xs:string\">\n      <xs:pattern "
+                "value=\"set\\(.+,.+\\)\"/>\n    </xs:restriction>\n  </xs:simpleType>\n";
+        out_ += "  <xs:simpleType name=\"handler\"><xs:union memberTypes=\"plain-name set-action binding\"/></xs:simpleType>\n";
         out_ += "  <!-- What a widget that is not a container may hold. -->\n  <xs:group name=\"behaviour\">\n    <xs:choice>";
         for (std::string_view element : behaviourElements()) out_ += "<xs:element ref=\"" + std::string(element) + "\"/>";
         out_ += "</xs:choice>\n  </xs:group>\n";
@@ -191,7 +197,7 @@ private:
         }
         for (std::string_view name : propertyNames(kind)) {
             const PropertyDescriptor& property = *findProperty(kind, name);
-            writeAttribute(name, typeOf(property), {}, property.doc, false);
+            writeAttribute(name, name.starts_with("on-") ? XsdType{"handler", {}} : typeOf(property), {}, property.doc, false);
         }
         out_ += "    </xs:complexType>\n  </xs:element>\n";
     }

@@ -8,6 +8,7 @@
 #include "widgets/input.h"
 #include "widgets/layout.h"
 #include "widgets/list_view.h"
+#include "widgets/pages.h"
 #include "widgets/properties.h"
 #include "widgets/property_values.h"
 #include "widgets/scrolling.h"
@@ -65,6 +66,7 @@ std::string unknownProperty(const Widget& widget, const std::string& id, const s
 void Ui::update(double seconds) {
     advanceTime(*tree_, seconds);
     advanceScrolling(*tree_, seconds);
+    advancePages(*tree_, seconds);
 }
 
 Result<bool> Ui::setProperty(const std::string& id, const std::string& name, const std::string& value) {

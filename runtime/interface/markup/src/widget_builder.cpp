@@ -41,6 +41,21 @@ std::string placeOf(std::string_view element) {
     return "<" + std::string(element) + "> is not allowed here";
 }
 
+// The event of a handler attribute that sets data (on-click="set(...)"); none for any other attribute.
+std::optional<std::string_view> setActionEvent(const MarkupAttribute& attribute) {
+    if (!attribute.value.starts_with("set(")) return std::nullopt;
+    for (std::string_view event : eventNames()) {
+        if (attribute.name == "on-" + std::string(event)) return event;
+    }
+    return std::nullopt;
+}
+
+std::string_view trimmed(std::string_view text) {
+    const std::size_t start = text.find_first_not_of(' ');
+    if (start == std::string_view::npos) return {};
+    return text.substr(start, text.find_last_not_of(' ') - start + 1);
+}
+
 }  // namespace
 
 WidgetBuilder::WidgetBuilder(UiTree& tree, DiagnosticSink& sink, const ComponentLibrary& components,
@@ -119,6 +134,10 @@ std::unique_ptr<Widget> WidgetBuilder::buildWidget(const MarkupNode& element, co
     std::vector<PropertySetting> own;
     std::vector<BindingRequest> bindings;
     for (const MarkupAttribute& a : element.attributes) {
+        if (const std::optional<std::string_view> event = setActionEvent(a)) {
+            readSetAction(a, *widget, *event);
+            continue;
+        }
         if (kind == WidgetKind::ListView && a.name == "model") continue;  // the list, which buildListView reads
         auto read = reader.read(a, kind, element.name, PropertyPlace::Widget);
         if (!read) continue;
@@ -452,6 +471,64 @@ void WidgetBuilder::bind(Widget& widget, const BindingRequest& request) {
     RowTemplate& row = *templates_.back();
     row.showsIndex = row.showsIndex || binding.readsIndex();
     row.itemBindings.push_back(std::move(binding));
+}
+
+// on-click="set(PATH, VALUE)": PATH a declared data path, VALUE an expression of its type over data, each
+// problem reported at its column.
+void WidgetBuilder::readSetAction(const MarkupAttribute& a, const Widget& widget, std::string_view event) {
+    constexpr std::string_view kOpen = "set(";
+    const std::string_view text = a.value;
+    const std::size_t comma = text.find(',');
+    if (!text.ends_with(')') || comma == std::string_view::npos) {
+        reportInvalidValue(a, "expected set(PATH, VALUE), such as set(nav.page, 'settings')", sink_);
+        return;
+    }
+    if (!templates_.empty()) {
+        sink_.error(a.valueSite, "set(...) in a <repeat>'s template is not supported: every row would write the same "
+                                 "data; name a handler registered from C++");
+        return;
+    }
+    const std::string_view written = text.substr(kOpen.size(), comma - kOpen.size());
+    const std::string path(trimmed(written));
+    const Site pathSite = siteInValue(a, kOpen.size() + written.find_first_not_of(' '));
+    const ResolvedName declared = isDataPath(path) && !isRowPath(path) ? names_.resolve(path) : ResolvedName{};
+    if (!declared.type) {
+        if (!declared.problem.empty()) {
+            sink_.unresolved(Severity::Error, pathSite, declared.problem, "data '" + path + "'");
+        } else if (!isDataPath(path) || isRowPath(path)) {
+            sink_.error(pathSite, "set(...) writes declared data: expected a data path such as nav.page, not '" + path + "'");
+        }
+        return;
+    }
+    // The value is read as one braced expression, so that every column it reports is found again in the attribute.
+    const std::size_t valueStart = comma + 1;
+    const std::string expression = "{" + std::string(text.substr(valueStart, text.size() - 1 - valueStart)) + "}";
+    std::variant<Expression, ExpressionProblem> compiled =
+        compileBindingValue(expression, false, [&](std::string_view name) { return names_.resolve(name); });
+    if (const ExpressionProblem* problem = std::get_if<ExpressionProblem>(&compiled)) {
+        if (problem->message.empty()) return;
+        const Site site = siteInValue(a, valueStart + (problem->offset > 0 ? problem->offset - 1 : 0));
+        // The closing brace the parser saw is the author's ')'.
+        std::string message = problem->message;
+        if (const std::size_t brace = message.find("'}'"); brace != std::string::npos && problem->offset + 1 == expression.size()) {
+            message.replace(brace, 3, "')'");
+        }
+        if (problem->name.empty()) {
+            sink_.error(site, message);
+        } else {
+            sink_.unresolved(Severity::Error, site, message, "data '" + problem->name + "'");
+        }
+        return;
+    }
+    Expression& value = std::get<Expression>(compiled);
+    if (value.type() != *declared.type) {
+        sink_.error(siteInValue(a, valueStart + text.substr(valueStart).find_first_not_of(' ')),
+                    "set(" + path + ", ...) gives " + describeType(value.type()) + ", and '" + path + "' is " +
+                        describeType(*declared.type));
+        return;
+    }
+    tree_.behaviour.setActions.push_back(
+        {widget.key, event, path, std::make_shared<const Expression>(std::move(value))});
 }
 
 // A picture is read when it is first drawn, and one that cannot be read is drawn as nothing; so that a typo shows

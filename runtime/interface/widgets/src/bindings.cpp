@@ -17,7 +17,9 @@ bool canBind(const PropertyDescriptor& property, DataType type) {
         case PropertyType::Color: return type == DataType::Color;
         case PropertyType::Enum:
         case PropertyType::Name:
-        case PropertyType::Names: return false;
+        case PropertyType::Names:
+        case PropertyType::Duration:
+        case PropertyType::Easing: return false;
     }
     return false;
 }
@@ -34,6 +36,8 @@ std::string bindableDescription(const PropertyDescriptor& property) {
         case PropertyType::Enum: return "one of a fixed set of names, which cannot be bound";
         case PropertyType::Name:
         case PropertyType::Names: return "a name, which cannot be bound";
+        case PropertyType::Duration: return "a duration, which cannot be bound";
+        case PropertyType::Easing: return "an easing curve, which cannot be bound";
     }
     return "a property that cannot be bound";
 }

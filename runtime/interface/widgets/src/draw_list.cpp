@@ -8,6 +8,7 @@
 #include <glint/Color.h>
 
 #include <algorithm>
+#include <type_traits>
 
 namespace glint {
 namespace {
@@ -129,6 +130,50 @@ TextRun textOf(const Widget& w, Alignment alignment, float opacity, const LitSur
     return run;
 }
 
+// Moves, scales and fades the commands a page of a changing <pages> drew (from `first` on) to where the
+// transition shows it, and clips them to the pages' frame so that neither page draws outside it.
+void placePage(const Widget& pages, bool leaving, std::vector<DrawCommand>& out, std::size_t first) {
+    const PagePlacement place = pagePlacement(pages, leaving);
+    const float cx = pages.frame.x + 0.5f * pages.frame.width, cy = pages.frame.y + 0.5f * pages.frame.height;
+    const auto moved = [&](Rect r) {
+        return Rect{cx + (r.x - cx) * place.scale + place.dx, cy + (r.y - cy) * place.scale + place.dy,
+                    r.width * place.scale, r.height * place.scale};
+    };
+    const auto scaled = [&](Shape shape) {
+        shape.cornerRadius *= place.scale;
+        shape.bevelWidth *= place.scale;
+        return shape;
+    };
+    for (std::size_t i = first; i < out.size(); ++i) {
+        std::visit(
+            [&](auto& c) {
+                using Command = std::decay_t<decltype(c)>;
+                if constexpr (std::is_same_v<Command, TextRun>) {
+                    c.box = moved(c.box);
+                    c.fontSize *= place.scale;
+                    if (c.relief) {
+                        c.relief->depth *= place.scale;
+                        c.relief->surface.rect = moved(c.relief->surface.rect);
+                        c.relief->surface.shape = scaled(c.relief->surface.shape);
+                        c.relief->surface.opacity *= place.opacity;
+                    }
+                } else {
+                    c.rect = moved(c.rect);
+                }
+                if constexpr (std::is_same_v<Command, LitSurface>) c.shape = scaled(c.shape);
+                if constexpr (std::is_same_v<Command, LiftShadow>) {
+                    c.cornerRadius *= place.scale;
+                    c.lift *= place.scale;
+                }
+                if constexpr (std::is_same_v<Command, FocusRing>) c.cornerRadius *= place.scale;
+                c.opacity *= place.opacity;
+                if (c.clip) c.clip = moved(*c.clip);
+            },
+            out[i]);
+        clipTo(out[i], pages.frame);
+    }
+}
+
 // `beneath` is the lit surface the nearest enclosing widget drew, which relief text is cut into.
 void collect(const UiTree& tree, const Widget& w, float inheritedOpacity, const LitSurface* beneath,
              std::vector<DrawCommand>& out) {
@@ -174,8 +219,11 @@ void collect(const UiTree& tree, const Widget& w, float inheritedOpacity, const 
     const std::size_t content = out.size();
     for (const auto& child : w.children) {
         if (isScrollView(w) && scrolledOut(*child, w.frame)) continue;
-        if (isHiddenPage(w, *child)) continue;
+        const bool leaving = isLeavingPage(w, *child);
+        if (isHiddenPage(w, *child) && !leaving) continue;
+        const std::size_t first = out.size();
         collect(tree, *child, opacity, beneath, out);
+        if (leavingPage(w)) placePage(w, leaving, out, first);
     }
     if (isScrollView(w)) {
         const float bar = opacity * w.scroll.barOpacity();

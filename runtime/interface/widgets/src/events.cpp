@@ -1,5 +1,6 @@
 #include "widgets/events.h"
 
+#include <algorithm>
 #include <array>
 
 namespace glint {
@@ -35,6 +36,18 @@ std::span<const std::string_view> eventNames() { return kEventNames; }
 
 bool dispatch(EventContext context, Widget& widget, std::string_view eventName) {
     if (!widget.enabled || !widget.visible) return false;
+    if (context.actions && context.model) {
+        for (const SetAction& action : *context.actions) {
+            if (action.widget != widget.key || action.event != eventName) continue;
+            const Expression& value = *action.value;
+            std::vector<const DataValue*> inputs;
+            for (const std::string& input : value.inputs) inputs.push_back(context.model->find(input));
+            // Compiled against the declarations, which the model holds for as long as this tree runs.
+            if (std::find(inputs.begin(), inputs.end(), nullptr) != inputs.end()) return false;
+            context.model->set(action.path, evaluate(value, inputs));
+            return true;
+        }
+    }
     const std::string* handlerName = eventName == "click"    ? &widget.clickHandler
                                      : eventName == "change" ? &widget.changeHandler
                                      : eventName == "scroll" ? &widget.scrollHandler

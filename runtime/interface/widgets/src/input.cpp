@@ -174,6 +174,13 @@ Widget* hitTest(Widget& root, float x, float y) { return hitTestIn(root, x, y); 
 
 bool focusByKeyboard(UiTree& tree, Widget& widget) { return setFocused(tree, &widget, FocusOrigin::Keyboard); }
 
+void focusInto(UiTree& tree, Widget& container) {
+    std::vector<Widget*> controls;
+    collectControls(container, controls);
+    setFocused(tree, controls.empty() ? nullptr : controls.front(),
+               tree.input.focusVisible ? FocusOrigin::Keyboard : FocusOrigin::Pointer);
+}
+
 bool isFocusable(UiTree& tree, const Widget& widget) {
     std::vector<Widget*> controls;
     collectControls(tree.root, controls);

@@ -292,7 +292,9 @@ void place(Widget& widget, Rect frame, const TextMeasurer& text) {
     if (widget.kind == WidgetKind::ListView) return;  // its rows are placed by the list view (list_view.h)
     std::vector<Widget*> visible;
     for (auto& child : widget.children) {
-        if (child->visible && !isHiddenPage(widget, *child)) visible.push_back(child.get());
+        if (child->visible && (!isHiddenPage(widget, *child) || isLeavingPage(widget, *child))) {
+            visible.push_back(child.get());
+        }
     }
     const bool stacked = widget.kind == WidgetKind::Stack || widget.kind == WidgetKind::GlassPanel ||
                          widget.kind == WidgetKind::Custom || widget.kind == WidgetKind::Pages ||

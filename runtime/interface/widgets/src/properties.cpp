@@ -1,6 +1,8 @@
 #include "widgets/properties.h"
 
 #include "widgets/custom_widget_type.h"
+#include "widgets/easing.h"
+#include "widgets/pages.h"
 #include "widgets/property_values.h"
 
 #include <glint/Color.h>
@@ -34,6 +36,7 @@ constexpr unsigned kLines = bit(WidgetKind::Column) | bit(WidgetKind::Row) | bit
 constexpr std::array<std::string_view, 3> kBevelNames = {"flat", "round", "chamfer"};
 constexpr std::array<std::string_view, 3> kReliefNames = {"none", "engraved", "embossed"};
 constexpr std::array<std::string_view, 3> kDirectionNames = {"vertical", "horizontal", "both"};
+constexpr std::array<std::string_view, 4> kPageTransitionNames = {"none", "slide", "fade", "zoom"};
 
 // Accessors for plain fields, so that each table row names its field once.
 template <auto Field>
@@ -85,6 +88,16 @@ void setDirection(Widget& w, const PropertyValue& v) {
     w.scroll.direction = static_cast<ScrollDirection>(std::get<std::size_t>(v));
 }
 PropertyValue getDirection(const Widget& w) { return static_cast<std::size_t>(w.scroll.direction); }
+
+void setCurrentPage(Widget& w, const PropertyValue& v) { showPage(w, std::get<std::string>(v)); }
+void setPageTransition(Widget& w, const PropertyValue& v) {
+    w.pageChange.transition = static_cast<PageTransition>(std::get<std::size_t>(v));
+}
+PropertyValue getPageTransition(const Widget& w) { return static_cast<std::size_t>(w.pageChange.transition); }
+void setPageDuration(Widget& w, const PropertyValue& v) { w.pageChange.durationSeconds = std::get<float>(v); }
+PropertyValue getPageDuration(const Widget& w) { return w.pageChange.durationSeconds; }
+void setPageEasing(Widget& w, const PropertyValue& v) { w.pageChange.easing = std::get<std::string>(v); }
+PropertyValue getPageEasing(const Widget& w) { return w.pageChange.easing; }
 
 // Setting a scroll position stops the axis's motion there; setting the offset it already reads changes nothing,
 // so that the model a scroll writes back through a binding does not stop the flick that wrote it.
@@ -230,7 +243,14 @@ const std::array kProperties = {
                        getDirection},
     PropertyDescriptor{"current", PropertyType::Text, bit(WidgetKind::Pages), 0, 0, {},
                        "the name of the <page> shown; one naming no page keeps the page shown before",
-                       setField<&Widget::currentPage>, getField<&Widget::currentPage>},
+                       setCurrentPage, getField<&Widget::currentPage>},
+    PropertyDescriptor{"transition", PropertyType::Enum, bit(WidgetKind::Pages), 0, 0, kPageTransitionNames,
+                       "how a change of page moves: none, slide (by page order), fade or zoom", setPageTransition,
+                       getPageTransition},
+    PropertyDescriptor{"duration", PropertyType::Duration, bit(WidgetKind::Pages), 0, 60, {},
+                       "how long a change of page moves for", setPageDuration, getPageDuration},
+    PropertyDescriptor{"easing", PropertyType::Easing, bit(WidgetKind::Pages), 0, 0, {},
+                       "the curve a change of page moves along", setPageEasing, getPageEasing},
     PropertyDescriptor{"name", PropertyType::Text, bit(WidgetKind::Page), 0, 0, {},
                        "what the <pages>' current names to show this page", setField<&Widget::pageName>,
                        getField<&Widget::pageName>},
@@ -425,6 +445,20 @@ std::optional<PropertyValue> parsePropertyValue(const PropertyDescriptor& proper
             if (auto value = parseAngle(text)) return *value;
             error = "expected an angle with its unit (90deg or 1.57rad)";
             return std::nullopt;
+        case PropertyType::Duration: {
+            const std::optional<double> seconds = parseDuration(text);
+            if (seconds && *seconds >= property.minimum && *seconds <= property.maximum) return static_cast<float>(*seconds);
+            std::ostringstream expected;
+            expected << "expected a duration from " << property.minimum << " to " << property.maximum
+                     << " seconds with its unit (350ms or 0.35s)";
+            error = expected.str();
+            return std::nullopt;
+        }
+        case PropertyType::Easing:
+            if (parseEasing(text)) return std::string(text);
+            error = "expected linear, ease, ease-in, ease-out, ease-in-out or cubic-bezier(x1, y1, x2, y2) with x1 and x2 "
+                    "from 0 to 1" + didYouMean(text, easingNames());
+            return std::nullopt;
     }
     return std::nullopt;
 }
@@ -462,8 +496,10 @@ std::string formatPropertyValue(const PropertyDescriptor& property, const Proper
         case PropertyType::Enum: return std::string(property.names[std::get<std::size_t>(value)]);
         case PropertyType::Text:
         case PropertyType::Name:
-        case PropertyType::Names: return std::get<std::string>(value);
+        case PropertyType::Names:
+        case PropertyType::Easing: return std::get<std::string>(value);
         case PropertyType::Angle: return number(std::get<float>(value)) + "rad";  // parseAngle keeps radians
+        case PropertyType::Duration: return number(std::get<float>(value)) + "s";
     }
     return {};
 }

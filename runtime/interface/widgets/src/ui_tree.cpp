@@ -2,7 +2,8 @@
 
 namespace glint {
 
-EventContext::EventContext(UiTree& tree) : EventContext(*tree.behaviour.handlers) {}
+EventContext::EventContext(UiTree& tree)
+    : EventContext(*tree.behaviour.handlers, *tree.behaviour.model, tree.behaviour.setActions) {}
 
 StateContext::StateContext(UiTree& tree) : StateContext(tree.behaviour.widgets, tree.behaviour.materials) {}
 

@@ -55,6 +55,9 @@ bool handleText(UiTree& tree, std::string_view utf8);
 bool wantsText(const UiTree& tree);
 // Gives `widget` the focus as the keyboard does (its ring shows); false when it had it already.
 bool focusByKeyboard(UiTree& tree, Widget& widget);
+// Moves the focus to the first widget Tab reaches inside `container` (a page just shown), its ring shown or not
+// as the focus's was; with none there, nothing has the focus.
+void focusInto(UiTree& tree, Widget& container);
 // Whether Tab reaches `widget`: a visible, enabled control on a shown page.
 bool isFocusable(UiTree& tree, const Widget& widget);
 

@@ -16,8 +16,9 @@
 namespace glint {
 
 // Name: one markup name (runtime/interface/widgets/include/widgets/property_values.h isName), such as a handler; Names: a space-separated list of
-// them (class="primary large"); Angle: radians, written with deg or rad.
-enum class PropertyType { Boolean, Number, Length, Color, Enum, Text, Name, Names, Angle };
+// them (class="primary large"); Angle: radians, written with deg or rad; Duration: seconds (a float), written with
+// ms or s, from minimum to maximum; Easing: an easing curve's text as widgets/easing.h parseEasing reads it.
+enum class PropertyType { Boolean, Number, Length, Color, Enum, Text, Name, Names, Angle, Duration, Easing };
 
 // What an element makes: a built-in kind, or a type registered from C++ (kind Custom, `custom` its definition).
 struct WidgetClass {

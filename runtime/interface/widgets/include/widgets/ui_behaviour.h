@@ -36,6 +36,7 @@ struct UiBehaviour {
     std::vector<DataDeclaration> data;             // the markup's <data> values, in source order
     std::vector<ListDeclaration> lists;            // and its lists
     std::vector<Binding> bindings;
+    std::vector<SetAction> setActions;             // on-click="set(PATH, VALUE)" and the like
     WidgetBehaviours widgets;                      // the states and transitions of the widgets that have them
     std::vector<DataModel::ObserverId> observers;  // the bindings' subscriptions to `model`
 

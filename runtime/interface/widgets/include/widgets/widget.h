@@ -51,6 +51,21 @@ struct Shape {
     bool operator==(const Shape&) const = default;
 };
 
+// How a <pages> moves from one page to the next (pages.h).
+enum class PageTransition { None, Slide, Fade, Zoom };
+
+// A <pages>' change of page: how it moves and, while it does, the page leaving.
+struct PageChange {
+    PageTransition transition = PageTransition::None;
+    float durationSeconds = 0.35f;
+    std::string easing = "ease";  // as parseEasing reads it
+    std::string leaving;          // the page shown before; empty when no transition runs
+    double elapsedSeconds = 0.0;
+    bool forward = true;          // the new page comes after the leaving one among the <pages>' children
+    bool focusPending = false;    // the focus is to move into the new page
+    std::vector<std::string> reportedNames;  // values of `current` naming no page, each reported once
+};
+
 // Custom: a type registered from C++ (include/glint/WidgetType.h); Widget::customType says which.
 enum class WidgetKind {
     Column, Row, Stack, Grid, Button, Toggle, Slider, GlassPanel, Label, Image, Model, Spacer, ScrollView, Pages, Page,
@@ -150,6 +165,7 @@ struct Widget {
     std::string currentPage;
     std::string shownPage;
     std::string pageName;
+    PageChange pageChange;
     // <list-view> (list_view.h): the list it shows, its rows' height (0: each row's own, measured as it is laid
     // out) and the row selected (-1: none).
     std::string listPath;

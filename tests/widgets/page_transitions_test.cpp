@@ -1,0 +1,235 @@
+// Page transitions at stated times against a reference written here: where the two pages' buttons are drawn and
+// how opaque (slide by page order, fade, zoom), the easing found by bisection on the cubic Bezier; that only the
+// shown page and the one leaving are laid out and drawn; the focus moving into the new page; a bound current
+// naming no page reported once.
+#include <glint/Ui.h>
+
+#include "markup/ui_internals.h"
+#include "markup_loading.h"
+#include "widgets/frame_description.h"
+#include "widgets/pages.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+namespace glint {
+namespace {
+
+double referenceEase(double x1, double y1, double x2, double y2, double t) {
+    const auto bezier = [](double s, double p1, double p2) {
+        return 3 * (1 - s) * (1 - s) * s * p1 + 3 * (1 - s) * s * s * p2 + s * s * s;
+    };
+    double low = 0, high = 1;
+    for (int i = 0; i < 200; ++i) {
+        const double mid = 0.5 * (low + high);
+        (bezier(mid, x1, x2) < t ? low : high) = mid;
+    }
+    return bezier(0.5 * (low + high), y1, y2);
+}
+
+// Three pages, each a button at the same place (the pages' padding), each with a caption of its own.
+std::string markup(const std::string& transition) {
+    return R"(<ui width="400" height="300">
+  <data><value name="nav.page" type="text" default="home"/></data>
+  <pages id="pages" current="{nav.page}" padding="20" width="fill" height="fill" )" + transition + R"(>
+    <page name="home"><column><button id="open" text="Open" width="120" height="40"/></column></page>
+    <page name="settings"><column><button id="sound" text="Sound" width="120" height="40"/></column></page>
+    <page name="about"><column><button id="credits" text="Credits" width="120" height="40"/></column></page>
+  </pages>
+</ui>)";
+}
+
+std::unique_ptr<Ui> loaded(const std::string& transition) {
+    auto ui = test::loadClean(markup(transition), "pages.xml");
+    if (ui) ui->layout({400, 300});
+    return ui;
+}
+
+// The lit surface of the button whose caption is `caption`, found through its caption's text run (drawn after it).
+struct Drawn {
+    bool found = false;
+    Rect rect;
+    float opacity = 0.0f;
+    float fontSize = 0.0f;
+};
+Drawn buttonDrawn(Ui& ui, const std::string& caption) {
+    FrameDescription frame;
+    ui.layout({400, 300});
+    UiInternals::prepareFrame(ui, {400, 300}, 1.0f, frame);
+    for (std::size_t i = 1; i < frame.commands.size(); ++i) {
+        const TextRun* text = std::get_if<TextRun>(&frame.commands[i]);
+        const LitSurface* surface = std::get_if<LitSurface>(&frame.commands[i - 1]);
+        if (text && surface && text->text == caption) return {true, surface->rect, surface->opacity, text->fontSize};
+    }
+    return {};
+}
+
+std::size_t surfaces(Ui& ui) {
+    FrameDescription frame;
+    ui.layout({400, 300});
+    UiInternals::prepareFrame(ui, {400, 300}, 1.0f, frame);
+    std::size_t count = 0;
+    for (const DrawCommand& command : frame.commands) count += std::holds_alternative<LitSurface>(command) ? 1 : 0;
+    return count;
+}
+
+TEST(PageTransitions, SlideMovesBothPagesByPageOrderAtStatedTimes) {
+    auto ui = loaded(R"(transition="slide" duration="400ms" easing="ease-in-out")");
+    ASSERT_TRUE(ui);
+    const float width = ui->frameOf("pages").value().width;  // 400
+    ASSERT_TRUE(ui->setData("nav.page", std::string("settings")));
+    double worst = 0.0, clock = 0.0;
+    for (const double t : {0.0, 0.1, 0.2, 0.3, 0.39}) {
+        ui->update(t - clock);
+        clock = t;
+        const double p = referenceEase(0.42, 0, 0.58, 1, t / 0.4);
+        const Drawn leaving = buttonDrawn(*ui, "Open"), arriving = buttonDrawn(*ui, "Sound");
+        ASSERT_TRUE(leaving.found && arriving.found) << "both pages are drawn at " << t << " s";
+        const double leavingX = 20 - p * width, arrivingX = 20 + (1 - p) * width;  // forward: both move left
+        std::printf("  %.2f s: home's button at x %.3f (reference %.3f), settings' at %.3f (%.3f)\n", t, leaving.rect.x,
+                    leavingX, arriving.rect.x, arrivingX);
+        worst = std::max({worst, std::abs(leaving.rect.x - leavingX), std::abs(arriving.rect.x - arrivingX)});
+        EXPECT_FLOAT_EQ(leaving.rect.y, 20.0f);
+        EXPECT_FLOAT_EQ(arriving.opacity, 1.0f);
+    }
+    std::printf("slide forward: worst position error %.3g px\n", worst);
+    EXPECT_LT(worst, 5e-5);
+    ui->update(0.02);
+    EXPECT_FALSE(buttonDrawn(*ui, "Open").found) << "the transition over, the home page is no longer drawn";
+    EXPECT_FLOAT_EQ(buttonDrawn(*ui, "Sound").rect.x, 20.0f);
+
+    // Back to an earlier page: the pages move right.
+    ASSERT_TRUE(ui->setData("nav.page", std::string("home")));
+    ui->update(0.2);
+    const double p = referenceEase(0.42, 0, 0.58, 1, 0.5);
+    EXPECT_NEAR(buttonDrawn(*ui, "Sound").rect.x, 20 + p * width, 5e-5);
+    EXPECT_NEAR(buttonDrawn(*ui, "Open").rect.x, 20 - (1 - p) * width, 5e-5);
+}
+
+TEST(PageTransitions, FadeCrossesTheOpacitiesAndZoomScalesAboutTheCentre) {
+    auto fade = loaded(R"(transition="fade" duration="0.5s" easing="linear")");
+    ASSERT_TRUE(fade);
+    ASSERT_TRUE(fade->setData("nav.page", std::string("about")));
+    fade->update(0.125);
+    EXPECT_NEAR(buttonDrawn(*fade, "Open").opacity, 0.75f, 1e-6f);
+    EXPECT_NEAR(buttonDrawn(*fade, "Credits").opacity, 0.25f, 1e-6f);
+    EXPECT_FLOAT_EQ(buttonDrawn(*fade, "Credits").rect.x, 20.0f);
+
+    auto zoom = loaded(R"(transition="zoom" duration="1s" easing="linear")");
+    ASSERT_TRUE(zoom);
+    ASSERT_TRUE(zoom->setData("nav.page", std::string("settings")));
+    zoom->update(0.25);
+    // Forward: home comes toward the viewer (1 -> 1 + depth), settings rises from behind (1 - depth -> 1).
+    const double grow = 1 + 0.25 * kZoomDepth, rise = 1 - 0.75 * kZoomDepth;
+    const Drawn leaving = buttonDrawn(*zoom, "Open"), arriving = buttonDrawn(*zoom, "Sound");
+    const auto about = [](double scale) { return 200 + (20 - 200) * scale; };  // x of the button, scaled about x 200
+    std::printf("zoom at 0.25 s of 1 s: leaving x %.4f (reference %.4f) width %.4f, arriving x %.4f (%.4f)\n",
+                leaving.rect.x, about(grow), leaving.rect.width, arriving.rect.x, about(rise));
+    EXPECT_NEAR(leaving.rect.x, about(grow), 1e-4);
+    EXPECT_NEAR(leaving.rect.width, 120 * grow, 1e-4);
+    EXPECT_NEAR(leaving.fontSize, 16 * grow, 1e-4);
+    EXPECT_NEAR(leaving.opacity, 0.75f, 1e-6f);
+    EXPECT_NEAR(arriving.rect.x, about(rise), 1e-4);
+    EXPECT_NEAR(arriving.opacity, 0.25f, 1e-6f);
+}
+
+TEST(PageTransitions, OnlyTheShownPageAndTheOneLeavingAreLaidOutAndDrawn) {
+    auto ui = loaded(R"(transition="slide" duration="1s")");
+    ASSERT_TRUE(ui);
+    EXPECT_EQ(surfaces(*ui), 1u);
+    ASSERT_TRUE(ui->setData("nav.page", std::string("about")));
+    ui->update(0.5);
+    EXPECT_EQ(surfaces(*ui), 2u) << "home leaving and about arriving";
+    EXPECT_EQ(ui->frameOf("sound").value().width, 0.0f) << "the page in between is never laid out";
+    EXPECT_EQ(ui->hitTest(80, 40), "credits")
+        << "mid-slide the pointer reaches the new page where it is laid out, not the page leaving at the same place";
+    ui->update(0.6);
+    EXPECT_EQ(surfaces(*ui), 1u);
+}
+
+TEST(PageTransitions, TheFocusMovesIntoTheNewPage) {
+    auto ui = loaded(R"(transition="fade" duration="0.2s")");
+    ASSERT_TRUE(ui);
+    ui->handleKey(NavigationKey::Tab);
+    ASSERT_EQ(ui->focusedId(), "open");
+    ASSERT_TRUE(ui->setData("nav.page", std::string("settings")));
+    ui->update(0.0);
+    EXPECT_EQ(ui->focusedId(), "sound") << "the first focusable widget of the new page";
+    ASSERT_TRUE(ui->setData("nav.page", std::string("about")));
+    ui->update(0.1);
+    EXPECT_EQ(ui->focusedId(), "credits");
+}
+
+TEST(PageTransitions, ABoundCurrentNamingNoPageIsReportedOnceAndKeepsThePage) {
+    auto ui = loaded(R"(transition="slide" duration="0.2s")");
+    ASSERT_TRUE(ui);
+    testing::internal::CaptureStderr();
+    ASSERT_TRUE(ui->setData("nav.page", std::string("setings")));
+    ASSERT_TRUE(ui->setData("nav.page", std::string("home")));
+    ASSERT_TRUE(ui->setData("nav.page", std::string("setings")));
+    const std::string reported = testing::internal::GetCapturedStderr();
+    std::printf("%s", reported.c_str());
+    EXPECT_EQ(reported, "glint: <pages id=\"pages\"> keeps showing 'home': current='setings' names none of its pages "
+                        "('home', 'settings', 'about'); did you mean 'settings'?\n");
+    ui->update(1.0);
+    EXPECT_TRUE(buttonDrawn(*ui, "Open").found);
+    EXPECT_EQ(surfaces(*ui), 1u);
+}
+
+TEST(PageTransitions, AButtonSwitchesPagesBySettingTheDataWithNoCpp) {
+    auto ui = test::loadClean(R"X(<ui width="400" height="300">
+  <data><value name="nav.page" type="text" default="home"/><value name="count" type="number"/></data>
+  <pages id="pages" current="{nav.page}" width="fill" height="fill" transition="zoom" duration="0.3s">
+    <page name="home"><column>
+      <button id="open" text="Open" on-click="set(nav.page, 'settings')"/>
+      <button id="more" text="More" on-click="set(count, min(count + 1, 2))"/>
+    </column></page>
+    <page name="settings"><column><button id="back" text="Back" on-click="set(nav.page, 'home')"/></column></page>
+  </pages>
+</ui>)X", "pages.xml");
+    ASSERT_TRUE(ui);
+    ui->layout({400, 300});
+    for (int i = 0; i < 3; ++i) ASSERT_TRUE(ui->click("more"));
+    EXPECT_EQ(std::get<double>(ui->data("count").value()), 2.0) << "the value is computed from the data when clicked";
+    ASSERT_TRUE(ui->click("open"));
+    EXPECT_EQ(std::get<std::string>(ui->data("nav.page").value()), "settings");
+    ui->update(0.3);
+    ui->layout({400, 300});
+    EXPECT_EQ(ui->focusedId(), "back") << "a click's focus moves into the new page too";
+    ASSERT_TRUE(ui->click("back"));
+    EXPECT_EQ(std::get<std::string>(ui->data("nav.page").value()), "home");
+}
+
+TEST(PageTransitions, LintReportsASetActionsMistakesAtTheirColumns) {
+    const std::string out = test::loadErrors(R"X(<ui>
+  <data><value name="nav.page" type="text" default="home"/><value name="n" type="number"/></data>
+  <column>
+    <button on-click="set(nav.pge, 'settings')"/>
+    <button on-click="set(nav.page, 3)"/>
+    <button on-click="set(nav.page, n +)"/>
+    <button on-click="set(nav.page)"/>
+    <button on-click="set(item.x, 1)"/>
+  </column>
+  <pages transition="swipe" duration="2" easing="bouncy"><page name="a"/></pages>
+</ui>)X", "case.xml");
+    std::printf("%s", out.c_str());
+    EXPECT_NE(out.find("case.xml:4:27: error: binding to undeclared data 'nav.pge'; did you mean 'nav.page'?"),
+              std::string::npos);
+    EXPECT_NE(out.find("case.xml:5:37: error: set(nav.page, ...) gives a number, and 'nav.page' is text"),
+              std::string::npos);
+    EXPECT_NE(out.find("case.xml:6:40: error: expected a value, found ')'"), std::string::npos);
+    EXPECT_NE(out.find("case.xml:7:23: error: invalid value 'set(nav.page)' for 'on-click': expected set(PATH, VALUE)"),
+              std::string::npos);
+    EXPECT_NE(out.find("case.xml:8:27: error: set(...) writes declared data: expected a data path such as nav.page, "
+                       "not 'item.x'"), std::string::npos);
+    EXPECT_NE(out.find("case.xml:10:22: error: invalid value 'swipe' for 'transition': expected one of none, slide, "
+                       "fade, zoom"), std::string::npos);
+    EXPECT_NE(out.find("case.xml:10:39: error: invalid value '2' for 'duration': expected a duration"), std::string::npos);
+    EXPECT_NE(out.find("case.xml:10:50: error: invalid value 'bouncy' for 'easing'"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace glint
