@@ -151,6 +151,15 @@ void placePage(const Widget& pages, bool leaving, std::vector<DrawCommand>& out,
                 if constexpr (std::is_same_v<Command, TextRun>) {
                     c.box = moved(c.box);
                     c.fontSize *= place.scale;
+                    if (place.scale != 1.0f) {
+                        // Letters at the scaled size can measure a little wider than the scaled box (advances
+                        // round to pixels), which would cut them short; the box grows on the side its alignment
+                        // leaves free.
+                        const float slack = 0.05f * c.box.width + 2.0f;
+                        c.box.width += slack;
+                        if (c.alignment == Alignment::Center) c.box.x -= 0.5f * slack;
+                        if (c.alignment == Alignment::End) c.box.x -= slack;
+                    }
                     if (c.relief) {
                         c.relief->depth *= place.scale;
                         c.relief->surface.rect = moved(c.relief->surface.rect);
