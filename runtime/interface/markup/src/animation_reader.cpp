@@ -82,14 +82,9 @@ std::optional<Animation> readAnimation(const MarkupNode& element, const WidgetCl
     if (const auto direction = read("direction")) animation.alternate = std::get<std::size_t>(*direction) == 1;
     animation.easing = *parseEasing("ease");
     if (const MarkupAttribute* easing = element.attribute("easing")) {
-        if (const std::optional<Easing> curve = parseEasing(easing->value)) {
+        if (const std::optional<Easing> curve = readEasing(*easing, sink)) {
             animation.easing = *curve;
         } else {
-            reportInvalidValue(*easing,
-                               "expected linear, ease, ease-in, ease-out, ease-in-out or cubic-bezier(x1, y1, x2, y2) "
-                               "with x1 and x2 from 0 to 1" +
-                                   didYouMean(easing->value, easingNames()),
-                               sink);
             ok = false;
         }
     }

@@ -87,14 +87,9 @@ std::vector<Transition> readTransition(const MarkupNode& element, std::optional<
     if (const MarkupAttribute* delay = element.attribute("delay")) readSeconds(*delay, transition.delaySeconds);
     transition.easing = *parseEasing("ease");
     if (const MarkupAttribute* easing = element.attribute("easing")) {
-        if (auto curve = parseEasing(easing->value)) {
+        if (const std::optional<Easing> curve = readEasing(*easing, sink)) {
             transition.easing = *curve;
         } else {
-            reportInvalidValue(*easing,
-                               "expected linear, ease, ease-in, ease-out, ease-in-out or cubic-bezier(x1, y1, x2, y2) "
-                               "with x1 and x2 from 0 to 1" +
-                                   didYouMean(easing->value, easingNames()),
-                               sink);
             ok = false;
         }
     }

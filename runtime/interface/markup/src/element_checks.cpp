@@ -90,6 +90,12 @@ std::optional<double> readDuration(const MarkupAttribute& attribute, float low, 
     return value;
 }
 
+std::optional<Easing> readEasing(const MarkupAttribute& attribute, DiagnosticSink& sink) {
+    const std::optional<Easing> easing = parseEasing(attribute.value);
+    if (!easing) reportInvalidValue(attribute, easingExpected(attribute.value), sink);
+    return easing;
+}
+
 std::optional<std::size_t> readEnum(const MarkupAttribute& attribute, std::span<const std::string_view> names,
                                     DiagnosticSink& sink) {
     for (std::size_t i = 0; i < names.size(); ++i) {

@@ -4,6 +4,7 @@
 #include "markup/diagnostic_sink.h"
 #include "markup/markup_node.h"
 #include "schema.h"
+#include "widgets/easing.h"
 
 #include <glm/vec4.hpp>
 
@@ -36,6 +37,7 @@ std::optional<float> readNumber(const MarkupAttribute& attribute, float low, flo
 std::optional<bool> readBoolean(const MarkupAttribute& attribute, DiagnosticSink& sink);
 std::optional<glm::vec4> readColor(const MarkupAttribute& attribute, DiagnosticSink& sink);
 std::optional<double> readDuration(const MarkupAttribute& attribute, float low, float high, DiagnosticSink& sink);
+std::optional<Easing> readEasing(const MarkupAttribute& attribute, DiagnosticSink& sink);
 // One of `names`, by index, with "did you mean" when misspelt.
 std::optional<std::size_t> readEnum(const MarkupAttribute& attribute, std::span<const std::string_view> names,
                                     DiagnosticSink& sink);

@@ -64,6 +64,11 @@ std::optional<Easing> parseEasing(std::string_view text) {
 
 std::span<const std::string_view> easingNames() { return kEasingNames; }
 
+std::string easingExpected(std::string_view text) {
+    return "expected linear, ease, ease-in, ease-out, ease-in-out or cubic-bezier(x1, y1, x2, y2) with x1 and x2 "
+           "from 0 to 1" + didYouMean(text, easingNames());
+}
+
 float easedProgress(const Easing& easing, float t) {
     const double x = std::clamp(static_cast<double>(t), 0.0, 1.0);
     // x(s) is monotonic on [0, 1] because x1 and x2 lie in [0, 1]: Newton's method from s = x converges in a few

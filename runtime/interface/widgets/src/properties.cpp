@@ -456,8 +456,7 @@ std::optional<PropertyValue> parsePropertyValue(const PropertyDescriptor& proper
         }
         case PropertyType::Easing:
             if (parseEasing(text)) return std::string(text);
-            error = "expected linear, ease, ease-in, ease-out, ease-in-out or cubic-bezier(x1, y1, x2, y2) with x1 and x2 "
-                    "from 0 to 1" + didYouMean(text, easingNames());
+            error = easingExpected(text);
             return std::nullopt;
     }
     return std::nullopt;

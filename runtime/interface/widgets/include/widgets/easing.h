@@ -3,6 +3,7 @@
 // points (CSS Easing Functions Level 1, section 3.2). The named curves are the CSS keywords' control points.
 #include <optional>
 #include <span>
+#include <string>
 #include <string_view>
 
 namespace glint {
@@ -15,6 +16,9 @@ struct Easing {
 // [0, 1] (so that time never runs backwards); spaces are allowed only around the numbers.
 std::optional<Easing> parseEasing(std::string_view text);
 std::span<const std::string_view> easingNames();
+// What an easing that `text` is not should have been: "expected linear, ease, ..." with a did-you-mean, the one
+// wording every reader of an easing reports.
+std::string easingExpected(std::string_view text);
 
 // The eased progress at time fraction `t` in [0, 1]: y where the curve's x equals t.
 float easedProgress(const Easing& easing, float t);
