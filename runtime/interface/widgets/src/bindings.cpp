@@ -125,7 +125,11 @@ std::vector<DataModel::ObserverId> followBindings(BindingContext context) {
 
 std::vector<DataModel::ObserverId> followAnimationSwitches(BindingContext context) {
     std::vector<DataModel::ObserverId> observers;
-    for (auto& [key, behaviour] : context.states.behaviours) {
+    for (auto& entry : context.states.behaviours) {
+        // Named, not a structured binding: a lambda may capture those only from C++20 compilers newer than
+        // Debian 12's clang.
+        const WidgetKey key = entry.first;
+        const auto& behaviour = entry.second;
         for (std::size_t i = 0; i < behaviour.animations.size(); ++i) {
             std::shared_ptr<const Expression> when = behaviour.animations[i].runningWhen;
             if (!when) continue;
