@@ -465,6 +465,8 @@ void WidgetBuilder::bind(Widget& widget, const BindingRequest& request) {
                                                   "what it needs from the data in the list's rows");
         return;
     }
+    // A template whose list could not be read (already reported) has no fields to bind to.
+    if (rows_.empty() || rows_.back() == nullptr) return;
     ItemBinding binding{widget.key, request.property, nullptr, {}};
     for (const std::string& input : value->inputs) binding.inputs.push_back(*rowInput(input, rows_.back()->fields));
     binding.value = std::make_shared<const Expression>(std::move(*value));
