@@ -54,7 +54,7 @@ const std::map<std::string_view, void (*)(MaterialEdit&, const AttributeValue&)>
     {"anisotropy", setNumber<&Material::anisotropy>},
     {"brush-angle",
      [](MaterialEdit& e, const AttributeValue& v) {
-         e.material.brushAngleDegrees = std::get<float>(v) * 180.0f / 3.14159265358979f;
+         e.material.brushAngleDegrees = brushAngleDegrees(std::get<float>(v));
      }},
     {"bump-map", setPath<&Material::bumpMapPath>},
     {"normal-map", setPath<&Material::normalMapPath>},

@@ -55,12 +55,12 @@ public:
         : tree_(tree), widget_(widget), opacity_(opacity), out_(out) {}
 
     void surface(const SurfaceDraw& s) override {
-        Material material = widget_.tint ? tinted(widget_.material, *widget_.tint) : widget_.material;
+        Material material = widget_.surfaceMaterial();
         if (!s.material.empty()) {
             if (std::optional<Material> named = tree_.behaviour.materials.find(s.material)) material = *named;
         }
         if (s.tint) {
-            const Material base = s.material.empty() ? widget_.material : material;
+            const Material base = s.material.empty() ? overridden(widget_.material, widget_.materialOverrides) : material;
             material = tinted(base, srgbToLinear(glm::vec3(*s.tint)));
         }
         const Shape shape{s.cornerRadius, static_cast<BevelProfile>(s.bevel), s.bevelWidth, s.curvature};

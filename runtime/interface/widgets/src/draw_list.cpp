@@ -19,10 +19,6 @@ glm::vec3 emissionOf(const Widget& widget) {
     return srgbToLinear(glm::vec3(widget.emission)) * widget.emissionStrength * widget.emission.a;
 }
 
-Material effectiveMaterial(const Widget& widget) {
-    return widget.tint ? tinted(widget.material, *widget.tint) : widget.material;
-}
-
 // A circle of chrome: the knob of toggles and sliders.
 LitSurface knob(Rect rect, float opacity) {
     Shape shape;
@@ -38,7 +34,7 @@ void addToggle(const Widget& w, float opacity, std::vector<DrawCommand>& out) {
     Shape trackShape = w.shape;
     trackShape.cornerRadius = 0.5f * track.height;
     trackShape.curvature = 0.0f;
-    Material trackMaterial = effectiveMaterial(w);
+    Material trackMaterial = w.surfaceMaterial();
     if (w.checked) trackMaterial = tinted(*builtinMaterial("plastic"), w.tint.value_or(kAccentLinear / 0.45f));
     out.push_back(LitSurface{track, trackShape, trackMaterial, opacity});
     const float inset = 3.0f;
@@ -58,7 +54,7 @@ void addSlider(const Widget& w, float opacity, std::vector<DrawCommand>& out) {
     Shape trackShape = w.shape;
     trackShape.cornerRadius = 0.5f * trackHeight;
     trackShape.bevelWidth = 0.5f * trackHeight;
-    out.push_back(LitSurface{track, trackShape, effectiveMaterial(w), opacity});
+    out.push_back(LitSurface{track, trackShape, w.surfaceMaterial(), opacity});
     const Rect filled{track.x, track.y, track.width * fraction, track.height};
     if (filled.width > 1.0f) {
         out.push_back(LitSurface{filled, trackShape, tinted(*builtinMaterial("plastic"), kAccentLinear / 0.45f), opacity});
@@ -191,7 +187,7 @@ void collect(const UiTree& tree, const Widget& w, float inheritedOpacity, const 
     if (opacity <= 0.0f) return;
     std::optional<LitSurface> surface;  // what this widget draws that its text and children lie on
     const auto addSurface = [&] {
-        surface = LitSurface{w.frame, w.shape, effectiveMaterial(w), opacity, emissionOf(w)};
+        surface = LitSurface{w.frame, w.shape, w.surfaceMaterial(), opacity, emissionOf(w)};
         out.push_back(*surface);
         beneath = &*surface;
     };
@@ -208,7 +204,7 @@ void collect(const UiTree& tree, const Widget& w, float inheritedOpacity, const 
             if (!w.source.empty()) out.push_back(ImageQuad{w.frame, w.source, opacity, w.sourcePlace});
             break;
         case WidgetKind::Model:
-            out.push_back(ModelDraw{w.frame, w.source, effectiveMaterial(w), w.yawDegrees, w.pitchDegrees, opacity});
+            out.push_back(ModelDraw{w.frame, w.source, w.surfaceMaterial(), w.yawDegrees, w.pitchDegrees, opacity});
             break;
         case WidgetKind::Custom: addCustomWidget(tree, w, opacity, out); break;
         case WidgetKind::TextField: addTextField(tree, w, opacity, out); break;

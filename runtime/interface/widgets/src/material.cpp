@@ -44,6 +44,23 @@ Material tinted(Material material, glm::vec3 linearTint) {
     return material;
 }
 
+Material overridden(Material material, const MaterialOverrides& overrides) {
+    material.specularColor = overrides.specularColor.value_or(material.specularColor);
+    material.roughness = overrides.roughness.value_or(material.roughness);
+    material.attDiffuse = overrides.attDiffuse.value_or(material.attDiffuse);
+    material.attReflection = overrides.attReflection.value_or(material.attReflection);
+    material.metallic = overrides.metallic.value_or(material.metallic);
+    material.frost = overrides.frost.value_or(material.frost);
+    material.indexOfRefraction = overrides.indexOfRefraction.value_or(material.indexOfRefraction);
+    material.anisotropy = overrides.anisotropy.value_or(material.anisotropy);
+    material.brushAngleDegrees = overrides.brushAngleDegrees.value_or(material.brushAngleDegrees);
+    return material;
+}
+
+constexpr float kDegreesPerRadian = 180.0f / 3.14159265358979f;
+float brushAngleDegrees(float radians) { return radians * kDegreesPerRadian; }
+float brushAngleRadians(float degrees) { return degrees / kDegreesPerRadian; }
+
 std::vector<std::string_view> builtinMaterialNames() {
     std::vector<std::string_view> names;
     for (const NamedMaterial& entry : kBuiltins) names.emplace_back(entry.name);

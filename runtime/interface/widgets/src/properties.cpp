@@ -78,6 +78,31 @@ PropertyValue getTint(const Widget& w) {
     return glm::vec4(linearToSrgb(w.tint->r), linearToSrgb(w.tint->g), linearToSrgb(w.tint->b), 1.0f);
 }
 
+// A material value the widget sets over its named material's (MaterialOverrides); reading one it has not set gives
+// the material's, so that a transition starts from what is drawn.
+template <auto Override, auto Field>
+void setOverride(Widget& w, const PropertyValue& v) {
+    using T = typename std::remove_reference_t<decltype(w.materialOverrides.*Override)>::value_type;
+    w.materialOverrides.*Override = std::get<T>(v);
+}
+template <auto Override, auto Field>
+PropertyValue getOverride(const Widget& w) {
+    return (w.materialOverrides.*Override).value_or(w.material.*Field);
+}
+void setSpecular(Widget& w, const PropertyValue& v) {
+    w.materialOverrides.specularColor = srgbToLinear(glm::vec3(std::get<glm::vec4>(v)));
+}
+PropertyValue getSpecular(const Widget& w) {
+    const glm::vec3 f0 = w.materialOverrides.specularColor.value_or(w.material.specularColor);
+    return glm::vec4(linearToSrgb(f0.r), linearToSrgb(f0.g), linearToSrgb(f0.b), 1.0f);
+}
+void setBrushAngle(Widget& w, const PropertyValue& v) {
+    w.materialOverrides.brushAngleDegrees = brushAngleDegrees(std::get<float>(v));
+}
+PropertyValue getBrushAngle(const Widget& w) {
+    return brushAngleRadians(w.materialOverrides.brushAngleDegrees.value_or(w.material.brushAngleDegrees));
+}
+
 void setColumns(Widget& w, const PropertyValue& v) { w.columns = static_cast<int>(std::get<float>(v)); }
 PropertyValue getColumns(const Widget& w) { return static_cast<float>(w.columns); }
 
@@ -192,6 +217,38 @@ const std::array kProperties = {
     PropertyDescriptor{"tint", PropertyType::Color, kAll, 0, 0, {},
                        "colours a metal's reflectance, a dielectric's albedo, the light through glass", setTint,
                        getTint},
+    PropertyDescriptor{"roughness", PropertyType::Number, kAll, 0, 1, {},
+                       "the material's perceptual roughness, 0 a mirror: picks the reflection map's blur level",
+                       setOverride<&MaterialOverrides::roughness, &Material::roughness>,
+                       getOverride<&MaterialOverrides::roughness, &Material::roughness>},
+    PropertyDescriptor{"att-diffuse", PropertyType::Number, kAll, 0, 4, {},
+                       "the material's attenuation of the diffuse term",
+                       setOverride<&MaterialOverrides::attDiffuse, &Material::attDiffuse>,
+                       getOverride<&MaterialOverrides::attDiffuse, &Material::attDiffuse>},
+    PropertyDescriptor{"att-reflection", PropertyType::Number, kAll, 0, 4, {},
+                       "the material's attenuation of the reflection term",
+                       setOverride<&MaterialOverrides::attReflection, &Material::attReflection>,
+                       getOverride<&MaterialOverrides::attReflection, &Material::attReflection>},
+    PropertyDescriptor{"metallic", PropertyType::Boolean, kAll, 0, 0, {},
+                       "the material is a metal: its colour is its specular, with no diffuse term",
+                       setOverride<&MaterialOverrides::metallic, &Material::metallic>,
+                       getOverride<&MaterialOverrides::metallic, &Material::metallic>},
+    PropertyDescriptor{"specular", PropertyType::Color, kAll, 0, 0, {},
+                       "the material's reflectance at normal incidence (Schlick's F0)", setSpecular, getSpecular},
+    PropertyDescriptor{"frost", PropertyType::Number, kAll, 0, 1, {},
+                       "a glass material's frost, 0 clear, 1 fully diffusing",
+                       setOverride<&MaterialOverrides::frost, &Material::frost>,
+                       getOverride<&MaterialOverrides::frost, &Material::frost>},
+    PropertyDescriptor{"ior", PropertyType::Number, kAll, 1, 3, {},
+                       "a glass material's index of refraction",
+                       setOverride<&MaterialOverrides::indexOfRefraction, &Material::indexOfRefraction>,
+                       getOverride<&MaterialOverrides::indexOfRefraction, &Material::indexOfRefraction>},
+    PropertyDescriptor{"anisotropy", PropertyType::Number, kAll, 0, 1, {},
+                       "stretches the material's highlight along the brush direction",
+                       setOverride<&MaterialOverrides::anisotropy, &Material::anisotropy>,
+                       getOverride<&MaterialOverrides::anisotropy, &Material::anisotropy>},
+    PropertyDescriptor{"brush-angle", PropertyType::Angle, kAll, 0, 0, {},
+                       "the material's brush direction in the screen plane, 0 along x", setBrushAngle, getBrushAngle},
     PropertyDescriptor{"corner-radius", PropertyType::Number, kSurfaces, 0, 4096, {},
                        "clamped to half the shorter side (a pill)", setShapeField<&Shape::cornerRadius>,
                        getShapeField<&Shape::cornerRadius>},

@@ -174,7 +174,7 @@ bool caretShown(const UiTree& tree, const Widget& field) {
 }
 
 void addTextField(const UiTree& tree, const Widget& field, float opacity, std::vector<DrawCommand>& out) {
-    const Material face = field.tint ? tinted(field.material, *field.tint) : field.material;
+    const Material face = field.surfaceMaterial();
     const glm::vec3 emission = srgbToLinear(glm::vec3(field.emission)) * field.emissionStrength * field.emission.a;
     const LitSurface backplate{field.frame, field.shape, face, opacity, emission};
     out.push_back(backplate);

@@ -21,4 +21,9 @@ bool Widget::isContainer() const {
            kind == WidgetKind::Pages || kind == WidgetKind::Page || kind == WidgetKind::ListView;
 }
 
+Material Widget::surfaceMaterial() const {
+    const Material own = overridden(material, materialOverrides);
+    return tint ? tinted(own, *tint) : own;
+}
+
 }  // namespace glint

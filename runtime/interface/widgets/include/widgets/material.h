@@ -35,6 +35,29 @@ struct Material {
     bool operator==(const Material&) const = default;
 };
 
+// What a widget sets over the material it names (roughness="0.2" on a button): each value set replaces the
+// material's, before the widget's tint applies, as the attributes of a <material> extending it would.
+struct MaterialOverrides {
+    std::optional<glm::vec3> specularColor;  // linear
+    std::optional<float> roughness;
+    std::optional<float> attDiffuse;
+    std::optional<float> attReflection;
+    std::optional<bool> metallic;
+    std::optional<float> frost;
+    std::optional<float> indexOfRefraction;
+    std::optional<float> anisotropy;
+    std::optional<float> brushAngleDegrees;
+    bool operator==(const MaterialOverrides&) const = default;
+};
+
+// The material with every value the overrides set put in its place.
+Material overridden(Material material, const MaterialOverrides& overrides);
+
+// A brush angle as markup gives it (radians, parseAngle) in the degrees Material keeps: one conversion for
+// <material brush-angle> and the widget's brush-angle, so both give the same material to the bit.
+float brushAngleDegrees(float radians);
+float brushAngleRadians(float degrees);
+
 // Colours a material's base: the reflectance of a metal, the albedo of a dielectric (whose 4% specular
 // reflection stays white), the light passing through glass. `linearTint` is linear RGB.
 Material tinted(Material material, glm::vec3 linearTint);

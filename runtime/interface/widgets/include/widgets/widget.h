@@ -129,7 +129,8 @@ struct Widget {
     bool drawsSurface = false;
     std::string materialName;  // resolved into `material` by the UI that owns the widget
     Material material;
-    std::optional<glm::vec3> tint;  // linear; applied to `material` when the surface is drawn
+    MaterialOverrides materialOverrides;  // the widget's own roughness, frost, ...: over `material`
+    std::optional<glm::vec3> tint;  // linear; applied last, when the surface is drawn
     Shape shape;
 
     // Content.
@@ -182,6 +183,8 @@ struct Widget {
 
     // Lays out children: the built-in containers, and a custom type that holds them.
     bool isContainer() const;
+    // What the surface is drawn with: the named material, the widget's own values over it, then its tint.
+    Material surfaceMaterial() const;
 };
 
 }  // namespace glint

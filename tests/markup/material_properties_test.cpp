@@ -1,0 +1,146 @@
+// A widget's own material values (roughness, att-reflection, frost, ...) over the material it names: set in markup,
+// by a style, by a state, moved by a transition or an animation, bound to data, and carried to the renderer in the
+// frame description's lit surfaces.
+#include "markup_test_support.h"
+
+#include "widgets/frame_description.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+namespace glint {
+namespace {
+
+using test::loadClean;
+
+// The material of the first lit surface the frame draws for the widget's frame.
+Material drawnMaterial(Ui& ui, const Widget& widget) {
+    FrameDescription frame;
+    UiInternals::prepareFrame(ui, ui.declaredSize(), 1.0f, frame);
+    for (const DrawCommand& command : frame.commands) {
+        const LitSurface* surface = std::get_if<LitSurface>(&command);
+        if (surface && surface->rect == widget.frame) return surface->material;
+    }
+    ADD_FAILURE() << "no lit surface drawn for widget '" << widget.id << "'";
+    return {};
+}
+
+TEST(MaterialProperties, EachOverridesTheNamedMaterialAndTheTintAppliesLast) {
+    auto ui = loadClean(R"(<ui width="200" height="100">
+  <button id="b" material="gold" roughness="0.42" att-diffuse="0.3" att-reflection="0.6" metallic="false"
+          specular="#808080" anisotropy="0.7" brush-angle="90deg" tint="#ff0000"/>
+  <glass-panel id="g" frost="0.8" ior="1.2"/>
+</ui>)");
+    UiTree& tree = UiInternals::tree(*ui);
+    const Material drawn = drawnMaterial(*ui, test::widgetById(tree.root, "b"));
+    EXPECT_FLOAT_EQ(drawn.roughness, 0.42f);
+    EXPECT_FLOAT_EQ(drawn.attDiffuse, 0.3f);
+    EXPECT_FLOAT_EQ(drawn.attReflection, 0.6f);
+    EXPECT_FALSE(drawn.metallic);
+    EXPECT_FLOAT_EQ(drawn.anisotropy, 0.7f);
+    EXPECT_NEAR(drawn.brushAngleDegrees, 90.0f, 1e-4f);
+    EXPECT_NEAR(drawn.specularColor.g, 0.2159f, 1e-4f);  // #80 in linear light; a dielectric's is not tinted
+    // No longer metallic, gold's tint goes to its albedo (0 for a metal), as <material extends="gold"
+    // metallic="false" tint="#f00"> would.
+    EXPECT_EQ(drawn.albedo, glm::vec3(0.0f));
+    const Material glass = drawnMaterial(*ui, test::widgetById(tree.root, "g"));
+    EXPECT_FLOAT_EQ(glass.frost, 0.8f);
+    EXPECT_FLOAT_EQ(glass.indexOfRefraction, 1.2f);
+    EXPECT_FLOAT_EQ(glass.roughness, builtinMaterial("frosted-glass")->roughness);  // what it does not set stays
+}
+
+TEST(MaterialProperties, AnUnsetValueReadsAsTheMaterialsAndAChangeOfMaterialKeepsTheWidgetsOwn) {
+    auto ui = loadClean(R"(<ui><button id="b" material="chrome" anisotropy="0.5">
+  <state name="pressed" material="gold"/>
+</button></ui>)");
+    UiTree& tree = UiInternals::tree(*ui);
+    Widget& b = test::widgetById(tree.root, "b");
+    EXPECT_EQ(findPropertyByName("roughness")->get(b), PropertyValue(builtinMaterial("chrome")->roughness));
+    setInteractionState(tree, b, "pressed", true);
+    EXPECT_EQ(findPropertyByName("roughness")->get(b), PropertyValue(builtinMaterial("gold")->roughness));
+    EXPECT_FLOAT_EQ(drawnMaterial(*ui, b).anisotropy, 0.5f);
+    EXPECT_EQ(drawnMaterial(*ui, b).specularColor, builtinMaterial("gold")->specularColor);
+}
+
+TEST(MaterialProperties, AStyleAndAStateSetThem) {
+    auto ui = loadClean(R"(<ui>
+  <style selector=".satin" roughness="0.55" att-reflection="0.5"/>
+  <button id="b" class="satin"><state name="hovered" roughness="0.05"/></button>
+</ui>)");
+    UiTree& tree = UiInternals::tree(*ui);
+    Widget& b = test::widgetById(tree.root, "b");
+    EXPECT_FLOAT_EQ(b.surfaceMaterial().roughness, 0.55f);
+    EXPECT_FLOAT_EQ(b.surfaceMaterial().attReflection, 0.5f);
+    setInteractionState(tree, b, "hovered", true);
+    EXPECT_FLOAT_EQ(drawnMaterial(*ui, b).roughness, 0.05f);
+    setInteractionState(tree, b, "hovered", false);
+    EXPECT_FLOAT_EQ(drawnMaterial(*ui, b).roughness, 0.55f);
+}
+
+TEST(MaterialProperties, ATransitionIsAtTheInterpolatedValueAtAStatedTime) {
+    auto ui = loadClean(R"(<ui><glass-panel id="p" frost="0.2" roughness="0.8">
+  <state name="hovered" frost="1" roughness="0.2"/>
+  <transition property="frost" duration="400ms" easing="linear"/>
+  <transition property="roughness" duration="200ms" easing="linear"/>
+</glass-panel></ui>)");
+    UiTree& tree = UiInternals::tree(*ui);
+    Widget& p = test::widgetById(tree.root, "p");
+    setInteractionState(tree, p, "hovered", true);
+    advanceTime(tree, 0.1);
+    const Material drawn = drawnMaterial(*ui, p);
+    std::printf("at 100 ms: frost %.6f (expected 0.4), roughness %.6f (expected 0.5)\n", drawn.frost, drawn.roughness);
+    EXPECT_NEAR(drawn.frost, 0.4f, 1e-5f);      // a quarter of 0.2 -> 1
+    EXPECT_NEAR(drawn.roughness, 0.5f, 1e-5f);  // half of 0.8 -> 0.2
+    advanceTime(tree, 0.3);
+    EXPECT_FLOAT_EQ(drawnMaterial(*ui, p).frost, 1.0f);
+    EXPECT_FLOAT_EQ(drawnMaterial(*ui, p).roughness, 0.2f);
+}
+
+TEST(MaterialProperties, AnAnimationMovesOneAndTheSpecularColourBlendsPerChannel) {
+    auto ui = loadClean(R"(<ui><button id="b" material="plastic">
+  <animation property="att-reflection" from="0" to="2" duration="1s" easing="linear"/>
+  <state name="hovered" specular="#ffffff"/>
+  <transition property="specular" duration="1s" easing="linear"/>
+</button></ui>)");
+    UiTree& tree = UiInternals::tree(*ui);
+    Widget& b = test::widgetById(tree.root, "b");
+    setInteractionState(tree, b, "hovered", true);
+    advanceTime(tree, 0.25);
+    const Material drawn = drawnMaterial(*ui, b);
+    EXPECT_NEAR(drawn.attReflection, 0.5f, 1e-5f);
+    // Plastic's F0 of 0.04 is sRGB 0.2208; a quarter of the way to white in sRGB is 0.4156, linear 0.1441.
+    std::printf("specular at 250 ms of 1 s: %.4f (expected 0.1441)\n", drawn.specularColor.r);
+    EXPECT_NEAR(drawn.specularColor.r, 0.1441f, 2e-4f);
+}
+
+TEST(MaterialProperties, ABindingFollowsTheDataAndAnExpressionOfIt) {
+    auto ui = loadClean(R"(<ui>
+  <data><value name="dimmer.level" type="number" default="0.25"/></data>
+  <button id="b" roughness="{dimmer.level}" att-reflection="{1 - dimmer.level}"/>
+</ui>)");
+    UiTree& tree = UiInternals::tree(*ui);
+    Widget& b = test::widgetById(tree.root, "b");
+    EXPECT_FLOAT_EQ(drawnMaterial(*ui, b).roughness, 0.25f);
+    EXPECT_FLOAT_EQ(drawnMaterial(*ui, b).attReflection, 0.75f);
+    tree.behaviour.model->set("dimmer.level", 0.9);
+    EXPECT_FLOAT_EQ(drawnMaterial(*ui, b).roughness, 0.9f);
+    EXPECT_FLOAT_EQ(drawnMaterial(*ui, b).attReflection, 0.1f);
+    tree.behaviour.model->set("dimmer.level", 3.0);
+    EXPECT_FLOAT_EQ(drawnMaterial(*ui, b).roughness, 1.0f);  // held within the property's range
+}
+
+TEST(MaterialProperties, AMistakeIsReportedAtItsColumnWithTheRangeOrADidYouMean) {
+    UiLoadResult loaded = Ui::loadString(R"(<ui><button roughness="1.5" roughnes="0.2"/></ui>)", "case.xml");
+    ASSERT_EQ(loaded.diagnostics.size(), 2u);
+    EXPECT_EQ(formatDiagnostic(loaded.diagnostics[0]) + formatDiagnostic(loaded.diagnostics[1]),
+              "case.xml:1:24: error: invalid value '1.5' for 'roughness': expected a number from 0 to 1\n"
+              " <ui><button roughness=\"1.5\" roughnes=\"0.2\"/></ui>\n"
+              "                        ^\n"
+              "case.xml:1:29: error: unknown attribute 'roughnes' on <button>; did you mean 'roughness'?\n"
+              " <ui><button roughness=\"1.5\" roughnes=\"0.2\"/></ui>\n"
+              "                             ^\n");
+}
+
+}  // namespace
+}  // namespace glint
