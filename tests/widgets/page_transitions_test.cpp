@@ -144,10 +144,68 @@ TEST(PageTransitions, OnlyTheShownPageAndTheOneLeavingAreLaidOutAndDrawn) {
     ui->update(0.5);
     EXPECT_EQ(surfaces(*ui), 2u) << "home leaving and about arriving";
     EXPECT_EQ(ui->frameOf("sound").value().width, 0.0f) << "the page in between is never laid out";
-    EXPECT_EQ(ui->hitTest(80, 40), "credits")
-        << "mid-slide the pointer reaches the new page where it is laid out, not the page leaving at the same place";
     ui->update(0.6);
     EXPECT_EQ(surfaces(*ui), 1u);
+}
+
+TEST(PageTransitions, NeitherPageTakesThePointerUntilTheTransitionEnds) {
+    auto ui = loaded(R"(transition="slide" duration="1s" easing="linear")");
+    ASSERT_TRUE(ui);
+    ASSERT_EQ(ui->hitTest(80, 40), "open");
+    ASSERT_TRUE(ui->setData("nav.page", std::string("about")));
+    ui->update(0.5);
+    // Half-way the new page's button is drawn at x 220..340 and laid out at 20..140: neither place takes a press,
+    // and nor does the page leaving, drawn at -180..-60.
+    EXPECT_NEAR(buttonDrawn(*ui, "Credits").rect.x, 220.0f, 1e-4f);
+    for (const float x : {80.0f, 280.0f}) {
+        EXPECT_EQ(ui->hitTest(x, 40), "") << "at x " << x << " mid-slide";
+        EXPECT_FALSE(ui->handlePointer({PointerEvent::Type::Press, x, 40})) << "a press at x " << x << " mid-slide";
+        ui->handlePointer({PointerEvent::Type::Release, x, 40});
+    }
+    ui->update(0.5);
+    EXPECT_EQ(ui->hitTest(80, 40), "credits") << "the transition over, the new page takes the pointer";
+}
+
+// Going back while a slide runs turns it round where it is: the pages retrace their way along the same curve
+// (ease, which is not symmetric, so a transition restarted or mirrored would land elsewhere) and arrive when as
+// long has passed going back as going forward.
+TEST(PageTransitions, GoingBackMidTransitionReversesFromWhereThePagesAre) {
+    auto ui = loaded(R"(transition="slide" duration="400ms" easing="ease")");
+    ASSERT_TRUE(ui);
+    const double width = 400;
+    const auto homeAt = [&](double t) { return 20 - referenceEase(0.25, 0.1, 0.25, 1, t / 0.4) * width; };
+    const auto settingsAt = [&](double t) { return 20 + (1 - referenceEase(0.25, 0.1, 0.25, 1, t / 0.4)) * width; };
+    ASSERT_TRUE(ui->setData("nav.page", std::string("settings")));
+    ui->update(0.1);
+    ASSERT_NEAR(buttonDrawn(*ui, "Open").rect.x, homeAt(0.1), 5e-4);
+    ASSERT_TRUE(ui->setData("nav.page", std::string("home")));
+    double worst = 0.0, back = 0.0;
+    for (const double t : {0.0, 0.03, 0.06, 0.09}) {  // seconds since going back: forward time 0.1 - t
+        ui->update(t - back);
+        back = t;
+        const Drawn home = buttonDrawn(*ui, "Open"), settings = buttonDrawn(*ui, "Sound");
+        ASSERT_TRUE(home.found && settings.found) << t << " s after going back";
+        std::printf("  %.2f s back: home's button at x %.3f (reference %.3f), settings' at %.3f (%.3f)\n", t,
+                    home.rect.x, homeAt(0.1 - t), settings.rect.x, settingsAt(0.1 - t));
+        worst = std::max({worst, std::abs(home.rect.x - homeAt(0.1 - t)), std::abs(settings.rect.x - settingsAt(0.1 - t))});
+    }
+    std::printf("slide reversed at 0.1 s of 0.4 s: worst position error %.3g px\n", worst);
+    EXPECT_LT(worst, 5e-4);
+    ui->update(0.011);
+    EXPECT_FALSE(buttonDrawn(*ui, "Sound").found) << "back where it started 0.1 s after turning round";
+    EXPECT_FLOAT_EQ(buttonDrawn(*ui, "Open").rect.x, 20.0f);
+    ui->update(0.0);
+    EXPECT_EQ(ui->hitTest(80, 40), "open");
+
+    // Turned round twice, it goes on forward from where it is again.
+    ASSERT_TRUE(ui->setData("nav.page", std::string("settings")));
+    ui->update(0.2);
+    ASSERT_TRUE(ui->setData("nav.page", std::string("home")));
+    ui->update(0.05);
+    ASSERT_TRUE(ui->setData("nav.page", std::string("settings")));
+    ui->update(0.05);
+    EXPECT_NEAR(buttonDrawn(*ui, "Sound").rect.x, settingsAt(0.2), 5e-4);
+    EXPECT_NEAR(buttonDrawn(*ui, "Open").rect.x, homeAt(0.2), 5e-4);
 }
 
 TEST(PageTransitions, TheFocusMovesIntoTheNewPage) {

@@ -37,6 +37,7 @@ void collectControls(Widget& widget, std::vector<Widget*>& out) {
 Widget* hitTestIn(Widget& widget, float x, float y) {
     if (!widget.visible || !widget.enabled) return nullptr;
     if (isScrollView(widget) && !widget.frame.contains(x, y)) return nullptr;  // its content is clipped to it
+    if (leavingPage(widget)) return nullptr;  // pages changing take no pointer (widgets/pages.h says why)
     // Children draw over their parent, and later siblings over earlier ones: test them in reverse.
     for (auto it = widget.children.rbegin(); it != widget.children.rend(); ++it) {
         if (isHiddenPage(widget, **it)) continue;

@@ -46,7 +46,11 @@ void advance(UiTree& tree, Widget& widget, double seconds) {
         PageChange& change = widget.pageChange;
         if (!change.leaving.empty()) {
             change.elapsedSeconds += seconds;
-            if (change.elapsedSeconds >= change.durationSeconds) change.leaving.clear();
+            // In the duration's own precision: 0.3 s of updates ends a transition of 0.3f s.
+            if (static_cast<float>(change.elapsedSeconds) >= change.durationSeconds) {
+                change.leaving.clear();
+                change.reversed = false;
+            }
         }
         if (change.focusPending) {
             change.focusPending = false;
@@ -91,8 +95,9 @@ void settleShownPage(Widget& pages) {
 }
 
 void showPage(Widget& pages, const std::string& name) {
-    pages.currentPage = name;
     const Widget* target = pageNamed(pages, name);
+    const bool turningBack = target && leavingPage(pages) == target;
+    pages.currentPage = name;
     if (!target) {
         // While the markup is being built the pages are not there yet; a written value is checked by the markup.
         if (!name.empty() && !pages.children.empty()) reportUnknownPage(pages, name);
@@ -103,26 +108,37 @@ void showPage(Widget& pages, const std::string& name) {
     PageChange& change = pages.pageChange;
     change.focusPending = true;
     const Widget* before = pageNamed(pages, pages.shownPage);
-    if (change.transition != PageTransition::None && change.durationSeconds > 0.0f && before) {
+    if (turningBack) {
+        // Back to the page leaving, mid-transition: the pages turn round where they are and retrace their way,
+        // as a route's animation reverses, rather than jumping to the start of a new transition.
+        change.leaving = pages.shownPage;
+        change.elapsedSeconds = change.durationSeconds - change.elapsedSeconds;
+        change.reversed = !change.reversed;
+    } else if (change.transition != PageTransition::None && change.durationSeconds > 0.0f && before) {
         change.leaving = pages.shownPage;
         change.elapsedSeconds = 0.0;
         change.forward = indexOf(pages, target) > indexOf(pages, before);
+        change.reversed = false;
     } else {
         change.leaving.clear();
     }
     pages.shownPage = name;
 }
 
-float pageProgress(const Widget& pages) {
-    const PageChange& change = pages.pageChange;
-    if (!leavingPage(pages)) return 1.0f;
-    const double fraction = std::clamp(change.elapsedSeconds / change.durationSeconds, 0.0, 1.0);
-    return easedProgress(parseEasing(change.easing).value_or(Easing{}), static_cast<float>(fraction));
-}
-
 PagePlacement pagePlacement(const Widget& pages, bool leaving) {
-    const float p = pageProgress(pages);
-    const bool forward = pages.pageChange.forward;
+    const PageChange& change = pages.pageChange;
+    float p = 1.0f;  // the progress along the easing, from 0 at the start to 1 at the end
+    if (leavingPage(pages)) {
+        double fraction = std::clamp(change.elapsedSeconds / change.durationSeconds, 0.0, 1.0);
+        if (change.reversed) {
+            // The change before this one run backwards: its progress along the same curve, and its pages' parts
+            // swapped (the page now leaving is the one that was arriving).
+            fraction = 1.0 - fraction;
+            leaving = !leaving;
+        }
+        p = easedProgress(parseEasing(change.easing).value_or(Easing{}), static_cast<float>(fraction));
+    }
+    const bool forward = change.forward;
     PagePlacement placement;
     switch (pages.pageChange.transition) {
         case PageTransition::None: break;

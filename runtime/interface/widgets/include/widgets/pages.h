@@ -9,7 +9,13 @@
 // the children (the other way when it comes earlier); `fade` crosses the two; `zoom` moves them along the line of
 // sight, as if the pages were panes of glass one behind the other: going forward the leaving page comes toward the
 // viewer (grows by kZoomDepth) and fades while the new one rises from behind (from 1 - kZoomDepth), going back the
-// other way. Both pages are drawn within the <pages>' frame.
+// other way. Both pages are drawn within the <pages>' frame. Going back to the page leaving before the transition
+// ends reverses it from where it is: the pages retrace their way along the same curve, as a Flutter route's
+// animation does when the route is popped mid-push. A change to a third page starts a transition of its own.
+//
+// While a transition runs neither page takes the pointer, as QML's StackView filters its children's presses while
+// it is busy: what a page does with the pointer (a slider's value, a text field's caret, a drag) reads it where
+// the page is laid out, which mid-slide or mid-zoom is not where it is drawn. The keyboard and the focus work.
 #include "widgets/widget.h"
 
 namespace glint {
@@ -50,8 +56,6 @@ struct PagePlacement {
 };
 // The placement of the page leaving (`leaving`) or the one arriving, at the transition's present progress.
 PagePlacement pagePlacement(const Widget& pages, bool leaving);
-// The transition's progress along its easing, from 0 at its start to 1 at its end; 1 when none runs.
-float pageProgress(const Widget& pages);
 
 // Moves every page transition in the tree `seconds` on, and moves the focus into each newly shown page: to its
 // first focusable widget, its ring shown as the focus before it was.

@@ -62,6 +62,9 @@ struct PageChange {
     std::string leaving;          // the page shown before; empty when no transition runs
     double elapsedSeconds = 0.0;
     bool forward = true;          // the new page comes after the leaving one among the <pages>' children
+    // The change runs back along the one before it: going back to the page leaving mid-transition retraces that
+    // transition from where it was (`forward` stays that change's direction, elapsedSeconds counts back along it).
+    bool reversed = false;
     bool focusPending = false;    // the focus is to move into the new page
     std::vector<std::string> reportedNames;  // values of `current` naming no page, each reported once
 };
