@@ -179,9 +179,106 @@ TEST(Animations, AnAnimationShowsOverAStateAndItsTransition) {
     EXPECT_LT(b.tint->r, 1.0f);
 }
 
+// An <animation> declared in a <state> runs while the state is on, as a CSS animation named under :hover or
+// :checked does: from its beginning each time the state turns on, the own value back when it turns off.
+TEST(Animations, AnAnimationInAStateRunsWhileTheStateIsOn) {
+    auto ui = loadClean(R"(<ui><column>
+  <toggle id="play" opacity="0.9">
+    <state name="checked" tint="#ffd080">
+      <animation property="opacity" from="0.2" to="1" duration="1s" easing="linear" repeat="infinite"/>
+    </state>
+  </toggle>
+  <toggle id="on" checked="true" opacity="0.9">
+    <state name="checked"><animation property="opacity" from="0" to="1" duration="2s" easing="linear"/></state>
+  </toggle>
+  <button id="b" text="Hover" lift="2">
+    <state name="hovered"><animation property="lift" to="12" duration="1s" easing="linear"/></state>
+  </button>
+</column></ui>)");
+    UiTree& tree = UiInternals::tree(*ui);
+    Widget& play = test::widgetById(tree.root, "play");
+    Widget& on = test::widgetById(tree.root, "on");
+    Widget& b = test::widgetById(tree.root, "b");
+    EXPECT_FLOAT_EQ(on.opacity, 0.0f) << "a state on when the UI loads runs its animation from the load";
+    ui->update(0.5);
+    EXPECT_FLOAT_EQ(play.opacity, 0.9f) << "unchecked: its animation does not run";
+    EXPECT_NEAR(on.opacity, 0.25f, 1e-6f);
+    ASSERT_TRUE(ui->click("play"));
+    EXPECT_FLOAT_EQ(play.opacity, 0.2f) << "checked: it starts from its beginning";
+    ui->update(0.25);
+    EXPECT_NEAR(play.opacity, 0.4f, 1e-6f);
+    ui->update(1.0);
+    EXPECT_NEAR(play.opacity, 0.4f, 1e-6f) << "an infinite animation goes round while the state stays on";
+    ASSERT_TRUE(ui->click("play"));
+    EXPECT_FLOAT_EQ(play.opacity, 0.9f) << "unchecked: stopped, the own value back";
+    ui->update(0.5);
+    EXPECT_FLOAT_EQ(play.opacity, 0.9f);
+    ASSERT_TRUE(ui->click("play"));
+    ui->update(0.5);
+    EXPECT_NEAR(play.opacity, 0.6f, 1e-6f) << "checked again: from its beginning again";
+
+    ASSERT_TRUE(ui->hover("b"));
+    ui->update(0.5);
+    EXPECT_NEAR(b.lift, 7.0f, 1e-5f) << "hovered, the lift rises from its own 2 toward 12";
+    ASSERT_TRUE(ui->hover("play"));
+    EXPECT_FLOAT_EQ(b.lift, 2.0f) << "the pointer gone, the lift is its own again";
+    ui->update(2.0);
+    EXPECT_FLOAT_EQ(on.opacity, 0.9f) << "a finite animation ends and gives the own value back though the state stays on";
+}
+
+// A bound `running` inside a <repeat>'s template: each row's animation follows its own item ({item.playing}),
+// or the data all rows share ({player.on}).
+TEST(Animations, ABoundRunningInARowTemplateFollowsEachRowsOwnItem) {
+    auto ui = loadClean(R"(<ui>
+  <data>
+    <value name="player.on" type="boolean"/>
+    <list name="tracks">
+      <field name="title" type="text"/>
+      <field name="playing" type="boolean"/>
+      <item title="So What" playing="false"/>
+      <item title="Blue in Green" playing="true"/>
+      <item title="All Blues" playing="false"/>
+    </list>
+  </data>
+  <column id="rows">
+    <repeat model="{tracks}">
+      <button text="{item.title}" opacity="0.9" lift="3">
+        <animation property="opacity" from="0" to="1" duration="1s" easing="linear" repeat="infinite"
+                   running="{item.playing}"/>
+        <animation property="lift" from="10" to="20" duration="1s" easing="linear" running="{player.on}"/>
+      </button>
+    </repeat>
+  </column>
+</ui>)");
+    UiTree& tree = UiInternals::tree(*ui);
+    const auto row = [&](std::size_t i) -> const Widget& { return *test::widgetById(tree.root, "rows").children.at(i); };
+    ui->update(0.25);
+    EXPECT_FLOAT_EQ(row(0).opacity, 0.9f);
+    EXPECT_NEAR(row(1).opacity, 0.25f, 1e-6f) << "the playing row's animation runs";
+    EXPECT_FLOAT_EQ(row(2).opacity, 0.9f);
+    ListModel tracks = ui->list("tracks").value();
+    ASSERT_TRUE(tracks.set(0, "playing", true));
+    ASSERT_TRUE(tracks.set(1, "playing", false));
+    ui->update(0.5);
+    EXPECT_NEAR(row(0).opacity, 0.5f, 1e-6f) << "row 0 started when its item turned true";
+    EXPECT_FLOAT_EQ(row(1).opacity, 0.9f) << "row 1 stopped when its item turned false";
+    EXPECT_FLOAT_EQ(row(2).opacity, 0.9f);
+    ASSERT_TRUE(tracks.insert(0, {{"title", std::string("Flamenco Sketches")}, {"playing", true}}));
+    ui->update(0.25);
+    EXPECT_NEAR(row(0).opacity, 0.25f, 1e-6f) << "an inserted row runs its own from when it was built";
+    EXPECT_NEAR(row(1).opacity, 0.75f, 1e-6f);
+
+    for (std::size_t i = 0; i < 4; ++i) EXPECT_FLOAT_EQ(row(i).lift, 3.0f);
+    ASSERT_TRUE(ui->setData("player.on", true));
+    ui->update(0.5);
+    for (std::size_t i = 0; i < 4; ++i) EXPECT_NEAR(row(i).lift, 15.0f, 1e-5f) << "every row follows the data, row " << i;
+    ASSERT_TRUE(ui->setData("player.on", false));
+    for (std::size_t i = 0; i < 4; ++i) EXPECT_FLOAT_EQ(row(i).lift, 3.0f);
+}
+
 TEST(Animations, LintReportsEachMistakeAtItsColumn) {
     const UiLoadResult result = test::loadMarkup(R"(<ui>
-  <data><value name="player.playing" type="boolean"/></data>
+  <data><value name="player.playing" type="boolean"/><list name="tracks"><field name="on" type="boolean"/></list></data>
   <column>
     <image id="i">
       <animation property="rotaton" to="1turn" duration="1s"/>
@@ -194,8 +291,15 @@ TEST(Animations, LintReportsEachMistakeAtItsColumn) {
       <animation property="opacity" duration="1s"/>
       <animation property="opacity" from="1" duration="1s"><keyframe at="0" value="0.5"/><label/></animation>
     </image>
+    <button>
+      <state name="hovered"><animation property="lift" to="4" duration="1s" running="true"/><label/></state>
+    </button>
+    <repeat model="{tracks}">
+      <button><animation property="lift" to="4" duration="1s" running="{item.on &amp;&amp; player.playing}"/></button>
+    </repeat>
   </column>
   <animation property="opacity" to="0" duration="1s"/>
+  <style selector="button"><state name="pressed"><animation property="lift" to="4" duration="1s"/></state></style>
 </ui>)");
     const std::string out = test::printed(result.diagnostics);
     EXPECT_NE(out.find("case.xml:5:28: error: invalid value 'rotaton' for 'property': expected a property of <image>; "
@@ -216,7 +320,14 @@ TEST(Animations, LintReportsEachMistakeAtItsColumn) {
     EXPECT_NE(out.find("case.xml:13:74: error: <animation> has two values at 0"), std::string::npos);
     EXPECT_NE(out.find("case.xml:13:90: error: <animation> holds only <keyframe> elements, not <label>"),
               std::string::npos);
-    EXPECT_NE(out.find("case.xml:16:3: error: <animation> belongs inside a widget"), std::string::npos);
+    EXPECT_NE(out.find("case.xml:16:77: error: an <animation> inside a <state> runs while the state is on: it takes "
+                       "no 'running'"), std::string::npos);
+    EXPECT_NE(out.find("case.xml:16:93: error: <state> holds only <animation> elements, not <label>"), std::string::npos);
+    EXPECT_NE(out.find("case.xml:19:72: error: a value that reads the row (item.*) cannot read data too"),
+              std::string::npos);
+    EXPECT_NE(out.find("case.xml:22:3: error: <animation> belongs inside a widget"), std::string::npos);
+    EXPECT_NE(out.find("case.xml:23:50: error: an <animation> runs in a widget's own <state>, not a style's"),
+              std::string::npos);
 }
 
 }  // namespace

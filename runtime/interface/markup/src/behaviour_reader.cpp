@@ -9,10 +9,20 @@
 namespace glint::markup {
 
 std::optional<StateOverrides> readState(const MarkupNode& element, std::optional<WidgetClass> kind,
-                                        const PropertyReader& reader) {
+                                        const PropertyReader& reader, std::vector<const MarkupNode*>* animations) {
     DiagnosticSink& sink = reader.sink;
     checkNoText(element, sink);
-    checkNoChildren(element, sink);
+    for (const MarkupNode& child : element.children) {
+        if (!child.isElement()) continue;
+        if (child.name != "animation") {
+            sink.error(child.site, "<state> holds only <animation> elements, not <" + child.name + ">");
+        } else if (!animations) {
+            sink.error(child.site, "an <animation> runs in a widget's own <state>, not a style's: a style reaches "
+                                   "widgets whose properties differ");
+        } else {
+            animations->push_back(&child);
+        }
+    }
     const MarkupAttribute* name = requireAttribute(element, "name", sink);
     StateOverrides state;
     bool ok = name != nullptr;

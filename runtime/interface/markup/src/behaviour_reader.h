@@ -12,9 +12,12 @@ namespace glint::markup {
 
 // `kind` is known inside a widget or a style that names an element; a class or id style takes the property of
 // that name of any class, built in or among `types` (PropertyReader::readForAnyClass): one transition each.
-// Nothing, or no transition, after reporting the problem.
+// Nothing, or no transition, after reporting the problem. A widget's own state may hold <animation>s, which run
+// while it is on: they go into `animations` for the caller to read (a style's state passes null and they are
+// reported, since a style reaches widgets of several kinds).
 std::optional<StateOverrides> readState(const MarkupNode& element, std::optional<WidgetClass> kind,
-                                        const PropertyReader& reader);
+                                        const PropertyReader& reader,
+                                        std::vector<const MarkupNode*>* animations = nullptr);
 std::vector<Transition> readTransition(const MarkupNode& element, std::optional<WidgetClass> kind,
                                        const WidgetRegistry& types, DiagnosticSink& sink);
 

@@ -177,6 +177,7 @@ constexpr std::string_view kListHolds[] = {"field", "item"};
 constexpr std::string_view kBehaviour[] = {"state", "transition"};
 constexpr std::string_view kWidgetBehaviour[] = {"state", "transition", "animation"};
 constexpr std::string_view kAnimationHolds[] = {"keyframe"};
+constexpr std::string_view kStateHolds[] = {"animation"};
 
 const ElementSchema kElements[] = {
     {.name = "ui", .attributes = kUi, .open = true},
@@ -195,7 +196,7 @@ const ElementSchema kElements[] = {
     {.name = "param", .attributes = kParam},
     {.name = "slot", .attributes = {}},
     {.name = "include", .attributes = kInclude},
-    {.name = "state", .attributes = kState, .takesWidgetProperties = true},
+    {.name = "state", .attributes = kState, .children = kStateHolds, .takesWidgetProperties = true},
     {.name = "transition", .attributes = kTransition},
     {.name = "animation", .attributes = kAnimation, .children = kAnimationHolds},
     {.name = "keyframe", .attributes = kKeyframe},

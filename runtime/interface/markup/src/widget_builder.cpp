@@ -22,6 +22,9 @@ namespace {
 // Bounds what a component used many times over by another, used many times over, can expand to.
 constexpr std::size_t kMaxWidgets = 100000;
 
+constexpr std::string_view kReadsRowAndData =
+    "a value that reads the row (item.*) cannot read data too; put what it needs from the data in the list's rows";
+
 // Where an element that is not a widget belongs, for "not allowed here" messages.
 std::string placeOf(std::string_view element) {
     if (element == "lighting" || element == "materials" || element == "data" || element == "style" ||
@@ -225,12 +228,25 @@ void WidgetBuilder::readChildren(const MarkupNode& element, Widget& widget, std:
     for (const MarkupNode& child : element.children) {
         if (!child.isElement()) continue;
         if (child.name == "state") {
-            std::optional<StateOverrides> state = readState(child, classOf(widget), reader);
+            std::vector<const MarkupNode*> stateAnimations;
+            std::optional<StateOverrides> state = readState(child, classOf(widget), reader, &stateAnimations);
             if (!state) continue;
             if (std::any_of(states.begin(), states.end(), [&](const StateOverrides& s) { return s.state == state->state; })) {
                 sink_.error(child.site, "<" + element.name + "> has two <state name=\"" +
                                             std::string(interactionStateName(state->state)) + "\"> elements");
                 continue;
+            }
+            for (const MarkupNode* node : stateAnimations) {
+                std::optional<Animation> animation = readAnimation(*node, classOf(widget), names_, sink_);
+                if (!animation) continue;
+                if (const MarkupAttribute* running = node->attribute("running")) {
+                    sink_.error(running->nameSite, "an <animation> inside a <state> runs while the state is on: it takes "
+                                               "no 'running'");
+                    continue;
+                }
+                animation->whileState = state->state;
+                animation->running = false;  // until the state turns on (settleBehaviour turns on the first states)
+                animations.push_back(std::move(*animation));
             }
             states.push_back(std::move(*state));
             continue;
@@ -242,10 +258,8 @@ void WidgetBuilder::readChildren(const MarkupNode& element, Widget& widget, std:
         if (child.name == "animation") {
             std::optional<Animation> animation = readAnimation(child, classOf(widget), names_, sink_);
             if (!animation) continue;
-            if (animation->runningWhen && !templates_.empty()) {
-                // The rows of a <repeat> are built after the data's followers are set up.
-                sink_.error(child.attribute("running")->valueSite,
-                            "a bound 'running' is not followed in the rows of a <repeat>: write true or false");
+            if (animation->runningWhen && !templates_.empty() &&
+                !bindRunningToRow(widget, *animation, animations.size(), *child.attribute("running"))) {
                 continue;
             }
             animations.push_back(std::move(*animation));
@@ -461,18 +475,39 @@ void WidgetBuilder::bind(Widget& widget, const BindingRequest& request) {
         return;
     }
     if (static_cast<std::size_t>(readsRow) != value->inputs.size()) {
-        sink_.error(request.attribute->valueSite, "a value that reads the row (item.*) cannot read data too; put "
-                                                  "what it needs from the data in the list's rows");
+        sink_.error(request.attribute->valueSite, std::string(kReadsRowAndData));
         return;
     }
     // A template whose list could not be read (already reported) has no fields to bind to.
     if (rows_.empty() || rows_.back() == nullptr) return;
-    ItemBinding binding{widget.key, request.property, nullptr, {}};
+    ItemBinding binding{widget.key, request.property, std::nullopt, nullptr, {}};
     for (const std::string& input : value->inputs) binding.inputs.push_back(*rowInput(input, rows_.back()->fields));
     binding.value = std::make_shared<const Expression>(std::move(*value));
     RowTemplate& row = *templates_.back();
     row.showsIndex = row.showsIndex || binding.readsIndex();
     row.itemBindings.push_back(std::move(binding));
+}
+
+// A bound `running` in a <repeat>'s or <list-view>'s template: one that reads the row (item.*) becomes an item
+// binding of animation `index`, so that each row's follows its own item; one that reads data only stays with the
+// animation, and each row follows the data (instantiateRow). False after reporting one that reads both.
+bool WidgetBuilder::bindRunningToRow(const Widget& widget, Animation& animation, std::size_t index,
+                                     const MarkupAttribute& running) {
+    const std::vector<std::string>& inputs = animation.runningWhen->inputs;
+    const auto readsRow = std::count_if(inputs.begin(), inputs.end(), [](const std::string& input) { return isRowPath(input); });
+    if (readsRow == 0) return true;
+    if (static_cast<std::size_t>(readsRow) != inputs.size()) {
+        sink_.error(running.valueSite, std::string(kReadsRowAndData));
+        return false;
+    }
+    // A template whose list could not be read (already reported) has no fields to bind to.
+    if (rows_.empty() || rows_.back() == nullptr) return false;
+    ItemBinding binding{widget.key, nullptr, index, std::move(animation.runningWhen), {}};
+    for (const std::string& input : binding.value->inputs) binding.inputs.push_back(*rowInput(input, rows_.back()->fields));
+    RowTemplate& row = *templates_.back();
+    row.showsIndex = row.showsIndex || binding.readsIndex();
+    row.itemBindings.push_back(std::move(binding));
+    return true;
 }
 
 // on-click="set(PATH, VALUE)": PATH a declared data path, VALUE an expression of its type over data, each

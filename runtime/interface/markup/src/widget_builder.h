@@ -47,6 +47,7 @@ private:
                       std::vector<const MarkupNode*>& transitions, std::vector<Animation>& animations);
     void checkPages(const MarkupNode& element, const Widget& pages);
     void bind(Widget& widget, const BindingRequest& request);
+    bool bindRunningToRow(const Widget& widget, Animation& animation, std::size_t index, const MarkupAttribute& running);
     void readSetAction(const MarkupAttribute& attribute, const Widget& widget, std::string_view event);
     void checkPicture(const MarkupNode& element, Widget& widget, bool bound);
     void claimId(const MarkupNode& element, const MarkupAttribute& attribute);

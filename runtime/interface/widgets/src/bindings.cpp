@@ -123,30 +123,42 @@ std::vector<DataModel::ObserverId> followBindings(BindingContext context) {
     return observers;
 }
 
+namespace {
+
+void followAnimationSwitchesOf(BindingContext context, WidgetKey key, const WidgetBehaviour& behaviour,
+                               std::vector<DataModel::ObserverId>& observers) {
+    for (std::size_t i = 0; i < behaviour.animations.size(); ++i) {
+        std::shared_ptr<const Expression> when = behaviour.animations[i].runningWhen;
+        if (!when) continue;
+        // By key and index, looked up at each change: the map of behaviours may move its entries.
+        auto follow = [&model = context.model, &behaviours = context.states.behaviours, &widgets = context.widgets,
+                       key, i, when] {
+            const std::optional<DataValue> on = evaluateOver(model, *when);
+            const auto found = behaviours.find(key);
+            Widget* widget = widgets.find(key);
+            if (!on || found == behaviours.end() || !widget || i >= found->second.animations.size()) return;
+            setAnimationRunning(found->second.animations[i], *widget, std::get<bool>(*on));
+        };
+        follow();
+        for (const std::string& input : when->inputs) {
+            observers.push_back(context.model.observe(input, [follow](const DataValue&) { follow(); }));
+        }
+    }
+}
+
+}  // namespace
+
 std::vector<DataModel::ObserverId> followAnimationSwitches(BindingContext context) {
     std::vector<DataModel::ObserverId> observers;
-    for (auto& entry : context.states.behaviours) {
-        // Named, not a structured binding: a lambda may capture those only from C++20 compilers newer than
-        // Debian 12's clang.
-        const WidgetKey key = entry.first;
-        const auto& behaviour = entry.second;
-        for (std::size_t i = 0; i < behaviour.animations.size(); ++i) {
-            std::shared_ptr<const Expression> when = behaviour.animations[i].runningWhen;
-            if (!when) continue;
-            // By key and index, looked up at each change: the map of behaviours may move its entries.
-            auto follow = [&model = context.model, &behaviours = context.states.behaviours, &widgets = context.widgets,
-                           key, i, when] {
-                const std::optional<DataValue> on = evaluateOver(model, *when);
-                const auto found = behaviours.find(key);
-                Widget* widget = widgets.find(key);
-                if (!on || found == behaviours.end() || !widget || i >= found->second.animations.size()) return;
-                setAnimationRunning(found->second.animations[i], *widget, std::get<bool>(*on));
-            };
-            follow();
-            for (const std::string& input : when->inputs) {
-                observers.push_back(context.model.observe(input, [follow](const DataValue&) { follow(); }));
-            }
-        }
+    for (const auto& entry : context.states.behaviours) followAnimationSwitchesOf(context, entry.first, entry.second, observers);
+    return observers;
+}
+
+std::vector<DataModel::ObserverId> followAnimationSwitches(BindingContext context, WidgetKey first, WidgetKey end) {
+    std::vector<DataModel::ObserverId> observers;
+    for (WidgetKey key = first; key < end; ++key) {
+        const auto found = context.states.behaviours.find(key);
+        if (found != context.states.behaviours.end()) followAnimationSwitchesOf(context, key, found->second, observers);
     }
     return observers;
 }

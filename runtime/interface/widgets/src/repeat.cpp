@@ -42,7 +42,16 @@ DataValue evaluateForRow(const ItemBinding& binding, const DataList& list, std::
 
 void showRowValue(UiTree& tree, const RowTemplate& tmpl, const RowInstance& instance, const ItemBinding& binding,
                   const DataList& list, std::size_t row, bool animate, RowCounts& counts) {
-    Widget* widget = tree.widgets.find(instance.keyOf(tmpl, binding.widget));
+    const WidgetKey key = instance.keyOf(tmpl, binding.widget);
+    Widget* widget = tree.widgets.find(key);
+    if (binding.animation) {
+        const auto behaviour = tree.behaviour.widgets.find(key);
+        if (!widget || behaviour == tree.behaviour.widgets.end()) return;
+        const bool on = std::get<bool>(evaluateForRow(binding, list, row));
+        setAnimationRunning(behaviour->second.animations.at(*binding.animation), *widget, on);
+        ++counts.propertiesSet;
+        return;
+    }
     const std::optional<PropertyValue> shown = toPropertyValue(*binding.property, evaluateForRow(binding, list, row));
     if (!widget || !shown) return;
     setBaseProperty(tree, *widget, *binding.property, *shown, animate);
@@ -80,7 +89,11 @@ std::unique_ptr<Widget> instantiateRow(UiTree& tree, const RowTemplate& tmpl, co
     std::vector<Binding> bindings = tmpl.dataBindings;
     for (Binding& binding : bindings) binding.widget = out.keyOf(tmpl, binding.widget);
     behaviour.bindings.insert(behaviour.bindings.end(), bindings.begin(), bindings.end());  // for two-way edits
-    out.observers = followBindings(BindingContext(*behaviour.model, bindings, tree.widgets, tree, tree));
+    const BindingContext context(*behaviour.model, bindings, tree.widgets, tree, tree);
+    out.observers = followBindings(context);
+    const std::vector<DataModel::ObserverId> switches =
+        followAnimationSwitches(context, out.firstKey, out.firstKey + static_cast<WidgetKey>(tmpl.keyCount));
+    out.observers.insert(out.observers.end(), switches.begin(), switches.end());
     bindRow(tree, tmpl, out, list, row, std::nullopt, false, counts);
     for (const RepeatDeclaration& nested : tmpl.repeats) {
         Widget* container = tree.widgets.find(out.keyOf(tmpl, nested.parent));

@@ -86,6 +86,10 @@ void setInteractionState(StateContext context, Widget& widget, InteractionState 
     if (active == behaviour.activeStates) return;
     behaviour.activeStates = active;
     refresh(context, widget, behaviour, true);
+    // After the overrides, so that a state's animation runs over the value the state gives.
+    for (Animation& animation : behaviour.animations) {
+        if (animation.whileState == state) setAnimationRunning(animation, widget, on);
+    }
 }
 
 bool isInteractionStateOn(StateContext context, const Widget& widget, InteractionState state) {

@@ -4,6 +4,8 @@
 // iteration backwards when it alternates, after a delay; `running` starts it from its beginning and stops it. While
 // it runs it shows its value over the property's own (what the markup, a binding, a state or a transition gives);
 // during the delay, once the last iteration ends and after it stops, the property shows its own value again.
+// An <animation> inside a <state> runs while that state is on instead: from its beginning each time the state turns
+// on, stopped when it turns off, as a CSS animation named under :hover runs while the pointer is over the element.
 #include "widgets/easing.h"
 #include "widgets/expression.h"
 #include "widgets/properties.h"
@@ -13,6 +15,8 @@
 #include <vector>
 
 namespace glint {
+
+enum class InteractionState;  // widgets/widget_states.h
 
 struct Keyframe {
     float at = 0.0f;  // the fraction of an iteration, from 0 to 1
@@ -30,6 +34,8 @@ struct Animation {
     // What starts and stops it: none runs it from the moment the UI loads; a boolean expression over data
     // (running="{player.playing}") runs it while true, from its beginning each time it turns true.
     std::shared_ptr<const Expression> runningWhen;
+    // Or the state it was declared in: it runs while that state is on (setInteractionState starts and stops it).
+    std::optional<InteractionState> whileState;
 
     // The running state: whether it runs, how long since it started, its property's own value and the value it
     // last wrote over it.

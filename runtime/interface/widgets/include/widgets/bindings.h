@@ -66,6 +66,8 @@ std::vector<DataModel::ObserverId> followBindings(BindingContext context);
 // Starts and stops each animation whose `running` is bound (running="{player.playing}") as its value turns true
 // and false, from the value it has now. The subscriptions are the caller's to end, as followBindings' are.
 std::vector<DataModel::ObserverId> followAnimationSwitches(BindingContext context);
+// The same for the widgets whose keys are in [first, end) only: a row of a <repeat> or a <list-view>.
+std::vector<DataModel::ObserverId> followAnimationSwitches(BindingContext context, WidgetKey first, WidgetKey end);
 
 // The user changed a widget's value (moved a slider, flipped a toggle): sets the property, writes it back to the
 // model through a two-way binding and dispatches "change". False for a property the widget does not have.

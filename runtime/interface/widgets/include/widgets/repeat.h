@@ -28,10 +28,13 @@ struct UiTree;
 struct RowTemplate;
 
 // A property bound to the row: a value (widgets/expression.h) whose inputs are all the row's: for each input,
-// the field it reads, or none for item.index, the row's number from 0.
+// the field it reads, or none for item.index, the row's number from 0. With `animation`, the value is the
+// boolean `running` of that animation of the widget (its index in the behaviour's animations), not a property:
+// each row's animation runs while its own item says so.
 struct ItemBinding {
     WidgetKey widget = 0;
     const PropertyDescriptor* property = nullptr;
+    std::optional<std::size_t> animation;
     std::shared_ptr<const Expression> value;
     std::vector<std::optional<std::size_t>> inputs;
     bool reads(std::size_t field) const;

@@ -65,7 +65,8 @@ struct StateContext {
 };
 
 // Turns a state on or off and moves every property it overrides to its new value, through the property's
-// transition when it has one. False for a name that is not a state.
+// transition when it has one, and starts or stops the animations declared in it. False for a name that is not a
+// state.
 bool setInteractionState(StateContext context, Widget& widget, std::string_view state, bool on);
 void setInteractionState(StateContext context, Widget& widget, InteractionState state, bool on);
 bool isInteractionStateOn(StateContext context, const Widget& widget, InteractionState state);
