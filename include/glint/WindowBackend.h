@@ -17,12 +17,14 @@ inline constexpr float kWheelPixelsPerStep = 48.0f;
 
 // What happened in the window since the last pollEvents: pointer events in window pixels (the framebuffer's when
 // they differ, as on HiDPI screens), keys, text, and the drag of the secondary button that turns the device.
+// One thing the user did: a pointer event, a wheel turn (at the pointer, kWheelPixelsPerStep per notch), the press
+// or a repeat of a held key (for Ui::handleKey), or text typed (UTF-8, for Ui::handleText).
+using WindowEvent = std::variant<PointerEvent, WheelEvent, KeyEvent, std::string>;
+
 struct WindowInput {
-    std::vector<PointerEvent> pointer;
-    std::vector<WheelEvent> wheel;  // at the pointer, kWheelPixelsPerStep per notch
-    // Each press and each repeat of a held key (for Ui::handleKey) and the text typed (UTF-8, for Ui::handleText),
-    // in the order they came: a key's press comes before the text it types.
-    std::vector<std::variant<KeyEvent, std::string>> keyboard;
+    // In the order they came, whatever their kind: a key's press comes before the text it types, and text typed
+    // before a click lands in the field that had the focus before the click moved it.
+    std::vector<WindowEvent> events;
     float orbitDx = 0.0f;  // pixels dragged with the right button held
     float orbitDy = 0.0f;
     bool exposed = false;  // the window system lost the window's content (uncovered, restored): draw again

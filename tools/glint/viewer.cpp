@@ -97,16 +97,23 @@ int runViewer(Ui& ui, std::unique_ptr<Lighting> lighting, WindowBackend& window,
         const WindowInput& input = window.input();
         bool screenshot = false;
         ui.layout(window.framebufferSize(), window.devicePixelRatio());
-        for (const PointerEvent& event : input.pointer) ui.handlePointer(event);
-        for (const WheelEvent& event : input.wheel) ui.handleWheel(event);
         angles.yaw -= input.orbitDx * kDegreesPerDragPixel;
         angles.pitch -= input.orbitDy * kDegreesPerDragPixel;
-        for (const auto& keyboard : input.keyboard) {
-            if (const std::string* text = std::get_if<std::string>(&keyboard)) {
+        // In the order they came, so that what is typed before a click goes where the focus was.
+        for (const WindowEvent& event : input.events) {
+            if (const PointerEvent* pointer = std::get_if<PointerEvent>(&event)) {
+                ui.handlePointer(*pointer);
+                continue;
+            }
+            if (const WheelEvent* wheel = std::get_if<WheelEvent>(&event)) {
+                ui.handleWheel(*wheel);
+                continue;
+            }
+            if (const std::string* text = std::get_if<std::string>(&event)) {
                 ui.handleText(*text);
                 continue;
             }
-            const KeyEvent& key = std::get<KeyEvent>(keyboard);
+            const KeyEvent& key = std::get<KeyEvent>(event);
             // Escape leaves; S and I are the viewer's own only while no text field takes the letters.
             if (key.key == Key::Escape) return 0;
             const bool typing = ui.wantsText();

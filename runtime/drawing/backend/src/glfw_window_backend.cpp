@@ -85,23 +85,24 @@ public:
         });
         glfwSetScrollCallback(window_, [](GLFWwindow* w, double dx, double dy) {
             GlfwWindowBackend& window = self(w);
-            window.input_.wheel.push_back({window.lastX_, window.lastY_, static_cast<float>(dx) * kWheelPixelsPerStep,
-                                           static_cast<float>(dy) * kWheelPixelsPerStep});
+            window.input_.events.emplace_back(WheelEvent{window.lastX_, window.lastY_,
+                                                         static_cast<float>(dx) * kWheelPixelsPerStep,
+                                                         static_cast<float>(dy) * kWheelPixelsPerStep});
         });
         glfwSetCursorEnterCallback(window_, [](GLFWwindow* w, int entered) {
-            if (!entered) self(w).input_.pointer.push_back({PointerEvent::Type::Leave, 0.0f, 0.0f});
+            if (!entered) self(w).input_.events.emplace_back(PointerEvent{PointerEvent::Type::Leave, 0.0f, 0.0f});
         });
         glfwSetWindowRefreshCallback(window_, [](GLFWwindow* w) { self(w).input_.exposed = true; });
         glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int mods) {
             if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
             if (std::optional<Key> mapped = mapKey(key)) {
-                self(w).input_.keyboard.emplace_back(KeyEvent{*mapped, modifiersOf(mods)});
+                self(w).input_.events.emplace_back(KeyEvent{*mapped, modifiersOf(mods)});
             }
         });
         glfwSetCharCallback(window_, [](GLFWwindow* w, unsigned codepoint) {
-            auto& keyboard = self(w).input_.keyboard;
-            if (keyboard.empty() || !std::holds_alternative<std::string>(keyboard.back())) keyboard.emplace_back(std::string());
-            appendUtf8(std::get<std::string>(keyboard.back()), codepoint);
+            auto& events = self(w).input_.events;
+            if (events.empty() || !std::holds_alternative<std::string>(events.back())) events.emplace_back(std::string());
+            appendUtf8(std::get<std::string>(events.back()), codepoint);
         });
         clipboard_ = std::make_shared<GlfwClipboard>();
         const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
@@ -215,15 +216,15 @@ private:
         }
         lastX_ = px;
         lastY_ = py;
-        input_.pointer.push_back({PointerEvent::Type::Move, px, py});
+        input_.events.emplace_back(PointerEvent{PointerEvent::Type::Move, px, py});
     }
 
     void buttonChanged(int button, int action) {
         if (button == GLFW_MOUSE_BUTTON_RIGHT) {
             orbiting_ = action == GLFW_PRESS;
         } else if (button == GLFW_MOUSE_BUTTON_LEFT) {
-            input_.pointer.push_back(
-                {action == GLFW_PRESS ? PointerEvent::Type::Press : PointerEvent::Type::Release, lastX_, lastY_});
+            input_.events.emplace_back(
+                PointerEvent{action == GLFW_PRESS ? PointerEvent::Type::Press : PointerEvent::Type::Release, lastX_, lastY_});
         }
     }
 
