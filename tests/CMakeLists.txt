@@ -77,7 +77,7 @@ if(XVFB AND XDOTOOL)
   add_test(NAME Viewer.WindowInputScreenshotsAndLiveReloadUnderXvfb
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer_test.sh $<TARGET_FILE:glint> ${PROJECT_SOURCE_DIR}
             ${CMAKE_BINARY_DIR}/test-output/viewer)
-  set_tests_properties(Viewer.WindowInputScreenshotsAndLiveReloadUnderXvfb PROPERTIES LABELS viewer TIMEOUT 120)
+  set_tests_properties(Viewer.WindowInputScreenshotsAndLiveReloadUnderXvfb PROPERTIES LABELS viewer TIMEOUT 300)
 else()
   message(STATUS "Xvfb or xdotool not found: the viewer test is not registered (scripts/install-dependencies installs them)")
 endif()

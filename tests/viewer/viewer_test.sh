@@ -3,7 +3,9 @@
 # button, tabs the focus, takes screenshots, breaks and mends the UI file while it runs (the last good UI keeps
 # running, the diagnostics show, the mended UI replaces them), edits a file the UI includes (the edit shows, as
 # `glint snap` draws it), resizes the window under scale="fit" (the UI scales as `glint snap --scale 2` draws it), and
-# quits with Escape.
+# quits with Escape. Then it types into the sign-in sample (a user name, a password, the submit button the
+# expression enables and disables) and switches the pages sample's pages by clicks, and compares each window with
+# the frame `glint snap` draws for the same input.
 # Usage: viewer_test.sh GLINT_BINARY SOURCE_DIR WORK_DIR
 set -euo pipefail
 glint="$1"; source_dir="$2"; work="$3"
@@ -30,18 +32,31 @@ done
 [ -s "$work/display" ] || { echo "FAIL: Xvfb did not start in 30 s"; cat "$work/xvfb.log"; exit 1; }
 export DISPLAY=":$(head -n 1 "$work/display")"
 # Whatever step fails, say which and show what the viewer printed.
-trap 'echo "FAIL at line $LINENO (viewer $(kill -0 $viewer 2>/dev/null && echo running || echo gone))"; cat "$work/viewer.log"' ERR
+trap 'echo "FAIL at line $LINENO (viewer $(kill -0 $viewer 2>/dev/null && echo running || echo gone))"; cat "$log"' ERR
 
-"$glint" view "$ui" --screenshot-prefix "$work/shot" >"$work/viewer.log" 2>&1 &
-viewer=$!
-window=""
-for _ in $(seq 300); do
-  window=$(xdotool search --name "Glint" 2>/dev/null | head -n 1 || true)
-  [ -n "$window" ] && break
-  sleep 0.2
-done
-[ -n "$window" ] || { echo "FAIL: the viewer window never appeared"; cat "$work/viewer.log"; exit 1; }
-sleep 2
+# Opens UI in the viewer, its log and screenshots under NAME (NAME.log, NAME-N.png), and waits for its window.
+open_viewer() {
+  log="$work/$2.log"; shots="$work/$2"
+  "$glint" view "$1" --screenshot-prefix "$shots" >"$log" 2>&1 &
+  viewer=$!
+  window=""
+  for _ in $(seq 300); do
+    window=$(xdotool search --all --onlyvisible --pid "$viewer" --name "Glint" 2>/dev/null | head -n 1 || true)
+    [ -n "$window" ] && break
+    sleep 0.2
+  done
+  [ -n "$window" ] || { echo "FAIL: the viewer window never appeared"; cat "$log"; exit 1; }
+  sleep 2
+}
+# Quits the viewer with Escape and checks that it exits cleanly. The window may be gone before xdotool sends the
+# key's release, which xdotool reports as a BadWindow: whether the viewer quit is what counts.
+quit_viewer() {
+  xdotool key --window "$window" Escape 2>/dev/null || true
+  for _ in $(seq 150); do kill -0 $viewer 2>/dev/null || break; sleep 0.2; done
+  if kill -0 $viewer 2>/dev/null; then echo "FAIL: the viewer did not quit on Escape"; exit 1; fi
+  wait $viewer || { echo "FAIL: the viewer exited with an error"; cat "$log"; exit 1; }
+}
+open_viewer "$ui" shot
 
 # Sends input to the viewer's window (send mousemove X Y click 1, send key K...). Once, under load, the X server
 # answered BadWindow for the id found a moment before: then the window is looked up again and the input sent
@@ -49,7 +64,7 @@ sleep 2
 send() {
   xdotool "$1" --window "$window" "${@:2}" 2>"$work/xdotool.err" && return 0
   cat "$work/xdotool.err"
-  window=$(xdotool search --name "Glint" 2>/dev/null | head -n 1 || true)
+  window=$(xdotool search --all --onlyvisible --pid "$viewer" --name "Glint" 2>/dev/null | head -n 1 || true)
   echo "note: input to the viewer failed; its window found again: ${window:-none}"
   xdotool "$1" --window "$window" "${@:2}"
 }
@@ -57,13 +72,13 @@ send() {
 # Waits up to 30 s until the viewer has printed TEXT (a fixed string).
 wait_for() {
   for _ in $(seq 150); do
-    grep -qF -- "$1" "$work/viewer.log" && return 0
+    grep -qF -- "$1" "$log" && return 0
     sleep 0.2
   done
-  echo "FAIL: the viewer did not print '$1'"; cat "$work/viewer.log"; exit 1
+  echo "FAIL: the viewer did not print '$1'"; cat "$log"; exit 1
 }
 # Takes screenshot N and waits until it is written.
-shoot() { send key s; wait_for "wrote $work/shot-$1.png"; }
+shoot() { send key s; wait_for "wrote $shots-$1.png"; }
 # Draws the UI's files as they are now with `glint snap`, to snap-N.png.
 snap() {
   "$glint" snap "$ui" -o "$work/snap-$1.png" >"$work/snap.log" 2>&1 || { echo "FAIL: glint snap"; cat "$work/snap.log"; exit 1; }
@@ -104,14 +119,11 @@ xdotool windowsize "$window" 1440 840
 sleep 2
 shoot 6
 "$glint" snap "$ui" --scale 2 -o "$work/snap-6.png" >"$work/snap.log" 2>&1 || { echo "FAIL: glint snap"; cat "$work/snap.log"; exit 1; }
-send key Escape
-for _ in $(seq 150); do kill -0 $viewer 2>/dev/null || break; sleep 0.2; done
-if kill -0 $viewer 2>/dev/null; then echo "FAIL: the viewer did not quit on Escape"; exit 1; fi
-wait $viewer || { echo "FAIL: the viewer exited with an error"; cat "$work/viewer.log"; exit 1; }
+quit_viewer
 
 for n in 1 2 3 4 5 6; do
   shot="$work/shot-$n.png"
-  [ -s "$shot" ] || { echo "FAIL: screenshot $shot missing"; cat "$work/viewer.log"; exit 1; }
+  [ -s "$shot" ] || { echo "FAIL: screenshot $shot missing"; cat "$log"; exit 1; }
   # A real frame compresses to tens of kilobytes; a black or flat one to a few hundred bytes.
   size=$(stat -c %s "$shot")
   [ "$size" -gt 20000 ] || { echo "FAIL: screenshot $shot is only $size bytes (flat?)"; exit 1; }
@@ -121,5 +133,72 @@ cmp -s "$work/shot-4.png" "$work/snap-4.png" || { echo "FAIL: the window after t
 cmp -s "$work/shot-4.png" "$work/shot-5.png" && { echo "FAIL: the edit of the included file did not show"; exit 1; }
 cmp -s "$work/shot-5.png" "$work/snap-5.png" || { echo "FAIL: the window after the included file's edit is not the edited UI"; exit 1; }
 cmp -s "$work/shot-6.png" "$work/snap-6.png" || { echo "FAIL: the fitted window at 1440x840 is not the UI at 2x"; exit 1; }
-echo "viewer: window, click, focus, inspector, screenshots, live reload of the UI and its include with diagnostics, a resize under scale=\"fit\" and Escape all work"
-cat "$work/viewer.log"
+cat "$log"
+
+# Draws UI with `glint snap` and the options after it, to FILE (the first argument).
+snap_to() {
+  local out="$1"; shift
+  "$glint" snap "$@" -o "$out" >"$work/snap.log" 2>&1 || { echo "FAIL: glint snap $*"; cat "$work/snap.log"; exit 1; }
+}
+# Fails unless screenshot A and the snapped frame B are the same file, byte for byte: WHAT says what was done.
+same() { cmp -s "$1" "$2" || { echo "FAIL: $3: the window ($1) is not the frame glint snap draws ($2)"; cat "$log"; exit 1; }; }
+
+# The sign-in form, typed into: a click puts the caret in the user name field (at (210, 124) in the 420x336
+# form) and the keyboard types into it through the window's text events; a click on the bare corner takes the
+# focus away, and the window is the form glint snap draws with that text in the field's data. A click moves to
+# the password field (at (210, 208)); Tab then reaches the submit button only because its expression enabled it
+# once both fields held text, and the window is what glint snap draws for the same typing with the focus on the
+# button: the letters typed, the password a bullet per letter, the button lit and focused. Backspace empties the
+# password again, the expression disables the button, and the form is the first one again.
+cp -r "$source_dir/samples/sign-in" "$work/sign-in"
+open_viewer "$work/sign-in/sign-in.xml" sign-in
+send mousemove 210 124 click 1
+send type --delay 20 "ada@example.org"
+send mousemove 4 4 click 1
+sleep 1
+shoot 1
+snap_to "$work/sign-in-snap-1.png" "$work/sign-in/sign-in.xml" --data form.user=ada@example.org
+same "$shots-1.png" "$work/sign-in-snap-1.png" "typing a user name"
+send mousemove 210 208 click 1
+send type --delay 20 "hunter2"
+send key Tab
+send mousemove 4 4
+sleep 1
+shoot 2
+snap_to "$work/sign-in-snap-2.png" "$work/sign-in/sign-in.xml" --action type:user=ada@example.org \
+  --action type:password=hunter2 --action focus:submit
+same "$shots-2.png" "$work/sign-in-snap-2.png" "typing a password and tabbing to the submit button it enables"
+send mousemove 210 208 click 1
+send key --delay 30 End BackSpace BackSpace BackSpace BackSpace BackSpace BackSpace BackSpace
+send mousemove 4 4 click 1
+sleep 1
+shoot 3
+same "$shots-3.png" "$work/sign-in-snap-1.png" "erasing the password with Backspace"
+quit_viewer
+
+# The pages sample switched by clicks: Settings (at (356, 234) in the 480x320 UI) slides the settings page in,
+# Back (at the same place on its page) slides the player page back. Nothing may move by itself for the window to
+# equal a snapshot, so the copy starts paused with the library loaded (no glow, no spinner shown).
+cp -r "$source_dir/samples/pages" "$work/pages"
+sed -i -e 's|name="player.playing" type="boolean" default="true"|name="player.playing" type="boolean" default="false"|' \
+  -e 's|name="library.loading" type="boolean" default="true"|name="library.loading" type="boolean" default="false"|' \
+  "$work/pages/pages.xml"
+open_viewer "$work/pages/pages.xml" pages
+send mousemove 356 234 click 1
+sleep 1.5
+send mousemove 4 4
+sleep 1
+shoot 1
+snap_to "$work/pages-snap-1.png" "$work/pages/pages.xml" --data nav.page=settings
+same "$shots-1.png" "$work/pages-snap-1.png" "clicking Settings"
+send mousemove 356 234 click 1
+sleep 1.5
+send mousemove 4 4
+sleep 1
+shoot 2
+snap_to "$work/pages-snap-2.png" "$work/pages/pages.xml"
+same "$shots-2.png" "$work/pages-snap-2.png" "clicking Back"
+cmp -s "$shots-1.png" "$shots-2.png" && { echo "FAIL: the two pages look the same"; exit 1; }
+quit_viewer
+
+echo "viewer: window, click, focus, inspector, screenshots, live reload of the UI and its include with diagnostics, a resize under scale=\"fit\", typing into the sign-in form (text, password, the submit button an expression enables), switching pages by clicks and Escape all work"
