@@ -49,7 +49,8 @@ glint_add_test(source_tests SOURCES source/source_spec_test.cpp LIBS glint_sourc
 glint_add_test(scene_tests SOURCES scene/orientation_test.cpp scene/camera_frames_test.cpp scene/lighting_builder_test.cpp
   LIBS glint_scene glint_capture glint_camera LABELS scene)
 glint_add_test(cli_tests SOURCES cli/cli_test.cpp cli/bake_test.cpp cli/snap_orientation_test.cpp cli/snap_inspector_test.cpp
-  cli/snap_scroll_test.cpp cli/snap_text_test.cpp cli/command_line_test.cpp cli/test_command_test.cpp
+  cli/snap_scroll_test.cpp cli/snap_text_test.cpp cli/snap_animation_test.cpp cli/command_line_test.cpp
+  cli/test_command_test.cpp
   LIBS glint_io glint_scene LABELS cli)
 target_compile_definitions(cli_tests PRIVATE GLINT_CLI_PATH="$<TARGET_FILE:glint>")
 add_dependencies(cli_tests glint)
