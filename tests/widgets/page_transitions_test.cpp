@@ -162,6 +162,29 @@ TEST(PageTransitions, NeitherPageTakesThePointerUntilTheTransitionEnds) {
         EXPECT_FALSE(ui->handlePointer({PointerEvent::Type::Press, x, 40})) << "a press at x " << x << " mid-slide";
         ui->handlePointer({PointerEvent::Type::Release, x, 40});
     }
+    // Nor does what lies beneath the pages: they take the press without passing it on.
+    auto stacked = test::loadClean(R"(<ui width="400" height="300">
+  <data><value name="nav.page" type="text" default="home"/></data>
+  <stack width="fill" height="fill">
+    <button id="beneath" width="fill" height="fill"/>
+    <pages current="{nav.page}" width="fill" height="fill" transition="fade" duration="1s">
+      <page name="home"/><page name="settings"/>
+    </pages>
+  </stack>
+</ui>)", "stacked.xml");
+    ASSERT_TRUE(stacked);
+    stacked->layout({400, 300});
+    EXPECT_EQ(stacked->hitTest(200, 150), "beneath") << "a page with no control there lets the pointer through";
+    ASSERT_TRUE(stacked->setData("nav.page", std::string("settings")));
+    stacked->update(0.5);
+    EXPECT_EQ(stacked->hitTest(200, 150), "") << "mid-fade the pages take the pointer themselves";
+    stacked->update(0.5);
+    EXPECT_EQ(stacked->hitTest(200, 150), "beneath");
+
+    const Result<bool> clicked = ui->click("credits");
+    ASSERT_FALSE(clicked);
+    EXPECT_NE(clicked.error().find("'credits' is on pages changing page, which take no pointer until the transition "
+                                   "ends"), std::string::npos) << clicked.error();
     ui->update(0.5);
     EXPECT_EQ(ui->hitTest(80, 40), "credits") << "the transition over, the new page takes the pointer";
 }

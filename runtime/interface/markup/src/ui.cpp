@@ -184,6 +184,18 @@ PointerTarget pointIn(const Rect& frame, FramePoint at) {
     return {frame.x + at.x * frame.width, frame.y + at.y * frame.height};
 }
 
+// Whether `widget` is `within` or lies under it; if so, `changing` tells whether a <pages> on the way is changing
+// page (such pages take no pointer until the transition ends).
+bool reaches(const Widget& within, const Widget& widget, bool& changing) {
+    if (&within == &widget) return true;
+    for (const auto& child : within.children) {
+        if (!reaches(*child, widget, changing)) continue;
+        changing = changing || leavingPage(within) != nullptr;
+        return true;
+    }
+    return false;
+}
+
 // The point `at` of widget `id`'s frame, where a pointer reaches that widget; or why it would not.
 Result<PointerTarget> pointerTarget(UiTree& tree, const std::string& id, FramePoint at) {
     layOutIfNever(tree);
@@ -193,6 +205,11 @@ Result<PointerTarget> pointerTarget(UiTree& tree, const std::string& id, FramePo
     const Widget* hit = glint::hitTest(tree.root, point.x, point.y);
     if (hit == widget) return point;
     const std::string where = "a pointer at " + formatPoint(point.x, point.y) + " in widget '" + id + "'";
+    bool changing = false;
+    if (reaches(tree.root, *widget, changing) && changing) {
+        return Error{where + " reaches no widget: '" + id + "' is on pages changing page, which take no pointer until "
+                                                            "the transition ends"};
+    }
     if (!hit) return Error{where + " reaches no widget: '" + id + "' is hidden, disabled or takes no input"};
     return Error{where + " reaches " + nameOf(*hit) + " instead"};
 }

@@ -34,14 +34,21 @@ void collectControls(Widget& widget, std::vector<Widget*>& out) {
     }
 }
 
-Widget* hitTestIn(Widget& widget, float x, float y) {
+// The control under (x, y) in `widget`'s subtree, or null; `absorbed` is set when the pointer is taken there by
+// no control, so that nothing drawn beneath gets it either.
+Widget* hitTestIn(Widget& widget, float x, float y, bool& absorbed) {
     if (!widget.visible || !widget.enabled) return nullptr;
     if (isScrollView(widget) && !widget.frame.contains(x, y)) return nullptr;  // its content is clipped to it
-    if (leavingPage(widget)) return nullptr;  // pages changing take no pointer (widgets/pages.h says why)
+    if (leavingPage(widget)) {
+        // Pages changing page take no pointer (widgets/pages.h says why), and pass none to what lies beneath.
+        absorbed = widget.frame.contains(x, y);
+        return nullptr;
+    }
     // Children draw over their parent, and later siblings over earlier ones: test them in reverse.
     for (auto it = widget.children.rbegin(); it != widget.children.rend(); ++it) {
         if (isHiddenPage(widget, **it)) continue;
-        if (Widget* hit = hitTestIn(**it, x, y)) return hit;
+        if (Widget* hit = hitTestIn(**it, x, y, absorbed)) return hit;
+        if (absorbed) return nullptr;
     }
     return isControl(widget) && widget.frame.contains(x, y) ? &widget : nullptr;
 }
@@ -171,7 +178,10 @@ std::optional<NavigationKey> navigationOf(const KeyEvent& event) {
 
 }  // namespace
 
-Widget* hitTest(Widget& root, float x, float y) { return hitTestIn(root, x, y); }
+Widget* hitTest(Widget& root, float x, float y) {
+    bool absorbed = false;
+    return hitTestIn(root, x, y, absorbed);
+}
 
 bool focusByKeyboard(UiTree& tree, Widget& widget) { return setFocused(tree, &widget, FocusOrigin::Keyboard); }
 
