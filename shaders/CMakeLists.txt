@@ -11,6 +11,7 @@ glint_embed_shaders(glint_shaders
   ${CMAKE_CURRENT_SOURCE_DIR}/legibility.vert.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shadow.frag.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/focus_ring.frag.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/flat_fill.frag.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/text.vert.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/text.frag.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/image.frag.glsl

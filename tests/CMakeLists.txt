@@ -24,6 +24,7 @@ glint_add_test(markup_tests
   SOURCES markup/xml_scanner_test.cpp markup/ui_loader_test.cpp markup/diagnostics_test.cpp markup/include_test.cpp markup/components_styles_test.cpp markup/elements_test.cpp markup/behaviour_test.cpp markup/reload_test.cpp markup/formatter_test.cpp markup/value_parsing_test.cpp markup/fuzz_regressions_test.cpp markup/expression_bindings_test.cpp markup/schema_test.cpp markup/xsd_test.cpp markup/docs_tables_test.cpp
   markup/list_data_test.cpp markup/repeat_test.cpp markup/ui_scale_test.cpp markup/animation_test.cpp
   markup/material_properties_test.cpp
+  markup/text_markup_test.cpp
   LIBS glint_markup LABELS markup)
 # The schema test validates markup with xmllint (libxml2-utils, which scripts/install-dependencies installs).
 find_program(XMLLINT xmllint)
@@ -36,7 +37,7 @@ glint_add_test(widgets_tests SOURCES widgets/layout_test.cpp widgets/property_va
   LIBS glint_widgets LABELS widgets)
 glint_add_test(input_tests SOURCES widgets/input_test.cpp widgets/custom_container_test.cpp widgets/scroll_view_test.cpp widgets/pages_test.cpp widgets/page_transitions_test.cpp
   widgets/list_view_test.cpp LIBS glint_markup glint_widgets LABELS widgets)
-glint_add_test(text_field_tests SOURCES widgets/text_editing_test.cpp widgets/text_field_test.cpp LIBS glint_markup glint_widgets LABELS widgets)
+glint_add_test(text_field_tests SOURCES widgets/text_editing_test.cpp widgets/text_field_test.cpp widgets/paragraph_test.cpp LIBS glint_markup glint_widgets LABELS widgets)
 glint_add_test(render_tests
   SOURCES render/render_test.cpp render/shader_program_test.cpp render/shading_reference_test.cpp
     render/missing_assets_test.cpp render/headless_backend_test.cpp render/parallax_test.cpp render/text_relief_test.cpp

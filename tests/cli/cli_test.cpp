@@ -126,8 +126,8 @@ TEST(Cli, AnActionNamesTheWidgetItCannotReach) {
     EXPECT_EQ(misspelt.output, "glint snap: no widget with id 'plya'; did you mean 'play'?\n");
 }
 
-// A row whose children need more width than the frame gives it is a warning naming it and the pixels it is short;
-// the frame is still drawn. At a size that fits, or wrapping, nothing is said.
+// A row whose children need more width than the frame gives it is a warning at its element naming the pixels it is
+// short; the frame is still drawn. At a size that fits, or wrapping, nothing is said.
 TEST(Cli, SnapWarnsAboutARowItsChildrenRunPast) {
     const std::string ui = test::outputPath("cli/overflow.xml");
     std::ofstream(ui) << "<ui width=\"600\" height=\"60\">\n  <row id=\"controls\" width=\"fill\" padding=\"10\">\n"
@@ -135,9 +135,11 @@ TEST(Cli, SnapWarnsAboutARowItsChildrenRunPast) {
     const std::string out = test::outputPath("cli/overflow.png");
     const ProgramRun narrow = runGlint("snap " + ui + " -o " + out + " --size 400x60");
     EXPECT_EQ(narrow.exitCode, 0);
-    const std::string warning = ui + ": warning: <row id=\"controls\"> is 380 pixels wide inside its padding, and its "
-                                     "children need 480: they run 100 pixels past its edge (wrap=\"true\" or a "
-                                     "<scroll-view> would show them)\n";
+    const std::string warning = ui + ":2:3: warning: <row id=\"controls\"> is 380 pixels wide inside its padding, and "
+                                     "its children need 480: they run 100 pixels past its edge (wrap=\"true\" or a "
+                                     "<scroll-view> would show them)\n"
+                                     "   <row id=\"controls\" width=\"fill\" padding=\"10\">\n"
+                                     "   ^\n";
     EXPECT_EQ(narrow.output.substr(0, warning.size() + 6), warning + "wrote ") << narrow.output;
     const ProgramRun wide = runGlint("snap " + ui + " -o " + out);
     EXPECT_EQ(wide.output.find("warning"), std::string::npos) << wide.output;
@@ -145,6 +147,29 @@ TEST(Cli, SnapWarnsAboutARowItsChildrenRunPast) {
                          "    <button width=\"160\"/><button width=\"160\"/><button width=\"160\"/>\n  </row>\n</ui>\n";
     const ProgramRun wrapped = runGlint("snap " + ui + " -o " + out + " --size 400x60");
     EXPECT_EQ(wrapped.output.find("warning"), std::string::npos) << wrapped.output;
+}
+
+// glint lint lays a UI out at its declared size and warns about a row or column its children run past, at the
+// element, as snap does at the size it draws; --werror fails on it. A UI that fits says nothing.
+TEST(Cli, LintWarnsAboutOverflowAtTheDeclaredSize) {
+    const std::string ui = test::outputPath("cli/lint-overflow.xml");
+    std::ofstream(ui) << "<ui width=\"400\" height=\"200\">\n  <column width=\"fill\">\n"
+                         "    <row id=\"controls\" width=\"fill\" spacing=\"10\">\n"
+                         "      <button width=\"160\"/><button width=\"160\"/><button width=\"160\"/>\n"
+                         "    </row>\n  </column>\n</ui>\n";
+    const ProgramRun run = runGlint("lint " + ui);
+    EXPECT_EQ(run.exitCode, 0);
+    EXPECT_EQ(run.output, ui + ":3:5: warning: <row id=\"controls\"> is 400 pixels wide inside its padding, and its "
+                               "children need 500: they run 100 pixels past its edge (wrap=\"true\" or a <scroll-view> "
+                               "would show them)\n"
+                               "     <row id=\"controls\" width=\"fill\" spacing=\"10\">\n"
+                               "     ^\n");
+    EXPECT_EQ(runGlint("lint --werror " + ui).exitCode, 1);
+    for (const char* sample : {"samples/dashboard/dashboard.xml", "samples/settings/settings.xml",
+                               "samples/showcase/showcase.xml"}) {
+        const ProgramRun clean = runGlint("lint " + test::sourcePath(sample));
+        EXPECT_EQ(clean.output, "") << sample;
+    }
 }
 
 // glint bench draws the frames it is asked for and prints their times; what it cannot use is named.

@@ -398,11 +398,12 @@ const DiagnosticCase kCases[] = {
      "case.xml:4:27: error: 'bevel' cannot be animated: it has no values in between; numbers, angles, colours and lengths can\n"
      "     <transition property=\"bevel\" duration=\"1s\"/>\n"
      "                           ^\n"},
-    {"TextInsideAWidget",
-     "<ui>\n  <button>Play</button>\n</ui>",
-     "case.xml:2:3: error: text is not allowed inside <button>\n"
-     "   <button>Play</button>\n"
-     "   ^\n"},
+    {"TextInsideAWidgetWithoutATextProperty",
+     "<ui>\n  <toggle>On</toggle>\n</ui>",
+     "case.xml:2:11: error: text is not allowed between the tags of <toggle>: only an element with a text property "
+     "(<label>, <button>, <text-field>) takes it\n"
+     "   <toggle>On</toggle>\n"
+     "           ^\n"},
     {"UnmatchedStyleWarns",
      "<ui>\n"
      "  <style selector=\".primry\" opacity=\"0.5\"/>\n"

@@ -84,8 +84,9 @@ TEST(UiLoader, DuplicateIdsAndMisplacedElementsAreErrors) {
     EXPECT_EQ(d.message, "<button> cannot contain elements");
     d = onlyError(load("<ui><lighting/><lighting/></ui>"));
     EXPECT_EQ(d.message, "a <ui> has at most one <lighting> element");
-    d = onlyError(load("<ui><button>Play</button></ui>"));
-    EXPECT_EQ(d.message, "text is not allowed inside <button>");
+    d = onlyError(load("<ui><toggle>On</toggle></ui>"));
+    EXPECT_EQ(d.message, "text is not allowed between the tags of <toggle>: only an element with a text property "
+                         "(<label>, <button>, <text-field>) takes it");
     d = onlyError(load("<column/>"));
     EXPECT_EQ(d.message, "the root element must be <ui>, not <column>");
 }

@@ -69,12 +69,12 @@ TEST(CaretOffsets, StandAtTheEdgesOfWhatIsBeforeThem) {
     const std::shared_ptr<FontLibrary> fonts = FontLibrary::shared();
     ASSERT_TRUE(fonts);
     constexpr int kSize = 20;
-    const auto widthOf = [&](const std::string& text) { return fonts->shape(text, kSize).width; };
+    const auto widthOf = [&](const std::string& text) { return fonts->shape(text, kSize, FontWeight::Bold).width; };
     float worst = 0.0f;
     {
         const std::string text = "Sign in";
         const std::vector<std::size_t> offsets = graphemeBoundaries(text);
-        const std::vector<float> carets = fonts->caretOffsets(text, kSize, offsets);
+        const std::vector<float> carets = fonts->caretOffsets(text, kSize, FontWeight::Bold, offsets);
         for (std::size_t i = 0; i < offsets.size(); ++i) {
             const float error = std::abs(carets[i] - widthOf(text.substr(0, offsets[i])));
             worst = std::max(worst, error);
@@ -83,7 +83,7 @@ TEST(CaretOffsets, StandAtTheEdgesOfWhatIsBeforeThem) {
     }
     {
         const std::vector<std::size_t> offsets = graphemeBoundaries(kShalom);
-        const std::vector<float> carets = fonts->caretOffsets(kShalom, kSize, offsets);
+        const std::vector<float> carets = fonts->caretOffsets(kShalom, kSize, FontWeight::Bold, offsets);
         const float width = widthOf(kShalom);
         EXPECT_NEAR(carets.front(), width, 0.01f) << "the start of a right-to-left line is its right edge";
         EXPECT_NEAR(carets.back(), 0.0f, 0.01f) << "and its end the left edge";
@@ -103,8 +103,9 @@ TEST(CaretOffsets, ARightToLeftRunInALeftToRightLineRunsRightToLeft) {
     ASSERT_TRUE(fonts);
     const std::string text = "abc " + kShalom;
     const std::vector<std::size_t> offsets = {0, 4, 6, 12};
-    const std::vector<float> carets = fonts->caretOffsets(text, 20, offsets);
-    const float latin = fonts->shape("abc ", 20).width, whole = fonts->shape(text, 20).width;
+    const std::vector<float> carets = fonts->caretOffsets(text, 20, FontWeight::Bold, offsets);
+    const float latin = fonts->shape("abc ", 20, FontWeight::Bold).width;
+    const float whole = fonts->shape(text, 20, FontWeight::Bold).width;
     EXPECT_NEAR(carets[0], 0.0f, 0.01f);
     EXPECT_NEAR(carets[1], whole, 0.5f) << "the Hebrew run's first letter stands at the line's right end";
     EXPECT_LT(carets[2], carets[1]) << "and its second to the left of it";
@@ -117,7 +118,7 @@ TEST(CaretOffsets, CaretsInsideALigatureShareItsAdvance) {
     const std::shared_ptr<FontLibrary> fonts = FontLibrary::shared();
     ASSERT_TRUE(fonts);
     const std::vector<std::size_t> offsets = graphemeBoundaries(kSalam);
-    const std::vector<float> carets = fonts->caretOffsets(kSalam, 24, offsets);
+    const std::vector<float> carets = fonts->caretOffsets(kSalam, 24, FontWeight::Bold, offsets);
     ASSERT_EQ(carets.size(), 5u);
     for (std::size_t i = 1; i < carets.size(); ++i) {
         EXPECT_LT(carets[i], carets[i - 1]) << "right to left, strictly, offset " << offsets[i];

@@ -195,7 +195,7 @@ float caretXOf(Ui& ui, const std::string& id, std::size_t offset) {
     Widget& field = widget(ui, id);
     const std::vector<std::size_t> offsets{offset};
     return field.frame.x + field.padding - field.textField.scrollX +
-           UiInternals::tree(ui).text->caretOffsets(field.text, field.fontSize, offsets)[0];
+           UiInternals::tree(ui).text->caretOffsets(field.text, paragraphStyle(field), offsets)[0];
 }
 
 TEST(TextField, APressPlacesTheCaretADragSelectsADoubleClickTakesAWord) {

@@ -1,5 +1,7 @@
 // glint lint [--werror] UI.xml...: checks UI files as the runtime loads them and prints every diagnostic; an
 // include fragment is checked for what it can be alone (runtime/interface/markup/include/markup/ui_compiler.h, Fragments::CheckAlone).
+// A file that compiles is laid out at its declared size, and a row or column its children run past is a warning at
+// its element (widgets/overflow.h).
 // Exit 0 when clean, 1 when any file has errors (or warnings, with --werror), 2 for a usage mistake.
 #include <glint/Diagnostic.h>
 
@@ -7,6 +9,8 @@
 #include "commands.h"
 #include "markup/include_expander.h"
 #include "markup/ui_compiler.h"
+#include "widgets/layout.h"
+#include "widgets/overflow.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -18,7 +22,8 @@ namespace {
 const CommandSyntax kLint{
     .name = "lint",
     .usage = "usage: glint lint [--werror] UI.xml...\n"
-             "  check UI files as the runtime loads them and print their diagnostics\n"
+             "  check UI files as the runtime loads them and print their diagnostics, and warn about rows and\n"
+             "  columns whose children run past their edge at the UI's declared size\n"
              "  --werror  fail on warnings too\n",
     .valued = {},
     .flags = {"--werror"},
@@ -36,8 +41,15 @@ int lintCommand(const std::vector<std::string>& arguments) {
     for (const std::string& path : line.arguments->positionals) {
         std::vector<Diagnostic> diagnostics;
         if (std::optional<std::string> text = markup::readFileFromDisk(path)) {
-            markup::compileUi(path, std::move(*text), markup::readFileFromDisk, {}, diagnostics,
-                              markup::Fragments::CheckAlone);
+            const std::unique_ptr<UiTree> tree = markup::compileUi(path, std::move(*text), markup::readFileFromDisk,
+                                                                   {}, diagnostics, markup::Fragments::CheckAlone);
+            if (tree) {
+                // Laid out at its declared size (a fragment's is the default, 640 x 360) as snap draws it.
+                connectBindings(*tree);
+                layout(tree->root, {0.0f, 0.0f, static_cast<float>(tree->declaredSize.width),
+                                    static_cast<float>(tree->declaredSize.height)}, *tree->text);
+                for (Diagnostic& overflow : overflowWarnings(*tree, path)) diagnostics.push_back(std::move(overflow));
+            }
         } else {
             diagnostics.push_back({Severity::Error, path, 0, 0, "cannot open UI file", {}, {}});
         }

@@ -1,5 +1,5 @@
 # Text: HarfBuzz shaping and FreeType rasterisation with the bundled DejaVu Sans; ICU's text segmentation.
-glint_add_module(glint_text src/font_library.cpp src/asset_directory.cpp src/text_boundaries.cpp)
+glint_add_module(glint_text src/font_library.cpp src/asset_directory.cpp src/text_boundaries.cpp src/paragraph.cpp)
 # The assets are found at run time (asset_directory.h): share/glint relative to the library or program in any
 # prefix, the configured prefix's share/glint, or, for the build's own copies only, the source tree.
 include(GNUInstallDirs)

@@ -5,6 +5,7 @@
 #include "markup/ui_internals.h"
 #include "rect_merge.h"
 #include "text/asset_directory.h"
+#include "text/font_weight.h"
 
 #include <algorithm>
 #include <cstring>
@@ -23,7 +24,8 @@ Result<std::unique_ptr<Renderer>> Renderer::create(RenderBackend& backend) {
     if (!fonts) {
         const AssetDirectory& assets = assetDirectory();
         if (!assets.path.empty()) {
-            return Error{"cannot load the bundled font '" + assets.path + "/" + kDefaultFontFile + "'"};
+            return Error{"cannot load the bundled fonts (" + std::string(kFontFiles[0]) + ", " +
+                         std::string(kFontFiles[1]) + ") in '" + assets.path + "'"};
         }
         std::string searched;
         for (const std::string& directory : assets.searched) {
@@ -42,6 +44,7 @@ Result<std::unique_ptr<Renderer>> Renderer::create(RenderBackend& backend) {
     const ProgramSource sources[] = {
         {&impl->shadowProgram, "quad.vert.glsl", "shadow.frag.glsl"},
         {&impl->focusRingProgram, "quad.vert.glsl", "focus_ring.frag.glsl"},
+        {&impl->flatFillProgram, "quad.vert.glsl", "flat_fill.frag.glsl"},
         {&impl->legibilityProgram, "legibility.vert.glsl", "legibility.frag.glsl"},
         {&impl->imageProgram, "quad.vert.glsl", "image.frag.glsl"},
         {&impl->blurProgram, "fullscreen.vert.glsl", "blur.frag.glsl"},
@@ -117,6 +120,7 @@ void Renderer::Impl::drawScene(const std::vector<DrawCommand>& commands, const s
                     r.flushSurfaces();
                     if constexpr (std::is_same_v<T, LiftShadow>) r.drawShadow(c);
                     else if constexpr (std::is_same_v<T, FocusRing>) r.drawFocusRing(c);
+                    else if constexpr (std::is_same_v<T, FlatFill>) r.drawFlatFill(c);
                     else if constexpr (std::is_same_v<T, TextRun>) r.drawTextRuns({&c});
                     else if constexpr (std::is_same_v<T, ImageQuad>) r.drawImage(c);
                     else r.drawModel(c);

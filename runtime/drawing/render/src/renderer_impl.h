@@ -43,7 +43,7 @@ struct __attribute__((visibility("hidden"))) Renderer::Impl {
     ProgramVariants surfacePrograms = surfaceVariants();
     ProgramVariants modelPrograms = modelVariants();
     PostPass post;
-    gl::Program shadowProgram, focusRingProgram, legibilityProgram, imageProgram, blurProgram, boxDownsampleProgram;
+    gl::Program shadowProgram, focusRingProgram, flatFillProgram, legibilityProgram, imageProgram, blurProgram, boxDownsampleProgram;
     std::unique_ptr<gl::Bloom> bloom;
     std::unique_ptr<TextRenderer> text;
     EnvironmentTextures environment;
@@ -231,6 +231,8 @@ struct __attribute__((visibility("hidden"))) Renderer::Impl {
     void drawShadow(const LiftShadow& shadow);
 
     void drawFocusRing(const FocusRing& ring);
+
+    void drawFlatFill(const FlatFill& fill);
 
     // Text runs drawn together, in order, behind one capture of what is beneath them all. Relief text is part of
     // its surface and needs no legibility backing.

@@ -201,6 +201,18 @@ void Renderer::Impl::drawFocusRing(const FocusRing& ring) {
     glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
 }
 
+void Renderer::Impl::drawFlatFill(const FlatFill& fill) {
+    const gl::Program& p = flatFillProgram;
+    glUseProgram(p.name());
+    setRect(p, fill.rect);
+    glUniform2f(p.uniform("uShapeHalfSize"), 0.5f * fill.rect.width, 0.5f * fill.rect.height);
+    glUniform1f(p.uniform("uCornerRadius"), fill.cornerRadius);
+    // In linear light as text colours are, so that a background and a label of one colour match.
+    const glm::vec3 linear = srgbToLinear(glm::vec3(fill.color));
+    glUniform4f(p.uniform("uColor"), linear.r, linear.g, linear.b, fill.color.a * fill.opacity);
+    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+}
+
 void Renderer::Impl::drawImage(const ImageQuad& image) {
     Result<GLuint> texture = images.texture(widgetFilePath(uiDirectory, image.source).string(), ImageEncoding::Srgb);
     if (!texture) {

@@ -31,37 +31,58 @@ TextRenderer::~TextRenderer() {
     glDeleteVertexArrays(1, &vertexArray_);
 }
 
-TextRenderer::Placed TextRenderer::place(const TextRun& run) {
-    Placed placed;
-    const int pixelSize = static_cast<int>(std::lround(run.fontSize));
-    placed.shaped = fonts_->shapeFitting(run.text, pixelSize, run.box.width);
-    const float lineHeight = placed.shaped.ascent + placed.shaped.descent;
-    // Whole pixels keep the glyphs as crisp as FreeType rasterised them.
-    placed.baselineY = std::round(run.box.y + 0.5f * (run.box.height - lineHeight) + placed.shaped.ascent);
-    const float free = run.box.width - placed.shaped.width;
-    placed.originX = std::round(run.box.x + (run.alignment == Alignment::Center ? 0.5f * free
-                                             : run.alignment == Alignment::End  ? free
-                                                                                 : 0.0f));
+std::vector<TextRenderer::PlacedLine> TextRenderer::place(const TextRun& run) {
+    const ParagraphStyle style{static_cast<int>(std::lround(run.fontSize)), run.weight, run.maxLines, run.lineHeight};
+    Paragraph paragraph = setParagraph(*fonts_, run.text, run.box.width, style);
+    // The lines are centred in the box as a block; each sits in its line advance as a single line sits in the
+    // font's own height. Whole pixels keep the glyphs as crisp as FreeType rasterised them.
+    const float lineHeight = paragraph.ascent + paragraph.descent;
+    const float top = run.box.y + 0.5f * (run.box.height - paragraph.height());
+    std::vector<PlacedLine> placed;
+    for (std::size_t i = 0; i < paragraph.lines.size(); ++i) {
+        PlacedLine line{std::move(paragraph.lines[i].shaped)};
+        const float slot = top + static_cast<float>(i) * paragraph.lineAdvance;
+        line.baselineY = std::round(slot + 0.5f * (paragraph.lineAdvance - lineHeight) + paragraph.ascent);
+        const float free = run.box.width - line.shaped.width;
+        line.originX = std::round(run.box.x + (run.alignment == Alignment::Center ? 0.5f * free
+                                               : run.alignment == Alignment::End  ? free
+                                                                                   : 0.0f));
+        placed.push_back(std::move(line));
+    }
     return placed;
 }
 
-Rect TextRenderer::textBounds(const TextRun& run) {
-    const Placed placed = place(run);
-    return {placed.originX, placed.baselineY - placed.shaped.ascent, placed.shaped.width,
-            placed.shaped.ascent + placed.shaped.descent};
+namespace {
+
+// The box of the placed lines: each line's advance by the font's ascent and descent.
+Rect linesBox(const std::vector<TextRenderer::PlacedLine>& lines, const TextRun& run) {
+    if (lines.empty()) return {run.box.x, run.box.y, 0.0f, 0.0f};
+    float x0 = lines.front().originX, y0 = lines.front().baselineY - lines.front().shaped.ascent;
+    float x1 = x0, y1 = y0;
+    for (const TextRenderer::PlacedLine& line : lines) {
+        x0 = std::min(x0, line.originX), y0 = std::min(y0, line.baselineY - line.shaped.ascent);
+        x1 = std::max(x1, line.originX + line.shaped.width), y1 = std::max(y1, line.baselineY + line.shaped.descent);
+    }
+    return {x0, y0, x1 - x0, y1 - y0};
 }
 
+}  // namespace
+
+Rect TextRenderer::textBounds(const TextRun& run) { return linesBox(place(run), run); }
+
 Rect TextRenderer::inkBounds(const TextRun& run) {
-    const Placed placed = place(run);
-    float x0 = placed.originX, y0 = placed.baselineY - placed.shaped.ascent;
-    float x1 = x0 + placed.shaped.width, y1 = placed.baselineY + placed.shaped.descent;
-    for (const ShapedGlyph& g : placed.shaped.glyphs) {
-        const AtlasGlyph a = fonts_->glyph(g.glyphIndex, placed.shaped.pixelSize);
-        if (a.width == 0 || a.height == 0) continue;
-        const float gx = placed.originX + std::round(g.x) + static_cast<float>(a.bearingX);
-        const float gy = placed.baselineY + std::round(g.y) - static_cast<float>(a.bearingY);
-        x0 = std::min(x0, gx), y0 = std::min(y0, gy);
-        x1 = std::max(x1, gx + static_cast<float>(a.width)), y1 = std::max(y1, gy + static_cast<float>(a.height));
+    const std::vector<PlacedLine> lines = place(run);
+    const Rect box = linesBox(lines, run);
+    float x0 = box.x, y0 = box.y, x1 = box.x + box.width, y1 = box.y + box.height;
+    for (const PlacedLine& line : lines) {
+        for (const ShapedGlyph& g : line.shaped.glyphs) {
+            const AtlasGlyph a = fonts_->glyph(g.glyphIndex, line.shaped.pixelSize, line.shaped.weight);
+            if (a.width == 0 || a.height == 0) continue;
+            const float gx = line.originX + std::round(g.x) + static_cast<float>(a.bearingX);
+            const float gy = line.baselineY + std::round(g.y) - static_cast<float>(a.bearingY);
+            x0 = std::min(x0, gx), y0 = std::min(y0, gy);
+            x1 = std::max(x1, gx + static_cast<float>(a.width)), y1 = std::max(y1, gy + static_cast<float>(a.height));
+        }
     }
     return {x0, y0, x1 - x0, y1 - y0};
 }
@@ -78,20 +99,20 @@ void TextRenderer::uploadAtlas() {
 }
 
 void TextRenderer::drawGlyphs(const TextRun& run, glm::vec2 viewportSize) {
-    const Placed placed = place(run);
     std::vector<float> vertices;
-    vertices.reserve(placed.shaped.glyphs.size() * 24);
-    for (const ShapedGlyph& g : placed.shaped.glyphs) {
-        const AtlasGlyph a = fonts_->glyph(g.glyphIndex, placed.shaped.pixelSize);
-        if (a.width == 0 || a.height == 0) continue;
-        const float x0 = placed.originX + std::round(g.x) + static_cast<float>(a.bearingX);
-        const float y0 = placed.baselineY + std::round(g.y) - static_cast<float>(a.bearingY);
-        const float x1 = x0 + static_cast<float>(a.width), y1 = y0 + static_cast<float>(a.height);
-        const float u0 = static_cast<float>(a.x), v0 = static_cast<float>(a.y);
-        const float u1 = u0 + static_cast<float>(a.width), v1 = v0 + static_cast<float>(a.height);
-        const float quad[24] = {x0, y0, u0, v0, x1, y0, u1, v0, x0, y1, u0, v1,
-                                x1, y0, u1, v0, x1, y1, u1, v1, x0, y1, u0, v1};
-        vertices.insert(vertices.end(), std::begin(quad), std::end(quad));
+    for (const PlacedLine& line : place(run)) {
+        for (const ShapedGlyph& g : line.shaped.glyphs) {
+            const AtlasGlyph a = fonts_->glyph(g.glyphIndex, line.shaped.pixelSize, line.shaped.weight);
+            if (a.width == 0 || a.height == 0) continue;
+            const float x0 = line.originX + std::round(g.x) + static_cast<float>(a.bearingX);
+            const float y0 = line.baselineY + std::round(g.y) - static_cast<float>(a.bearingY);
+            const float x1 = x0 + static_cast<float>(a.width), y1 = y0 + static_cast<float>(a.height);
+            const float u0 = static_cast<float>(a.x), v0 = static_cast<float>(a.y);
+            const float u1 = u0 + static_cast<float>(a.width), v1 = v0 + static_cast<float>(a.height);
+            const float quad[24] = {x0, y0, u0, v0, x1, y0, u1, v0, x0, y1, u0, v1,
+                                    x1, y0, u1, v0, x1, y1, u1, v1, x0, y1, u0, v1};
+            vertices.insert(vertices.end(), std::begin(quad), std::end(quad));
+        }
     }
     if (vertices.empty()) return;
     uploadAtlas();

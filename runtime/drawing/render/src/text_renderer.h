@@ -3,10 +3,12 @@
 #include "gl/gl.h"
 #include "gl_program.h"
 #include "text/font_library.h"
+#include "text/paragraph.h"
 #include "widgets/draw_list.h"
 
 #include <glm/vec2.hpp>
 #include <memory>
+#include <vector>
 
 namespace glint {
 
@@ -17,8 +19,8 @@ public:
     TextRenderer(const TextRenderer&) = delete;
     TextRenderer& operator=(const TextRenderer&) = delete;
 
-    // Where the run's glyphs will go: the box of the shaped, ellipsised text in UI pixels (the font's ascent and
-    // descent by the advance).
+    // Where the run's glyphs will go: the box of the shaped, ellipsised lines in UI pixels (the font's ascent and
+    // descent by the advance, over every line).
     Rect textBounds(const TextRun& run);
     // Every pixel drawGlyphs may write: the box and each glyph's quad as drawn, which a bearing, an overhang or a
     // stacked accent can take past the box.
@@ -26,12 +28,14 @@ public:
     // Draws the glyphs of `run` into the bound framebuffer (premultiplied blending must be on).
     void drawGlyphs(const TextRun& run, glm::vec2 viewportSize);
 
-private:
-    struct Placed {
+    // A line of the run where it is drawn: its glyphs from the pen at originX on the baseline, UI pixels.
+    struct PlacedLine {
         ShapedText shaped;
         float originX = 0, baselineY = 0;
     };
-    Placed place(const TextRun& run);
+
+private:
+    std::vector<PlacedLine> place(const TextRun& run);
     void uploadAtlas();
 
     std::shared_ptr<FontLibrary> fonts_;

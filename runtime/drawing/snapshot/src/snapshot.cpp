@@ -147,8 +147,8 @@ HeadlessScene openHeadlessScene(const SnapshotRequest& request) {
     ui.update(request.time.value_or(60.0));  // without a time, every transition finished
     // The frame's layout, as the renderer will make it: what runs past its container's edge is said, not hidden.
     ui.layout(size, request.scale);
-    for (std::string& overflow : describeOverflow(UiInternals::tree(ui).root)) {
-        scene.diagnostics.push_back({Severity::Warning, request.uiPath, 0, 0, std::move(overflow), {}, {}});
+    for (Diagnostic& overflow : overflowWarnings(UiInternals::tree(ui), request.uiPath)) {
+        scene.diagnostics.push_back(std::move(overflow));
     }
 
     Result<std::unique_ptr<Lighting>> lighting = Lighting::Builder::from(ui.lighting())

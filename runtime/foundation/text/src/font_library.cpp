@@ -11,22 +11,17 @@
 #include <unicode/utf8.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 
 namespace glint {
 
-struct FontLibrary::Faces {
-    FT_Library freetype = nullptr;
+// One weight's face: FreeType's for rasterising and HarfBuzz's font over it for shaping.
+struct Face {
     FT_Face face = nullptr;
     hb_font_t* shaper = nullptr;
     int currentPixelSize = 0;
-
-    ~Faces() {
-        if (shaper) hb_font_destroy(shaper);
-        if (face) FT_Done_Face(face);
-        if (freetype) FT_Done_FreeType(freetype);
-    }
 
     // FreeType holds one size per face; shaping and rasterising both set it before use.
     void setPixelSize(int pixelSize) {
@@ -34,6 +29,21 @@ struct FontLibrary::Faces {
         FT_Set_Pixel_Sizes(face, 0, static_cast<FT_UInt>(pixelSize));
         hb_ft_font_changed(shaper);
         currentPixelSize = pixelSize;
+    }
+};
+
+struct FontLibrary::Faces {
+    FT_Library freetype = nullptr;
+    std::array<Face, kFontFiles.size()> byWeight{};  // in FontWeight's order
+
+    Face& operator[](FontWeight weight) { return byWeight[static_cast<std::size_t>(weight)]; }
+
+    ~Faces() {
+        for (Face& face : byWeight) {
+            if (face.shaper) hb_font_destroy(face.shaper);
+            if (face.face) FT_Done_Face(face.face);
+        }
+        if (freetype) FT_Done_FreeType(freetype);
     }
 };
 
@@ -45,16 +55,18 @@ constexpr int kGlyphPadding = 1;  // keeps bilinear taps of neighbours apart
 FontLibrary::FontLibrary() : faces_(std::make_unique<Faces>()), atlas_(kAtlasWidth, 256, 0) {}
 FontLibrary::~FontLibrary() = default;
 
-Result<std::shared_ptr<FontLibrary>> FontLibrary::load(const std::string& fontPath) {
+Result<std::shared_ptr<FontLibrary>> FontLibrary::load(const std::string& directory) {
     std::shared_ptr<FontLibrary> library(new FontLibrary());
     Faces& faces = *library->faces_;
     if (FT_Init_FreeType(&faces.freetype) != 0) return Error{"cannot initialise FreeType"};
-    if (FT_New_Face(faces.freetype, fontPath.c_str(), 0, &faces.face) != 0) {
-        return Error{"cannot load font '" + fontPath + "'"};
+    for (std::size_t weight = 0; weight < kFontFiles.size(); ++weight) {
+        const std::string path = directory + "/" + std::string(kFontFiles[weight]);
+        Face& face = faces.byWeight[weight];
+        if (FT_New_Face(faces.freetype, path.c_str(), 0, &face.face) != 0) return Error{"cannot load font '" + path + "'"};
+        face.shaper = hb_ft_font_create_referenced(face.face);
+        hb_ft_font_set_load_flags(face.shaper, FT_LOAD_DEFAULT | FT_LOAD_TARGET_LIGHT);
+        face.setPixelSize(16);
     }
-    faces.shaper = hb_ft_font_create_referenced(faces.face);
-    hb_ft_font_set_load_flags(faces.shaper, FT_LOAD_DEFAULT | FT_LOAD_TARGET_LIGHT);
-    faces.setPixelSize(16);
     return library;
 }
 
@@ -62,7 +74,7 @@ std::shared_ptr<FontLibrary> FontLibrary::shared() {
     static const std::shared_ptr<FontLibrary> library = []() -> std::shared_ptr<FontLibrary> {
         const AssetDirectory& assets = assetDirectory();
         if (assets.path.empty()) return nullptr;
-        Result<std::shared_ptr<FontLibrary>> loaded = load(assets.path + "/" + kDefaultFontFile);
+        Result<std::shared_ptr<FontLibrary>> loaded = load(assets.path);
         return loaded ? loaded.value() : nullptr;
     }();
     return library;
@@ -79,7 +91,7 @@ struct DirectionalRun {
 
 // The runs the bidirectional algorithm finds. ICU reads UTF-16: the text is converted with a map from each UTF-16
 // unit back to its byte, so that the runs come back in bytes. Text with no right-to-left character is one run.
-std::vector<DirectionalRun> directionalRuns(std::string_view utf8) {
+std::vector<DirectionalRun> directionalRuns(std::string_view utf8, std::optional<bool> rightToLeftParagraph) {
     std::u16string units;
     std::vector<std::size_t> byteOf;  // per UTF-16 unit, and one for the end
     const auto* bytes = reinterpret_cast<const std::uint8_t*>(utf8.data());
@@ -103,11 +115,12 @@ std::vector<DirectionalRun> directionalRuns(std::string_view utf8) {
         }
     }
     byteOf.push_back(utf8.size());
-    if (!anyRightToLeft) return {{0, utf8.size(), false}};
+    if (!anyRightToLeft && !rightToLeftParagraph.value_or(false)) return {{0, utf8.size(), false}};
     UErrorCode status = U_ZERO_ERROR;
     UBiDi* bidi = ubidi_open();
     ubidi_setPara(bidi, reinterpret_cast<const UChar*>(units.data()), static_cast<int32_t>(units.size()),
-                  UBIDI_DEFAULT_LTR, nullptr, &status);
+                  rightToLeftParagraph ? static_cast<UBiDiLevel>(*rightToLeftParagraph ? 1 : 0) : UBIDI_DEFAULT_LTR,
+                  nullptr, &status);
     const int32_t runCount = U_SUCCESS(status) ? ubidi_countRuns(bidi, &status) : 0;
     std::vector<DirectionalRun> runs;
     for (int32_t i = 0; U_SUCCESS(status) && i < runCount; ++i) {
@@ -123,21 +136,24 @@ std::vector<DirectionalRun> directionalRuns(std::string_view utf8) {
 
 }  // namespace
 
-ShapedText FontLibrary::shape(std::string_view utf8, int pixelSize) {
+ShapedText FontLibrary::shape(std::string_view utf8, int pixelSize, FontWeight weight,
+                              std::optional<bool> rightToLeftParagraph) {
     std::lock_guard lock(mutex_);
     pixelSize = std::clamp(pixelSize, 1, 512);
-    faces_->setPixelSize(pixelSize);
+    Face& face = (*faces_)[weight];
+    face.setPixelSize(pixelSize);
     ShapedText shaped;
     shaped.pixelSize = pixelSize;
+    shaped.weight = weight;
     float pen = 0.0f;
-    for (const DirectionalRun& run : directionalRuns(utf8)) {
+    for (const DirectionalRun& run : directionalRuns(utf8, rightToLeftParagraph)) {
         hb_buffer_t* buffer = hb_buffer_create();
         // The whole text is the context (for joining across a run's ends); clusters are byte offsets into it.
         hb_buffer_add_utf8(buffer, utf8.data(), static_cast<int>(utf8.size()), static_cast<unsigned>(run.begin),
                            static_cast<int>(run.length));
         hb_buffer_set_direction(buffer, run.rightToLeft ? HB_DIRECTION_RTL : HB_DIRECTION_LTR);
         hb_buffer_guess_segment_properties(buffer);
-        hb_shape(faces_->shaper, buffer, nullptr, 0);
+        hb_shape(face.shaper, buffer, nullptr, 0);
         unsigned count = 0;
         const hb_glyph_info_t* infos = hb_buffer_get_glyph_infos(buffer, &count);
         const hb_glyph_position_t* positions = hb_buffer_get_glyph_positions(buffer, &count);
@@ -152,15 +168,15 @@ ShapedText FontLibrary::shape(std::string_view utf8, int pixelSize) {
         hb_buffer_destroy(buffer);
     }
     shaped.width = pen;
-    const FT_Size_Metrics& metrics = faces_->face->size->metrics;
+    const FT_Size_Metrics& metrics = face.face->size->metrics;
     shaped.ascent = static_cast<float>(metrics.ascender) / 64.0f;
     shaped.descent = -static_cast<float>(metrics.descender) / 64.0f;
     return shaped;
 }
 
-std::vector<float> FontLibrary::caretOffsets(std::string_view utf8, int pixelSize,
+std::vector<float> FontLibrary::caretOffsets(std::string_view utf8, int pixelSize, FontWeight weight,
                                             std::span<const std::size_t> offsets) {
-    const ShapedText shaped = shape(utf8, pixelSize);
+    const ShapedText shaped = shape(utf8, pixelSize, weight);
     // Each cluster's extent on the line: [left, right] over its glyphs, the pen before each glyph's advance.
     struct Cluster {
         std::size_t begin = 0;
@@ -202,32 +218,40 @@ std::vector<float> FontLibrary::caretOffsets(std::string_view utf8, int pixelSiz
     return carets;
 }
 
-ShapedText FontLibrary::shapeFitting(std::string_view utf8, int pixelSize, float maxWidth) {
-    ShapedText full = shape(utf8, pixelSize);
+ShapedText FontLibrary::shapeFitting(std::string_view utf8, int pixelSize, FontWeight weight, float maxWidth) {
+    ShapedText full = shape(utf8, pixelSize, weight);
     if (full.width <= maxWidth) return full;
+    return shapeEllipsised(utf8, pixelSize, weight, maxWidth);
+}
+
+ShapedText FontLibrary::shapeEllipsised(std::string_view utf8, int pixelSize, FontWeight weight, float maxWidth,
+                                        std::optional<bool> rightToLeftParagraph) {
     // Cut whole code points (never inside a UTF-8 sequence) until the text and the ellipsis fit.
     std::string text(utf8);
     while (!text.empty()) {
+        while (!text.empty() && text.back() == ' ') text.pop_back();
+        ShapedText cut = shape(text + "\u2026", pixelSize, weight, rightToLeftParagraph);
+        if (cut.width <= maxWidth) return cut;
         // Drop continuation bytes (10xxxxxx), then the lead byte of that code point.
         while (!text.empty() && (static_cast<unsigned char>(text.back()) & 0xC0) == 0x80) text.pop_back();
         if (!text.empty()) text.pop_back();
-        while (!text.empty() && text.back() == ' ') text.pop_back();
-        ShapedText cut = shape(text + "\u2026", pixelSize);
-        if (cut.width <= maxWidth) return cut;
     }
-    ShapedText ellipsis = shape("\u2026", pixelSize);
-    return ellipsis.width <= maxWidth ? ellipsis : ShapedText{{}, 0.0f, full.ascent, full.descent, pixelSize};
+    ShapedText ellipsis = shape("\u2026", pixelSize, weight, rightToLeftParagraph);
+    if (ellipsis.width <= maxWidth) return ellipsis;
+    ShapedText none{{}, 0.0f, ellipsis.ascent, ellipsis.descent, ellipsis.pixelSize, weight};
+    return none;
 }
 
-AtlasGlyph FontLibrary::glyph(std::uint32_t glyphIndex, int pixelSize) {
+AtlasGlyph FontLibrary::glyph(std::uint32_t glyphIndex, int pixelSize, FontWeight weight) {
     std::lock_guard lock(mutex_);
-    const auto key = std::make_pair(glyphIndex, pixelSize);
+    const auto key = std::make_tuple(weight, glyphIndex, pixelSize);
     if (const auto found = glyphs_.find(key); found != glyphs_.end()) return found->second;
 
-    faces_->setPixelSize(pixelSize);
+    Face& face = (*faces_)[weight];
+    face.setPixelSize(pixelSize);
     AtlasGlyph placed;
-    if (FT_Load_Glyph(faces_->face, glyphIndex, FT_LOAD_RENDER | FT_LOAD_TARGET_LIGHT) == 0) {
-        const FT_GlyphSlot slot = faces_->face->glyph;
+    if (FT_Load_Glyph(face.face, glyphIndex, FT_LOAD_RENDER | FT_LOAD_TARGET_LIGHT) == 0) {
+        const FT_GlyphSlot slot = face.face->glyph;
         const FT_Bitmap& bitmap = slot->bitmap;
         const int width = static_cast<int>(bitmap.width), height = static_cast<int>(bitmap.rows);
         if (shelfX_ + width + kGlyphPadding > atlas_.width()) {

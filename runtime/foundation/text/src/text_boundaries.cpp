@@ -70,6 +70,22 @@ std::vector<WordSpan> wordSpans(std::string_view utf8) {
     return words;
 }
 
+std::vector<LineBreak> lineBreaks(std::string_view utf8) {
+    std::vector<LineBreak> breaks;
+    if (utf8.empty()) return breaks;
+    Segmenter segmenter(UBRK_LINE, utf8);
+    if (segmenter.iterator) {
+        UBreakIterator* iterator = segmenter.iterator.get();
+        for (int32_t at = ubrk_next(iterator); at != UBRK_DONE; at = ubrk_next(iterator)) {
+            // The rule status of the segment ending here: UBRK_LINE_HARD after a line separator.
+            const int32_t status = ubrk_getRuleStatus(iterator);
+            breaks.push_back({static_cast<std::size_t>(at), status >= UBRK_LINE_HARD && status < UBRK_LINE_HARD_LIMIT});
+        }
+    }
+    if (breaks.empty() || breaks.back().offset != utf8.size()) breaks.push_back({utf8.size(), false});
+    return breaks;
+}
+
 bool isRightToLeftParagraph(std::string_view utf8) {
     // ubidi_getBaseDirection reads UTF-16; the first strong character is all it needs, so only the text up to it is
     // converted, a code point at a time.

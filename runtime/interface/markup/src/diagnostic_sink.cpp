@@ -5,9 +5,7 @@
 
 namespace glint::markup {
 
-namespace {
-
-Diagnostic placed(Severity severity, Site site, std::string message) {
+Diagnostic placedDiagnostic(Severity severity, Site site, std::string message) {
     Diagnostic d;
     d.severity = severity;
     d.message = std::move(message);
@@ -21,6 +19,8 @@ Diagnostic placed(Severity severity, Site site, std::string message) {
     }
     return d;
 }
+
+namespace {
 
 // Whether `site` lies inside the start tag that begins at `tag` (its attributes, quoted values with '>' included).
 bool withinTag(Site tag, Site site) {
@@ -42,7 +42,7 @@ bool withinTag(Site tag, Site site) {
 }  // namespace
 
 void DiagnosticSink::report(Severity severity, Site site, std::string message, std::vector<DiagnosticNote> notes) {
-    Diagnostic d = placed(severity, site, std::move(message));
+    Diagnostic d = placedDiagnostic(severity, site, std::move(message));
     std::vector<std::size_t> order;
     if (site.file) {
         order = site.file->includeOffsets;
@@ -55,7 +55,7 @@ void DiagnosticSink::report(Severity severity, Site site, std::string message, s
         if (!withinTag(instance->first, site)) notes.push_back({instance->first, "in the <" + instance->second + "> used here"});
     }
     for (DiagnosticNote& note : notes) {
-        entries_.push_back({order, entries_.size(), placed(Severity::Note, note.site, std::move(note.message))});
+        entries_.push_back({order, entries_.size(), placedDiagnostic(Severity::Note, note.site, std::move(note.message))});
     }
 }
 

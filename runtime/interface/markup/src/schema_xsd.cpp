@@ -189,7 +189,10 @@ private:
     }
 
     void writeWidget(WidgetKind kind) {
-        out_ += "  <xs:element name=\"" + std::string(elementName(kind)) + "\">\n    <xs:complexType>\n";
+        // An element with a text property takes its text between its tags too (<label>Hello</label>).
+        const bool mixed = findProperty(kind, "text") != nullptr;
+        out_ += "  <xs:element name=\"" + std::string(elementName(kind)) + "\">\n    <xs:complexType" +
+                (mixed ? " mixed=\"true\"" : "") + ">\n";
         if (makeWidget(kind)->isContainer()) {
             out_ += "      <xs:sequence><xs:any processContents=\"lax\" minOccurs=\"0\" maxOccurs=\"unbounded\"/></xs:sequence>\n";
         } else {

@@ -59,6 +59,43 @@ std::string_view trimmed(std::string_view text) {
     return text.substr(start, text.find_last_not_of(' ') - start + 1);
 }
 
+// Text between an element's tags reads as HTML's does: each run of spaces, tabs and line breaks is one space, and
+// none at either end, so a long caption may be written over several lines.
+std::string collapsedWhitespace(std::string_view text) {
+    std::string out;
+    bool space = false;
+    for (const char c : text) {
+        if (c == ' ' || c == '\t' || c == '\r' || c == '\n') {
+            space = !out.empty();
+            continue;
+        }
+        if (space) out += ' ';
+        space = false;
+        out += c;
+    }
+    return out;
+}
+
+// Where the text an element opens with begins: past its start tag's '>' (one inside a quoted value does not end
+// it) and the blanks after it. Text after a child element is placed at the start of its line.
+Site contentSite(const MarkupNode& element, const MarkupNode& text) {
+    if (!element.site.file || element.children.empty() || &element.children.front() != &text) return text.site;
+    const std::string& source = element.site.file->text.text();
+    char quote = 0;
+    for (std::size_t at = element.site.offset; at < source.size(); ++at) {
+        const char c = source[at];
+        if (quote) {
+            if (c == quote) quote = 0;
+        } else if (c == '"' || c == '\'') {
+            quote = c;
+        } else if (c == '>') {
+            const std::size_t first = source.find_first_not_of(" \t\r\n", at + 1);
+            return {element.site.file, first == std::string::npos ? at + 1 : first};
+        }
+    }
+    return text.site;
+}
+
 }  // namespace
 
 WidgetBuilder::WidgetBuilder(UiTree& tree, DiagnosticSink& sink, const ComponentLibrary& components,
@@ -131,12 +168,14 @@ std::unique_ptr<Widget> WidgetBuilder::buildWidget(const MarkupNode& element, co
         kind.custom ? makeCustomWidget(tree_.behaviour.widgetTypes.find(kind.custom->element)->definition())
                     : makeWidget(kind.kind);
     widget->key = static_cast<WidgetKey>(widgetCount_);  // build() counted this widget: 1, 2, ... in build order
-    checkNoText(element, sink_);
+    tree_.widgetPlaces[widget->key] = placedDiagnostic(Severity::Warning, element.site, {});
     const PropertyReader reader{tree_.behaviour, sink_};
 
+    std::vector<MarkupAttribute> attributes = element.attributes;
+    if (std::optional<MarkupAttribute> content = textContent(element, kind)) attributes.push_back(std::move(*content));
     std::vector<PropertySetting> own;
     std::vector<BindingRequest> bindings;
-    for (const MarkupAttribute& a : element.attributes) {
+    for (const MarkupAttribute& a : attributes) {
         if (const std::optional<std::string_view> event = setActionEvent(a)) {
             readSetAction(a, *widget, *event);
             continue;
@@ -218,6 +257,27 @@ std::unique_ptr<Widget> WidgetBuilder::buildWidget(const MarkupNode& element, co
         behaviour.animations = std::move(animations);
     }
     return widget;
+}
+
+std::optional<MarkupAttribute> WidgetBuilder::textContent(const MarkupNode& element, const WidgetClass& kind) {
+    const auto text = std::find_if(element.children.begin(), element.children.end(),
+                                   [](const MarkupNode& child) { return child.kind == MarkupNode::Kind::Text; });
+    if (text == element.children.end()) return std::nullopt;
+    const Site site = contentSite(element, *text);
+    if (!findProperty(kind, "text")) {
+        sink_.error(site, "text is not allowed between the tags of <" + element.name +
+                              ">: only an element with a text property (<label>, <button>, <text-field>) takes it");
+        return std::nullopt;
+    }
+    if (element.attribute("text")) {
+        sink_.error(site, "<" + element.name + "> has both a text attribute and text between its tags: keep one");
+        return std::nullopt;
+    }
+    std::string joined;
+    for (const MarkupNode& child : element.children) {
+        if (child.kind == MarkupNode::Kind::Text) joined += " " + child.name;
+    }
+    return MarkupAttribute{"text", collapsedWhitespace(joined), site, site};
 }
 
 void WidgetBuilder::readChildren(const MarkupNode& element, Widget& widget, std::vector<StateOverrides>& states,

@@ -13,6 +13,7 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -43,6 +44,9 @@ private:
                                                const ListDeclaration* list);
     std::unique_ptr<Widget> buildInstance(const MarkupNode& instance);
     std::unique_ptr<Widget> buildWidget(const MarkupNode& element, const WidgetClass& kind);
+    // The text between the element's tags as a text attribute, or nothing (after reporting it where the element
+    // has no text property or also has the attribute).
+    std::optional<MarkupAttribute> textContent(const MarkupNode& element, const WidgetClass& kind);
     void readChildren(const MarkupNode& element, Widget& widget, std::vector<StateOverrides>& states,
                       std::vector<const MarkupNode*>& transitions, std::vector<Animation>& animations);
     void checkPages(const MarkupNode& element, const Widget& pages);

@@ -4,6 +4,8 @@
 #include "widgets/pages.h"
 #include "widgets/scrolling.h"
 #include "widgets/text_field.h"
+#include "widgets/text_measurer.h"
+#include "text/text_boundaries.h"
 
 #include <glint/Color.h>
 
@@ -115,10 +117,23 @@ bool scrolledOut(const Widget& child, Rect viewport) {
     return met.width <= 0.0f || met.height <= 0.0f;
 }
 
+// Start and end are the edges a paragraph's direction begins and ends at: in right-to-left text, the right and left.
+Alignment alongDirection(Alignment alignment, bool rightToLeft) {
+    if (!rightToLeft || alignment == Alignment::Center) return alignment;
+    return alignment == Alignment::Start ? Alignment::End : Alignment::Start;
+}
+
 // A label's or caption's text, engraved into or embossed out of `beneath` when it asks for relief and the surface is
-// opaque (glass has no material for letters to be cut into, so they stay flat there).
-TextRun textOf(const Widget& w, Alignment alignment, float opacity, const LitSurface* beneath) {
-    TextRun run{w.frame, w.text, w.fontSize, w.textColor, alignment, opacity};
+// opaque (glass has no material for letters to be cut into, so they stay flat there). Wrapped lines are clipped to
+// the widget's frame: those a fixed height leaves no room for are cut there, not drawn over what lies below.
+TextRun textOf(const Widget& w, float opacity, const LitSurface* beneath) {
+    const ParagraphStyle style = paragraphStyle(w);
+    TextRun run{w.frame, w.text, w.fontSize, w.textColor, alongDirection(w.textAlignment, isRightToLeftParagraph(w.text)),
+                opacity};
+    run.weight = style.weight;
+    run.maxLines = style.maxLines;
+    run.lineHeight = style.lineHeight;
+    if (run.maxLines != 1) run.clip = w.frame;
     if (w.relief != TextRelief::None && w.reliefDepth > 0.0f && beneath && beneath->material.transmission <= 0.0f) {
         run.relief = TextReliefDraw{w.relief, w.reliefDepth, *beneath};
         run.relief->surface.opacity = opacity;  // the letters fade with the label
@@ -170,7 +185,9 @@ void placePage(const Widget& pages, bool leaving, std::vector<DrawCommand>& out,
                     c.cornerRadius *= place.scale;
                     c.lift *= place.scale;
                 }
-                if constexpr (std::is_same_v<Command, FocusRing>) c.cornerRadius *= place.scale;
+                if constexpr (std::is_same_v<Command, FocusRing> || std::is_same_v<Command, FlatFill>) {
+                    c.cornerRadius *= place.scale;
+                }
                 c.opacity *= place.opacity;
                 if (c.clip) c.clip = moved(*c.clip);
             },
@@ -191,12 +208,16 @@ void collect(const UiTree& tree, const Widget& w, float inheritedOpacity, const 
         out.push_back(*surface);
         beneath = &*surface;
     };
+    if (w.background.a > 0.0f) {
+        out.push_back(FlatFill{w.frame, std::min(w.shape.cornerRadius, 0.5f * std::min(w.frame.width, w.frame.height)),
+                               w.background, opacity});
+    }
     if (w.lift > 0.0f && (w.drawsSurface || w.customType)) out.push_back(LiftShadow{w.frame, w.shape.cornerRadius, w.lift, opacity});
     switch (w.kind) {
         case WidgetKind::Toggle: addToggle(w, opacity, out); break;
         case WidgetKind::Slider: addSlider(w, opacity, out); break;
         case WidgetKind::Label:
-            if (!w.text.empty()) out.push_back(textOf(w, Alignment::Start, opacity, beneath));
+            if (!w.text.empty()) out.push_back(textOf(w, opacity, beneath));
             break;
         case WidgetKind::Image:
             // The backplate a material asks for lies behind the picture, and stays when there is none.
@@ -210,7 +231,7 @@ void collect(const UiTree& tree, const Widget& w, float inheritedOpacity, const 
         case WidgetKind::TextField: addTextField(tree, w, opacity, out); break;
         case WidgetKind::Button:
             addSurface();
-            if (!w.text.empty()) out.push_back(textOf(w, Alignment::Center, opacity, beneath));
+            if (!w.text.empty()) out.push_back(textOf(w, opacity, beneath));
             break;
         default:
             if (w.drawsSurface) addSurface();

@@ -9,18 +9,37 @@
 namespace glint {
 namespace {
 
+// Within the widget's min- and max- bounds; a max below the min wins, as the tighter promise.
+float boundedWidth(const Widget& w, float width) { return std::min(std::max(width, w.minWidth), w.maxWidth); }
+float boundedHeight(const Widget& w, float height) { return std::min(std::max(height, w.minHeight), w.maxHeight); }
+MeasuredSize bounded(const Widget& w, MeasuredSize size) { return {boundedWidth(w, size.width), boundedHeight(w, size.height)}; }
+
+bool wrapsText(const Widget& widget) { return widget.kind == WidgetKind::Label && widget.wrap; }
+
+// A wrapping label is as wide as its longest unbroken line where the width allows, else the width given it (its
+// own, or `available` from its parent), and as tall as its lines set at that width.
+MeasuredSize wrappedLabelSize(const Widget& label, float available, const TextMeasurer& text) {
+    const ParagraphStyle style = paragraphStyle(label);
+    const float given = label.width.unit == Length::Unit::Pixels ? label.width.value : available;
+    const float natural = text.measure(label.text, style).width;
+    const float width = boundedWidth(label, std::min(natural, given));
+    return {width, text.measure(label.text, style, width).height};
+}
+
 // What a widget asks for when the markup gives it no size; labels fit their text.
-MeasuredSize intrinsicSize(const Widget& widget, const TextMeasurer& text) {
+MeasuredSize intrinsicSize(const Widget& widget, float available, const TextMeasurer& text) {
     switch (widget.kind) {
         case WidgetKind::Button:
-            return {std::max(160.0f, text.measure(widget.text, widget.fontSize).width + 48.0f), 48.0f};
+            return {std::max(160.0f, text.measure(widget.text, paragraphStyle(widget)).width + 48.0f), 48.0f};
         case WidgetKind::Toggle: return {64.0f, 32.0f};
         case WidgetKind::Slider: return {240.0f, 32.0f};
         case WidgetKind::TextField:
-            return {240.0f, std::ceil(text.measure("", widget.fontSize).height + 2.0f * widget.padding)};
+            return {240.0f, std::ceil(text.measure("", paragraphStyle(widget)).height + 2.0f * widget.padding)};
         case WidgetKind::Model: return {160.0f, 160.0f};
         case WidgetKind::Image: return {128.0f, 128.0f};
-        case WidgetKind::Label: return text.measure(widget.text, widget.fontSize);
+        case WidgetKind::Label:
+            return wrapsText(widget) ? wrappedLabelSize(widget, available, text)
+                                     : text.measure(widget.text, paragraphStyle(widget));
         case WidgetKind::Custom: return {widget.customType->width, widget.customType->height};
         default: return {0.0f, 0.0f};
     }
@@ -49,11 +68,6 @@ float resolve(const Length& length, float parentExtent, float measured) {
 float fixedOrMeasured(const Length& length, float measured) {
     return length.unit == Length::Unit::Pixels ? length.value : measured;
 }
-
-// Within the widget's min- and max- bounds; a max below the min wins, as the tighter promise.
-float boundedWidth(const Widget& w, float width) { return std::min(std::max(width, w.minWidth), w.maxWidth); }
-float boundedHeight(const Widget& w, float height) { return std::min(std::max(height, w.minHeight), w.maxHeight); }
-MeasuredSize bounded(const Widget& w, MeasuredSize size) { return {boundedWidth(w, size.width), boundedHeight(w, size.height)}; }
 
 float alignedOffset(Alignment alignment, float space, float size) {
     switch (alignment) {
@@ -84,14 +98,20 @@ float wrappedDepth(const std::vector<MeasuredSize>& sizes, float width, float sp
 }
 
 // What a container's children ask for together, with its padding. A wrapping row of a fixed width asks for the
-// depth of its lines at that width.
-MeasuredSize measureContent(const Widget& widget, const TextMeasurer& text) {
+// depth of its lines at that width. Its children are measured at the width inside it (its own, or `available`), a
+// grid's at a cell's, which is what wrapping labels break their lines at.
+MeasuredSize measureContent(const Widget& widget, float available, const TextMeasurer& text) {
     MeasuredSize content;
     int visibleChildren = 0;
     std::vector<MeasuredSize> sizes;
+    float inside = std::max(boundedWidth(widget, fixedOrMeasured(widget.width, available)) - 2.0f * widget.padding, 0.0f);
+    if (widget.kind == WidgetKind::Grid) {
+        const float columns = static_cast<float>(std::max(widget.columns, 1));
+        inside = std::max(inside - widget.spacing * (columns - 1.0f), 0.0f) / columns;
+    }
     for (const auto& child : widget.children) {
         if (!child->visible) continue;
-        const MeasuredSize size = measure(*child, text);
+        const MeasuredSize size = measure(*child, text, inside);
         sizes.push_back(size);
         ++visibleChildren;
         if (isColumn(widget)) {
@@ -132,19 +152,27 @@ MeasuredSize measureContent(const Widget& widget, const TextMeasurer& text) {
 
 }  // namespace
 
-MeasuredSize measure(const Widget& widget, const TextMeasurer& text) {
+MeasuredSize measure(const Widget& widget, const TextMeasurer& text, float available) {
     // A list view asks for nothing of its rows: it is as large as its width and height say.
     const bool content = widget.isContainer() && widget.kind != WidgetKind::ListView;
-    const MeasuredSize asked = content ? measureContent(widget, text) : intrinsicSize(widget, text);
+    const MeasuredSize asked = content ? measureContent(widget, available, text) : intrinsicSize(widget, available, text);
     return bounded(widget, {fixedOrMeasured(widget.width, asked.width), fixedOrMeasured(widget.height, asked.height)});
 }
 
 namespace {
 
+// The widget is measured at the width it will get where that does not depend on its content (a percentage or a
+// fill share of the parent's width), so that wrapping text inside it breaks there.
 MeasuredSize resolvedSize(const Widget& widget, float parentWidth, float parentHeight, const TextMeasurer& text) {
-    const MeasuredSize measured = measure(widget, text);
+    const float given = widget.width.unit == Length::Unit::Auto ? parentWidth : resolve(widget.width, parentWidth, 0.0f);
+    const MeasuredSize measured = measure(widget, text, boundedWidth(widget, given));
     return bounded(widget, {resolve(widget.width, parentWidth, measured.width),
                             resolve(widget.height, parentHeight, measured.height)});
+}
+
+// The height a wrapping label asks for at the width a fill share gave it.
+float heightAtWidth(const Widget& widget, float width, float parentHeight, const TextMeasurer& text) {
+    return boundedHeight(widget, resolve(widget.height, parentHeight, measure(widget, text, width).height));
 }
 
 void place(Widget& widget, Rect frame, const TextMeasurer& text);
@@ -186,7 +214,10 @@ void arrangeSlots(const Widget& line, std::vector<LineSlot>& slots, float start,
     const float fillShare = fillCount > 0 ? std::max(extent - used, 0.0f) / static_cast<float>(fillCount) : 0.0f;
     float total = gaps;
     for (LineSlot& slot : slots) {
-        if (mainLength(*slot.child).unit == Length::Unit::Fill) slot.main = mainBounded(*slot.child, fillShare);
+        if (mainLength(*slot.child).unit == Length::Unit::Fill) {
+            slot.main = mainBounded(*slot.child, fillShare);
+            if (!column && wrapsText(*slot.child)) slot.cross = heightAtWidth(*slot.child, slot.main, crossExtent, text);
+        }
         total += slot.main;
     }
     const float spare = std::max(extent - total, 0.0f);
@@ -268,7 +299,7 @@ void arrangeGrid(const Widget& grid, const std::vector<Widget*>& children, Rect 
 // shrank stays within its ends.
 Rect scrolledContent(Widget& view, Rect inner, const TextMeasurer& text) {
     ScrollState& scroll = view.scroll;
-    const MeasuredSize asked = measureContent(view, text);
+    const MeasuredSize asked = measureContent(view, view.frame.width, text);
     const float width = scroll.scrollsX() ? std::max(asked.width - 2.0f * view.padding, inner.width) : inner.width;
     const float height = scroll.scrollsY() ? std::max(asked.height - 2.0f * view.padding, inner.height) : inner.height;
     const auto settle = [](ScrollAxis& axis, float viewport, float extent) {

@@ -33,6 +33,7 @@ constexpr unsigned kAll = kSurfaces | bit(WidgetKind::Label) | bit(WidgetKind::I
 constexpr std::array<std::string_view, 3> kAlignmentNames = {"start", "center", "end"};
 constexpr std::array<std::string_view, 4> kJustificationNames = {"start", "center", "end", "space-between"};
 constexpr unsigned kLines = bit(WidgetKind::Column) | bit(WidgetKind::Row) | bit(WidgetKind::ScrollView);
+constexpr std::array<std::string_view, 2> kFontWeightNames = {"normal", "bold"};
 constexpr std::array<std::string_view, 3> kBevelNames = {"flat", "round", "chamfer"};
 constexpr std::array<std::string_view, 3> kReliefNames = {"none", "engraved", "embossed"};
 constexpr std::array<std::string_view, 3> kDirectionNames = {"vertical", "horizontal", "both"};
@@ -152,6 +153,7 @@ void setText(Widget& w, const PropertyValue& v) {
 }
 
 void setMaxLength(Widget& w, const PropertyValue& v) { w.maxLength = std::floor(std::get<float>(v)); }
+void setMaxLines(Widget& w, const PropertyValue& v) { w.maxLines = std::floor(std::get<float>(v)); }
 
 const std::array kProperties = {
     PropertyDescriptor{"id", PropertyType::Text, kAll, 0, 0, {},
@@ -188,8 +190,8 @@ const std::array kProperties = {
     PropertyDescriptor{"justify", PropertyType::Enum, kLines, 0, 0, kJustificationNames,
                        "main-axis placement of the children when they leave space over",
                        setEnumField<Justification, &Widget::justification>, getEnumField<&Widget::justification>},
-    PropertyDescriptor{"wrap", PropertyType::Boolean, bit(WidgetKind::Row), 0, 0, {},
-                       "children that do not fit the row's width go on to a further line below",
+    PropertyDescriptor{"wrap", PropertyType::Boolean, bit(WidgetKind::Row) | bit(WidgetKind::Label), 0, 0, {},
+                       "a row's children that do not fit its width, or a label's words, go on to further lines below",
                        setField<&Widget::wrap>, getField<&Widget::wrap>},
     PropertyDescriptor{"min-width", PropertyType::Number, kAll, 0, Widget::kUnbounded, {},
                        "the least width the widget resolves to", setField<&Widget::minWidth>,
@@ -249,6 +251,9 @@ const std::array kProperties = {
                        getOverride<&MaterialOverrides::anisotropy, &Material::anisotropy>},
     PropertyDescriptor{"brush-angle", PropertyType::Angle, kAll, 0, 0, {},
                        "the material's brush direction in the screen plane, 0 along x", setBrushAngle, getBrushAngle},
+    PropertyDescriptor{"background", PropertyType::Color, kContainers, 0, 0, {},
+                       "a flat fill behind the children, unlit, with the corner radius; transparent when unset",
+                       setField<&Widget::background>, getField<&Widget::background>},
     PropertyDescriptor{"corner-radius", PropertyType::Number, kSurfaces, 0, 4096, {},
                        "clamped to half the shorter side (a pill)", setShapeField<&Shape::cornerRadius>,
                        getShapeField<&Shape::cornerRadius>},
@@ -265,6 +270,18 @@ const std::array kProperties = {
                        setText, getField<&Widget::text>},
     PropertyDescriptor{"font-size", PropertyType::Number, kTextColours, 4, 512, {}, "the text's size in pixels",
                        setField<&Widget::fontSize>, getField<&Widget::fontSize>},
+    PropertyDescriptor{"font-weight", PropertyType::Enum, kTextColours, 0, 0, kFontWeightNames,
+                       "the bundled face the text is set in: DejaVu Sans or DejaVu Sans Bold",
+                       setEnumField<FontWeight, &Widget::fontWeight>, getEnumField<&Widget::fontWeight>},
+    PropertyDescriptor{"text-align", PropertyType::Enum, kTexts, 0, 0, kAlignmentNames,
+                       "where each line sits across the widget; start and end follow the text's direction",
+                       setEnumField<Alignment, &Widget::textAlignment>, getEnumField<&Widget::textAlignment>},
+    PropertyDescriptor{"max-lines", PropertyType::Number, bit(WidgetKind::Label), 0, 1000, {},
+                       "the most lines of a wrapping label, the last ending in an ellipsis where text is cut; 0 for no limit",
+                       setMaxLines, getField<&Widget::maxLines>},
+    PropertyDescriptor{"line-height", PropertyType::Number, bit(WidgetKind::Label), 0.5f, 4, {},
+                       "a label's distance from baseline to baseline, in the font's own line heights",
+                       setField<&Widget::lineHeight>, getField<&Widget::lineHeight>},
     PropertyDescriptor{"color", PropertyType::Color, kTextColours, 0, 0, {},
                        "the text's colour; unused by relief text, which has the surface's material",
                        setField<&Widget::textColor>, getField<&Widget::textColor>},

@@ -36,14 +36,14 @@ FieldLine lineOf(const TextMeasurer& measurer, const Widget& field) {
         std::vector<std::size_t> shownBoundaries;
         for (std::size_t i = 0; i < line.boundaries.size(); ++i) shownBoundaries.push_back(i * kBullet.size());
         for (std::size_t i = 1; i < line.boundaries.size(); ++i) line.shown += kBullet;
-        line.carets = measurer.caretOffsets(line.shown, field.fontSize, shownBoundaries);
+        line.carets = measurer.caretOffsets(line.shown, paragraphStyle(field), shownBoundaries);
     } else {
         line.shown = field.text;
-        line.carets = measurer.caretOffsets(line.shown, field.fontSize, line.boundaries);
+        line.carets = measurer.caretOffsets(line.shown, paragraphStyle(field), line.boundaries);
     }
-    const MeasuredSize measured = measurer.measure(line.shown, field.fontSize);
+    const MeasuredSize measured = measurer.measure(line.shown, paragraphStyle(field));
     line.width = line.shown.empty() ? 0.0f : measured.width;
-    line.height = measurer.measure("", field.fontSize).height;
+    line.height = measurer.measure("", paragraphStyle(field)).height;
     const float padding = std::min(field.padding, 0.5f * field.frame.width);
     line.inner = {field.frame.x + padding, field.frame.y, field.frame.width - 2.0f * padding, field.frame.height};
     return line;
@@ -200,11 +200,13 @@ void addTextField(const UiTree& tree, const Widget& field, float opacity, std::v
     if (!line.shown.empty()) {
         // As wide as the line and more, so that the renderer never shortens it with an ellipsis: the clip cuts it.
         const Rect box{lineX, field.frame.y, std::max(line.width + field.fontSize, line.inner.width), field.frame.height};
-        out.push_back(TextRun{box, line.shown, field.fontSize, field.textColor, Alignment::Start, opacity, {}, clip});
+        out.push_back(TextRun{box, line.shown, field.fontSize, field.textColor, Alignment::Start, opacity, {}, clip,
+                              field.fontWeight});
     } else if (!field.placeholder.empty()) {
         glm::vec4 dimmed = field.textColor;
         dimmed.a *= kPlaceholderAlpha;
-        out.push_back(TextRun{line.inner, field.placeholder, field.fontSize, dimmed, Alignment::Start, opacity, {}, clip});
+        out.push_back(TextRun{line.inner, field.placeholder, field.fontSize, dimmed, Alignment::Start, opacity, {}, clip,
+                              field.fontWeight});
     }
     if (focused && !field.readOnly && caretShown(tree, field)) {
         const Rect caret{lineX + caretX(line, state.caret) - 0.5f * kCaretWidth, lineY, kCaretWidth, line.height};

@@ -59,12 +59,13 @@ void toFramebufferPixels(std::vector<DrawCommand>& commands, const UiTransform& 
                         c.relief->depth *= s;
                         scaleSurface(c.relief->surface, transform);
                     }
-                } else if constexpr (std::is_same_v<T, FocusRing>) {
+                } else if constexpr (std::is_same_v<T, FocusRing> || std::is_same_v<T, FlatFill>) {
                     c.rect = scaled(c.rect, transform);
                     c.cornerRadius *= s;
                 } else {
                     c.rect = scaled(c.rect, transform);
                 }
+                if (c.clip) c.clip = scaled(*c.clip, transform);  // a scroll view's viewport, a wrapped label's frame
             },
             command);
     }

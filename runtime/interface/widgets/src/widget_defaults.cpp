@@ -9,6 +9,10 @@ std::unique_ptr<Widget> makeWidget(WidgetKind kind) {
     widget->kind = kind;
     switch (kind) {
         case WidgetKind::Button:
+            widget->materialName = "chrome";
+            widget->drawsSurface = true;
+            widget->textAlignment = Alignment::Center;
+            break;
         case WidgetKind::Toggle:
             widget->materialName = "chrome";
             widget->drawsSurface = true;

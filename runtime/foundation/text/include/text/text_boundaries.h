@@ -22,6 +22,16 @@ struct WordSpan {
 };
 std::vector<WordSpan> wordSpans(std::string_view utf8);
 
+// Where a line may end in `utf8` by Unicode's line breaking (UAX #14, ICU): the byte offset after each break
+// opportunity (after the spaces that follow a word), in order, utf8.size() last; `mandatory` after a newline,
+// which ends the line whatever follows.
+struct LineBreak {
+    std::size_t offset = 0;
+    bool mandatory = false;
+    bool operator==(const LineBreak&) const = default;
+};
+std::vector<LineBreak> lineBreaks(std::string_view utf8);
+
 // Whether the line's first strong character is right-to-left (Hebrew, Arabic): the paragraph direction that
 // FontLibrary::shape lays the runs out in.
 bool isRightToLeftParagraph(std::string_view utf8);

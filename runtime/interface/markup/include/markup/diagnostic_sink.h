@@ -22,6 +22,9 @@ struct DiagnosticNote {
     std::string message;
 };
 
+// A diagnostic at `site`: its file, line, column, source line and include chain.
+Diagnostic placedDiagnostic(Severity severity, Site site, std::string message);
+
 class DiagnosticSink {
 public:
     void error(Site site, std::string message, std::vector<DiagnosticNote> notes = {}) {

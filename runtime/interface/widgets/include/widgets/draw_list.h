@@ -48,7 +48,9 @@ struct TextReliefDraw {
 };
 
 struct TextRun {
-    Rect box;               // the label's frame; the text is centred vertically and placed by `alignment`
+    // The label's frame; the lines are centred vertically as a block and each is placed across by `alignment`
+    // (already resolved for the text's direction: Start is the left edge).
+    Rect box;
     std::string text;       // UTF-8
     float fontSize = 16.0f;
     glm::vec4 color{1.0f};  // sRGB with alpha; unused by relief text, which has its surface's material
@@ -57,6 +59,11 @@ struct TextRun {
     // Set when the text is engraved or embossed into an opaque lit surface beneath it; else it is drawn flat.
     std::optional<TextReliefDraw> relief{};
     std::optional<Rect> clip{};  // set inside a scroll view: the command draws only within it
+    FontWeight weight = FontWeight::Bold;
+    // 1: one line, cut with an ellipsis to the box's width; else the lines break to it (text/paragraph.h), at
+    // most this many (0: no limit), and the run is clipped to the box.
+    int maxLines = 1;
+    float lineHeight = 1.0f;  // baseline to baseline, in the font's line heights
     bool operator==(const TextRun&) const = default;
 };
 
@@ -89,7 +96,17 @@ struct FocusRing {
     bool operator==(const FocusRing&) const = default;
 };
 
-using DrawCommand = std::variant<LitSurface, LiftShadow, TextRun, ImageQuad, ModelDraw, FocusRing>;
+// A container's plain `background`: a flat colour over its rounded frame, unlit, in linear light as text is.
+struct FlatFill {
+    Rect rect;
+    float cornerRadius = 0.0f;
+    glm::vec4 color{0.0f};  // sRGB with alpha
+    float opacity = 1.0f;
+    std::optional<Rect> clip{};  // set inside a scroll view: the command draws only within it
+    bool operator==(const FlatFill&) const = default;
+};
+
+using DrawCommand = std::variant<LitSurface, LiftShadow, TextRun, ImageQuad, ModelDraw, FocusRing, FlatFill>;
 
 // The overlap of two rectangles; zero-sized where they do not meet.
 Rect intersection(Rect a, Rect b);

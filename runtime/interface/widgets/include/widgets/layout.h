@@ -5,8 +5,9 @@
 
 namespace glint {
 
-// The size a widget asks for when its width or height is Auto; `text` measures labels' and buttons' text.
-MeasuredSize measure(const Widget& widget, const TextMeasurer& text);
+// The size a widget asks for when its width or height is Auto; `text` measures labels' and buttons' text, and
+// `available` is the width its parent gives it, at which a wrapping label inside it breaks its lines.
+MeasuredSize measure(const Widget& widget, const TextMeasurer& text, float available = TextMeasurer::kUnboundedWidth);
 
 // Places `widget` and its descendants inside `available` (the widget's slot in its parent).
 void layout(Widget& widget, Rect available, const TextMeasurer& text);

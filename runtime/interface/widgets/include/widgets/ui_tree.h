@@ -3,6 +3,7 @@
 // part of the runtime is handed the parts it uses (EventContext, StateContext, AnimationContext, BindingContext,
 // a TextMeasurer), which the tree gives (ui_tree.cpp).
 #include <glint/Clipboard.h>
+#include <glint/Diagnostic.h>
 #include <glint/Ui.h>
 
 #include "widgets/input.h"
@@ -15,6 +16,7 @@
 
 #include <glm/vec3.hpp>
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -33,6 +35,9 @@ struct UiTree {
     // Distance of the eye from the screen in UI pixels; 0 picks 2.5 times the larger side of the UI.
     float viewerDistance = 0.0f;
     Widget root;  // a Stack covering the whole UI
+    // Where each widget's element is written, as a diagnostic there names it (its message empty): what a warning
+    // about the laid-out widget (overflow.h) points at. A <repeat>'s rows have none.
+    std::map<WidgetKey, Diagnostic> widgetPlaces;
     WidgetIndex widgets;    // every widget under root by its key, once the tree is built
     UiBehaviour behaviour;  // materials, data, bindings, handlers, states and transitions
     InputState input;       // hover, press, focus and drag (runtime/interface/widgets/include/widgets/input.h)

@@ -3,6 +3,7 @@
 #include "widgets/material.h"
 #include "widgets/scroll_motion.h"
 #include "widgets/text_editing.h"
+#include "text/font_weight.h"
 
 #include <glint/WidgetType.h>
 
@@ -117,7 +118,9 @@ struct Widget {
     float spacing = 0.0f;
     Alignment alignment = Alignment::Start;  // cross-axis alignment of a container's children
     Justification justification = Justification::Start;  // main-axis placement in a row or column
-    bool wrap = false;  // a row's children flow onto further lines instead of running past its width
+    // A row's children flow onto further lines instead of running past its width; a label's text breaks onto
+    // further lines at word boundaries instead of ending in an ellipsis.
+    bool wrap = false;
     // Bounds on the size the width and height resolve to (a fill share, a percentage, the content), in pixels.
     static constexpr float kUnbounded = 16384.0f;
     float minWidth = 0.0f, maxWidth = kUnbounded, minHeight = 0.0f, maxHeight = kUnbounded;
@@ -134,11 +137,18 @@ struct Widget {
     Material material;
     MaterialOverrides materialOverrides;  // the widget's own roughness, frost, ...: over `material`
     std::optional<glm::vec3> tint;  // linear; applied last, when the surface is drawn
+    glm::vec4 background{0.0f};     // a container's flat fill behind its children (sRGB; alpha 0: none)
     Shape shape;
 
     // Content.
     std::string text;                    // a label's text, a button's caption, a text field's content
     float fontSize = 16.0f;              // pixels
+    FontWeight fontWeight = FontWeight::Bold;  // the bundled face the text is set in
+    // Where each line sits across the widget: start and end follow the text's direction (start is the right
+    // edge in a right-to-left paragraph); a button's caption is centred unless it says otherwise.
+    Alignment textAlignment = Alignment::Start;
+    float maxLines = 0.0f;               // the most lines of a wrapping label; 0 for as many as its text needs
+    float lineHeight = 1.0f;             // a label's baseline to baseline, in the font's own line heights
     glm::vec4 textColor{1.0f};           // sRGB with alpha
     TextRelief relief = TextRelief::None;
     float reliefDepth = 2.0f;            // pixels the letters go into (or stand out of) the surface

@@ -1,3 +1,0 @@
-<ui>
-  <button>Play</button>
-</ui>

@@ -1,0 +1,3 @@
+<ui>
+  <toggle>On</toggle>
+</ui>
