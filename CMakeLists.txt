@@ -29,6 +29,8 @@ add_subdirectory(shaders)
 add_subdirectory(runtime)
 add_subdirectory(tools)
 include(cmake/GlintInstall.cmake)
+include(cmake/GlintPlugin.cmake)
+add_subdirectory(samples/plugins/meters)
 
 if(GLINT_BUILD_TESTS)
   enable_testing()

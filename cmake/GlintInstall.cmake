@@ -6,7 +6,7 @@ include(CMakePackageConfigHelpers)
 
 # In dependency order, most dependent first, as a static link line needs them (glint.pc).
 set(GLINT_MODULE_LIBRARIES
-  glint_snapshot glint_render glint_backends glint_markup glint_widgets glint_scene glint_capture glint_source glint_camera
+  glint_snapshot glint_render glint_backends glint_markup glint_plugins glint_widgets glint_scene glint_capture glint_source glint_camera
   glint_lighting glint_io glint_text glint_shaders glint_version)
 set(GLINT_INTERFACE_LIBRARIES glint_gl glint_warnings)
 
@@ -54,7 +54,15 @@ target_include_directories(glint_shared INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 add_library(Glint::glint_shared ALIAS glint_shared)
 
-install(TARGETS ${GLINT_MODULE_LIBRARIES} ${GLINT_INTERFACE_LIBRARIES} glint_package glint_shared
+# Glint's public headers alone, for plugins (glint_add_plugin, cmake/GlintPlugin.cmake), which link no Glint library.
+add_library(glint_headers INTERFACE)
+target_include_directories(glint_headers INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(glint_headers INTERFACE glm::glm)
+set_target_properties(glint_headers PROPERTIES EXPORT_NAME headers)
+add_library(Glint::headers ALIAS glint_headers)
+
+install(TARGETS ${GLINT_MODULE_LIBRARIES} ${GLINT_INTERFACE_LIBRARIES} glint_package glint_shared glint_headers
   EXPORT GlintTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
@@ -70,7 +78,8 @@ configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/GlintConfig.cmake.in
   PATH_VARS CMAKE_INSTALL_DATADIR CMAKE_INSTALL_BINDIR)
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/GlintConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/GlintConfig.cmake ${PROJECT_BINARY_DIR}/GlintConfigVersion.cmake
-  ${PROJECT_SOURCE_DIR}/cmake/GlintSnapshotTests.cmake DESTINATION ${GLINT_CMAKE_DIR})
+  ${PROJECT_SOURCE_DIR}/cmake/GlintSnapshotTests.cmake ${PROJECT_SOURCE_DIR}/cmake/GlintPlugin.cmake
+  DESTINATION ${GLINT_CMAKE_DIR})
 
 # glint.pc: the same libraries for builds that use pkg-config. Static libraries, so the dependencies are public.
 # glint-shared.pc requires GLM only (see libglint.so above).
@@ -86,5 +95,6 @@ file(RELATIVE_PATH GLINT_PC_PREFIX_FROM_PCDIR "/${CMAKE_INSTALL_LIBDIR}/pkgconfi
 string(REGEX REPLACE "/$" "" GLINT_PC_PREFIX_FROM_PCDIR "${GLINT_PC_PREFIX_FROM_PCDIR}")
 configure_file(${PROJECT_SOURCE_DIR}/cmake/glint.pc.in ${PROJECT_BINARY_DIR}/glint.pc @ONLY)
 configure_file(${PROJECT_SOURCE_DIR}/cmake/glint-shared.pc.in ${PROJECT_BINARY_DIR}/glint-shared.pc @ONLY)
-install(FILES ${PROJECT_BINARY_DIR}/glint.pc ${PROJECT_BINARY_DIR}/glint-shared.pc
+configure_file(${PROJECT_SOURCE_DIR}/cmake/glint-plugin.pc.in ${PROJECT_BINARY_DIR}/glint-plugin.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/glint.pc ${PROJECT_BINARY_DIR}/glint-shared.pc ${PROJECT_BINARY_DIR}/glint-plugin.pc
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -18,6 +18,7 @@ add_subdirectory(fuzz)
 add_subdirectory(camera)
 add_subdirectory(capture)
 add_subdirectory(embed)
+add_subdirectory(plugins)
 add_subdirectory(soak)
 
 glint_add_test(markup_tests
@@ -46,15 +47,20 @@ glint_add_test(render_tests
     render/ui_scale_render_test.cpp render/image_cache_test.cpp render/material_properties_render_test.cpp
   LIBS glint_render glint_backends glint_markup glint_io glint_snapshot LABELS render)
 glint_add_test(snapshot_tests SOURCES snapshots/snapshot_test.cpp LIBS glint_snapshot glint_io LABELS snapshot)
+# samples/embed/player.xml imports the meters plugin, which the suite gives each case as glint test --plugin does.
+set_target_properties(snapshot_tests PROPERTIES ENABLE_EXPORTS ON)
+target_compile_definitions(snapshot_tests PRIVATE GLINT_METERS_PLUGIN="$<TARGET_FILE:meters>")
+add_dependencies(snapshot_tests meters)
 glint_add_test(source_tests SOURCES source/source_spec_test.cpp LIBS glint_source LABELS source)
 glint_add_test(scene_tests SOURCES scene/orientation_test.cpp scene/camera_frames_test.cpp scene/lighting_builder_test.cpp
   LIBS glint_scene glint_capture glint_camera LABELS scene)
 glint_add_test(cli_tests SOURCES cli/cli_test.cpp cli/bake_test.cpp cli/snap_orientation_test.cpp cli/snap_inspector_test.cpp
   cli/snap_scroll_test.cpp cli/snap_text_test.cpp cli/snap_animation_test.cpp cli/command_line_test.cpp
-  cli/test_command_test.cpp
+  cli/test_command_test.cpp cli/plugin_options_test.cpp
   LIBS glint_io glint_scene LABELS cli)
-target_compile_definitions(cli_tests PRIVATE GLINT_CLI_PATH="$<TARGET_FILE:glint>")
-add_dependencies(cli_tests glint)
+target_compile_definitions(cli_tests PRIVATE GLINT_CLI_PATH="$<TARGET_FILE:glint>" GLINT_METERS_PLUGIN="$<TARGET_FILE:meters>"
+  GLINT_XMLLINT="${XMLLINT}")
+add_dependencies(cli_tests glint meters)
 # glint_add_snapshot_tests(CASES FILE) (cmake/GlintSnapshotTests.cmake) used by a project of its own.
 add_test(NAME cli_add_snapshot_tests
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/add-snapshot-tests

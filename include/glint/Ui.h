@@ -7,6 +7,7 @@
 #include <glint/Export.h>
 #include <glint/Input.h>
 #include <glint/ListModel.h>
+#include <glint/Plugin.h>
 #include <glint/RenderBackend.h>
 #include <glint/Result.h>
 #include <glint/WidgetType.h>
@@ -109,11 +110,13 @@ struct UiLoadResult {
 
 class GLINT_API Ui {
 public:
-    // `widgetTypes` are the custom elements the markup may use (include/glint/WidgetType.h); reload() keeps them.
-    static UiLoadResult loadFile(const std::string& path, const WidgetRegistry& widgetTypes = {});
+    // `widgetTypes` are the custom elements the markup may use (include/glint/WidgetType.h); `plugins` says which
+    // <import plugin> elements may load their library (include/glint/Plugin.h). reload() keeps both.
+    static UiLoadResult loadFile(const std::string& path, const WidgetRegistry& widgetTypes = {},
+                                 const PluginImports& plugins = {});
     // `fileName` names the text in diagnostics and resolves relative paths.
     static UiLoadResult loadString(std::string_view markup, const std::string& fileName,
-                                   const WidgetRegistry& widgetTypes = {});
+                                   const WidgetRegistry& widgetTypes = {}, const PluginImports& plugins = {});
 
     // Reads the UI's file again, for live editing. When it compiles, the new tree replaces the old one and takes
     // over the data model (values and observers) and the registered handlers; when it does not, the current tree
@@ -124,6 +127,10 @@ public:
     // it looked for (an include that was missing, say), so that watching these for changes and calling reload()
     // on one follows every edit a user makes.
     const std::vector<std::string>& sourceFiles() const;
+
+    // The plugins the markup imported, in the order of their imports: what previews take sample data and handlers
+    // from.
+    const std::vector<Plugin>& plugins() const;
 
     // Advances transitions by `seconds` of the frame clock.
     void update(double seconds);

@@ -17,6 +17,8 @@ if(GLINT_EMBED_SHARED)
   target_link_libraries(glint_embed PRIVATE Glint::glint_shared)
 else()
   target_link_libraries(glint_embed PRIVATE Glint::glint)
+  # The plugins player.xml imports (samples/plugins/meters) call Glint's functions in the program that loads them.
+  set_target_properties(glint_embed PROPERTIES ENABLE_EXPORTS ON)
 endif()
 target_link_libraries(glint_embed PRIVATE PkgConfig::SAMPLE_GLFW)
 target_compile_options(glint_embed PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)

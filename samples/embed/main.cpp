@@ -2,14 +2,13 @@
 //   glint_embed UI.xml                     a GLFW window with an OpenGL ES 3.0 context, mouse forwarded to the UI
 //   glint_embed UI.xml --headless OUT.png  one frame into an offscreen framebuffer, written as a PNG
 // The UI is expected to declare the number player.volume and name on-click="play" (samples/embed/player.xml and
-// samples/showcase do); it may use <level-meter>, a widget type this application registers.
+// samples/showcase do); it may import the meters plugin (samples/plugins/meters) for <level-meter>.
 #include <glint/ExternalContextBackend.h>
 #include <glint/ImageFile.h>
 #include <glint/Lighting.h>
 #include <glint/Renderer.h>
 #include <glint/Ui.h>
 #include <glint/Version.h>
-#include <glint/WidgetType.h>
 
 #define GLFW_INCLUDE_ES3
 #include <GLFW/glfw3.h>
@@ -34,45 +33,11 @@ int fail(const std::string& message) {
     return 1;
 }
 
-// <level-meter value segments accent>: a row of lit pads, the first value * segments of them glowing in `accent`.
-// The pads are drawn with the widget's own material (chrome unless markup says) and the shared environment.
-// Dragging along it sets its value, like a slider's; bound two-way, the drag sets the volume.
-glint::Result<glint::WidgetType> levelMeterType() {
-    return glint::WidgetType::Builder("level-meter")
-        .number("value", 0.0, 0.0, 1.0)
-        .number("segments", 10, 1, 64)
-        .color("accent", {0.3f, 0.9f, 0.4f, 1.0f})
-        .drag("value", glint::DragAxis::Horizontal)
-        .size(240, 32)
-        .draw([](const glint::WidgetInstance& meter, glint::WidgetCanvas& canvas) {
-            const glint::UiRect frame = meter.frame();
-            const int segments = static_cast<int>(meter.number("segments"));
-            const int lit = static_cast<int>(meter.number("value") * segments + 0.5);
-            const float pitch = frame.width / static_cast<float>(segments);
-            const glm::vec4 accent = meter.color("accent");
-            for (int i = 0; i < segments; ++i) {
-                glint::SurfaceDraw pad;
-                pad.rect = {frame.x + pitch * static_cast<float>(i) + 2.0f, frame.y, pitch - 4.0f, frame.height};
-                pad.cornerRadius = 5.0f;
-                pad.bevelWidth = 4.0f;
-                if (i < lit) {
-                    pad.material = "plastic";
-                    pad.tint = accent;
-                    pad.emission = glm::vec3(accent) * 0.25f;  // a faint glow of the same colour
-                }
-                canvas.surface(pad);
-            }
-        })
-        .build();
-}
-
-// Loads the UI and wires the application's side of it: a widget type, a handler and a data value.
+// Loads the UI and wires the application's side of it: a handler and a data value. The <level-meter> comes from the
+// meters plugin the markup imports, found beside the UI file, in GLINT_PLUGIN_PATH or in Glint's lib/glint/plugins;
+// the plugin's preview sample data is for glint's commands, not for an application.
 int loadUi(App& app, const char* path) {
-    glint::Result<glint::WidgetType> meter = levelMeterType();
-    if (!meter) return fail(meter.error());
-    glint::WidgetRegistry widgets;
-    if (glint::Result<bool> added = widgets.add(meter.value()); !added) return fail(added.error());
-    glint::UiLoadResult loaded = glint::Ui::loadFile(path, widgets);
+    glint::UiLoadResult loaded = glint::Ui::loadFile(path);
     for (const glint::Diagnostic& diagnostic : loaded.diagnostics) {
         std::fputs(glint::formatDiagnostic(diagnostic).c_str(), stderr);
     }

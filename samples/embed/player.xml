@@ -1,8 +1,10 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- The embedding sample's UI: a play button and a volume slider bound to player.volume, and <level-meter>, a
-     widget type the application registers from C++ (samples/embed/main.cpp), bound to the same value: dragging
-     along the meter sets the volume as the slider does. -->
+     widget type of the meters plugin (samples/plugins/meters), bound to the same value: dragging along the meter
+     sets the volume as the slider does. The plugin is found beside this file, in GLINT_PLUGIN_PATH or in the
+     install's lib/glint/plugins; glint snap and lint also take it with plugin PATH. -->
 <ui width="480" height="200" background="#101318">
+  <import plugin="meters"/>
   <lighting source="default"/>
   <data><value name="player.volume" type="number" default="0.5"/></data>
   <style selector="level-meter" segments="12" accent="#ffb347"/>

@@ -1,7 +1,8 @@
-# Installs the build into a fresh prefix, builds samples/embed against the installed package only, runs it
-# headless and checks the frame; then moves the prefix out of the build tree and checks that the installed programs
-# find their library and assets there, never in the source tree. Arguments: BINARY_DIR, SOURCE_DIR, WORK_DIR,
-# IMAGE_CHECK.
+# Installs the build into a fresh prefix, builds the meters plugin (with glint_add_plugin, and with pkg-config's
+# flags) and samples/embed against the installed package only, runs the sample headless and checks the frame; then
+# moves the prefix out of the build tree and checks that the installed programs find their library, assets and
+# plugins there, never in the source tree, and that glint lint, snap and test take a UI that imports the plugin.
+# Arguments: BINARY_DIR, SOURCE_DIR, WORK_DIR, IMAGE_CHECK.
 cmake_minimum_required(VERSION 3.25)  # the policies of today: if() takes a quoted "shared" as text, not a variable
 function(run_step description)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE output ERROR_VARIABLE errors)
@@ -16,7 +17,8 @@ file(REMOVE_RECURSE "${prefix}")
 run_step("install" "${CMAKE_COMMAND}" --install "${BINARY_DIR}" --prefix "${prefix}")
 foreach(installed include/glint/Ui.h include/glint/ExternalContextBackend.h bin/glint share/glint/fonts
                   share/glint/probes share/glint/models lib/cmake/Glint/GlintConfig.cmake lib/pkgconfig/glint.pc
-                  lib/pkgconfig/glint-shared.pc lib/libglint.so)
+                  lib/pkgconfig/glint-shared.pc lib/pkgconfig/glint-plugin.pc lib/libglint.so
+                  lib/cmake/Glint/GlintSnapshotTests.cmake lib/cmake/Glint/GlintPlugin.cmake)
   if(NOT EXISTS "${prefix}/${installed}")
     message(FATAL_ERROR "the install put no ${installed} under ${prefix}")
   endif()
@@ -68,6 +70,27 @@ if(shared_includes OR shared_pc MATCHES "Requires.private")
           "glint-shared.pc gives include paths beyond Glint's and GLM's (${shared_includes}):\n${shared_pc}")
 endif()
 
+# The meters plugin out of tree, by glint_add_plugin, installed into the prefix's lib/glint/plugins; and by hand
+# with pkg-config's flags alone.
+set(meters "${WORK_DIR}/meters")
+file(REMOVE_RECURSE "${meters}")
+run_step("configure the meters plugin" "${CMAKE_COMMAND}" -S "${SOURCE_DIR}/samples/plugins/meters" -B "${meters}"
+         -DCMAKE_BUILD_TYPE=Release "-DCMAKE_PREFIX_PATH=${prefix}")
+run_step("build the meters plugin" "${CMAKE_COMMAND}" --build "${meters}" -j2)
+run_step("install the meters plugin into Glint's prefix" "${CMAKE_COMMAND}" --install "${meters}" --prefix "${prefix}")
+if(NOT EXISTS "${prefix}/lib/glint/plugins/meters.so")
+  message(FATAL_ERROR "the meters plugin did not install into ${prefix}/lib/glint/plugins")
+endif()
+execute_process(COMMAND "${CMAKE_COMMAND}" -E env "PKG_CONFIG_PATH=${prefix}/lib/pkgconfig"
+                pkg-config --cflags --libs glint-plugin OUTPUT_VARIABLE plugin_flags RESULT_VARIABLE status)
+separate_arguments(plugin_flags UNIX_COMMAND "${plugin_flags}")
+file(MAKE_DIRECTORY "${WORK_DIR}/meters-pkg-config")
+set(pkg_config_meters "${WORK_DIR}/meters-pkg-config/meters.so")
+run_step("build the meters plugin with pkg-config's flags" c++ -std=c++20 "${SOURCE_DIR}/samples/plugins/meters/meters.cpp"
+         ${plugin_flags} -o "${pkg_config_meters}")
+run_step("lint the sample's UI with the pkg-config plugin" "${prefix}/bin/glint" lint
+         "${SOURCE_DIR}/samples/embed/player.xml" --plugin "${pkg_config_meters}")
+
 # The sample twice, against the static modules and against libglint.so. Only the prefix is searched, so it
 # cannot reach the build tree.
 foreach(link static shared)
@@ -94,7 +117,9 @@ foreach(link static shared)
 
   set(image "${WORK_DIR}/embed-${link}.png")
   file(REMOVE "${image}")
+  # Built outside the prefix, the sample finds the plugin through GLINT_PLUGIN_PATH.
   run_step("run the sample headless (${link})" "${CMAKE_COMMAND}" -E env "GLINT_ASSET_DIR=${prefix}/share/glint"
+           "GLINT_PLUGIN_PATH=${prefix}/lib/glint/plugins"
            "${sample}/glint_embed" "${SOURCE_DIR}/samples/embed/player.xml" --headless "${image}")
   run_step("check the frame (${link})" "${IMAGE_CHECK}" "${image}" 480 200)
 endforeach()
@@ -152,6 +177,18 @@ run_step("check the moved glint's frame" "${IMAGE_CHECK}" "${moved}/snap.png" 32
 run_step("run the installed shared sample from the moved prefix" ${no_asset_dir} "${moved}/bin/glint_embed"
          "${moved}/player.xml" --headless "${moved}/embed.png")
 run_step("check the installed shared sample's frame" "${IMAGE_CHECK}" "${moved}/embed.png" 480 200)
+
+# The moved glint finds the installed plugin in its own lib/glint/plugins: lint, snap and test take the UI that
+# imports it, the test through a cases file beside it (its golden made by --update, then compared).
+run_step("lint the UI importing the installed plugin" ${no_asset_dir} "${moved}/bin/glint" lint "${moved}/player.xml")
+run_step("snap the UI importing the installed plugin" ${no_asset_dir} "${moved}/bin/glint" snap "${moved}/player.xml"
+         -o "${moved}/player.png")
+run_step("check the plugin UI's frame" "${IMAGE_CHECK}" "${moved}/player.png" 480 200)
+file(WRITE "${moved}/cases.txt" "player | player.xml | default | 0,0,0 | -\n")
+run_step("make the plugin case's golden" ${no_asset_dir} "${moved}/bin/glint" test "${moved}/cases.txt" --update
+         --output "${moved}/report")
+expect_output("glint test on the plugin case" "1 passed, 0 failed"
+              ${no_asset_dir} "${moved}/bin/glint" test "${moved}/cases.txt" --output "${moved}/report")
 
 # Without the installed font both fail and say where they looked; the source tree, which holds it, is not a place
 # an installed copy looks.

@@ -58,6 +58,36 @@ inline const glint::WidgetRegistry& fuzzWidgetTypes() {
     return types;
 }
 
+// <import plugin> is answered from this table, never by loading a library: a plugin with a widget type,
+// materials and sample data, one whose type clashes with it, one whose materials are malformed and one whose
+// registration fails; any other name is not found.
+inline glint::Result<glint::Plugin> importFuzzPlugin(const std::string& named, const std::string&) {
+    const auto meter = [](std::string element) {
+        return glint::WidgetType::Builder(std::move(element))
+            .number("value", 0.0, 0.0, 1.0)
+            .number("segments", 10, 1, 64)
+            .drag("value", glint::DragAxis::Horizontal)
+            .draw([](const glint::WidgetInstance&, glint::WidgetCanvas&) {})
+            .build();
+    };
+    if (named == "meters" || named == "gauges") {
+        return glint::Plugin::define(named, [&](glint::PluginRegistrar& registrar) {
+            registrar.widgetType(meter("level-meter"));
+            registrar.materials(R"(<material name="meter-pad" extends="plastic" roughness="0.3"/>)");
+            registrar.sampleData("player.volume", "0.6");
+        });
+    }
+    if (named == "broken") {
+        return glint::Plugin::define(named, [](glint::PluginRegistrar& registrar) {
+            registrar.materials(R"(<material name="pad" roughness="2"/><material)");
+        });
+    }
+    if (named == "builtin") {
+        return glint::Plugin::define(named, [&](glint::PluginRegistrar& registrar) { registrar.widgetType(meter("slider")); });
+    }
+    return glint::Error{"plugin '" + named + "' not found (the fuzzer loads no library)"};
+}
+
 // A text input sequence the input itself writes: the placeholder typed, then each of its bytes read as a key with
 // modifiers (so a seed's placeholder is a script of edits: word jumps, selections, cuts, pastes, max-length cuts),
 // a press and a drag where its bytes say, the text typed again, and the frame's draw list.
@@ -105,12 +135,13 @@ inline void fuzzMarkupOnce(const std::string& text) {
     // As `glint lint` reads it: a <ui-fragment> checked alone.
     std::vector<glint::Diagnostic> linted;
     const bool lintedTree = glint::markup::compileUi("fuzz.xml", text, readFuzzFile, fuzzWidgetTypes(), linted,
-                                                     glint::markup::Fragments::CheckAlone) != nullptr;
+                                                     glint::markup::Fragments::CheckAlone, importFuzzPlugin) != nullptr;
     check(lintedTree != glint::hasErrors(linted), "a linted tree exactly when there is no error");
     checkDiagnostics(linted);
 
     std::vector<glint::Diagnostic> diagnostics;
-    std::unique_ptr<glint::UiTree> tree = glint::markup::compileUi("fuzz.xml", text, readFuzzFile, fuzzWidgetTypes(), diagnostics);
+    std::unique_ptr<glint::UiTree> tree = glint::markup::compileUi(
+        "fuzz.xml", text, readFuzzFile, fuzzWidgetTypes(), diagnostics, glint::markup::Fragments::Refuse, importFuzzPlugin);
     check(!tree == glint::hasErrors(diagnostics), "a tree exactly when there is no error");
     checkDiagnostics(diagnostics);
     if (tree) {

@@ -29,9 +29,22 @@ const std::string& casesPath() {
     return path;
 }
 
+// The plugins the cases import (the meters of samples/plugins/meters), loaded once and given to every case as
+// `glint test --plugin` gives them.
+const PluginImports& suitePlugins() {
+    static const PluginImports plugins = [] {
+        PluginImports loaded;
+        if (Result<Plugin> meters = Plugin::load(GLINT_METERS_PLUGIN)) loaded.loaded.push_back(meters.value());
+        return loaded;
+    }();
+    return plugins;
+}
+
 std::vector<SnapshotCase> readCases() {
     Result<std::vector<SnapshotCase>> cases = readSnapshotCases(casesPath());
-    return cases ? std::move(cases).value() : std::vector<SnapshotCase>();
+    if (!cases) return {};
+    for (SnapshotCase& snapshotCase : cases.value()) snapshotCase.request.plugins = suitePlugins();
+    return std::move(cases).value();
 }
 
 // Every case checked so far, for the report written after the suite.
@@ -60,6 +73,11 @@ public:
     }
 };
 const ::testing::Environment* const kReport = ::testing::AddGlobalTestEnvironment(new SnapshotReport);
+
+TEST(SnapshotCases, TheMetersPluginLoads) {
+    const Result<Plugin> meters = Plugin::load(GLINT_METERS_PLUGIN);
+    EXPECT_TRUE(meters) << meters.error();
+}
 
 TEST(SnapshotCases, FileReads) {
     Result<std::vector<SnapshotCase>> cases = readSnapshotCases(casesPath());

@@ -2,6 +2,7 @@
 // bench/render_bench measures the samples.
 #include "command_line.h"
 #include "commands.h"
+#include "plugin_options.h"
 #include "snapshot/snapshot.h"
 
 #include <algorithm>
@@ -23,17 +24,22 @@ double percentile(const std::vector<double>& sorted, double fraction) {
     return sorted[std::min(rank, sorted.size() - 1)];
 }
 
+const std::string kBenchUsage =
+    "usage: glint bench UI.xml [options]\n"
+    "  render frames headless and print their times\n"
+    "  --size WxH         the window in UI units (default: the size <ui> declares)\n"
+    "  --scale RATIO      the device pixel ratio, 0.25..8\n"
+    "  --env SOURCE       the environment instead of the <lighting> source\n"
+    "  --frames N         how many frames to time, 1..100000 (default 60)\n"
+    "  --data PATH=VALUE  set declared data, typed as declared, before the actions (repeatable)\n"
+    "  --action A         what a user did before the frames, as glint snap takes it (repeatable)\n" +
+    std::string(kPluginUsage);
+
 const CommandSyntax kBench{
     .name = "bench",
-    .usage = "usage: glint bench UI.xml [options]\n"
-             "  render frames headless and print their times\n"
-             "  --size WxH         the window in UI units (default: the size <ui> declares)\n"
-             "  --scale RATIO      the device pixel ratio, 0.25..8\n"
-             "  --env SOURCE       the environment instead of the <lighting> source\n"
-             "  --frames N         how many frames to time, 1..100000 (default 60)\n"
-             "  --data PATH=VALUE  set declared data, typed as declared, before the actions (repeatable)\n"
-             "  --action A         what a user did before the frames, as glint snap takes it (repeatable)\n",
-    .valued = {"--size", "--scale", "--env", "--frames", "--data", "--action"},
+    .usage = kBenchUsage,
+    .valued = withPluginOptions({"--size", "--scale", "--env", "--frames", "--data", "--action"}, kPluginValued),
+    .flags = withPluginOptions({}, kPluginFlags),
     .positionals = {"UI.xml"},
 };
 
@@ -45,7 +51,13 @@ int benchCommand(const std::vector<std::string>& arguments) {
     const ParsedArguments& args = *line.arguments;
     Result<SnapshotRequest> read = sceneRequest(args);
     if (!read) return usageMistake(kBench, read.error());
-    const SnapshotRequest& request = read.value();
+    SnapshotRequest& request = read.value();
+    Result<PluginImports> plugins = readPluginOptions("bench", args);
+    if (!plugins) {
+        std::fprintf(stderr, "glint bench: %s\n", plugins.error().c_str());
+        return 1;
+    }
+    request.plugins = std::move(plugins).value();
     int frames = 60;
     if (const auto count = args.option("--frames")) {
         const Result<int> counted = parseCount("--frames", *count, 1, 100000);

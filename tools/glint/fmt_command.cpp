@@ -6,6 +6,7 @@
 
 #include "command_line.h"
 #include "commands.h"
+#include "plugin_options.h"
 
 #include <cstdio>
 #include <fstream>
@@ -13,14 +14,18 @@
 namespace glint::cli {
 namespace {
 
+const std::string kFmtUsage =
+    "usage: glint fmt [--write | --check] UI.xml...\n"
+    "  print each UI file in canonical form\n"
+    "  --write  rewrite the files in place instead\n"
+    "  --check  print nothing; fail when a file is not canonical\n" +
+    std::string(kPluginUsage);
+
 const CommandSyntax kFmt{
     .name = "fmt",
-    .usage = "usage: glint fmt [--write | --check] UI.xml...\n"
-             "  print each UI file in canonical form\n"
-             "  --write  rewrite the files in place instead\n"
-             "  --check  print nothing; fail when a file is not canonical\n",
-    .valued = {},
-    .flags = {"--write", "--check"},
+    .usage = kFmtUsage,
+    .valued = withPluginOptions({}, kPluginValued),
+    .flags = withPluginOptions({"--write", "--check"}, kPluginFlags),
     .positionals = {"UI.xml"},
     .repeats = true,
 };
@@ -33,6 +38,11 @@ int fmtCommand(const std::vector<std::string>& arguments) {
     const bool write = line.arguments->option("--write").has_value();
     const bool check = line.arguments->option("--check").has_value();
     if (write && check) return usageMistake(kFmt, "--write and --check are alternatives; give one");
+    // Formatting needs no widget type, but a plugin that does not load is named as in the other commands.
+    if (Result<PluginImports> plugins = readPluginOptions("fmt", *line.arguments); !plugins) {
+        std::fprintf(stderr, "glint fmt: %s\n", plugins.error().c_str());
+        return 1;
+    }
     int failures = 0;
     for (const std::string& path : line.arguments->positionals) {
         std::optional<std::string> text = markup::readFileFromDisk(path);

@@ -7,8 +7,10 @@
 
 #include "command_line.h"
 #include "commands.h"
+#include "plugin_options.h"
 #include "markup/include_expander.h"
 #include "markup/ui_compiler.h"
+#include "plugins/plugin_search.h"
 #include "widgets/layout.h"
 #include "widgets/overflow.h"
 
@@ -19,14 +21,18 @@
 namespace glint::cli {
 namespace {
 
+const std::string kLintUsage =
+    "usage: glint lint [--werror] UI.xml...\n"
+    "  check UI files as the runtime loads them and print their diagnostics, and warn about rows and\n"
+    "  columns whose children run past their edge at the UI's declared size\n"
+    "  --werror  fail on warnings too\n" +
+    std::string(kPluginUsage);
+
 const CommandSyntax kLint{
     .name = "lint",
-    .usage = "usage: glint lint [--werror] UI.xml...\n"
-             "  check UI files as the runtime loads them and print their diagnostics, and warn about rows and\n"
-             "  columns whose children run past their edge at the UI's declared size\n"
-             "  --werror  fail on warnings too\n",
-    .valued = {},
-    .flags = {"--werror"},
+    .usage = kLintUsage,
+    .valued = withPluginOptions({}, kPluginValued),
+    .flags = withPluginOptions({"--werror"}, kPluginFlags),
     .positionals = {"UI.xml"},
     .repeats = true,
 };
@@ -37,12 +43,24 @@ int lintCommand(const std::vector<std::string>& arguments) {
     const CommandLine line = readCommandLine(kLint, arguments);
     if (!line.arguments) return line.exitStatus;
     const bool warningsAreErrors = line.arguments->option("--werror").has_value();
+    Result<PluginImports> plugins = readPluginOptions("lint", *line.arguments);
+    if (!plugins) {
+        std::fprintf(stderr, "glint lint: %s\n", plugins.error().c_str());
+        return 1;
+    }
+    const Result<WidgetRegistry> given = loadedWidgetTypes(plugins.value());
+    if (!given) {
+        std::fprintf(stderr, "glint lint: --plugin: %s\n", given.error().c_str());
+        return 1;
+    }
+    const markup::PluginImporter importer = markup::pluginImporter(std::move(plugins).value());
     int failures = 0;
     for (const std::string& path : line.arguments->positionals) {
         std::vector<Diagnostic> diagnostics;
         if (std::optional<std::string> text = markup::readFileFromDisk(path)) {
-            const std::unique_ptr<UiTree> tree = markup::compileUi(path, std::move(*text), markup::readFileFromDisk,
-                                                                   {}, diagnostics, markup::Fragments::CheckAlone);
+            const std::unique_ptr<UiTree> tree =
+                markup::compileUi(path, std::move(*text), markup::readFileFromDisk, given.value(), diagnostics,
+                                  markup::Fragments::CheckAlone, importer);
             if (tree) {
                 // Laid out at its declared size (a fragment's is the default, 640 x 360) as snap draws it.
                 connectBindings(*tree);

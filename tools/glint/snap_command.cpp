@@ -1,6 +1,7 @@
 #include "command_line.h"
 #include "commands.h"
 #include "io/png_image.h"
+#include "plugin_options.h"
 #include "scene/orientation_source.h"
 #include "snapshot/snapshot.h"
 
@@ -11,26 +12,30 @@
 namespace glint::cli {
 namespace {
 
+const std::string kSnapUsage =
+    "usage: glint snap UI.xml -o OUT.png [options]\n"
+    "  render one frame headless and write an 8-bit sRGB PNG\n"
+    "  --size WxH                 the window in UI units (default: the size <ui> declares)\n"
+    "  --scale RATIO              the device pixel ratio, 0.25..8: the image is WxH times RATIO pixels\n"
+    "  --env SOURCE               the environment instead of the <lighting> source\n"
+    "  --orientation Y,P,R        the device's orientation, in degrees\n"
+    "  --orientation-source SPEC  the orientation an orientation source gives at --time\n"
+    "  --data PATH=VALUE          set declared data, typed as declared, before the actions (repeatable)\n"
+    "  --action A                 what a user did before the frame, in order (repeatable): hover:ID,\n"
+    "                             press:ID, focus:ID, set:ID.PROPERTY=VALUE, scroll:ID=DX,DY (wheel\n"
+    "                             pixels), drag:ID=DX,DY,SECONDS (a flick), type:ID=TEXT (into a\n"
+    "                             text field), key:ID=NAME (Left, Home, Backspace, Enter, Shift+Left)\n"
+    "  --time SECONDS             the frame that many seconds after the data and the actions, with\n"
+    "                             transitions part way (default: every transition finished)\n"
+    "  --inspector                draw the lighting maps over the frame and name them\n" +
+    std::string(kPluginUsage);
+
 const CommandSyntax kSnap{
     .name = "snap",
-    .usage = "usage: glint snap UI.xml -o OUT.png [options]\n"
-             "  render one frame headless and write an 8-bit sRGB PNG\n"
-             "  --size WxH                 the window in UI units (default: the size <ui> declares)\n"
-             "  --scale RATIO              the device pixel ratio, 0.25..8: the image is WxH times RATIO pixels\n"
-             "  --env SOURCE               the environment instead of the <lighting> source\n"
-             "  --orientation Y,P,R        the device's orientation, in degrees\n"
-             "  --orientation-source SPEC  the orientation an orientation source gives at --time\n"
-             "  --data PATH=VALUE          set declared data, typed as declared, before the actions (repeatable)\n"
-             "  --action A                 what a user did before the frame, in order (repeatable): hover:ID,\n"
-             "                             press:ID, focus:ID, set:ID.PROPERTY=VALUE, scroll:ID=DX,DY (wheel\n"
-             "                             pixels), drag:ID=DX,DY,SECONDS (a flick), type:ID=TEXT (into a\n"
-             "                             text field), key:ID=NAME (Left, Home, Backspace, Enter, Shift+Left)\n"
-             "  --time SECONDS             the frame that many seconds after the data and the actions, with\n"
-             "                             transitions part way (default: every transition finished)\n"
-             "  --inspector                draw the lighting maps over the frame and name them\n",
-    .valued = {"-o", "--output", "--size", "--scale", "--env", "--orientation", "--orientation-source", "--data",
-               "--action", "--time"},
-    .flags = {"--inspector"},
+    .usage = kSnapUsage,
+    .valued = withPluginOptions({"-o", "--output", "--size", "--scale", "--env", "--orientation",
+                                 "--orientation-source", "--data", "--action", "--time"}, kPluginValued),
+    .flags = withPluginOptions({"--inspector"}, kPluginFlags),
     .positionals = {"UI.xml"},
 };
 
@@ -46,6 +51,12 @@ int snapCommand(const std::vector<std::string>& arguments) {
     Result<SnapshotRequest> read = sceneRequest(args);
     if (!read) return usageMistake(kSnap, read.error());
     SnapshotRequest request = std::move(read).value();
+    Result<PluginImports> plugins = readPluginOptions("snap", args);
+    if (!plugins) {
+        std::fprintf(stderr, "glint snap: %s\n", plugins.error().c_str());
+        return 1;
+    }
+    request.plugins = std::move(plugins).value();
     request.inspector = args.option("--inspector").has_value();
     if (const auto orientation = args.option("--orientation")) {
         Result<YawPitchRollDegrees> angles = parseOrientation(*orientation);

@@ -1,5 +1,6 @@
 #include "command_line.h"
 #include "commands.h"
+#include "plugin_options.h"
 #include "snapshot/snapshot_cases.h"
 
 #include <fnmatch.h>
@@ -9,16 +10,20 @@
 namespace glint::cli {
 namespace {
 
+const std::string kTestUsage =
+    "usage: glint test CASES [--update] [--filter PATTERN] [--output DIR]\n"
+    "  render each case of a cases file and compare it with its golden (docs/testing.md)\n"
+    "  --update          write each frame as its golden instead, and say which changed\n"
+    "  --filter PATTERN  only the cases whose name matches PATTERN ('*' any text, '?' one character)\n"
+    "  --output DIR      where the actual, expected and difference PNGs and index.html go\n"
+    "                    (default: snapshot-report)\n" +
+    std::string(kPluginUsage);
+
 const CommandSyntax kTest{
     .name = "test",
-    .usage = "usage: glint test CASES [--update] [--filter PATTERN] [--output DIR]\n"
-             "  render each case of a cases file and compare it with its golden (docs/testing.md)\n"
-             "  --update          write each frame as its golden instead, and say which changed\n"
-             "  --filter PATTERN  only the cases whose name matches PATTERN ('*' any text, '?' one character)\n"
-             "  --output DIR      where the actual, expected and difference PNGs and index.html go\n"
-             "                    (default: snapshot-report)\n",
-    .valued = {"--filter", "--output"},
-    .flags = {"--update"},
+    .usage = kTestUsage,
+    .valued = withPluginOptions({"--filter", "--output"}, kPluginValued),
+    .flags = withPluginOptions({"--update"}, kPluginFlags),
     .positionals = {"CASES"},
 };
 
@@ -46,8 +51,14 @@ int testCommand(const std::vector<std::string>& arguments) {
         std::fprintf(stderr, "glint test: %s\n", read.error().c_str());
         return 2;
     }
+    Result<PluginImports> plugins = readPluginOptions("test", args);
+    if (!plugins) {
+        std::fprintf(stderr, "glint test: %s\n", plugins.error().c_str());
+        return 1;
+    }
     std::vector<SnapshotCase> cases;
     for (SnapshotCase& snapshotCase : read.value()) {
+        snapshotCase.request.plugins = plugins.value();
         const std::optional<std::string> filter = args.option("--filter");
         if (!filter || fnmatch(filter->c_str(), snapshotCase.name.c_str(), 0) == 0) {
             cases.push_back(std::move(snapshotCase));

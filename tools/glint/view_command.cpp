@@ -5,7 +5,10 @@
 
 #include "command_line.h"
 #include "commands.h"
+#include "plugin_options.h"
+#include "plugins/plugin_search.h"
 #include "scene/orientation_source.h"
+#include "snapshot/snapshot.h"
 #include "viewer.h"
 
 #include <cstdio>
@@ -14,16 +17,21 @@
 namespace glint::cli {
 namespace {
 
+const std::string kViewUsage =
+    "usage: glint view UI.xml [options]\n"
+    "  open the UI in a window, rendered live, and reload it when the file changes\n"
+    "  --env SOURCE               the environment instead of the <lighting> source\n"
+    "  --size WxH                 the window in UI units (default: the size <ui> declares)\n"
+    "  --orientation-source SPEC  the device's orientation from a source, sampled each frame\n"
+    "  --frames N                 close after N frames\n"
+    "  --screenshot-prefix PATH   where the screenshot key writes its PNGs\n" +
+    std::string(kPluginUsage);
+
 const CommandSyntax kView{
     .name = "view",
-    .usage = "usage: glint view UI.xml [options]\n"
-             "  open the UI in a window, rendered live, and reload it when the file changes\n"
-             "  --env SOURCE               the environment instead of the <lighting> source\n"
-             "  --size WxH                 the window in UI units (default: the size <ui> declares)\n"
-             "  --orientation-source SPEC  the device's orientation from a source, sampled each frame\n"
-             "  --frames N                 close after N frames\n"
-             "  --screenshot-prefix PATH   where the screenshot key writes its PNGs\n",
-    .valued = {"--env", "--size", "--orientation-source", "--frames", "--screenshot-prefix"},
+    .usage = kViewUsage,
+    .valued = withPluginOptions({"--env", "--size", "--orientation-source", "--frames", "--screenshot-prefix"}, kPluginValued),
+    .flags = withPluginOptions({}, kPluginFlags),
     .positionals = {"UI.xml"},
 };
 
@@ -48,10 +56,24 @@ int viewCommand(const std::vector<std::string>& arguments) {
         if (!count) return usageMistake(kView, count.error());
         options.maxFrames = count.value();
     }
-    UiLoadResult loaded = Ui::loadFile(args.positionals.front());
+    Result<PluginImports> plugins = readPluginOptions("view", args);
+    if (!plugins) {
+        std::fprintf(stderr, "glint view: %s\n", plugins.error().c_str());
+        return 1;
+    }
+    const Result<WidgetRegistry> given = loadedWidgetTypes(plugins.value());
+    if (!given) {
+        std::fprintf(stderr, "glint view: --plugin: %s\n", given.error().c_str());
+        return 1;
+    }
+    UiLoadResult loaded = Ui::loadFile(args.positionals.front(), given.value(), plugins.value());
     for (const Diagnostic& diagnostic : loaded.diagnostics) std::fputs(formatDiagnostic(diagnostic).c_str(), stderr);
     if (!loaded.ui) return 1;
     Ui& ui = *loaded.ui;
+    if (Result<bool> previewed = applyPluginPreviews(ui, plugins.value()); !previewed) {
+        std::fprintf(stderr, "glint view: %s\n", previewed.error().c_str());
+        return 1;
+    }
     const PixelSize size = requestedSize.value_or(ui.declaredSize());
 
     const std::optional<std::string> environment = args.option("--env");

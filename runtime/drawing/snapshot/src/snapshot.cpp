@@ -1,5 +1,7 @@
 #include "snapshot/snapshot.h"
 
+#include "plugins/plugin_search.h"
+
 #include "lighting/map_preview.h"
 #include "markup/ui_internals.h"
 #include "widgets/data_model.h"
@@ -120,9 +122,33 @@ Result<bool> applyData(Ui& ui, const std::string& assignment) {
 
 }  // namespace
 
+Result<bool> applyPluginPreviews(Ui& ui, const PluginImports& imports) {
+    std::vector<Plugin> previewed = imports.loaded;
+    for (const Plugin& imported : ui.plugins()) {
+        if (std::ranges::none_of(previewed, [&](const Plugin& p) { return p.name() == imported.name(); })) {
+            previewed.push_back(imported);
+        }
+    }
+    for (const Plugin& plugin : previewed) {
+        for (const auto& [path, value] : plugin.sampleData()) {
+            if (!ui.data(path)) continue;  // sample data for a path this UI does not declare
+            if (Result<bool> applied = applyData(ui, path + "=" + value); !applied) {
+                return Error{"plugin '" + plugin.name() + "' sample data", applied.failure()};
+            }
+        }
+        for (const auto& [name, handler] : plugin.handlers()) ui.registerHandler(name, handler);
+    }
+    return true;
+}
+
 HeadlessScene openHeadlessScene(const SnapshotRequest& request) {
     HeadlessScene scene;
-    UiLoadResult loaded = Ui::loadFile(request.uiPath);
+    Result<WidgetRegistry> given = loadedWidgetTypes(request.plugins);
+    if (!given) {
+        scene.error = given.error();
+        return scene;
+    }
+    UiLoadResult loaded = Ui::loadFile(request.uiPath, given.value(), request.plugins);
     scene.diagnostics = std::move(loaded.diagnostics);
     if (!loaded.ui) return scene;
     Ui& ui = *loaded.ui;
@@ -132,6 +158,10 @@ HeadlessScene openHeadlessScene(const SnapshotRequest& request) {
     };
     const PixelSize size{pixels(uiSize.width), pixels(uiSize.height)};
     ui.layout(size, request.scale);
+    if (Result<bool> previewed = applyPluginPreviews(ui, request.plugins); !previewed) {
+        scene.error = previewed.error();
+        return scene;
+    }
     for (const std::string& assignment : request.data) {
         if (Result<bool> applied = applyData(ui, assignment); !applied) {
             scene.error = applied.error();

@@ -171,6 +171,13 @@ const AttributeSchema kKeyframe[] = {
     {.name = "value", .kind = Kind::Text, .doc = "the property's value there", .required = true},
 };
 
+const AttributeSchema kImport[] = {
+    {.name = "plugin", .kind = Kind::Text,
+     .doc = "a plugin's name (NAME.so or libNAME.so beside the file, in GLINT_PLUGIN_PATH or the install's "
+            "lib/glint/plugins) or a path to its library relative to the file",
+     .required = true},
+};
+
 constexpr std::string_view kMaterialsHold[] = {"material", "include"};
 constexpr std::string_view kDataHolds[] = {"value", "list", "include"};
 constexpr std::string_view kListHolds[] = {"field", "item"};
@@ -182,6 +189,7 @@ constexpr std::string_view kStateHolds[] = {"animation"};
 const ElementSchema kElements[] = {
     {.name = "ui", .attributes = kUi, .open = true},
     {.name = "ui-fragment", .attributes = {}, .open = true},
+    {.name = "import", .attributes = kImport},
     {.name = "lighting", .attributes = kLighting},
     {.name = "materials", .attributes = {}, .children = kMaterialsHold},
     {.name = "material", .attributes = kMaterial},

@@ -4,6 +4,7 @@
 #include "widgets/easing.h"
 #include "widgets/properties.h"
 #include "widgets/property_values.h"
+#include "widgets/custom_widget_type.h"
 #include "widgets/widget_defaults.h"
 
 #include <cmath>
@@ -151,11 +152,22 @@ XsdType typeOf(const AttributeSchema& attribute) {
 
 class XsdWriter {
 public:
+    explicit XsdWriter(const WidgetRegistry& pluginTypes) : pluginTypes_(pluginTypes) {}
+
     std::string run() {
         out_ = kHeader;
         writeValueTypes();
         out_ += "\n  <!-- Widgets: their attributes are the property table's. -->\n";
-        for (std::string_view element : widgetElementNames()) writeWidget(*widgetKindFromElement(element));
+        for (std::string_view element : widgetElementNames()) {
+            const WidgetKind kind = *widgetKindFromElement(element);
+            writeWidget(kind, element, makeWidget(kind)->isContainer());
+        }
+        if (!pluginTypes_.types().empty()) {
+            out_ += "\n  <!-- The plugins' widgets: the attributes common to widgets and those each type declares. -->\n";
+            for (const WidgetType& type : pluginTypes_.types()) {
+                writeWidget(WidgetClass(*type.definition()), type.element(), type.definition()->container);
+            }
+        }
         out_ += "\n  <!-- The other elements: their attributes are the element schema's. -->\n";
         for (const ElementSchema& element : elementSchemas()) writeElement(element);
         out_ += "</xs:schema>\n";
@@ -188,18 +200,18 @@ private:
         out_ += "</xs:choice>\n  </xs:group>\n";
     }
 
-    void writeWidget(WidgetKind kind) {
+    void writeWidget(const WidgetClass& widgetClass, std::string_view element, bool container) {
         // An element with a text property takes its text between its tags too (<label>Hello</label>).
-        const bool mixed = findProperty(kind, "text") != nullptr;
-        out_ += "  <xs:element name=\"" + std::string(elementName(kind)) + "\">\n    <xs:complexType" +
+        const bool mixed = findProperty(widgetClass, "text") != nullptr;
+        out_ += "  <xs:element name=\"" + std::string(element) + "\">\n    <xs:complexType" +
                 (mixed ? " mixed=\"true\"" : "") + ">\n";
-        if (makeWidget(kind)->isContainer()) {
+        if (container) {
             out_ += "      <xs:sequence><xs:any processContents=\"lax\" minOccurs=\"0\" maxOccurs=\"unbounded\"/></xs:sequence>\n";
         } else {
             out_ += "      <xs:group ref=\"behaviour\" minOccurs=\"0\" maxOccurs=\"unbounded\"/>\n";
         }
-        for (std::string_view name : propertyNames(kind)) {
-            const PropertyDescriptor& property = *findProperty(kind, name);
+        for (std::string_view name : propertyNames(widgetClass)) {
+            const PropertyDescriptor& property = *findProperty(widgetClass, name);
             writeAttribute(name, name.starts_with("on-") ? XsdType{"handler", {}} : typeOf(property), {}, property.doc, false);
         }
         out_ += "    </xs:complexType>\n  </xs:element>\n";
@@ -256,11 +268,12 @@ private:
         return out;
     }
 
+    const WidgetRegistry& pluginTypes_;
     std::string out_;
 };
 
 }  // namespace
 
-std::string schemaXsd() { return XsdWriter().run(); }
+std::string schemaXsd(const WidgetRegistry& pluginTypes) { return XsdWriter(pluginTypes).run(); }
 
 }  // namespace glint::markup

@@ -32,6 +32,8 @@ const LightingDeclaration& Ui::lighting() const { return tree_->lighting; }
 const DisplayDeclaration& Ui::display() const { return tree_->display; }
 const std::vector<std::string>& Ui::sourceFiles() const { return tree_->sourceFiles; }
 
+const std::vector<Plugin>& Ui::plugins() const { return tree_->plugins; }
+
 namespace {
 
 Widget* findById(Widget& widget, std::string_view id) {

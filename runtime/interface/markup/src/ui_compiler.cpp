@@ -8,11 +8,13 @@
 #include "schema.h"
 #include "style_rules.h"
 #include "widget_builder.h"
+#include "plugins/plugin_search.h"
 #include "source/source_spec.h"
 #include "widgets/property_values.h"
 
 #include <glint/Color.h>
 
+#include <deque>
 #include <filesystem>
 #include <map>
 
@@ -65,7 +67,8 @@ void visitWidgets(Widget& widget, const auto& visit) {
 
 class UiCompiler {
 public:
-    UiCompiler(const FileReader& reader, DiagnosticSink& sink) : sources_(reader), sink_(sink) {}
+    UiCompiler(const FileReader& reader, const PluginImporter& importer, DiagnosticSink& sink)
+        : sources_(reader), importer_(importer), sink_(sink) {}
 
     // `fragments` says what a <ui-fragment> root is: refused (a UI to load), or checked alone (`glint lint`).
     std::unique_ptr<UiTree> compile(const std::string& fileName, std::string text, const WidgetRegistry& widgetTypes,
@@ -87,6 +90,7 @@ public:
         auto tree = std::make_unique<UiTree>();
         tree->sourcePath = fileName;
         tree->behaviour.widgetTypes = widgetTypes;
+        tree->programWidgetTypes = widgetTypes;
         tree->root.kind = WidgetKind::Stack;
         tree->root.width = {Length::Unit::Fill, 0.0f};
         tree->root.height = {Length::Unit::Fill, 0.0f};
@@ -156,6 +160,8 @@ private:
                 styles.push_back(&child);
             } else if (name == "component") {
                 components.define(child, sink_);
+            } else if (name == "import") {
+                importPlugin(child, tree, materials);
             } else {
                 widgets.push_back(&child);
             }
@@ -173,6 +179,56 @@ private:
         builder.checkListViewSizes(tree.root);
         lastKey_ = builder.lastKey();
         styleSheet.warnUnmatched(tree.root, sink_);
+    }
+
+    // <import plugin>: the plugin's widget types join the program's, its materials the UI's <materials>. One
+    // imported twice (by the UI and a fragment it includes, say) is taken once.
+    void importPlugin(const MarkupNode& element, UiTree& tree, std::vector<const MarkupNode*>& materials) {
+        checkAttributes(element, sink_);
+        checkNoText(element, sink_);
+        checkNoChildren(element, sink_);
+        const MarkupAttribute* named = requireAttribute(element, "plugin", sink_);
+        if (!named) return;
+        Result<Plugin> imported = importer_(named->value, named->valueSite.file->text.fileName());
+        if (!imported) {
+            sink_.error(named->valueSite, imported.error());
+            return;
+        }
+        const Plugin& plugin = imported.value();
+        for (const std::string& warning : plugin.warnings()) sink_.warning(named->valueSite, warning);
+        if (std::ranges::any_of(tree.plugins, [&](const Plugin& p) { return p.name() == plugin.name(); })) return;
+        for (const WidgetType& type : plugin.widgetTypes()) {
+            if (std::optional<std::string> owner = ownerOf(tree, type)) {
+                sink_.error(named->valueSite, "plugin '" + plugin.name() + "' registers <" + type.element() +
+                                                  ">, which " + *owner + " registers too");
+            } else if (!tree.behaviour.widgetTypes.find(type.element())) {
+                tree.behaviour.widgetTypes.add(type);
+            }
+        }
+        for (const std::string& markup : plugin.materials()) {
+            const std::string source = plugin.path().empty() ? "plugin " + plugin.name() : plugin.path();
+            const SourceFile& file = sources_.add(source, "<materials>" + markup + "</materials>");
+            if (std::optional<MarkupDocument> document = parseMarkup(file, sink_)) {
+                materials.push_back(&pluginMaterials_.emplace_back(std::move(*document)).root());
+            }
+        }
+        tree.plugins.push_back(plugin);
+    }
+
+    // Who registered `type`'s element before, or none; a type the program took from this very plugin (glint
+    // --plugin) is no clash.
+    static std::optional<std::string> ownerOf(const UiTree& tree, const WidgetType& type) {
+        const std::string& element = type.element();
+        if (const WidgetType* program = tree.programWidgetTypes.find(element)) {
+            if (program->definition() == type.definition()) return std::nullopt;
+            return "the program";
+        }
+        for (const Plugin& plugin : tree.plugins) {
+            for (const WidgetType& registered : plugin.widgetTypes()) {
+                if (registered.element() == element) return "plugin '" + plugin.name() + "'";
+            }
+        }
+        return std::nullopt;
     }
 
     void readUiAttributes(const MarkupNode& element, UiTree& tree) {
@@ -238,17 +294,26 @@ private:
     }
 
     SourceSet sources_;
+    const PluginImporter& importer_;
     DiagnosticSink& sink_;
+    std::deque<MarkupDocument> pluginMaterials_;  // the imported plugins' <materials>, which `materials` points into
     WidgetKey lastKey_ = 0;
 };
 
 }  // namespace
 
+PluginImporter pluginImporter(PluginImports imports) {
+    return [imports = std::move(imports)](const std::string& named, const std::string& importingFile) {
+        return importPlugin(named, importingFile, imports);
+    };
+}
+
 std::unique_ptr<UiTree> compileUi(const std::string& fileName, std::string text, const FileReader& reader,
                                   const WidgetRegistry& widgetTypes, std::vector<Diagnostic>& diagnostics,
-                                  Fragments fragments) {
+                                  Fragments fragments, const PluginImporter& importer) {
     DiagnosticSink sink;
-    std::unique_ptr<UiTree> tree = UiCompiler(reader, sink).compile(fileName, std::move(text), widgetTypes, fragments);
+    std::unique_ptr<UiTree> tree =
+        UiCompiler(reader, importer, sink).compile(fileName, std::move(text), widgetTypes, fragments);
     std::vector<Diagnostic> reported = sink.take();
     diagnostics.insert(diagnostics.end(), reported.begin(), reported.end());
     return tree;

@@ -19,14 +19,16 @@ struct Compiled {
 // Compiles through a reader that records each file it is asked for (the includes), so that a tree knows every
 // file it was built from: those and the ones it names (runtime/interface/widgets/include/widgets/ui_files.h).
 Compiled compile(const std::string& fileName, std::string text, const WidgetRegistry& widgetTypes,
-                 std::vector<Diagnostic>& diagnostics) {
+                 const PluginImports& plugins, std::vector<Diagnostic>& diagnostics) {
     Compiled compiled{nullptr, {fileName}};
     const markup::FileReader recordingReader = [&files = compiled.files](const std::string& path) {
         addFileOnce(files, path);
         return markup::readFileFromDisk(path);
     };
-    compiled.tree = markup::compileUi(fileName, std::move(text), recordingReader, widgetTypes, diagnostics);
+    compiled.tree = markup::compileUi(fileName, std::move(text), recordingReader, widgetTypes, diagnostics,
+                                      markup::Fragments::Refuse, markup::pluginImporter(plugins));
     if (compiled.tree) {
+        compiled.tree->pluginImports = plugins;
         compiled.tree->sourceFiles = compiled.files;
         for (const std::string& file : filesNamedBy(*compiled.tree)) addFileOnce(compiled.tree->sourceFiles, file);
     }
@@ -36,23 +38,23 @@ Compiled compile(const std::string& fileName, std::string text, const WidgetRegi
 }  // namespace
 
 UiLoadResult Ui::loadString(std::string_view markupText, const std::string& fileName,
-                            const WidgetRegistry& widgetTypes) {
+                            const WidgetRegistry& widgetTypes, const PluginImports& plugins) {
     UiLoadResult result;
-    Compiled compiled = compile(fileName, std::string(markupText), widgetTypes, result.diagnostics);
+    Compiled compiled = compile(fileName, std::string(markupText), widgetTypes, plugins, result.diagnostics);
     if (!compiled.tree) return result;
     connectBindings(*compiled.tree);
     result.ui = std::unique_ptr<Ui>(new Ui(std::move(compiled.tree)));
     return result;
 }
 
-UiLoadResult Ui::loadFile(const std::string& path, const WidgetRegistry& widgetTypes) {
+UiLoadResult Ui::loadFile(const std::string& path, const WidgetRegistry& widgetTypes, const PluginImports& plugins) {
     std::optional<std::string> text = markup::readFileFromDisk(path);
     if (!text) {
         UiLoadResult result;
         result.diagnostics.push_back({Severity::Error, path, 0, 0, "cannot open UI file", {}, {}});
         return result;
     }
-    return loadString(*text, path, widgetTypes);
+    return loadString(*text, path, widgetTypes, plugins);
 }
 
 std::vector<Diagnostic> Ui::reload() {
@@ -63,7 +65,7 @@ std::vector<Diagnostic> Ui::reload() {
         diagnostics.push_back({Severity::Error, path, 0, 0, "cannot open UI file", {}, {}});
         return diagnostics;
     }
-    Compiled compiled = compile(path, std::move(*text), tree_->behaviour.widgetTypes, diagnostics);
+    Compiled compiled = compile(path, std::move(*text), tree_->programWidgetTypes, tree_->pluginImports, diagnostics);
     if (!compiled.tree) {
         // The running tree stays; what this attempt looked for is watched too, so that creating a missing
         // include, or mending one, reloads.

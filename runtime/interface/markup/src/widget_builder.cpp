@@ -41,6 +41,7 @@ std::string placeOf(std::string_view element) {
     }
     if (element == "animation") return "<animation> belongs inside a widget";
     if (element == "keyframe") return "<keyframe> belongs inside an <animation>";
+    if (element == "import") return "<import> belongs at the top of <ui> or of a fragment";
     return "<" + std::string(element) + "> is not allowed here";
 }
 

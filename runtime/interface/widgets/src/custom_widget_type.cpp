@@ -19,7 +19,7 @@ bool isElementName(std::string_view name) {
 // Markup elements that are not widgets: a custom type named like one would never be reached.
 constexpr std::string_view kReservedElements[] = {"ui",    "ui-fragment", "lighting", "materials", "material", "data",
                                                   "value", "style",       "state",    "transition", "component",
-                                                  "param", "slot",        "include",  "animation", "keyframe"};
+                                                  "param", "slot",        "include",  "animation", "keyframe", "import"};
 
 }  // namespace
 

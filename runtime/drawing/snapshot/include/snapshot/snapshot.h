@@ -23,7 +23,10 @@ struct SnapshotRequest {
     float scale = 1.0f;
     std::optional<std::string> environment; // default: the <lighting source> of the UI
     YawPitchRollDegrees orientation;
+    // Which <import plugin> elements may load (glint/Plugin.h) and the plugins given with --plugin.
+    PluginImports plugins;
     // Declared data set before the actions, in order: "PATH=VALUE", the value read as the path's declared type.
+    // The imported plugins' sample data comes first, for each path the UI declares.
     std::vector<std::string> data;
     // What a user did before the frame, in order: "hover:ID", "press:ID" (held down), "focus:ID" (by Tab),
     // "set:ID.PROPERTY=VALUE", "scroll:ID=DX,DY" (a wheel at the centre of scroll view ID moving its content by
@@ -63,5 +66,10 @@ struct HeadlessScene {
 };
 
 HeadlessScene openHeadlessScene(const SnapshotRequest& request);
+
+// What the plugins of a preview bring besides their types: the sample data of each path `ui` declares, then the
+// handlers. `imports.loaded` (--plugin) come first, then those the markup imported. glint snap, bench, test and
+// view call it once after loading; the viewer's reload keeps the data.
+Result<bool> applyPluginPreviews(Ui& ui, const PluginImports& imports);
 
 }  // namespace glint

@@ -5,9 +5,11 @@
 #include "markup/include_expander.h"
 
 #include <glint/Diagnostic.h>
+#include <glint/Plugin.h>
 
 #include "widgets/ui_tree.h"
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -20,10 +22,18 @@ namespace glint::markup {
 // match, where its <slot/> is) is left out and named in one note; a clean fragment gives a tree.
 enum class Fragments { Refuse, CheckAlone };
 
+// What <import plugin="NAMED"/> in `importingFile` gives: the plugin, or why not. The fuzzer and tests supply
+// their own, so that no markup they compile loads a library.
+using PluginImporter = std::function<Result<Plugin>(const std::string& named, const std::string& importingFile)>;
+// Finds and loads libraries as `imports` allows (plugins/plugin_search.h).
+PluginImporter pluginImporter(PluginImports imports);
+
 // `fileName` names the text in diagnostics and anchors relative paths; `reader` reads included files;
-// `widgetTypes` are the custom elements the markup may use.
+// `widgetTypes` are the custom elements the markup may use besides those its imports bring; `importer` answers
+// the imports (by default each is refused).
 std::unique_ptr<UiTree> compileUi(const std::string& fileName, std::string text, const FileReader& reader,
                                   const WidgetRegistry& widgetTypes, std::vector<Diagnostic>& diagnostics,
-                                  Fragments fragments = Fragments::Refuse);
+                                  Fragments fragments = Fragments::Refuse,
+                                  const PluginImporter& importer = pluginImporter({.allowed = false}));
 
 }  // namespace glint::markup

@@ -40,6 +40,11 @@ struct UiTree {
     std::map<WidgetKey, Diagnostic> widgetPlaces;
     WidgetIndex widgets;    // every widget under root by its key, once the tree is built
     UiBehaviour behaviour;  // materials, data, bindings, handlers, states and transitions
+    // What Ui::loadFile was given, which reload() compiles with again; behaviour.widgetTypes holds these types and
+    // those of the imported plugins.
+    WidgetRegistry programWidgetTypes;
+    PluginImports pluginImports;
+    std::vector<Plugin> plugins;  // what the markup imported (Ui::plugins)
     InputState input;       // hover, press, focus and drag (runtime/interface/widgets/include/widgets/input.h)
     std::shared_ptr<const TextMeasurer> text = bundledTextMeasurer();  // what layout measures labels with
     // Where a text field's cut and copy put text and its paste takes it (Ui::setClipboard); a reload keeps it.

@@ -1,0 +1,207 @@
+// Plugins through the public API: loading a library (Plugin::load), importing it from markup (<import plugin>),
+// and each way either fails, by its exact message at the import's line and column.
+#include <glint/Plugin.h>
+#include <glint/Ui.h>
+
+#include <gtest/gtest.h>
+
+#include <sys/stat.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+namespace glint {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kMeters = GLINT_METERS_PLUGIN;
+
+// A folder of its own for each test, holding the UI files it writes.
+class PluginTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        folder_ = fs::path(GLINT_TEST_OUTPUT_DIR) / "plugins" / ::testing::UnitTest::GetInstance()->current_test_info()->name();
+        fs::remove_all(folder_);
+        fs::create_directories(folder_);
+        ::unsetenv("GLINT_PLUGIN_PATH");
+    }
+    void TearDown() override { ::unsetenv("GLINT_PLUGIN_PATH"); }
+
+    std::string path(const std::string& name) const { return (folder_ / name).string(); }
+
+    // The one diagnostic of loading `markup` as ui.xml in the test's folder, as "LINE:COLUMN: MESSAGE".
+    std::string onlyDiagnostic(const std::string& markup, const PluginImports& imports = {},
+                               const WidgetRegistry& types = {}) const {
+        UiLoadResult loaded = Ui::loadString(markup, path("ui.xml"), types, imports);
+        EXPECT_EQ(loaded.diagnostics.size(), 1u);
+        if (loaded.diagnostics.empty()) return "(none)";
+        const Diagnostic& d = loaded.diagnostics.front();
+        return std::to_string(d.line) + ":" + std::to_string(d.column) + ": " + d.message;
+    }
+
+    fs::path folder_;
+};
+
+TEST_F(PluginTest, LoadsTheMetersLibraryWithItsTypeMaterialsAndSampleData) {
+    Result<Plugin> plugin = Plugin::load(kMeters);
+    ASSERT_TRUE(plugin) << plugin.error();
+    EXPECT_EQ(plugin.value().name(), "meters");
+    ASSERT_EQ(plugin.value().widgetTypes().size(), 1u);
+    EXPECT_EQ(plugin.value().widgetTypes().front().element(), "level-meter");
+    ASSERT_EQ(plugin.value().materials().size(), 1u);
+    EXPECT_NE(plugin.value().materials().front().find("name=\"meter-pad\""), std::string::npos);
+    ASSERT_EQ(plugin.value().sampleData().size(), 1u);
+    EXPECT_EQ(plugin.value().sampleData().front(), std::make_pair(std::string("player.volume"), std::string("0.6")));
+    EXPECT_TRUE(plugin.value().warnings().empty());
+}
+
+TEST_F(PluginTest, AnImportByPathRelativeToTheFileBringsTheTypeAndItsMaterial) {
+    fs::copy_file(kMeters, path("meters.so"));
+    UiLoadResult loaded = Ui::loadString(R"(<ui><import plugin="meters"/>
+  <level-meter id="m" value="0.5" segments="8"/><button material="meter-pad"/></ui>)", path("ui.xml"));
+    for (const Diagnostic& d : loaded.diagnostics) ADD_FAILURE() << formatDiagnostic(d);
+    ASSERT_TRUE(loaded.ui);
+    ASSERT_EQ(loaded.ui->plugins().size(), 1u);
+    EXPECT_EQ(loaded.ui->plugins().front().path(), path("meters.so"));
+    EXPECT_EQ(loaded.ui->property("m", "segments").value(), "8");
+}
+
+TEST_F(PluginTest, GlintPluginPathIsSearchedAfterTheFilesFolder) {
+    ::setenv("GLINT_PLUGIN_PATH", (folder_ / "none").c_str(), 1);
+    ::setenv("GLINT_PLUGIN_PATH", ("/nonexistent:" + fs::path(kMeters).parent_path().string()).c_str(), 1);
+    UiLoadResult loaded = Ui::loadString(R"(<ui><import plugin="meters"/><level-meter/></ui>)", path("ui.xml"));
+    ASSERT_TRUE(loaded.ui);
+    EXPECT_EQ(loaded.ui->plugins().front().path(), (fs::path(kMeters).parent_path() / "meters.so").string());
+}
+
+TEST_F(PluginTest, ANameFoundNowhereListsThePlacesLooked) {
+    ::setenv("GLINT_PLUGIN_PATH", "/opt/a:/opt/b", 1);
+    EXPECT_EQ(onlyDiagnostic("<ui>\n  <import plugin=\"gauge\"/>\n</ui>"),
+              "2:19: plugin 'gauge' not found: no gauge.so or libgauge.so in " + folder_.string() +
+                  ", /opt/a, /opt/b, " GLINT_INSTALLED_PLUGIN_DIR);
+}
+
+TEST_F(PluginTest, AFileThatIsNoLibraryGivesTheLoadersMessage) {
+    std::ofstream(path("fake.so")) << std::string(80, 'x') << "\n";  // longer than an ELF header
+    EXPECT_EQ(onlyDiagnostic("<ui><import plugin=\"fake\"/></ui>"),
+              "1:21: plugin 'fake' (" + path("fake.so") + "): cannot load the library: " + path("fake.so") +
+                  ": invalid ELF header");
+}
+
+TEST_F(PluginTest, ALibraryWithoutTheEntryPointIsNoPlugin) {
+    EXPECT_EQ(onlyDiagnostic(std::string("<ui><import plugin=\"") + GLINT_NO_ENTRY_PLUGIN + "\"/></ui>"),
+              std::string("1:21: plugin 'no_entry_plugin' (") + GLINT_NO_ENTRY_PLUGIN +
+                  "): not a Glint plugin: it has no glint_plugin_v1 entry point");
+}
+
+TEST_F(PluginTest, AnAbiMismatchNamesBothVersions) {
+    const Result<Plugin> loaded = Plugin::load(GLINT_ABI_MISMATCH_PLUGIN);
+    ASSERT_FALSE(loaded);
+    EXPECT_EQ(loaded.error(), std::string("plugin 'abi_mismatch_plugin' (") + GLINT_ABI_MISMATCH_PLUGIN +
+                                  "): built against Glint ABI 0.2, but this is Glint 0.1.0 (ABI 0.1): rebuild it "
+                                  "against this Glint");
+    EXPECT_EQ(GLINT_ABI_VERSION, 1) << "the expected message above names ABI 0.1";
+}
+
+TEST_F(PluginTest, ATypeNamedLikeABuiltInIsARegistrationError) {
+    EXPECT_EQ(onlyDiagnostic(std::string("<ui><import plugin=\"") + GLINT_BUILTIN_CLASH_PLUGIN + "\"/></ui>"),
+              std::string("1:21: plugin 'builtin_clash_plugin' (") + GLINT_BUILTIN_CLASH_PLUGIN +
+                  "): widget type 'slider': <slider> is a built-in element");
+}
+
+TEST_F(PluginTest, TwoPluginsRegisteringOneElementAreRefusedAtTheSecondImport) {
+    EXPECT_EQ(onlyDiagnostic("<ui>\n  <import plugin=\"" + kMeters + "\"/>\n  <import plugin=\"" +
+                             GLINT_GAUGES_PLUGIN + "\"/>\n</ui>"),
+              "3:19: plugin 'gauges_plugin' registers <level-meter>, which plugin 'meters' registers too");
+}
+
+TEST_F(PluginTest, APluginRegisteringAnElementOfTheProgramIsRefused) {
+    WidgetRegistry program;
+    ASSERT_TRUE(program.add(WidgetType::Builder("level-meter")
+                                .draw([](const WidgetInstance&, WidgetCanvas&) {})
+                                .build()
+                                .value()));
+    EXPECT_EQ(onlyDiagnostic("<ui><import plugin=\"" + kMeters + "\"/></ui>", {}, program),
+              "1:21: plugin 'meters' registers <level-meter>, which the program registers too");
+}
+
+TEST_F(PluginTest, AProgramMayRefuseEveryImport) {
+    EXPECT_EQ(onlyDiagnostic("<ui><import plugin=\"" + kMeters + "\"/></ui>", {.allowed = false}),
+              "1:21: plugin '" + kMeters + "' not loaded: this program refuses plugin imports");
+}
+
+TEST_F(PluginTest, AProgramMayAllowOnlyListedFolders) {
+    fs::copy_file(kMeters, path("meters.so"));
+    EXPECT_EQ(onlyDiagnostic("<ui><import plugin=\"meters\"/></ui>", {.folders = {"/usr/lib/glint-plugins"}}),
+              "1:21: plugin 'meters' not loaded: '" + path("meters.so") +
+                  "' is outside the folders plugins may load from (/usr/lib/glint-plugins)");
+    UiLoadResult allowed = Ui::loadString("<ui><import plugin=\"meters\"/></ui>", path("ui.xml"), {},
+                                          {.folders = {folder_.string()}});
+    EXPECT_TRUE(allowed.ui);
+}
+
+TEST_F(PluginTest, APluginTheProgramLoadedSatisfiesAnImportOfItsNameEvenWhenImportsAreRefused) {
+    Result<Plugin> meters = Plugin::load(kMeters);
+    ASSERT_TRUE(meters);
+    UiLoadResult loaded = Ui::loadString("<ui><import plugin=\"meters\"/><level-meter/></ui>", path("ui.xml"), {},
+                                         {.allowed = false, .loaded = {meters.value()}});
+    for (const Diagnostic& d : loaded.diagnostics) ADD_FAILURE() << formatDiagnostic(d);
+    EXPECT_TRUE(loaded.ui);
+}
+
+TEST_F(PluginTest, AFolderEveryUserMayWriteLoadsWithAWarning) {
+    fs::copy_file(kMeters, path("meters.so"));
+    ASSERT_EQ(::chmod(folder_.c_str(), 0777), 0);
+    UiLoadResult loaded = Ui::loadString("<ui><import plugin=\"meters\"/></ui>", path("ui.xml"));
+    ASSERT_TRUE(loaded.ui);
+    ASSERT_EQ(loaded.diagnostics.size(), 1u);
+    EXPECT_EQ(loaded.diagnostics.front().severity, Severity::Warning);
+    EXPECT_EQ(loaded.diagnostics.front().message,
+              "plugin 'meters' (" + path("meters.so") + "): its folder '" + fs::canonical(folder_).string() +
+                  "' may be written by every user, who could replace the code it runs");
+}
+
+TEST_F(PluginTest, AnImportInsideAWidgetIsMisplaced) {
+    EXPECT_EQ(onlyDiagnostic("<ui><column><import plugin=\"meters\"/></column></ui>"),
+              "1:13: <import> belongs at the top of <ui> or of a fragment");
+}
+
+TEST_F(PluginTest, AnImportWithoutItsPluginAttributeSaysSo) {
+    EXPECT_EQ(onlyDiagnostic("<ui><import/></ui>"), "1:5: missing required attribute 'plugin' on <import>");
+}
+
+TEST_F(PluginTest, AFragmentsImportResolvesAgainstTheFragmentAndOneImportedTwiceIsTakenOnce) {
+    fs::create_directories(folder_ / "parts" );
+    fs::copy_file(kMeters, path("parts/meters.so"));
+    std::ofstream(path("parts/meter.xml")) << "<ui-fragment><import plugin=\"meters\"/><level-meter/></ui-fragment>";
+    UiLoadResult loaded = Ui::loadString(R"(<ui><import plugin="parts/meters.so"/><include src="parts/meter.xml"/></ui>)",
+                                         path("ui.xml"));
+    for (const Diagnostic& d : loaded.diagnostics) ADD_FAILURE() << formatDiagnostic(d);
+    ASSERT_TRUE(loaded.ui);
+    EXPECT_EQ(loaded.ui->plugins().size(), 1u);
+}
+
+TEST_F(PluginTest, ReloadImportsAgainWithoutCallingTheTypesClashes) {
+    fs::copy_file(kMeters, path("meters.so"));
+    std::ofstream(path("ui.xml")) << "<ui><import plugin=\"meters\"/><level-meter id=\"m\"/></ui>";
+    UiLoadResult loaded = Ui::loadFile(path("ui.xml"));
+    ASSERT_TRUE(loaded.ui);
+    const std::vector<Diagnostic> reloaded = loaded.ui->reload();
+    for (const Diagnostic& d : reloaded) ADD_FAILURE() << formatDiagnostic(d);
+    EXPECT_TRUE(loaded.ui->frameOf("m"));
+}
+
+TEST_F(PluginTest, ADefinedPluginReportsItsRegistrationMistake) {
+    const Result<Plugin> twice = Plugin::define("twice", [](PluginRegistrar& registrar) {
+        for (int i = 0; i < 2; ++i) {
+            registrar.widgetType(WidgetType::Builder("pad").draw([](const WidgetInstance&, WidgetCanvas&) {}).build());
+        }
+    });
+    ASSERT_FALSE(twice);
+    EXPECT_EQ(twice.error(), "plugin 'twice': registers <pad> twice");
+}
+
+}  // namespace
+}  // namespace glint
