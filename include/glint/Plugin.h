@@ -37,10 +37,11 @@ public:
     // <material> elements as <materials> holds them: <material name="meter-pad" extends="plastic" roughness="0.3"/>.
     // A UI that imports the plugin may name them; image paths are relative to the library's folder.
     virtual void materials(std::string markup) = 0;
-    // For previews (glint view, snap, bench, test): the value a UI's declared data path takes before the command's
-    // own --data, as --data PATH=VALUE would give it. An application's own data is never touched.
+    // For previews (glint view, snap, bench, test): the value a declared data path of a UI that imports the plugin
+    // takes before the command's own --data, as --data PATH=VALUE would give it. An application's data is never
+    // touched.
     virtual void sampleData(std::string path, std::string value) = 0;
-    // For previews: what glint view runs for on-click="NAME" or on-change="NAME" when the UI names it.
+    // For previews of a UI that imports the plugin: what glint's commands run for on-click="NAME" or on-change="NAME".
     virtual void handler(std::string name, std::function<void(const UiEvent&)> handler) = 0;
 };
 
@@ -68,6 +69,11 @@ public:
     const std::vector<std::pair<std::string, Handler>>& handlers() const;
     // What loading it warned of: a folder that every user, or another user, may write.
     const std::vector<std::string>& warnings() const;
+    // Whether the library file at path() is no longer the one loaded (rebuilt since; a defined plugin never is).
+    bool changedOnDisk() const;
+    // Loads the library at path() again, as it is now, from a fresh copy: the loader would give the library
+    // already loaded from a path back, old code and all. What Ui::reload does for a plugin rebuilt since.
+    Result<Plugin> reloaded() const;
 
     struct Contents;
 

@@ -33,7 +33,7 @@ TEST(CommandLine, EveryCommandPrintsItsUsageForHelp) {
         {"bake", "usage: glint bake SOURCE -o DIR [options]\n"},
         {"lint", "usage: glint lint [--werror] UI.xml...\n"},
         {"fmt", "usage: glint fmt [--write | --check] UI.xml...\n"},
-        {"schema", "usage: glint schema\n"},
+        {"schema", "usage: glint schema [--plugin PATH]...\n"},
     };
     for (const auto& [command, synopsis] : commands) {
         for (const std::string help : {" --help", " -h", " UI.xml °C --colour red --help"}) {
@@ -45,7 +45,7 @@ TEST(CommandLine, EveryCommandPrintsItsUsageForHelp) {
     // snap's usage names every option it reads.
     const std::string snapHelp = runGlint("snap --help").output;
     for (const char* option : {"--size", "--scale", "--env", "--orientation ", "--orientation-source", "--data",
-                               "--action", "--time", "--inspector"}) {
+                               "--action", "--time", "--inspector", "--plugin ", "--no-plugins", "--plugin-dir-allow"}) {
         EXPECT_NE(snapHelp.find(option), std::string::npos) << option;
     }
 }
@@ -70,7 +70,7 @@ TEST(CommandLine, MistakesAreNamedWithTheSynopsis) {
         EXPECT_EQ(run.exitCode, 2) << arguments;
         EXPECT_EQ(run.output, mistake("snap", what, kSnapSynopsis)) << arguments;
     }
-    EXPECT_EQ(runGlint("schema extra").output, mistake("schema", "unexpected argument 'extra'", "usage: glint schema\n"));
+    EXPECT_EQ(runGlint("schema extra").output, mistake("schema", "unexpected argument 'extra'", "usage: glint schema [--plugin PATH]...\n"));
     EXPECT_EQ(runGlint("lint").output, mistake("lint", "missing argument UI.xml", "usage: glint lint [--werror] UI.xml...\n"));
     EXPECT_EQ(runGlint("fmt --write --check " + ui).output,
               mistake("fmt", "--write and --check are alternatives; give one",

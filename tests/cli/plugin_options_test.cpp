@@ -20,12 +20,14 @@ const std::string kMeters = GLINT_METERS_PLUGIN;
 
 TEST(CliPlugins, LintChecksAPluginsAttributesWithADidYouMean) {
     const std::string ui = test::outputPath("cli/plugin-typo.xml");
-    std::ofstream(ui) << "<ui>\n  <import plugin=\"" << kMeters << "\"/>\n  <level-meter segmnts=\"3\" value=\"2\"/>\n</ui>\n";
+    std::ofstream(ui) << "<ui>\n  <import plugin=\"" << kMeters
+                      << "\"/>\n  <level-meter segmnts=\"3\" value=\"2\"/>\n</ui>\n";
     const ProgramRun run = runGlint("lint " + ui);
     std::printf("%s", run.output.c_str());
     EXPECT_EQ(run.exitCode, 1);
-    EXPECT_NE(run.output.find(ui + ":3:16: error: unknown attribute 'segmnts' on <level-meter>; did you mean 'segments'?"),
-              std::string::npos);
+    EXPECT_NE(
+        run.output.find(ui + ":3:16: error: unknown attribute 'segmnts' on <level-meter>; did you mean 'segments'?"),
+        std::string::npos);
     EXPECT_NE(run.output.find(ui + ":3:35: error: invalid value '2' for 'value': expected a number from 0 to 1"),
               std::string::npos);
 }

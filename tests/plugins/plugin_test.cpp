@@ -7,6 +7,8 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -22,7 +24,8 @@ const std::string kMeters = GLINT_METERS_PLUGIN;
 class PluginTest : public ::testing::Test {
 protected:
     void SetUp() override {
-        folder_ = fs::path(GLINT_TEST_OUTPUT_DIR) / "plugins" / ::testing::UnitTest::GetInstance()->current_test_info()->name();
+        const char* test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+        folder_ = fs::path(GLINT_TEST_OUTPUT_DIR) / "plugins" / test;
         fs::remove_all(folder_);
         fs::create_directories(folder_);
         ::unsetenv("GLINT_PLUGIN_PATH");
@@ -173,11 +176,11 @@ TEST_F(PluginTest, AnImportWithoutItsPluginAttributeSaysSo) {
 }
 
 TEST_F(PluginTest, AFragmentsImportResolvesAgainstTheFragmentAndOneImportedTwiceIsTakenOnce) {
-    fs::create_directories(folder_ / "parts" );
+    fs::create_directories(folder_ / "parts");
     fs::copy_file(kMeters, path("parts/meters.so"));
     std::ofstream(path("parts/meter.xml")) << "<ui-fragment><import plugin=\"meters\"/><level-meter/></ui-fragment>";
-    UiLoadResult loaded = Ui::loadString(R"(<ui><import plugin="parts/meters.so"/><include src="parts/meter.xml"/></ui>)",
-                                         path("ui.xml"));
+    UiLoadResult loaded =
+        Ui::loadString(R"(<ui><import plugin="parts/meters.so"/><include src="parts/meter.xml"/></ui>)", path("ui.xml"));
     for (const Diagnostic& d : loaded.diagnostics) ADD_FAILURE() << formatDiagnostic(d);
     ASSERT_TRUE(loaded.ui);
     EXPECT_EQ(loaded.ui->plugins().size(), 1u);
@@ -201,6 +204,34 @@ TEST_F(PluginTest, ADefinedPluginReportsItsRegistrationMistake) {
     });
     ASSERT_FALSE(twice);
     EXPECT_EQ(twice.error(), "plugin 'twice': registers <pad> twice");
+}
+
+// glint view's reload of a rebuilt plugin: the new library loads from a fresh copy (the loader would give the
+// library already loaded from that path back), the UI is rebuilt with its types, and the data stays.
+TEST_F(PluginTest, AReloadTakesARebuiltLibraryFromAFreshCopyAndKeepsTheData) {
+    fs::copy_file(kMeters, path("meters.so"));
+    std::ofstream(path("ui.xml")) << "<ui><import plugin=\"meters\"/>"
+                                     "<data><value name=\"v\" type=\"number\" default=\"0.1\"/></data>"
+                                     "<level-meter id=\"m\" value=\"{v}\"/></ui>";
+    UiLoadResult loaded = Ui::loadFile(path("ui.xml"));
+    ASSERT_TRUE(loaded.ui);
+    Ui& ui = *loaded.ui;
+    const std::vector<std::string>& files = ui.sourceFiles();
+    EXPECT_NE(std::find(files.begin(), files.end(), path("meters.so")), files.end()) << "the library is watched";
+    EXPECT_EQ(ui.property("m", "segments").value(), "10");
+    ASSERT_TRUE(ui.setData("v", 0.4));
+
+    EXPECT_TRUE(ui.reload().empty());
+    EXPECT_EQ(ui.property("m", "segments").value(), "10") << "an unchanged library is taken as loaded";
+
+    // Replaced as a linker replaces its output, by a new file: the loaded one's pages stay as they were.
+    fs::copy_file(GLINT_METERS_V2_PLUGIN, path("meters.so.new"));
+    fs::last_write_time(path("meters.so.new"), fs::last_write_time(path("meters.so")) + std::chrono::seconds(2));
+    fs::rename(path("meters.so.new"), path("meters.so"));
+    for (const Diagnostic& d : ui.reload()) ADD_FAILURE() << formatDiagnostic(d);
+    EXPECT_EQ(ui.property("m", "segments").value(), "16") << "the rebuilt library's type";
+    EXPECT_EQ(std::get<double>(ui.data("v").value()), 0.4) << "the data outlives the reload";
+    EXPECT_EQ(ui.plugins().front().path(), path("meters.so")) << "named by its own path, not the copy's";
 }
 
 }  // namespace

@@ -30,7 +30,8 @@ const std::string kViewUsage =
 const CommandSyntax kView{
     .name = "view",
     .usage = kViewUsage,
-    .valued = withPluginOptions({"--env", "--size", "--orientation-source", "--frames", "--screenshot-prefix"}, kPluginValued),
+    .valued = withPluginOptions({"--env", "--size", "--orientation-source", "--frames", "--screenshot-prefix"},
+                                kPluginValued),
     .flags = withPluginOptions({}, kPluginFlags),
     .positionals = {"UI.xml"},
 };
@@ -70,7 +71,7 @@ int viewCommand(const std::vector<std::string>& arguments) {
     for (const Diagnostic& diagnostic : loaded.diagnostics) std::fputs(formatDiagnostic(diagnostic).c_str(), stderr);
     if (!loaded.ui) return 1;
     Ui& ui = *loaded.ui;
-    if (Result<bool> previewed = applyPluginPreviews(ui, plugins.value()); !previewed) {
+    if (Result<bool> previewed = applyPluginPreviews(ui); !previewed) {
         std::fprintf(stderr, "glint view: %s\n", previewed.error().c_str());
         return 1;
     }

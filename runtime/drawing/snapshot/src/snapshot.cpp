@@ -122,14 +122,8 @@ Result<bool> applyData(Ui& ui, const std::string& assignment) {
 
 }  // namespace
 
-Result<bool> applyPluginPreviews(Ui& ui, const PluginImports& imports) {
-    std::vector<Plugin> previewed = imports.loaded;
-    for (const Plugin& imported : ui.plugins()) {
-        if (std::ranges::none_of(previewed, [&](const Plugin& p) { return p.name() == imported.name(); })) {
-            previewed.push_back(imported);
-        }
-    }
-    for (const Plugin& plugin : previewed) {
+Result<bool> applyPluginPreviews(Ui& ui) {
+    for (const Plugin& plugin : ui.plugins()) {
         for (const auto& [path, value] : plugin.sampleData()) {
             if (!ui.data(path)) continue;  // sample data for a path this UI does not declare
             if (Result<bool> applied = applyData(ui, path + "=" + value); !applied) {
@@ -158,7 +152,7 @@ HeadlessScene openHeadlessScene(const SnapshotRequest& request) {
     };
     const PixelSize size{pixels(uiSize.width), pixels(uiSize.height)};
     ui.layout(size, request.scale);
-    if (Result<bool> previewed = applyPluginPreviews(ui, request.plugins); !previewed) {
+    if (Result<bool> previewed = applyPluginPreviews(ui); !previewed) {
         scene.error = previewed.error();
         return scene;
     }

@@ -302,9 +302,10 @@ private:
 
 }  // namespace
 
-PluginImporter pluginImporter(PluginImports imports) {
-    return [imports = std::move(imports)](const std::string& named, const std::string& importingFile) {
-        return importPlugin(named, importingFile, imports);
+PluginImporter pluginImporter(PluginImports imports, std::vector<Plugin> previous) {
+    return [imports = std::move(imports), previous = std::move(previous)](const std::string& named,
+                                                                          const std::string& importingFile) {
+        return importPlugin(named, importingFile, imports, previous);
     };
 }
 

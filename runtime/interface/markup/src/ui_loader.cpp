@@ -18,17 +18,23 @@ struct Compiled {
 
 // Compiles through a reader that records each file it is asked for (the includes), so that a tree knows every
 // file it was built from: those and the ones it names (runtime/interface/widgets/include/widgets/ui_files.h).
+// `previous` are the plugins a reloaded UI imported (taken again unless their library was rebuilt).
 Compiled compile(const std::string& fileName, std::string text, const WidgetRegistry& widgetTypes,
-                 const PluginImports& plugins, std::vector<Diagnostic>& diagnostics) {
+                 const PluginImports& plugins, std::vector<Diagnostic>& diagnostics,
+                 const std::vector<Plugin>& previous = {}) {
     Compiled compiled{nullptr, {fileName}};
     const markup::FileReader recordingReader = [&files = compiled.files](const std::string& path) {
         addFileOnce(files, path);
         return markup::readFileFromDisk(path);
     };
     compiled.tree = markup::compileUi(fileName, std::move(text), recordingReader, widgetTypes, diagnostics,
-                                      markup::Fragments::Refuse, markup::pluginImporter(plugins));
+                                      markup::Fragments::Refuse, markup::pluginImporter(plugins, previous));
     if (compiled.tree) {
         compiled.tree->pluginImports = plugins;
+        // A rebuilt plugin library is an edit of the UI too.
+        for (const Plugin& plugin : compiled.tree->plugins) {
+            if (!plugin.path().empty()) addFileOnce(compiled.files, plugin.path());
+        }
         compiled.tree->sourceFiles = compiled.files;
         for (const std::string& file : filesNamedBy(*compiled.tree)) addFileOnce(compiled.tree->sourceFiles, file);
     }
@@ -65,7 +71,8 @@ std::vector<Diagnostic> Ui::reload() {
         diagnostics.push_back({Severity::Error, path, 0, 0, "cannot open UI file", {}, {}});
         return diagnostics;
     }
-    Compiled compiled = compile(path, std::move(*text), tree_->programWidgetTypes, tree_->pluginImports, diagnostics);
+    Compiled compiled =
+        compile(path, std::move(*text), tree_->programWidgetTypes, tree_->pluginImports, diagnostics, tree_->plugins);
     if (!compiled.tree) {
         // The running tree stays; what this attempt looked for is watched too, so that creating a missing
         // include, or mending one, reloads.

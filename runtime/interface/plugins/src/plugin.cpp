@@ -11,7 +11,8 @@ public:
     void widgetType(Result<WidgetType> type) override {
         if (!type) return fail(type.failure());
         const std::string& element = type.value().element();
-        const bool twice = std::ranges::any_of(contents.widgetTypes, [&](const WidgetType& t) { return t.element() == element; });
+        const bool twice =
+            std::ranges::any_of(contents.widgetTypes, [&](const WidgetType& t) { return t.element() == element; });
         if (twice) return fail(Error{"registers <" + element + "> twice"});
         contents.widgetTypes.push_back(std::move(type).value());
     }
@@ -59,5 +60,13 @@ const std::vector<std::string>& Plugin::materials() const { return contents_->ma
 const std::vector<std::pair<std::string, std::string>>& Plugin::sampleData() const { return contents_->sampleData; }
 const std::vector<std::pair<std::string, Plugin::Handler>>& Plugin::handlers() const { return contents_->handlers; }
 const std::vector<std::string>& Plugin::warnings() const { return contents_->warnings; }
+
+bool Plugin::changedOnDisk() const {
+    if (contents_->path.empty()) return false;
+    std::error_code error;
+    const auto modified = std::filesystem::last_write_time(contents_->path, error);
+    if (error) return false;  // gone: the loaded copy stays what it is
+    return modified != contents_->modified || std::filesystem::file_size(contents_->path, error) != contents_->size;
+}
 
 }  // namespace glint

@@ -38,12 +38,9 @@ std::string loaderMessage() {
     return message ? message : "unknown dlopen failure";
 }
 
-}  // namespace
-
-Result<Plugin> Plugin::load(const std::string& path) {
+// Loads `opened` as the plugin at `path`.
+Result<std::shared_ptr<const Plugin::Contents>> loadLibrary(const std::string& path, const std::string& opened) {
     const std::string where = "plugin '" + pluginName(path) + "' (" + path + ")";
-    // Without a '/', dlopen would search the system's library path instead of taking the file named.
-    const std::string opened = fs::path(path).has_parent_path() ? path : "./" + path;
     ::dlerror();
     void* library = ::dlopen(opened.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (!library) return Error{"cannot load the library", Error{loaderMessage()}}.in(where);
@@ -53,7 +50,8 @@ Result<Plugin> Plugin::load(const std::string& path) {
         return Error{"not a Glint plugin: it has no " GLINT_PLUGIN_ENTRY_NAME " entry point"}.in(where);
     }
     int pluginAbi = 0;
-    Result<Contents> contents = collectRegistration([&](PluginRegistrar& registrar) { pluginAbi = entry(GLINT_ABI_VERSION, &registrar); }, where);
+    Result<Plugin::Contents> contents = collectRegistration(
+        [&](PluginRegistrar& registrar) { pluginAbi = entry(GLINT_ABI_VERSION, &registrar); }, where);
     if (pluginAbi != GLINT_ABI_VERSION) {
         ::dlclose(library);
         return Error{"built against Glint ABI " + abiVersionName(pluginAbi) + ", but this is Glint " GLINT_VERSION_STRING
@@ -70,12 +68,40 @@ Result<Plugin> Plugin::load(const std::string& path) {
     contents.value().name = pluginName(path);
     contents.value().path = path;
     std::error_code error;
+    contents.value().modified = fs::last_write_time(path, error);
+    contents.value().size = fs::file_size(path, error);
     const fs::path resolved = fs::canonical(path, error);
     if (!error) {
         warnOfOthersWriting(where, resolved, "the library", contents.value().warnings);
         warnOfOthersWriting(where, resolved.parent_path(), "its folder", contents.value().warnings);
     }
-    return Plugin(std::make_shared<const Contents>(std::move(contents).value()));
+    return std::make_shared<const Plugin::Contents>(std::move(contents).value());
+}
+
+}  // namespace
+
+Result<Plugin> Plugin::load(const std::string& path) {
+    // Without a '/', dlopen would search the system's library path instead of taking the file named.
+    Result<std::shared_ptr<const Contents>> loaded =
+        loadLibrary(path, fs::path(path).has_parent_path() ? path : "./" + path);
+    if (!loaded) return loaded.failure();
+    return Plugin(std::move(loaded).value());
+}
+
+Result<Plugin> Plugin::reloaded() const {
+    if (path().empty()) return *this;
+    // A fresh folder for the copy, removed once it is loaded: the mapping outlives the file.
+    std::string folder = (fs::temp_directory_path() / "glint-plugin-XXXXXX").string();
+    if (!::mkdtemp(folder.data())) return Error{"cannot make a folder for a fresh copy"}.in("plugin '" + name() + "'");
+    const fs::path copy = fs::path(folder) / fs::path(path()).filename();
+    std::error_code error;
+    fs::copy_file(path(), copy, error);
+    Result<std::shared_ptr<const Contents>> loaded =
+        error ? Result<std::shared_ptr<const Contents>>(Error{"cannot copy the library: " + error.message()})
+              : loadLibrary(path(), copy.string());
+    fs::remove_all(folder, error);
+    if (!loaded) return loaded.failure();
+    return Plugin(std::move(loaded).value());
 }
 
 }  // namespace glint

@@ -30,7 +30,8 @@ bool inside(const fs::path& file, const std::string& folder) {
     if (error) return false;
     const fs::path resolvedFile = fs::canonical(file, error);
     if (error) return false;
-    const auto [end, unused] = std::mismatch(resolvedFolder.begin(), resolvedFolder.end(), resolvedFile.begin(), resolvedFile.end());
+    const auto [end, unused] =
+        std::mismatch(resolvedFolder.begin(), resolvedFolder.end(), resolvedFile.begin(), resolvedFile.end());
     return end == resolvedFolder.end();
 }
 
@@ -42,7 +43,8 @@ std::string joined(const std::vector<std::string>& parts) {
 
 Result<std::string> findLibrary(const std::string& named, const std::string& importingFile) {
     if (namesAPath(named)) {
-        const fs::path path = fs::path(named).is_absolute() ? fs::path(named) : fs::path(folderOf(importingFile)) / named;
+        const fs::path path =
+            fs::path(named).is_absolute() ? fs::path(named) : fs::path(folderOf(importingFile)) / named;
         if (isFile(path)) return path.lexically_normal().string();
         return Error{"plugin '" + named + "' not found (looked for '" + path.lexically_normal().string() + "')"};
     }
@@ -112,7 +114,8 @@ Result<WidgetRegistry> loadedWidgetTypes(const PluginImports& imports) {
     return registry;
 }
 
-Result<Plugin> importPlugin(const std::string& named, const std::string& importingFile, const PluginImports& imports) {
+Result<Plugin> importPlugin(const std::string& named, const std::string& importingFile, const PluginImports& imports,
+                            const std::vector<Plugin>& previous) {
     const std::string name = namesAPath(named) ? fs::path(named).stem().string() : named;
     for (const Plugin& plugin : imports.loaded) {
         if (plugin.name() == name || (!plugin.name().empty() && named == plugin.path())) return plugin;
@@ -120,10 +123,13 @@ Result<Plugin> importPlugin(const std::string& named, const std::string& importi
     if (!imports.allowed) return Error{"plugin '" + named + "' not loaded: this program refuses plugin imports"};
     Result<std::string> library = findLibrary(named, importingFile);
     if (!library) return library.failure();
-    if (!imports.folders.empty() &&
-        std::ranges::none_of(imports.folders, [&](const std::string& folder) { return inside(library.value(), folder); })) {
+    const auto allows = [&](const std::string& folder) { return inside(library.value(), folder); };
+    if (!imports.folders.empty() && std::ranges::none_of(imports.folders, allows)) {
         return Error{"plugin '" + named + "' not loaded: '" + library.value() +
                      "' is outside the folders plugins may load from (" + joined(imports.folders) + ")"};
+    }
+    for (const Plugin& plugin : previous) {
+        if (plugin.path() == library.value()) return plugin.changedOnDisk() ? plugin.reloaded() : plugin;
     }
     return Plugin::load(library.value());
 }

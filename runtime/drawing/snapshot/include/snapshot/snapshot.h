@@ -67,9 +67,10 @@ struct HeadlessScene {
 
 HeadlessScene openHeadlessScene(const SnapshotRequest& request);
 
-// What the plugins of a preview bring besides their types: the sample data of each path `ui` declares, then the
-// handlers. `imports.loaded` (--plugin) come first, then those the markup imported. glint snap, bench, test and
-// view call it once after loading; the viewer's reload keeps the data.
-Result<bool> applyPluginPreviews(Ui& ui, const PluginImports& imports);
+// What the plugins a UI imports bring to a preview besides their types: the sample data of each path `ui` declares,
+// then the handlers. A plugin given with --plugin that the UI does not import brings its types only, so that one
+// given to a whole cases file sets no other UI's data. glint snap, bench, test and view call it once after loading;
+// the viewer's reload keeps the data.
+Result<bool> applyPluginPreviews(Ui& ui);
 
 }  // namespace glint

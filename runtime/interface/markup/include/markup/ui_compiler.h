@@ -25,8 +25,9 @@ enum class Fragments { Refuse, CheckAlone };
 // What <import plugin="NAMED"/> in `importingFile` gives: the plugin, or why not. The fuzzer and tests supply
 // their own, so that no markup they compile loads a library.
 using PluginImporter = std::function<Result<Plugin>(const std::string& named, const std::string& importingFile)>;
-// Finds and loads libraries as `imports` allows (plugins/plugin_search.h).
-PluginImporter pluginImporter(PluginImports imports);
+// Finds and loads libraries as `imports` allows (plugins/plugin_search.h); `previous`, a reloaded UI's last imports,
+// are taken again unless rebuilt.
+PluginImporter pluginImporter(PluginImports imports, std::vector<Plugin> previous = {});
 
 // `fileName` names the text in diagnostics and anchors relative paths; `reader` reads included files;
 // `widgetTypes` are the custom elements the markup may use besides those its imports bring; `importer` answers

@@ -2,6 +2,8 @@
 // What a Plugin holds, and how its entry point's registration is collected into it.
 #include <glint/Plugin.h>
 
+#include <cstdint>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -15,6 +17,9 @@ struct Plugin::Contents {
     std::vector<std::pair<std::string, std::string>> sampleData;
     std::vector<std::pair<std::string, Handler>> handlers;
     std::vector<std::string> warnings;
+    // The library file as it was when loaded, to tell a rebuilt one.
+    std::filesystem::file_time_type modified{};
+    std::uintmax_t size = 0;
 };
 
 // GLINT_ABI_VERSION's number as MAJOR.MINOR: 100 is "1.0", 1 is "0.1".

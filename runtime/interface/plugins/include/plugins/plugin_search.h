@@ -16,7 +16,10 @@ std::vector<std::string> pluginSearchFolders(const std::string& importingFile);
 // folder that holds one (a value with a '/' or ending in .so is a path relative to the importing file), loaded
 // when `imports` allows it. Each failure names the import's plugin: not found (with the folders looked in), refused
 // by `imports`, or what Plugin::load said.
-Result<Plugin> importPlugin(const std::string& named, const std::string& importingFile, const PluginImports& imports);
+// `previous` are what the UI imported when it last loaded (Ui::reload): a library among them is taken again as
+// loaded unless it was rebuilt since, when a fresh copy loads (Plugin::reloaded).
+Result<Plugin> importPlugin(const std::string& named, const std::string& importingFile, const PluginImports& imports,
+                            const std::vector<Plugin>& previous = {});
 
 // The widget types of the plugins a program loaded itself (imports.loaded), which every UI it loads may use as if
 // the program had registered them, imported or not; fails naming an element two of them register.
