@@ -43,6 +43,38 @@ out vec4 fragColor;
 
 // Relief text is drawn where its height exceeds 1 / kTextReliefEdge; below that its slope is too small to show.
 const float kTextReliefEdge = 64.0;
+// An engraved letter's floor lies in its cut, where less of the environment reaches: it is darker by this much per
+// pixel of depth (at most kMostOcclusion), so the letters read as filled shapes and not as two outlines, one for
+// each wall.
+const float kOcclusionPerPixel = 0.15;
+const float kMostOcclusion = 0.6;
+
+#ifdef GLINT_ANISOTROPIC
+// Brushed metal's grooves: fine lines along the brush, each a little more or less reflective than the next and
+// changing along its length, hashed from the position on the widget so that they stay on it. The anisotropic lobe
+// alone only stretches the highlight, which a dark environment or a tint hides; the grooves show whatever the
+// light, as the streaks of a real brushed plate do.
+const float kGroovesPerPixel = 0.8;    // across the brush
+const float kGrooveSegment = 48.0;     // pixels along the brush over which a groove keeps its depth
+const float kGrooveReflection = 0.35;  // the reflection term varies by up to this much either way
+
+float grooveHash(float n) {
+    uint x = uint(int(n) + 0x8000) * 747796405u + 2891336453u;
+    x = ((x >> ((x >> 28u) + 4u)) ^ x) * 277803737u;
+    return float((x >> 22u) ^ x) / 4294967295.0;
+}
+
+// -1 .. 1 at `local` (pixels from the widget's centre, y down) for a brush along `brushWorld` (world x/y, y up).
+float brushGrooves(vec2 local, vec2 brushWorld) {
+    vec2 along = vec2(brushWorld.x, -brushWorld.y);
+    float across = dot(local, vec2(-along.y, along.x)) * kGroovesPerPixel;
+    float line = floor(across);
+    float segment = floor(dot(local, along) / kGrooveSegment + 7.0 * grooveHash(line));
+    float here = grooveHash(line) + grooveHash(line + 4099.0 * segment);
+    float next = grooveHash(line + 1.0) + grooveHash(line + 1.0 + 4099.0 * segment);
+    return mix(here, next, smoothstep(0.0, 1.0, fract(across))) - 1.0;
+}
+#endif
 
 #ifdef GLINT_GLASS
 // Glass: Fresnel reflection of the front hemisphere, and through it the content behind the panel composited over
@@ -105,6 +137,9 @@ void main() {
 #ifdef GLINT_GLOSS_MAP
     m.attReflection *= textureLod(uGlossMap, uv, 0.0).r;
 #endif
+#ifdef GLINT_ANISOTROPIC
+    m.attReflection *= 1.0 + kGrooveReflection * m.anisotropy * brushGrooves(vLocal, m.brushDirection);
+#endif
 #ifdef GLINT_TEXT_RELIEF
     vec3 plateNormal = normal;
     vec2 windowUv = gl_FragCoord.xy / uViewportSize;
@@ -117,6 +152,10 @@ void main() {
     vec3 color = shadeGlass(normal, toViewer, m) + vEmission;
 #else
     vec3 color = shadeSurface(normal, toViewer, m) + vEmission;
+#endif
+#ifdef GLINT_TEXT_RELIEF
+    float cut = max(-uTextReliefDepth, 0.0);
+    color *= 1.0 - min(kOcclusionPerPixel * cut, kMostOcclusion) * textureLod(uTextRelief, windowUv, 0.0).r;
 #endif
     float alpha = coverage * vSpecularOpacity.a;
 #ifdef GLINT_TEXT_RELIEF

@@ -32,6 +32,42 @@ TEST(Cli, SnapWritesAPng) {
     EXPECT_EQ(std::string(magic + 1, 3), "PNG") << run.output;
 }
 
+// glint lint --contrast draws the UI and warns at each text under 4.5:1 against what is behind it, saying what the
+// legibility guard does: moves the tone where that reaches 4.5:1, else backs the letters; an opted-out text is named
+// too, and text with enough contrast is not.
+TEST(Cli, LintContrastWarnsAtEachTextTheGuardHasToToneOrBack) {
+    const std::string ui = test::outputPath("cli/contrast.xml");
+    std::ofstream(ui) << "<ui width=\"400\" height=\"200\" background=\"#c8c8c8\" bloom=\"0\">\n"
+                         "  <column padding=\"10\" spacing=\"8\">\n"
+                         "    <label text=\"White on pale\" color=\"#ffffff\"/>\n"
+                         "    <label text=\"Grey on pale\" color=\"#909090\"/>\n"
+                         "    <label text=\"Black on pale\" color=\"#000000\"/>\n"
+                         "    <label text=\"Opted out\" color=\"#ffffff\" legibility-guard=\"false\"/>\n"
+                         "  </column>\n"
+                         "</ui>\n";
+    const ProgramRun plain = runGlint("lint " + ui);
+    EXPECT_EQ(plain.exitCode, 0) << plain.output;
+    EXPECT_EQ(plain.output, "");
+    const ProgramRun run = runGlint("lint --contrast " + ui);
+    std::printf("%s", run.output.c_str());
+    EXPECT_EQ(run.exitCode, 0) << "a contrast warning failed the lint";
+    EXPECT_EQ(countLinesContaining(run.output, ": warning: contrast "), 3);
+    const std::string behind = " against what is drawn behind it (mean luminance 0.576), under 4.5:1: ";
+    EXPECT_EQ(countLinesContaining(run.output, ui + ":3:5: warning: contrast 1.68:1 of the text 'White on pale' "
+                                               "(#ffffff)" + behind + "the legibility guard draws a shadow at 68% "
+                                               "behind its letters\n"),
+              1);
+    EXPECT_EQ(countLinesContaining(run.output, ui + ":4:5: warning: contrast 1.90:1 of the text 'Grey on pale' "
+                                               "(#909090)" + behind + "the legibility guard draws it in #545454, "
+                                               "which has 4.50:1\n"),
+              1);
+    EXPECT_EQ(countLinesContaining(run.output, "Black on pale"), 0);
+    EXPECT_EQ(countLinesContaining(run.output, ui + ":6:5: warning: contrast 1.68:1 of the text 'Opted out' (#ffffff)" +
+                                                   behind + "legibility-guard=\"false\" on it leaves it so\n"),
+              1);
+    EXPECT_EQ(runGlint("lint --werror --contrast " + ui).exitCode, 1);
+}
+
 TEST(Cli, MalformedUiGivesOneErrorLineAndExitOne) {
     const std::string ui = test::outputPath("cli/malformed.xml");
     std::ofstream(ui) << "<ui>\n  <row>\n    <button material=\"chrome\">\n  </row>\n</ui>\n";

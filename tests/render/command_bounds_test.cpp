@@ -12,7 +12,7 @@ namespace {
 // antialiased edge.
 TextReach boxReach(bool guarded) {
     return [guarded](const TextRun& run) {
-        const float grow = 2.0f + (guarded ? kBackingPadding : 0.0f);
+        const float grow = 2.0f + (guarded ? legibilityHaloReach(run) : 0.0f);
         return Rect{run.box.x - grow, run.box.y - grow, run.box.width + 2.0f * grow, run.box.height + 2.0f * grow};
     };
 }

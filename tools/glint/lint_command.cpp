@@ -1,7 +1,9 @@
-// glint lint [--werror] UI.xml...: checks UI files as the runtime loads them and prints every diagnostic; an
-// include fragment is checked for what it can be alone (runtime/interface/markup/include/markup/ui_compiler.h, Fragments::CheckAlone).
-// A file that compiles is laid out at its declared size, and a row or column its children run past is a warning at
-// its element (widgets/overflow.h).
+// glint lint [--werror] [--contrast] UI.xml...: checks UI files as the runtime loads them and prints every
+// diagnostic; an include fragment is checked for what it can be alone (runtime/interface/markup/include/markup/ui_compiler.h,
+// Fragments::CheckAlone). A file that compiles is laid out at its declared size, and a row or column its children
+// run past is a warning at its element (widgets/overflow.h). --contrast also draws each UI that loads, headless in
+// its own environment, and warns at each text the legibility guard would have to tone or back
+// (runtime/drawing/snapshot/include/snapshot/contrast_check.h).
 // Exit 0 when clean, 1 when any file has errors (or warnings, with --werror), 2 for a usage mistake.
 #include <glint/Diagnostic.h>
 
@@ -11,6 +13,7 @@
 #include "markup/include_expander.h"
 #include "markup/ui_compiler.h"
 #include "plugins/plugin_search.h"
+#include "snapshot/contrast_check.h"
 #include "widgets/layout.h"
 #include "widgets/overflow.h"
 
@@ -22,17 +25,19 @@ namespace glint::cli {
 namespace {
 
 const std::string kLintUsage =
-    "usage: glint lint [--werror] UI.xml...\n"
+    "usage: glint lint [--werror] [--contrast] UI.xml...\n"
     "  check UI files as the runtime loads them and print their diagnostics, and warn about rows and\n"
     "  columns whose children run past their edge at the UI's declared size\n"
-    "  --werror  fail on warnings too\n" +
+    "  --werror    fail on warnings too\n"
+    "  --contrast  draw each UI headless in its environment and warn at each text under 4.5:1\n"
+    "              against what is behind it (what the legibility guard tones or backs)\n" +
     std::string(kPluginUsage);
 
 const CommandSyntax kLint{
     .name = "lint",
     .usage = kLintUsage,
     .valued = withPluginOptions({}, kPluginValued),
-    .flags = withPluginOptions({"--werror"}, kPluginFlags),
+    .flags = withPluginOptions({"--werror", "--contrast"}, kPluginFlags),
     .positionals = {"UI.xml"},
     .repeats = true,
 };
@@ -53,7 +58,9 @@ int lintCommand(const std::vector<std::string>& arguments) {
         std::fprintf(stderr, "glint lint: --plugin: %s\n", given.error().c_str());
         return 1;
     }
+    const PluginImports imports = plugins.value();  // --contrast draws each UI with the same plugins
     const markup::PluginImporter importer = markup::pluginImporter(std::move(plugins).value());
+    const bool contrast = line.arguments->option("--contrast").has_value();
     int failures = 0;
     for (const std::string& path : line.arguments->positionals) {
         std::vector<Diagnostic> diagnostics;
@@ -70,6 +77,17 @@ int lintCommand(const std::vector<std::string>& arguments) {
             }
         } else {
             diagnostics.push_back({Severity::Error, path, 0, 0, "cannot open UI file", {}, {}});
+        }
+        if (contrast && !hasErrors(diagnostics)) {
+            SnapshotRequest request;
+            request.uiPath = path;
+            request.plugins = imports;
+            HeadlessScene scene = openHeadlessScene(request);
+            if (!scene.ready()) {
+                diagnostics.push_back(
+                    {Severity::Error, path, 0, 0, "cannot draw it to check its contrast: " + scene.error, {}, {}});
+            }
+            for (Diagnostic& warning : checkContrast(scene)) diagnostics.push_back(std::move(warning));
         }
         for (const Diagnostic& diagnostic : diagnostics) std::fputs(formatDiagnostic(diagnostic).c_str(), stderr);
         const bool warned = std::any_of(diagnostics.begin(), diagnostics.end(),

@@ -19,7 +19,7 @@ Rect redrawReach(const DrawCommand& command, const TextReach& textReach, float s
 // it, and guarded text measures its contrast against it.
 bool readsTheScene(const DrawCommand& command, bool legibilityGuard) {
     if (const LitSurface* surface = std::get_if<LitSurface>(&command)) return surface->material.transmission > 0.0f;
-    if (const TextRun* text = std::get_if<TextRun>(&command)) return legibilityGuard && !text->relief;
+    if (const TextRun* text = std::get_if<TextRun>(&command)) return isGuarded(*text, legibilityGuard);
     return false;
 }
 

@@ -12,12 +12,21 @@ namespace glint {
 
 inline constexpr float kFrostBlurPixels = 24.0f;  // Gaussian sigma of the blur behind glass at frost 1
 inline constexpr float kGlassThicknessPixels = 10.0f;
-inline constexpr float kBackingPadding = 6.0f;
+// The legibility guard's backing is the glyphs' coverage blurred by a Gaussian of this fraction of the font size:
+// a soft shadow about half a stem wide beside each stroke (legibility.frag.glsl).
+inline constexpr float kLegibilityHaloPerFontPixel = 0.08f;
 inline constexpr float kFocusRingMargin = 8.0f;  // holds the ring's band (focus_ring.frag.glsl) outside the widget
 // Relief text: the Gaussian that rounds the letters' walls, as a fraction of the font size (a bold stem is about
 // 0.15 of it, so each wall, about 3 sigma across, takes half a stem), and never so narrow that it aliases.
 inline constexpr float kReliefWallPerFontPixel = 0.025f;
 inline constexpr float kReliefMinimumWallSigma = 0.6f;
+
+// Whether the legibility guard measures and may tone or back the run: the frame's guard is on, the run's widget
+// has not opted out, and the letters are not cut into their surface (relief text is the surface, not paint on it).
+inline bool isGuarded(const TextRun& run, bool frameGuard) { return frameGuard && run.legibilityGuard && !run.relief; }
+
+// How far the guard's backing reaches past the run's text box: three sigma of its blur, and the blur's edge.
+inline float legibilityHaloReach(const TextRun& run) { return 3.0f * kLegibilityHaloPerFontPixel * run.fontSize + 2.0f; }
 
 Rect unite(Rect a, Rect b);
 bool overlaps(Rect a, Rect b);

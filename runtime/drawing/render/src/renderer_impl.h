@@ -244,9 +244,15 @@ struct __attribute__((visibility("hidden"))) Renderer::Impl {
     // the letters take light through the surface's own material.
     void drawReliefText(const TextRun& run);
 
-    Rect backingRect(Rect bounds) const;
+    // Draws the run's glyph coverage into reliefHeight and blurs it by `sigma`, then binds the scene again; the
+    // window rectangle the field reaches, or none when the targets are incomplete or the run is out of the frame.
+    std::optional<WindowRect> blurGlyphCoverage(const TextRun& run, float sigma);
 
-    // The backdrop must already hold what is beneath `run` (drawTextRuns captures it).
+    // The pixels a guarded run's backing may cover: its text box and the blur's reach around it.
+    Rect backingRect(const TextRun& run) const;
+
+    // A guarded run (isGuarded) takes the tone or the backing legibility.glsl decides on; the backdrop must already
+    // hold what is beneath it (drawTextRuns captures it).
     void drawText(const TextRun& run);
 
     void drawImage(const ImageQuad& image);

@@ -20,25 +20,26 @@ TextReach Renderer::Impl::textReach(bool guard) const {
         Rect reach = text->inkBounds(run);
         float grow = 2.0f;
         if (run.relief) grow += 3.0f * std::max(kReliefMinimumWallSigma, kReliefWallPerFontPixel * run.fontSize) + 2.0f;
-        else if (guard) reach = unite(reach, backingRect(text->textBounds(run)));
+        else if (isGuarded(run, guard)) reach = unite(reach, backingRect(run));
         return Rect{reach.x - grow, reach.y - grow, reach.width + 2.0f * grow, reach.height + 2.0f * grow};
     };
 }
 
 void Renderer::Impl::drawTextRuns(const std::vector<const TextRun*>& runs) {
-    std::vector<const TextRun*> flat;
+    std::vector<const TextRun*> flat, guarded;
     for (const TextRun* run : runs) {
-        if (!run->relief) {
-            flat.push_back(run);
+        if (run->relief) {
+            useCommandClip(run->clip);
+            drawReliefText(*run);
             continue;
         }
-        useCommandClip(run->clip);
-        drawReliefText(*run);
+        flat.push_back(run);
+        if (isGuarded(*run, legibilityGuard)) guarded.push_back(run);
     }
     if (flat.empty()) return;
-    if (legibilityGuard) {
-        Rect covered = backingRect(text->textBounds(*flat.front()));
-        for (const TextRun* run : flat) covered = unite(covered, backingRect(text->textBounds(*run)));
+    if (!guarded.empty()) {
+        Rect covered = backingRect(*guarded.front());
+        for (const TextRun* run : guarded) covered = unite(covered, backingRect(*run));
         captureBackdrop(covered, 1.0f);
         scene.bind();
     }
@@ -48,18 +49,16 @@ void Renderer::Impl::drawTextRuns(const std::vector<const TextRun*>& runs) {
     }
 }
 
-void Renderer::Impl::drawReliefText(const TextRun& run) {
+std::optional<gl::WindowRect> Renderer::Impl::blurGlyphCoverage(const TextRun& run, float sigma) {
     if (!reliefHeight.ensure(size) || !reliefScratch.ensure(size)) {
         reportOnce("the RGBA16F relief text targets are incomplete on " + backend.description());
-        return;
+        return std::nullopt;
     }
-    const TextReliefDraw& relief = *run.relief;
-    const float sigma = std::max(kReliefMinimumWallSigma, kReliefWallPerFontPixel * run.fontSize);
     const Rect bounds = text->textBounds(run);
     // The blur reads 3 sigma beyond what it writes: clear twice as far as the field reaches.
     const float reach = 3.0f * sigma + 2.0f;
-    const WindowRect field = toWindow(bounds, reach, size), cleared = toWindow(bounds, 2.0f * reach, size);
-    if (field.width <= 0 || field.height <= 0) return;
+    const gl::WindowRect field = toWindow(bounds, reach, size), cleared = toWindow(bounds, 2.0f * reach, size);
+    if (field.width <= 0 || field.height <= 0) return std::nullopt;
     glEnable(GL_SCISSOR_TEST);
     glScissor(cleared.x, cleared.y, cleared.width, cleared.height);
     glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
@@ -78,9 +77,19 @@ void Renderer::Impl::drawReliefText(const TextRun& run) {
     gl::blurPass(blurProgram, reliefHeight, reliefScratch, {1.0f, 0.0f}, sigma);
     gl::blurPass(blurProgram, reliefScratch, reliefHeight, {0.0f, 1.0f}, sigma);
     glEnable(GL_BLEND);
-
     scene.bind();
-    clipScene(field);
+    return field;
+}
+
+void Renderer::Impl::drawReliefText(const TextRun& run) {
+    const TextReliefDraw& relief = *run.relief;
+    const float sigma = std::max(kReliefMinimumWallSigma, kReliefWallPerFontPixel * run.fontSize);
+    const std::optional<gl::WindowRect> field = blurGlyphCoverage(run, sigma);
+    if (!field) {
+        clipScene();
+        return;
+    }
+    clipScene(*field);
     const Material& material = relief.surface.material;
     const DetailMaps maps = loadDetailMaps(material);
     if (!useSurfaceProgram(shadingFeatures(material) | maps.features | kSurfaceTextRelief)) {
@@ -100,34 +109,47 @@ void Renderer::Impl::drawReliefText(const TextRun& run) {
     clipScene();
 }
 
-Rect Renderer::Impl::backingRect(Rect bounds) const {
-    const float padding = kBackingPadding * uiScale;
-    return {bounds.x - padding, bounds.y - 0.5f * padding, bounds.width + 2.0f * padding, bounds.height + padding};
+Rect Renderer::Impl::backingRect(const TextRun& run) const {
+    const Rect bounds = text->textBounds(run);
+    const float reach = legibilityHaloReach(run);
+    return {bounds.x - reach, bounds.y - reach, bounds.width + 2.0f * reach, bounds.height + 2.0f * reach};
 }
 
 void Renderer::Impl::drawText(const TextRun& run) {
-    if (legibilityGuard) {
-        const Rect bounds = text->textBounds(run);
-        const Rect backing = backingRect(bounds);
+    if (!isGuarded(run, legibilityGuard)) {
+        text->drawGlyphs(run, viewport());
+        glBindVertexArray(emptyVertexArray);
+        return;
+    }
+    const gl::WindowRect box = toWindow(text->textBounds(run), 0.0f, size);
+    const glm::vec4 textBox{static_cast<float>(box.x), static_cast<float>(box.y), static_cast<float>(box.width),
+                            static_cast<float>(box.height)};
+    const glm::vec3 textLinear = srgbToLinear(glm::vec3(run.color));
+    // The backing: the glyphs' coverage blurred, drawn where the measurement finds the tone alone falls short.
+    if (blurGlyphCoverage(run, kLegibilityHaloPerFontPixel * run.fontSize)) {
+        clipScene();
         const gl::Program& p = legibilityProgram;
         glUseProgram(p.name());
-        setRect(p, backing);
-        glUniform1f(p.uniform("uCornerRadius"), 0.5f * backing.height);
-        const WindowRect box = toWindow(bounds, 0.0f, size);
-        glUniform4f(p.uniform("uTextBox"), static_cast<float>(box.x), static_cast<float>(box.y),
-                    static_cast<float>(box.width), static_cast<float>(box.height));
+        setRect(p, backingRect(run));
+        glUniform4fv(p.uniform("uTextBox"), 1, glm::value_ptr(textBox));
         glActiveTexture(GL_TEXTURE0);
         glBindTexture(GL_TEXTURE_2D, backdrop.texture());
         glUniform1i(p.uniform("uBackdrop"), 0);
+        glActiveTexture(GL_TEXTURE1);
+        glBindTexture(GL_TEXTURE_2D, reliefHeight.texture());
+        glUniform1i(p.uniform("uGlyphField"), 1);
+        glUniform2f(p.uniform("uFieldSize"), static_cast<float>(size.width), static_cast<float>(size.height));
         glUniform3fv(p.uniform("uBackground"), 1, glm::value_ptr(background));
-        const glm::vec3 textLinear = srgbToLinear(glm::vec3(run.color));
-        glUniform1f(p.uniform("uTextLuminance"), 0.2126f * textLinear.r + 0.7152f * textLinear.g + 0.0722f * textLinear.b);
+        glUniform3fv(p.uniform("uTextColor"), 1, glm::value_ptr(textLinear));
         glUniform1f(p.uniform("uTargetContrast"), kLegibilityContrast);
         glUniform1f(p.uniform("uOpacity"), run.opacity * run.color.a);
         glBindVertexArray(emptyVertexArray);
         glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+        glActiveTexture(GL_TEXTURE0);
+    } else {
+        clipScene();
     }
-    text->drawGlyphs(run, viewport());
+    text->drawGlyphs(run, viewport(), GlyphTone{backdrop.texture(), textBox, background, kLegibilityContrast});
     glBindVertexArray(emptyVertexArray);
 }
 

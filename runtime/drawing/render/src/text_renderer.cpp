@@ -98,7 +98,7 @@ void TextRenderer::uploadAtlas() {
     uploadedHeight_ = atlas.height();
 }
 
-void TextRenderer::drawGlyphs(const TextRun& run, glm::vec2 viewportSize) {
+void TextRenderer::drawGlyphs(const TextRun& run, glm::vec2 viewportSize, const std::optional<GlyphTone>& tone) {
     std::vector<float> vertices;
     for (const PlacedLine& line : place(run)) {
         for (const ShapedGlyph& g : line.shaped.glyphs) {
@@ -126,6 +126,15 @@ void TextRenderer::drawGlyphs(const TextRun& run, glm::vec2 viewportSize) {
                 static_cast<float>(uploadedHeight_));
     const glm::vec3 linear = srgbToLinear(glm::vec3(run.color));
     glUniform4f(program_.uniform("uColor"), linear.r, linear.g, linear.b, run.color.a * run.opacity);
+    glUniform1f(program_.uniform("uTargetContrast"), tone ? tone->targetContrast : 0.0f);
+    if (tone) {
+        glActiveTexture(GL_TEXTURE1);
+        glBindTexture(GL_TEXTURE_2D, tone->backdrop);
+        glUniform1i(program_.uniform("uBackdrop"), 1);
+        glUniform4f(program_.uniform("uTextBox"), tone->textBox.x, tone->textBox.y, tone->textBox.z, tone->textBox.w);
+        glUniform3f(program_.uniform("uBackground"), tone->background.r, tone->background.g, tone->background.b);
+        glActiveTexture(GL_TEXTURE0);
+    }
     glBindVertexArray(vertexArray_);
     glBindBuffer(GL_ARRAY_BUFFER, vertexBuffer_);
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)), vertices.data(),

@@ -17,8 +17,14 @@ namespace {
 
 constexpr glm::vec3 kAccentLinear{0.07f, 0.45f, 0.12f};  // the "on" colour of toggles and slider fills
 
+// A lifted surface is nearer the light: it gives off a little more, as Material's elevation overlay lightens a
+// raised surface, so that a lift reads where its shadow cannot (dark on a dark background). Linear radiance per
+// pixel of lift: 6 pixels add 0.06, about a 7% lighter face on a dark chrome button.
+constexpr float kLiftLightPerPixel = 0.01f;
+
 glm::vec3 emissionOf(const Widget& widget) {
-    return srgbToLinear(glm::vec3(widget.emission)) * widget.emissionStrength * widget.emission.a;
+    return srgbToLinear(glm::vec3(widget.emission)) * widget.emissionStrength * widget.emission.a +
+           glm::vec3(kLiftLightPerPixel * widget.lift);
 }
 
 // A circle of chrome: the knob of toggles and sliders.
@@ -50,12 +56,14 @@ void addSlider(const Widget& w, float opacity, std::vector<DrawCommand>& out) {
     const float range = w.maximum - w.minimum;
     const float fraction = range > 0.0f ? std::clamp((w.value - w.minimum) / range, 0.0f, 1.0f) : 0.0f;
     const float thumb = frame.height;
-    const float trackHeight = std::max(6.0f, 0.3f * frame.height);
+    // Half the knob: a bar a designer sees grow with the slider's height (0.3 of it read as a hairline at 28).
+    const float trackHeight = std::max(6.0f, 0.5f * frame.height);
     const Rect track{frame.x + 0.5f * thumb, frame.y + 0.5f * (frame.height - trackHeight),
                      std::max(frame.width - thumb, 0.0f), trackHeight};
     Shape trackShape = w.shape;
     trackShape.cornerRadius = 0.5f * trackHeight;
-    trackShape.bevelWidth = 0.5f * trackHeight;
+    // A flat face with rounded edges, not a rod whose bevel leaves one bright line along the middle.
+    trackShape.bevelWidth = 0.3f * trackHeight;
     out.push_back(LitSurface{track, trackShape, w.surfaceMaterial(), opacity});
     const Rect filled{track.x, track.y, track.width * fraction, track.height};
     if (filled.width > 1.0f) {
@@ -133,6 +141,7 @@ TextRun textOf(const Widget& w, float opacity, const LitSurface* beneath) {
     run.weight = style.weight;
     run.maxLines = style.maxLines;
     run.lineHeight = style.lineHeight;
+    run.legibilityGuard = w.legibilityGuard;
     if (run.maxLines != 1) run.clip = w.frame;
     if (w.relief != TextRelief::None && w.reliefDepth > 0.0f && beneath && beneath->material.transmission <= 0.0f) {
         run.relief = TextReliefDraw{w.relief, w.reliefDepth, *beneath};

@@ -201,12 +201,12 @@ void addTextField(const UiTree& tree, const Widget& field, float opacity, std::v
         // As wide as the line and more, so that the renderer never shortens it with an ellipsis: the clip cuts it.
         const Rect box{lineX, field.frame.y, std::max(line.width + field.fontSize, line.inner.width), field.frame.height};
         out.push_back(TextRun{box, line.shown, field.fontSize, field.textColor, Alignment::Start, opacity, {}, clip,
-                              field.fontWeight});
+                              field.fontWeight, 1, 1.0f, field.legibilityGuard});
     } else if (!field.placeholder.empty()) {
         glm::vec4 dimmed = field.textColor;
         dimmed.a *= kPlaceholderAlpha;
         out.push_back(TextRun{line.inner, field.placeholder, field.fontSize, dimmed, Alignment::Start, opacity, {}, clip,
-                              field.fontWeight});
+                              field.fontWeight, 1, 1.0f, field.legibilityGuard});
     }
     if (focused && !field.readOnly && caretShown(tree, field)) {
         const Rect caret{lineX + caretX(line, state.caret) - 0.5f * kCaretWidth, lineY, kCaretWidth, line.height};

@@ -64,6 +64,9 @@ struct TextRun {
     // most this many (0: no limit), and the run is clipped to the box.
     int maxLines = 1;
     float lineHeight = 1.0f;  // baseline to baseline, in the font's line heights
+    // False: drawn in its colour whatever lies behind, never toned or backed by the legibility guard (the widget's
+    // legibility-guard="false").
+    bool legibilityGuard = true;
     bool operator==(const TextRun&) const = default;
 };
 

@@ -151,6 +151,7 @@ struct Widget {
     float lineHeight = 1.0f;             // a label's baseline to baseline, in the font's own line heights
     glm::vec4 textColor{1.0f};           // sRGB with alpha
     TextRelief relief = TextRelief::None;
+    bool legibilityGuard = true;         // false: the text is never toned or backed for contrast
     float reliefDepth = 2.0f;            // pixels the letters go into (or stand out of) the surface
     bool checked = false;                // a toggle's state
     float value = 0.0f;                  // a slider's value, kept within [minimum, maximum]
