@@ -31,7 +31,7 @@ TEST(CommandLine, EveryCommandPrintsItsUsageForHelp) {
         {"record", "usage: glint record SOURCE -o DIR [options]\n"},
         {"calibrate", "usage: glint calibrate SOURCE -o camera.yml [options]\n"},
         {"bake", "usage: glint bake SOURCE -o DIR [options]\n"},
-        {"lint", "usage: glint lint [--werror] UI.xml...\n"},
+        {"lint", "usage: glint lint [--werror] [--contrast] UI.xml...\n"},
         {"fmt", "usage: glint fmt [--write | --check] UI.xml...\n"},
         {"schema", "usage: glint schema [--plugin PATH]...\n"},
     };
@@ -71,7 +71,8 @@ TEST(CommandLine, MistakesAreNamedWithTheSynopsis) {
         EXPECT_EQ(run.output, mistake("snap", what, kSnapSynopsis)) << arguments;
     }
     EXPECT_EQ(runGlint("schema extra").output, mistake("schema", "unexpected argument 'extra'", "usage: glint schema [--plugin PATH]...\n"));
-    EXPECT_EQ(runGlint("lint").output, mistake("lint", "missing argument UI.xml", "usage: glint lint [--werror] UI.xml...\n"));
+    EXPECT_EQ(runGlint("lint").output,
+              mistake("lint", "missing argument UI.xml", "usage: glint lint [--werror] [--contrast] UI.xml...\n"));
     EXPECT_EQ(runGlint("fmt --write --check " + ui).output,
               mistake("fmt", "--write and --check are alternatives; give one",
                       "usage: glint fmt [--write | --check] UI.xml...\n"));
