@@ -57,7 +57,18 @@ void comparePatches(YawPitchRollDegrees angles) {
             for (int x = patch * kPatch + 1; x < (patch + 1) * kPatch - 1; ++x) {
                 const glm::vec3 toEye = eye - glm::vec3(static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f, 0.0f);
                 const glm::vec3 toViewer = glm::normalize(glm::vec3(toEye.x, -toEye.y, toEye.z));
-                const glm::vec3 linear = referenceShadeSurface(inputs, {0.0f, 0.0f, 1.0f}, toViewer, material);
+                Material grooved = material;  // brushed metal's grooves (widget.frag.glsl) scale its reflection
+                if (material.anisotropy > 0.0f) {
+                    const glm::vec2 local(static_cast<float>(x - patch * kPatch) + 0.5f - 0.5f * kPatch,
+                                          static_cast<float>(y) + 0.5f - 0.5f * kPatch);
+                    grooved.attReflection *=
+                        1.0f + 0.35f * material.anisotropy * referenceBrushGrooves(local, material.brushAngleDegrees);
+                    // A pixel whose centre falls on a groove's edge (0.8 a pixel: every fifth row here) takes the
+                    // groove on either side as the interpolated position rounds; neither side is wrong there.
+                    const float across = 0.8f * local.y;
+                    if (std::abs(across - std::round(across)) < 1e-3f) continue;
+                }
+                const glm::vec3 linear = referenceShadeSurface(inputs, {0.0f, 0.0f, 1.0f}, toViewer, grooved);
                 const Rgba8& actual = image.at(x, y);
                 const int channels[3] = {actual.r, actual.g, actual.b};
                 for (int c = 0; c < 3; ++c) {

@@ -1,5 +1,7 @@
 #include "shading_reference.h"
 
+#include <cstdint>
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -51,6 +53,27 @@ glm::vec3 referenceSpecularLight(const ShadingInputs& inputs, glm::vec3 reflecti
     const glm::vec3 direction = inputs.lookupRotation * reflection;
     return glm::mix(sampleEquirectLikeGl(chain[lower], direction), sampleEquirectLikeGl(chain[upper], direction),
                     level - static_cast<float>(lower));
+}
+
+namespace {
+
+float grooveHash(float n) {
+    std::uint32_t x = static_cast<std::uint32_t>(static_cast<int>(n) + 0x8000) * 747796405u + 2891336453u;
+    x = ((x >> ((x >> 28u) + 4u)) ^ x) * 277803737u;
+    return static_cast<float>((x >> 22u) ^ x) / 4294967295.0f;
+}
+
+}  // namespace
+
+float referenceBrushGrooves(glm::vec2 local, float brushAngleDegrees) {
+    const glm::vec2 along(std::cos(glm::radians(brushAngleDegrees)), -std::sin(glm::radians(brushAngleDegrees)));
+    const float across = glm::dot(local, glm::vec2(-along.y, along.x)) * 0.8f;
+    const float line = std::floor(across);
+    const float segment = std::floor(glm::dot(local, along) / 48.0f + 7.0f * grooveHash(line));
+    const float here = grooveHash(line) + grooveHash(line + 4099.0f * segment);
+    const float next = grooveHash(line + 1.0f) + grooveHash(line + 1.0f + 4099.0f * segment);
+    const float t = across - line;
+    return here + (next - here) * (t * t * (3.0f - 2.0f * t)) - 1.0f;
 }
 
 glm::vec3 referenceShadeSurface(const ShadingInputs& inputs, glm::vec3 normal, glm::vec3 toViewer, const Material& m) {

@@ -6,6 +6,7 @@
 #include "widgets/material.h"
 
 #include <glm/mat3x3.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 namespace glint {
@@ -22,6 +23,10 @@ glm::vec3 sampleEquirectLikeGl(const RadianceImage& map, glm::vec3 direction);
 // roughness * (levels - 1).
 glm::vec3 referenceDiffuseLight(const ShadingInputs& inputs, glm::vec3 normal);
 glm::vec3 referenceSpecularLight(const ShadingInputs& inputs, glm::vec3 reflection, float roughness);
+
+// brushGrooves() of widget.frag.glsl: -1 .. 1 at `local` (pixels from the widget's centre, y down) for a brush at
+// `brushAngleDegrees`; a brushed surface's attReflection is scaled by 1 + 0.35 * anisotropy * this.
+float referenceBrushGrooves(glm::vec2 local, float brushAngleDegrees);
 
 // shadeSurface() of shading.glsl: linear radiance leaving the surface toward the viewer.
 glm::vec3 referenceShadeSurface(const ShadingInputs& inputs, glm::vec3 normal, glm::vec3 toViewer, const Material& m);
