@@ -52,14 +52,17 @@ double meanLuminance(const Rgba8Image& frame, Rect box, float scale) {
     return count > 0 ? sum / count : 0.0;
 }
 
-// The box the text is set in: its advance by its line height, placed in the widget's frame as the renderer places
-// it (centred vertically; a button's caption centred, a label's and a text field's at the start).
+// The box the text is set in: its lines' advance by their height at the width the widget gives them, placed in
+// the widget's frame as the renderer places it (centred vertically, across by the widget's text-align).
 Rect textBox(const Widget& widget, const TextMeasurer& measurer) {
-    const MeasuredSize measured = measurer.measure(widget.text, widget.fontSize);
     const Rect& frame = widget.frame;
     const float inset = widget.kind == WidgetKind::TextField ? widget.padding : 0.0f;
-    const float width = std::min(measured.width, frame.width - 2.0f * inset);
-    const float x = widget.kind == WidgetKind::Button ? frame.x + 0.5f * (frame.width - width) : frame.x + inset;
+    const float room = std::max(frame.width - 2.0f * inset, 0.0f);
+    const MeasuredSize measured = measurer.measure(widget.text, paragraphStyle(widget), room);
+    const float width = std::min(measured.width, room);
+    float x = frame.x + inset;
+    if (widget.textAlignment == Alignment::Center) x += 0.5f * (room - width);
+    if (widget.textAlignment == Alignment::End) x += room - width;
     return {x, frame.y + 0.5f * (frame.height - measured.height), width, measured.height};
 }
 
