@@ -3,10 +3,12 @@
 // Optional features are compiled in by defines (runtime/render/program_variants.h), not chosen by uniform flags:
 // a software rasteriser such as llvmpipe runs both sides of every branch, so a feature a surface lacks would
 // still cost every pixel its texture reads. GLINT_BUMP_MAP, GLINT_NORMAL_MAP, GLINT_GLOSS_MAP, GLINT_PARALLAX
-// (with a bump map), GLINT_TEXT_RELIEF, GLINT_GLASS, and GLINT_ANISOTROPIC in shading.glsl.
+// (with a bump map), GLINT_TEXT_RELIEF, GLINT_GLASS with GLINT_LENS (liquid glass) and GLINT_DISPERSION, and
+// GLINT_ANISOTROPIC in shading.glsl.
 #include "shape.glsl"
 #include "shading.glsl"
 #include "height_field.glsl"
+#include "glass_lens.glsl"
 
 in vec2 vLocal;
 in vec2 vPixel;
@@ -38,6 +40,8 @@ uniform vec3 uTransmissionTint;
 uniform sampler2D uBackdrop;    // what was drawn behind the panel, blurred; premultiplied, alpha = coverage
 uniform vec2 uBackdropUvPerPixel;  // its coordinates of a window pixel: it may be reduced (render/blur.h)
 uniform float uGlassThickness;  // pixels: how far refraction at the bevel shifts the content behind
+uniform float uLensThickness;   // pixels: liquid glass's slab height, and the radius its rim is rounded over
+uniform float uDispersion;      // the index's spread from red to blue
 
 out vec4 fragColor;
 
@@ -93,6 +97,36 @@ vec3 shadeGlass(vec3 normal, vec3 toViewer, SurfaceMaterial m) {
     return specularLight(reflection, m.roughness) * fresnel * m.attReflection +
            (1.0 - fresnel) * transmitted * uTransmission;
 }
+
+#ifdef GLINT_LENS
+// Liquid glass: the lens's front face reflects the room along its own normal, strongest at the grazing rim
+// (Fresnel), and shows what is behind it where the ray refracted through the slab meets the screen; where nothing
+// is drawn there, the ray goes on out of the back face into the back hemisphere. With dispersion each colour is
+// read where its own index bends it.
+vec3 shadeLensGlass(vec2 outward, float inset, vec3 toViewer, SurfaceMaterial m) {
+    vec3 normal = lensNormal(outward, inset, uLensThickness);
+    float height = lensHeight(inset, uLensThickness);
+    vec3 reflection = reflect(-toViewer, normal);
+    vec3 fresnel = fresnelSchlickRoughness(max(dot(normal, toViewer), 0.0), m.specularColor, m.roughness);
+    vec3 behindDevice = specularLight(lensExitDirection(toViewer, normal, uIndexOfRefraction), uFrost);
+#ifdef GLINT_DISPERSION
+    vec3 behindColor, behindAlpha;
+    for (int c = 0; c < 3; ++c) {
+        float ior = uIndexOfRefraction + (float(c) - 1.0) * 0.5 * uDispersion;
+        vec4 read = texture(uBackdrop, (gl_FragCoord.xy + lensOffset(toViewer, normal, height, ior)) * uBackdropUvPerPixel);
+        behindColor[c] = read[c];
+        behindAlpha[c] = read.a;
+    }
+    vec3 transmitted = (behindColor + (1.0 - behindAlpha) * behindDevice) * uTransmissionTint;
+#else
+    vec2 offset = lensOffset(toViewer, normal, height, uIndexOfRefraction);
+    vec4 behind = texture(uBackdrop, (gl_FragCoord.xy + offset) * uBackdropUvPerPixel);
+    vec3 transmitted = (behind.rgb + (1.0 - behind.a) * behindDevice) * uTransmissionTint;
+#endif
+    return specularLight(reflection, m.roughness) * fresnel * m.attReflection +
+           (1.0 - fresnel) * transmitted * uTransmission;
+}
+#endif
 #endif
 
 void main() {
@@ -148,7 +182,9 @@ void main() {
     float letters = clamp(textureLod(uTextRelief, windowUv, 0.0).r * kTextReliefEdge, 0.0, 1.0);
 #endif
 
-#ifdef GLINT_GLASS
+#if defined(GLINT_LENS)
+    vec3 color = shadeLensGlass(outward, max(-distance, 0.0), toViewer, m) + vEmission;
+#elif defined(GLINT_GLASS)
     vec3 color = shadeGlass(normal, toViewer, m) + vEmission;
 #else
     vec3 color = shadeSurface(normal, toViewer, m) + vEmission;

@@ -25,6 +25,11 @@ bool readsTheScene(const DrawCommand& command, bool legibilityGuard) {
 
 }  // namespace
 
+float glassReadMargin(const Material& material, float scale) {
+    const float refraction = material.thickness > 0.0f ? 2.0f * material.thickness : kGlassThicknessPixels;
+    return (3.0f * material.frost * kFrostBlurPixels + refraction) * scale + 2.0f;
+}
+
 Rect unite(Rect a, Rect b) {
     const float x0 = std::min(a.x, b.x), y0 = std::min(a.y, b.y);
     const float x1 = std::max(a.x + a.width, b.x + b.width), y1 = std::max(a.y + a.height, b.y + b.height);
@@ -48,9 +53,7 @@ Rect boundsOf(const DrawCommand& command, float scale) {
                 return {c.rect.x - margin, c.rect.y - margin, c.rect.width + 2 * margin, c.rect.height + 2 * margin};
             } else if constexpr (std::is_same_v<T, LitSurface>) {
                 // Glass reads what is around it for its blur and refraction.
-                const float grow = c.material.transmission > 0.0f
-                                       ? (3.0f * c.material.frost * kFrostBlurPixels + kGlassThicknessPixels) * scale + 2.0f
-                                       : 0.0f;
+                const float grow = c.material.transmission > 0.0f ? glassReadMargin(c.material, scale) : 0.0f;
                 return {c.rect.x - grow, c.rect.y - grow, c.rect.width + 2 * grow, c.rect.height + 2 * grow};
             } else {
                 return c.rect;

@@ -28,6 +28,11 @@ inline bool isGuarded(const TextRun& run, bool frameGuard) { return frameGuard &
 // How far the guard's backing reaches past the run's text box: three sigma of its blur, and the blur's edge.
 inline float legibilityHaloReach(const TextRun& run) { return 3.0f * kLegibilityHaloPerFontPixel * run.fontSize + 2.0f; }
 
+// How far beyond its rectangle glass reads what is behind it, in framebuffer pixels: three sigma of its blur, and
+// how far refraction moves the read (the bevel's kGlassThicknessPixels, or a lens's offset, which stays under its
+// thickness from the rim's tilt plus as much again from an oblique view; glass_lens.h).
+float glassReadMargin(const Material& material, float scale);
+
 Rect unite(Rect a, Rect b);
 bool overlaps(Rect a, Rect b);
 bool contains(Rect outer, Rect inner);

@@ -30,7 +30,9 @@ ProgramVariants surfaceVariants() {
              {kSurfaceNormalMap, "GLINT_NORMAL_MAP"},
              {kSurfaceGlossMap, "GLINT_GLOSS_MAP"},
              {kSurfaceParallax, "GLINT_PARALLAX"},
-             {kSurfaceTextRelief, "GLINT_TEXT_RELIEF"}}};
+             {kSurfaceTextRelief, "GLINT_TEXT_RELIEF"},
+             {kSurfaceLens, "GLINT_LENS"},
+             {kSurfaceDispersion, "GLINT_DISPERSION"}}};
 }
 
 ProgramVariants modelVariants() {
@@ -38,7 +40,10 @@ ProgramVariants modelVariants() {
 }
 
 unsigned shadingFeatures(const Material& material) {
-    if (material.transmission > 0.0f) return kSurfaceGlass;
+    if (material.transmission > 0.0f) {
+        if (material.thickness <= 0.0f) return kSurfaceGlass;
+        return kSurfaceGlass | kSurfaceLens | (material.dispersion > 0.0f ? unsigned{kSurfaceDispersion} : 0u);
+    }
     return material.anisotropy > 0.0f ? unsigned{kSurfaceAnisotropic} : 0u;  // glass shades no brushed highlight
 }
 

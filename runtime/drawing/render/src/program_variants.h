@@ -48,6 +48,8 @@ enum SurfaceFeature : unsigned {
     kSurfaceGlossMap = 1u << 4,
     kSurfaceParallax = 1u << 5,  // only with a bump map
     kSurfaceTextRelief = 1u << 6,
+    kSurfaceLens = 1u << 7,        // glass with thickness: liquid glass's lens (glass_lens.glsl)
+    kSurfaceDispersion = 1u << 8,  // a lens's colours read apart, one backdrop read each
 };
 ProgramVariants surfaceVariants();
 ProgramVariants modelVariants();

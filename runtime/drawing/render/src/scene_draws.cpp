@@ -144,8 +144,7 @@ void Renderer::Impl::drawGlass(const LitSurface& s) {
     flushSurfaces();
     const Material& m = s.material;
     const float sigma = m.frost * kFrostBlurPixels * uiScale;
-    const float thickness = kGlassThicknessPixels * uiScale;
-    const float margin = 3.0f * sigma + thickness + 2.0f;
+    const float margin = glassReadMargin(m, uiScale);
     // A blur reads the scene itself, drawing into targets of its own; clear glass reads a copy of what is
     // behind it, since a draw cannot read the target it draws into.
     const bool clear = gl::BackdropBlur::reductionFor(sigma) == 1;
@@ -158,13 +157,15 @@ void Renderer::Impl::drawGlass(const LitSurface& s) {
         reportOnce(behind.error() + " on " + backend.description());
         return;
     }
-    if (!useSurfaceProgram(kSurfaceGlass)) return;
+    if (!useSurfaceProgram(shadingFeatures(m))) return;
     const gl::Program& p = *surfaceProgram;
     glUniform1f(p.uniform("uTransmission"), m.transmission);
     glUniform1f(p.uniform("uIndexOfRefraction"), m.indexOfRefraction);
     glUniform1f(p.uniform("uFrost"), m.frost);
     glUniform3fv(p.uniform("uTransmissionTint"), 1, glm::value_ptr(m.transmissionTint));
-    glUniform1f(p.uniform("uGlassThickness"), thickness);
+    glUniform1f(p.uniform("uGlassThickness"), kGlassThicknessPixels * uiScale);
+    glUniform1f(p.uniform("uLensThickness"), m.thickness * uiScale);
+    glUniform1f(p.uniform("uDispersion"), m.dispersion);
     glActiveTexture(GL_TEXTURE2);
     glBindTexture(GL_TEXTURE_2D, behind.value().texture);
     glUniform1i(p.uniform("uBackdrop"), 2);

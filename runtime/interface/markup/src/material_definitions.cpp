@@ -50,6 +50,8 @@ const std::map<std::string_view, void (*)(MaterialEdit&, const AttributeValue&)>
     {"parallax", setBoolean<&Material::parallax>},
     {"ior", setNumber<&Material::indexOfRefraction>},
     {"frost", setNumber<&Material::frost>},
+    {"thickness", setNumber<&Material::thickness>},
+    {"dispersion", setNumber<&Material::dispersion>},
     {"transmission", setNumber<&Material::transmission>},
     {"anisotropy", setNumber<&Material::anisotropy>},
     {"brush-angle",

@@ -22,6 +22,8 @@ const std::array kBuiltins = {
     NamedMaterial{"glass", {.specularColor = {0.04f, 0.04f, 0.04f}, .roughness = 0.02f, .transmission = 1.0f}},
     NamedMaterial{"frosted-glass", {.specularColor = {0.04f, 0.04f, 0.04f}, .roughness = 0.3f, .transmission = 1.0f,
                                     .frost = 0.45f}},
+    NamedMaterial{"liquid-glass", {.specularColor = {0.04f, 0.04f, 0.04f}, .roughness = 0.05f, .transmission = 1.0f,
+                                   .frost = 0.08f, .thickness = 24.0f, .dispersion = 0.04f}},
 };
 
 }  // namespace

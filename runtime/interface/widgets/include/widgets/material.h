@@ -22,6 +22,10 @@ struct Material {
     float indexOfRefraction = 1.5f; // of a transmissive material
     float frost = 0.0f;             // 0 clear glass ... 1 fully diffusing, through the roughness chain
     glm::vec3 transmissionTint{1.0f}; // linear colour of the light that passes through glass
+    // Liquid glass: a lensing slab this many UI pixels high, its edge rounded over a quarter circle as wide, that
+    // bends what is behind toward its rim (render/src/glass_lens.h); 0 is a flat pane whose bevel shifts it a little.
+    float thickness = 0.0f;
+    float dispersion = 0.0f;        // of a lens: the index of refraction spreads this much from red to blue
     float anisotropy = 0.0f;        // brushed metal: 0 isotropic ... 1 highlight stretched along the brush
     float brushAngleDegrees = 0.0f; // brush direction in the screen plane, 0 = along x
     // Surface detail maps, as paths resolved against the file that defines the material; empty for none.
