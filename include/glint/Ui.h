@@ -65,6 +65,8 @@ struct DisplayDeclaration {
     bool dither = true;           // triangular dither before quantising
     float bloom = 0.05f;          // strength of the glow around radiance above 1.0; 0 turns bloom off
     bool legibilityGuard = true;  // back labels whose contrast with what is behind them is under 4.5:1
+    // Every glass drawn as an opaque lit plate, as a system's accessibility setting asks (Ui::setReduceTransparency).
+    bool reduceTransparency = false;
     bool operator==(const DisplayDeclaration&) const = default;
 };
 
@@ -235,6 +237,9 @@ public:
     ScalePolicy scalePolicy() const;
     const LightingDeclaration& lighting() const;
     const DisplayDeclaration& display() const;
+    // Turns every glass into an opaque lit plate from the next frame on, overriding <ui reduce-transparency>: an
+    // application passes on the system's accessibility setting.
+    void setReduceTransparency(bool reduce);
 
     ~Ui();
     Ui(const Ui&) = delete;

@@ -42,6 +42,8 @@ const AttributeSchema kUi[] = {
      .doc = "strength of the glow around radiance above 1; 0 turns it off"},
     {.name = "legibility-guard", .kind = Kind::Boolean, .fallback = "true",
      .doc = "backs labels whose contrast with what is behind them is under 4.5:1"},
+    {.name = "reduce-transparency", .kind = Kind::Boolean, .fallback = "false",
+     .doc = "draws every glass as an opaque lit plate, as an accessibility setting asks"},
 };
 
 const AttributeSchema kLighting[] = {

@@ -30,6 +30,7 @@ PixelSize Ui::declaredSize() const { return tree_->declaredSize; }
 ScalePolicy Ui::scalePolicy() const { return tree_->scalePolicy; }
 const LightingDeclaration& Ui::lighting() const { return tree_->lighting; }
 const DisplayDeclaration& Ui::display() const { return tree_->display; }
+void Ui::setReduceTransparency(bool reduce) { tree_->display.reduceTransparency = reduce; }
 const std::vector<std::string>& Ui::sourceFiles() const { return tree_->sourceFiles; }
 
 const std::vector<Plugin>& Ui::plugins() const { return tree_->plugins; }
@@ -226,6 +227,7 @@ void UiInternals::prepareFrame(Ui& ui, PixelSize size, float devicePixelRatio, F
     UiTree& tree = *ui.tree_;
     layOut(tree, size, devicePixelRatio);
     collectDrawList(tree, frame.commands);
+    if (tree.display.reduceTransparency) makeGlassOpaque(frame.commands);
     const UiTransform& transform = tree.laidOut->transform;
     toFramebufferPixels(frame.commands, transform);
     FrameSettings& settings = frame.settings;

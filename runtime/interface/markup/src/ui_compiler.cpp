@@ -41,6 +41,8 @@ const Setters<UiTree> kUiSetters = {
     {"dither", [](UiTree& t, const AttributeValue& v) { t.display.dither = std::get<bool>(v); }},
     {"bloom", [](UiTree& t, const AttributeValue& v) { t.display.bloom = std::get<float>(v); }},
     {"legibility-guard", [](UiTree& t, const AttributeValue& v) { t.display.legibilityGuard = std::get<bool>(v); }},
+    {"reduce-transparency",
+     [](UiTree& t, const AttributeValue& v) { t.display.reduceTransparency = std::get<bool>(v); }},
 };
 
 const Setters<LightingDeclaration> kLightingSetters = {

@@ -284,6 +284,13 @@ void clipTo(DrawCommand& command, Rect viewport) {
     std::visit([viewport](auto& c) { c.clip = c.clip ? intersection(*c.clip, viewport) : viewport; }, command);
 }
 
+void makeGlassOpaque(std::vector<DrawCommand>& commands) {
+    for (DrawCommand& command : commands) {
+        LitSurface* surface = std::get_if<LitSurface>(&command);
+        if (surface && surface->material.transmission > 0.0f) surface->material = opaquePlate(surface->material);
+    }
+}
+
 void collectDrawList(const UiTree& tree, std::vector<DrawCommand>& commands) {
     commands.clear();
     collect(tree, tree.root, 1.0f, nullptr, commands);

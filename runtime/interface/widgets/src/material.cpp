@@ -1,5 +1,6 @@
 #include "widgets/material.h"
 
+#include <algorithm>
 #include <array>
 
 namespace glint {
@@ -62,6 +63,12 @@ Material overridden(Material material, const MaterialOverrides& overrides) {
 constexpr float kDegreesPerRadian = 180.0f / 3.14159265358979f;
 float brushAngleDegrees(float radians) { return radians * kDegreesPerRadian; }
 float brushAngleRadians(float degrees) { return degrees / kDegreesPerRadian; }
+
+Material opaquePlate(const Material& glass) {
+    return {.albedo = 0.05f * glass.transmissionTint, .specularColor = glass.specularColor,
+            .roughness = std::max(glass.roughness, 0.3f), .attDiffuse = glass.attDiffuse,
+            .attReflection = glass.attReflection};
+}
 
 std::vector<std::string_view> builtinMaterialNames() {
     std::vector<std::string_view> names;

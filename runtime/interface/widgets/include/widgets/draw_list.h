@@ -123,4 +123,7 @@ struct UiTree;
 // one's); the focused widget gets a focus ring drawn over it.
 void collectDrawList(const UiTree& tree, std::vector<DrawCommand>& commands);
 
+// Reduced transparency: every glass surface of `commands` becomes the opaque plate of its material (opaquePlate).
+void makeGlassOpaque(std::vector<DrawCommand>& commands);
+
 }  // namespace glint

@@ -66,6 +66,11 @@ float brushAngleRadians(float degrees);
 // reflection stays white), the light passing through glass. `linearTint` is linear RGB.
 Material tinted(Material material, glm::vec3 linearTint);
 
+// What glass becomes when transparency is reduced: an opaque dielectric plate lit by the environment like any
+// other, dark (albedo 0.05, coloured by the glass's tint) so that the white text glass usually carries keeps its
+// contrast, and no smoother than roughness 0.3, so that it reads as a plate rather than a mirror.
+Material opaquePlate(const Material& glass);
+
 // The built-in materials by name ("chrome", "gold", ...), or nothing for an unknown name.
 std::optional<Material> builtinMaterial(std::string_view name);
 std::vector<std::string_view> builtinMaterialNames();
