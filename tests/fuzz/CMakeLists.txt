@@ -22,14 +22,18 @@ if(CMAKE_CXX_COMPILER_ID MATCHES Clang)
   endfunction()
 
   set(markup_sources)
-  foreach(library glint_markup glint_widgets)
+  foreach(library glint_markup glint_widgets glint_plugins)
     get_target_property(sources ${library} SOURCES)
     get_target_property(folder ${library} SOURCE_DIR)
     list(TRANSFORM sources PREPEND ${folder}/)
     list(APPEND markup_sources ${sources})
   endforeach()
   get_target_property(widget_links glint_widgets LINK_LIBRARIES)
-  glint_add_fuzzer(markup_fuzz SOURCES markup_fuzz.cpp ${markup_sources} LIBS ${widget_links} PkgConfig::TINYXML2)
+  glint_add_fuzzer(markup_fuzz SOURCES markup_fuzz.cpp ${markup_sources}
+    LIBS ${widget_links} PkgConfig::TINYXML2 ${CMAKE_DL_LIBS})
+  # Where plugin_search.cpp looks for installed plugins; the fuzzer itself imports only in-memory plugins.
+  get_target_property(plugin_definitions glint_plugins COMPILE_DEFINITIONS)
+  target_compile_definitions(markup_fuzz PRIVATE ${plugin_definitions})
 
   set(io ${PROJECT_SOURCE_DIR}/runtime/foundation/io/src)
   set(environment ${PROJECT_SOURCE_DIR}/runtime/environment)
