@@ -3,38 +3,23 @@
 // 1 s: 0.375 at 0.25 s, 0.5 at 0.5 s, the own 0.8 once it has ended or while nothing runs it).
 #include <glint/ImageFile.h>
 
-#include "run_glint.h"
+#include "snap_image.h"
 #include "test_paths.h"
 
 #include <gtest/gtest.h>
 
-#include <cstring>
 #include <fstream>
 
 namespace glint {
 namespace {
 
-using test::ProgramRun;
-using test::runGlint;
+using test::sameImage;
+using test::snapImage;
 
 std::string writeUi(const std::string& name, const std::string& markup) {
     const std::string ui = test::outputPath("cli/" + name + ".xml");
     std::ofstream(ui) << markup;
     return ui;
-}
-
-Rgba8Image snap(const std::string& ui, const std::string& name, const std::string& options) {
-    const std::string out = test::outputPath("cli/" + name + ".png");
-    const ProgramRun run = runGlint("snap " + ui + " -o " + out + options);
-    EXPECT_EQ(run.exitCode, 0) << run.output;
-    Result<Rgba8Image> image = readImage8(out);
-    EXPECT_TRUE(image) << image.error();
-    return image ? std::move(image).value() : Rgba8Image{};
-}
-
-bool same(const Rgba8Image& a, const Rgba8Image& b) {
-    return a.width() == b.width() && a.height() == b.height() &&
-           std::memcmp(a.data(), b.data(), sizeof(Rgba8) * static_cast<std::size_t>(a.width()) * a.height()) == 0;
 }
 
 // A toggle whose checked state runs an animation of its opacity, and the same toggle at a fixed opacity.
@@ -51,15 +36,15 @@ TEST(SnapAnimation, AStatesAnimationRunsFromWhenTheStateTurnsOn) {
         "0.8");
     const auto still = [&](const std::string& opacity, bool checked) {
         const std::string name = "state-still-" + opacity + (checked ? "-on" : "-off");
-        return snap(toggleUi(name, "", opacity), name, checked ? " --action set:play.checked=true" : "");
+        return snapImage(toggleUi(name, "", opacity), name, checked ? " --action set:play.checked=true" : "");
     };
     const std::string on = " --action set:play.checked=true";
-    ASSERT_FALSE(same(still("0.5", true), still("0.8", true))) << "the opacities compared show apart";
-    EXPECT_TRUE(same(snap(animated, "state-0.25s", on + " --time 0.25"), still("0.375", true)));
-    EXPECT_TRUE(same(snap(animated, "state-0.5s", on + " --time 0.5"), still("0.5", true)));
-    EXPECT_TRUE(same(snap(animated, "state-2s", on + " --time 2"), still("0.8", true)))
+    ASSERT_FALSE(sameImage(still("0.5", true), still("0.8", true))) << "the opacities compared show apart";
+    EXPECT_TRUE(sameImage(snapImage(animated, "state-0.25s", on + " --time 0.25"), still("0.375", true)));
+    EXPECT_TRUE(sameImage(snapImage(animated, "state-0.5s", on + " --time 0.5"), still("0.5", true)));
+    EXPECT_TRUE(sameImage(snapImage(animated, "state-2s", on + " --time 2"), still("0.8", true)))
         << "its one iteration over, the toggle shows its own opacity though the state stays on";
-    EXPECT_TRUE(same(snap(animated, "state-off-0.5s", " --time 0.5"), still("0.8", false)))
+    EXPECT_TRUE(sameImage(snapImage(animated, "state-off-0.5s", " --time 0.5"), still("0.8", false)))
         << "unchecked, nothing runs";
 }
 
@@ -82,7 +67,7 @@ TEST(SnapAnimation, EachRowsAnimationFollowsItsOwnItem) {
   </column>
 </ui>
 )");
-    EXPECT_TRUE(same(snap(rows, "rows-0.5s", " --time 0.5"), snap(still, "rows-still", "")))
+    EXPECT_TRUE(sameImage(snapImage(rows, "rows-0.5s", " --time 0.5"), snapImage(still, "rows-still", "")))
         << "the first row's animation runs, the second's does not";
 }
 

@@ -3,18 +3,19 @@
 #include <glint/ImageFile.h>
 
 #include "run_glint.h"
+#include "snap_image.h"
 #include "test_paths.h"
 
 #include <gtest/gtest.h>
 
-#include <cstring>
 #include <fstream>
 
 namespace glint {
 namespace {
 
-using test::ProgramRun;
 using test::runGlint;
+using test::sameImage;
+using test::snapImage;
 
 std::string scrollUi() {
     const std::string ui = test::outputPath("cli/scroll.xml");
@@ -25,30 +26,16 @@ std::string scrollUi() {
     return ui;
 }
 
-Rgba8Image snap(const std::string& ui, const std::string& name, const std::string& actions) {
-    const std::string out = test::outputPath("cli/" + name + ".png");
-    const ProgramRun run = runGlint("snap " + ui + " -o " + out + actions);
-    EXPECT_EQ(run.exitCode, 0) << run.output;
-    Result<Rgba8Image> image = readImage8(out);
-    EXPECT_TRUE(image) << image.error();
-    return image ? std::move(image).value() : Rgba8Image{};
-}
-
-bool same(const Rgba8Image& a, const Rgba8Image& b) {
-    return a.width() == b.width() && a.height() == b.height() &&
-           std::memcmp(a.data(), b.data(), sizeof(Rgba8) * static_cast<std::size_t>(a.width()) * a.height()) == 0;
-}
-
 TEST(SnapScroll, AWheelAndAFlickMoveTheContentBeforeTheFrame) {
     const std::string ui = scrollUi();
-    const Rgba8Image still = snap(ui, "scroll-still", "");
-    const Rgba8Image wheeled = snap(ui, "scroll-wheel", " --action scroll:tracks=0,-60");
-    const Rgba8Image flicked = snap(ui, "scroll-flick", " --action drag:tracks=0,-40,0.05");
-    const Rgba8Image toTheEnd = snap(ui, "scroll-end", " --action scroll:tracks=0,-1000");
-    EXPECT_FALSE(same(still, wheeled));
-    EXPECT_FALSE(same(wheeled, flicked)) << "a flick at 800 px/s coasts 260 pixels past its drag";
-    EXPECT_TRUE(same(flicked, toTheEnd)) << "... to the end, where the spring settles it";
-    EXPECT_TRUE(same(still, snap(ui, "scroll-up", " --action scroll:tracks=0,60"))) << "the start is an end";
+    const Rgba8Image still = snapImage(ui, "scroll-still", "");
+    const Rgba8Image wheeled = snapImage(ui, "scroll-wheel", " --action scroll:tracks=0,-60");
+    const Rgba8Image flicked = snapImage(ui, "scroll-flick", " --action drag:tracks=0,-40,0.05");
+    const Rgba8Image toTheEnd = snapImage(ui, "scroll-end", " --action scroll:tracks=0,-1000");
+    EXPECT_FALSE(sameImage(still, wheeled));
+    EXPECT_FALSE(sameImage(wheeled, flicked)) << "a flick at 800 px/s coasts 260 pixels past its drag";
+    EXPECT_TRUE(sameImage(flicked, toTheEnd)) << "... to the end, where the spring settles it";
+    EXPECT_TRUE(sameImage(still, snapImage(ui, "scroll-up", " --action scroll:tracks=0,60"))) << "the start is an end";
 }
 
 TEST(SnapScroll, MalformedActionsAreNamedWithTheirForm) {

@@ -3,11 +3,11 @@
 #include <glint/ImageFile.h>
 
 #include "run_glint.h"
+#include "snap_image.h"
 #include "test_paths.h"
 
 #include <gtest/gtest.h>
 
-#include <cstring>
 #include <fstream>
 
 namespace glint {
@@ -15,6 +15,8 @@ namespace {
 
 using test::ProgramRun;
 using test::runGlint;
+using test::sameImage;
+using test::snapImage;
 
 std::string fieldUi() {
     const std::string ui = test::outputPath("cli/field.xml");
@@ -23,34 +25,20 @@ std::string fieldUi() {
     return ui;
 }
 
-Rgba8Image snap(const std::string& ui, const std::string& name, const std::string& actions) {
-    const std::string out = test::outputPath("cli/" + name + ".png");
-    const ProgramRun run = runGlint("snap " + ui + " -o " + out + actions);
-    EXPECT_EQ(run.exitCode, 0) << run.output;
-    Result<Rgba8Image> image = readImage8(out);
-    EXPECT_TRUE(image) << image.error();
-    return image ? std::move(image).value() : Rgba8Image{};
-}
-
-bool same(const Rgba8Image& a, const Rgba8Image& b) {
-    return a.width() == b.width() && a.height() == b.height() &&
-           std::memcmp(a.data(), b.data(), sizeof(Rgba8) * static_cast<std::size_t>(a.width()) * a.height()) == 0;
-}
-
 TEST(SnapText, TypedTextAndKeysMakeTheEditTheyName) {
     const std::string ui = fieldUi();
-    const Rgba8Image typed = snap(ui, "field-typed", " --action type:name=abc");
-    const Rgba8Image inTwoParts = snap(ui, "field-two", " --action type:name=ab --action type:name=c");
+    const Rgba8Image typed = snapImage(ui, "field-typed", " --action type:name=abc");
+    const Rgba8Image inTwoParts = snapImage(ui, "field-two", " --action type:name=ab --action type:name=c");
     const Rgba8Image corrected =
-        snap(ui, "field-corrected", " --action type:name=abx --action key:name=Backspace --action type:name=c");
+        snapImage(ui, "field-corrected", " --action type:name=abx --action key:name=Backspace --action type:name=c");
     const Rgba8Image reordered =
-        snap(ui, "field-reordered", " --action type:name=bc --action key:name=Home --action type:name=a --action key:name=End");
-    const Rgba8Image selected = snap(ui, "field-selected", " --action type:name=abc --action key:name=Shift+Left");
-    EXPECT_FALSE(same(snap(ui, "field-empty", ""), typed));
-    EXPECT_TRUE(same(typed, inTwoParts));
-    EXPECT_TRUE(same(typed, corrected)) << "Backspace took the x";
-    EXPECT_TRUE(same(typed, reordered)) << "Home and End moved the caret";
-    EXPECT_FALSE(same(typed, selected)) << "the selection shows";
+        snapImage(ui, "field-reordered", " --action type:name=bc --action key:name=Home --action type:name=a --action key:name=End");
+    const Rgba8Image selected = snapImage(ui, "field-selected", " --action type:name=abc --action key:name=Shift+Left");
+    EXPECT_FALSE(sameImage(snapImage(ui, "field-empty", ""), typed));
+    EXPECT_TRUE(sameImage(typed, inTwoParts));
+    EXPECT_TRUE(sameImage(typed, corrected)) << "Backspace took the x";
+    EXPECT_TRUE(sameImage(typed, reordered)) << "Home and End moved the caret";
+    EXPECT_FALSE(sameImage(typed, selected)) << "the selection shows";
 }
 
 TEST(SnapText, AMisspeltKeyOrAWidgetThatIsNoFieldIsNamed) {
