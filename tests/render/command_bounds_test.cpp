@@ -61,6 +61,22 @@ TEST(CommandBounds, ChangesApartArePartsApart) {
     EXPECT_FALSE(overlaps((*parts)[0], (*parts)[1]));
 }
 
+TEST(CommandBounds, GrowingOverGlassEndsWhereFloatEdgesDoNotAddUp) {
+    // A part from x 382.518219 wide 433.381165 united with a reach from 571.509644 wide 449.981506 ends at the reach's
+    // edge, yet x + width of the union rounds to just short of it: the part must still count as grown once.
+    const FlatFill fill{Rect{382.518219f, 0.0f, 433.381165f, 10.0f}, 0.0f, glm::vec4(1.0f)};
+    FlatFill changed = fill;
+    changed.color = glm::vec4(0.5f);
+    const std::vector<DrawCommand> before{fill, surface({0, 0, 1, 1}, 1.0f)}, now{changed, surface({0, 0, 1, 1}, 1.0f)};
+    const Rect glassReach{571.509644f, 0.0f, 449.981506f, 10.0f};
+    const std::vector<Rect> reaches{fill.rect, glassReach};
+    const std::optional<std::vector<Rect>> parts = changedRegions(before, reaches, now, reaches, false);
+    ASSERT_TRUE(parts);
+    ASSERT_EQ(parts->size(), 1u);
+    EXPECT_FLOAT_EQ((*parts)[0].x, fill.rect.x);
+    EXPECT_FLOAT_EQ((*parts)[0].x + (*parts)[0].width, glassReach.x + glassReach.width);
+}
+
 TEST(CommandBounds, GlassThatReadsTwoPartsJoinsThem) {
     // Two toggles under one glass panel: the glass reads both, so the parts become one holding it.
     const LitSurface glass = surface({100, 100, 200, 60}, 1.0f);

@@ -154,10 +154,14 @@ std::optional<std::vector<Rect>> changedRegions(const std::vector<DrawCommand>& 
             const Rect written = writtenPart(now[i], reach);
             if (written.width <= 0.0f || written.height <= 0.0f) continue;  // it reads for nothing it shows
             for (Rect& part : parts) {
-                if (overlaps(reach, part) && !contains(part, reach)) {
-                    part = unite(part, reach);
-                    grew = true;
-                }
+                if (!overlaps(reach, part) || contains(part, reach)) continue;
+                // Grown only when the union is another rectangle: a part's right edge is x + width in floats, which
+                // can round to just short of the reach's though the union took the reach's edge, and a test of
+                // containment alone would then grow it again without end.
+                const Rect united = unite(part, reach);
+                if (united == part) continue;
+                part = united;
+                grew = true;
             }
         }
         if (mergeNearRects(parts, 1.0f)) grew = true;
