@@ -2,6 +2,7 @@
 // easing curve found by bisection on the cubic Bezier), for easing, alternate, repeat counts, a delay, keyframes
 // and each kind of animatable value; what starts and stops it; and the mistakes glint lint reports.
 #include "markup_test_support.h"
+#include "reference_ease.h"
 
 #include "widgets/transitions.h"
 
@@ -14,20 +15,8 @@ namespace glint {
 namespace {
 
 using test::loadClean;
+using test::referenceEase;
 
-// y where the Bezier's x is t, by 200 bisection steps on the curve parameter: slow and independent of
-// easedProgress's Newton iteration.
-double referenceEase(double x1, double y1, double x2, double y2, double t) {
-    const auto bezier = [](double s, double p1, double p2) {
-        return 3 * (1 - s) * (1 - s) * s * p1 + 3 * (1 - s) * s * s * p2 + s * s * s;
-    };
-    double low = 0, high = 1;
-    for (int i = 0; i < 200; ++i) {
-        const double mid = 0.5 * (low + high);
-        (bezier(mid, x1, x2) < t ? low : high) = mid;
-    }
-    return bezier(0.5 * (low + high), y1, y2);
-}
 double easeIn(double t) { return referenceEase(0.42, 0, 1, 1, t); }
 double easeInOut(double t) { return referenceEase(0.42, 0, 0.58, 1, t); }
 

@@ -6,6 +6,7 @@
 
 #include "markup/ui_internals.h"
 #include "markup_loading.h"
+#include "reference_ease.h"
 #include "widgets/frame_description.h"
 #include "widgets/pages.h"
 
@@ -18,17 +19,7 @@
 namespace glint {
 namespace {
 
-double referenceEase(double x1, double y1, double x2, double y2, double t) {
-    const auto bezier = [](double s, double p1, double p2) {
-        return 3 * (1 - s) * (1 - s) * s * p1 + 3 * (1 - s) * s * s * p2 + s * s * s;
-    };
-    double low = 0, high = 1;
-    for (int i = 0; i < 200; ++i) {
-        const double mid = 0.5 * (low + high);
-        (bezier(mid, x1, x2) < t ? low : high) = mid;
-    }
-    return bezier(0.5 * (low + high), y1, y2);
-}
+using test::referenceEase;
 
 // Three pages, each a button at the same place (the pages' padding), each with a caption of its own.
 std::string markup(const std::string& transition) {
