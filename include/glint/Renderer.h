@@ -35,6 +35,10 @@ public:
     // whatever reads those pixels: glass over them, guarded text); bloom and the post pass cover the whole frame.
     // The share of the frame's pixels the last drawn frame's scene took: 1 for a whole frame.
     float lastRedrawnShare() const;
+    // How many times the last drawn frame captured what is behind glass: one for every glass that nothing drawn
+    // since the capture touched within its reads, another where glass lies over (or within the blur of) glass
+    // drawn before it; 0 without glass. Summed over the parts renderIfChanged draws again.
+    int lastBackdropCaptures() const;
 
     // Lines of text drawn over the UI at its top-left, behind a legibility backing (the viewer's diagnostics and
     // frame statistics); an empty list draws none.

@@ -65,7 +65,7 @@ BlurError blurCorner(float sigma) {
     glBindVertexArray(vertexArray);
     gl::BackdropBlur backdropBlur;
     const gl::WindowRect region{0, 0, kWidth, kHeight};
-    Result<gl::BlurredBackdrop> blurred = backdropBlur.blur(backdrop, region, sigma, downsample.value(), blur.value());
+    Result<gl::BlurredBackdrop> blurred = backdropBlur.blur(backdrop, {region}, sigma, downsample.value(), blur.value());
     EXPECT_TRUE(blurred) << blurred.error();
     if (!blurred) return {1.0f, 1.0f};
 

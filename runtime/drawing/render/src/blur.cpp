@@ -53,8 +53,8 @@ float BackdropBlur::reducedSigma(float sigmaPixels, int reduction) {
     return std::sqrt(std::max(sigmaPixels * sigmaPixels - added, 0.0f)) / f;
 }
 
-Result<BlurredBackdrop> BackdropBlur::blur(const ColorTarget& source, WindowRect region, float sigmaPixels,
-                                           const Program& downsample, const Program& blur) {
+Result<BlurredBackdrop> BackdropBlur::blur(const ColorTarget& source, const std::vector<WindowRect>& regions,
+                                           float sigmaPixels, const Program& downsample, const Program& blur) {
     const int reduction = reductionFor(sigmaPixels);
     const PixelSize full = source.size();
     if (reduction == 1) {
@@ -68,12 +68,18 @@ Result<BlurredBackdrop> BackdropBlur::blur(const ColorTarget& source, WindowRect
     if (!reduced.ensure(size) || !scratch.ensure(size)) {
         return Error{"the RGBA16F targets of the blur behind glass are incomplete"};
     }
-    // The region in reduced texels, one more on each side for the bilinear reads at its edges.
-    const int x0 = std::max(region.x / reduction - 1, 0), y0 = std::max(region.y / reduction - 1, 0);
-    const int x1 = std::min((region.x + region.width + reduction - 1) / reduction + 1, size.width);
-    const int y1 = std::min((region.y + region.height + reduction - 1) / reduction + 1, size.height);
+    // Each pass runs inside every region, in reduced texels, one more on each side for the bilinear reads at its
+    // edges.
+    const auto insideEachRegion = [&](const auto& pass) {
+        for (const WindowRect& region : regions) {
+            const int x0 = std::max(region.x / reduction - 1, 0), y0 = std::max(region.y / reduction - 1, 0);
+            const int x1 = std::min((region.x + region.width + reduction - 1) / reduction + 1, size.width);
+            const int y1 = std::min((region.y + region.height + reduction - 1) / reduction + 1, size.height);
+            glScissor(x0, y0, std::max(x1 - x0, 0), std::max(y1 - y0, 0));
+            pass();
+        }
+    };
     glEnable(GL_SCISSOR_TEST);
-    glScissor(x0, y0, std::max(x1 - x0, 0), std::max(y1 - y0, 0));
     // Each pass replaces what its target held: blended, the previous panel's or frame's blur would show through
     // wherever the content behind is not opaque.
     const bool blending = glIsEnabled(GL_BLEND);
@@ -83,12 +89,12 @@ Result<BlurredBackdrop> BackdropBlur::blur(const ColorTarget& source, WindowRect
     reduced.bind();
     bindPassSource(downsample, source);
     glUniform1i(downsample.uniform("uFactor"), reduction);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
+    insideEachRegion([] { glDrawArrays(GL_TRIANGLES, 0, 3); });
 
     glUseProgram(blur.name());
     const float sigma = reducedSigma(sigmaPixels, reduction);
-    blurPass(blur, reduced, scratch, {1.0f, 0.0f}, sigma);
-    blurPass(blur, scratch, reduced, {0.0f, 1.0f}, sigma);
+    insideEachRegion([&] { blurPass(blur, reduced, scratch, {1.0f, 0.0f}, sigma); });
+    insideEachRegion([&] { blurPass(blur, scratch, reduced, {0.0f, 1.0f}, sigma); });
     glDisable(GL_SCISSOR_TEST);
     if (blending) glEnable(GL_BLEND);
     const float texelPixels = static_cast<float>(reduction);

@@ -8,6 +8,7 @@
 #include <glm/vec2.hpp>
 
 #include <array>
+#include <vector>
 
 namespace glint::gl {
 
@@ -48,12 +49,13 @@ public:
     // `reduction` pixels, Gaussian, bilinear upsampling) has a variance of sigmaPixels^2.
     static float reducedSigma(float sigmaPixels, int reduction);
 
-    // Blurs `source` inside `region` (window pixels, y up); the region must reach 3 sigma beyond what is read
-    // back. The passes draw into targets of their own, so `source` may be the scene being drawn; with a
-    // reduction of 1 the result is `source` itself, which must then be a copy. Targets are allocated on first
-    // use; an error says when the driver could not complete them.
-    Result<BlurredBackdrop> blur(const ColorTarget& source, WindowRect region, float sigmaPixels,
-                                 const Program& downsample, const Program& blur);
+    // Blurs `source` inside `regions` (window pixels, y up, none overlapping another); each must reach 3 sigma
+    // beyond what is read back in it. Each pass runs over every region before the next pass starts, so that
+    // neighbouring regions read each other's input, never a result. The passes draw into targets of their own,
+    // so `source` may be the scene being drawn; with a reduction of 1 the result is `source` itself, which must
+    // then be a copy. Targets are allocated on first use; an error says when the driver could not complete them.
+    Result<BlurredBackdrop> blur(const ColorTarget& source, const std::vector<WindowRect>& regions,
+                                 float sigmaPixels, const Program& downsample, const Program& blur);
 
 private:
     std::array<ColorTarget, 2> reduced_, scratch_;  // for reductions 2 and 4

@@ -96,24 +96,31 @@ void Renderer::Impl::drawScene(const std::vector<DrawCommand>& commands, const s
     glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     glBindVertexArray(r.emptyVertexArray);
     std::vector<const TextRun*> lastTexts;
+    // A command that writes nothing inside its clip, or inside the part drawn again, is left out (its glass blur
+    // with it); text that nothing drawn after it touches waits for the end.
+    std::vector<bool> inPlace(commands.size());
     for (std::size_t i = 0; i < commands.size(); ++i) {
-        // A command that writes nothing inside its clip, or inside the part drawn again, is left out (its glass
-        // blur with it).
         WindowRect touched = toWindow(writtenPart(commands[i], reaches[i]), 0.0f, r.size);
         if (r.redrawn) touched = intersect(touched, *r.redrawn);
         if (touched.width <= 0 || touched.height <= 0) continue;
-        if (deferred[i]) {
-            lastTexts.push_back(&std::get<TextRun>(commands[i]));
-            continue;
+        if (deferred[i]) lastTexts.push_back(&std::get<TextRun>(commands[i]));
+        else inPlace[i] = true;
+    }
+    const GlassCaptures glass = planGlassCaptures(commands, reaches, inPlace, r.uiScale, r.size);
+    std::size_t nextCapture = 0;
+    for (std::size_t i = 0; i < commands.size(); ++i) {
+        if (!inPlace[i]) continue;
+        if (nextCapture < glass.captures.size() && glass.captures[nextCapture].before == i) {
+            r.captureGlassBackdrop(glass.captures[nextCapture++]);
         }
         r.scene.bind();
         r.useCommandClip(clipOf(commands[i]));
         std::visit(
-            [&r](const auto& c) {
+            [&r, blur = glass.blurOf[i]](const auto& c) {
                 using T = std::decay_t<decltype(c)>;
                 if constexpr (std::is_same_v<T, LitSurface>) {
                     // Opaque surfaces join the batch; glass flushes it and draws alone.
-                    if (c.material.transmission > 0.0f) r.drawGlass(c);
+                    if (c.material.transmission > 0.0f) r.drawGlass(c, blur);
                     else if (Impl::hasDetailMaps(c.material)) r.drawDetailedSurface(c);
                     else r.queueSurface(c);
                 } else {
@@ -201,6 +208,7 @@ Result<bool> Renderer::Impl::drawNextFrame(const EnvironmentMaps& maps, bool inP
     r.uiDirectory = std::filesystem::path(settings.sourcePath).parent_path();
 
     const std::vector<bool> deferred = deferrableText(commands, reaches);
+    r.backdropCaptures = 0;
     if (parts) {
         for (const WindowRect& part : *parts) {
             r.redrawn = part;
@@ -237,11 +245,14 @@ Result<bool> Renderer::Impl::drawNextFrame(const EnvironmentMaps& maps, bool inP
     }
     std::swap(r.nextFrame, r.lastFrame);
     r.lastFrameDrawn = true;
+    r.lastBackdropCaptures = r.backdropCaptures;
     r.lastReaches = std::move(reaches);
     return true;
 }
 
 float Renderer::lastRedrawnShare() const { return impl_->redrawnShare; }
+
+int Renderer::lastBackdropCaptures() const { return impl_->lastBackdropCaptures; }
 
 void Renderer::setOverlayText(std::vector<std::string> lines) { impl_->overlayLines = std::move(lines); }
 

@@ -8,6 +8,7 @@
 #include "command_bounds.h"
 #include "environment_textures.h"
 #include "frame_key.h"
+#include "glass_captures.h"
 #include "gl/gl.h"
 #include "gl_context.h"
 #include "gl_program.h"
@@ -50,7 +51,12 @@ struct __attribute__((visibility("hidden"))) Renderer::Impl {
     ImageCache images;
     MeshCache meshes;
     gl::ColorTarget scene, backdrop;
-    gl::BackdropBlur glassBlur;
+    // The blurs of the latest glass capture (GlassCaptures::Capture::blurs), each with targets of its own, kept
+    // from frame to frame; what they gave, which the capture's glass reads.
+    std::vector<std::unique_ptr<gl::BackdropBlur>> glassBlurs;
+    std::vector<Result<gl::BlurredBackdrop>> capturedBlurs;
+    int backdropCaptures = 0;      // taken for glass in the frame being drawn
+    int lastBackdropCaptures = 0;  // in the last frame drawn, for Renderer::lastBackdropCaptures
     gl::ColorTarget reliefHeight, reliefScratch;  // allocated by the first relief text
     GLuint emptyVertexArray = 0;
     SurfaceBatch surfaces;       // the opaque surfaces not yet drawn
@@ -190,8 +196,12 @@ struct __attribute__((visibility("hidden"))) Renderer::Impl {
     // The quad of quad.vert.glsl over `rect`.
     void setRect(const gl::Program& program, Rect rect);
 
-    // Copies what has been drawn under `region` (UI pixels, grown by `margin`) into the backdrop target.
-    WindowRect captureBackdrop(Rect region, float margin);
+    // Copies what has been drawn under `regions` into the backdrop target.
+    void copyToBackdrop(const std::vector<WindowRect>& regions);
+
+    // Takes the capture of what is behind glass that `capture`'s glass reads: a copy for clear glass and a blur
+    // per sigma, over the regions its glass reads (glass_captures.h).
+    void captureGlassBackdrop(const GlassCaptures::Capture& capture);
 
     // Queues an opaque surface without detail maps. Surfaces of another variant than the queue's are drawn in a
     // batch of their own, after the queue, so the order of the draw list stays.
@@ -225,8 +235,9 @@ struct __attribute__((visibility("hidden"))) Renderer::Impl {
     // A surface with bump, normal or gloss maps: drawn alone, its maps bound.
     void drawDetailedSurface(const LitSurface& s);
 
-    // Glass needs what is behind it in the backdrop, so it is drawn on its own once everything before it is.
-    void drawGlass(const LitSurface& s);
+    // Glass reads what was behind it from blur `blur` of the latest capture (captureGlassBackdrop), and is
+    // drawn on its own.
+    void drawGlass(const LitSurface& s, int blur);
 
     void drawShadow(const LiftShadow& shadow);
 

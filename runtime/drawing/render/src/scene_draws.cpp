@@ -42,18 +42,18 @@ void Renderer::Impl::setRect(const gl::Program& program, Rect rect) {
     glUniform2f(program.uniform("uHalfSize"), 0.5f * rect.width, 0.5f * rect.height);
 }
 
-gl::WindowRect Renderer::Impl::captureBackdrop(Rect region, float margin) {
-    const WindowRect w = toWindow(region, margin, size);
+void Renderer::Impl::copyToBackdrop(const std::vector<WindowRect>& regions) {
     // What a clipped command reads does not stop at its clip: the copy is scissored by the part drawn again only.
     const std::optional<WindowRect> clip = std::exchange(commandClip, std::nullopt);
     clipScene();
     glBindFramebuffer(GL_READ_FRAMEBUFFER, scene.framebuffer());
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, backdrop.framebuffer());
-    glBlitFramebuffer(w.x, w.y, w.x + w.width, w.y + w.height, w.x, w.y, w.x + w.width, w.y + w.height,
-                      GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    for (const WindowRect& w : regions) {
+        glBlitFramebuffer(w.x, w.y, w.x + w.width, w.y + w.height, w.x, w.y, w.x + w.width, w.y + w.height,
+                          GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    }
     commandClip = clip;
     clipScene();
-    return w;
 }
 
 void Renderer::Impl::queueSurface(const LitSurface& s) {
@@ -140,19 +140,28 @@ void Renderer::Impl::drawDetailedSurface(const LitSurface& s) {
     drawQueuedInstances();
 }
 
-void Renderer::Impl::drawGlass(const LitSurface& s) {
+void Renderer::Impl::captureGlassBackdrop(const GlassCaptures::Capture& capture) {
     flushSurfaces();
-    const Material& m = s.material;
-    const float sigma = m.frost * kFrostBlurPixels * uiScale;
-    const float margin = glassReadMargin(m, uiScale);
-    // A blur reads the scene itself, drawing into targets of its own; clear glass reads a copy of what is
-    // behind it, since a draw cannot read the target it draws into.
-    const bool clear = gl::BackdropBlur::reductionFor(sigma) == 1;
-    const WindowRect w = clear ? captureBackdrop(s.rect, margin) : toWindow(s.rect, margin, size);
-    Result<gl::BlurredBackdrop> behind =
-        glassBlur.blur(clear ? backdrop : scene, w, sigma, boxDownsampleProgram, blurProgram);
+    ++backdropCaptures;
+    while (glassBlurs.size() < capture.blurs.size()) glassBlurs.push_back(std::make_unique<gl::BackdropBlur>());
+    capturedBlurs.clear();
+    for (std::size_t k = 0; k < capture.blurs.size(); ++k) {
+        const GlassCaptures::Blur& b = capture.blurs[k];
+        // A blur reads the scene itself, drawing into targets of its own; clear glass reads a copy of what is
+        // behind it, since a draw cannot read the target it draws into.
+        const bool clear = gl::BackdropBlur::reductionFor(b.sigmaPixels) == 1;
+        if (clear) copyToBackdrop(b.regions);
+        capturedBlurs.push_back(
+            glassBlurs[k]->blur(clear ? backdrop : scene, b.regions, b.sigmaPixels, boxDownsampleProgram, blurProgram));
+    }
     scene.bind();
     clipScene();
+}
+
+void Renderer::Impl::drawGlass(const LitSurface& s, int blur) {
+    flushSurfaces();
+    const Material& m = s.material;
+    const Result<gl::BlurredBackdrop>& behind = capturedBlurs[static_cast<std::size_t>(blur)];
     if (!behind) {
         reportOnce(behind.error() + " on " + backend.description());
         return;

@@ -40,7 +40,7 @@ void Renderer::Impl::drawTextRuns(const std::vector<const TextRun*>& runs) {
     if (!guarded.empty()) {
         Rect covered = backingRect(*guarded.front());
         for (const TextRun* run : guarded) covered = unite(covered, backingRect(*run));
-        captureBackdrop(covered, 1.0f);
+        copyToBackdrop({toWindow(covered, 1.0f, size)});
         scene.bind();
     }
     for (const TextRun* run : flat) {
