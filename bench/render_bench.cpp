@@ -4,6 +4,12 @@
 //     and the glass panel made plastic (BM_ShowcaseFramePlasticBaseline): still lit by the environment, only
 //     without metals, glass and its blur, so the ratio is what the showcase's materials and glass cost over the
 //     simplest lit surface, not what lighting costs;
+//   - the showcase with its glass panel lensing (liquid-glass: a rim that bends by Snell's law, dispersion, a
+//     light frost) against the same showcase in today's frosted glass (BM_ShowcaseGlass/0), and ten lensing
+//     tiles over a photograph against one (BM_GlassTiles): the tiles stand apart, so both frames take one
+//     backdrop capture (docs/architecture.md, "Glass"). Before timing, each pair's frames are checked: one capture
+//     each, the glass drawn (frames differ from the plastic showcase or the one-tile frame where glass is), and the
+//     first tile the same to the bit alone as among ten;
 //   - 1000 lit buttons against 100: the ratio shows how the frame scales with the widget count;
 //   - the showcase at 640x360, 1280x720 and 1920x1080: how it scales with resolution;
 //   - a cold start (BM_ColdStartFirstFrame): a new headless context and renderer (so every program is compiled
@@ -25,6 +31,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -50,6 +57,24 @@ std::string plasticShowcase() {
     return markup;
 }
 
+// The showcase with its glass panel lensing instead of frosted.
+std::string lensingShowcase() {
+    return std::regex_replace(readFile(showcasePath()), std::regex("<glass-panel "),
+                              "<glass-panel material=\"liquid-glass\" ");
+}
+
+// `count` (1..10) lensing tiles of 140x140, 80 pixels apart (farther than their reads), over a photograph.
+std::string glassTiles(int count) {
+    std::string markup = "<ui width=\"1280\" height=\"720\" bloom=\"0\"><stack width=\"fill\" height=\"fill\" align=\"center\">"
+                         "<image src=\"sunset.png\" width=\"fill\" height=\"fill\"/>"
+                         "<grid columns=\"5\" spacing=\"80\">";
+    for (int i = 0; i < 10; ++i) {
+        markup += i < count ? "<glass-panel material=\"liquid-glass\" width=\"140\" height=\"140\" corner-radius=\"28\"/>"
+                            : "<spacer width=\"140\" height=\"140\"/>";
+    }
+    return markup + "</grid></stack></ui>";
+}
+
 std::string buttonGrid(int count) {
     std::string markup = "<ui width=\"1280\" height=\"720\"><grid columns=\"40\" spacing=\"2\" padding=\"4\" width=\"fill\">";
     for (int i = 0; i < count; ++i) markup += "<button width=\"28\" height=\"24\" corner-radius=\"8\" bevel-width=\"4\"/>";
@@ -63,9 +88,9 @@ struct Scene {
     std::unique_ptr<Renderer> renderer;
 };
 
-Scene makeScene(const std::string& markup, PixelSize size) {
+Scene makeScene(const std::string& markup, PixelSize size, const std::string& path = showcasePath()) {
     Scene scene;
-    scene.ui = Ui::loadString(markup, showcasePath()).ui;
+    scene.ui = Ui::loadString(markup, path).ui;
     scene.lighting = Lighting::Builder().build().value();
     scene.backend = createHeadlessBackend(size).value();
     scene.renderer = Renderer::create(*scene.backend).value();
@@ -103,6 +128,82 @@ void BM_ShowcaseFramePlasticBaseline(benchmark::State& state) {
     renderFrames(state, scene);
 }
 BENCHMARK(BM_ShowcaseFramePlasticBaseline)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// One frame of `markup` at 1280x720, read back, and how many backdrop captures it took.
+struct CheckedFrame {
+    Rgba8Image pixels;
+    int captures = -1;
+};
+CheckedFrame drawChecked(const std::string& markup, const std::string& path) {
+    Scene scene = makeScene(markup, {1280, 720}, path);
+    if (!scene.ui || !scene.renderer->render(*scene.ui, *scene.lighting)) return {};
+    return {scene.renderer->readPixels(), scene.renderer->lastBackdropCaptures()};
+}
+
+// Pixels whose channels differ by more than `tolerance` inside [x0, x1) x [y0, y1) of two frames of one size.
+long differingPixels(const Rgba8Image& a, const Rgba8Image& b, int tolerance, int x0 = 0, int y0 = 0, int x1 = 1280,
+                     int y1 = 720) {
+    long count = 0;
+    for (int y = y0; y < y1; ++y) {
+        for (int x = x0; x < x1; ++x) {
+            const Rgba8 p = a.at(x, y), q = b.at(x, y);
+            count += std::abs(p.r - q.r) > tolerance || std::abs(p.g - q.g) > tolerance || std::abs(p.b - q.b) > tolerance;
+        }
+    }
+    return count;
+}
+
+// What the glass pairs compare must be drawn as they say, not only timed: an empty string when it is.
+std::string glassFramesProblem() {
+    const CheckedFrame frosted = drawChecked(readFile(showcasePath()), showcasePath());
+    const CheckedFrame lensing = drawChecked(lensingShowcase(), showcasePath());
+    const CheckedFrame plastic = drawChecked(plasticShowcase(), showcasePath());
+    if (frosted.captures != 1 || lensing.captures != 1) return "a showcase frame did not take one backdrop capture";
+    // The panel covers about a sixth of the frame; its glass must show, and the two glasses must differ.
+    const long panel = 1280L * 720L / 10;
+    if (differingPixels(frosted.pixels, plastic.pixels, 8) < panel || differingPixels(lensing.pixels, plastic.pixels, 8) < panel) {
+        return "the showcase's glass panel looks plastic";
+    }
+    if (differingPixels(lensing.pixels, frosted.pixels, 8) < panel / 4) return "the lensing panel looks frosted";
+    const std::string tilesPath = std::string(GLINT_SOURCE_DIR) + "/samples/control-centre/tiles.xml";
+    const CheckedFrame one = drawChecked(glassTiles(1), tilesPath), ten = drawChecked(glassTiles(10), tilesPath);
+    if (one.captures != 1 || ten.captures != 1) return "a tile frame did not take one backdrop capture";
+    // The grid is 1020x360, centred: the first tile at (130, 180).
+    if (differingPixels(one.pixels, ten.pixels, 0, 128, 178, 272, 322) != 0) {
+        return "the first tile differs between one tile and ten";
+    }
+    for (int tile = 1; tile < 10; ++tile) {
+        const int x = 130 + (tile % 5) * 220, y = 180 + (tile / 5) * 220;
+        // The flat middle of a lensing tile passes the photograph nearly as it is; its rim bends and reflects, and
+        // differs from the bare photograph by more than 8/255 at 870-1660 of the tile's pixels.
+        if (differingPixels(one.pixels, ten.pixels, 8, x, y, x + 140, y + 140) < 500) {
+            return "tile " + std::to_string(tile) + " of ten is not drawn where it should be";
+        }
+    }
+    return "";
+}
+
+void skipUnlessGlassFramesHold(benchmark::State& state) {
+    static const std::string problem = glassFramesProblem();
+    if (!problem.empty()) state.SkipWithError(problem.c_str());
+}
+
+// state.range(0): 1 lensing glass, 0 the showcase's frosted glass (the baseline).
+void BM_ShowcaseGlass(benchmark::State& state) {
+    skipUnlessGlassFramesHold(state);
+    Scene scene = makeScene(state.range(0) ? lensingShowcase() : readFile(showcasePath()), {1280, 720});
+    renderFrames(state, scene);
+}
+BENCHMARK(BM_ShowcaseGlass)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// state.range(0): the lensing tiles over the photograph, 1 (the baseline) or 10.
+void BM_GlassTiles(benchmark::State& state) {
+    skipUnlessGlassFramesHold(state);
+    Scene scene = makeScene(glassTiles(static_cast<int>(state.range(0))), {1280, 720},
+                            std::string(GLINT_SOURCE_DIR) + "/samples/control-centre/tiles.xml");
+    renderFrames(state, scene);
+}
+BENCHMARK(BM_GlassTiles)->Arg(1)->Arg(10)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_LitButtons(benchmark::State& state) {
     Scene scene = makeScene(buttonGrid(static_cast<int>(state.range(0))), {1280, 720});
