@@ -10,6 +10,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <set>
+#include <sstream>
 
 namespace glint {
 namespace {
@@ -48,6 +50,44 @@ TEST(CommandLine, EveryCommandPrintsItsUsageForHelp) {
                                "--action", "--time", "--inspector", "--plugin ", "--no-plugins", "--plugin-dir-allow"}) {
         EXPECT_NE(snapHelp.find(option), std::string::npos) << option;
     }
+}
+
+// Each command's options and the plugin options it shares with the others read as one table: every option's
+// description, and every line that carries one on, starts in the same column.
+TEST(CommandLine, EachCommandsOptionsLineUpInOneColumn) {
+    for (const std::string command : {"snap", "bench", "test", "view", "lint", "fmt", "record", "calibrate", "bake"}) {
+        const std::string help = runGlint(command + " --help").output;
+        std::set<std::size_t> columns;
+        std::istringstream lines(help);
+        for (std::string line; std::getline(lines, line);) {
+            if (line.starts_with("  --") || line.starts_with("  -o ")) {
+                // "  --size WxH   the window...": the description starts after the first run of two spaces.
+                const std::size_t gap = line.find("  ", 2);
+                ASSERT_NE(gap, std::string::npos) << command << ": " << line;
+                columns.insert(line.find_first_not_of(' ', gap));
+            } else if (line.starts_with("   ")) {
+                columns.insert(line.find_first_not_of(' '));
+            }
+            EXPECT_LE(line.size(), 100u) << command << ": " << line;
+        }
+        EXPECT_EQ(columns.size(), 1u) << command << " --help:\n" << help;
+    }
+    EXPECT_EQ(runGlint("lint --help").output,
+              "usage: glint lint [--werror] [--contrast] UI.xml...\n"
+              "  check UI files as the runtime loads them and print their diagnostics, and warn about rows and\n"
+              "  columns whose children run past their edge at the UI's declared size\n"
+              "  --werror                   fail on warnings too\n"
+              "  --contrast                 draw each UI headless in its environment and warn at each text under\n"
+              "                             4.5:1 against what is behind it (what the legibility guard tones or\n"
+              "                             backs)\n"
+              "  --plugin PATH              load the plugin library PATH first; an <import plugin> of its name\n"
+              "                             takes it (repeatable)\n"
+              "  --no-plugins               refuse every <import plugin> (the UI loads no library)\n"
+              "  --plugin-dir-allow DIR     load imported plugins only from DIR (repeatable)\n");
+    const std::string usage = runGlint("--help").output;
+    EXPECT_NE(usage.find("snap, bench, test, view, lint and fmt take --plugin PATH, --no-plugins and "
+                         "--plugin-dir-allow DIR:\nmarkup that imports a plugin loads native code (docs/embedding.md).\n"),
+              std::string::npos) << usage;
 }
 
 TEST(CommandLine, MistakesAreNamedWithTheSynopsis) {

@@ -27,12 +27,12 @@ double percentile(const std::vector<double>& sorted, double fraction) {
 const std::string kBenchUsage =
     "usage: glint bench UI.xml [options]\n"
     "  render frames headless and print their times\n"
-    "  --size WxH         the window in UI units (default: the size <ui> declares)\n"
-    "  --scale RATIO      the device pixel ratio, 0.25..8\n"
-    "  --env SOURCE       the environment instead of the <lighting> source\n"
-    "  --frames N         how many frames to time, 1..100000 (default 60)\n"
-    "  --data PATH=VALUE  set declared data, typed as declared, before the actions (repeatable)\n"
-    "  --action A         what a user did before the frames, as glint snap takes it (repeatable)\n" +
+    "  --size WxH                 the window in UI units (default: the size <ui> declares)\n"
+    "  --scale RATIO              the device pixel ratio, 0.25..8\n"
+    "  --env SOURCE               the environment instead of the <lighting> source\n"
+    "  --frames N                 how many frames to time, 1..100000 (default 60)\n"
+    "  --data PATH=VALUE          set declared data, typed as declared, before the actions (repeatable)\n"
+    "  --action A                 what a user did before the frames, as glint snap takes it (repeatable)\n" +
     std::string(kPluginUsage);
 
 const CommandSyntax kBench{

@@ -17,8 +17,8 @@ namespace {
 const std::string kFmtUsage =
     "usage: glint fmt [--write | --check] UI.xml...\n"
     "  print each UI file in canonical form\n"
-    "  --write  rewrite the files in place instead\n"
-    "  --check  print nothing; fail when a file is not canonical\n" +
+    "  --write                    rewrite the files in place instead\n"
+    "  --check                    print nothing; fail when a file is not canonical\n" +
     std::string(kPluginUsage);
 
 const CommandSyntax kFmt{

@@ -28,9 +28,10 @@ const std::string kLintUsage =
     "usage: glint lint [--werror] [--contrast] UI.xml...\n"
     "  check UI files as the runtime loads them and print their diagnostics, and warn about rows and\n"
     "  columns whose children run past their edge at the UI's declared size\n"
-    "  --werror    fail on warnings too\n"
-    "  --contrast  draw each UI headless in its environment and warn at each text under 4.5:1\n"
-    "              against what is behind it (what the legibility guard tones or backs)\n" +
+    "  --werror                   fail on warnings too\n"
+    "  --contrast                 draw each UI headless in its environment and warn at each text under\n"
+    "                             4.5:1 against what is behind it (what the legibility guard tones or\n"
+    "                             backs)\n" +
     std::string(kPluginUsage);
 
 const CommandSyntax kLint{

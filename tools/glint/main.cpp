@@ -31,7 +31,9 @@ constexpr const char* kUsage =
     "\n"
     "SOURCE is 'default' (the built-in studio) or an equirect image (.hdr, .exr, .png, .jpg).\n"
     "Orientation angles are degrees, R = Ry(yaw) Rx(pitch) Rz(roll).\n"
-    "An orientation source SPEC is fixed:YAW,PITCH,ROLL, script:FILE or iio[:DEVICE_DIR].\n";
+    "An orientation source SPEC is fixed:YAW,PITCH,ROLL, script:FILE or iio[:DEVICE_DIR].\n"
+    "snap, bench, test, view, lint and fmt take --plugin PATH, --no-plugins and --plugin-dir-allow DIR:\n"
+    "markup that imports a plugin loads native code (docs/embedding.md).\n";
 
 }  // namespace
 

@@ -14,8 +14,8 @@ namespace glint::cli {
 inline constexpr std::string_view kPluginValued[] = {"--plugin", "--plugin-dir-allow"};
 inline constexpr std::string_view kPluginFlags[] = {"--no-plugins"};
 inline constexpr std::string_view kPluginUsage =
-    "  --plugin PATH              load the plugin library PATH first; <import plugin> of its name takes it\n"
-    "                             (repeatable)\n"
+    "  --plugin PATH              load the plugin library PATH first; an <import plugin> of its name\n"
+    "                             takes it (repeatable)\n"
     "  --no-plugins               refuse every <import plugin> (the UI loads no library)\n"
     "  --plugin-dir-allow DIR     load imported plugins only from DIR (repeatable)\n";
 

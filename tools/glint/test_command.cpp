@@ -13,10 +13,11 @@ namespace {
 const std::string kTestUsage =
     "usage: glint test CASES [--update] [--filter PATTERN] [--output DIR]\n"
     "  render each case of a cases file and compare it with its golden (docs/testing.md)\n"
-    "  --update          write each frame as its golden instead, and say which changed\n"
-    "  --filter PATTERN  only the cases whose name matches PATTERN ('*' any text, '?' one character)\n"
-    "  --output DIR      where the actual, expected and difference PNGs and index.html go\n"
-    "                    (default: snapshot-report)\n" +
+    "  --update                   write each frame as its golden instead, and say which changed\n"
+    "  --filter PATTERN           only the cases whose name matches PATTERN ('*' any text, '?' one\n"
+    "                             character)\n"
+    "  --output DIR               where the actual, expected and difference PNGs and index.html go\n"
+    "                             (default: snapshot-report)\n" +
     std::string(kPluginUsage);
 
 const CommandSyntax kTest{
