@@ -7,7 +7,7 @@ include(CMakePackageConfigHelpers)
 # In dependency order, most dependent first, as a static link line needs them (glint.pc).
 set(GLINT_MODULE_LIBRARIES
   glint_snapshot glint_render glint_backends glint_markup glint_plugins glint_widgets glint_scene glint_capture glint_source glint_camera
-  glint_lighting glint_io glint_text glint_shaders glint_version)
+  glint_lighting glint_io glint_text glint_shaders glint_install glint_version)
 set(GLINT_INTERFACE_LIBRARIES glint_gl glint_warnings)
 
 # The modules name their include folders in the source tree; consumers of the installed package get only

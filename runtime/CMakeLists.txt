@@ -1,6 +1,7 @@
 # The modules, layer by layer (docs/architecture.md). A module includes only modules of its own layer listed before
 # it or of the layers below: tests/architecture/check_layers.cmake fails on an include that breaks the order.
 add_subdirectory(foundation/version)
+add_subdirectory(foundation/install)
 add_subdirectory(foundation/io)
 add_subdirectory(foundation/text)
 add_subdirectory(foundation/source)

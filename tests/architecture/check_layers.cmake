@@ -7,7 +7,7 @@
 cmake_policy(VERSION 3.25)
 
 set(modules
-  foundation/version foundation/io foundation/text foundation/source
+  foundation/version foundation/install foundation/io foundation/text foundation/source
   environment/lighting environment/camera environment/capture environment/scene
   interface/widgets interface/plugins interface/markup
   drawing/gl drawing/render drawing/backend drawing/snapshot)

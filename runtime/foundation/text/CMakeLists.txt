@@ -12,4 +12,4 @@ target_compile_definitions(glint_text PRIVATE
   GLINT_BUILD_DIR="${PROJECT_BINARY_DIR}"
   GLINT_SOURCE_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
 target_link_libraries(glint_text PUBLIC glm::glm
-  PRIVATE PkgConfig::FREETYPE PkgConfig::HARFBUZZ PkgConfig::ICU ${CMAKE_DL_LIBS} glint_warnings)
+  PRIVATE PkgConfig::FREETYPE PkgConfig::HARFBUZZ PkgConfig::ICU glint_install glint_warnings)

@@ -8,4 +8,4 @@ target_compile_definitions(glint_plugins PRIVATE
   GLINT_PLUGIN_DIR_FROM_LIBDIR="${plugin_dir_from_libdir}"
   GLINT_PLUGIN_DIR_FROM_BINDIR="${plugin_dir_from_bindir}"
   GLINT_INSTALLED_PLUGIN_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/glint/plugins")
-target_link_libraries(glint_plugins PUBLIC glint_widgets PRIVATE ${CMAKE_DL_LIBS} glint_warnings)
+target_link_libraries(glint_plugins PUBLIC glint_widgets PRIVATE glint_install ${CMAKE_DL_LIBS} glint_warnings)

@@ -1,7 +1,6 @@
 #include "text/asset_directory.h"
 
-#include <dlfcn.h>
-#include <link.h>
+#include "install/loaded_object.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -14,20 +13,6 @@ namespace glint {
 namespace {
 
 namespace fs = std::filesystem;
-
-// The shared library (libglint.so) or program this code was linked into, resolved through symbolic links.
-fs::path loadedObject() {
-    Dl_info info{};
-    link_map* map = nullptr;
-    fs::path object = "/proc/self/exe";  // the main program has no name in its link map
-    if (dladdr1(reinterpret_cast<void*>(&loadedObject), &info, reinterpret_cast<void**>(&map), RTLD_DL_LINKMAP) != 0 &&
-        map != nullptr && map->l_name != nullptr && *map->l_name != '\0') {
-        object = map->l_name;
-    }
-    std::error_code error;
-    fs::path resolved = fs::canonical(object, error);
-    return error ? fs::path() : resolved;
-}
 
 bool inside(const fs::path& path, const fs::path& directory) {
     std::error_code error;

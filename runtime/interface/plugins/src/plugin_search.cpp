@@ -1,7 +1,6 @@
 #include "plugins/plugin_search.h"
 
-#include <dlfcn.h>
-#include <link.h>
+#include "install/loaded_object.h"
 
 #include <algorithm>
 #include <cstdlib>
@@ -56,20 +55,6 @@ Result<std::string> findLibrary(const std::string& named, const std::string& imp
         }
     }
     return Error{"plugin '" + named + "' not found: no " + named + ".so or lib" + named + ".so in " + joined(folders)};
-}
-
-// The shared library (libglint.so) or program this code was linked into.
-fs::path loadedObject() {
-    Dl_info info{};
-    link_map* map = nullptr;
-    fs::path object = "/proc/self/exe";  // the main program has no name in its link map
-    if (dladdr1(reinterpret_cast<void*>(&loadedObject), &info, reinterpret_cast<void**>(&map), RTLD_DL_LINKMAP) != 0 &&
-        map != nullptr && map->l_name != nullptr && *map->l_name != '\0') {
-        object = map->l_name;
-    }
-    std::error_code error;
-    fs::path resolved = fs::canonical(object, error);
-    return error ? fs::path() : resolved;
 }
 
 // The install's lib/glint/plugins: at the same relative path from the library (lib/) or the program (bin/) in any
