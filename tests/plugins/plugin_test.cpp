@@ -3,6 +3,9 @@
 #include <glint/Plugin.h>
 #include <glint/Ui.h>
 
+#include "markup/src/schema.h"
+#include "widgets/properties.h"
+
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>
@@ -112,6 +115,47 @@ TEST_F(PluginTest, ATypeNamedLikeABuiltInIsARegistrationError) {
     EXPECT_EQ(onlyDiagnostic(std::string("<ui><import plugin=\"") + GLINT_BUILTIN_CLASH_PLUGIN + "\"/></ui>"),
               std::string("1:21: plugin 'builtin_clash_plugin' (") + GLINT_BUILTIN_CLASH_PLUGIN +
                   "): widget type 'slider': <slider> is a built-in element");
+}
+
+// Every element the markup knows is reserved, widget or not, taken from the schema's element table and the widgets'
+// (elementNames), so an element added to either is covered: a built-in widget's name is refused by the type's
+// builder as the plugin registers it, any other element's (<repeat>, <item>, <animation>) at the import, in the
+// same words.
+TEST_F(PluginTest, EveryBuiltInElementNameIsRefusedToAPluginInOneForm) {
+    const auto registering = [](const std::string& element) {
+        return Plugin::define("reserved", [&](PluginRegistrar& registrar) {
+            registrar.widgetType(
+                WidgetType::Builder(element).draw([](const WidgetInstance&, WidgetCanvas&) {}).build());
+        });
+    };
+    // What the import of a plugin registering `element` says.
+    const auto importing = [&](const std::string& element) {
+        Result<Plugin> plugin = registering(element);
+        if (!plugin) return "registration: " + plugin.error();
+        return onlyDiagnostic("<ui><import plugin=\"reserved\"/></ui>", {.loaded = {plugin.value()}});
+    };
+    for (const std::string_view name : markup::elementNames()) {
+        const std::string element(name), refused = "widget type '" + element + "': <" + element + "> is a built-in element";
+        const std::string expected = widgetKindFromElement(element) ? "registration: plugin 'reserved': " + refused
+                                                                    : "1:21: plugin 'reserved': " + refused;
+        EXPECT_EQ(importing(element), expected);
+    }
+    EXPECT_GE(markup::elementNames().size(), 38u);
+    EXPECT_EQ(importing("list-view"), "registration: plugin 'reserved': widget type 'list-view': <list-view> is a built-in element");
+    EXPECT_EQ(importing("text-field"), "registration: plugin 'reserved': widget type 'text-field': <text-field> is a built-in element");
+    EXPECT_EQ(importing("pages"), "registration: plugin 'reserved': widget type 'pages': <pages> is a built-in element");
+    EXPECT_EQ(importing("repeat"), "1:21: plugin 'reserved': widget type 'repeat': <repeat> is a built-in element");
+    EXPECT_EQ(importing("item"), "1:21: plugin 'reserved': widget type 'item': <item> is a built-in element");
+    EXPECT_EQ(importing("animation"), "1:21: plugin 'reserved': widget type 'animation': <animation> is a built-in element");
+    EXPECT_EQ(importing("list"), "1:21: plugin 'reserved': widget type 'list': <list> is a built-in element");
+}
+
+// A program's own type under a markup element's name is refused where the UI loads.
+TEST_F(PluginTest, AProgramsTypeNamedLikeAMarkupElementIsRefused) {
+    WidgetRegistry types;
+    types.add(WidgetType::Builder("repeat").draw([](const WidgetInstance&, WidgetCanvas&) {}).build().value());
+    EXPECT_EQ(onlyDiagnostic("<ui>\n  <label/>\n</ui>", {}, types),
+              "1:1: widget type 'repeat': <repeat> is a built-in element");
 }
 
 TEST_F(PluginTest, TwoPluginsRegisteringOneElementAreRefusedAtTheSecondImport) {

@@ -7,6 +7,7 @@
 
 #include <glint/Ui.h>
 
+#include <algorithm>
 #include <array>
 #include <vector>
 
@@ -255,6 +256,8 @@ std::span<const std::string_view> attributeNames(const ElementSchema& element) {
 }
 
 std::span<const std::string_view> elementNames() { return kElementNames; }
+
+bool isBuiltInElement(std::string_view name) { return std::ranges::find(kElementNames, name) != kElementNames.end(); }
 
 std::span<const std::string_view> behaviourElements() { return kWidgetBehaviour; }
 

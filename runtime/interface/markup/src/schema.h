@@ -68,6 +68,9 @@ const AttributeSchema* findAttribute(const ElementSchema& element, std::string_v
 std::span<const std::string_view> attributeNames(const ElementSchema& element);
 // Every element name, widget or not, for "did you mean".
 std::span<const std::string_view> elementNames();
+// Whether `name` is one of elementNames(): a widget type registered under it would never be reached, so an element
+// added to the schema or to the widgets is reserved with no list to keep.
+bool isBuiltInElement(std::string_view name);
 // The elements a widget that is not a container may hold.
 std::span<const std::string_view> behaviourElements();
 

@@ -93,6 +93,7 @@ public:
         tree->sourcePath = fileName;
         tree->behaviour.widgetTypes = widgetTypes;
         tree->programWidgetTypes = widgetTypes;
+        for (const WidgetType& type : widgetTypes.types()) refuseBuiltInName(root.site, "", type);
         tree->root.kind = WidgetKind::Stack;
         tree->root.width = {Length::Unit::Fill, 0.0f};
         tree->root.height = {Length::Unit::Fill, 0.0f};
@@ -200,6 +201,7 @@ private:
         for (const std::string& warning : plugin.warnings()) sink_.warning(named->valueSite, warning);
         if (std::ranges::any_of(tree.plugins, [&](const Plugin& p) { return p.name() == plugin.name(); })) return;
         for (const WidgetType& type : plugin.widgetTypes()) {
+            if (refuseBuiltInName(named->valueSite, pluginNamed(plugin), type)) continue;
             if (std::optional<std::string> owner = ownerOf(tree, type)) {
                 sink_.error(named->valueSite, "plugin '" + plugin.name() + "' registers <" + type.element() +
                                                   ">, which " + *owner + " registers too");
@@ -215,6 +217,18 @@ private:
             }
         }
         tree.plugins.push_back(plugin);
+    }
+
+    // A type named like a built-in element would never be reached: an error at `site`, in the words
+    // WidgetType::Builder refuses a built-in widget's name with, after `who` ("plugin 'meters': ").
+    bool refuseBuiltInName(const Site& site, const std::string& who, const WidgetType& type) {
+        if (!isBuiltInElement(type.element())) return false;
+        sink_.error(site, who + "widget type '" + type.element() + "': <" + type.element() + "> is a built-in element");
+        return true;
+    }
+
+    static std::string pluginNamed(const Plugin& plugin) {
+        return "plugin '" + plugin.name() + "'" + (plugin.path().empty() ? "" : " (" + plugin.path() + ")") + ": ";
     }
 
     // Who registered `type`'s element before, or none; a type the program took from this very plugin (glint

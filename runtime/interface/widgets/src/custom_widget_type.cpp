@@ -16,11 +16,6 @@ bool isElementName(std::string_view name) {
     });
 }
 
-// Markup elements that are not widgets: a custom type named like one would never be reached.
-constexpr std::string_view kReservedElements[] = {"ui",    "ui-fragment", "lighting", "materials", "material", "data",
-                                                  "value", "style",       "state",    "transition", "component",
-                                                  "param", "slot",        "include",  "animation", "keyframe", "import"};
-
 }  // namespace
 
 const PropertyDescriptor* WidgetType::Definition::findProperty(std::string_view name) const {
@@ -93,10 +88,9 @@ Result<WidgetType> WidgetType::Builder::build() {
     if (!isElementName(element_)) {
         return Error{where + ": an element name is lower case letters, digits and '-', starting with a letter"};
     }
-    if (widgetKindFromElement(element_) ||
-        std::find(std::begin(kReservedElements), std::end(kReservedElements), element_) != std::end(kReservedElements)) {
-        return Error{where + ": <" + element_ + "> is a built-in element"};
-    }
+    // The markup's elements that are not widgets (<repeat>, <animation>) are refused, in the same words, where a
+    // type enters a UI: the markup's element table is above this module.
+    if (widgetKindFromElement(element_)) return Error{where + ": <" + element_ + "> is a built-in element"};
     if (!draw_) return Error{where + ": no draw function"};
     if (!(width_ > 0.0f && height_ > 0.0f && width_ <= 16384.0f && height_ <= 16384.0f)) {
         return Error{where + ": size must be from 1 to 16384 pixels"};
