@@ -87,6 +87,16 @@ if(XVFB AND XDOTOOL)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer_test.sh $<TARGET_FILE:glint> ${PROJECT_SOURCE_DIR}
             ${CMAKE_BINARY_DIR}/test-output/viewer)
   set_tests_properties(Viewer.WindowInputScreenshotsAndLiveReloadUnderXvfb PROPERTIES LABELS viewer TIMEOUT 300)
+  # A plugin rebuilt under the running viewer: the swatch plugin built red, then blue in its place.
+  foreach(tint red blue)
+    glint_add_plugin(swatch_${tint} SOURCES viewer/swatch_plugin.cpp)
+  endforeach()
+  target_compile_definitions(swatch_red PRIVATE SWATCH_TINT=0.9f,0.2f,0.15f)
+  target_compile_definitions(swatch_blue PRIVATE SWATCH_TINT=0.15f,0.35f,0.95f)
+  add_test(NAME Viewer.PluginRebuiltUnderTheRunningViewerUnderXvfb
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/plugin_reload_test.sh $<TARGET_FILE:glint>
+            $<TARGET_FILE:swatch_red> $<TARGET_FILE:swatch_blue> ${CMAKE_BINARY_DIR}/test-output/viewer-plugin-reload)
+  set_tests_properties(Viewer.PluginRebuiltUnderTheRunningViewerUnderXvfb PROPERTIES LABELS viewer TIMEOUT 120)
 else()
   message(STATUS "Xvfb or xdotool not found: the viewer test is not registered (scripts/install-dependencies installs them)")
 endif()

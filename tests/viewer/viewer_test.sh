@@ -18,67 +18,9 @@ mkdir -p "$work/parts"
 printf '<ui-fragment>\n%s\n</ui-fragment>\n' "$(grep '<label id="title"' "$ui")" >"$work/parts/title.xml"
 sed -i 's|<label id="title".*|<include src="parts/title.xml"/>|' "$ui"
 
-# Xvfb picks a free display itself and writes its number once it accepts connections, so neither a display
-# another program holds nor a slow start under a loaded machine can make the viewer connect to nothing.
-Xvfb -displayfd 3 -screen 0 1024x768x24 -nolisten tcp 3>"$work/display" >"$work/xvfb.log" 2>&1 &
-xvfb=$!
-viewer=""
-trap 'kill $xvfb 2>/dev/null || true; [ -z "$viewer" ] || kill $viewer 2>/dev/null || true' EXIT
-for _ in $(seq 300); do
-  [ -s "$work/display" ] && break
-  kill -0 $xvfb 2>/dev/null || { echo "FAIL: Xvfb exited"; cat "$work/xvfb.log"; exit 1; }
-  sleep 0.1
-done
-[ -s "$work/display" ] || { echo "FAIL: Xvfb did not start in 30 s"; cat "$work/xvfb.log"; exit 1; }
-export DISPLAY=":$(head -n 1 "$work/display")"
-# Whatever step fails, say which and show what the viewer printed.
-trap 'echo "FAIL at line $LINENO (viewer $(kill -0 $viewer 2>/dev/null && echo running || echo gone))"; cat "$log"' ERR
-
-# Opens UI in the viewer, its log and screenshots under NAME (NAME.log, NAME-N.png), and waits for its window.
-open_viewer() {
-  log="$work/$2.log"; shots="$work/$2"
-  "$glint" view "$1" --screenshot-prefix "$shots" >"$log" 2>&1 &
-  viewer=$!
-  window=""
-  for _ in $(seq 300); do
-    window=$(xdotool search --all --onlyvisible --pid "$viewer" --name "Glint" 2>/dev/null | head -n 1 || true)
-    [ -n "$window" ] && break
-    sleep 0.2
-  done
-  [ -n "$window" ] || { echo "FAIL: the viewer window never appeared"; cat "$log"; exit 1; }
-  sleep 2
-}
-# Quits the viewer with Escape and checks that it exits cleanly. The window may be gone before xdotool sends the
-# key's release, which xdotool reports as a BadWindow: whether the viewer quit is what counts.
-quit_viewer() {
-  xdotool key --window "$window" Escape 2>/dev/null || true
-  for _ in $(seq 150); do kill -0 $viewer 2>/dev/null || break; sleep 0.2; done
-  if kill -0 $viewer 2>/dev/null; then echo "FAIL: the viewer did not quit on Escape"; exit 1; fi
-  wait $viewer || { echo "FAIL: the viewer exited with an error"; cat "$log"; exit 1; }
-}
+source "$(dirname "$0")/viewer_driver.sh"
 open_viewer "$ui" shot
 
-# Sends input to the viewer's window (send mousemove X Y click 1, send key K...). Once, under load, the X server
-# answered BadWindow for the id found a moment before: then the window is looked up again and the input sent
-# once more, saying so; a viewer that is gone fails the step.
-send() {
-  xdotool "$1" --window "$window" "${@:2}" 2>"$work/xdotool.err" && return 0
-  cat "$work/xdotool.err"
-  window=$(xdotool search --all --onlyvisible --pid "$viewer" --name "Glint" 2>/dev/null | head -n 1 || true)
-  echo "note: input to the viewer failed; its window found again: ${window:-none}"
-  xdotool "$1" --window "$window" "${@:2}"
-}
-
-# Waits up to 30 s until the viewer has printed TEXT (a fixed string).
-wait_for() {
-  for _ in $(seq 150); do
-    grep -qF -- "$1" "$log" && return 0
-    sleep 0.2
-  done
-  echo "FAIL: the viewer did not print '$1'"; cat "$log"; exit 1
-}
-# Takes screenshot N and waits until it is written.
-shoot() { send key s; wait_for "wrote $shots-$1.png"; }
 # Draws the UI's files as they are now with `glint snap`, to snap-N.png.
 snap() {
   "$glint" snap "$ui" -o "$work/snap-$1.png" >"$work/snap.log" 2>&1 || { echo "FAIL: glint snap"; cat "$work/snap.log"; exit 1; }
@@ -134,14 +76,6 @@ cmp -s "$work/shot-4.png" "$work/shot-5.png" && { echo "FAIL: the edit of the in
 cmp -s "$work/shot-5.png" "$work/snap-5.png" || { echo "FAIL: the window after the included file's edit is not the edited UI"; exit 1; }
 cmp -s "$work/shot-6.png" "$work/snap-6.png" || { echo "FAIL: the fitted window at 1440x840 is not the UI at 2x"; exit 1; }
 cat "$log"
-
-# Draws UI with `glint snap` and the options after it, to FILE (the first argument).
-snap_to() {
-  local out="$1"; shift
-  "$glint" snap "$@" -o "$out" >"$work/snap.log" 2>&1 || { echo "FAIL: glint snap $*"; cat "$work/snap.log"; exit 1; }
-}
-# Fails unless screenshot A and the snapped frame B are the same file, byte for byte: WHAT says what was done.
-same() { cmp -s "$1" "$2" || { echo "FAIL: $3: the window ($1) is not the frame glint snap draws ($2)"; cat "$log"; exit 1; }; }
 
 # The sign-in form, typed into: a click puts the caret in the user name field (at (210, 124) in the 420x336
 # form) and the keyboard types into it through the window's text events; a click on the bare corner takes the
