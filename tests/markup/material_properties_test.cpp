@@ -97,6 +97,32 @@ TEST(MaterialProperties, ATransitionIsAtTheInterpolatedValueAtAStatedTime) {
     EXPECT_FLOAT_EQ(drawnMaterial(*ui, p).roughness, 0.2f);
 }
 
+TEST(MaterialProperties, ALensThicknessAndDispersionFollowAStyleAStateATransitionAndABinding) {
+    auto ui = loadClean(R"(<ui>
+  <data><value name="lens.spread" type="number" default="0.1"/></data>
+  <style selector=".slab" thickness="12px"/>
+  <glass-panel id="p" class="slab" material="liquid-glass" dispersion="{lens.spread}">
+    <state name="hovered" thickness="36"/>
+    <transition property="thickness" duration="400ms" easing="linear"/>
+  </glass-panel>
+</ui>)");
+    UiTree& tree = UiInternals::tree(*ui);
+    Widget& p = test::widgetById(tree.root, "p");
+    EXPECT_FLOAT_EQ(drawnMaterial(*ui, p).thickness, 12.0f);
+    EXPECT_FLOAT_EQ(drawnMaterial(*ui, p).dispersion, 0.1f);
+    setInteractionState(tree, p, "hovered", true);
+    advanceTime(tree, 0.1);
+    const float quarter = drawnMaterial(*ui, p).thickness;
+    std::printf("thickness at 100 ms of 400 ms: %.6f (expected 18)\n", quarter);
+    EXPECT_NEAR(quarter, 18.0f, 1e-4f);  // a quarter of 12 -> 36
+    advanceTime(tree, 0.3);
+    EXPECT_FLOAT_EQ(drawnMaterial(*ui, p).thickness, 36.0f);
+    tree.behaviour.model->set("lens.spread", 0.25);
+    EXPECT_FLOAT_EQ(drawnMaterial(*ui, p).dispersion, 0.25f);
+    tree.behaviour.model->set("lens.spread", 2.0);
+    EXPECT_FLOAT_EQ(drawnMaterial(*ui, p).dispersion, 0.5f);  // held within the property's range
+}
+
 TEST(MaterialProperties, AnAnimationMovesOneAndTheSpecularColourBlendsPerChannel) {
     auto ui = loadClean(R"(<ui><button id="b" material="plastic">
   <animation property="att-reflection" from="0" to="2" duration="1s" easing="linear"/>

@@ -27,7 +27,7 @@ Rgba8Image render(const std::string& markup, const std::string& name) {
 TEST(MaterialPropertiesRender, AWidgetsOwnValuesDrawAsAMaterialWithThoseValues) {
     const std::string values = R"(roughness="0.45" att-diffuse="0.7" att-reflection="0.6" anisotropy="0.9" )"
                                R"(brush-angle="30deg" specular="#e0b070")";
-    const std::string glassValues = R"(frost="0.8" ior="1.3")";
+    const std::string glassValues = R"(frost="0.8" ior="1.3" thickness="18" dispersion="0.12")";
     const std::string body = R"(<row width="fill" height="fill" padding="20" spacing="20">
     <button text="Gold" width="fill" height="fill" material="%BUTTON%" %OWN%/>
     <glass-panel width="fill" height="fill" material="%GLASS%" %GLASSOWN%/>

@@ -55,6 +55,8 @@ Material overridden(Material material, const MaterialOverrides& overrides) {
     material.metallic = overrides.metallic.value_or(material.metallic);
     material.frost = overrides.frost.value_or(material.frost);
     material.indexOfRefraction = overrides.indexOfRefraction.value_or(material.indexOfRefraction);
+    material.thickness = overrides.thickness.value_or(material.thickness);
+    material.dispersion = overrides.dispersion.value_or(material.dispersion);
     material.anisotropy = overrides.anisotropy.value_or(material.anisotropy);
     material.brushAngleDegrees = overrides.brushAngleDegrees.value_or(material.brushAngleDegrees);
     return material;

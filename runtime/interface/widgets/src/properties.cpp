@@ -245,6 +245,15 @@ const std::array kProperties = {
                        "a glass material's index of refraction",
                        setOverride<&MaterialOverrides::indexOfRefraction, &Material::indexOfRefraction>,
                        getOverride<&MaterialOverrides::indexOfRefraction, &Material::indexOfRefraction>},
+    PropertyDescriptor{"thickness", PropertyType::Number, kAll, 0, 256, {},
+                       "liquid glass: the height in pixels of a lensing slab whose rounded rim bends what is behind; "
+                       "0 a flat pane",
+                       setOverride<&MaterialOverrides::thickness, &Material::thickness>,
+                       getOverride<&MaterialOverrides::thickness, &Material::thickness>},
+    PropertyDescriptor{"dispersion", PropertyType::Number, kAll, 0, 0.5f, {},
+                       "a lensing glass's spread of the index of refraction from red to blue",
+                       setOverride<&MaterialOverrides::dispersion, &Material::dispersion>,
+                       getOverride<&MaterialOverrides::dispersion, &Material::dispersion>},
     PropertyDescriptor{"anisotropy", PropertyType::Number, kAll, 0, 1, {},
                        "stretches the material's highlight along the brush direction",
                        setOverride<&MaterialOverrides::anisotropy, &Material::anisotropy>,
@@ -458,7 +467,7 @@ bool measuredInPixels(const PropertyDescriptor& property) {
     constexpr std::string_view kPixelNumbers[] = {"padding",   "spacing",    "corner-radius", "bevel-width",
                                                   "font-size", "relief-depth", "lift",        "scroll-x",
                                                   "scroll-y",  "min-width",  "max-width",     "min-height",
-                                                  "max-height"};
+                                                  "max-height", "thickness"};
     return !property.owner && std::find(std::begin(kPixelNumbers), std::end(kPixelNumbers), property.name) !=
                                   std::end(kPixelNumbers);
 }

@@ -8,6 +8,10 @@
       <animation property="att-reflection" from="0.2" to="1.6" duration="1s" repeat="infinite" direction="alternate"/>
     </button>
     <glass-panel id="dialog" frost="{dimmer.level}" ior="{1 + dimmer.level}"/>
+    <glass-panel id="lens" material="liquid-glass" thickness="18px" dispersion="{dimmer.level / 4}">
+      <state name="hovered" thickness="40"/>
+      <transition property="thickness" duration="300ms"/>
+    </glass-panel>
     <slider id="dimmer" value="{dimmer.level}" roughness="{1 - dimmer.level}"/>
   </column>
 </ui>

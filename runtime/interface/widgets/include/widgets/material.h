@@ -49,6 +49,8 @@ struct MaterialOverrides {
     std::optional<bool> metallic;
     std::optional<float> frost;
     std::optional<float> indexOfRefraction;
+    std::optional<float> thickness;
+    std::optional<float> dispersion;
     std::optional<float> anisotropy;
     std::optional<float> brushAngleDegrees;
     bool operator==(const MaterialOverrides&) const = default;
