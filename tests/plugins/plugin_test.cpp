@@ -15,6 +15,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
 namespace glint {
 namespace {
@@ -156,6 +158,41 @@ TEST_F(PluginTest, AProgramsTypeNamedLikeAMarkupElementIsRefused) {
     types.add(WidgetType::Builder("repeat").draw([](const WidgetInstance&, WidgetCanvas&) {}).build().value());
     EXPECT_EQ(onlyDiagnostic("<ui>\n  <label/>\n</ui>", {}, types),
               "1:1: widget type 'repeat': <repeat> is a built-in element");
+}
+
+// What a failed import would have provided is not reported use by use: the widgets and the style that name its
+// element are one note at the import. An unknown element near a known one is a typo, reported as ever.
+TEST_F(PluginTest, TheUsesOfWhatAFailedImportWouldHaveProvidedAreOneNoteAtTheImport) {
+    const std::string markup = "<ui>\n"
+                               "  <import plugin=\"meterz\"/>\n"
+                               "  <style selector=\"level-meter\" segments=\"12\"/>\n"
+                               "  <column>\n"
+                               "    <level-meter id=\"a\" value=\"0.2\"/>\n"
+                               "    <labl text=\"x\"/>\n"
+                               "    <row><level-meter value=\"0.5\"><state name=\"hovered\" value=\"0.9\"/></level-meter></row>\n"
+                               "    <peak-light/>\n"
+                               "  </column>\n"
+                               "</ui>\n";
+    UiLoadResult loaded = Ui::loadString(markup, path("ui.xml"));
+    std::vector<std::string> lines;
+    for (const Diagnostic& d : loaded.diagnostics) {
+        lines.push_back(std::to_string(d.line) + ":" + std::to_string(d.column) + ": " +
+                        (d.severity == Severity::Note ? "note: " : "error: ") + d.message);
+    }
+    EXPECT_EQ(lines, (std::vector<std::string>{
+                         "2:19: error: plugin 'meterz' not found: no meterz.so or libmeterz.so in " + folder_.string() +
+                             ", " GLINT_INSTALLED_PLUGIN_DIR,
+                         "2:19: note: 4 uses of elements the plugin would have provided are not checked "
+                         "(<level-meter>, <peak-light>)",
+                         "6:5: error: unknown element <labl>; did you mean <label>?"}));
+    // Two failed imports: the note is at the first, for both.
+    UiLoadResult twice = Ui::loadString("<ui>\n  <import plugin=\"meterz\"/>\n  <import plugin=\"gaugez\"/>\n"
+                                        "  <level-meter/>\n</ui>\n", path("ui.xml"));
+    ASSERT_EQ(twice.diagnostics.size(), 3u);
+    EXPECT_EQ(twice.diagnostics[1].line, 2);
+    EXPECT_EQ(twice.diagnostics[1].message, "1 use of elements the plugins would have provided is not checked (<level-meter>)");
+    // With every import loaded, an unknown element is an error at its place.
+    EXPECT_EQ(onlyDiagnostic("<ui>\n  <peak-light/>\n</ui>"), "2:3: unknown element <peak-light>");
 }
 
 TEST_F(PluginTest, TwoPluginsRegisteringOneElementAreRefusedAtTheSecondImport) {

@@ -23,7 +23,8 @@ bool hasClass(std::string_view classes, std::string_view name) {
     return false;
 }
 
-std::optional<Selector> parseSelector(std::string_view text, const WidgetRegistry& widgetTypes, std::string& error) {
+std::optional<Selector> parseSelector(std::string_view text, const WidgetRegistry& widgetTypes, std::string& error,
+                                      std::string* unknownElement) {
     Selector selector;
     std::size_t at = 0;
     auto readName = [&]() {
@@ -40,7 +41,9 @@ std::optional<Selector> parseSelector(std::string_view text, const WidgetRegistr
         } else {
             std::vector<std::string_view> names(widgetElementNames().begin(), widgetElementNames().end());
             for (const WidgetType& custom : widgetTypes.types()) names.push_back(custom.element());
-            error = "'" + std::string(name) + "' is not a widget element" + didYouMean(name, names, "'", "'");
+            const std::string suggestion = didYouMean(name, names, "'", "'");
+            error = "'" + std::string(name) + "' is not a widget element" + suggestion;
+            if (unknownElement && suggestion.empty()) *unknownElement = name;
             return std::nullopt;
         }
     }
@@ -76,7 +79,7 @@ bool Selector::matches(const WidgetClass& widgetClass, std::string_view widgetId
 }
 
 std::optional<std::vector<Selector>> parseSelectors(std::string_view text, const WidgetRegistry& widgetTypes,
-                                                    std::string& error) {
+                                                    std::string& error, std::string* unknownElement) {
     std::vector<Selector> selectors;
     std::size_t at = 0;
     while (true) {
@@ -90,7 +93,7 @@ std::optional<std::vector<Selector>> parseSelectors(std::string_view text, const
                     "names one widget's element, .class and #id; give those widgets a class of their own";
             return std::nullopt;
         }
-        std::optional<Selector> selector = parseSelector(part, widgetTypes, error);
+        std::optional<Selector> selector = parseSelector(part, widgetTypes, error, unknownElement);
         if (!selector) return std::nullopt;
         selectors.push_back(std::move(*selector));
         if (comma == text.size()) break;
@@ -99,13 +102,16 @@ std::optional<std::vector<Selector>> parseSelectors(std::string_view text, const
     return selectors;
 }
 
-void StyleSheet::add(const MarkupNode& style, const PropertyReader& reader) {
+void StyleSheet::add(const MarkupNode& style, const PropertyReader& reader, UncheckedUses& unchecked) {
     DiagnosticSink& sink = reader.sink;
     checkNoText(style, sink);
     const MarkupAttribute* selectorAttribute = requireAttribute(style, "selector", sink);
-    std::string error;
+    std::string error, unknownElement;
     std::optional<std::vector<Selector>> selectors;
-    if (selectorAttribute) selectors = parseSelectors(selectorAttribute->value, reader.behaviour.widgetTypes, error);
+    if (selectorAttribute) {
+        selectors = parseSelectors(selectorAttribute->value, reader.behaviour.widgetTypes, error, &unknownElement);
+    }
+    if (!selectors && !unknownElement.empty() && unchecked.take(unknownElement)) return;
     if (selectorAttribute && !selectors) reportInvalidValue(*selectorAttribute, error, sink);
     if (!selectors) {
         // The style applies to nothing, but what it sets is still read, as a class style's would be, so that one

@@ -7,6 +7,7 @@
 #include "markup/diagnostic_sink.h"
 #include "markup/markup_node.h"
 #include "property_reader.h"
+#include "unchecked_uses.h"
 
 #include <optional>
 #include <string>
@@ -36,13 +37,16 @@ struct StyleRule {
 };
 
 // Parses "button.primary, #play"; nothing, with `error` saying why, when it is not a selector list. Element names
-// are the built-in ones and those of `widgetTypes`.
+// are the built-in ones and those of `widgetTypes`; `unknownElement` is set to a name that is none of them, nor
+// near one, when that is why.
 std::optional<std::vector<Selector>> parseSelectors(std::string_view text, const WidgetRegistry& widgetTypes,
-                                                    std::string& error);
+                                                    std::string& error, std::string* unknownElement = nullptr);
 
 class StyleSheet {
 public:
-    void add(const MarkupNode& style, const PropertyReader& reader);
+    // A style whose selector names an unknown element a failed import would have provided is counted in
+    // `unchecked` and read no further.
+    void add(const MarkupNode& style, const PropertyReader& reader, UncheckedUses& unchecked);
     // The rules that match, weakest first: applying them in this order leaves the strongest value.
     std::vector<const StyleRule*> matching(const WidgetClass& widgetClass, std::string_view id, std::string_view classes) const;
     // A rule that matches nothing is probably a misspelt class or id: the warning suggests the nearest class or

@@ -7,6 +7,7 @@
 #include "material_definitions.h"
 #include "schema.h"
 #include "style_rules.h"
+#include "unchecked_uses.h"
 #include "widget_builder.h"
 #include "plugins/plugin_search.h"
 #include "source/source_spec.h"
@@ -175,13 +176,14 @@ private:
         tree.behaviour.lists = std::move(declarations.lists);
         StyleSheet styleSheet;
         const PropertyReader reader{tree.behaviour, sink_};
-        for (const MarkupNode* style : styles) styleSheet.add(*style, reader);
+        for (const MarkupNode* style : styles) styleSheet.add(*style, reader, unchecked_);
 
-        WidgetBuilder builder(tree, sink_, components, styleSheet, declarations.misdeclared);
+        WidgetBuilder builder(tree, sink_, components, styleSheet, declarations.misdeclared, unchecked_);
         for (const MarkupNode* child : widgets) builder.buildChild(*child, tree.root);
         builder.checkListViewSizes(tree.root);
         lastKey_ = builder.lastKey();
         styleSheet.warnUnmatched(tree.root, sink_);
+        unchecked_.report(sink_);
     }
 
     // <import plugin>: the plugin's widget types join the program's, its materials the UI's <materials>. One
@@ -195,6 +197,7 @@ private:
         Result<Plugin> imported = importer_(named->value, named->valueSite.file->text.fileName());
         if (!imported) {
             sink_.error(named->valueSite, imported.error());
+            unchecked_.importFailed(named->valueSite);
             return;
         }
         const Plugin& plugin = imported.value();
@@ -313,6 +316,7 @@ private:
     const PluginImporter& importer_;
     DiagnosticSink& sink_;
     std::deque<MarkupDocument> pluginMaterials_;  // the imported plugins' <materials>, which `materials` points into
+    UncheckedUses unchecked_;                      // the uses of what a failed import would have provided
     WidgetKey lastKey_ = 0;
 };
 

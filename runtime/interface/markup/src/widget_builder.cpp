@@ -100,8 +100,10 @@ Site contentSite(const MarkupNode& element, const MarkupNode& text) {
 }  // namespace
 
 WidgetBuilder::WidgetBuilder(UiTree& tree, DiagnosticSink& sink, const ComponentLibrary& components,
-                             const StyleSheet& styles, const std::set<std::string, std::less<>>& misdeclaredData)
-    : tree_(tree), sink_(sink), components_(components), styles_(styles), names_(tree.behaviour.data, misdeclaredData) {
+                             const StyleSheet& styles, const std::set<std::string, std::less<>>& misdeclaredData,
+                             UncheckedUses& unchecked)
+    : tree_(tree), sink_(sink), components_(components), styles_(styles), unchecked_(unchecked),
+      names_(tree.behaviour.data, misdeclaredData) {
     for (const ListDeclaration& list : tree.behaviour.lists) lists_.emplace(list.path, &list);
 }
 
@@ -139,7 +141,9 @@ void WidgetBuilder::reportMisplaced(const MarkupNode& element) {
     std::vector<std::string_view> names(elementNames().begin(), elementNames().end());
     for (std::string_view component : components_.names()) names.push_back(component);
     for (const WidgetType& custom : tree_.behaviour.widgetTypes.types()) names.push_back(custom.element());
-    std::string message = "unknown element <" + element.name + ">" + didYouMean(element.name, names, "<", ">");
+    const std::string suggestion = didYouMean(element.name, names, "<", ">");
+    if (suggestion.empty() && !isComponentName(element.name) && unchecked_.take(element.name)) return;
+    std::string message = "unknown element <" + element.name + ">" + suggestion;
     if (isComponentName(element.name)) {
         sink_.unresolved(Severity::Error, element.site, std::move(message), "component <" + element.name + ">");
     } else {

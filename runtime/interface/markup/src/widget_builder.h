@@ -7,6 +7,7 @@
 #include "markup/markup_node.h"
 #include "property_reader.h"
 #include "style_rules.h"
+#include "unchecked_uses.h"
 #include "widgets/data_model.h"
 #include "widgets/repeat.h"
 #include "widgets/ui_tree.h"
@@ -23,8 +24,9 @@ namespace glint::markup {
 class WidgetBuilder {
 public:
     // `misdeclaredData`: paths whose <value> was reported as wrong, which bindings may name without a second error.
+    // `unchecked` counts the uses of unknown elements a failed import would have provided, instead of each an error.
     WidgetBuilder(UiTree& tree, DiagnosticSink& sink, const ComponentLibrary& components, const StyleSheet& styles,
-                  const std::set<std::string, std::less<>>& misdeclaredData);
+                  const std::set<std::string, std::less<>>& misdeclaredData, UncheckedUses& unchecked);
 
     // A widget for the element, or nothing after reporting why.
     std::unique_ptr<Widget> build(const MarkupNode& element);
@@ -61,6 +63,7 @@ private:
     DiagnosticSink& sink_;
     const ComponentLibrary& components_;
     const StyleSheet& styles_;
+    UncheckedUses& unchecked_;
     BindingNames names_;
     std::map<std::string, const ListDeclaration*, std::less<>> lists_;
     // The <repeat> templates being built, innermost last, and the lists whose rows they show (null: a list that
