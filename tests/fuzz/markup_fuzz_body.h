@@ -59,8 +59,9 @@ inline const glint::WidgetRegistry& fuzzWidgetTypes() {
 }
 
 // <import plugin> is answered from this table, never by loading a library: a plugin with a widget type,
-// materials and sample data, one whose type clashes with it, one whose materials are malformed and one whose
-// registration fails; any other name is not found.
+// materials and sample data, one whose type clashes with it, one whose materials are malformed, one whose
+// registration fails and one whose types take the names of markup elements that are not widgets; any other name
+// is not found.
 inline glint::Result<glint::Plugin> importFuzzPlugin(const std::string& named, const std::string&) {
     const auto meter = [](std::string element) {
         return glint::WidgetType::Builder(std::move(element))
@@ -80,6 +81,12 @@ inline glint::Result<glint::Plugin> importFuzzPlugin(const std::string& named, c
     if (named == "broken") {
         return glint::Plugin::define(named, [](glint::PluginRegistrar& registrar) {
             registrar.materials(R"(<material name="pad" roughness="2"/><material)");
+        });
+    }
+    if (named == "reserved") {
+        return glint::Plugin::define(named, [&](glint::PluginRegistrar& registrar) {
+            registrar.widgetType(meter("repeat"));
+            registrar.widgetType(meter("item"));
         });
     }
     if (named == "builtin") {
