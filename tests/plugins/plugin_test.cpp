@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -245,6 +246,23 @@ TEST_F(PluginTest, AFolderEveryUserMayWriteLoadsWithAWarning) {
     EXPECT_EQ(loaded.diagnostics.front().message,
               "plugin 'meters' (" + path("meters.so") + "): its folder '" + fs::canonical(folder_).string() +
                   "' may be written by every user, who could replace the code it runs");
+}
+
+// A library another user owns (not root) loads with a warning too: it needs a test run by root, which may give the
+// file away.
+TEST_F(PluginTest, ALibraryAnotherUserOwnsLoadsWithAWarning) {
+    fs::copy_file(kMeters, path("meters.so"));
+    constexpr uid_t kNobody = 65534;
+    if (::chown(path("meters.so").c_str(), kNobody, static_cast<gid_t>(-1)) != 0) {
+        GTEST_SKIP() << "only root may give a file to another user";
+    }
+    UiLoadResult loaded = Ui::loadString("<ui><import plugin=\"meters\"/></ui>", path("ui.xml"));
+    ASSERT_TRUE(loaded.ui);
+    ASSERT_EQ(loaded.diagnostics.size(), 1u);
+    EXPECT_EQ(loaded.diagnostics.front().severity, Severity::Warning);
+    EXPECT_EQ(loaded.diagnostics.front().message,
+              "plugin 'meters' (" + path("meters.so") + "): the library '" + fs::canonical(path("meters.so")).string() +
+                  "' belongs to another user (uid 65534), who could replace the code it runs");
 }
 
 TEST_F(PluginTest, AnImportInsideAWidgetIsMisplaced) {
