@@ -1,7 +1,8 @@
 # Installs the build into a fresh prefix, builds the meters plugin (with glint_add_plugin, and with pkg-config's
 # flags) and samples/embed against the installed package only, runs the sample headless and checks the frame; then
 # moves the prefix out of the build tree and checks that the installed programs find their library, assets and
-# plugins there, never in the source tree, and that glint lint, snap and test take a UI that imports the plugin.
+# plugins there, never in the source tree, that glint lint, snap and test take a UI that imports the plugin, and
+# that an application's cases file that uses the plugin runs under CTest through glint_add_snapshot_tests(PLUGINS).
 # Arguments: BINARY_DIR, SOURCE_DIR, WORK_DIR, IMAGE_CHECK.
 cmake_minimum_required(VERSION 3.25)  # the policies of today: if() takes a quoted "shared" as text, not a variable
 function(run_step description)
@@ -189,6 +190,57 @@ run_step("make the plugin case's golden" ${no_asset_dir} "${moved}/bin/glint" te
          --output "${moved}/report")
 expect_output("glint test on the plugin case" "1 passed, 0 failed"
               ${no_asset_dir} "${moved}/bin/glint" test "${moved}/cases.txt" --output "${moved}/report")
+
+# An application's own snapshot tests through the installed package: a project that finds Glint, builds the meters
+# plugin with glint_add_plugin and registers a cases file of two meter cases with glint_add_snapshot_tests(CASES
+# ... PLUGINS meters). The installed plugin is put aside meanwhile, so only PLUGINS can give the import its library.
+# Both cases pass under ctest; with one case's golden swapped for the other's, that case fails and the other passes.
+file(RENAME "${moved}/lib/glint/plugins/meters.so" "${moved}/meters.so.aside")
+set(app "${WORK_DIR}/meter-snapshots")
+file(REMOVE_RECURSE "${app}")
+file(WRITE "${app}/ui/meter.xml" [[<ui width="280" height="64" background="#1b1e23">
+  <import plugin="meters"/>
+  <lighting source="default"/>
+  <column width="fill" height="fill" align="center" padding="16">
+    <level-meter id="meter" value="0.3" segments="8"/>
+  </column>
+</ui>
+]])
+file(WRITE "${app}/ui/cases.txt" [[# NAME | UI FILE | ENVIRONMENT | ORIENTATION | ACTIONS
+meter      | meter.xml | default | 0,0,0 | -
+meter.full | meter.xml | default | 0,0,0 | set:meter.value=1
+]])
+file(WRITE "${app}/CMakeLists.txt" "cmake_minimum_required(VERSION 3.25)
+project(MeterSnapshots LANGUAGES CXX)
+enable_testing()
+find_package(Glint CONFIG REQUIRED)
+glint_add_plugin(meters SOURCES \"${SOURCE_DIR}/samples/plugins/meters/meters.cpp\")
+glint_add_snapshot_tests(CASES ui/cases.txt PLUGINS meters)
+")
+run_step("configure the snapshot-testing application" "${CMAKE_COMMAND}" -S "${app}" -B "${app}/build"
+         -DCMAKE_BUILD_TYPE=Release "-DCMAKE_PREFIX_PATH=${moved}")
+run_step("build its plugin" "${CMAKE_COMMAND}" --build "${app}/build" -j2)
+run_step("make its goldens" ${no_asset_dir} "${moved}/bin/glint" test "${app}/ui/cases.txt" --update
+         --plugin "${app}/build/meters.so" --output "${app}/report")
+execute_process(COMMAND "${CMAKE_CTEST_COMMAND}" --test-dir "${app}/build" -N OUTPUT_VARIABLE listed)
+if(NOT listed MATCHES "Test #1: meter\n.*Test #2: meter.full\n.*Total Tests: 2\n")
+  message(FATAL_ERROR "the application did not register exactly the cases meter and meter.full:\n${listed}")
+endif()
+execute_process(COMMAND ${no_asset_dir} "${CMAKE_CTEST_COMMAND}" --test-dir "${app}/build" --output-on-failure
+                RESULT_VARIABLE status OUTPUT_VARIABLE output)
+message(STATUS "the application's snapshot tests:\n${output}")
+if(NOT status EQUAL 0 OR NOT output MATCHES "100% tests passed, 0 tests failed out of 2")
+  message(FATAL_ERROR "the application's snapshot tests with the plugin did not pass")
+endif()
+file(COPY_FILE "${app}/ui/goldens/meter.png" "${app}/ui/goldens/meter.full.png")
+execute_process(COMMAND ${no_asset_dir} "${CMAKE_CTEST_COMMAND}" --test-dir "${app}/build" --output-on-failure
+                RESULT_VARIABLE status OUTPUT_VARIABLE output)
+message(STATUS "with meter.full's golden swapped for meter's:\n${output}")
+if(status EQUAL 0 OR NOT output MATCHES "FAIL    meter.full: " OR NOT output MATCHES "1 tests failed out of 2"
+   OR NOT output MATCHES "- meter.full \\(Failed\\)" OR output MATCHES "- meter \\(Failed\\)")
+  message(FATAL_ERROR "the case whose golden shows another meter did not fail alone")
+endif()
+file(RENAME "${moved}/meters.so.aside" "${moved}/lib/glint/plugins/meters.so")
 
 # Without the installed font both fail and say where they looked; the source tree, which holds it, is not a place
 # an installed copy looks.
