@@ -60,8 +60,8 @@ glint_add_test(cli_tests SOURCES cli/cli_test.cpp cli/bake_test.cpp cli/snap_ori
   cli/test_command_test.cpp cli/plugin_options_test.cpp
   LIBS glint_io glint_scene LABELS cli)
 target_compile_definitions(cli_tests PRIVATE GLINT_CLI_PATH="$<TARGET_FILE:glint>" GLINT_METERS_PLUGIN="$<TARGET_FILE:meters>"
-  GLINT_XMLLINT="${XMLLINT}")
-add_dependencies(cli_tests glint meters)
+  GLINT_RESERVED_NAME_PLUGIN="$<TARGET_FILE:reserved_name_plugin>" GLINT_XMLLINT="${XMLLINT}")
+add_dependencies(cli_tests glint meters reserved_name_plugin)
 # glint_add_snapshot_tests(CASES FILE) (cmake/GlintSnapshotTests.cmake) used by a project of its own.
 add_test(NAME cli_add_snapshot_tests
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/add-snapshot-tests

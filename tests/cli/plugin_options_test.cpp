@@ -75,6 +75,20 @@ TEST(CliPlugins, SnapDrawsThePluginsWidgetWithItsSampleData) {
     EXPECT_TRUE(std::filesystem::is_regular_file(out));
 }
 
+// A --plugin whose type takes the name of a markup element that is no widget: glint schema refuses it (its XSD would
+// declare <repeat> twice), glint lint refuses the UI at its start, both in the words the builder uses for a widget.
+TEST(CliPlugins, APluginTypeNamedLikeAMarkupElementIsRefusedBySchemaAndLint) {
+    const std::string plugin = GLINT_RESERVED_NAME_PLUGIN;
+    const ProgramRun schema = runGlint("schema --plugin " + plugin);
+    EXPECT_EQ(schema.exitCode, 1);
+    EXPECT_EQ(schema.output, "glint schema: --plugin: widget type 'repeat': <repeat> is a built-in element\n");
+    const std::string ui = test::outputPath("cli/reserved-name.xml");
+    std::ofstream(ui) << "<ui>\n  <label/>\n</ui>\n";
+    const ProgramRun lint = runGlint("lint " + ui + " --plugin " + plugin);
+    EXPECT_EQ(lint.exitCode, 1);
+    EXPECT_EQ(lint.output, ui + ":1:1: error: widget type 'repeat': <repeat> is a built-in element\n <ui>\n ^\n");
+}
+
 // glint schema --plugin declares the plugin's element with its declared properties, so that xmllint validates a
 // UI's use of it as it does a built-in widget's.
 TEST(CliPlugins, SchemaWithAPluginValidatesItsElementsAttributes) {

@@ -1,6 +1,6 @@
 # Plugins: the loader's failures on fixture libraries, each built as glint_add_plugin builds one, and the meters
 # plugin of samples/plugins/meters. The test program exports Glint's functions, as the glint program does.
-foreach(fixture abi_mismatch_plugin no_entry_plugin builtin_clash_plugin gauges_plugin meters_v2_plugin)
+foreach(fixture abi_mismatch_plugin no_entry_plugin builtin_clash_plugin reserved_name_plugin gauges_plugin meters_v2_plugin)
   glint_add_plugin(${fixture} SOURCES ${fixture}.cpp)
 endforeach()
 glint_add_test(plugin_tests SOURCES plugin_test.cpp LIBS glint_markup LABELS plugins)

@@ -2,6 +2,7 @@
 // widget property table; `glint schema > runtime/interface/markup/schema/glint.xsd` regenerates the checked-in file.
 // With --plugin, the plugins' widget types are declared too.
 #include "markup/schema_xsd.h"
+#include "markup/ui_compiler.h"
 
 #include "command_line.h"
 #include "commands.h"
@@ -31,6 +32,12 @@ int schemaCommand(const std::vector<std::string>& arguments) {
     if (!types) {
         std::fprintf(stderr, "glint schema: %s\n", types.error().c_str());
         return 1;
+    }
+    for (const WidgetType& type : types.value().types()) {
+        if (const std::optional<std::string> mistake = markup::builtInNameMistake(type)) {
+            std::fprintf(stderr, "glint schema: --plugin: %s\n", mistake->c_str());
+            return 1;
+        }
     }
     const std::string xsd = markup::schemaXsd(types.value());
     std::fwrite(xsd.data(), 1, xsd.size(), stdout);

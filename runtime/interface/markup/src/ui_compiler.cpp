@@ -222,12 +222,12 @@ private:
         tree.plugins.push_back(plugin);
     }
 
-    // A type named like a built-in element would never be reached: an error at `site`, in the words
-    // WidgetType::Builder refuses a built-in widget's name with, after `who` ("plugin 'meters': ").
+    // A type named like a built-in element would never be reached: an error at `site` after `who`
+    // ("plugin 'meters': ").
     bool refuseBuiltInName(const Site& site, const std::string& who, const WidgetType& type) {
-        if (!isBuiltInElement(type.element())) return false;
-        sink_.error(site, who + "widget type '" + type.element() + "': <" + type.element() + "> is a built-in element");
-        return true;
+        const std::optional<std::string> mistake = builtInNameMistake(type);
+        if (mistake) sink_.error(site, who + *mistake);
+        return mistake.has_value();
     }
 
     static std::string pluginNamed(const Plugin& plugin) {
@@ -321,6 +321,11 @@ private:
 };
 
 }  // namespace
+
+std::optional<std::string> builtInNameMistake(const WidgetType& type) {
+    if (!isBuiltInElement(type.element())) return std::nullopt;
+    return "widget type '" + type.element() + "': <" + type.element() + "> is a built-in element";
+}
 
 PluginImporter pluginImporter(PluginImports imports, std::vector<Plugin> previous) {
     return [imports = std::move(imports), previous = std::move(previous)](const std::string& named,

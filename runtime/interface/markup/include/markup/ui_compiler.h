@@ -11,6 +11,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,11 @@ using PluginImporter = std::function<Result<Plugin>(const std::string& named, co
 // Finds and loads libraries as `imports` allows (plugins/plugin_search.h); `previous`, a reloaded UI's last imports,
 // are taken again unless rebuilt.
 PluginImporter pluginImporter(PluginImports imports, std::vector<Plugin> previous = {});
+
+// Why `type` may not join a UI, or nothing: a type named like any element of the markup (the schema's element
+// table, the widgets') would never be reached. In the words WidgetType::Builder refuses a widget's name with:
+// "widget type 'repeat': <repeat> is a built-in element".
+std::optional<std::string> builtInNameMistake(const WidgetType& type);
 
 // `fileName` names the text in diagnostics and anchors relative paths; `reader` reads included files;
 // `widgetTypes` are the custom elements the markup may use besides those its imports bring; `importer` answers
