@@ -3,12 +3,16 @@
 // Optional features are compiled in by defines (runtime/render/program_variants.h), not chosen by uniform flags:
 // a software rasteriser such as llvmpipe runs both sides of every branch, so a feature a surface lacks would
 // still cost every pixel its texture reads. GLINT_BUMP_MAP, GLINT_NORMAL_MAP, GLINT_GLOSS_MAP, GLINT_PARALLAX
-// (with a bump map), GLINT_TEXT_RELIEF, GLINT_GLASS with GLINT_LENS (liquid glass) and GLINT_DISPERSION, and
+// (with a bump map), GLINT_TEXT_RELIEF, GLINT_GLASS with GLINT_LENS (liquid glass) and GLINT_DISPERSION,
+// GLINT_GLASS_GROUP (the merged shape of a glass group, glass_group.glsl, instead of the instance's rectangle) and
 // GLINT_ANISOTROPIC in shading.glsl.
 #include "shape.glsl"
 #include "shading.glsl"
 #include "height_field.glsl"
 #include "glass_lens.glsl"
+#ifdef GLINT_GLASS_GROUP
+#include "glass_group.glsl"
+#endif
 
 in vec2 vLocal;
 in vec2 vPixel;
@@ -105,6 +109,12 @@ vec3 shadeGlass(vec3 normal, vec3 toViewer, SurfaceMaterial m) {
 // read where its own index bends it.
 vec3 shadeLensGlass(vec2 outward, float inset, vec3 toViewer, SurfaceMaterial m) {
     vec3 normal = lensNormal(outward, inset, uLensThickness);
+#ifdef GLINT_GLASS_GROUP
+    // A group's `outward` is its field's gradient, shorter than 1 where members blend: the slab's slope there is
+    // the rim's times the gradient's length, which the shortened tilt gives once the normal is unit again, so the
+    // seam between fused members is a smooth saddle, not a crease.
+    normal = normalize(normal);
+#endif
     float height = lensHeight(inset, uLensThickness);
     vec3 reflection = reflect(-toViewer, normal);
     vec3 fresnel = fresnelSchlickRoughness(max(dot(normal, toViewer), 0.0), m.specularColor, m.roughness);
@@ -130,9 +140,27 @@ vec3 shadeLensGlass(vec2 outward, float inset, vec3 toViewer, SurfaceMaterial m)
 #endif
 
 void main() {
+#ifdef GLINT_GLASS_GROUP
+    // The instance covers the group's bounds; the shape, and what varies over it, comes from every member. The
+    // gradient stands for the outward direction: the bevel's tilt shortens with it, and domedNormal makes the
+    // normal unit again.
+    GroupPoint group = groupField(vPixel);
+    vec2 outward = group.gradient;
+    float distance = group.distance;
+    float bevelWidth = group.bevelWidth;
+    vec2 faceSlope = group.faceSlope;
+    float shapeOpacity = group.opacity;
+    vec3 emission = group.emission;
+#else
     float radius = min(vShape.x, min(vHalfSize.x, vHalfSize.y));
     vec2 outward;
     float distance = roundedRectDistance(vLocal, vHalfSize, radius, outward);
+    float bevelWidth = vShape.z;
+    // A paraboloid face: its slope grows linearly from the centre to the curvature at the edges (world y up).
+    vec2 faceSlope = vShape.w * vec2(vLocal.x / vHalfSize.x, -vLocal.y / vHalfSize.y);
+    float shapeOpacity = 1.0;
+    vec3 emission = vEmission;
+#endif
     float coverage = clamp(0.5 - distance, 0.0, 1.0);
     if (coverage <= 0.0) discard;
 
@@ -145,9 +173,7 @@ void main() {
     m.anisotropy = vAttenuation.z;
     m.brushDirection = vec2(cos(vAttenuation.w), sin(vAttenuation.w));
 
-    // A paraboloid face: its slope grows linearly from the centre to the curvature at the edges (world y up).
-    vec2 faceSlope = vShape.w * vec2(vLocal.x / vHalfSize.x, -vLocal.y / vHalfSize.y);
-    vec3 normal = domedNormal(bevelNormal(int(vShape.y + 0.5), vShape.z, outward, max(-distance, 0.0)), faceSlope);
+    vec3 normal = domedNormal(bevelNormal(int(vShape.y + 0.5), bevelWidth, outward, max(-distance, 0.0)), faceSlope);
     // The eye sits at a finite distance in front of the screen, so reflections shift across the UI as they
     // would on a real device; the screen point is vPixel at z = 0, converted to world axes (y up).
     vec3 toEye = uViewerPosition - vec3(vPixel, 0.0);
@@ -183,21 +209,21 @@ void main() {
 #endif
 
 #if defined(GLINT_LENS)
-    vec3 color = shadeLensGlass(outward, max(-distance, 0.0), toViewer, m) + vEmission;
+    vec3 color = shadeLensGlass(outward, max(-distance, 0.0), toViewer, m) + emission;
 #elif defined(GLINT_GLASS)
-    vec3 color = shadeGlass(normal, toViewer, m) + vEmission;
+    vec3 color = shadeGlass(normal, toViewer, m) + emission;
 #else
-    vec3 color = shadeSurface(normal, toViewer, m) + vEmission;
+    vec3 color = shadeSurface(normal, toViewer, m) + emission;
 #endif
 #ifdef GLINT_TEXT_RELIEF
     float cut = max(-uTextReliefDepth, 0.0);
     color *= 1.0 - min(kOcclusionPerPixel * cut, kMostOcclusion) * textureLod(uTextRelief, windowUv, 0.0).r;
 #endif
-    float alpha = coverage * vSpecularOpacity.a;
+    float alpha = coverage * vSpecularOpacity.a * shapeOpacity;
 #ifdef GLINT_TEXT_RELIEF
     // Added onto the surface as it was first drawn (additive blending): the change the letters make, so that a
     // translucent surface is not composited a second time where they are.
-    vec3 plate = shadeSurface(plateNormal, toViewer, m) + vEmission;
+    vec3 plate = shadeSurface(plateNormal, toViewer, m) + emission;
     fragColor = vec4((color - plate) * alpha * letters, 0.0);
 #else
     fragColor = vec4(color * alpha, alpha);  // premultiplied

@@ -24,7 +24,7 @@ add_subdirectory(soak)
 glint_add_test(markup_tests
   SOURCES markup/xml_scanner_test.cpp markup/ui_loader_test.cpp markup/diagnostics_test.cpp markup/include_test.cpp markup/components_styles_test.cpp markup/elements_test.cpp markup/behaviour_test.cpp markup/reload_test.cpp markup/formatter_test.cpp markup/value_parsing_test.cpp markup/fuzz_regressions_test.cpp markup/expression_bindings_test.cpp markup/schema_test.cpp markup/xsd_test.cpp markup/docs_tables_test.cpp
   markup/list_data_test.cpp markup/repeat_test.cpp markup/ui_scale_test.cpp markup/animation_test.cpp
-  markup/material_properties_test.cpp
+  markup/material_properties_test.cpp markup/glass_group_markup_test.cpp
   markup/text_markup_test.cpp
   LIBS glint_markup LABELS markup)
 # The schema test validates markup with xmllint (libxml2-utils, which scripts/install-dependencies installs).
@@ -46,6 +46,7 @@ glint_add_test(render_tests
     render/render_if_changed_test.cpp render/repeat_render_test.cpp render/scroll_clip_test.cpp render/command_bounds_test.cpp render/frame_parts_test.cpp render/model_view_test.cpp render/bloom_test.cpp render/legibility_test.cpp
     render/ui_scale_render_test.cpp render/image_cache_test.cpp render/material_properties_render_test.cpp render/looks_test.cpp render/glass_lens_test.cpp
     render/glass_rim_light_test.cpp render/reduce_transparency_test.cpp render/glass_capture_test.cpp
+    render/glass_group_test.cpp
   LIBS glint_render glint_backends glint_markup glint_io glint_snapshot LABELS render)
 glint_add_test(snapshot_tests SOURCES snapshots/snapshot_test.cpp LIBS glint_snapshot glint_io LABELS snapshot)
 # samples/embed/player.xml imports the meters plugin, which the suite gives each case as glint test --plugin does.

@@ -44,6 +44,7 @@ Placed placed(const DrawCommand& command) {
             using T = std::decay_t<decltype(c)>;
             if constexpr (std::is_same_v<T, TextRun>) return {c.box, c.fontSize};
             else if constexpr (std::is_same_v<T, LitSurface>) return {c.rect, c.shape.cornerRadius};
+            else if constexpr (std::is_same_v<T, GlassGroupDraw>) return {glassGroupBounds(c), c.spacing};
             else return {c.rect, 0.0f};
         },
         command);

@@ -19,6 +19,9 @@ Rect redrawReach(const DrawCommand& command, const TextReach& textReach, float s
 // it, and guarded text measures its contrast against it.
 bool readsTheScene(const DrawCommand& command, bool legibilityGuard) {
     if (const LitSurface* surface = std::get_if<LitSurface>(&command)) return surface->material.transmission > 0.0f;
+    if (const GlassGroupDraw* group = std::get_if<GlassGroupDraw>(&command)) {
+        return group->members.front().material.transmission > 0.0f;
+    }
     if (const TextRun* text = std::get_if<TextRun>(&command)) return isGuarded(*text, legibilityGuard);
     return false;
 }
@@ -55,6 +58,11 @@ Rect boundsOf(const DrawCommand& command, float scale) {
                 // Glass reads what is around it for its blur and refraction.
                 const float grow = c.material.transmission > 0.0f ? glassReadMargin(c.material, scale) : 0.0f;
                 return {c.rect.x - grow, c.rect.y - grow, c.rect.width + 2 * grow, c.rect.height + 2 * grow};
+            } else if constexpr (std::is_same_v<T, GlassGroupDraw>) {
+                const Material& material = c.members.front().material;
+                const Rect r = glassGroupBounds(c);
+                const float grow = material.transmission > 0.0f ? glassReadMargin(material, scale) : 0.0f;
+                return {r.x - grow, r.y - grow, r.width + 2 * grow, r.height + 2 * grow};
             } else {
                 return c.rect;
             }

@@ -2,16 +2,24 @@
 
 #include "command_bounds.h"
 #include "frame_key.h"
+#include "glass_group_field.h"
 #include "rect_merge.h"
 
 #include <algorithm>
+#include <optional>
 
 namespace glint {
 namespace {
 
-bool isGlass(const DrawCommand& command) {
-    const LitSurface* surface = std::get_if<LitSurface>(&command);
-    return surface && surface->material.transmission > 0.0f;
+// The glass a command draws, as one surface: a glass surface, or a glass group's merged glass over its bounds.
+std::optional<LitSurface> glassOf(const DrawCommand& command) {
+    if (const LitSurface* surface = std::get_if<LitSurface>(&command); surface && surface->material.transmission > 0.0f) {
+        return *surface;
+    }
+    if (const GlassGroupDraw* group = std::get_if<GlassGroupDraw>(&command)) {
+        if (group->members.front().material.transmission > 0.0f) return glassGroupSurface(*group);
+    }
+    return std::nullopt;
 }
 
 bool overlap(const gl::WindowRect& a, const gl::WindowRect& b) {
@@ -30,8 +38,8 @@ GlassCaptures planGlassCaptures(const std::vector<DrawCommand>& commands, const 
     std::vector<gl::WindowRect> writtenSinceCapture;  // what the commands since the latest capture wrote
     for (std::size_t i = 0; i < commands.size(); ++i) {
         if (!drawnInPlace[i]) continue;
-        if (isGlass(commands[i])) {
-            const LitSurface& glass = std::get<LitSurface>(commands[i]);
+        if (const std::optional<LitSurface> glassSurface = glassOf(commands[i])) {
+            const LitSurface& glass = *glassSurface;
             const gl::WindowRect reads = toWindow(glass.rect, glassReadMargin(glass.material, scale), size);
             const bool touched = std::any_of(writtenSinceCapture.begin(), writtenSinceCapture.end(),
                                              [&](const gl::WindowRect& written) { return overlap(written, reads); });

@@ -32,7 +32,8 @@ ProgramVariants surfaceVariants() {
              {kSurfaceParallax, "GLINT_PARALLAX"},
              {kSurfaceTextRelief, "GLINT_TEXT_RELIEF"},
              {kSurfaceLens, "GLINT_LENS"},
-             {kSurfaceDispersion, "GLINT_DISPERSION"}}};
+             {kSurfaceDispersion, "GLINT_DISPERSION"},
+             {kSurfaceGlassGroup, "GLINT_GLASS_GROUP"}}};
 }
 
 ProgramVariants modelVariants() {

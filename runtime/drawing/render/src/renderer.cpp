@@ -130,6 +130,7 @@ void Renderer::Impl::drawScene(const std::vector<DrawCommand>& commands, const s
                     else if constexpr (std::is_same_v<T, FlatFill>) r.drawFlatFill(c);
                     else if constexpr (std::is_same_v<T, TextRun>) r.drawTextRuns({&c});
                     else if constexpr (std::is_same_v<T, ImageQuad>) r.drawImage(c);
+                    else if constexpr (std::is_same_v<T, GlassGroupDraw>) r.drawGlassGroup(c, blur);
                     else r.drawModel(c);
                 }
             },

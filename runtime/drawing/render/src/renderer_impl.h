@@ -58,6 +58,10 @@ struct __attribute__((visibility("hidden"))) Renderer::Impl {
     int backdropCaptures = 0;      // taken for glass in the frame being drawn
     int lastBackdropCaptures = 0;  // in the last frame drawn, for Renderer::lastBackdropCaptures
     gl::ColorTarget reliefHeight, reliefScratch;  // allocated by the first relief text
+    // The glass group being drawn: its member texture (glass_group_field.h), members and merge radius.
+    GLuint groupMembers = 0;
+    int groupMemberCount = 0;
+    float groupMergeRadius = 0.0f;
     GLuint emptyVertexArray = 0;
     SurfaceBatch surfaces;       // the opaque surfaces not yet drawn
     unsigned batchFeatures = 0;  // the surface variant they are drawn with
@@ -143,6 +147,7 @@ struct __attribute__((visibility("hidden"))) Renderer::Impl {
         if (gl::objectsAbandoned()) return;
         glDeleteVertexArrays(1, &emptyVertexArray);
         glDeleteTextures(1, &overlayTexture);
+        glDeleteTextures(1, &groupMembers);
     }
 
     void uploadOverlay(const Rgba8Image& image) {
@@ -236,8 +241,16 @@ struct __attribute__((visibility("hidden"))) Renderer::Impl {
     void drawDetailedSurface(const LitSurface& s);
 
     // Glass reads what was behind it from blur `blur` of the latest capture (captureGlassBackdrop), and is
-    // drawn on its own.
-    void drawGlass(const LitSurface& s, int blur);
+    // drawn on its own. `shapeFeatures` (kSurfaceGlassGroup) draws a group's merged shape over `s`, its bounds
+    // (glass_group_draws.cpp).
+    void drawGlass(const LitSurface& s, int blur, unsigned shapeFeatures = 0);
+
+    // A glass group: its members' shapes merged into one surface, glass reading blur `blur` as drawGlass does or
+    // (reduced transparency) opaque, drawn alone over the group's bounds with the member texture bound
+    // (glass_group_draws.cpp).
+    void drawGlassGroup(const GlassGroupDraw& group, int blur);
+    // Binds the group being drawn to the surface program in use.
+    void bindGroupMembers();
 
     void drawShadow(const LiftShadow& shadow);
 

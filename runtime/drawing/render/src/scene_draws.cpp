@@ -158,7 +158,7 @@ void Renderer::Impl::captureGlassBackdrop(const GlassCaptures::Capture& capture)
     clipScene();
 }
 
-void Renderer::Impl::drawGlass(const LitSurface& s, int blur) {
+void Renderer::Impl::drawGlass(const LitSurface& s, int blur, unsigned shapeFeatures) {
     flushSurfaces();
     const Material& m = s.material;
     const Result<gl::BlurredBackdrop>& behind = capturedBlurs[static_cast<std::size_t>(blur)];
@@ -166,7 +166,7 @@ void Renderer::Impl::drawGlass(const LitSurface& s, int blur) {
         reportOnce(behind.error() + " on " + backend.description());
         return;
     }
-    if (!useSurfaceProgram(shadingFeatures(m))) return;
+    if (!useSurfaceProgram(shadingFeatures(m) | shapeFeatures)) return;
     const gl::Program& p = *surfaceProgram;
     glUniform1f(p.uniform("uTransmission"), m.transmission);
     glUniform1f(p.uniform("uIndexOfRefraction"), m.indexOfRefraction);
@@ -179,6 +179,7 @@ void Renderer::Impl::drawGlass(const LitSurface& s, int blur) {
     glBindTexture(GL_TEXTURE_2D, behind.value().texture);
     glUniform1i(p.uniform("uBackdrop"), 2);
     glUniform2fv(p.uniform("uBackdropUvPerPixel"), 1, glm::value_ptr(behind.value().uvPerPixel));
+    if (shapeFeatures & kSurfaceGlassGroup) bindGroupMembers();
     surfaces.append(s);
     drawQueuedInstances();
 }

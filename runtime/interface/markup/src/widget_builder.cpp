@@ -228,7 +228,12 @@ std::unique_ptr<Widget> WidgetBuilder::buildWidget(const MarkupNode& element, co
     std::vector<StateOverrides> ownStates;
     std::vector<const MarkupNode*> transitionElements;
     std::vector<Animation> animations;
+    const bool groupGlass = checkGlassGroupMember(element, *widget);
+    if (kind == WidgetKind::GlassGroup) glassInGroups_.push_back(0);
+    if (groupGlass) ++glassInGroups_.back();
     readChildren(element, *widget, ownStates, transitionElements, animations);
+    if (groupGlass) --glassInGroups_.back();
+    if (kind == WidgetKind::GlassGroup) glassInGroups_.pop_back();
     if (kind == WidgetKind::Pages) checkPages(element, *widget);
     mergeStates(states, ownStates);
     std::vector<Transition> ownTransitions;
@@ -652,6 +657,18 @@ void WidgetBuilder::checkPicture(const MarkupNode& element, Widget& widget, bool
     if (!std::filesystem::is_regular_file(path, error)) {
         sink_.warning(site, "image '" + widget.source + "' not found" + lookedFor(path));
     }
+}
+
+bool WidgetBuilder::checkGlassGroupMember(const MarkupNode& element, const Widget& widget) {
+    if (glassInGroups_.empty() || !widget.drawsSurface) return false;
+    const std::optional<Material> material = tree_.behaviour.materials.find(widget.materialName);
+    if (!material) return false;  // bound, or reported as unknown
+    if (material->transmission > 0.0f) return true;
+    if (glassInGroups_.back() == 0) {
+        sink_.warning(element.site, "<" + element.name + "> in a <glass-group> is '" + widget.materialName +
+                                        "', not glass: it is drawn on its own, not merged with the group's glass");
+    }
+    return false;
 }
 
 void WidgetBuilder::claimId(const MarkupNode& element, const MarkupAttribute& attribute) {

@@ -168,7 +168,14 @@ void placePage(const Widget& pages, bool leaving, std::vector<DrawCommand>& out,
         std::visit(
             [&](auto& c) {
                 using Command = std::decay_t<decltype(c)>;
-                if constexpr (std::is_same_v<Command, TextRun>) {
+                if constexpr (std::is_same_v<Command, GlassGroupDraw>) {
+                    for (LitSurface& member : c.members) {
+                        member.rect = moved(member.rect);
+                        member.shape = scaled(member.shape);
+                        member.opacity *= place.opacity;
+                    }
+                    c.spacing *= place.scale;
+                } else if constexpr (std::is_same_v<Command, TextRun>) {
                     c.box = moved(c.box);
                     c.fontSize *= place.scale;
                     if (place.scale != 1.0f) {
@@ -186,7 +193,7 @@ void placePage(const Widget& pages, bool leaving, std::vector<DrawCommand>& out,
                         c.relief->surface.shape = scaled(c.relief->surface.shape);
                         c.relief->surface.opacity *= place.opacity;
                     }
-                } else {
+                } else if constexpr (!std::is_same_v<Command, GlassGroupDraw>) {
                     c.rect = moved(c.rect);
                 }
                 if constexpr (std::is_same_v<Command, LitSurface>) c.shape = scaled(c.shape);
@@ -197,12 +204,42 @@ void placePage(const Widget& pages, bool leaving, std::vector<DrawCommand>& out,
                 if constexpr (std::is_same_v<Command, FocusRing> || std::is_same_v<Command, FlatFill>) {
                     c.cornerRadius *= place.scale;
                 }
-                c.opacity *= place.opacity;
+                if constexpr (!std::is_same_v<Command, GlassGroupDraw>) c.opacity *= place.opacity;
                 if (c.clip) c.clip = moved(*c.clip);
             },
             out[i]);
         clipTo(out[i], pages.frame);
     }
+}
+
+// A <glass-group>'s children drew their commands from `first` on: their glass surfaces (those not clipped by a
+// scroll view inside the group, which draw within it alone) become one GlassGroupDraw where the first of them was,
+// and everything else (captions, icons, opaque widgets) keeps its place, so it lies over the merged glass as over
+// each glass before. A lone glass stays as it is.
+void mergeGroupGlass(const Widget& group, std::size_t first, std::vector<DrawCommand>& out) {
+    GlassGroupDraw merged{{}, group.spacing};
+    std::size_t slot = out.size();
+    std::size_t kept = first;
+    for (std::size_t i = first; i < out.size(); ++i) {
+        const LitSurface* surface = std::get_if<LitSurface>(&out[i]);
+        if (surface && surface->material.transmission > 0.0f && !surface->clip) {
+            if (merged.members.empty()) slot = kept;
+            merged.members.push_back(*surface);
+            continue;
+        }
+        if (kept != i) out[kept] = std::move(out[i]);
+        ++kept;
+    }
+    if (merged.members.size() < 2) {
+        // Nothing to merge: put the commands back as they were drawn.
+        if (merged.members.size() == 1) {
+            out.resize(kept);
+            out.insert(out.begin() + static_cast<std::ptrdiff_t>(slot), merged.members.front());
+        }
+        return;
+    }
+    out.resize(kept);
+    out.insert(out.begin() + static_cast<std::ptrdiff_t>(slot), std::move(merged));
 }
 
 // `beneath` is the lit surface the nearest enclosing widget drew, which relief text is cut into.
@@ -260,6 +297,7 @@ void collect(const UiTree& tree, const Widget& w, float inheritedOpacity, const 
         collect(tree, *child, opacity, beneath, out);
         if (leavingPage(w)) placePage(w, leaving, out, first);
     }
+    if (w.kind == WidgetKind::GlassGroup) mergeGroupGlass(w, content, out);
     if (isScrollView(w)) {
         const float bar = opacity * w.scroll.barOpacity();
         if (w.scroll.scrollsY()) addScrollBar(w.scroll.y, w.frame, true, bar, out);
@@ -284,10 +322,26 @@ void clipTo(DrawCommand& command, Rect viewport) {
     std::visit([viewport](auto& c) { c.clip = c.clip ? intersection(*c.clip, viewport) : viewport; }, command);
 }
 
+Rect glassGroupBounds(const GlassGroupDraw& group) {
+    if (group.members.empty()) return {};
+    float x0 = group.members[0].rect.x, y0 = group.members[0].rect.y, x1 = x0, y1 = y0;
+    for (const LitSurface& member : group.members) {
+        x0 = std::min(x0, member.rect.x), y0 = std::min(y0, member.rect.y);
+        x1 = std::max(x1, member.rect.x + member.rect.width), y1 = std::max(y1, member.rect.y + member.rect.height);
+    }
+    const float grow = std::max(group.spacing, 0.0f);
+    return {x0 - grow, y0 - grow, x1 - x0 + 2.0f * grow, y1 - y0 + 2.0f * grow};
+}
+
 void makeGlassOpaque(std::vector<DrawCommand>& commands) {
+    const auto makeOpaque = [](LitSurface& surface) {
+        if (surface.material.transmission > 0.0f) surface.material = opaquePlate(surface.material);
+    };
     for (DrawCommand& command : commands) {
-        LitSurface* surface = std::get_if<LitSurface>(&command);
-        if (surface && surface->material.transmission > 0.0f) surface->material = opaquePlate(surface->material);
+        if (LitSurface* surface = std::get_if<LitSurface>(&command)) makeOpaque(*surface);
+        if (GlassGroupDraw* group = std::get_if<GlassGroupDraw>(&command)) {
+            for (LitSurface& member : group->members) makeOpaque(member);
+        }
     }
 }
 

@@ -329,7 +329,7 @@ void place(Widget& widget, Rect frame, const TextMeasurer& text) {
     }
     const bool stacked = widget.kind == WidgetKind::Stack || widget.kind == WidgetKind::GlassPanel ||
                          widget.kind == WidgetKind::Custom || widget.kind == WidgetKind::Pages ||
-                         widget.kind == WidgetKind::Page ||
+                         widget.kind == WidgetKind::Page || widget.kind == WidgetKind::GlassGroup ||
                          (widget.kind == WidgetKind::ScrollView && widget.scroll.direction == ScrollDirection::Both);
     if (stacked) {
         arrangeStack(widget, visible, inner, text);

@@ -19,7 +19,8 @@ namespace {
 constexpr unsigned bit(WidgetKind kind) { return 1u << static_cast<unsigned>(kind); }
 constexpr unsigned kContainers = bit(WidgetKind::Column) | bit(WidgetKind::Row) | bit(WidgetKind::Stack) |
                                  bit(WidgetKind::Grid) | bit(WidgetKind::GlassPanel) | bit(WidgetKind::ScrollView) |
-                                 bit(WidgetKind::Pages) | bit(WidgetKind::Page) | bit(WidgetKind::ListView);
+                                 bit(WidgetKind::Pages) | bit(WidgetKind::Page) | bit(WidgetKind::ListView) |
+                                 bit(WidgetKind::GlassGroup);
 constexpr unsigned kListViews = bit(WidgetKind::ListView);
 constexpr unsigned kScrollViews = bit(WidgetKind::ScrollView) | kListViews;
 constexpr unsigned kTextFields = bit(WidgetKind::TextField);
@@ -182,7 +183,7 @@ const std::array kProperties = {
                        getField<&Widget::height>},
     PropertyDescriptor{"padding", PropertyType::Number, kContainers | kTextFields | bit(WidgetKind::Custom), 0, 4096, {},
                        "space inside the edge", setField<&Widget::padding>, getField<&Widget::padding>},
-    PropertyDescriptor{"spacing", PropertyType::Number, kContainers, 0, 4096, {}, "space between children",
+    PropertyDescriptor{"spacing", PropertyType::Number, kContainers, 0, 4096, {}, "space between children; in a glass-group, the gap under which its glass shapes fuse",
                        setField<&Widget::spacing>, getField<&Widget::spacing>},
     PropertyDescriptor{"align", PropertyType::Enum, kContainers | bit(WidgetKind::Custom), 0, 0, kAlignmentNames,
                        "cross-axis placement of children (both axes in a stack)",
@@ -379,9 +380,9 @@ const std::array kProperties = {
 };
 
 // In WidgetKind order.
-constexpr std::array<std::string_view, 17> kElementNames = {
+constexpr std::array<std::string_view, 18> kElementNames = {
     "column", "row", "stack", "grid", "button", "toggle", "slider", "glass-panel", "label", "image", "model", "spacer",
-    "scroll-view", "pages", "page", "list-view", "text-field"};
+    "scroll-view", "pages", "page", "list-view", "text-field", "glass-group"};
 
 std::string enumList(std::span<const std::string_view> names) {
     std::string list;

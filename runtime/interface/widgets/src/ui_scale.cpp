@@ -48,6 +48,9 @@ void toFramebufferPixels(std::vector<DrawCommand>& commands, const UiTransform& 
                 using T = std::decay_t<decltype(c)>;
                 if constexpr (std::is_same_v<T, LitSurface>) {
                     scaleSurface(c, transform);
+                } else if constexpr (std::is_same_v<T, GlassGroupDraw>) {
+                    for (LitSurface& member : c.members) scaleSurface(member, transform);
+                    c.spacing *= s;
                 } else if constexpr (std::is_same_v<T, LiftShadow>) {
                     c.rect = scaled(c.rect, transform);
                     c.cornerRadius *= s;

@@ -18,7 +18,8 @@ bool Widget::isContainer() const {
     if (kind == WidgetKind::Custom) return customType && customType->container;
     return kind == WidgetKind::Column || kind == WidgetKind::Row || kind == WidgetKind::Stack ||
            kind == WidgetKind::Grid || kind == WidgetKind::GlassPanel || kind == WidgetKind::ScrollView ||
-           kind == WidgetKind::Pages || kind == WidgetKind::Page || kind == WidgetKind::ListView;
+           kind == WidgetKind::Pages || kind == WidgetKind::Page || kind == WidgetKind::ListView ||
+           kind == WidgetKind::GlassGroup;
 }
 
 Material Widget::surfaceMaterial() const {

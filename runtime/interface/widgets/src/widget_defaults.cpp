@@ -41,6 +41,7 @@ std::unique_ptr<Widget> makeWidget(WidgetKind kind) {
         case WidgetKind::ListView:
         case WidgetKind::Pages:
         case WidgetKind::Page:
+        case WidgetKind::GlassGroup:
         case WidgetKind::Image:
             widget->shape.curvature = 0.0f;  // backplates are flat unless asked otherwise
             break;

@@ -109,7 +109,27 @@ struct FlatFill {
     bool operator==(const FlatFill&) const = default;
 };
 
-using DrawCommand = std::variant<LitSurface, LiftShadow, TextRun, ImageQuad, ModelDraw, FocusRing, FlatFill>;
+// The glass of a <glass-group>: its members' shapes drawn as one glass whose signed distance is the smooth minimum
+// of theirs (docs/widgets.md, "Glass groups"), so that shapes nearer than `spacing` fuse like drops. It is lensed,
+// lit and frosted as one surface of the first member's material; each member keeps its own rounded rectangle,
+// bevel, dome, opacity and emission, blended across the seams with the same weights as the distance.
+struct GlassGroupDraw {
+    std::vector<LitSurface> members;  // in the order their widgets are drawn; their clips are unused
+    float spacing = 0.0f;             // pixels: members whose gap is under it fuse
+    std::optional<Rect> clip{};       // set inside a scroll view: the command draws only within it
+    bool operator==(const GlassGroupDraw&) const = default;
+};
+
+// The smooth minimum's radius for a group's spacing: with k = 2 * spacing, two shapes `gap` apart are joined by a
+// bridge exactly when gap < spacing (at the middle both distances are gap / 2 and the blend takes k / 4 off).
+inline float glassMergeRadius(float spacing) { return 2.0f * spacing; }
+
+// What a group's merged shape may cover: its members' rectangles grown by the spacing. Two members' blend reaches
+// at most a quarter of the merge radius (spacing / 2) beyond the nearer; the margin leaves as much again for the
+// folds of further members.
+Rect glassGroupBounds(const GlassGroupDraw& group);
+
+using DrawCommand = std::variant<LitSurface, LiftShadow, TextRun, ImageQuad, ModelDraw, FocusRing, FlatFill, GlassGroupDraw>;
 
 // The overlap of two rectangles; zero-sized where they do not meet.
 Rect intersection(Rect a, Rect b);

@@ -73,7 +73,7 @@ struct PageChange {
 // Custom: a type registered from C++ (include/glint/WidgetType.h); Widget::customType says which.
 enum class WidgetKind {
     Column, Row, Stack, Grid, Button, Toggle, Slider, GlassPanel, Label, Image, Model, Spacer, ScrollView, Pages, Page,
-    ListView, TextField, Custom
+    ListView, TextField, GlassGroup, Custom
 };
 
 // A property's value (runtime/interface/widgets/include/widgets/properties.h): Color is sRGB with alpha; Enum holds the index into the names.
