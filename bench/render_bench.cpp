@@ -10,6 +10,9 @@
 //     backdrop capture (docs/architecture.md, "Glass"). Before timing, each pair's frames are checked: one capture
 //     each, the glass drawn (frames differ from the plastic showcase or the one-tile frame where glass is), and the
 //     first tile the same to the bit alone as among ten;
+//   - the three liquid-glass drops of samples/control-centre/control-centre-drops.xml closed up and fused in their
+//     glass group (one merged glass whose shader evaluates all three distances over the group's bounds) against
+//     the same three drops at the same places, each glass on its own (BM_GlassGroup/0);
 //   - 1000 lit buttons against 100: the ratio shows how the frame scales with the widget count;
 //   - the showcase at 640x360, 1280x720 and 1920x1080: how it scales with resolution;
 //   - a cold start (BM_ColdStartFirstFrame): a new headless context and renderer (so every program is compiled
@@ -204,6 +207,23 @@ void BM_GlassTiles(benchmark::State& state) {
     renderFrames(state, scene);
 }
 BENCHMARK(BM_GlassTiles)->Arg(1)->Arg(10)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+std::string dropsPath() { return std::string(GLINT_SOURCE_DIR) + "/samples/control-centre/control-centre-drops.xml"; }
+
+// The control centre's drops closed up: in their glass group, or (`grouped` false) in a plain stack, each its own glass.
+std::string closedDrops(bool grouped) {
+    std::string markup = std::regex_replace(readFile(dropsPath()), std::regex("default=\"false\""), "default=\"true\"");
+    if (grouped) return markup;
+    markup = std::regex_replace(markup, std::regex("<glass-group id=\"media\" spacing=\"22\">"), "<stack id=\"media\">");
+    return std::regex_replace(markup, std::regex("</glass-group>"), "</stack>");
+}
+
+// state.range(0): 1 the drops fused in their group, 0 each its own glass (the baseline).
+void BM_GlassGroup(benchmark::State& state) {
+    Scene scene = makeScene(closedDrops(state.range(0) != 0), {1280, 720}, dropsPath());
+    renderFrames(state, scene);
+}
+BENCHMARK(BM_GlassGroup)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_LitButtons(benchmark::State& state) {
     Scene scene = makeScene(buttonGrid(static_cast<int>(state.range(0))), {1280, 720});
