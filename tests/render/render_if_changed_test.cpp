@@ -242,5 +242,22 @@ TEST(RenderIfChanged, LocalChangesRedrawTheirPartAndGiveTheWholeFrame) {
     }
 }
 
+// A glass group's members moving together and apart, and its spacing changing: each change draws a frame, and it is
+// the one drawn whole.
+TEST(RenderIfChanged, AGlassGroupMergingAndPartingGivesTheWholeFrame) {
+    const auto spacing = [](const char* id, const char* value) {
+        return [id, value](Ui& ui) { (void)ui.setProperty(id, "spacing", value); };
+    };
+    const std::vector<float> shares = expectPartialRedrawsGiveTheWholeFrame(
+        "samples/control-centre/control-centre-drops.xml",
+        {{"closer", spacing("drops", "30")},
+         {"touching", spacing("drops", "18")},
+         {"fused", spacing("drops", "0")},
+         {"group spacing 40", spacing("media", "40")},
+         {"apart again", spacing("drops", "56")}});
+    ASSERT_EQ(shares.size(), 5u);
+    for (const float share : shares) EXPECT_GT(share, 0.0f);
+}
+
 }  // namespace
 }  // namespace glint
