@@ -124,6 +124,21 @@ TEST(GlassGroupMarkup, LintWarnsAtAnOpaqueSurfaceThatLiesOnNoGlassOfTheGroup) {
               "merged with the group's glass");
 }
 
+TEST(GlassGroupMarkup, LintWarnsAtGlassOfAnotherMaterialThanTheGroupsFirst) {
+    const UiLoadResult loaded = loadMarkup(R"(<ui width="400" height="200">
+  <glass-group spacing="24"><row spacing="8">
+    <button material="liquid-glass" width="100" height="100"/>
+    <button material="liquid-glass" width="100" height="100"/>
+    <button material="frosted-glass" width="100" height="100"/>
+  </row></glass-group>
+</ui>)", "mixed.xml");
+    const std::string out = printed(loaded.diagnostics);
+    ASSERT_EQ(loaded.diagnostics.size(), 1u) << out;
+    EXPECT_EQ(out.substr(0, out.find('\n')),
+              "mixed.xml:5:5: warning: <button> in a <glass-group> is 'frosted-glass': the group's merged glass is "
+              "drawn in its first glass's material, 'liquid-glass'");
+}
+
 TEST(GlassGroupMarkup, ANegativeSpacingIsAnError) {
     const UiLoadResult loaded =
         loadMarkup(R"(<ui><glass-group spacing="-4"><button material="liquid-glass"/></glass-group></ui>)", "bad.xml");

@@ -229,11 +229,11 @@ std::unique_ptr<Widget> WidgetBuilder::buildWidget(const MarkupNode& element, co
     std::vector<const MarkupNode*> transitionElements;
     std::vector<Animation> animations;
     const bool groupGlass = checkGlassGroupMember(element, *widget);
-    if (kind == WidgetKind::GlassGroup) glassInGroups_.push_back(0);
-    if (groupGlass) ++glassInGroups_.back();
+    if (kind == WidgetKind::GlassGroup) glassGroups_.emplace_back();
+    if (groupGlass) ++glassGroups_.back().glassAround;
     readChildren(element, *widget, ownStates, transitionElements, animations);
-    if (groupGlass) --glassInGroups_.back();
-    if (kind == WidgetKind::GlassGroup) glassInGroups_.pop_back();
+    if (groupGlass) --glassGroups_.back().glassAround;
+    if (kind == WidgetKind::GlassGroup) glassGroups_.pop_back();
     if (kind == WidgetKind::Pages) checkPages(element, *widget);
     mergeStates(states, ownStates);
     std::vector<Transition> ownTransitions;
@@ -660,15 +660,24 @@ void WidgetBuilder::checkPicture(const MarkupNode& element, Widget& widget, bool
 }
 
 bool WidgetBuilder::checkGlassGroupMember(const MarkupNode& element, const Widget& widget) {
-    if (glassInGroups_.empty() || !widget.drawsSurface) return false;
+    if (glassGroups_.empty() || !widget.drawsSurface) return false;
     const std::optional<Material> material = tree_.behaviour.materials.find(widget.materialName);
     if (!material) return false;  // bound, or reported as unknown
-    if (material->transmission > 0.0f) return true;
-    if (glassInGroups_.back() == 0) {
-        sink_.warning(element.site, "<" + element.name + "> in a <glass-group> is '" + widget.materialName +
-                                        "', not glass: it is drawn on its own, not merged with the group's glass");
+    GlassGroupBuild& group = glassGroups_.back();
+    const std::string where = "<" + element.name + "> in a <glass-group> is '" + widget.materialName + "'";
+    if (material->transmission <= 0.0f) {
+        if (group.glassAround == 0) {
+            sink_.warning(element.site, where + ", not glass: it is drawn on its own, not merged with the group's glass");
+        }
+        return false;
     }
-    return false;
+    if (group.firstGlass.empty()) {
+        group.firstGlass = widget.materialName;
+    } else if (widget.materialName != group.firstGlass) {
+        sink_.warning(element.site, where + ": the group's merged glass is drawn in its first glass's material, '" +
+                                        group.firstGlass + "'");
+    }
+    return true;
 }
 
 void WidgetBuilder::claimId(const MarkupNode& element, const MarkupAttribute& attribute) {

@@ -58,7 +58,8 @@ private:
     void checkPicture(const MarkupNode& element, Widget& widget, bool bound);
     void claimId(const MarkupNode& element, const MarkupAttribute& attribute);
     // Whether the widget's surface is glass that a <glass-group> around it merges; warns at an opaque surface in a
-    // group that lies on none of its glass (content on a glass tile, a toggle say, is no mistake).
+    // group that lies on none of its glass (content on a glass tile, a toggle say, is no mistake), and at glass of
+    // another material than the group's first, which the merged glass does not show.
     bool checkGlassGroupMember(const MarkupNode& element, const Widget& widget);
     void reportMisplaced(const MarkupNode& element);
 
@@ -74,9 +75,13 @@ private:
     std::vector<RowTemplate*> templates_;
     std::vector<const ListDeclaration*> rows_;
     std::map<WidgetKey, Site> listViewSites_;  // each <list-view> built, for checkListViewSizes
-    // One entry a <glass-group> being built, innermost last: how many of the widgets being built inside it are
-    // its glass.
-    std::vector<int> glassInGroups_;
+    // Each <glass-group> being built, innermost last: how many of the widgets being built inside it are its glass,
+    // and the material of its first glass, which the merged glass is drawn in.
+    struct GlassGroupBuild {
+        int glassAround = 0;
+        std::string firstGlass;
+    };
+    std::vector<GlassGroupBuild> glassGroups_;
     std::map<std::string, Site, std::less<>> ids_;  // each id where it was first given
     std::vector<std::string> instancing_;  // the components being expanded, outermost first
     std::size_t widgetCount_ = 0;
