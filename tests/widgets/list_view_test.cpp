@@ -14,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <string>
 
 namespace glint {
@@ -240,6 +241,23 @@ TEST_F(ListViewTest, MeasuredRowsCorrectTheEstimateWithoutMovingTheRowsOnScreen)
         const Widget& next = *view().view().children[i + 1];
         EXPECT_FLOAT_EQ(next.frame.y, row.frame.y + row.frame.height + 10.0f);
     }
+}
+
+TEST_F(ListViewTest, WrappingLabelsInARowBreakAtTheRowsWidth) {
+    // A sentence far wider than the 280-pixel row: measured at the row's width it takes several lines, and the row
+    // is as tall as its title and those lines, so nothing runs past its bottom into the next row.
+    load(3, "0", R"(<label class="blurb" wrap="true" text="A long sentence about the track that takes more than one line at the width of its row"/>)");
+    const Widget& row = rowWidget(0);
+    const Widget& title = *row.children[0];
+    const Widget& blurb = *row.children[1];
+    std::printf("row %.0f x %.0f: title %.0f tall, blurb %.0f x %.0f\n", row.frame.width, row.frame.height,
+                title.frame.height, blurb.frame.width, blurb.frame.height);
+    EXPECT_EQ(row.frame.width, 280.0f);
+    EXPECT_LE(blurb.frame.width, row.frame.width);
+    EXPECT_GE(blurb.frame.height, 2.0f * title.frame.height) << "the blurb did not wrap";
+    EXPECT_FLOAT_EQ(row.frame.height, title.frame.height + blurb.frame.height);
+    EXPECT_LE(blurb.frame.y + blurb.frame.height, row.frame.y + row.frame.height);
+    EXPECT_FLOAT_EQ(rowWidget(1).frame.y, row.frame.y + row.frame.height + 10.0f);
 }
 
 TEST_F(ListViewTest, InputOnARecycledRowIsLetGoOf) {

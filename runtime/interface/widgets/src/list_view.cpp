@@ -182,8 +182,9 @@ void ListView::layOutRows() {
         const std::size_t anchor = extents_.rowAt(std::max(axis.position, 0.0f));
         const double anchorTop = extents_.top(anchor);
         bool changed = false;
+        // At the width each row is placed at, so that wrapping labels in it break their lines as laid out.
         for (const LiveRow& row : live_) {
-            changed = extents_.measure(row.index, measure(*row.instance.root, *tree_.text).height) || changed;
+            changed = extents_.measure(row.index, measure(*row.instance.root, *tree_.text, inner.width).height) || changed;
         }
         if (!changed) break;
         keepAnchored(anchorTop, anchor);
