@@ -194,6 +194,17 @@ const DiagnosticCase kCases[] = {
      "case.xml:2:3: warning: missing attribute 'src' on <image>: it draws no picture\n"
      "   <image material=\"gold\"/>\n"
      "   ^\n"},
+    {"MaterialAttributeOnALabel",
+     "<ui>\n  <label text=\"Hi\" roughness=\"0.2\"/>\n</ui>",
+     "case.xml:2:20: warning: 'roughness' has no effect: a <label> draws no lit surface; set it on the widget it "
+     "lies on\n"
+     "   <label text=\"Hi\" roughness=\"0.2\"/>\n"
+     "                    ^\n"},
+    {"MaterialAttributeOnAContainerWithoutMaterial",
+     "<ui>\n  <column frost=\"0.4\"/>\n</ui>",
+     "case.xml:2:11: warning: 'frost' has no effect: this <column> names no material, so it draws no lit surface\n"
+     "   <column frost=\"0.4\"/>\n"
+     "           ^\n"},
     {"ImageWithEmptySrc",
      "<ui>\n  <image src=\"\"/>\n</ui>",
      "case.xml:2:15: warning: empty 'src' on <image>: it draws no picture\n"

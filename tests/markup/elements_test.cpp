@@ -11,6 +11,8 @@ namespace glint {
 namespace {
 
 using test::loadClean;
+using test::loadMarkup;
+using test::printed;
 
 // A picture that is there: an <image> without one is a warning.
 const std::string kPicture = test::sourcePath("assets/frames/studio_sway/c0000_front_e0.png");
@@ -24,8 +26,13 @@ TEST(Elements, EveryWidgetTakesIdMaterialVisibleEnabledOpacityClassAndOnClick) {
         const std::string data = list ? "<data><list name=\"l\"><field name=\"t\" type=\"text\"/></list></data>" : "";
         const std::string required = list ? " model=\"{l}\" width=\"100\" height=\"100\"" : "";
         const std::string body = list ? "><label/></" + name + ">" : "/>";
-        auto ui = loadClean("<ui>" + data + "<" + name + picture + required + " id=\"w\" class=\"a b\" material=\"gold\""
-                            " visible=\"false\" enabled=\"false\" opacity=\"0.5\" on-click=\"tapped\"" + body + "</ui>");
+        UiLoadResult loaded = loadMarkup("<ui>" + data + "<" + name + picture + required + " id=\"w\" class=\"a b\" material=\"gold\""
+                                         " visible=\"false\" enabled=\"false\" opacity=\"0.5\" on-click=\"tapped\"" + body + "</ui>");
+        // A label or spacer takes the material too, but draws no surface for it to shade: that is a warning.
+        const bool shadesNothing = name == "label" || name == "spacer";
+        ASSERT_EQ(loaded.diagnostics.size(), shadesNothing ? 1u : 0u) << printed(loaded.diagnostics);
+        if (shadesNothing) EXPECT_NE(loaded.diagnostics[0].message.find("'material' has no effect"), std::string::npos);
+        const std::unique_ptr<Ui> ui = std::move(loaded.ui);
         ASSERT_TRUE(ui) << name;
         const Widget& w = *UiInternals::tree(*ui).root.children.at(0);
         EXPECT_EQ(elementName(w.kind), element);

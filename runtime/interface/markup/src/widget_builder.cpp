@@ -219,6 +219,9 @@ std::unique_ptr<Widget> WidgetBuilder::buildWidget(const MarkupNode& element, co
     }
     for (const PropertySetting& setting : own) writeProperty(tree_.behaviour.materials, *widget, *setting.property, setting.value);
     for (const BindingRequest& request : bindings) bind(*widget, request);
+    const auto namesMaterial = [](const PropertyDescriptor* property) { return property->name == "material"; };
+    bool materialLater = std::any_of(bindings.begin(), bindings.end(),
+                                     [&](const BindingRequest& b) { return namesMaterial(b.property); });
     if (kind == WidgetKind::Image) {
         checkPicture(element, *widget, std::any_of(bindings.begin(), bindings.end(), [](const BindingRequest& b) {
                          return b.property->name == "src";
@@ -236,6 +239,10 @@ std::unique_ptr<Widget> WidgetBuilder::buildWidget(const MarkupNode& element, co
     if (kind == WidgetKind::GlassGroup) glassGroups_.pop_back();
     if (kind == WidgetKind::Pages) checkPages(element, *widget);
     mergeStates(states, ownStates);
+    for (const StateOverrides& state : states) {
+        for (const PropertyOverride& o : state.overrides) materialLater = materialLater || namesMaterial(o.property);
+    }
+    checkMaterialAttributes(element, *widget, kind, materialLater);
     std::vector<Transition> ownTransitions;
     for (const MarkupNode* t : transitionElements) {
         const std::vector<Transition> read = readTransition(*t, kind, tree_.behaviour.widgetTypes, sink_);
@@ -678,6 +685,21 @@ bool WidgetBuilder::checkGlassGroupMember(const MarkupNode& element, const Widge
                                         group.firstGlass + "'");
     }
     return true;
+}
+
+// A material attribute on a widget that draws no lit surface shades nothing: the author meant the surface of
+// another widget (the one a label lies on), or forgot the container's material. A material that a binding or a
+// state gives the widget later may give it one.
+void WidgetBuilder::checkMaterialAttributes(const MarkupNode& element, const Widget& widget, const WidgetClass& kind,
+                                            bool materialLater) {
+    if (widget.shadesSurface() || materialLater) return;
+    const bool canHaveOne = kind != WidgetKind::Label && kind != WidgetKind::Spacer;
+    const std::string why = canHaveOne ? "this <" + element.name + "> names no material, so it draws no lit surface"
+                                       : "a <" + element.name + "> draws no lit surface; set it on the widget it lies on";
+    for (const MarkupAttribute& a : element.attributes) {
+        const PropertyDescriptor* property = findProperty(kind, a.name);
+        if (property && shadesMaterial(*property)) sink_.warning(a.nameSite, "'" + a.name + "' has no effect: " + why);
+    }
 }
 
 void WidgetBuilder::claimId(const MarkupNode& element, const MarkupAttribute& attribute) {

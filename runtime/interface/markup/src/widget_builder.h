@@ -56,6 +56,8 @@ private:
     bool bindRunningToRow(const Widget& widget, Animation& animation, std::size_t index, const MarkupAttribute& running);
     void readSetAction(const MarkupAttribute& attribute, const Widget& widget, std::string_view event);
     void checkPicture(const MarkupNode& element, Widget& widget, bool bound);
+    void checkMaterialAttributes(const MarkupNode& element, const Widget& widget, const WidgetClass& kind,
+                                 bool materialLater);
     void claimId(const MarkupNode& element, const MarkupAttribute& attribute);
     // Whether the widget's surface is glass that a <glass-group> around it merges; warns at an opaque surface in a
     // group that lies on none of its glass (content on a glass tile, a toggle say, is no mistake), and at glass of

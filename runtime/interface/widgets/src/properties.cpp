@@ -464,6 +464,14 @@ bool isCommonProperty(std::string_view name) {
     return property && property->appliesTo(WidgetKind::Custom);
 }
 
+bool shadesMaterial(const PropertyDescriptor& property) {
+    constexpr std::string_view kMaterialNames[] = {"material", "tint",   "roughness", "att-diffuse",
+                                                   "att-reflection", "metallic", "specular", "frost",
+                                                   "ior",      "anisotropy", "brush-angle"};
+    return !property.owner && std::find(std::begin(kMaterialNames), std::end(kMaterialNames), property.name) !=
+                                  std::end(kMaterialNames);
+}
+
 bool measuredInPixels(const PropertyDescriptor& property) {
     constexpr std::string_view kPixelNumbers[] = {"padding",   "spacing",    "corner-radius", "bevel-width",
                                                   "font-size", "relief-depth", "lift",        "scroll-x",

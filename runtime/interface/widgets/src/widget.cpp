@@ -27,4 +27,9 @@ Material Widget::surfaceMaterial() const {
     return tint ? tinted(own, *tint) : own;
 }
 
+bool Widget::shadesSurface() const {
+    if (kind == WidgetKind::Custom) return true;
+    return drawsSurface && kind != WidgetKind::Label && kind != WidgetKind::Spacer;
+}
+
 }  // namespace glint

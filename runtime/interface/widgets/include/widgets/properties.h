@@ -63,6 +63,9 @@ std::vector<std::string_view> propertyNames(const WidgetClass& widgetClass);
 // The names every widget takes, which a custom type's own properties may not reuse.
 bool isCommonProperty(std::string_view name);
 
+// The properties that shade a widget's lit surface: its material and the attributes that override or tint it.
+bool shadesMaterial(const PropertyDescriptor& property);
+
 // The built-in number properties measured in pixels: they take "48px" as "48", as lengths take "120px".
 bool measuredInPixels(const PropertyDescriptor& property);
 

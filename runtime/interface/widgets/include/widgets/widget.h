@@ -199,6 +199,10 @@ struct Widget {
     bool isContainer() const;
     // What the surface is drawn with: the named material, the widget's own values over it, then its tint.
     Material surfaceMaterial() const;
+    // Whether it draws a lit surface that its material and material attributes shade: what always does (a button,
+    // toggle, slider, text field, model or glass panel), a container or image that names a material, and a custom
+    // type. A label or spacer never does: relief letters are the surface beneath them.
+    bool shadesSurface() const;
 };
 
 }  // namespace glint
