@@ -51,11 +51,33 @@ out vec4 fragColor;
 
 // Relief text is drawn where its height exceeds 1 / kTextReliefEdge; below that its slope is too small to show.
 const float kTextReliefEdge = 64.0;
-// An engraved letter's floor lies in its cut, where less of the environment reaches: it is darker by this much per
-// pixel of depth (at most kMostOcclusion), so the letters read as filled shapes and not as two outlines, one for
-// each wall.
+// An engraved letter's floor and upper wall lie in its cut, where less of the environment reaches: they are darker by
+// this much per pixel of depth (at most kMostOcclusion), so the letters read as filled shapes. The lower wall, which
+// rises to the plate facing the light, is not.
 const float kOcclusionPerPixel = 0.15;
 const float kMostOcclusion = 0.6;
+
+#ifdef GLINT_TEXT_RELIEF
+// How far inside an engraved letter a point is, from the blurred coverage: 0 outside, 1 inside, rising across the
+// glyph's edge (where the field is 1/2) within about a blur's width, so nothing the cut does reaches the plate.
+float insideCut(vec2 windowUv) {
+    return smoothstep(0.25, 0.75, textureLod(uTextRelief, windowUv, 0.0).r);
+}
+
+// An engraved letter under the light from above that lift shadows fall from (UI y down): its upper wall, within
+// `depth` pixels below the cut's upper edge, faces down and away from that light, and its lower wall, within half
+// that above the lower edge, faces up into it; both lie inside the glyph, so the cut shows one soft shade at its top
+// and one lit edge at its bottom rather than a rim along each side of every edge. The normal tilts 45 degrees on a
+// wall: the slope of a cut as deep as its shadow is wide. Returns how much of the point is in the cut, on its upper
+// wall and on its lower wall.
+vec3 engravedCut(vec2 windowUv, float depth) {
+    float inside = insideCut(windowUv);
+    vec2 up = vec2(0.0, depth / uViewportSize.y);  // window y is up
+    float upperWall = inside * (1.0 - insideCut(windowUv + up));
+    float lowerWall = inside * (1.0 - insideCut(windowUv - 0.5 * up));
+    return vec3(inside, upperWall, lowerWall);
+}
+#endif
 
 #ifdef GLINT_ANISOTROPIC
 // Brushed metal's grooves: fine lines along the brush, each a little more or less reflective than the next and
@@ -203,7 +225,13 @@ void main() {
 #ifdef GLINT_TEXT_RELIEF
     vec3 plateNormal = normal;
     vec2 windowUv = gl_FragCoord.xy / uViewportSize;
-    normal = tiltedNormal(normal, heightGradient(uTextRelief, windowUv, 1.0 / uViewportSize), uTextReliefDepth);
+    vec3 cut = vec3(0.0);  // engraved: in the cut, on its upper wall, on its lower wall
+    if (uTextReliefDepth < 0.0) {
+        cut = engravedCut(windowUv, -uTextReliefDepth);
+        normal = normalize(normal + vec3(0.0, cut.z - cut.y, 0.0) * normal.z);  // world y up: the lower wall faces up
+    } else {
+        normal = tiltedNormal(normal, heightGradient(uTextRelief, windowUv, 1.0 / uViewportSize), uTextReliefDepth);
+    }
     // Only where the letters are: beyond the blurred coverage the surface drawn before shows, unchanged.
     float letters = clamp(textureLod(uTextRelief, windowUv, 0.0).r * kTextReliefEdge, 0.0, 1.0);
 #endif
@@ -216,8 +244,7 @@ void main() {
     vec3 color = shadeSurface(normal, toViewer, m) + emission;
 #endif
 #ifdef GLINT_TEXT_RELIEF
-    float cut = max(-uTextReliefDepth, 0.0);
-    color *= 1.0 - min(kOcclusionPerPixel * cut, kMostOcclusion) * textureLod(uTextRelief, windowUv, 0.0).r;
+    color *= 1.0 - min(kOcclusionPerPixel * max(-uTextReliefDepth, 0.0), kMostOcclusion) * max(cut.x - cut.z, 0.0);
 #endif
     float alpha = coverage * vSpecularOpacity.a * shapeOpacity;
 #ifdef GLINT_TEXT_RELIEF

@@ -1,6 +1,6 @@
-// Engraved and embossed text: the letters are the plate's own surface with its normal tilted by their blurred
+// Engraved and embossed text: the letters are the plate's own surface with its normal tilted over their blurred
 // coverage, so under light from above an engraved letter's lower wall (facing up) is bright and its upper wall
-// (facing down) dark, and an embossed letter the other way round.
+// (facing down) dark, and an embossed letter the other way round; an engraved letter's cut lies inside its glyph.
 #include <glint/Lighting.h>
 #include <glint/Renderer.h>
 #include <glint/Ui.h>
@@ -97,6 +97,8 @@ Difference largestDifference(const Rgba8Image& a, const Rgba8Image& b, Where whe
 }
 
 constexpr double kWallContrast = 20.0;  // of 255: how much brighter the wall facing the sky must be
+// Of 255: the mean change engraving makes just outside its glyphs, 3 times the 1.36 it reaches.
+constexpr double kRingChange = 4.0;
 
 TEST(TextRelief, EngravedLettersAreLitOnTheirLowerWallsByLightFromAbove) {
     const Rgba8Image coverage = render("white"), engraved = render("engraved"), plate = render("bare");
@@ -108,6 +110,34 @@ TEST(TextRelief, EngravedLettersAreLitOnTheirLowerWallsByLightFromAbove) {
     EXPECT_GT(edges.lower - edges.upper, kWallContrast);
     EXPECT_LT(edges.upper, plateLuma);
     EXPECT_GT(edges.lower, plateLuma);
+}
+
+// An engraved letter is cut inside its glyph: the plate just around it (pixels the glyphs do not cover, within 3 of
+// one they do) keeps its light, so the letter reads as one cut shape and not as outlined. Walls tilted by the
+// field's slope on both sides of the edge changed that ring by a mean of 12.0 luma.
+TEST(TextRelief, EngravedLettersChangeOnlyTheirGlyphs) {
+    const Rgba8Image coverage = render("white"), engraved = render("engraved"), plate = render("bare");
+    ASSERT_FALSE(coverage.empty() || engraved.empty() || plate.empty());
+    constexpr int kRing = 3;
+    double sum = 0.0;
+    int ring = 0;
+    for (int y = kRing; y < plate.height() - kRing; ++y) {
+        for (int x = kRing; x < plate.width() - kRing; ++x) {
+            if (coverage.at(x, y).r > 0) continue;
+            bool near = false;
+            for (int dy = -kRing; dy <= kRing && !near; ++dy) {
+                for (int dx = -kRing; dx <= kRing && !near; ++dx) near = coverage.at(x + dx, y + dy).r > 0;
+            }
+            if (!near) continue;
+            sum += std::abs(test::luma(engraved.at(x, y)) - test::luma(plate.at(x, y)));
+            ++ring;
+        }
+    }
+    const double mean = sum / std::max(ring, 1);
+    std::printf("%d plate pixels within %d of the letters: mean luma change %.2f of 255 (bound %.1f)\n", ring, kRing,
+                mean, kRingChange);
+    EXPECT_GT(ring, 1000);
+    EXPECT_LT(mean, kRingChange);
 }
 
 TEST(TextRelief, EmbossedLettersAreLitOnTheirUpperWallsByLightFromAbove) {
