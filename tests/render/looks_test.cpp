@@ -1,5 +1,6 @@
 // What a designer asked for and sees: a tinted brushed-metal plate shows its brushing, a slider's track grows with
-// its height, a lift reads on a dark background, and engraved letters read as filled shapes.
+// its height, a lift reads on a dark background, engraved letters read as filled shapes, and a label's letters stay
+// within its frame's height.
 #include <glint/Renderer.h>
 #include <glint/Ui.h>
 
@@ -104,6 +105,26 @@ TEST(Looks, EngravedLettersAreDarkerThanThePlateTheyAreCutInto) {
     }
     std::printf("engraved HEH: %d of %d pixels more than 20 luma darker than the bare plate\n", darker, pixels);
     EXPECT_GT(darker, 1500);  // the letters' floors, not only their upper walls
+}
+
+TEST(Looks, AOneLineLabelsLettersAreCutAtItsFramesTopAndBottom) {
+    // 48-pixel letters in a label 16 pixels tall at y 40: without the cut they reach some 20 pixels above and below.
+    const Rgba8Image image = render(R"(<ui width="200" height="120" background="#000000" dither="false" bloom="0" legibility-guard="false">
+  <column padding="40"><label text="Hg" font-size="48" height="16" color="#ffffff"/></column>
+</ui>)",
+                                    "label-cut");
+    ASSERT_FALSE(image.empty());
+    int inside = 0, outside = 0;
+    for (int y = 0; y < image.height(); ++y) {
+        for (int x = 0; x < image.width(); ++x) {
+            if (test::luma(image.at(x, y)) <= 8.0) continue;
+            (y >= 40 && y < 56 ? inside : outside) += 1;
+        }
+    }
+    std::printf("label 16 px tall with 48 px letters: %d lit pixels in its rows, %d above or below (bound 0)\n",
+                inside, outside);
+    EXPECT_GT(inside, 200);
+    EXPECT_EQ(outside, 0);
 }
 
 }  // namespace

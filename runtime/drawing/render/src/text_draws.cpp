@@ -13,6 +13,14 @@ namespace {
 
 constexpr float kLegibilityContrast = 4.5f;  // WCAG 2 AA for body text
 
+// The rows a run's letters are cut to: its box's top to bottom (a label's frame, which a fixed height may make
+// shorter than the lines), so that they are not drawn over what lies above or below. Across, a line fits the box
+// itself (its ellipsis, or its wrapping). The legibility guard's shadow behind the letters is not cut.
+gl::WindowRect letterRows(const TextRun& run, PixelSize size) {
+    constexpr float kEverywhere = 1e6f;
+    return toWindow({-kEverywhere, run.box.y, 2.0f * kEverywhere, run.box.height}, 0.0f, size);
+}
+
 }  // namespace
 
 TextReach Renderer::Impl::textReach(bool guard) const {
@@ -89,7 +97,7 @@ void Renderer::Impl::drawReliefText(const TextRun& run) {
         clipScene();
         return;
     }
-    clipScene(*field);
+    clipScene(intersect(*field, letterRows(run, size)));
     const Material& material = relief.surface.material;
     const DetailMaps maps = loadDetailMaps(material);
     if (!useSurfaceProgram(shadingFeatures(material) | maps.features | kSurfaceTextRelief)) {
@@ -117,8 +125,10 @@ Rect Renderer::Impl::backingRect(const TextRun& run) const {
 
 void Renderer::Impl::drawText(const TextRun& run) {
     if (!isGuarded(run, legibilityGuard)) {
+        clipScene(letterRows(run, size));
         text->drawGlyphs(run, viewport());
         glBindVertexArray(emptyVertexArray);
+        clipScene();
         return;
     }
     const gl::WindowRect box = toWindow(text->textBounds(run), 0.0f, size);
@@ -146,11 +156,11 @@ void Renderer::Impl::drawText(const TextRun& run) {
         glBindVertexArray(emptyVertexArray);
         glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
         glActiveTexture(GL_TEXTURE0);
-    } else {
-        clipScene();
     }
+    clipScene(letterRows(run, size));
     text->drawGlyphs(run, viewport(), GlyphTone{backdrop.texture(), textBox, background, kLegibilityContrast});
     glBindVertexArray(emptyVertexArray);
+    clipScene();
 }
 
 }  // namespace glint
