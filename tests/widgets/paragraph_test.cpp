@@ -233,6 +233,85 @@ TEST(WrappedLabel, AFillShareInARowSetsItsLines) {
     EXPECT_FLOAT_EQ(label.frame.height, std::ceil(static_cast<float>(lines) * (metrics.ascent + metrics.descent)));
 }
 
+// max-lines on a label that does not wrap: its one line takes the column's 120 pixels, not its whole advance, and is
+// drawn cut with an ellipsis there; without max-lines the same label is as wide as its text and runs past.
+TEST(WrappedLabel, MaxLinesWithoutWrapCutsTheOneLineAtTheWidthGivenWithAnEllipsis) {
+    const std::shared_ptr<FontLibrary> fonts = FontLibrary::shared();
+    ASSERT_TRUE(fonts);
+    UiTree tree;
+    tree.root.kind = WidgetKind::Column;
+    tree.root.width = {Length::Unit::Pixels, 120.0f};
+    for (const float maxLines : {1.0f, 0.0f}) {
+        std::unique_ptr<Widget> label = makeWidget(WidgetKind::Label);
+        label->text = kPangram;
+        label->fontSize = kSize;
+        label->maxLines = maxLines;
+        tree.root.children.push_back(std::move(label));
+    }
+    layout(tree.root, {0, 0, 1000, 1000}, *bundledTextMeasurer());
+    const ShapedText whole = fonts->shape(kPangram, kSize, FontWeight::Bold);
+    const Widget &cut = *tree.root.children[0], &uncut = *tree.root.children[1];
+    std::printf("max-lines 1: %.0f x %.0f; none: %.0f x %.0f (the line's advance %.1f)\n", cut.frame.width,
+                cut.frame.height, uncut.frame.width, uncut.frame.height, whole.width);
+    EXPECT_FLOAT_EQ(cut.frame.width, 120.0f);
+    EXPECT_FLOAT_EQ(cut.frame.height, std::ceil(whole.ascent + whole.descent));
+    EXPECT_FLOAT_EQ(uncut.frame.width, std::ceil(whole.width));
+    std::vector<DrawCommand> commands;
+    collectDrawList(tree, commands);
+    const TextRun& run = std::get<TextRun>(commands.front());
+    EXPECT_EQ(run.box.width, 120.0f);
+    const Paragraph drawn = setParagraph(*fonts, run.text, run.box.width, {kSize, run.weight, run.maxLines, run.lineHeight});
+    ASSERT_EQ(drawn.lines.size(), 1u);
+    EXPECT_LE(drawn.lines[0].shaped.width, 120.0f);
+    const std::uint32_t ellipsis = fonts->shape(kEllipsis, kSize, FontWeight::Bold).glyphs.front().glyphIndex;
+    EXPECT_EQ(drawn.lines[0].shaped.glyphs.back().glyphIndex, ellipsis);
+}
+
+// With no width from above (measured alone, as an auto-width container asks), a wrapping label takes its whole line
+// as CSS's max-content does, and its max-width, where it has one, is the width its lines break at.
+TEST(WrappedLabel, WithNoWidthFromAboveItTakesItsWholeLineWithinItsMaxWidth) {
+    const std::shared_ptr<FontLibrary> fonts = FontLibrary::shared();
+    ASSERT_TRUE(fonts);
+    const ShapedText whole = fonts->shape(kPangram, kSize, FontWeight::Bold);
+    const float lineHeight = whole.ascent + whole.descent;
+    Widget column;
+    column.kind = WidgetKind::Column;
+    column.padding = 10.0f;
+    column.children.push_back(wrappingLabel(kPangram, {}));
+    const MeasuredSize unbounded = measure(column, *bundledTextMeasurer());
+    EXPECT_FLOAT_EQ(unbounded.width, std::ceil(whole.width) + 20.0f);
+    EXPECT_FLOAT_EQ(unbounded.height, std::ceil(lineHeight) + 20.0f);
+    column.children.back()->maxWidth = 150.0f;
+    const MeasuredSize capped = measure(column, *bundledTextMeasurer());
+    const std::size_t lines = greedyLines(*fonts, wordsOf(kPangram), 150.0f).size();
+    std::printf("no width from above: %.0f x %.0f; max-width 150: %.0f x %.0f, %zu lines\n", unbounded.width,
+                unbounded.height, capped.width, capped.height, lines);
+    EXPECT_GT(lines, 3u);
+    EXPECT_FLOAT_EQ(capped.width, 150.0f + 20.0f);
+    EXPECT_FLOAT_EQ(capped.height, std::ceil(static_cast<float>(lines) * lineHeight) + 20.0f);
+    // Laid out, the column is as wide as that and the label breaks its lines there.
+    layout(column, {0, 0, 1000, 1000}, *bundledTextMeasurer());
+    EXPECT_FLOAT_EQ(column.frame.width, 170.0f);
+    EXPECT_FLOAT_EQ(column.children.back()->frame.height, capped.height - 20.0f);
+}
+
+// A paragraph takes one direction, its first strong character's, for all its lines: a Hebrew line, then after a
+// newline a line that is all Latin, are both set right to left and both drawn from the right (CSS's dir="auto").
+TEST(WrappedLabel, EveryLineTakesTheParagraphsDirection) {
+    const std::shared_ptr<FontLibrary> fonts = FontLibrary::shared();
+    ASSERT_TRUE(fonts);
+    const std::string text = kShalom + " " + kOlam + "\nHello world";
+    const Paragraph paragraph = setParagraph(*fonts, text, 400.0f, {kSize, FontWeight::Bold, 0, 1.0f});
+    EXPECT_TRUE(paragraph.rightToLeft);
+    EXPECT_EQ(linesOf(paragraph, text), (std::vector<std::string>{kShalom + " " + kOlam, "Hello world"}));
+    UiTree tree;
+    tree.root.children.push_back(wrappingLabel(text, {Length::Unit::Pixels, 400.0f}));
+    std::vector<DrawCommand> commands;
+    collectDrawList(tree, commands);
+    ASSERT_EQ(commands.size(), 1u);
+    EXPECT_EQ(std::get<TextRun>(commands.front()).alignment, Alignment::End) << "start is the right edge, for each line";
+}
+
 // text-align's start and end are the edges the text's direction begins and ends at; a button centres by default.
 TEST(WrappedLabel, TextAlignFollowsTheParagraphsDirection) {
     UiTree tree;

@@ -14,11 +14,16 @@ float boundedWidth(const Widget& w, float width) { return std::min(std::max(widt
 float boundedHeight(const Widget& w, float height) { return std::min(std::max(height, w.minHeight), w.maxHeight); }
 MeasuredSize bounded(const Widget& w, MeasuredSize size) { return {boundedWidth(w, size.width), boundedHeight(w, size.height)}; }
 
-bool wrapsText(const Widget& widget) { return widget.kind == WidgetKind::Label && widget.wrap; }
+// A label that fits the width it is given: one that wraps, and one whose max-lines cuts its single line with an
+// ellipsis (CSS's nowrap with text-overflow: ellipsis). Any other label is as wide as its text, whatever it is given.
+bool fitsItsWidth(const Widget& widget) {
+    return widget.kind == WidgetKind::Label && (widget.wrap || widget.maxLines > 0.0f);
+}
 
-// A wrapping label is as wide as its longest unbroken line where the width allows, else the width given it (its
-// own, or `available` from its parent), and as tall as its lines set at that width.
-MeasuredSize wrappedLabelSize(const Widget& label, float available, const TextMeasurer& text) {
+// Such a label is as wide as its longest unbroken line where the width allows, else the width given it (its own, or
+// `available` from its parent; with none given, its whole line, as CSS's max-content), within its min- and max-width,
+// and as tall as its lines set at that width.
+MeasuredSize fittedLabelSize(const Widget& label, float available, const TextMeasurer& text) {
     const ParagraphStyle style = paragraphStyle(label);
     const float given = label.width.unit == Length::Unit::Pixels ? label.width.value : available;
     const float natural = text.measure(label.text, style).width;
@@ -38,8 +43,8 @@ MeasuredSize intrinsicSize(const Widget& widget, float available, const TextMeas
         case WidgetKind::Model: return {160.0f, 160.0f};
         case WidgetKind::Image: return {128.0f, 128.0f};
         case WidgetKind::Label:
-            return wrapsText(widget) ? wrappedLabelSize(widget, available, text)
-                                     : text.measure(widget.text, paragraphStyle(widget));
+            return fitsItsWidth(widget) ? fittedLabelSize(widget, available, text)
+                                        : text.measure(widget.text, paragraphStyle(widget));
         case WidgetKind::Custom: return {widget.customType->width, widget.customType->height};
         default: return {0.0f, 0.0f};
     }
@@ -216,7 +221,7 @@ void arrangeSlots(const Widget& line, std::vector<LineSlot>& slots, float start,
     for (LineSlot& slot : slots) {
         if (mainLength(*slot.child).unit == Length::Unit::Fill) {
             slot.main = mainBounded(*slot.child, fillShare);
-            if (!column && wrapsText(*slot.child)) slot.cross = heightAtWidth(*slot.child, slot.main, crossExtent, text);
+            if (!column && fitsItsWidth(*slot.child)) slot.cross = heightAtWidth(*slot.child, slot.main, crossExtent, text);
         }
         total += slot.main;
     }

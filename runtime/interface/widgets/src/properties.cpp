@@ -287,7 +287,8 @@ const std::array kProperties = {
                        "where each line sits across the widget; start and end follow the text's direction",
                        setEnumField<Alignment, &Widget::textAlignment>, getEnumField<&Widget::textAlignment>},
     PropertyDescriptor{"max-lines", PropertyType::Number, bit(WidgetKind::Label), 0, 1000, {},
-                       "the most lines of a wrapping label, the last ending in an ellipsis where text is cut; 0 for no limit",
+                       "the most lines of a wrapping label, the last ending in an ellipsis where text is cut (0: no limit); "
+                       "on a label that does not wrap, any value cuts its one line at the width it is given",
                        setMaxLines, getField<&Widget::maxLines>},
     PropertyDescriptor{"line-height", PropertyType::Number, bit(WidgetKind::Label), 0.5f, 4, {},
                        "a label's distance from baseline to baseline, in the font's own line heights",
