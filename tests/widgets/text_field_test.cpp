@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -250,6 +252,64 @@ TEST(TextField, TextLongerThanTheFieldScrollsToKeepTheCaretInView) {
     ASSERT_TRUE(ui->handleKey(KeyEvent{Key::A, KeyModifiers::Control}));
     ASSERT_TRUE(ui->handleKey(KeyEvent{Key::Backspace}));
     EXPECT_EQ(field.textField.scrollX, 0.0f) << "nothing left to scroll";
+}
+
+// text-align places a line that fits: the text, the caret and a selection move with it, and a press finds the
+// letter under it there. A line longer than the field scrolls from its start whatever the alignment.
+TEST(TextField, TextAlignPlacesTheLineTheCaretAndTheSelection) {
+    auto ui = test::loadClean(R"(<ui width="400" height="200">
+  <column padding="20" spacing="10">
+    <text-field id="start" width="200" text="abc"/>
+    <text-field id="center" width="200" text="abc" text-align="center"/>
+    <text-field id="end" width="200" text="abc" text-align="end"/>
+  </column>
+</ui>)", "aligned.xml");
+    ASSERT_TRUE(ui);
+    ui->layout({400, 200});
+    const std::vector<TextRun> runs = textRuns(*ui);
+    ASSERT_EQ(runs.size(), 3u);
+    const Widget& first = widget(*ui, "start");
+    const std::vector<std::size_t> offsets{0, 1, 2, 3};
+    const std::vector<float> carets =
+        UiInternals::tree(*ui).text->caretOffsets("abc", paragraphStyle(first), offsets);
+    const float inner = first.frame.x + first.padding;
+    const float free = first.frame.width - 2.0f * first.padding - carets[3] - 2.0f;  // the caret's 2 pixels after it
+    const std::vector<float> lefts{inner, std::round(inner + 0.5f * free), std::round(inner + free)};
+    for (std::size_t i = 0; i < 3; ++i) EXPECT_FLOAT_EQ(runs[i].box.x, lefts[i]) << "field " << i;
+    std::printf("'abc' (%.1f wide) in 180 pixels: starts at %.0f, %.0f, %.0f\n", carets[3], runs[0].box.x,
+                runs[1].box.x, runs[2].box.x);
+
+    // A press just right of the stop before "b" in the end-aligned field places the caret there, and it is drawn
+    // there; select-all's band spans the line where it is.
+    Widget& end = widget(*ui, "end");
+    const float y = end.frame.y + 0.5f * end.frame.height;
+    ASSERT_TRUE(ui->handlePointer({PointerEvent::Type::Press, lefts[2] + carets[1] + 1.0f, y}));
+    ui->handlePointer({PointerEvent::Type::Release, lefts[2] + carets[1] + 1.0f, y});
+    EXPECT_EQ(end.textField.caret, 1u);
+    const auto surfacesOfWidth = [&](auto&& wanted) {
+        FrameDescription frame;
+        UiInternals::prepareFrame(*ui, {400, 200}, 1.0f, frame);
+        std::vector<Rect> found;
+        for (const DrawCommand& command : frame.commands) {
+            const LitSurface* surface = std::get_if<LitSurface>(&command);
+            if (surface && surface->clip && wanted(surface->rect.width)) found.push_back(surface->rect);
+        }
+        return found;
+    };
+    const std::vector<Rect> caret = surfacesOfWidth([](float width) { return width == 2.0f; });
+    ASSERT_EQ(caret.size(), 1u);
+    EXPECT_FLOAT_EQ(caret[0].x + 1.0f, lefts[2] + carets[1]);
+    ASSERT_TRUE(ui->handleKey(KeyEvent{Key::A, KeyModifiers::Control}));
+    const std::vector<Rect> band = surfacesOfWidth([&](float width) { return std::abs(width - carets[3]) < 0.01f; });
+    ASSERT_EQ(band.size(), 1u);
+    EXPECT_FLOAT_EQ(band[0].x, lefts[2]);
+
+    // Too long for the field, the end-aligned line starts at the left edge and scrolls to keep the caret in view.
+    ASSERT_TRUE(ui->type("end", " and a great deal more text than fits"));
+    EXPECT_GT(end.textField.scrollX, 0.0f);
+    ASSERT_TRUE(ui->handleKey(KeyEvent{Key::Home}));
+    EXPECT_EQ(end.textField.scrollX, 0.0f);
+    EXPECT_FLOAT_EQ(textRuns(*ui)[2].box.x, inner);
 }
 
 // Counts the frames whose draw list differs from the frame before over `seconds` at 60 Hz.

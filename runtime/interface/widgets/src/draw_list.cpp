@@ -125,12 +125,6 @@ bool scrolledOut(const Widget& child, Rect viewport) {
     return met.width <= 0.0f || met.height <= 0.0f;
 }
 
-// Start and end are the edges a paragraph's direction begins and ends at: in right-to-left text, the right and left.
-Alignment alongDirection(Alignment alignment, bool rightToLeft) {
-    if (!rightToLeft || alignment == Alignment::Center) return alignment;
-    return alignment == Alignment::Start ? Alignment::End : Alignment::Start;
-}
-
 // A label's or caption's text, engraved into or embossed out of `beneath` when it asks for relief and the surface is
 // opaque (glass has no material for letters to be cut into, so they stay flat there). Wrapped lines are clipped to
 // the widget's frame: those a fixed height leaves no room for are cut there, not drawn over what lies below.
@@ -307,6 +301,11 @@ void collect(const UiTree& tree, const Widget& w, float inheritedOpacity, const 
 }
 
 }  // namespace
+
+Alignment alongDirection(Alignment alignment, bool rightToLeft) {
+    if (!rightToLeft || alignment == Alignment::Center) return alignment;
+    return alignment == Alignment::Start ? Alignment::End : Alignment::Start;
+}
 
 Rect intersection(Rect a, Rect b) {
     const float x0 = std::max(a.x, b.x), y0 = std::max(a.y, b.y);

@@ -283,7 +283,7 @@ const std::array kProperties = {
     PropertyDescriptor{"font-weight", PropertyType::Enum, kTextColours, 0, 0, kFontWeightNames,
                        "the bundled face the text is set in: DejaVu Sans or DejaVu Sans Bold",
                        setEnumField<FontWeight, &Widget::fontWeight>, getEnumField<&Widget::fontWeight>},
-    PropertyDescriptor{"text-align", PropertyType::Enum, kTexts, 0, 0, kAlignmentNames,
+    PropertyDescriptor{"text-align", PropertyType::Enum, kTextColours, 0, 0, kAlignmentNames,
                        "where each line sits across the widget; start and end follow the text's direction",
                        setEnumField<Alignment, &Widget::textAlignment>, getEnumField<&Widget::textAlignment>},
     PropertyDescriptor{"max-lines", PropertyType::Number, bit(WidgetKind::Label), 0, 1000, {},

@@ -27,6 +27,7 @@ struct FieldLine {
     float width = 0.0f;                   // of what is shown
     float height = 0.0f;                  // of a line at the field's font size
     Rect inner;                           // the field's frame inside its padding, left and right
+    float start = 0.0f;                   // where the line starts from inner.x, before the scroll
 };
 
 FieldLine lineOf(const TextMeasurer& measurer, const Widget& field) {
@@ -46,8 +47,16 @@ FieldLine lineOf(const TextMeasurer& measurer, const Widget& field) {
     line.height = measurer.measure("", paragraphStyle(field)).height;
     const float padding = std::min(field.padding, 0.5f * field.frame.width);
     line.inner = {field.frame.x + padding, field.frame.y, field.frame.width - 2.0f * padding, field.frame.height};
+    // A line that fits (with the caret after it) sits where text-align says; a longer one starts at the left and
+    // scrolls, as browsers' inputs do.
+    const Alignment alignment = alongDirection(field.textAlignment, isRightToLeftParagraph(line.shown));
+    const float free = std::max(line.inner.width - line.width - kCaretWidth, 0.0f);
+    line.start = alignment == Alignment::Center ? 0.5f * free : alignment == Alignment::End ? free : 0.0f;
     return line;
 }
+
+// The x of the line's start on screen, scrolled.
+float lineLeft(const FieldLine& line, const Widget& field) { return line.inner.x + line.start - field.textField.scrollX; }
 
 float caretX(const FieldLine& line, std::size_t offset) {
     const auto found = std::lower_bound(line.boundaries.begin(), line.boundaries.end(), offset);
@@ -145,7 +154,7 @@ bool textFieldText(UiTree& tree, Widget& field, std::string_view utf8) {
 
 bool pressTextField(UiTree& tree, Widget& field, float x) {
     const FieldLine line = lineOf(*tree.text, field);
-    const std::size_t at = boundaryNearest(line, x - (line.inner.x - field.textField.scrollX));
+    const std::size_t at = boundaryNearest(line, x - lineLeft(line, field));
     const bool second = field.textField.lastPressAt >= 0.0 && tree.input.clock - field.textField.lastPressAt <= kDoubleClickSeconds;
     // A third press starts again rather than selecting a word once more.
     field.textField.lastPressAt = second ? -1.0 : tree.input.clock;
@@ -157,7 +166,7 @@ bool pressTextField(UiTree& tree, Widget& field, float x) {
 
 bool dragTextField(UiTree& tree, Widget& field, float x) {
     const FieldLine line = lineOf(*tree.text, field);
-    const std::size_t at = boundaryNearest(line, x - (line.inner.x - field.textField.scrollX));
+    const std::size_t at = boundaryNearest(line, x - lineLeft(line, field));
     return commit(tree, field, placeCaret(editStateOf(field), at, true));
 }
 
@@ -180,7 +189,7 @@ void addTextField(const UiTree& tree, const Widget& field, float opacity, std::v
     out.push_back(backplate);
     const FieldLine line = lineOf(*tree.text, field);
     // Whole pixels, as the renderer places a line (text_renderer.cpp), so the caret meets the glyphs' edges.
-    const float lineX = std::round(line.inner.x - field.textField.scrollX);
+    const float lineX = std::round(lineLeft(line, field));
     const float lineY = field.frame.y + 0.5f * (field.frame.height - line.height);
     const Rect clip = line.inner;
     Shape flat;
@@ -205,7 +214,8 @@ void addTextField(const UiTree& tree, const Widget& field, float opacity, std::v
     } else if (!field.placeholder.empty()) {
         glm::vec4 dimmed = field.textColor;
         dimmed.a *= kPlaceholderAlpha;
-        out.push_back(TextRun{line.inner, field.placeholder, field.fontSize, dimmed, Alignment::Start, opacity, {}, clip,
+        out.push_back(TextRun{line.inner, field.placeholder, field.fontSize, dimmed,
+                              alongDirection(field.textAlignment, isRightToLeftParagraph(field.placeholder)), opacity, {}, clip,
                               field.fontWeight, 1, 1.0f, field.legibilityGuard});
     }
     if (focused && !field.readOnly && caretShown(tree, field)) {

@@ -131,6 +131,10 @@ Rect glassGroupBounds(const GlassGroupDraw& group);
 
 using DrawCommand = std::variant<LitSurface, LiftShadow, TextRun, ImageQuad, ModelDraw, FocusRing, FlatFill, GlassGroupDraw>;
 
+// text-align as drawn: start and end are the edges a paragraph's direction begins and ends at, in right-to-left
+// text the right and the left.
+Alignment alongDirection(Alignment alignment, bool rightToLeft);
+
 // The overlap of two rectangles; zero-sized where they do not meet.
 Rect intersection(Rect a, Rect b);
 // The rectangle a command is clipped to, if any.
