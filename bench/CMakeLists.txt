@@ -23,8 +23,10 @@ target_compile_definitions(markup_bench PRIVATE GLINT_SOURCE_DIR="${PROJECT_SOUR
 target_link_libraries(markup_bench PRIVATE glint_markup benchmark::benchmark PkgConfig::TINYXML2 glint_warnings)
 add_executable(list_bench list_bench.cpp allocation_count.cpp)
 target_link_libraries(list_bench PRIVATE glint_widgets benchmark::benchmark glint_warnings)
+add_executable(text_layout_bench text_layout_bench.cpp)
+target_link_libraries(text_layout_bench PRIVATE glint_widgets benchmark::benchmark glint_warnings)
 # The benchmarks time a module's stages one by one, so they reach its private headers as the tests do.
-foreach(bench lighting_bench update_bench render_bench markup_bench list_bench)
+foreach(bench lighting_bench update_bench render_bench markup_bench list_bench text_layout_bench)
   glint_internal_access(${bench})
 endforeach()
 add_executable(list_view_bench list_view_bench.cpp allocation_count.cpp)
