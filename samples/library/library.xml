@@ -41,9 +41,8 @@
     <column padding="28" spacing="16" width="fill" height="fill">
       <glass-panel id="library" width="fill" height="fill" padding="14">
         <column width="fill" height="fill" spacing="8">
-          <row width="fill" spacing="12" align="center" padding="6">
+          <row width="fill" spacing="12" align="center" padding="6" justify="space-between">
             <label text="Library" font-size="26"/>
-            <spacer width="fill"/>
             <label text="3,000 tracks" font-size="15" color="#c8d0da"/>
           </row>
           <list-view id="tracks" model="{library.tracks}" row-height="50" spacing="4" width="fill" height="fill"

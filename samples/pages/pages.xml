@@ -35,22 +35,20 @@
       <page name="player" width="fill" height="fill">
         <glass-panel width="fill" height="fill">
           <column width="fill" height="fill" spacing="16" padding="8">
-            <row width="fill" spacing="12" align="center">
+            <row width="fill" spacing="12" align="center" justify="space-between">
               <label class="heading" text="Now playing"/>
-              <spacer width="fill"/>
               <image id="spinner" src="spinner.png" width="28" height="28" visible="{library.loading}">
                 <animation property="rotation" from="0deg" to="360deg" duration="1.2s" easing="linear" repeat="infinite"/>
               </image>
             </row>
             <label text="{player.playing ? 'Glass Harmonica, Op. 3' : 'Paused'}"/>
             <spacer height="fill"/>
-            <row width="fill" spacing="12" align="center">
+            <row width="fill" spacing="12" align="center" justify="space-between">
               <button id="play" material="gold" width="120" text="{player.playing ? 'Pause' : 'Play'}"
                       emission="#ffb45a" on-click="set(player.playing, !player.playing)">
                 <animation property="emission-strength" from="0.05" to="0.9" duration="1.4s" easing="ease-in-out"
                            repeat="infinite" direction="alternate" running="{player.playing}"/>
               </button>
-              <spacer width="fill"/>
               <button id="open-settings" material="brushed-metal" width="120" text="Settings"
                       on-click="set(nav.page, 'settings')"/>
             </row>
@@ -70,8 +68,7 @@
               <toggle id="night" checked="{display.night}"/>
             </row>
             <spacer height="fill"/>
-            <row width="fill" align="center">
-              <spacer width="fill"/>
+            <row width="fill" align="center" justify="end">
               <button id="back" material="gold" width="120" text="Back" on-click="set(nav.page, 'player')"/>
             </row>
           </column>

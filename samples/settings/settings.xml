@@ -30,8 +30,7 @@
       <SettingToggle id="mute" label="Mute" checked="{audio.muted}"/>
       <SettingToggle id="night" label="Night mode" checked="{display.night}"/>
       <SettingSlider label="Brightness" value="{display.brightness}"/>
-      <row width="fill" spacing="12" align="center">
-        <spacer width="fill"/>
+      <row width="fill" spacing="12" align="center" justify="end">
         <button id="reset" material="satin" text="Reset" on-click="resetSettings"/>
         <button id="done" material="brass" text="Done" on-click="closeSettings"/>
       </row>

@@ -15,9 +15,8 @@
     <param name="id"/>
     <param name="label"/>
     <param name="checked" default="false"/>
-    <row width="fill" spacing="16" align="center">
+    <row width="fill" spacing="16" align="center" justify="space-between">
       <label text="{label}" width="140"/>
-      <spacer width="fill"/>
       <toggle id="{id}" checked="{checked}" on-change="settingChanged"/>
     </row>
   </component>
