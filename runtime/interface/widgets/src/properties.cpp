@@ -466,9 +466,10 @@ bool isCommonProperty(std::string_view name) {
 }
 
 bool shadesMaterial(const PropertyDescriptor& property) {
-    constexpr std::string_view kMaterialNames[] = {"material", "tint",   "roughness", "att-diffuse",
+    constexpr std::string_view kMaterialNames[] = {"material",  "tint",      "roughness", "att-diffuse",
                                                    "att-reflection", "metallic", "specular", "frost",
-                                                   "ior",      "anisotropy", "brush-angle"};
+                                                   "ior",       "thickness", "dispersion", "anisotropy",
+                                                   "brush-angle"};
     return !property.owner && std::find(std::begin(kMaterialNames), std::end(kMaterialNames), property.name) !=
                                   std::end(kMaterialNames);
 }
