@@ -59,6 +59,15 @@ enum class OutputFormat {
     Rgb565,  // the levels of the seed's 16-bit mobile format (5 bits red and blue, 6 green), in an 8-bit target
 };
 
+// The ladder glass steps down when frames run over <ui frame-budget> (Ui::recordFrameTime), each step keeping
+// the ones before it: the cheapest loss of look first.
+enum class GlassStep {
+    Full,                 // every glass as its material says
+    NoDispersion,         // lensing rims bend all colours alike: one read of the backdrop instead of three
+    LowerBlurResolution,  // the blur behind glass at half the resolution it would take (a quarter of the texels)
+    OpaquePlates,         // every glass an opaque lit plate, as reduce-transparency draws it: no capture, no blur
+};
+
 // How the HDR frame reaches the display: attributes of <ui>.
 struct DisplayDeclaration {
     OutputFormat output = OutputFormat::Rgb888;
@@ -67,6 +76,8 @@ struct DisplayDeclaration {
     bool legibilityGuard = true;  // back labels whose contrast with what is behind them is under 4.5:1
     // Every glass drawn as an opaque lit plate, as a system's accessibility setting asks (Ui::setReduceTransparency).
     bool reduceTransparency = false;
+    // Frames measured longer than this step glass down the GlassStep ladder (Ui::recordFrameTime); 0: never.
+    double frameBudgetSeconds = 0.0;
     bool operator==(const DisplayDeclaration&) const = default;
 };
 
@@ -240,6 +251,15 @@ public:
     // Turns every glass into an opaque lit plate from the next frame on, overriding <ui reduce-transparency>: an
     // application passes on the system's accessibility setting.
     void setReduceTransparency(bool reduce);
+    // The frame budget in seconds, overriding <ui frame-budget>; 0 turns it off and draws glass in full again.
+    void setFrameBudget(double seconds);
+    // How long the last frame drawn took, as the application measured it (from the start of its work to the
+    // present). Over the budget kFramesOverBudget (3) times in a row, glass steps down the GlassStep ladder;
+    // under 80% of it kFramesUnderBudget (60) times in a row, it steps back up; a frame between leaves the step
+    // (widgets/frame_budget.h). Without a budget it does nothing.
+    void recordFrameTime(double seconds);
+    // The step glass is drawn at from the next frame on.
+    GlassStep glassStep() const;
 
     ~Ui();
     Ui(const Ui&) = delete;

@@ -47,5 +47,20 @@ TEST(CliInspector, SnapDrawsTheMapsTheUiIsLitWith) {
     EXPECT_GT(changed, expected.width() * expected.height() / 4) << "the inspector drew nothing over the frame";
 }
 
+TEST(CliInspector, SnapNamesTheFrameBudgetsStepForGlass) {
+    const std::string ui = test::outputPath("cli/frame-budget.xml");
+    std::FILE* file = std::fopen(ui.c_str(), "w");
+    ASSERT_NE(file, nullptr);
+    std::fputs("<ui width=\"160\" height=\"90\" frame-budget=\"16ms\"><glass-panel width=\"80\" height=\"40\"/></ui>\n", file);
+    std::fclose(file);
+    const std::string image = test::outputPath("cli/frame-budget.png");
+    const test::ProgramRun run = test::runGlint("snap " + ui + " -o " + image + " --inspector");
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    // One snapshot is one frame, measured by no one: glass is at the top of the ladder.
+    EXPECT_NE(run.output.find("inspector: glass: step 0 of 3, full (frame budget 16.0 ms)"), std::string::npos) << run.output;
+    const test::ProgramRun plain = test::runGlint("snap " + ui + " -o " + image);
+    EXPECT_EQ(plain.output.find("inspector:"), std::string::npos) << plain.output;
+}
+
 }  // namespace
 }  // namespace glint

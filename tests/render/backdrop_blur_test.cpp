@@ -5,6 +5,7 @@
 
 #include "render/src/blur.h"
 #include "float_texture.h"
+#include "reached_error.h"
 
 #include <gtest/gtest.h>
 
@@ -47,7 +48,7 @@ struct BlurError {
     float largest = 0.0f, mean = 0.0f;
 };
 
-BlurError blurCorner(float sigma) {
+BlurError blurCorner(float sigma, bool coarser = false) {
     gl::ColorTarget backdrop;
     EXPECT_TRUE(backdrop.ensure({kWidth, kHeight}));
     FloatImage corner{kWidth, kHeight, std::vector<Texel>(static_cast<std::size_t>(kWidth) * kHeight, Texel{0, 0, 0, 0})};
@@ -65,11 +66,12 @@ BlurError blurCorner(float sigma) {
     glBindVertexArray(vertexArray);
     gl::BackdropBlur backdropBlur;
     const gl::WindowRect region{0, 0, kWidth, kHeight};
-    Result<gl::BlurredBackdrop> blurred = backdropBlur.blur(backdrop, {region}, sigma, downsample.value(), blur.value());
+    const int reduction = gl::BackdropBlur::reductionFor(sigma, coarser);
+    Result<gl::BlurredBackdrop> blurred =
+        backdropBlur.blur(backdrop, {region}, sigma, reduction, downsample.value(), blur.value());
     EXPECT_TRUE(blurred) << blurred.error();
     if (!blurred) return {1.0f, 1.0f};
 
-    const int reduction = gl::BackdropBlur::reductionFor(sigma);
     const FloatImage result = testing::readBack(blurred.value().texture, (kWidth + reduction - 1) / reduction,
                                                 (kHeight + reduction - 1) / reduction);
     glDeleteVertexArrays(1, &vertexArray);
@@ -108,6 +110,26 @@ TEST(BackdropBlur, MatchesTheGaussianOfItsSigmaAtEveryReduction) {
         // A step of 1 is 255 levels on a white-on-black edge: 2% is 5/255 there, and far less on real content.
         EXPECT_LT(error.largest, 0.02f) << "sigma " << sigma;
         EXPECT_LT(error.mean, 0.002f) << "sigma " << sigma;
+    }
+}
+
+// The frame budget's coarser blur (GlassStep::LowerBlurResolution) reduces twice as far: by 4 and by 8. It is a
+// cheaper look, not the same one: where the box and the bilinear reads come near the sigma asked for, their shape
+// shows (at 3 pixels reduced by 4, up to 7.5% of a sharp white-on-black step, 19/255, at the corner). Bounded at
+// test::kReachedMargin times what it reached.
+TEST(BackdropBlur, TheCoarserBlurOfTheFrameBudgetStaysNearTheGaussianOfItsSigma) {
+    Result<std::unique_ptr<RenderBackend>> backend = createHeadlessBackend({8, 8});
+    ASSERT_TRUE(backend) << backend.error();
+    struct Reached {
+        float sigma, largest, mean;
+    };
+    for (const Reached reached : {Reached{3.0f, 0.0751f, 0.00159f}, Reached{6.0f, 0.0132f, 0.00066f},
+                                  Reached{10.8f, 0.0233f, 0.00177f}, Reached{24.0f, 0.0042f, 0.00098f}}) {
+        const BlurError error = blurCorner(reached.sigma, true);
+        std::printf("coarser: sigma %5.1f px, reduced by %d: largest difference %.4f, mean %.5f (of a step of 1)\n",
+                    reached.sigma, gl::BackdropBlur::reductionFor(reached.sigma, true), error.largest, error.mean);
+        EXPECT_LT(error.largest, test::boundForReached(reached.largest)) << "sigma " << reached.sigma;
+        EXPECT_LT(error.mean, test::boundForReached(reached.mean)) << "sigma " << reached.sigma;
     }
 }
 

@@ -97,6 +97,7 @@ int snapCommand(const std::vector<std::string>& arguments) {
     }
     std::printf("wrote %s (%dx%d, %s)\n", output->c_str(), result.image.width(), result.image.height(),
                 result.backend.c_str());
+    for (const std::string& inspected : result.inspectorLines) std::printf("inspector: %s\n", inspected.c_str());
     return 0;
 }
 

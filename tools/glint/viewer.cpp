@@ -5,6 +5,7 @@
 #include "file_watch.h"
 #include "io/png_image.h"
 #include "lighting/map_preview.h"
+#include "snapshot/snapshot.h"
 
 #include <algorithm>
 #include <chrono>
@@ -148,7 +149,7 @@ int runViewer(Ui& ui, std::unique_ptr<Lighting> lighting, WindowBackend& window,
                           framesPerSecond, angles.yaw, angles.pitch, lighting->sourceSpec().c_str(),
                           lighting->updating() ? " (live)" : "", static_cast<unsigned long long>(maps->generation));
             overlay.emplace_back(line);
-            overlay.push_back(previewCaption(*maps));
+            for (std::string& inspected : inspectorLines(ui, *maps)) overlay.push_back(std::move(inspected));
             if (maps->generation != previewedGeneration) {
                 renderer.setOverlayImage(previewMaps(*maps));
                 previewedGeneration = maps->generation;
@@ -169,7 +170,12 @@ int runViewer(Ui& ui, std::unique_ptr<Lighting> lighting, WindowBackend& window,
         }
         drewLast = drawn.value();
         if (drewLast || input.exposed) window.present();
-        if (drewLast) ++framesSinceStats;
+        if (drewLast) {
+            ++framesSinceStats;
+            // The frame's work, from the events to the present (not the wait for events before it), is what
+            // <ui frame-budget> holds glass to.
+            ui.recordFrameTime(std::chrono::duration<double>(Clock::now() - now).count());
+        }
 
         const double statsSeconds = std::chrono::duration<double>(now - statsSince).count();
         if (statsSeconds >= 1.0) {

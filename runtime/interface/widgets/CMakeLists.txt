@@ -7,5 +7,6 @@ glint_add_module(glint_widgets
   src/expression_evaluate.cpp src/expression_format.cpp
   src/custom_widget_type.cpp src/custom_widget_draw.cpp src/ui_files.cpp src/text_measurer.cpp src/widget_index.cpp src/repeat.cpp src/ui_tree.cpp
   src/scroll_motion.cpp src/scrolling.cpp src/pages.cpp src/row_extents.cpp src/list_view.cpp
-  src/ui_scale.cpp src/key_names.cpp src/overflow.cpp src/text_editing.cpp src/text_field.cpp)
+  src/ui_scale.cpp src/key_names.cpp src/overflow.cpp src/text_editing.cpp src/text_field.cpp
+  src/frame_budget.cpp)
 target_link_libraries(glint_widgets PUBLIC glm::glm glint_text PRIVATE glint_source glint_warnings)

@@ -40,9 +40,9 @@ void blurPass(const Program& blur, const ColorTarget& source, const ColorTarget&
     glDrawArrays(GL_TRIANGLES, 0, 3);
 }
 
-int BackdropBlur::reductionFor(float sigmaPixels) {
+int BackdropBlur::reductionFor(float sigmaPixels, bool coarser) {
     if (sigmaPixels < 0.5f) return 1;
-    return sigmaPixels >= 8.0f ? 4 : 2;
+    return (sigmaPixels >= 8.0f ? 4 : 2) * (coarser ? 2 : 1);
 }
 
 float BackdropBlur::reducedSigma(float sigmaPixels, int reduction) {
@@ -54,8 +54,8 @@ float BackdropBlur::reducedSigma(float sigmaPixels, int reduction) {
 }
 
 Result<BlurredBackdrop> BackdropBlur::blur(const ColorTarget& source, const std::vector<WindowRect>& regions,
-                                           float sigmaPixels, const Program& downsample, const Program& blur) {
-    const int reduction = reductionFor(sigmaPixels);
+                                           float sigmaPixels, int reduction, const Program& downsample,
+                                           const Program& blur) {
     const PixelSize full = source.size();
     if (reduction == 1) {
         return BlurredBackdrop{source.texture(), {1.0f / static_cast<float>(full.width),
@@ -63,8 +63,9 @@ Result<BlurredBackdrop> BackdropBlur::blur(const ColorTarget& source, const std:
     }
     // Reduced texel i covers window pixels [f i, f i + f): sizes round up so that every pixel is covered.
     const PixelSize size{(full.width + reduction - 1) / reduction, (full.height + reduction - 1) / reduction};
-    ColorTarget& reduced = reduced_[reduction == 2 ? 0 : 1];
-    ColorTarget& scratch = scratch_[reduction == 2 ? 0 : 1];
+    const std::size_t level = reduction == 2 ? 0 : reduction == 4 ? 1 : 2;
+    ColorTarget& reduced = reduced_[level];
+    ColorTarget& scratch = scratch_[level];
     if (!reduced.ensure(size) || !scratch.ensure(size)) {
         return Error{"the RGBA16F targets of the blur behind glass are incomplete"};
     }

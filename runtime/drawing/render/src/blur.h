@@ -42,23 +42,27 @@ struct BlurredBackdrop {
 class BackdropBlur {
 public:
     // By how much the backdrop is reduced for `sigmaPixels`: 1 (the backdrop itself, unblurred) below half a
-    // pixel, 4 from 8 pixels on (the narrowed sigma is then at least about 1.9 reduced texels), else 2.
-    static int reductionFor(float sigmaPixels);
+    // pixel, 4 from 8 pixels on (the narrowed sigma is then at least about 1.9 reduced texels), else 2. `coarser`
+    // (the frame budget's LowerBlurResolution) doubles a reduction of 2 or 4: a quarter of the texels, and a
+    // blur that is wider than asked where the box and the bilinear reads alone exceed the sigma.
+    static int reductionFor(float sigmaPixels, bool coarser = false);
+    static constexpr int kMaxReduction = 8;
 
     // The sigma, in reduced texels, that the separable passes blur with so that the whole chain (box of
     // `reduction` pixels, Gaussian, bilinear upsampling) has a variance of sigmaPixels^2.
     static float reducedSigma(float sigmaPixels, int reduction);
 
-    // Blurs `source` inside `regions` (window pixels, y up, none overlapping another); each must reach 3 sigma
+    // Blurs `source`, reduced by `reduction` (reductionFor), inside `regions` (window pixels, y up, none
+    // overlapping another); each must reach 3 sigma
     // beyond what is read back in it. Each pass runs over every region before the next pass starts, so that
     // neighbouring regions read each other's input, never a result. The passes draw into targets of their own,
     // so `source` may be the scene being drawn; with a reduction of 1 the result is `source` itself, which must
     // then be a copy. Targets are allocated on first use; an error says when the driver could not complete them.
     Result<BlurredBackdrop> blur(const ColorTarget& source, const std::vector<WindowRect>& regions,
-                                 float sigmaPixels, const Program& downsample, const Program& blur);
+                                 float sigmaPixels, int reduction, const Program& downsample, const Program& blur);
 
 private:
-    std::array<ColorTarget, 2> reduced_, scratch_;  // for reductions 2 and 4
+    std::array<ColorTarget, 3> reduced_, scratch_;  // for reductions 2, 4 and 8
 };
 
 }  // namespace glint::gl

@@ -1,5 +1,6 @@
 #include "glass_captures.h"
 
+#include "blur.h"
 #include "command_bounds.h"
 #include "frame_key.h"
 #include "glass_group_field.h"
@@ -32,7 +33,8 @@ bool overlap(const gl::WindowRect& a, const gl::WindowRect& b) {
 float glassSigmaPixels(const Material& material, float scale) { return material.frost * kFrostBlurPixels * scale; }
 
 GlassCaptures planGlassCaptures(const std::vector<DrawCommand>& commands, const std::vector<Rect>& reaches,
-                                const std::vector<bool>& drawnInPlace, float scale, PixelSize size) {
+                                const std::vector<bool>& drawnInPlace, float scale, PixelSize size,
+                                bool coarserBlur) {
     GlassCaptures plan;
     plan.blurOf.assign(commands.size(), -1);
     std::vector<gl::WindowRect> writtenSinceCapture;  // what the commands since the latest capture wrote
@@ -51,7 +53,11 @@ GlassCaptures planGlassCaptures(const std::vector<DrawCommand>& commands, const 
             const float sigma = glassSigmaPixels(glass.material, scale);
             auto blur = std::find_if(blurs.begin(), blurs.end(),
                                      [sigma](const GlassCaptures::Blur& b) { return b.sigmaPixels == sigma; });
-            if (blur == blurs.end()) blur = blurs.insert(blurs.end(), {.sigmaPixels = sigma, .regions = {}});
+            if (blur == blurs.end()) {
+                blur = blurs.insert(blurs.end(), {.sigmaPixels = sigma,
+                                                  .reduction = gl::BackdropBlur::reductionFor(sigma, coarserBlur),
+                                                  .regions = {}});
+            }
             blur->regions.push_back(reads);
             plan.blurOf[i] = static_cast<int>(blur - blurs.begin());
             // Glass writes its rectangle and antialiased edge, not all it reads.

@@ -13,6 +13,7 @@ struct GlassCaptures {
     // One blur of a capture: every glass of that sigma reads it, inside the merged regions their reads cover.
     struct Blur {
         float sigmaPixels = 0.0f;
+        int reduction = 1;  // BackdropBlur::reductionFor; 1: clear glass reads a copy
         std::vector<gl::WindowRect> regions;
     };
     struct Capture {
@@ -34,7 +35,9 @@ float glassSigmaPixels(const Material& material, float scale);
 // rectangle grown by glassReadMargin); otherwise a new capture is taken before it. So glass beside glass, farther
 // apart than the reads, shares one capture, and glass over (or within the blur of) glass drawn before it sees
 // that glass, from a capture taken after it.
+// `coarserBlur` is the frame budget's LowerBlurResolution step.
 GlassCaptures planGlassCaptures(const std::vector<DrawCommand>& commands, const std::vector<Rect>& reaches,
-                                const std::vector<bool>& drawnInPlace, float scale, PixelSize size);
+                                const std::vector<bool>& drawnInPlace, float scale, PixelSize size,
+                                bool coarserBlur = false);
 
 }  // namespace glint

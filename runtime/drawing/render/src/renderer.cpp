@@ -106,7 +106,8 @@ void Renderer::Impl::drawScene(const std::vector<DrawCommand>& commands, const s
         if (deferred[i]) lastTexts.push_back(&std::get<TextRun>(commands[i]));
         else inPlace[i] = true;
     }
-    const GlassCaptures glass = planGlassCaptures(commands, reaches, inPlace, r.uiScale, r.size);
+    const GlassCaptures glass = planGlassCaptures(commands, reaches, inPlace, r.uiScale, r.size,
+                                                  r.nextFrame.frame.settings.glassStep >= GlassStep::LowerBlurResolution);
     std::size_t nextCapture = 0;
     for (std::size_t i = 0; i < commands.size(); ++i) {
         if (!inPlace[i]) continue;

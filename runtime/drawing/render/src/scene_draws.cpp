@@ -149,10 +149,10 @@ void Renderer::Impl::captureGlassBackdrop(const GlassCaptures::Capture& capture)
         const GlassCaptures::Blur& b = capture.blurs[k];
         // A blur reads the scene itself, drawing into targets of its own; clear glass reads a copy of what is
         // behind it, since a draw cannot read the target it draws into.
-        const bool clear = gl::BackdropBlur::reductionFor(b.sigmaPixels) == 1;
+        const bool clear = b.reduction == 1;
         if (clear) copyToBackdrop(b.regions);
-        capturedBlurs.push_back(
-            glassBlurs[k]->blur(clear ? backdrop : scene, b.regions, b.sigmaPixels, boxDownsampleProgram, blurProgram));
+        capturedBlurs.push_back(glassBlurs[k]->blur(clear ? backdrop : scene, b.regions, b.sigmaPixels, b.reduction,
+                                                    boxDownsampleProgram, blurProgram));
     }
     scene.bind();
     clipScene();

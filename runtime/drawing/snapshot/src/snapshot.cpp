@@ -5,6 +5,7 @@
 #include "lighting/map_preview.h"
 #include "markup/ui_internals.h"
 #include "widgets/data_model.h"
+#include "widgets/frame_budget.h"
 #include "widgets/overflow.h"
 
 #include <algorithm>
@@ -196,7 +197,7 @@ HeadlessScene openHeadlessScene(const SnapshotRequest& request) {
     }
     if (request.inspector) {
         const std::shared_ptr<const EnvironmentMaps> maps = lighting.value()->maps();
-        renderer.value()->setOverlayText({previewCaption(*maps)});
+        renderer.value()->setOverlayText(inspectorLines(*loaded.ui, *maps));
         renderer.value()->setOverlayImage(previewMaps(*maps));
     }
     scene.ui = std::move(loaded.ui);
@@ -204,6 +205,10 @@ HeadlessScene openHeadlessScene(const SnapshotRequest& request) {
     scene.backend = std::move(backend).value();
     scene.renderer = std::move(renderer).value();
     return scene;
+}
+
+std::vector<std::string> inspectorLines(const Ui& ui, const EnvironmentMaps& maps) {
+    return {previewCaption(maps), glassStepCaption(ui.glassStep(), ui.display().frameBudgetSeconds)};
 }
 
 SnapshotResult renderSnapshot(const SnapshotRequest& request) {
@@ -218,6 +223,7 @@ SnapshotResult renderSnapshot(const SnapshotRequest& request) {
         return result;
     }
     result.image = scene.renderer->readPixels();
+    if (request.inspector) result.inspectorLines = inspectorLines(*scene.ui, *scene.lighting->maps());
     return result;
 }
 

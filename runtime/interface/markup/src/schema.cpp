@@ -45,6 +45,8 @@ const AttributeSchema kUi[] = {
      .doc = "backs labels whose contrast with what is behind them is under 4.5:1"},
     {.name = "reduce-transparency", .kind = Kind::Boolean, .fallback = "false",
      .doc = "draws every glass as an opaque lit plate, as an accessibility setting asks"},
+    {.name = "frame-budget", .kind = Kind::Duration, .minimum = 0, .maximum = 1, .fallback = "0s",
+     .doc = "frames measured longer step glass down: no dispersion, a coarser blur, opaque plates; 0s: never"},
 };
 
 const AttributeSchema kLighting[] = {

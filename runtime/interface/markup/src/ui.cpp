@@ -3,6 +3,7 @@
 #include <glint/Ui.h>
 
 #include "markup/ui_internals.h"
+#include "widgets/frame_budget.h"
 #include "widgets/data_model.h"
 #include "widgets/events.h"
 #include "widgets/input.h"
@@ -31,6 +32,12 @@ ScalePolicy Ui::scalePolicy() const { return tree_->scalePolicy; }
 const LightingDeclaration& Ui::lighting() const { return tree_->lighting; }
 const DisplayDeclaration& Ui::display() const { return tree_->display; }
 void Ui::setReduceTransparency(bool reduce) { tree_->display.reduceTransparency = reduce; }
+void Ui::setFrameBudget(double seconds) {
+    tree_->display.frameBudgetSeconds = seconds;
+    if (seconds <= 0.0) tree_->frameBudget = {};
+}
+void Ui::recordFrameTime(double seconds) { tree_->frameBudget.record(seconds, tree_->display.frameBudgetSeconds); }
+GlassStep Ui::glassStep() const { return tree_->frameBudget.step(); }
 const std::vector<std::string>& Ui::sourceFiles() const { return tree_->sourceFiles; }
 
 const std::vector<Plugin>& Ui::plugins() const { return tree_->plugins; }
@@ -228,6 +235,7 @@ void UiInternals::prepareFrame(Ui& ui, PixelSize size, float devicePixelRatio, F
     layOut(tree, size, devicePixelRatio);
     collectDrawList(tree, frame.commands);
     if (tree.display.reduceTransparency) makeGlassOpaque(frame.commands);
+    applyGlassStep(frame.commands, tree.frameBudget.step());
     const UiTransform& transform = tree.laidOut->transform;
     toFramebufferPixels(frame.commands, transform);
     FrameSettings& settings = frame.settings;
@@ -236,6 +244,7 @@ void UiInternals::prepareFrame(Ui& ui, PixelSize size, float devicePixelRatio, F
     settings.viewerDistance = tree.viewerDistance * transform.scale;
     settings.scale = transform.scale;
     settings.display = tree.display;
+    settings.glassStep = tree.frameBudget.step();
     settings.lighting = tree.lighting;
     settings.sourcePath = tree.sourcePath;
 }

@@ -44,6 +44,7 @@ const Setters<UiTree> kUiSetters = {
     {"legibility-guard", [](UiTree& t, const AttributeValue& v) { t.display.legibilityGuard = std::get<bool>(v); }},
     {"reduce-transparency",
      [](UiTree& t, const AttributeValue& v) { t.display.reduceTransparency = std::get<bool>(v); }},
+    {"frame-budget", [](UiTree& t, const AttributeValue& v) { t.display.frameBudgetSeconds = std::get<double>(v); }},
 };
 
 const Setters<LightingDeclaration> kLightingSetters = {

@@ -48,6 +48,7 @@ struct SnapshotResult {
     std::vector<Diagnostic> diagnostics;  // from the markup, then what overflows its container in the frame
     std::string error;                    // a failure outside the markup (environment, GL), or empty
     std::string backend;                  // the backend description, for reports
+    std::vector<std::string> inspectorLines;  // what the inspector wrote over the frame, when asked for
     bool ok() const { return !image.empty(); }
 };
 
@@ -66,6 +67,10 @@ struct HeadlessScene {
 };
 
 HeadlessScene openHeadlessScene(const SnapshotRequest& request);
+
+// The inspector's lines of text (glint view's `i`, glint snap --inspector): the maps the UI is lit with, and the
+// frame budget's step for glass.
+std::vector<std::string> inspectorLines(const Ui& ui, const EnvironmentMaps& maps);
 
 // What the plugins a UI imports bring to a preview besides their types: the sample data of each path `ui` declares,
 // then the handlers. A plugin given with --plugin that the UI does not import brings its types only, so that one

@@ -26,6 +26,9 @@ struct FrameSettings {
     // Distance of the eye from the screen in framebuffer pixels; 0 picks 2.5 times the larger side of the frame.
     float viewerDistance = 0.0f;
     DisplayDeclaration display;
+    // The frame budget's step (FrameBudget): the draw list already holds steps 1 and 3; the renderer draws step 2,
+    // the coarser blur behind glass.
+    GlassStep glassStep = GlassStep::Full;
     LightingDeclaration lighting;  // the post pass's exposure and tone mapping
     std::string sourcePath;        // relative pictures and models are found beside it
     // The lighting's part, which the renderer fills from the Lighting it draws with: the map set the frame is lit

@@ -6,6 +6,7 @@
 #include <glint/Diagnostic.h>
 #include <glint/Ui.h>
 
+#include "widgets/frame_budget.h"
 #include "widgets/input.h"
 #include "widgets/list_view.h"
 #include "widgets/repeat.h"
@@ -32,6 +33,7 @@ struct UiTree {
     glm::vec3 background{0.0f};  // linear radiance behind every widget
     LightingDeclaration lighting;
     DisplayDeclaration display;
+    FrameBudget frameBudget;  // the step glass is at against display.frameBudgetSeconds
     // Distance of the eye from the screen in UI pixels; 0 picks 2.5 times the larger side of the UI.
     float viewerDistance = 0.0f;
     Widget root;  // a Stack covering the whole UI
