@@ -51,11 +51,16 @@ out vec4 fragColor;
 
 // Relief text is drawn where its height exceeds 1 / kTextReliefEdge; below that its slope is too small to show.
 const float kTextReliefEdge = 64.0;
-// An engraved letter's floor and upper wall lie in its cut, where less of the environment reaches: they are darker by
-// this much per pixel of depth (at most kMostOcclusion), so the letters read as filled shapes. The lower wall, which
-// rises to the plate facing the light, is not.
+// An engraved letter's floor and shaded walls lie in its cut, where less of the environment reaches: they are darker
+// by this much per pixel of depth (at most kMostOcclusion), so the letters read as filled shapes. The lit walls,
+// which rise to the plate facing the light, are not.
 const float kOcclusionPerPixel = 0.15;
 const float kMostOcclusion = 0.6;
+// The cut's walls hide the brightest of the environment from its floor: there its brightest channel is scaled down to
+// at most this before the occlusion darkens it. Darkening alone left a highlight far above white still above white,
+// so under a saturated highlight the floor tone-mapped to the plate's white and the letters vanished; at 1, the bloom
+// that plate spreads over its letters still washed the floor out (docs/widgets.md, Relief text).
+const float kBrightestInCut = 0.35;
 
 #ifdef GLINT_TEXT_RELIEF
 // How far inside an engraved letter a point is, from the blurred coverage: 0 outside, 1 inside, rising across the
@@ -64,18 +69,21 @@ float insideCut(vec2 windowUv) {
     return smoothstep(0.25, 0.75, textureLod(uTextRelief, windowUv, 0.0).r);
 }
 
-// An engraved letter under the light from above that lift shadows fall from (UI y down): its upper wall, within
-// `depth` pixels below the cut's upper edge, faces down and away from that light, and its lower wall, within half
-// that above the lower edge, faces up into it; both lie inside the glyph, so the cut shows one soft shade at its top
-// and one lit edge at its bottom rather than a rim along each side of every edge. The normal tilts 45 degrees on a
-// wall: the slope of a cut as deep as its shadow is wide. Returns how much of the point is in the cut, on its upper
-// wall and on its lower wall.
+// An engraved letter under the usual UI light, from the upper left (UI y down): its shaded walls, within `depth`
+// pixels of the cut's edges toward that light (below its upper edges, right of its left edges), face away from it,
+// and its lit walls, within half that of the edges away from it, face into it; all lie inside the glyph, so the cut
+// shows one soft shade along its upper left and one lit edge along its lower right rather than a rim along each side
+// of every edge, and vertical strokes have walls as horizontal ones do. The normal tilts 45 degrees on a wall: the
+// slope of a cut as deep as its shadow is wide. Returns how much of the point is in the cut, on a shaded wall and on
+// a lit wall.
+const vec2 kTowardTheLight = vec2(-0.70710678, 0.70710678);  // window pixels, y up: up and to the left
+
 vec3 engravedCut(vec2 windowUv, float depth) {
     float inside = insideCut(windowUv);
-    vec2 up = vec2(0.0, depth / uViewportSize.y);  // window y is up
-    float upperWall = inside * (1.0 - insideCut(windowUv + up));
-    float lowerWall = inside * (1.0 - insideCut(windowUv - 0.5 * up));
-    return vec3(inside, upperWall, lowerWall);
+    vec2 toward = kTowardTheLight * depth / uViewportSize;
+    float shadedWall = inside * (1.0 - insideCut(windowUv + toward));
+    float litWall = inside * (1.0 - insideCut(windowUv - 0.5 * toward));
+    return vec3(inside, shadedWall, litWall);
 }
 #endif
 
@@ -225,10 +233,11 @@ void main() {
 #ifdef GLINT_TEXT_RELIEF
     vec3 plateNormal = normal;
     vec2 windowUv = gl_FragCoord.xy / uViewportSize;
-    vec3 cut = vec3(0.0);  // engraved: in the cut, on its upper wall, on its lower wall
+    vec3 cut = vec3(0.0);  // engraved: in the cut, on a shaded wall, on a lit wall
     if (uTextReliefDepth < 0.0) {
         cut = engravedCut(windowUv, -uTextReliefDepth);
-        normal = normalize(normal + vec3(0.0, cut.z - cut.y, 0.0) * normal.z);  // world y up: the lower wall faces up
+        // World x right and y up, as the window's: a lit wall faces up and to the left.
+        normal = normalize(normal + vec3(kTowardTheLight * (cut.z - cut.y), 0.0) * normal.z);
     } else {
         normal = tiltedNormal(normal, heightGradient(uTextRelief, windowUv, 1.0 / uViewportSize), uTextReliefDepth);
     }
@@ -244,7 +253,9 @@ void main() {
     vec3 color = shadeSurface(normal, toViewer, m) + emission;
 #endif
 #ifdef GLINT_TEXT_RELIEF
-    color *= 1.0 - min(kOcclusionPerPixel * max(-uTextReliefDepth, 0.0), kMostOcclusion) * max(cut.x - cut.z, 0.0);
+    float inShade = max(cut.x - cut.z, 0.0);  // the floor and the shaded walls
+    color = mix(color, color * min(kBrightestInCut / max(max(color.r, color.g), max(color.b, 1e-6)), 1.0), inShade);
+    color *= 1.0 - min(kOcclusionPerPixel * max(-uTextReliefDepth, 0.0), kMostOcclusion) * inShade;
 #endif
     float alpha = coverage * vSpecularOpacity.a * shapeOpacity;
 #ifdef GLINT_TEXT_RELIEF

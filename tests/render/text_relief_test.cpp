@@ -7,13 +7,19 @@
 
 #include "headless_scene.h"
 #include "io/png_image.h"
+#include "markup/ui_internals.h"
 #include "pixel_stats.h"
 #include "test_paths.h"
+#include "text/font_library.h"
+#include "text/paragraph.h"
+#include "widgets/frame_description.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <vector>
 
 namespace glint {
 namespace {
@@ -138,6 +144,87 @@ TEST(TextRelief, EngravedLettersChangeOnlyTheirGlyphs) {
                 mean, kRingChange);
     EXPECT_GT(ring, 1000);
     EXPECT_LT(mean, kRingChange);
+}
+
+// The plaque sample turned so that the brushed plate's highlight lies on its engraved title (the snapshot case
+// relief.plaque.turned): each letter, vertical strokes and all, must stay darker than the plate around it. The
+// glyphs are placed as the text renderer places them: the title's lines centred in its frame, each glyph at its pen
+// position by its atlas bearing, its coverage from the atlas.
+TEST(TextRelief, EngravedLettersReadInTheTurnedPlaquesHighlight) {
+    SnapshotRequest request;
+    request.uiPath = test::sourcePath("samples/relief/plaque.xml");
+    request.orientation = {30.0f, 15.0f, 0.0f};
+    HeadlessScene scene = openHeadlessScene(request);
+    ASSERT_TRUE(scene.ready()) << scene.error;
+    const Rgba8Image image = test::drawOnce(scene);
+    ASSERT_FALSE(image.empty());
+    writePng(image, test::outputPath("render/text-relief-plaque-turned.png"));
+    FrameDescription frame;
+    UiInternals::prepareFrame(*scene.ui, {image.width(), image.height()}, 1.0f, frame);
+    const TextRun* title = nullptr;
+    for (const DrawCommand& command : frame.commands) {
+        if (const auto* run = std::get_if<TextRun>(&command); run && run->text == "GLINT WORKS") title = run;
+    }
+    ASSERT_NE(title, nullptr);
+    ASSERT_TRUE(title->relief.has_value());
+
+    FontLibrary& fonts = *FontLibrary::shared();
+    const ParagraphStyle style{static_cast<int>(std::lround(title->fontSize)), title->weight, title->maxLines,
+                               title->lineHeight};
+    const Paragraph paragraph = setParagraph(fonts, title->text, title->box.width, style);
+    ASSERT_EQ(paragraph.lines.size(), 1u);
+    const ShapedText& line = paragraph.lines[0].shaped;
+    const float top = title->box.y + 0.5f * (title->box.height - paragraph.height());
+    const float baseline =
+        std::round(top + 0.5f * (paragraph.lineAdvance - (paragraph.ascent + paragraph.descent)) + paragraph.ascent);
+    const float origin = std::round(title->box.x + 0.5f * (title->box.width - line.width));  // centred
+
+    struct Box {
+        int x = 0, y = 0;
+        AtlasGlyph glyph;
+    };
+    std::vector<Box> boxes;
+    Image<std::uint8_t> coverage(image.width(), image.height());  // every glyph's, in frame pixels
+    for (const ShapedGlyph& g : line.glyphs) {
+        const AtlasGlyph a = fonts.glyph(g.glyphIndex, line.pixelSize, line.weight);
+        if (a.width == 0 || a.height == 0) continue;  // the space
+        const Box box{static_cast<int>(origin + std::round(g.x)) + a.bearingX,
+                      static_cast<int>(baseline + std::round(g.y)) - a.bearingY, a};
+        for (int j = 0; j < a.height; ++j) {
+            for (int i = 0; i < a.width; ++i) {
+                std::uint8_t& c = coverage.at(box.x + i, box.y + j);
+                c = std::max(c, fonts.atlas().at(a.x + i, a.y + j));
+            }
+        }
+        boxes.push_back(box);
+    }
+    ASSERT_EQ(boxes.size(), 10u);
+
+    // Per letter: the mean luma of its glyph's pixels (coverage of at least 1/2) against that of the plate its box
+    // holds, grown by 3 pixels (no glyph's coverage there).
+    constexpr int kAround = 3;
+    constexpr double kLeastContrast = 12.0;  // of 255: half of the 23.9 the weakest letter, T, reaches
+    const char* const letters = "GLINTWORKS";
+    for (std::size_t n = 0; n < boxes.size(); ++n) {
+        const Box& box = boxes[n];
+        double glyphSum = 0, plateSum = 0;
+        int glyphCount = 0, plateCount = 0;
+        for (int y = box.y - kAround; y < box.y + box.glyph.height + kAround; ++y) {
+            for (int x = box.x - kAround; x < box.x + box.glyph.width + kAround; ++x) {
+                const bool inside = x >= box.x && y >= box.y && x < box.x + box.glyph.width &&
+                                    y < box.y + box.glyph.height;
+                const int c = coverage.at(x, y);
+                if (inside && c >= 128) glyphSum += test::luma(image.at(x, y)), ++glyphCount;
+                if (c == 0) plateSum += test::luma(image.at(x, y)), ++plateCount;
+            }
+        }
+        const double glyph = glyphSum / std::max(glyphCount, 1), plate = plateSum / std::max(plateCount, 1);
+        std::printf("%c: glyph luma %.1f over %d pixels, plate around it %.1f over %d: %.1f darker (bound %.0f)\n",
+                    letters[n], glyph, glyphCount, plate, plateCount, plate - glyph, kLeastContrast);
+        EXPECT_GT(glyphCount, 50);
+        EXPECT_GT(plateCount, 50);
+        EXPECT_GT(plate - glyph, kLeastContrast) << "letter " << letters[n];
+    }
 }
 
 TEST(TextRelief, EmbossedLettersAreLitOnTheirUpperWallsByLightFromAbove) {
