@@ -10,6 +10,7 @@ glint_embed_shaders(glint_shaders
   ${CMAKE_CURRENT_SOURCE_DIR}/legibility.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/glass_lens.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/glass_group.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/glass_veil.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/legibility.frag.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/legibility.vert.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shadow.frag.glsl

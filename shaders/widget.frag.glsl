@@ -46,6 +46,10 @@ uniform vec2 uBackdropUvPerPixel;  // its coordinates of a window pixel: it may 
 uniform float uGlassThickness;  // pixels: how far refraction at the bevel shifts the content behind
 uniform float uLensThickness;   // pixels: liquid glass's slab height, and the radius its rim is rounded over
 uniform float uDispersion;      // the index's spread from red to blue
+#ifdef GLINT_VEIL
+uniform vec4 uTintLayer;        // the tinted variant's tint (linear) and how much of the light through it covers
+flat in vec2 vVeil;             // the veil surface.vert.glsl chose: its tone and amount
+#endif
 
 out vec4 fragColor;
 
@@ -115,6 +119,15 @@ float brushGrooves(vec2 local, vec2 brushWorld) {
 #endif
 
 #ifdef GLINT_GLASS
+// What passes through glass of a variant: its tint layer over it, then the veil toward the tone.
+vec3 veiled(vec3 transmitted) {
+#ifdef GLINT_VEIL
+    return mix(mix(transmitted, uTintLayer.rgb, uTintLayer.a), vec3(vVeil.x), vVeil.y);
+#else
+    return transmitted;
+#endif
+}
+
 // Glass: Fresnel reflection of the front hemisphere, and through it the content behind the panel composited over
 // the environment behind the device, seen along the refracted view ray (the seed's "glass shows what is behind").
 vec3 shadeGlass(vec3 normal, vec3 toViewer, SurfaceMaterial m) {
@@ -127,7 +140,7 @@ vec3 shadeGlass(vec3 normal, vec3 toViewer, SurfaceMaterial m) {
     // world frame does, and the backdrop is a copy of the frame in the same orientation.
     vec2 shift = (refracted.xy + toViewer.xy) * uGlassThickness;
     vec4 behind = texture(uBackdrop, (gl_FragCoord.xy + shift) * uBackdropUvPerPixel);
-    vec3 transmitted = (behind.rgb + (1.0 - behind.a) * behindDevice) * uTransmissionTint;
+    vec3 transmitted = veiled((behind.rgb + (1.0 - behind.a) * behindDevice) * uTransmissionTint);
     return specularLight(reflection, m.roughness) * fresnel * m.attReflection +
            (1.0 - fresnel) * transmitted * uTransmission;
 }
@@ -157,11 +170,11 @@ vec3 shadeLensGlass(vec2 outward, float inset, vec3 toViewer, SurfaceMaterial m)
         behindColor[c] = read[c];
         behindAlpha[c] = read.a;
     }
-    vec3 transmitted = (behindColor + (1.0 - behindAlpha) * behindDevice) * uTransmissionTint;
+    vec3 transmitted = veiled((behindColor + (1.0 - behindAlpha) * behindDevice) * uTransmissionTint);
 #else
     vec2 offset = lensOffset(toViewer, normal, height, uIndexOfRefraction);
     vec4 behind = texture(uBackdrop, (gl_FragCoord.xy + offset) * uBackdropUvPerPixel);
-    vec3 transmitted = (behind.rgb + (1.0 - behind.a) * behindDevice) * uTransmissionTint;
+    vec3 transmitted = veiled((behind.rgb + (1.0 - behind.a) * behindDevice) * uTransmissionTint);
 #endif
     return specularLight(reflection, m.roughness) * fresnel * m.attReflection +
            (1.0 - fresnel) * transmitted * uTransmission;

@@ -44,7 +44,7 @@ glint_add_test(render_tests
     render/missing_assets_test.cpp render/headless_backend_test.cpp render/parallax_test.cpp render/text_relief_test.cpp
     render/backdrop_blur_test.cpp render/texture_upload_test.cpp render/image_widget_test.cpp
     render/render_if_changed_test.cpp render/repeat_render_test.cpp render/scroll_clip_test.cpp render/command_bounds_test.cpp render/frame_parts_test.cpp render/model_view_test.cpp render/bloom_test.cpp render/legibility_test.cpp
-    render/ui_scale_render_test.cpp render/image_cache_test.cpp render/material_properties_render_test.cpp render/looks_test.cpp render/glass_lens_test.cpp
+    render/ui_scale_render_test.cpp render/image_cache_test.cpp render/material_properties_render_test.cpp render/looks_test.cpp render/glass_lens_test.cpp render/glass_veil_test.cpp
     render/glass_rim_light_test.cpp render/reduce_transparency_test.cpp render/glass_capture_test.cpp
     render/glass_group_test.cpp render/frame_budget_test.cpp
   LIBS glint_render glint_backends glint_markup glint_io glint_snapshot LABELS render)

@@ -68,6 +68,30 @@ TEST(Cli, LintContrastWarnsAtEachTextTheGuardHasToToneOrBack) {
     EXPECT_EQ(runGlint("lint --werror --contrast " + ui).exitCode, 1);
 }
 
+// glint lint --contrast knows glass variants: white text on clear glass over a pale backdrop is warned at, and the
+// warning names the glass's missing veil; the same text on regular glass is not, the glass having veiled itself.
+TEST(Cli, LintContrastNamesTheGlassVariantBeneathAText) {
+    const std::string ui = test::outputPath("cli/contrast-glass.xml");
+    std::ofstream(ui) << "<ui width=\"400\" height=\"200\" bloom=\"0\">\n"
+                         "  <row width=\"fill\" height=\"fill\" padding=\"20\" spacing=\"20\" background=\"#e8e8e8\">\n"
+                         "    <glass-panel variant=\"clear\" width=\"fill\" height=\"fill\" align=\"center\">\n"
+                         "      <label text=\"On clear\" color=\"#ffffff\"/>\n"
+                         "    </glass-panel>\n"
+                         "    <glass-panel variant=\"regular\" width=\"fill\" height=\"fill\" align=\"center\">\n"
+                         "      <label text=\"On regular\" color=\"#ffffff\"/>\n"
+                         "    </glass-panel>\n"
+                         "  </row>\n"
+                         "</ui>\n";
+    const ProgramRun run = runGlint("lint --contrast " + ui);
+    std::printf("%s", run.output.c_str());
+    EXPECT_EQ(run.exitCode, 0) << run.output;
+    EXPECT_EQ(countLinesContaining(run.output, ui + ":4:7: warning: contrast "), 1);
+    EXPECT_EQ(countLinesContaining(run.output, "; the clear glass beneath has no veil (variant=\"regular\" veils it "
+                                               "for its text)\n"),
+              1);
+    EXPECT_EQ(countLinesContaining(run.output, "On regular"), 0);
+}
+
 TEST(Cli, MalformedUiGivesOneErrorLineAndExitOne) {
     const std::string ui = test::outputPath("cli/malformed.xml");
     std::ofstream(ui) << "<ui>\n  <row>\n    <button material=\"chrome\">\n  </row>\n</ui>\n";

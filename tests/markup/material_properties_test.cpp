@@ -123,6 +123,81 @@ TEST(MaterialProperties, ALensThicknessAndDispersionFollowAStyleAStateATransitio
     EXPECT_FLOAT_EQ(drawnMaterial(*ui, p).dispersion, 0.5f);  // held within the property's range
 }
 
+// The lit surface the frame draws for the widget's frame.
+LitSurface drawnSurface(Ui& ui, const Widget& widget) {
+    FrameDescription frame;
+    UiInternals::prepareFrame(ui, ui.declaredSize(), 1.0f, frame);
+    for (const DrawCommand& command : frame.commands) {
+        const LitSurface* surface = std::get_if<LitSurface>(&command);
+        if (surface && surface->rect == widget.frame) return *surface;
+    }
+    ADD_FAILURE() << "no lit surface drawn for widget '" << widget.id << "'";
+    return {};
+}
+
+TEST(MaterialProperties, AGlassVariantVeilsForTheFirstTextOnTheGlassThinsItsFrostOrLaysItsTint) {
+    auto ui = loadClean(R"(<ui>
+  <style selector=".adaptive" variant="regular"/>
+  <column>
+  <glass-panel id="none"><label text="a" color="#ffffff"/></glass-panel>
+  <glass-panel id="regular" class="adaptive">
+    <button text="on the button" color="#00ff00"/>
+    <column><label text="first on the glass" color="#808080"/><label text="second" color="#000000"/></column>
+  </glass-panel>
+  <glass-panel id="clear" variant="clear" tint="#ff0000"><label text="c"/></glass-panel>
+  <glass-panel id="tinted" variant="tinted" tint="#ff0000"><label text="t" color="#000000"/></glass-panel>
+  <button id="glass-button" material="liquid-glass" variant="regular" text="caption" color="#ffffff"/>
+  <button id="opaque" variant="regular" text="plastic" color="#ffffff"/>
+</column></ui>)");
+    UiTree& tree = UiInternals::tree(*ui);
+    const Material frosted = *builtinMaterial("frosted-glass");
+    const LitSurface none = drawnSurface(*ui, test::widgetById(tree.root, "none"));
+    EXPECT_EQ(none.glass, GlassAdaptation{});
+    EXPECT_EQ(none.material, frosted);
+    // A button on the glass carries its caption on its own face: the glass veils for the label after it.
+    const LitSurface regular = drawnSurface(*ui, test::widgetById(tree.root, "regular"));
+    ASSERT_TRUE(regular.glass.legibleText);
+    EXPECT_NEAR(regular.glass.legibleText->g, 0.2159f, 1e-4f);  // #80 in linear light
+    EXPECT_EQ(regular.glass.tintAmount, 0.0f);
+    EXPECT_EQ(regular.material, frosted);
+    const LitSurface clear = drawnSurface(*ui, test::widgetById(tree.root, "clear"));
+    EXPECT_FLOAT_EQ(clear.material.frost, kClearGlassFrost * frosted.frost);
+    EXPECT_EQ(clear.material.transmissionTint, glm::vec3(1.0f, 0.0f, 0.0f));  // the tint colours the light as ever
+    EXPECT_FALSE(clear.glass.legibleText);
+    const LitSurface tinted = drawnSurface(*ui, test::widgetById(tree.root, "tinted"));
+    EXPECT_EQ(tinted.material.transmissionTint, glm::vec3(1.0f));  // the tint is a layer of its own
+    EXPECT_EQ(tinted.glass.tintColor, glm::vec3(1.0f, 0.0f, 0.0f));
+    EXPECT_FLOAT_EQ(tinted.glass.tintAmount, 0.5f);
+    EXPECT_EQ(tinted.glass.legibleText, glm::vec3(0.0f));
+    EXPECT_EQ(drawnSurface(*ui, test::widgetById(tree.root, "glass-button")).glass.legibleText, glm::vec3(1.0f));
+    EXPECT_EQ(drawnSurface(*ui, test::widgetById(tree.root, "opaque")).glass, GlassAdaptation{});  // no glass
+    // An opaque plate has nothing to veil.
+    ui->setReduceTransparency(true);
+    EXPECT_EQ(drawnSurface(*ui, test::widgetById(tree.root, "tinted")).glass, GlassAdaptation{});
+}
+
+// A variant, like every name from a fixed set, is set by styles and states and switches at the end of a
+// transition; the tinted variant's tint is a colour, bound and blended as any.
+TEST(MaterialProperties, AVariantFollowsAStyleAndAStateAndItsTintABinding) {
+    auto ui = loadClean(R"(<ui>
+  <data><value name="accent" type="color" default="#0000ff"/></data>
+  <style selector=".see-through" variant="clear"/>
+  <glass-panel id="p" class="see-through" tint="{accent}">
+    <state name="hovered" variant="tinted"/><label text="x"/>
+  </glass-panel>
+</ui>)");
+    UiTree& tree = UiInternals::tree(*ui);
+    Widget& p = test::widgetById(tree.root, "p");
+    EXPECT_EQ(p.glassVariant, GlassVariant::Clear);
+    setInteractionState(tree, p, "hovered", true);
+    EXPECT_EQ(p.glassVariant, GlassVariant::Tinted);
+    EXPECT_EQ(drawnSurface(*ui, p).glass.tintColor, glm::vec3(0.0f, 0.0f, 1.0f));
+    tree.behaviour.model->set("accent", glm::vec4(1.0f, 0.0f, 0.0f, 1.0f));
+    EXPECT_EQ(drawnSurface(*ui, p).glass.tintColor, glm::vec3(1.0f, 0.0f, 0.0f));
+    setInteractionState(tree, p, "hovered", false);
+    EXPECT_EQ(p.glassVariant, GlassVariant::Clear);
+}
+
 TEST(MaterialProperties, AnAnimationMovesOneAndTheSpecularColourBlendsPerChannel) {
     auto ui = loadClean(R"(<ui><button id="b" material="plastic">
   <animation property="att-reflection" from="0" to="2" duration="1s" easing="linear"/>

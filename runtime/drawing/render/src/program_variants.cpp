@@ -33,7 +33,8 @@ ProgramVariants surfaceVariants() {
              {kSurfaceTextRelief, "GLINT_TEXT_RELIEF"},
              {kSurfaceLens, "GLINT_LENS"},
              {kSurfaceDispersion, "GLINT_DISPERSION"},
-             {kSurfaceGlassGroup, "GLINT_GLASS_GROUP"}}};
+             {kSurfaceGlassGroup, "GLINT_GLASS_GROUP"},
+             {kSurfaceVeil, "GLINT_VEIL"}}};
 }
 
 ProgramVariants modelVariants() {

@@ -51,6 +51,7 @@ enum SurfaceFeature : unsigned {
     kSurfaceLens = 1u << 7,        // glass with thickness: liquid glass's lens (glass_lens.glsl)
     kSurfaceDispersion = 1u << 8,  // a lens's colours read apart, one backdrop read each
     kSurfaceGlassGroup = 1u << 9,  // a glass group's merged shape (glass_group.glsl), not the instance's rectangle
+    kSurfaceVeil = 1u << 10,       // a glass variant's tint layer and veil (glass_veil.glsl)
 };
 ProgramVariants surfaceVariants();
 ProgramVariants modelVariants();

@@ -73,9 +73,26 @@ bool hasGuardedText(const Widget& widget) {
            widget.textColor.a > 0.0f;
 }
 
-void forEachWidget(Widget& widget, const std::function<void(Widget&)>& visit) {
-    visit(widget);
-    for (auto& child : widget.children) forEachWidget(*child, visit);
+// Each widget with the glass its text lies on: the nearest widget around it, itself included, that draws a surface,
+// when that surface is glass (null on an opaque surface or on none).
+void forEachWidget(Widget& widget, const Widget* glass, const std::function<void(Widget&, const Widget*)>& visit) {
+    const bool surface = widget.drawsSurface || widget.kind == WidgetKind::Button || widget.kind == WidgetKind::TextField;
+    if (surface) glass = widget.surfaceMaterial().transmission > 0.0f ? &widget : nullptr;
+    visit(widget, glass);
+    for (auto& child : widget.children) forEachWidget(*child, glass, visit);
+}
+
+// What the glass beneath a text under 4.5:1 does about it, by its variant.
+std::string glassRemark(const Widget& glass) {
+    switch (glass.glassVariant) {
+        case GlassVariant::None: return "; the glass beneath has no variant and no veil (variant=\"regular\" veils it for its text)";
+        case GlassVariant::Clear: return "; the clear glass beneath has no veil (variant=\"regular\" veils it for its text)";
+        case GlassVariant::Regular:
+        case GlassVariant::Tinted: break;
+    }
+    return std::string("; the ") + (glass.glassVariant == GlassVariant::Regular ? "regular" : "tinted") +
+           " glass beneath veils itself over the mean of its whole backdrop for its first text, which this part of it "
+           "or this text does not match";
 }
 
 }  // namespace
@@ -109,19 +126,25 @@ std::vector<Diagnostic> checkContrast(HeadlessScene& scene) {
     std::vector<Diagnostic> warnings;
     if (!scene.ready()) return warnings;
     UiTree& tree = UiInternals::tree(*scene.ui);
-    std::vector<std::pair<Widget*, float>> texts;  // each measured widget and its text's alpha
-    forEachWidget(tree.root, [&](Widget& widget) {
+    struct Measured {
+        Widget* widget;
+        float alpha;          // its text's
+        const Widget* glass;  // the glass it lies on, if any
+    };
+    std::vector<Measured> texts;
+    forEachWidget(tree.root, nullptr, [&](Widget& widget, const Widget* glass) {
         if (!hasGuardedText(widget)) return;
-        texts.emplace_back(&widget, widget.textColor.a);
-        widget.textColor.a = 0.0f;  // the frame shows what lies behind the text
+        texts.push_back({&widget, widget.textColor.a, glass});
+        // The frame shows what lies behind the text; glass veiled for it keeps its veil, which ignores the alpha.
+        widget.textColor.a = 0.0f;
     });
     const Result<bool> drawn = scene.renderer->render(*scene.ui, *scene.lighting);
     const Rgba8Image frame = drawn ? scene.renderer->readPixels() : Rgba8Image{};
-    for (auto& [widget, alpha] : texts) widget->textColor.a = alpha;
+    for (const Measured& text : texts) text.widget->textColor.a = text.alpha;
     if (frame.empty() || !tree.text) return warnings;
     const float scale = static_cast<float>(frame.width()) / static_cast<float>(std::max(scene.ui->declaredSize().width, 1));
     const bool frameGuard = scene.ui->display().legibilityGuard;
-    for (const auto& [widget, alpha] : texts) {
+    for (const auto& [widget, alpha, glass] : texts) {
         const glm::vec3 colour = srgbToLinear(glm::vec3(widget->textColor));
         const double backdrop = meanLuminance(frame, textBox(*widget, *tree.text), scale);
         const LegibilityDecision decision = decideLegibility(colour, backdrop);
@@ -143,6 +166,7 @@ std::vector<Diagnostic> checkContrast(HeadlessScene& scene) {
             message += std::string("the legibility guard draws a ") + (decision.darkBacking ? "shadow" : "pale glow") +
                        " at " + opacity + " behind its letters";
         }
+        if (glass) message += glassRemark(*glass);
         // A widget made in C++ has no place in a file: its warning names none.
         const auto place = tree.widgetPlaces.find(widget->key);
         Diagnostic warning = place != tree.widgetPlaces.end() ? place->second : Diagnostic{};

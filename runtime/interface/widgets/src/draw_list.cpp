@@ -125,6 +125,37 @@ bool scrolledOut(const Widget& child, Rect viewport) {
     return met.width <= 0.0f || met.height <= 0.0f;
 }
 
+// The colour of the first text drawn on `w`'s own surface: its caption, else the first of its descendants' texts
+// that lies on no surface of their own (a button inside a glass panel carries its caption on its face). The alpha
+// is left aside, so that a text faded out, or hidden by glint lint --contrast while it measures, keeps the glass
+// as it is when the text shows.
+std::optional<glm::vec3> textOnSurface(const Widget& w, bool own = true) {
+    if (!w.visible) return std::nullopt;
+    if (!own && (w.drawsSurface || w.kind == WidgetKind::Button || w.kind == WidgetKind::TextField)) return std::nullopt;
+    const bool textKind = w.kind == WidgetKind::Label || w.kind == WidgetKind::Button || w.kind == WidgetKind::TextField;
+    if (textKind && !w.text.empty() && w.relief == TextRelief::None) return srgbToLinear(glm::vec3(w.textColor));
+    for (const auto& child : w.children) {
+        if (auto found = textOnSurface(*child, false)) return found;
+    }
+    return std::nullopt;
+}
+
+// The tinted variant's layer covers half of what passes through; with no tint it is the accent colour.
+constexpr float kTintedGlassLayer = 0.5f;
+
+GlassAdaptation glassAdaptationOf(const Widget& w, const Material& drawn) {
+    GlassAdaptation adaptation;
+    if (drawn.transmission <= 0.0f) return adaptation;
+    if (w.glassVariant == GlassVariant::Tinted) {
+        adaptation.tintColor = w.tint.value_or(kAccentLinear / 0.45f);
+        adaptation.tintAmount = kTintedGlassLayer;
+    }
+    if (w.glassVariant == GlassVariant::Regular || w.glassVariant == GlassVariant::Tinted) {
+        adaptation.legibleText = textOnSurface(w);
+    }
+    return adaptation;
+}
+
 // A label's or caption's text, engraved into or embossed out of `beneath` when it asks for relief and the surface is
 // opaque (glass has no material for letters to be cut into, so they stay flat there). Wrapped lines are clipped to
 // the widget's frame: those a fixed height leaves no room for are cut there, not drawn over what lies below.
@@ -245,6 +276,7 @@ void collect(const UiTree& tree, const Widget& w, float inheritedOpacity, const 
     std::optional<LitSurface> surface;  // what this widget draws that its text and children lie on
     const auto addSurface = [&] {
         surface = LitSurface{w.frame, w.shape, w.surfaceMaterial(), opacity, emissionOf(w)};
+        surface->glass = glassAdaptationOf(w, surface->material);
         out.push_back(*surface);
         beneath = &*surface;
     };
@@ -334,7 +366,9 @@ Rect glassGroupBounds(const GlassGroupDraw& group) {
 
 void makeGlassOpaque(std::vector<DrawCommand>& commands) {
     const auto makeOpaque = [](LitSurface& surface) {
-        if (surface.material.transmission > 0.0f) surface.material = opaquePlate(surface.material);
+        if (surface.material.transmission <= 0.0f) return;
+        surface.material = opaquePlate(surface.material);
+        surface.glass = {};  // an opaque plate has nothing to veil
     };
     for (DrawCommand& command : commands) {
         if (LitSurface* surface = std::get_if<LitSurface>(&command)) makeOpaque(*surface);

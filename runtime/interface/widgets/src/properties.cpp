@@ -37,6 +37,7 @@ constexpr unsigned kLines = bit(WidgetKind::Column) | bit(WidgetKind::Row) | bit
 constexpr std::array<std::string_view, 2> kFontWeightNames = {"normal", "bold"};
 constexpr std::array<std::string_view, 3> kBevelNames = {"flat", "round", "chamfer"};
 constexpr std::array<std::string_view, 3> kReliefNames = {"none", "engraved", "embossed"};
+constexpr std::array<std::string_view, 4> kGlassVariantNames = {"none", "regular", "clear", "tinted"};
 constexpr std::array<std::string_view, 3> kDirectionNames = {"vertical", "horizontal", "both"};
 constexpr std::array<std::string_view, 4> kPageTransitionNames = {"none", "slide", "fade", "zoom"};
 
@@ -220,6 +221,10 @@ const std::array kProperties = {
     PropertyDescriptor{"tint", PropertyType::Color, kAll, 0, 0, {},
                        "colours a metal's reflectance, a dielectric's albedo, the light through glass", setTint,
                        getTint},
+    PropertyDescriptor{"variant", PropertyType::Enum, kAll, 0, 0, kGlassVariantNames,
+                       "glass over its backdrop: regular veils itself for its text's 4.5:1, clear keeps a quarter of "
+                       "its frost and no veil, tinted lays its tint over what is behind and veils as regular does",
+                       setEnumField<GlassVariant, &Widget::glassVariant>, getEnumField<&Widget::glassVariant>},
     PropertyDescriptor{"roughness", PropertyType::Number, kAll, 0, 1, {},
                        "the material's perceptual roughness, 0 a mirror: picks the reflection map's blur level",
                        setOverride<&MaterialOverrides::roughness, &Material::roughness>,

@@ -23,7 +23,11 @@ bool Widget::isContainer() const {
 }
 
 Material Widget::surfaceMaterial() const {
-    const Material own = overridden(material, materialOverrides);
+    Material own = overridden(material, materialOverrides);
+    if (own.transmission > 0.0f) {
+        if (glassVariant == GlassVariant::Clear) own.frost *= kClearGlassFrost;
+        if (glassVariant == GlassVariant::Tinted) return own;  // its tint is a layer of its own (GlassAdaptation)
+    }
     return tint ? tinted(own, *tint) : own;
 }
 

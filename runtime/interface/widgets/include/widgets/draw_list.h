@@ -16,6 +16,16 @@
 
 namespace glint {
 
+// What a glass variant adds to the light through the glass (docs/widgets.md, Glass variants): the tinted variant's
+// layer of its tint, then the least veil toward black or white that brings the glass, as drawn over the measured
+// backdrop, to 4.5:1 against the text it carries.
+struct GlassAdaptation {
+    glm::vec3 tintColor{0.0f};  // linear
+    float tintAmount = 0.0f;    // 0 none ... 1 the tint alone
+    std::optional<glm::vec3> legibleText{};  // linear: the text the glass veils itself for; none, no veil
+    bool operator==(const GlassAdaptation&) const = default;
+};
+
 // A lit shape. A material with transmission > 0 is glass: it shows the blurred content behind it and, where
 // there is none, the environment behind the device.
 struct LitSurface {
@@ -25,6 +35,7 @@ struct LitSurface {
     float opacity = 1.0f;
     glm::vec3 emission{0.0f};  // linear radiance added to the shaded colour
     std::optional<Rect> clip{};  // set inside a scroll view: the command draws only within it
+    GlassAdaptation glass{};     // of a glass variant
     bool operator==(const LitSurface&) const = default;
 };
 

@@ -40,6 +40,10 @@ enum class Alignment { Start, Center, End };
 enum class Justification { Start, Center, End, SpaceBetween };
 // Text cut into the lit surface beneath it, or raised out of it; None draws it flat in its colour.
 enum class TextRelief { None, Engraved, Embossed };
+// How glass looks over what is behind it (docs/widgets.md, Glass variants). None is the material as it is; regular
+// veils it, just enough, for the text it carries; clear keeps a quarter of the frost and no veil, for rich
+// backdrops; tinted lays its tint over what passes through and then veils like regular.
+enum class GlassVariant { None, Regular, Clear, Tinted };
 
 // The lit shape of a widget: a rounded rectangle whose normals come from its bevel profile.
 struct Shape {
@@ -98,6 +102,9 @@ public:
     ~WidgetChildren() = default;
 };
 
+// Clear glass keeps this much of its material's frost.
+inline constexpr float kClearGlassFrost = 0.25f;
+
 struct Widget {
     WidgetKind kind = WidgetKind::Stack;
     WidgetKey key = 0;
@@ -137,6 +144,7 @@ struct Widget {
     Material material;
     MaterialOverrides materialOverrides;  // the widget's own roughness, frost, ...: over `material`
     std::optional<glm::vec3> tint;  // linear; applied last, when the surface is drawn
+    GlassVariant glassVariant = GlassVariant::None;  // of a glass surface
     glm::vec4 background{0.0f};     // a container's flat fill behind its children (sRGB; alpha 0: none)
     Shape shape;
 
