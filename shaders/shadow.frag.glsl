@@ -1,5 +1,5 @@
-// The soft shadow under a lifted widget: the widget's rounded rectangle, dropped by half its lift and blurred
-// over the lift, so a widget that rises casts a wider, lighter shadow.
+// The soft shadow under a lifted widget: the widget's rounded rectangle, dropped by half its lift down and as far
+// right, and blurred over the lift, so a widget that rises casts a wider, lighter shadow.
 #include "shape.glsl"
 
 in vec2 vLocal;
@@ -14,7 +14,9 @@ out vec4 fragColor;
 
 void main() {
     vec2 outward;
-    vec2 p = vLocal - vec2(0.0, 0.5 * uLift);  // screen y is down: the shadow falls below
+    // Screen y is down: the shadow falls below and to the right, away from the usual UI light from the upper left that
+    // engraved letters are cut under (widget.frag.glsl).
+    vec2 p = vLocal - vec2(0.5 * uLift, 0.5 * uLift);
     float distance = roundedRectDistance(p, uShapeHalfSize, min(uCornerRadius, min(uShapeHalfSize.x, uShapeHalfSize.y)),
                                          outward);
     float blur = max(uLift, 1.0);
