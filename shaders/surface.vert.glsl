@@ -35,12 +35,12 @@ uniform sampler2D uBackdrop;       // what was drawn behind the panel, blurred; 
 uniform vec2 uBackdropUvPerPixel;
 uniform vec4 uTintLayer;           // the tinted variant's tint (linear) and how much of the light it covers
 uniform vec4 uLegibleText;         // the text the glass carries (linear), and the contrast it needs (0: no veil)
-flat out vec2 vVeil;               // the veil's tone and amount
+flat out vec3 vVeil;               // the veil's tone, amount and whether the tone is the tint's shade
 
 // The mean of 8x8 reads of the backdrop spread over the panel is what passes through its flat middle; the veil
 // brings the middle as drawn (that light, the room reflected, and the tint layer) to the text's contrast.
-vec2 measuredVeil(vec4 rect) {
-    if (uLegibleText.a <= 0.0) return vec2(0.0);
+vec3 measuredVeil(vec4 rect) {
+    if (uLegibleText.a <= 0.0) return vec3(0.0);
     vec3 toEye = uViewerPosition - vec3(rect.xy + 0.5 * rect.zw, 0.0);
     vec3 toViewer = normalize(vec3(toEye.x, -toEye.y, toEye.z));
     float roughness = aAlbedoRoughness.a;
@@ -62,8 +62,10 @@ vec2 measuredVeil(vec4 rect) {
     vec3 through = mix(sum / 64.0 * uTransmissionTint, uTintLayer.rgb, uTintLayer.a);
     vec3 throughput = (1.0 - fresnel) * uTransmission;
     const vec3 kLuminance = vec3(0.2126, 0.7152, 0.0722);
+    float tint = dot(uTintLayer.rgb, kLuminance);
+    vec2 shades = uTintLayer.a > 0.0 ? vec2(kDeepShade * tint, tint + kPaleShade * (1.0 - tint)) : vec2(0.0, 1.0);
     return adaptiveVeil(dot(reflected, kLuminance), dot(throughput * through, kLuminance), dot(throughput, kLuminance),
-                        dot(min(uLegibleText.rgb, vec3(1.0)), kLuminance), uLegibleText.a);
+                        dot(min(uLegibleText.rgb, vec3(1.0)), kLuminance), uLegibleText.a, shades);
 }
 #endif
 

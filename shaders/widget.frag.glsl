@@ -10,6 +10,9 @@
 #include "shading.glsl"
 #include "height_field.glsl"
 #include "glass_lens.glsl"
+#ifdef GLINT_VEIL
+#include "glass_veil.glsl"
+#endif
 #ifdef GLINT_GLASS_GROUP
 #include "glass_group.glsl"
 #endif
@@ -48,7 +51,7 @@ uniform float uLensThickness;   // pixels: liquid glass's slab height, and the r
 uniform float uDispersion;      // the index's spread from red to blue
 #ifdef GLINT_VEIL
 uniform vec4 uTintLayer;        // the tinted variant's tint (linear) and how much of the light through it covers
-flat in vec2 vVeil;             // the veil surface.vert.glsl chose: its tone and amount
+flat in vec3 vVeil;             // the veil surface.vert.glsl chose: its tone, amount and shade (glass_veil.glsl)
 #endif
 
 out vec4 fragColor;
@@ -122,7 +125,7 @@ float brushGrooves(vec2 local, vec2 brushWorld) {
 // What passes through glass of a variant: its tint layer over it, then the veil toward the tone.
 vec3 veiled(vec3 transmitted) {
 #ifdef GLINT_VEIL
-    return mix(mix(transmitted, uTintLayer.rgb, uTintLayer.a), vec3(vVeil.x), vVeil.y);
+    return mix(mix(transmitted, uTintLayer.rgb, uTintLayer.a), veilTone(vVeil, uTintLayer.rgb), vVeil.y);
 #else
     return transmitted;
 #endif

@@ -14,19 +14,6 @@
   <stack width="fill" height="fill" align="center">
     <image src="sunset.png" width="fill" height="fill"/>
     <stack id="dusk" width="fill" height="fill" corner-radius="0" background="#05070cd0" visible="false"/>
-    <column spacing="20" align="center">
-      <row spacing="18" align="center">
-        <glass-panel id="plain"><label text="As it is"/></glass-panel>
-        <glass-panel id="regular" variant="regular"><label text="Regular"/></glass-panel>
-        <glass-panel id="clear" variant="clear"><label text="Clear"/></glass-panel>
-        <glass-panel id="tinted" variant="tinted" tint="#2f6fd8"><label text="Tinted"/></glass-panel>
-      </row>
-      <row spacing="18" align="center">
-        <glass-panel height="64" corner-radius="32"><label class="dark-text" text="As it is"/></glass-panel>
-        <glass-panel height="64" corner-radius="32" variant="regular"><label class="dark-text" text="Regular"/></glass-panel>
-        <glass-panel height="64" corner-radius="32" variant="clear"><label class="dark-text" text="Clear"/></glass-panel>
-        <glass-panel height="64" corner-radius="32" variant="tinted" tint="#ffd75e"><label class="dark-text" text="Tinted"/></glass-panel>
-      </row>
-    </column>
+    <include src="parts/variants.xml"/>
   </stack>
 </ui>

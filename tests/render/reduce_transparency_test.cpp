@@ -1,5 +1,6 @@
 // Reduced transparency: every glass, frosted or lensing, becomes an opaque lit plate, from markup
-// (<ui reduce-transparency>) or from C++ (Ui::setReduceTransparency), and white text on it keeps 4.5:1.
+// (<ui reduce-transparency>) or from C++ (Ui::setReduceTransparency), and white text on it keeps 4.5:1; tinted glass
+// (variant="tinted") becomes a plate of its tint.
 #include <glint/Color.h>
 #include <glint/Lighting.h>
 #include <glint/Renderer.h>
@@ -10,9 +11,13 @@
 #include "pixel_stats.h"
 #include "test_paths.h"
 
+#include <glm/common.hpp>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <string>
 
 namespace glint {
 namespace {
@@ -81,6 +86,77 @@ TEST(ReduceTransparency, TheApiTurnsItOnAsTheMarkupDoes) {
         for (int x = 0; x < fromMarkup.width(); ++x) differing += fromMarkup.at(x, y) == fromCode.at(x, y) ? 0 : 1;
     }
     EXPECT_EQ(differing, 0) << "Ui::setReduceTransparency(true) draws another picture than the markup";
+}
+
+// Four 80x80 liquid-glass panels side by side, one of each variant ("none" the glass as its material has it), all of
+// tint #2f6fd8 (which the other variants' plates keep at 0.05 of it, as plain glass's does), each carrying a white caption made transparent (so that regular and tinted glass would
+// veil themselves for it and nothing covers the plate), reduced to plates in a room of uniform radiance 1.
+const char* const kVariants[] = {"none", "regular", "clear", "tinted"};
+constexpr int kVariantX0 = 10, kVariantStep = 100, kVariantY0 = 10;
+Rgba8Image variantPlates(bool reduce, bool variants = true) {
+    std::string panels;
+    for (const char* variant : kVariants) {
+        panels += std::string("<glass-panel variant=\"") + (variants ? variant : "none") +
+                  "\" material=\"liquid-glass\" tint=\"#2f6fd8\" width=\"80\" height=\"80\" corner-radius=\"20\">"
+                  "<label text=\"Caption\" font-size=\"12\" color=\"#ffffff00\"/></glass-panel>";
+    }
+    const std::string markup =
+        std::string("<ui width=\"400\" height=\"100\" bloom=\"0\" dither=\"false\" background=\"#ffffff\"") +
+        (reduce ? " reduce-transparency=\"true\"" : "") +
+        "><lighting tone-mapping=\"clamp\"/><row width=\"fill\" height=\"fill\" padding=\"10\" spacing=\"20\">" +
+        panels + "</row></ui>";
+    HeadlessScene scene = test::openHeadlessScene(markup, "variants.xml");
+    if (!scene.ready()) return {};
+    RadianceImage room(64, 32);
+    for (int y = 0; y < room.height(); ++y) {
+        for (int x = 0; x < room.width(); ++x) room.at(x, y) = glm::vec3(1.0f);
+    }
+    scene.lighting->submit(room.view(), Orientation{});
+    return test::drawOnce(scene);
+}
+
+// The mean linear colour of `image` over the 40x40 middle of panel `index`.
+glm::vec3 plateColour(const Rgba8Image& image, int index) {
+    glm::dvec3 sum(0.0);
+    const int x0 = kVariantX0 + index * kVariantStep + 20, y0 = kVariantY0 + 20;
+    for (int y = y0; y < y0 + 40; ++y) {
+        for (int x = x0; x < x0 + 40; ++x) {
+            const Rgba8 p = image.at(x, y);
+            sum += glm::dvec3(srgbToLinear(glm::vec3(p.r, p.g, p.b) / 255.0f));
+        }
+    }
+    return glm::vec3(sum / 1600.0);
+}
+
+TEST(ReduceTransparency, TintedGlassBecomesAPlateOfItsTintAndTheOtherVariantsThePlainPlate) {
+    const Rgba8Image plates = variantPlates(true), glass = variantPlates(false);
+    ASSERT_FALSE(plates.empty() || glass.empty());
+    writePng(plates, test::outputPath("render/reduce-transparency-variants.png"));
+    const glm::vec3 tint = srgbToLinear(glm::vec3(0x2f, 0x6f, 0xd8) / 255.0f);
+    const glm::vec3 tinted = plateColour(plates, 3);
+    const glm::vec3 difference = glm::abs(tinted - tint);
+    const float largest = std::max({difference.r, difference.g, difference.b});
+    std::printf("tinted plate in a white room: linear %.4f %.4f %.4f, its tint %.4f %.4f %.4f: largest difference "
+                "%.4f (bound 0.08)\n",
+                tinted.r, tinted.g, tinted.b, tint.r, tint.g, tint.b, largest);
+    // A lit dielectric of albedo `tint` in a room of radiance 1 sends back about (1 - F) * tint + F, F about 4%.
+    EXPECT_LT(largest, 0.08f);
+    // Regular and clear glass reduce to the very plate that glass of no variant in their place does.
+    const Rgba8Image plain = variantPlates(true, false);
+    ASSERT_FALSE(plain.empty());
+    for (int index = 0; index <= 2; ++index) {
+        const glm::vec3 plate = plateColour(plates, index);
+        std::printf("%s plate %.4f %.4f %.4f\n", kVariants[index], plate.r, plate.g, plate.b);
+        int differing = 0;
+        const int x0 = kVariantX0 + index * kVariantStep - 10;
+        for (int y = 0; y < plates.height(); ++y) {
+            for (int x = x0; x < x0 + kVariantStep; ++x) differing += plates.at(x, y) == plain.at(x, y) ? 0 : 1;
+        }
+        EXPECT_EQ(differing, 0) << kVariants[index] << " reduces to another plate than plain glass";
+    }
+    // The plates hide the white behind them, which the glass shows (through its tint).
+    EXPECT_LT(plateColour(plates, 0).b, 0.2f);
+    EXPECT_GT(plateColour(glass, 0).b, 0.5f);
 }
 
 }  // namespace

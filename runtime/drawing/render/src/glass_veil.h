@@ -8,6 +8,11 @@
 // glass's luminance moves linearly with a, and the least a that brings it to WCAG 2's contrast with the text is a
 // ratio. Text at or above kMidLuminance (the luminance whose contrast against black and white is the same) gets the
 // dark tone, which reaches 4.5:1 for it where the white one cannot, and darker text the white tone.
+//
+// Tinted glass veils toward shades of its own tint instead, so that a blue tile over a light backdrop deepens to a
+// darker blue rather than to slate: its dark tone is the tint scaled by kDeepShade, its light tone the tint mixed
+// toward white by kPaleShade (same hue). Where a full veil of the shade cannot reach the target (a pale tint under
+// white text), the veil takes black or white after all, so that the text keeps its contrast.
 
 namespace glint {
 
@@ -17,15 +22,28 @@ inline constexpr float kMidLuminance = 0.17912878f;  // sqrt(1.05 * 0.05) - 0.05
 // the veil measures it (GlassVeil.RegularGlassDrawsTheLeastVeilThatBringsItsTextTo4p5 draws 4.48:1 aiming at 4.5).
 inline constexpr float kGlassContrast = 4.6f;
 
+// The tinted variant's shades (shaders/glass_veil.glsl): dark = tint * kDeepShade, light = mix(tint, 1, kPaleShade).
+inline constexpr float kDeepShade = 0.5f;
+inline constexpr float kPaleShade = 0.5f;
+
+// The luminances of the tones a veil may take: black and white for regular glass, the tint's shades for tinted.
+struct VeilTones {
+    float dark = 0.0f;
+    float light = 1.0f;
+};
+VeilTones tintShades(float tintLuminance);
+
 struct GlassVeil {
     float tone = 0.0f;    // 0 black, 1 white
     float amount = 0.0f;  // 0 none ... 1 the glass's transmitted light replaced by the tone
+    bool shaded = false;  // the tone is the tint's shade (VeilTones) rather than black or white
 };
 
 // The least veil that brings glass of luminance `reflected` + `through` (its reflection and what passes through it,
 // in luminance) to `target` against text of luminance `text`; `throughput` is k, the part of the tone's own light
 // that reaches the eye. Where even a full veil falls short (a room reflected brighter than the target allows), the
-// amount is 1.
-GlassVeil adaptiveVeil(float reflected, float through, float throughput, float text, float target);
+// amount is 1. `tones` are the luminances of the tones, the tint's shades where they can reach the target.
+GlassVeil adaptiveVeil(float reflected, float through, float throughput, float text, float target,
+                       VeilTones tones = {});
 
 }  // namespace glint

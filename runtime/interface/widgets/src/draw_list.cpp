@@ -367,7 +367,9 @@ Rect glassGroupBounds(const GlassGroupDraw& group) {
 void makeGlassOpaque(std::vector<DrawCommand>& commands) {
     const auto makeOpaque = [](LitSurface& surface) {
         if (surface.material.transmission <= 0.0f) return;
-        surface.material = opaquePlate(surface.material);
+        const GlassAdaptation& variant = surface.glass;
+        surface.material = opaquePlate(surface.material, variant.tintAmount > 0.0f ? std::optional(variant.tintColor)
+                                                                                   : std::nullopt);
         surface.glass = {};  // an opaque plate has nothing to veil
     };
     for (DrawCommand& command : commands) {

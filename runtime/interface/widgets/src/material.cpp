@@ -1,5 +1,7 @@
 #include "widgets/material.h"
 
+#include <glm/common.hpp>
+
 #include <algorithm>
 #include <array>
 
@@ -66,8 +68,9 @@ constexpr float kDegreesPerRadian = 180.0f / 3.14159265358979f;
 float brushAngleDegrees(float radians) { return radians * kDegreesPerRadian; }
 float brushAngleRadians(float degrees) { return degrees / kDegreesPerRadian; }
 
-Material opaquePlate(const Material& glass) {
-    return {.albedo = 0.05f * glass.transmissionTint, .specularColor = glass.specularColor,
+Material opaquePlate(const Material& glass, std::optional<glm::vec3> tintLayer) {
+    const glm::vec3 albedo = tintLayer ? glm::min(*tintLayer, glm::vec3(1.0f)) : 0.05f * glass.transmissionTint;
+    return {.albedo = albedo, .specularColor = glass.specularColor,
             .roughness = std::max(glass.roughness, 0.3f), .attDiffuse = glass.attDiffuse,
             .attReflection = glass.attReflection};
 }
