@@ -31,7 +31,9 @@ TEST(Elements, EveryWidgetTakesIdMaterialVisibleEnabledOpacityClassAndOnClick) {
         // A label or spacer takes the material too, but draws no surface for it to shade: that is a warning.
         const bool shadesNothing = name == "label" || name == "spacer";
         ASSERT_EQ(loaded.diagnostics.size(), shadesNothing ? 1u : 0u) << printed(loaded.diagnostics);
-        if (shadesNothing) EXPECT_NE(loaded.diagnostics[0].message.find("'material' has no effect"), std::string::npos);
+        if (shadesNothing) {
+            EXPECT_NE(loaded.diagnostics[0].message.find("'material' has no effect"), std::string::npos);
+        }
         const std::unique_ptr<Ui> ui = std::move(loaded.ui);
         ASSERT_TRUE(ui) << name;
         const Widget& w = *UiInternals::tree(*ui).root.children.at(0);

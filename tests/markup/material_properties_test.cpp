@@ -152,18 +152,23 @@ TEST(MaterialProperties, AGlassVariantVeilsForTheFirstTextOnTheGlassThinsItsFros
     UiTree& tree = UiInternals::tree(*ui);
     const Material frosted = *builtinMaterial("frosted-glass");
     const LitSurface none = drawnSurface(*ui, test::widgetById(tree.root, "none"));
-    EXPECT_EQ(none.glass, GlassAdaptation{});
+    // Glass of every variant knows its text (the plate reduce-transparency makes is chosen against it); only
+    // regular and tinted glass veil themselves for it.
+    EXPECT_EQ(none.glass.legibleText, glm::vec3(1.0f));
+    EXPECT_FALSE(none.glass.veilsForText);
+    EXPECT_EQ(none.glass.tintAmount, 0.0f);
     EXPECT_EQ(none.material, frosted);
     // A button on the glass carries its caption on its own face: the glass veils for the label after it.
     const LitSurface regular = drawnSurface(*ui, test::widgetById(tree.root, "regular"));
     ASSERT_TRUE(regular.glass.legibleText);
+    EXPECT_TRUE(regular.glass.veilsForText);
     EXPECT_NEAR(regular.glass.legibleText->g, 0.2159f, 1e-4f);  // #80 in linear light
     EXPECT_EQ(regular.glass.tintAmount, 0.0f);
     EXPECT_EQ(regular.material, frosted);
     const LitSurface clear = drawnSurface(*ui, test::widgetById(tree.root, "clear"));
     EXPECT_FLOAT_EQ(clear.material.frost, kClearGlassFrost * frosted.frost);
     EXPECT_EQ(clear.material.transmissionTint, glm::vec3(1.0f, 0.0f, 0.0f));  // the tint colours the light as ever
-    EXPECT_FALSE(clear.glass.legibleText);
+    EXPECT_FALSE(clear.glass.veilsForText);
     const LitSurface tinted = drawnSurface(*ui, test::widgetById(tree.root, "tinted"));
     EXPECT_EQ(tinted.material.transmissionTint, glm::vec3(1.0f));  // the tint is a layer of its own
     EXPECT_EQ(tinted.glass.tintColor, glm::vec3(1.0f, 0.0f, 0.0f));

@@ -106,7 +106,9 @@ TEST(GlassVeil, TintedGlassVeilsTowardTheShadeOfItsTintASearchFinds) {
                 const double chosenTone = chosen.shaded ? (chosen.tone == 0.0f ? tones.dark : tones.light) : chosen.tone;
                 // A white tint's pale shade is white itself: which of the two the choice names is no matter.
                 const bool shadeIsTone = (chosen.tone == 0.0f ? tones.dark : tones.light) == chosen.tone;
-                if (!shadeIsTone) EXPECT_EQ(chosen.shaded, byShade) << "tint " << tint << " text " << text << " behind " << behind;
+                if (!shadeIsTone) {
+                    EXPECT_EQ(chosen.shaded, byShade) << "tint " << tint << " text " << text << " behind " << behind;
+                }
                 EXPECT_NEAR(chosenTone, searched.tone, 1e-6) << "tint " << tint << " text " << text;
                 EXPECT_NEAR(chosen.amount, searched.amount, 1e-5) << "tint " << tint << " text " << text;
                 const double drawn = (1.0 - chosen.amount) * through + chosen.amount * throughput * chosenTone;

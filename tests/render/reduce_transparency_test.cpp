@@ -89,16 +89,17 @@ TEST(ReduceTransparency, TheApiTurnsItOnAsTheMarkupDoes) {
 }
 
 // Four 80x80 liquid-glass panels side by side, one of each variant ("none" the glass as its material has it), all of
-// tint #2f6fd8 (which the other variants' plates keep at 0.05 of it, as plain glass's does), each carrying a white caption made transparent (so that regular and tinted glass would
-// veil themselves for it and nothing covers the plate), reduced to plates in a room of uniform radiance 1.
+// tint #2f6fd8 (which the other variants' plates keep at 0.05 of it, as plain glass's does), each carrying a caption
+// of `caption`'s colour made transparent (so that regular and tinted glass would veil themselves for it and nothing
+// covers the plate), reduced to plates in a room of uniform radiance 1.
 const char* const kVariants[] = {"none", "regular", "clear", "tinted"};
 constexpr int kVariantX0 = 10, kVariantStep = 100, kVariantY0 = 10;
-Rgba8Image variantPlates(bool reduce, bool variants = true) {
+Rgba8Image variantPlates(bool reduce, bool variants = true, const std::string& caption = "#ffffff") {
     std::string panels;
     for (const char* variant : kVariants) {
         panels += std::string("<glass-panel variant=\"") + (variants ? variant : "none") +
                   "\" material=\"liquid-glass\" tint=\"#2f6fd8\" width=\"80\" height=\"80\" corner-radius=\"20\">"
-                  "<label text=\"Caption\" font-size=\"12\" color=\"#ffffff00\"/></glass-panel>";
+                  "<label text=\"Caption\" font-size=\"12\" color=\"" + caption + "00\"/></glass-panel>";
     }
     const std::string markup =
         std::string("<ui width=\"400\" height=\"100\" bloom=\"0\" dither=\"false\" background=\"#ffffff\"") +
@@ -157,6 +158,27 @@ TEST(ReduceTransparency, TintedGlassBecomesAPlateOfItsTintAndTheOtherVariantsThe
     // The plates hide the white behind them, which the glass shows (through its tint).
     EXPECT_LT(plateColour(plates, 0).b, 0.2f);
     EXPECT_GT(plateColour(glass, 0).b, 0.5f);
+}
+
+// WCAG 2's contrast between two linear colours.
+double contrast(glm::vec3 a, glm::vec3 b) {
+    const double la = relativeLuminance(a), lb = relativeLuminance(b);
+    return (std::max(la, lb) + 0.05) / (std::min(la, lb) + 0.05);
+}
+
+TEST(ReduceTransparency, GlassUnderDarkTextBecomesAPalePlateOnWhichTheTextKeeps4p5) {
+    const glm::vec3 dark = srgbToLinear(glm::vec3(0x1c, 0x1c, 0x1e) / 255.0f), white(1.0f);
+    const Rgba8Image underDark = variantPlates(true, false, "#1c1c1e"), underWhite = variantPlates(true, false);
+    ASSERT_FALSE(underDark.empty() || underWhite.empty());
+    writePng(underDark, test::outputPath("render/reduce-transparency-dark-text.png"));
+    const glm::vec3 pale = plateColour(underDark, 0), deep = plateColour(underWhite, 0);
+    std::printf("plate under dark text: linear %.4f %.4f %.4f, %.2f:1 with #1c1c1e (%.2f:1 on the dark plate); plate "
+                "under white text %.4f %.4f %.4f, %.2f:1 with white\n",
+                pale.r, pale.g, pale.b, contrast(pale, dark), contrast(deep, dark), deep.r, deep.g, deep.b,
+                contrast(deep, white));
+    EXPECT_GE(contrast(pale, dark), 4.5);
+    EXPECT_GE(contrast(deep, white), 4.5);
+    EXPECT_GT(pale.b, pale.r) << "the pale plate keeps the glass's blue tint";
 }
 
 }  // namespace

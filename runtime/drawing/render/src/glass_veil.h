@@ -14,9 +14,10 @@
 // toward white by kPaleShade (same hue). Where a full veil of the shade cannot reach the target (a pale tint under
 // white text), the veil takes black or white after all, so that the text keeps its contrast.
 
+#include <glint/Color.h>
+
 namespace glint {
 
-inline constexpr float kMidLuminance = 0.17912878f;  // sqrt(1.05 * 0.05) - 0.05
 // The contrast the veil aims at: WCAG 2 AA's 4.5:1 for body text, with room for the frame's 8-bit rounding and for
 // the Fresnel term, which takes a little more of the light away from the middle's edges than from its centre, where
 // the veil measures it (GlassVeil.RegularGlassDrawsTheLeastVeilThatBringsItsTextTo4p5 draws 4.48:1 aiming at 4.5).

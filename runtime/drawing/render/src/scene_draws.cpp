@@ -169,15 +169,15 @@ void Renderer::Impl::drawGlass(const LitSurface& s, int blur, unsigned shapeFeat
     }
     // A glass variant's veil is the legibility guard's: <ui legibility-guard="false"> leaves the glass unveiled.
     const GlassAdaptation& variant = s.glass;
-    const bool veilsForText = variant.legibleText && legibilityGuard;
+    const bool veilsForText = variant.veilsForText && variant.legibleText && legibilityGuard;
     const bool veiled = variant.tintAmount > 0.0f || veilsForText;
     if (!useSurfaceProgram(shadingFeatures(m) | shapeFeatures | (veiled ? unsigned{kSurfaceVeil} : 0u))) return;
     const gl::Program& p = *surfaceProgram;
     if (veiled) {
-        const glm::vec3 text = variant.legibleText.value_or(glm::vec3(0.0f));
+        const glm::vec3 legible = variant.legibleText.value_or(glm::vec3(0.0f));
         glUniform4f(p.uniform("uTintLayer"), variant.tintColor.r, variant.tintColor.g, variant.tintColor.b,
                     variant.tintAmount);
-        glUniform4f(p.uniform("uLegibleText"), text.r, text.g, text.b, veilsForText ? kGlassContrast : 0.0f);
+        glUniform4f(p.uniform("uLegibleText"), legible.r, legible.g, legible.b, veilsForText ? kGlassContrast : 0.0f);
     }
     glUniform1f(p.uniform("uTransmission"), m.transmission);
     glUniform1f(p.uniform("uIndexOfRefraction"), m.indexOfRefraction);

@@ -13,11 +13,6 @@
 namespace glint {
 namespace {
 
-double relativeLuminance(glm::vec3 linear) {
-    const glm::vec3 c = glm::min(linear, glm::vec3(1.0f));
-    return 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b;
-}
-
 double contrastRatio(double a, double b) { return (std::max(a, b) + 0.05) / (std::min(a, b) + 0.05); }
 
 std::string hexOf(glm::vec3 linear) {
@@ -99,7 +94,7 @@ std::string glassRemark(const Widget& glass) {
 
 LegibilityDecision decideLegibility(glm::vec3 textLinear, double backdrop, double target) {
     LegibilityDecision decision;
-    const double luminance = relativeLuminance(textLinear);
+    const double luminance = relativeLuminance(glm::min(textLinear, glm::vec3(1.0f)));
     decision.contrast = contrastRatio(luminance, backdrop);
     if (decision.contrast >= target) return decision;
     const bool lighter = luminance >= backdrop;

@@ -150,9 +150,8 @@ GlassAdaptation glassAdaptationOf(const Widget& w, const Material& drawn) {
         adaptation.tintColor = w.tint.value_or(kAccentLinear / 0.45f);
         adaptation.tintAmount = kTintedGlassLayer;
     }
-    if (w.glassVariant == GlassVariant::Regular || w.glassVariant == GlassVariant::Tinted) {
-        adaptation.legibleText = textOnSurface(w);
-    }
+    adaptation.legibleText = textOnSurface(w);
+    adaptation.veilsForText = w.glassVariant == GlassVariant::Regular || w.glassVariant == GlassVariant::Tinted;
     return adaptation;
 }
 
@@ -368,8 +367,8 @@ void makeGlassOpaque(std::vector<DrawCommand>& commands) {
     const auto makeOpaque = [](LitSurface& surface) {
         if (surface.material.transmission <= 0.0f) return;
         const GlassAdaptation& variant = surface.glass;
-        surface.material = opaquePlate(surface.material, variant.tintAmount > 0.0f ? std::optional(variant.tintColor)
-                                                                                   : std::nullopt);
+        surface.material = opaquePlate(surface.material, variant.legibleText,
+                                       variant.tintAmount > 0.0f ? std::optional(variant.tintColor) : std::nullopt);
         surface.glass = {};  // an opaque plate has nothing to veil
     };
     for (DrawCommand& command : commands) {

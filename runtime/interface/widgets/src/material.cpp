@@ -1,5 +1,7 @@
 #include "widgets/material.h"
 
+#include <glint/Color.h>
+
 #include <glm/common.hpp>
 
 #include <algorithm>
@@ -68,8 +70,15 @@ constexpr float kDegreesPerRadian = 180.0f / 3.14159265358979f;
 float brushAngleDegrees(float radians) { return radians * kDegreesPerRadian; }
 float brushAngleRadians(float degrees) { return degrees / kDegreesPerRadian; }
 
-Material opaquePlate(const Material& glass, std::optional<glm::vec3> tintLayer) {
-    const glm::vec3 albedo = tintLayer ? glm::min(*tintLayer, glm::vec3(1.0f)) : 0.05f * glass.transmissionTint;
+// Under dark text the plate is pale, of albedo kPalePlate (a tinted glass's plate its tint lightened by half), so that
+// the text dark glass would have lost keeps its contrast; under light text, or none, it is dark.
+constexpr float kPalePlate = 0.7f;
+
+Material opaquePlate(const Material& glass, std::optional<glm::vec3> text, std::optional<glm::vec3> tintLayer) {
+    const bool darkText = text && relativeLuminance(*text) < kMidLuminance;
+    const glm::vec3 pale = kPalePlate * glm::mix(glass.transmissionTint, glm::vec3(1.0f), 0.5f);
+    const glm::vec3 albedo = tintLayer ? glm::min(*tintLayer, glm::vec3(1.0f))
+                                       : darkText ? pale : 0.05f * glass.transmissionTint;
     return {.albedo = albedo, .specularColor = glass.specularColor,
             .roughness = std::max(glass.roughness, 0.3f), .attDiffuse = glass.attDiffuse,
             .attReflection = glass.attReflection};

@@ -22,7 +22,9 @@ namespace glint {
 struct GlassAdaptation {
     glm::vec3 tintColor{0.0f};  // linear
     float tintAmount = 0.0f;    // 0 none ... 1 the tint alone
-    std::optional<glm::vec3> legibleText{};  // linear: the text the glass veils itself for; none, no veil
+    // linear: the first text on the glass, of any variant; the reduced plate (makeGlassOpaque) is chosen against it
+    std::optional<glm::vec3> legibleText{};
+    bool veilsForText = false;  // regular and tinted glass veil themselves for legibleText
     bool operator==(const GlassAdaptation&) const = default;
 };
 
@@ -158,7 +160,8 @@ struct UiTree;
 // one's); the focused widget gets a focus ring drawn over it.
 void collectDrawList(const UiTree& tree, std::vector<DrawCommand>& commands);
 
-// Reduced transparency: every glass surface of `commands` becomes the opaque plate of its material (opaquePlate).
+// Reduced transparency: every glass surface of `commands` becomes the opaque plate of its material (opaquePlate),
+// chosen against the text it carries.
 void makeGlassOpaque(std::vector<DrawCommand>& commands);
 
 }  // namespace glint

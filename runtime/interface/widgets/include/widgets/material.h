@@ -70,9 +70,11 @@ Material tinted(Material material, glm::vec3 linearTint);
 
 // What glass becomes when transparency is reduced: an opaque dielectric plate lit by the environment like any
 // other, dark (albedo 0.05, coloured by the glass's tint) so that the white text glass usually carries keeps its
-// contrast, and no smoother than roughness 0.3, so that it reads as a plate rather than a mirror. Tinted glass
-// (variant="tinted", whose tint is a layer of its own, `tintLayer`, linear) becomes a plate of its tint.
-Material opaquePlate(const Material& glass, std::optional<glm::vec3> tintLayer = std::nullopt);
+// contrast, pale (albedo 0.7) under dark `text` (linear; darker than kMidLuminance), and no smoother than roughness
+// 0.3, so that it reads as a plate rather than a mirror. Tinted glass (variant="tinted", whose tint is a layer of its
+// own, `tintLayer`, linear) becomes a plate of its tint.
+Material opaquePlate(const Material& glass, std::optional<glm::vec3> text = std::nullopt,
+                     std::optional<glm::vec3> tintLayer = std::nullopt);
 
 // The built-in materials by name ("chrome", "gold", ...), or nothing for an unknown name.
 std::optional<Material> builtinMaterial(std::string_view name);
