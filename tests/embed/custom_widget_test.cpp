@@ -75,7 +75,14 @@ const WidgetType::DrawFunction kDrawNothing = [](const WidgetInstance&, WidgetCa
 TEST(CustomWidgetType, BuilderRefusesWhatMarkupCouldNotUse) {
     EXPECT_NE(buildError(WidgetType::Builder("Gauge").draw(kDrawNothing)).find("lower case"), std::string::npos);
     EXPECT_NE(buildError(WidgetType::Builder("button").draw(kDrawNothing)).find("built-in element"), std::string::npos);
-    EXPECT_NE(buildError(WidgetType::Builder("state").draw(kDrawNothing)).find("built-in element"), std::string::npos);
+    // The markup's other elements (<state>, <repeat>) are not the widgets module's to know: such a type builds, and
+    // the UI it enters refuses it by markup's element table, in the builder's words.
+    Result<WidgetType> state = WidgetType::Builder("state").draw(kDrawNothing).build();
+    ASSERT_TRUE(state) << state.error();
+    WidgetRegistry withState;
+    withState.add(std::move(state).value());
+    EXPECT_NE(errorsOf("<ui/>", withState).find("widget type 'state': <state> is a built-in element"), std::string::npos)
+        << errorsOf("<ui/>", withState);
     EXPECT_NE(buildError(WidgetType::Builder("gauge")).find("no draw function"), std::string::npos);
     EXPECT_NE(buildError(WidgetType::Builder("gauge").number("width", 1, 0, 2).draw(kDrawNothing))
                   .find("attribute every widget has"),
